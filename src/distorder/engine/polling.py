@@ -1,0 +1,150 @@
+"""The bounded-polling-rate engine (Section II-B, Fig. 3(c)).
+
+The paper justifies Proposition 1 with a robot whose sensor is refreshed only every so often:
+it acts on its last reading, so on a bisector it zig-zags and drifts in the direction of the
+larger projection of the two direction fields. This engine models exactly that: the reading
+is refreshed every ``delta`` of travel, the robot moves straight with the primitive chosen
+from its last reading, and TOWARD(l) ends on arrival at ``l`` (within one step it lands on
+``l``). Positions are floats (a float is an exact rational), and every reading is decided
+exactly at the sampled position, so motion is approximate but sensing never is.
+
+Stop conditions are decided from samples: :class:`~distorder.engine.base.Equidistant` of
+two labels fires once their order has switched since the run began; of three or more, once
+their order has taken three distinct values within the last :attr:`WINDOW` polls, which
+happens only within ``O(delta)`` of their common circumcenter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import TYPE_CHECKING
+
+from ..sensor import Reading
+from .base import (
+    Budget,
+    BudgetError,
+    Equidistant,
+    MotionError,
+    Policy,
+    RunResult,
+    Stop,
+)
+from .record import Primitive, RunRecord, Vertex
+
+if TYPE_CHECKING:
+    from ..world import World
+
+Homogeneous = tuple[int, int, int]
+
+
+class PollingEngine:
+    """Fixed-step simulation of a sensor with bounded polling rate (see module docstring)."""
+
+    WINDOW = 8
+
+    def __init__(
+        self, world: World, pos: Homogeneous, budget: Budget, record: RunRecord, delta: float
+    ) -> None:
+        self.labels: tuple[str, ...] = world.landmarks.labels
+        self._index = {lab: i for i, lab in enumerate(self.labels)}
+        self._world = world
+        self._ix, self._iy = world.ix, world.iy
+        self._fx = [float(x) for x, _ in world.landmarks.points()]
+        self._fy = [float(y) for _, y in world.landmarks.points()]
+        self.delta = float(delta)
+        self.budget = budget
+        self.record = record
+        self._x, self._y = (float(c) for c in world.from_frame(*pos))
+        self.pos = world.to_frame((self._x, self._y))
+
+    def _frame(self) -> Homogeneous:
+        return self._world.to_frame((Fraction(self._x), Fraction(self._y)))
+
+    def _reading(self, T: Sequence[int]) -> Reading:
+        X, Y, W = self._frame()
+        G0 = [(X - self._ix[g] * W) ** 2 + (Y - self._iy[g] * W) ** 2 for g in T]
+        order = sorted(range(len(T)), key=lambda j: (G0[j], j))
+        ties = frozenset(p + 1 for p in range(len(T) - 1) if G0[order[p]] == G0[order[p + 1]])
+        return Reading._trusted(tuple(self.labels[T[j]] for j in order), ties)
+
+    def sense(self, track: Sequence[int] | None = None) -> Reading:
+        T = list(range(len(self.labels))) if track is None else sorted(track)
+        return self._reading(T)
+
+    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> RunResult:
+        T = list(range(len(self.labels))) if track is None else sorted(set(track))
+        rec = self.record
+        cnt = rec.counters
+        run_id = cnt.runs
+        cnt.runs += 1
+        max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
+        delta = self.delta
+        history: deque[tuple[str, ...]] = deque(maxlen=self.WINDOW)
+        eq_labels = stop.labels if isinstance(stop, Equidistant) else None
+        reading = self._reading(T)
+        initial_pair = None
+        if eq_labels is not None and len(eq_labels) == 2:
+            initial_pair = reading.closer(*eq_labels)
+        last: Reading | None = None
+        last_prim: Primitive | None = None
+        events = 0
+        path = 0.0
+        while True:
+            changed = reading != last
+            if changed and last is not None:
+                events += 1
+                cnt.sensor_events += 1
+                if events > self.budget.max_events:
+                    raise BudgetError(f"run exceeded its budget of {self.budget.max_events} sensor events")
+            if eq_labels is None:
+                done = stop(reading)
+            elif reading.equidistant(*eq_labels):
+                done = True
+            elif len(eq_labels) == 2:
+                done = reading.closer(*eq_labels) != initial_pair
+            else:
+                history.append(tuple(lab for lab in reading.order if lab in eq_labels))
+                done = len(set(history)) >= 3
+            if done:
+                rec.add(Vertex(*self._frame(), reading, None, None, run_id))
+                cnt.path_length += path
+                self.pos = self._frame()
+                return RunResult("stopped", reading, events)
+            strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
+            prim = policy(strict)
+            try:
+                g = self._index[prim.label]
+            except (KeyError, AttributeError, TypeError):
+                raise MotionError(f"the policy returned {prim!r}, not TOWARD/AWAY of a known label") from None
+            dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
+            dist = math.hypot(dx, dy)
+            if prim != last_prim:
+                cnt.primitives += 1
+            if changed or prim != last_prim:
+                rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
+            last, last_prim = reading, prim
+            if prim.kind == "toward":
+                if dist <= delta:  # arrives within this step
+                    path += dist
+                    self._x, self._y = self._fx[g], self._fy[g]
+                    reading = self._reading(T)
+                    rec.add(Vertex(*self._frame(), reading, None, None, run_id))
+                    cnt.path_length += path
+                    self.pos = self._frame()
+                    return RunResult("arrived", reading, events)
+                ux, uy = dx / dist, dy / dist
+            elif prim.kind == "away":
+                if dist == 0.0:
+                    raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
+                ux, uy = -dx / dist, -dy / dist
+            else:
+                raise MotionError(f"unknown primitive kind {prim.kind!r}")
+            self._x += delta * ux
+            self._y += delta * uy
+            path += delta
+            if path > max_path:
+                raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+            reading = self._reading(T)
