@@ -61,6 +61,18 @@ __all__ = [
 StopLike = Stop | Callable[[Reading], bool] | None
 
 
+class Constant:
+    """The policy that always returns one primitive (what TOWARD(l) and AWAY(l) alone are)."""
+
+    __slots__ = ("constant",)
+
+    def __init__(self, prim: Primitive) -> None:
+        self.constant = prim
+
+    def __call__(self, reading: Reading) -> Primitive:
+        return self.constant
+
+
 def _as_stop(until: StopLike) -> Stop:
     if until is None:
         return Never()
@@ -110,19 +122,23 @@ class Robot:
         reading, or a TOWARD terminates. Landmarks outside ``track`` are ignored (Lemma 5):
         the run costs only the tracked ones. Returns the reading where the run ended
         (restricted to ``track``)."""
-        return self._engine.run(policy, _as_stop(until), self._track(track)).reading
+        stop = _as_stop(until)
+        if isinstance(stop, Equidistant):
+            seen = set(self._index) if track is None else set(track)
+            missing = [lab for lab in stop.labels if lab not in seen]
+            if missing:
+                raise MotionError(f"stop condition names untracked or unknown labels: {', '.join(missing)}")
+        return self._engine.run(policy, stop, self._track(track)).reading
 
     def toward(self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None) -> Reading:
         """TOWARD(label), until ``until`` holds or the robot arrives at the landmark."""
         self._check(label)
-        prim = TOWARD(label)
-        return self.run(lambda _r: prim, until, track=track)
+        return self.run(Constant(TOWARD(label)), until, track=track)
 
     def away(self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None) -> Reading:
         """AWAY(label), until ``until`` holds (an error if the reading stops changing)."""
         self._check(label)
-        prim = AWAY(label)
-        return self.run(lambda _r: prim, until, track=track)
+        return self.run(Constant(AWAY(label)), until, track=track)
 
     def _check(self, label: str) -> None:
         if label not in self._index:

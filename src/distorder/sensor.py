@@ -157,6 +157,10 @@ class Reading:
 
     def equidistant(self, *labels: str) -> bool:
         """True when all ``labels`` are at the same distance from the robot."""
+        if not self._ties and len(labels) > 1:
+            first = labels[0]
+            if any(lab != first for lab in labels):
+                return False
         g = self._groups_index()
         return len({g[lab] for lab in labels}) <= 1
 

@@ -103,8 +103,6 @@ class World:
         else:
             pos = self.to_frame(self.default_start if start is None else start)
         budget = budget or Budget()
-        if budget.max_path is None:
-            budget = Budget(budget.max_events, 1000.0 * self.extent)
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
             eng: ExactEngine | PollingEngine = ExactEngine(self, pos, budget, record)

@@ -36,7 +36,9 @@ class BudgetError(MotionError):
 @dataclass(frozen=True)
 class Budget:
     """Limits on one run: at most ``max_events`` sensor events and ``max_path`` of travel
-    (in world units; ``None`` lets the world choose a multiple of the landmarks' extent)."""
+    in world units (``None``: unlimited; the circumcenter of a nearly collinear triple is
+    legitimately far away, and a run that would never end is caught exactly as an
+    :class:`EscapeError` or by the event budget)."""
 
     max_events: int = 1_000_000
     max_path: float | None = None

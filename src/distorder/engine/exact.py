@@ -143,9 +143,19 @@ class ExactEngine:
         ly: list[int],
         labs: list[str],
         policy: Policy,
+        order: list[int],
+        ties: set[int],
     ) -> _Move | None:
-        """The motion that leaves the point ``(X, Y, W)`` (Proposition 1, generalised)."""
-        order, _, ties = self._order_at(X, Y, W, lx, ly)
+        """The motion that leaves the point ``(X, Y, W)`` (Proposition 1, generalised),
+        given the reading order of the tracked landmarks there and its tied positions."""
+        constant = getattr(policy, "constant", None)
+        if constant is not None:
+            # the same primitive on every side: it is the only consistent option, and no
+            # slide exists (a slide needs the two sides to point at each other)
+            d = self._direction(constant, X, Y, W)
+            if d is None:
+                return None
+            return (constant.kind, d[0], d[1], constant.kind == "toward", constant, None)
         if not ties:
             prim = policy(Reading._trusted(tuple(labs[j] for j in order), _EMPTY))
             d = self._direction(prim, X, Y, W)
@@ -264,7 +274,7 @@ class ExactEngine:
         if stop(at):
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return RunResult("stopped", at, 0)
-        move = self._decide(X, Y, W, lx, ly, labs, policy)
+        move = self._decide(X, Y, W, lx, ly, labs, policy, order, ties)
         previous: Primitive | Slide | None = None
         heappush, heappop = heapq.heappush, heapq.heappop
         while True:
@@ -292,7 +302,7 @@ class ExactEngine:
                 tuple(labs[j] for j in order), frozenset(p + 1 for p in ptie) if ptie else _EMPTY
             )
             rec.add(Vertex(X, Y, W, at, motion, after, run_id))
-            step = math.hypot(DX / W, DY / W)
+            step = math.hypot(DX / W, DY / W) / self._scale  # world units
             heap: list[tuple[float, int, int, int, int]] = []
             stamp = [0] * max(k - 1, 0)
 
@@ -398,5 +408,5 @@ class ExactEngine:
                     continue
                 path = travelled
                 X, Y, W = _normalise(EX, EY, EW)
-                move = self._decide(X, Y, W, lx, ly, labs, policy)
+                move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
                 break

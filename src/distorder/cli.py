@@ -1,0 +1,321 @@
+"""The ``distorder`` command line.
+
+Every command that reads landmarks validates them first. Bad input ends with exit code 2
+and one line on stderr; no traceback reaches a user.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, NoReturn, TextIO
+
+from .engine.base import MotionError
+from .landmarks import LAYOUTS, LandmarkError, Landmarks, default_landmarks, generate, load
+from .robot import Equidistant, Robot
+from .strategies import STRATEGIES, LearnResult, get, patrol
+from .verify import Verification, verify_patrol, verify_triangulation
+from .world import World
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """A problem with what the user asked for (exit code 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
+class Progress:
+    """A progress bar on stderr, shown only for runs longer than ``delay`` seconds, only
+    when stderr is a terminal and not ``quiet``."""
+
+    def __init__(self, total: int | None, what: str, *, quiet: bool = False, stream: TextIO | None = None,
+                 delay: float = 2.0) -> None:
+        self.stream = stream or sys.stderr
+        self.enabled = not quiet and self.stream.isatty()
+        self.total, self.what, self.delay = total, what, delay
+        self.count = 0
+        self.t0 = time.perf_counter()
+        self._last = 0.0
+        self._shown = False
+
+    def update(self, n: int = 1) -> None:
+        self.count += n
+        if not self.enabled:
+            return
+        now = time.perf_counter()
+        if now - self.t0 < self.delay or now - self._last < 0.1:
+            return
+        self._last = now
+        self._shown = True
+        el = now - self.t0
+        if self.total:
+            frac = min(1.0, self.count / self.total)
+            bar = "#" * int(30 * frac)
+            eta = el * (1 - frac) / frac if frac > 0 else math.inf
+            line = f"\r[{bar:<30}] {100 * frac:5.1f}% {self.count}/{self.total} {self.what}, ETA {eta:4.0f}s"
+        else:
+            line = f"\r{self.count} {self.what}, {el:.0f}s"
+        self.stream.write(line)
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self._shown:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _start(text: str | None) -> tuple[float, float] | str | None:
+    if text is None:
+        return None
+    parts = text.split(",")
+    if len(parts) == 2:
+        try:
+            x, y = float(parts[0]), float(parts[1])
+        except ValueError:
+            raise UsageError(f"--start {text!r}: expected X,Y or a landmark label") from None
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise UsageError(f"--start {text!r}: coordinates must be finite")
+        return x, y
+    return text
+
+
+def _robot(world: World, args: argparse.Namespace) -> Robot:
+    start = _start(getattr(args, "start", None))
+    if isinstance(start, str) and start not in world.landmarks.labels:
+        raise UsageError(f"--start {start!r}: no such landmark")
+    return world.robot(start=start, engine=args.engine, delta=args.delta)
+
+
+def _learn(world: World, args: argparse.Namespace) -> LearnResult:
+    strategy = get(args.strategy)
+    robot = _robot(world, args)
+    n = len(world.landmarks)
+    total = math.comb(n, 3) if args.strategy == "paper" else None
+    bar = Progress(total, "navigations", quiet=args.quiet)
+    try:
+        return strategy(robot, progress=bar)
+    finally:
+        bar.close()
+
+
+def result_document(landmarks: Landmarks, result: LearnResult, ver: Verification) -> dict[str, Any]:
+    """The JSON document of ``distorder learn --json``."""
+    c = result.counters
+    return {
+        "landmarks": landmarks.to_records(),
+        "strategy": result.strategy,
+        "triangles": [list(t) for t in result.triangles],
+        "edges": [list(e) for e in result.edges],
+        "hull": list(result.hull),
+        "stats": {
+            "navigations": int(c["navigations"]),
+            "primitives": int(c["primitives"]),
+            "sensor_events": int(c["sensor_events"]),
+            "path_length": float(c["path_length"]),
+        },
+        "verification": {"matches_qhull": ver.matches_qhull, "missing": ver.missing, "extra": ver.extra},
+    }
+
+
+def _write_json(path: str, doc: dict[str, Any]) -> None:
+    try:
+        Path(path).write_text(json.dumps(doc, indent=1) + "\n")
+    except OSError as e:
+        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+
+
+def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: TextIO) -> None:
+    c = result.counters
+    verdict = "matches Qhull" if ver.matches_qhull else (
+        f"DIFFERS from Qhull: missing {ver.missing}, extra {ver.extra}"
+    )
+    rows = [
+        ("landmarks", str(len(landmarks))),
+        ("strategy", result.strategy),
+        ("triangles", str(len(result.triangles))),
+        ("edges", str(len(result.edges))),
+        ("hull", " ".join(result.hull) + ("" if ver.hull_matches else "  (DIFFERS from Qhull)")),
+        ("navigations", str(c["navigations"])),
+        ("primitives", str(c["primitives"])),
+        ("sensor events", str(c["sensor_events"])),
+        ("slides", str(c["slides"])),
+        ("path length", f"{c['path_length']:.6g}"),
+        ("wall time", f"{result.wall_time:.2f} s"),
+        ("verification", verdict),
+    ]
+    for k, v in rows:
+        print(f"{k:>14}: {v}", file=out)
+
+
+# -- commands -----------------------------------------------------------------------------------
+def cmd_learn(args: argparse.Namespace) -> int:
+    L = load(args.landmarks)
+    world = World(L, check=False)
+    result = _learn(world, args)
+    ver = verify_triangulation(L, result.triangles, result.hull)
+    _summary(L, result, ver, sys.stdout)
+    if args.json:
+        _write_json(args.json, result_document(L, result, ver))
+    return 0 if ver.matches_qhull else 1
+
+
+def cmd_hull(args: argparse.Namespace) -> int:
+    L = load(args.landmarks)
+    result = _learn(World(L, check=False), args)
+    ver = verify_triangulation(L, result.triangles, result.hull)
+    print(" ".join(result.hull))
+    print(f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
+          + ("matches Qhull" if ver.hull_matches else "DIFFERS from Qhull"), file=sys.stdout)
+    if args.json:
+        _write_json(args.json, {"hull": result.hull, "matches_qhull": ver.hull_matches,
+                                "stats": {k: result.counters[k] for k in ("navigations", "primitives", "sensor_events", "path_length")}})
+    return 0 if ver.hull_matches else 1
+
+
+def _patrol(L: Landmarks, result: LearnResult, protect: list[str]) -> tuple[list[str], list[str], dict[str, object]]:
+    if result.memory is None:
+        raise UsageError(f"strategy {result.strategy!r} keeps no memory of circumcenters; patrol needs 'paper'")
+    W = patrol(result.memory, protect)
+    cycle = result.memory.hull(W)
+    return W, cycle, verify_patrol(L, protect, W)
+
+
+def cmd_patrol(args: argparse.Namespace) -> int:
+    L = load(args.landmarks)
+    protect = [p.strip() for p in args.protect.split(",") if p.strip()]
+    unknown = [p for p in protect if p not in L.labels]
+    if not protect or unknown:
+        raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}" if unknown else "--protect: name at least one landmark")
+    result = _learn(World(L, check=False), args)
+    W, cycle, check = _patrol(L, result, protect)
+    print(f"protect: {' '.join(protect)}")
+    print(f"W ({len(W)}): {' '.join(W)}")
+    print(f"patrol cycle: {' '.join(cycle)}")
+    print("valid and minimal" if check["valid"] and check["minimal"] else f"CHECK FAILED: {check}")
+    if args.json:
+        _write_json(args.json, {"protect": protect, "W": W, "cycle": cycle, "check": check})
+    return 0 if check["valid"] and check["minimal"] else 1
+
+
+def cmd_random(args: argparse.Namespace) -> int:
+    L = generate(args.n, seed=args.seed, layout=args.layout)
+    if args.out:
+        try:
+            L.save(args.out)
+        except OSError as e:
+            raise UsageError(f"cannot write {args.out}: {e.strerror}") from None
+        print(f"wrote {len(L)} landmarks ({args.layout}, seed {args.seed}) to {args.out}")
+    else:
+        sys.stdout.write(L.to_csv())
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace) -> int:
+    L = load(args.landmarks)
+    print(f"{args.landmarks}: {len(L)} landmarks in general position")
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    L = default_landmarks()
+    world = World(L)
+    out = sys.stdout
+    print(f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} (positions hidden from the robot)", file=out)
+    robot = world.robot(engine=args.engine, delta=args.delta)
+    print(f"{'start':<26} {robot.sense()}", file=out)
+    steps: list[tuple[str, Any]] = [
+        ("TOWARD(E)", lambda: robot.toward("E")),
+        ("TOWARD(K) until K = E", lambda: robot.toward("K", until=Equidistant("E", "K"))),
+        ("AWAY(E) until H is first", lambda: robot.away("E", until=lambda rd: rd.first == "H")),
+    ]
+    for name, act in steps:
+        before = robot.counters.sensor_events
+        act()
+        print(f"{name:<26} {robot.sense()}   ({robot.counters.sensor_events - before} sensor events)", file=out)
+    print("", file=out)
+    args.strategy, args.start = "paper", None
+    result = _learn(world, args)
+    ver = verify_triangulation(L, result.triangles, result.hull)
+    _summary(L, result, ver, out)
+    protect = ["K"]
+    W, cycle, check = _patrol(L, result, protect)
+    print(f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, cycle {' '.join(cycle)}"
+          f" ({'valid, minimal' if check['valid'] and check['minimal'] else 'CHECK FAILED'})", file=out)
+    return 0 if ver.matches_qhull and check["valid"] else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="distorder", description="A robot that senses only the order of distances "
+                "to landmarks learns their Delaunay triangulation (Katsev & LaValle, IROS 2011).")
+    sub = p.add_subparsers(dest="command", parser_class=_Parser, required=True)
+
+    def engine_opts(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--engine", choices=("exact", "polling"), default="exact",
+                        help="exact event-to-event motion, or a sensor polled every --delta of travel")
+        sp.add_argument("--delta", type=float, default=None, help="polling step (default 0.2%% of the extent)")
+        sp.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    def learn_opts(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("landmarks", help="CSV (x,y[,label]) or JSON landmark file")
+        sp.add_argument("--strategy", choices=sorted(STRATEGIES), default="paper")
+        sp.add_argument("--start", help="robot start: X,Y or a landmark label")
+        sp.add_argument("--json", metavar="OUT", help="write the result as JSON")
+        engine_opts(sp)
+
+    sp = sub.add_parser("learn", help="learn the Delaunay triangulation")
+    learn_opts(sp)
+    sp.set_defaults(func=cmd_learn)
+    sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
+    learn_opts(sp)
+    sp.set_defaults(func=cmd_hull)
+    sp = sub.add_parser("patrol", help="a minimal patrol set around --protect (Algorithm 9)")
+    learn_opts(sp)
+    sp.add_argument("--protect", required=True, help="comma-separated labels to patrol around")
+    sp.set_defaults(func=cmd_patrol)
+    sp = sub.add_parser("random", help="generate random landmarks in general position")
+    sp.add_argument("n", type=int)
+    sp.add_argument("--seed", type=int, default=None)
+    sp.add_argument("--layout", choices=LAYOUTS, default="uniform")
+    sp.add_argument("--out", help="file to write (.csv or .json); stdout (CSV) if absent")
+    sp.set_defaults(func=cmd_random)
+    sp = sub.add_parser("validate", help="check a landmark file for general position")
+    sp.add_argument("landmarks")
+    sp.set_defaults(func=cmd_validate)
+    sp = sub.add_parser("demo", help="the robot at work on the built-in landmarks")
+    engine_opts(sp)
+    sp.set_defaults(func=cmd_demo)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``distorder`` console script; returns the exit code."""
+    try:
+        args = build_parser().parse_args(argv)
+        if getattr(args, "delta", None) is not None and not (args.delta > 0 and math.isfinite(args.delta)):
+            raise UsageError(f"--delta must be positive and finite, got {args.delta}")
+        if getattr(args, "n", None) is not None and args.n < 3:
+            raise UsageError(f"need at least 3 landmarks, got {args.n}")
+        return int(args.func(args))
+    except (UsageError, LandmarkError, MotionError, ValueError, KeyError) as e:
+        msg = e.args[0] if isinstance(e, KeyError) and e.args else str(e)
+        print(f"distorder: error: {msg}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("distorder: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

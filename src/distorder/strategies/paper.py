@@ -1,0 +1,228 @@
+"""The motion strategies of Katsev & LaValle (2011), Sections III and IV.
+
+Each function drives a :class:`~distorder.robot.Robot` with labels, readings and the
+primitives TOWARD/AWAY only. Navigations (reaching one circumcenter, Algorithm 5) are
+counted on the robot; the trajectory and all counters stay on ``robot.record``.
+
+Examples
+--------
+>>> from distorder.landmarks import default_landmarks
+>>> from distorder.world import World
+>>> robot = World(default_landmarks()).robot()
+>>> angle_type(robot, "A", "B", "E")
+'obtuse'
+>>> is_delaunay(robot, "D", "E", "K")
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from itertools import combinations
+
+from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot
+from ..sensor import Reading
+from .result import LearnResult, Memory, Triangle, hull_from_triangles
+
+ACUTE, RIGHT, OBTUSE = "acute", "right", "obtuse"
+
+
+def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
+    """Algorithm 1: the type of the angle ∠ABC, by visiting the midpoint of AC.
+
+    The robot executes TOWARD(A), then TOWARD(C) until A and C switch places; it stops at
+    the midpoint ``M`` of AC (Lemma 1). ``B`` is outside the circle on diameter AC (the
+    angle is acute) iff it is the most distant of the three at ``M``, inside (obtuse) iff it
+    is the closest, and on it (right) iff all three are equidistant.
+
+    Returns
+    -------
+    str
+        ``"acute"``, ``"right"`` or ``"obtuse"``.
+    """
+    track = (A, B, C)
+    robot.toward(A, track=track)
+    r = robot.toward(C, until=Equidistant(A, C), track=track)
+    return _type_at_midpoint(r, A, B, C)
+
+
+def _type_at_midpoint(r: Reading, X: str, Y: str, Z: str) -> str:
+    if r.equidistant(X, Y, Z):
+        return RIGHT
+    if r.closer(Y, X) and r.closer(Y, Z):
+        return OBTUSE
+    if r.closer(X, Y) and r.closer(Z, Y):
+        return ACUTE
+    # the polling engine stops just past the midpoint, where X and Z are no longer tied and
+    # Y may fall between them only for an angle within O(delta) of a right angle
+    return RIGHT
+
+
+def circumcenter_right(robot: Robot, A: str, B: str, C: str) -> Reading:
+    """Algorithm 2 (Lemma 2): for ∠ABC = π/2 the circumcenter is the midpoint of AC."""
+    track = (A, B, C)
+    robot.toward(A, track=track)
+    return robot.toward(C, until=Equidistant(A, C), track=track)
+
+
+def circumcenter_acute(robot: Robot, A: str, B: str, C: str) -> Reading:
+    """Algorithm 3 (Lemma 3): TOWARD(LAST_ABC(r)) until A, B, C are equidistant.
+
+    The robot descends ``f(r) = d(r, LAST(r))``; on a bisector of the two most distant
+    landmarks both sides point outward, so (Proposition 1) it slides along it, and it stops
+    exactly at the circumcenter, the only local minimum of ``f`` for an acute triangle.
+    """
+    abc = (A, B, C)
+
+    def policy(r: Reading) -> Primitive:
+        return TOWARD(r.last_of(abc))
+
+    return robot.run(policy, Equidistant(A, B, C), track=abc)
+
+
+def circumcenter_obtuse(robot: Robot, A: str, B: str, C: str) -> Reading:
+    """Algorithm 4 (Lemma 4), ∠ABC > π/2: from the midpoint of AC, TOWARD(LAST_ABC(r))
+    unless B is the closest landmark, else AWAY(B), until A, B, C are equidistant.
+
+    Starting at the midpoint of AC puts the robot where the strategy always terminates;
+    Proposition 1 decides the direction on the bisectors where B becomes or stops being
+    the closest (Fig. 5).
+    """
+    abc = (A, B, C)
+    robot.toward(A, track=abc)
+    robot.toward(C, until=Equidistant(A, C), track=abc)
+    return _obtuse_from_midpoint(robot, A, B, C)
+
+
+def _obtuse_from_midpoint(robot: Robot, A: str, B: str, C: str) -> Reading:
+    abc = (A, B, C)
+
+    def policy(r: Reading) -> Primitive:
+        if r.closer(B, A) and r.closer(B, C):
+            return AWAY(B)
+        return TOWARD(r.last_of(abc))
+
+    return robot.run(policy, Equidistant(A, B, C), track=abc)
+
+
+def circumcenter(robot: Robot, A: str, B: str, C: str) -> Reading:
+    """Algorithm 5 (Theorem 1): reach the circumcenter of any triangle ABC.
+
+    Runs Algorithm 1 at the vertices, as in the pseudocode of Fig. 6: for each vertex Y
+    with the other two X, Z, visit the midpoint of XZ; if Y is not farther than X there,
+    the angle at Y is obtuse (Y closer) or right (Y tied) and the robot is already at the
+    midpoint where Algorithm 4, resp. 2, begins. If every angle is acute, Algorithm 3 runs
+    from the last midpoint. Counts as one navigation; the landmarks other than A, B, C are
+    ignored throughout (Lemma 5). Returns the reading of A, B, C where the robot stops.
+    """
+    with robot.navigation(f"{A},{B},{C}"):
+        abc = (A, B, C)
+        for X, Y, Z in ((B, A, C), (A, B, C), (A, C, B)):
+            robot.toward(X, track=abc)
+            r = robot.toward(Z, until=Equidistant(X, Z), track=abc)
+            kind = _type_at_midpoint(r, X, Y, Z)
+            if kind == OBTUSE:
+                return _obtuse_from_midpoint(robot, X, Y, Z)
+            if kind == RIGHT:
+                return r
+        return circumcenter_acute(robot, A, B, C)
+
+
+def triangle_is_delaunay(reading: Reading, triple: Iterable[str]) -> bool:
+    """Lemma 5: at the circumcenter of a triple, the triple is Delaunay iff its three
+    labels come first in the full reading (no landmark inside the circle)."""
+    t = set(triple)
+    first = reading.order[: len(t)]
+    return set(first) == t and (len(reading) == len(t) or not reading.equidistant(first[-1], reading.order[len(t)]))
+
+
+def is_delaunay(robot: Robot, A: str, B: str, C: str, memory: Memory | None = None) -> bool:
+    """Algorithm 6 (Fig. 6, Lemma 5): the Delaunay test of triangle ABC.
+
+    Navigates to the circumcenter ignoring all other landmarks (Algorithm 5), then takes
+    the one full reading there. If ``memory`` is given the reading is kept in it
+    (Section IV-A).
+    """
+    circumcenter(robot, A, B, C)
+    r = robot.sense()
+    if memory is not None:
+        memory.remember((A, B, C), r)
+    return triangle_is_delaunay(r, (A, B, C))
+
+
+def learn_paper(robot: Robot, *, progress: object = None) -> LearnResult:
+    """Algorithm 7: the Delaunay triangulation from the Delaunay test of every triple.
+
+    Costs exactly C(n, 3) navigations. The robot remembers the full reading at every
+    circumcenter (Section IV-A), so the triangulation of any subset can be computed later
+    without moving (:meth:`Memory.triangulation`).
+    """
+    labels = sorted(robot.labels)
+    memory = Memory(labels)
+    triangles: list[Triangle] = []
+    tick = getattr(progress, "update", None)
+    for A, B, C in combinations(labels, 3):
+        if is_delaunay(robot, A, B, C, memory):
+            triangles.append((A, B, C))
+        if tick is not None:
+            tick(1)
+    return LearnResult.build("paper", labels, triangles, robot, memory)
+
+
+def convex_hull(triangles: Iterable[Triangle]) -> list[str]:
+    """Algorithm 8 (Fig. 7): the convex hull as a cyclic order of labels.
+
+    The hull boundary is formed by the edges that belong to exactly one triangle; they are
+    chained into a cycle. ``O(n)`` with hashing (the paper's balanced trees give
+    ``O(n log n)``). The sensor cannot tell a set from its mirror image, so the cycle's
+    direction is fixed by convention: it starts at the smallest label and continues to the
+    smaller of its two neighbours.
+    """
+    return hull_from_triangles(triangles)
+
+
+def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
+    """Algorithm 9: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``, by greedy removal.
+
+    Starting from ``W = L``, repeatedly remove a hull vertex ``l`` of ``W`` (not in ``M``)
+    such that ``M`` still avoids ``∂hull(W \\ {l})``; stop when none can be removed, and
+    drop the landmarks of ``W`` that are neither in ``M`` nor on its hull (they never
+    affect it). The robot patrols ``M`` by going around ``∂hull(W)``. Hulls
+    of subsets come from the robot's memory of circumcenter readings (Section IV-A), so no
+    motion is needed. The result is *minimal* (no single landmark can be removed), not
+    necessarily *minimum*: the paper leaves open whether the smallest ``W`` can be found
+    efficiently.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    """
+    M = set(protect)
+    if not M:
+        raise ValueError("patrol needs at least one landmark to protect")
+    unknown = M.difference(memory.labels)
+    if unknown:
+        raise ValueError(f"unknown landmarks to protect: {', '.join(sorted(unknown))}")
+    W = set(memory.labels)
+    hull = memory.hull(W)
+    touching = M.intersection(hull)
+    if touching:
+        raise ValueError(
+            f"landmarks {', '.join(sorted(touching))} lie on the convex hull of all landmarks; "
+            "they cannot be patrolled around"
+        )
+    removed = True
+    while removed:
+        removed = False
+        for lab in sorted(set(hull) - M):
+            rest = W - {lab}
+            if len(rest) < 3:
+                continue
+            h = memory.hull(rest)
+            if not M.intersection(h):
+                W, hull, removed = rest, h, True
+                break
+    # landmarks neither protected nor on the hull do not shape the patrol route; dropping
+    # them makes W minimal under inclusion, not only under the removal of hull vertices
+    return sorted(M.union(hull))

@@ -1,0 +1,220 @@
+"""What a learning strategy returns, and the robot's memory of circumcenter readings.
+
+Nothing here knows a coordinate: results are labels, triangles of labels, cyclic orders of
+labels and counters.
+"""
+
+from __future__ import annotations
+
+import time
+from array import array
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..robot import Robot
+from ..sensor import Reading
+
+Triangle = tuple[str, str, str]
+
+
+def _tri(t: Iterable[str]) -> Triangle:
+    a, b, c = sorted(t)
+    return a, b, c
+
+
+def edges_of(triangles: Iterable[Triangle]) -> list[tuple[str, str]]:
+    """All edges of the triangles, each a sorted pair, sorted."""
+    out: set[tuple[str, str]] = set()
+    for t in triangles:
+        a, b, c = sorted(t)
+        out.update({(a, b), (a, c), (b, c)})
+    return sorted(out)
+
+
+def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
+    """Algorithm 8: chain the edges that belong to exactly one triangle into a cycle.
+
+    Starts at the smallest label and continues to the smaller of its two neighbours (the
+    sensor cannot distinguish a landmark set from its mirror image, so no orientation can
+    be learned).
+
+    Raises
+    ------
+    ValueError
+        If the boundary edges do not form a single cycle (not a triangulation of a disk).
+    """
+    count: dict[tuple[str, str], int] = {}
+    for t in triangles:
+        a, b, c = sorted(t)
+        for e in ((a, b), (a, c), (b, c)):
+            count[e] = count.get(e, 0) + 1
+    nbrs: dict[str, list[str]] = {}
+    for (u, v), m in count.items():
+        if m == 1:
+            nbrs.setdefault(u, []).append(v)
+            nbrs.setdefault(v, []).append(u)
+    if not nbrs:
+        return []
+    if any(len(v) != 2 for v in nbrs.values()):
+        raise ValueError("boundary edges do not form a simple cycle")
+    start = min(nbrs)
+    prev, cur = start, min(nbrs[start])
+    cycle = [start]
+    while cur != start:
+        cycle.append(cur)
+        a, b = nbrs[cur]
+        prev, cur = cur, (b if a == prev else a)
+        if len(cycle) > len(nbrs):
+            raise ValueError("boundary edges do not form a simple cycle")  # pragma: no cover
+    if len(cycle) != len(nbrs):
+        raise ValueError("boundary edges form more than one cycle")
+    return cycle
+
+
+class Memory:
+    """The full reading at every circumcenter the robot reached (Section IV-A).
+
+    From these alone, without moving, the robot computes the Delaunay triangulation of any
+    subset ``M`` of the landmarks: a remembered triple ``t ⊆ M`` is a Delaunay triangle of
+    ``M`` iff no landmark of ``M`` came before ``t`` in its reading (Lemma 5 applied to the
+    sub-sensor that sees only ``M``). Readings are stored compactly (label indices), with a
+    bit mask of the landmarks inside each circle.
+    """
+
+    def __init__(self, labels: Sequence[str]) -> None:
+        self.labels: tuple[str, ...] = tuple(labels)
+        self._bit = {lab: 1 << i for i, lab in enumerate(self.labels)}
+        self._idx = {lab: i for i, lab in enumerate(self.labels)}
+        self._orders: dict[Triangle, tuple[array[int], frozenset[int]]] = {}
+        self._inside: dict[Triangle, int] = {}
+
+    def __len__(self) -> int:
+        return len(self._orders)
+
+    def __contains__(self, triple: object) -> bool:
+        return isinstance(triple, tuple) and _tri(triple) in self._orders
+
+    def remember(self, triple: Iterable[str], reading: Reading) -> None:
+        """Keep the full reading taken at the circumcenter of ``triple``."""
+        t = _tri(triple)
+        self._orders[t] = (array("H", (self._idx[lab] for lab in reading.order)), reading.ties)
+        last = max(reading.position(x) for x in t)
+        mask = 0
+        for lab in reading.order[:last]:
+            if lab not in t:
+                mask |= self._bit[lab]
+        self._inside[t] = mask
+
+    def reading(self, triple: Iterable[str]) -> Reading:
+        """The remembered reading at the circumcenter of ``triple``."""
+        order, ties = self._orders[_tri(triple)]
+        return Reading._trusted(tuple(self.labels[i] for i in order), ties)
+
+    def triples(self) -> list[Triangle]:
+        return sorted(self._orders)
+
+    def inside(self, triple: Iterable[str]) -> list[str]:
+        """The landmarks strictly inside the circumcircle of ``triple``, from its reading."""
+        m = self._inside[_tri(triple)]
+        return [lab for lab in self.labels if m & self._bit[lab]]
+
+    def mask(self, labels: Iterable[str]) -> int:
+        m = 0
+        for lab in labels:
+            m |= self._bit[lab]
+        return m
+
+    def triangulation(self, subset: Iterable[str] | None = None) -> list[Triangle]:
+        """Delaunay triangles of ``subset`` (default: all landmarks) from memory alone."""
+        S = self.mask(self.labels if subset is None else subset)
+        bit = self._bit
+        out = []
+        for t, inside in self._inside.items():
+            if inside & S == 0 and (bit[t[0]] | bit[t[1]] | bit[t[2]]) & S == (bit[t[0]] | bit[t[1]] | bit[t[2]]):
+                out.append(t)
+        return sorted(out)
+
+    def hull(self, subset: Iterable[str] | None = None) -> list[str]:
+        """Convex hull of ``subset`` (Algorithm 8 on :meth:`triangulation`)."""
+        return hull_from_triangles(self.triangulation(subset))
+
+
+@dataclass
+class LearnResult:
+    """The outcome of a learning strategy.
+
+    Attributes
+    ----------
+    strategy
+        Registry name of the strategy.
+    labels
+        All landmark labels, sorted.
+    triangles
+        Delaunay triangles, each sorted, the list sorted.
+    edges
+        The Delaunay graph's edges, sorted pairs, sorted.
+    hull
+        The convex hull as a cyclic order (Algorithm 8).
+    counters
+        navigations, primitives, sensor_events, slides, path_length, runs.
+    memory
+        Circumcenter readings the robot kept (see :class:`Memory`), if the strategy kept them.
+    """
+
+    strategy: str
+    labels: list[str]
+    triangles: list[Triangle]
+    edges: list[tuple[str, str]]
+    hull: list[str]
+    counters: dict[str, Any]
+    memory: Memory | None = None
+    wall_time: float = 0.0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def build(
+        cls,
+        strategy: str,
+        labels: Iterable[str],
+        triangles: Iterable[Iterable[str]],
+        robot: Robot,
+        memory: Memory | None = None,
+        **extra: Any,
+    ) -> LearnResult:
+        tris = sorted({_tri(t) for t in triangles})
+        return cls(
+            strategy=strategy,
+            labels=sorted(labels),
+            triangles=tris,
+            edges=edges_of(tris),
+            hull=hull_from_triangles(tris),
+            counters=robot.counters.as_dict(),
+            memory=memory,
+            extra=dict(extra),
+        )
+
+    def graph(self) -> Any:
+        """The learned triangulation as a ``networkx.Graph`` (needs the ``graph`` extra)."""
+        try:
+            import networkx as nx
+        except ImportError:  # pragma: no cover - depends on the environment
+            raise ImportError("LearnResult.graph() needs networkx: pip install 'distorder[graph]'") from None
+        g = nx.Graph()
+        g.add_nodes_from(self.labels)
+        g.add_edges_from(self.edges)
+        return g
+
+
+def timed(fn: Any) -> Any:
+    """Decorate a strategy so that its result carries its wall time."""
+
+    def wrapper(robot: Robot, **kw: Any) -> LearnResult:
+        t0 = time.perf_counter()
+        res: LearnResult = fn(robot, **kw)
+        res.wall_time = time.perf_counter() - t0
+        return res
+
+    wrapper.__name__ = getattr(fn, "__name__", "strategy")
+    wrapper.__doc__ = fn.__doc__
+    return wrapper
