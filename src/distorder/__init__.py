@@ -1,7 +1,7 @@
 """distorder: a robot that senses only the order of distances to labelled landmarks learns
 their Delaunay triangulation, convex hull and patrolling sets (Katsev & LaValle, IROS 2011)."""
 
-from .landmarks import Landmarks, LandmarkError, default_landmarks, generate, load, validate
+from .landmarks import LandmarkError, Landmarks, default_landmarks, generate, load, validate
 from .robot import AWAY, TOWARD, Equidistant, Robot
 from .sensor import Reading
 from .world import World

@@ -38,8 +38,15 @@ class Progress:
     """A progress bar on stderr, shown only for runs longer than ``delay`` seconds, only
     when stderr is a terminal and not ``quiet``."""
 
-    def __init__(self, total: int | None, what: str, *, quiet: bool = False, stream: TextIO | None = None,
-                 delay: float = 2.0) -> None:
+    def __init__(
+        self,
+        total: int | None,
+        what: str,
+        *,
+        quiet: bool = False,
+        stream: TextIO | None = None,
+        delay: float = 2.0,
+    ) -> None:
         self.stream = stream or sys.stderr
         self.enabled = not quiet and self.stream.isatty()
         self.total, self.what, self.delay = total, what, delay
@@ -62,7 +69,10 @@ class Progress:
             frac = min(1.0, self.count / self.total)
             bar = "#" * int(30 * frac)
             eta = el * (1 - frac) / frac if frac > 0 else math.inf
-            line = f"\r[{bar:<30}] {100 * frac:5.1f}% {self.count}/{self.total} {self.what}, ETA {eta:4.0f}s"
+            line = (
+                f"\r[{bar:<30}] {100 * frac:5.1f}% {self.count}/{self.total} {self.what}, "
+                f"ETA {eta:4.0f}s"
+            )
         else:
             line = f"\r{self.count} {self.what}, {el:.0f}s"
         self.stream.write(line)
@@ -123,7 +133,11 @@ def result_document(landmarks: Landmarks, result: LearnResult, ver: Verification
             "sensor_events": int(c["sensor_events"]),
             "path_length": float(c["path_length"]),
         },
-        "verification": {"matches_qhull": ver.matches_qhull, "missing": ver.missing, "extra": ver.extra},
+        "verification": {
+            "matches_qhull": ver.matches_qhull,
+            "missing": ver.missing,
+            "extra": ver.extra,
+        },
     }
 
 
@@ -136,8 +150,10 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
 
 def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: TextIO) -> None:
     c = result.counters
-    verdict = "matches Qhull" if ver.matches_qhull else (
-        f"DIFFERS from Qhull: missing {ver.missing}, extra {ver.extra}"
+    verdict = (
+        "matches Qhull"
+        if ver.matches_qhull
+        else (f"DIFFERS from Qhull: missing {ver.missing}, extra {ver.extra}")
     )
     rows = [
         ("landmarks", str(len(landmarks))),
@@ -174,17 +190,33 @@ def cmd_hull(args: argparse.Namespace) -> int:
     result = _learn(World(L, check=False), args)
     ver = verify_triangulation(L, result.triangles, result.hull)
     print(" ".join(result.hull))
-    print(f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
-          + ("matches Qhull" if ver.hull_matches else "DIFFERS from Qhull"), file=sys.stdout)
+    print(
+        f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
+        + ("matches Qhull" if ver.hull_matches else "DIFFERS from Qhull"),
+        file=sys.stdout,
+    )
     if args.json:
-        _write_json(args.json, {"hull": result.hull, "matches_qhull": ver.hull_matches,
-                                "stats": {k: result.counters[k] for k in ("navigations", "primitives", "sensor_events", "path_length")}})
+        _write_json(
+            args.json,
+            {
+                "hull": result.hull,
+                "matches_qhull": ver.hull_matches,
+                "stats": {
+                    k: result.counters[k]
+                    for k in ("navigations", "primitives", "sensor_events", "path_length")
+                },
+            },
+        )
     return 0 if ver.hull_matches else 1
 
 
-def _patrol(L: Landmarks, result: LearnResult, protect: list[str]) -> tuple[list[str], list[str], dict[str, object]]:
+def _patrol(
+    L: Landmarks, result: LearnResult, protect: list[str]
+) -> tuple[list[str], list[str], dict[str, object]]:
     if result.memory is None:
-        raise UsageError(f"strategy {result.strategy!r} keeps no memory of circumcenters; patrol needs 'paper'")
+        raise UsageError(
+            f"strategy {result.strategy!r} keeps no memory of circumcenters; patrol needs 'paper'"
+        )
     W = patrol(result.memory, protect)
     cycle = result.memory.hull(W)
     return W, cycle, verify_patrol(L, protect, W)
@@ -195,7 +227,11 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     protect = [p.strip() for p in args.protect.split(",") if p.strip()]
     unknown = [p for p in protect if p not in L.labels]
     if not protect or unknown:
-        raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}" if unknown else "--protect: name at least one landmark")
+        raise UsageError(
+            f"--protect: unknown landmarks {', '.join(unknown)}"
+            if unknown
+            else "--protect: name at least one landmark"
+        )
     result = _learn(World(L, check=False), args)
     W, cycle, check = _patrol(L, result, protect)
     print(f"protect: {' '.join(protect)}")
@@ -230,7 +266,11 @@ def cmd_demo(args: argparse.Namespace) -> int:
     L = default_landmarks()
     world = World(L)
     out = sys.stdout
-    print(f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} (positions hidden from the robot)", file=out)
+    print(
+        f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} "
+        "(positions hidden from the robot)",
+        file=out,
+    )
     robot = world.robot(engine=args.engine, delta=args.delta)
     print(f"{'start':<26} {robot.sense()}", file=out)
     steps: list[tuple[str, Any]] = [
@@ -241,7 +281,10 @@ def cmd_demo(args: argparse.Namespace) -> int:
     for name, act in steps:
         before = robot.counters.sensor_events
         act()
-        print(f"{name:<26} {robot.sense()}   ({robot.counters.sensor_events - before} sensor events)", file=out)
+        print(
+            f"{name:<26} {robot.sense()}   ({robot.counters.sensor_events - before} sensor events)",
+            file=out,
+        )
     print("", file=out)
     args.strategy, args.start = "paper", None
     result = _learn(world, args)
@@ -249,20 +292,33 @@ def cmd_demo(args: argparse.Namespace) -> int:
     _summary(L, result, ver, out)
     protect = ["K"]
     W, cycle, check = _patrol(L, result, protect)
-    print(f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, cycle {' '.join(cycle)}"
-          f" ({'valid, minimal' if check['valid'] and check['minimal'] else 'CHECK FAILED'})", file=out)
+    print(
+        f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "
+        f"cycle {' '.join(cycle)}"
+        f" ({'valid, minimal' if check['valid'] and check['minimal'] else 'CHECK FAILED'})",
+        file=out,
+    )
     return 0 if ver.matches_qhull and check["valid"] else 1
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="distorder", description="A robot that senses only the order of distances "
-                "to landmarks learns their Delaunay triangulation (Katsev & LaValle, IROS 2011).")
+    p = _Parser(
+        prog="distorder",
+        description="A robot that senses only the order of distances "
+        "to landmarks learns their Delaunay triangulation (Katsev & LaValle, IROS 2011).",
+    )
     sub = p.add_subparsers(dest="command", parser_class=_Parser, required=True)
 
     def engine_opts(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--engine", choices=("exact", "polling"), default="exact",
-                        help="exact event-to-event motion, or a sensor polled every --delta of travel")
-        sp.add_argument("--delta", type=float, default=None, help="polling step (default 0.2%% of the extent)")
+        sp.add_argument(
+            "--engine",
+            choices=("exact", "polling"),
+            default="exact",
+            help="exact event-to-event motion, or a sensor polled every --delta of travel",
+        )
+        sp.add_argument(
+            "--delta", type=float, default=None, help="polling step (default 0.2%% of the extent)"
+        )
         sp.add_argument("--quiet", action="store_true", help="no progress bar")
 
     def learn_opts(sp: argparse.ArgumentParser) -> None:
@@ -301,7 +357,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``distorder`` console script; returns the exit code."""
     try:
         args = build_parser().parse_args(argv)
-        if getattr(args, "delta", None) is not None and not (args.delta > 0 and math.isfinite(args.delta)):
+        if getattr(args, "delta", None) is not None and not (
+            args.delta > 0 and math.isfinite(args.delta)
+        ):
             raise UsageError(f"--delta must be positive and finite, got {args.delta}")
         if getattr(args, "n", None) is not None and args.n < 3:
             raise UsageError(f"need at least 3 landmarks, got {args.n}")

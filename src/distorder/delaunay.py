@@ -92,7 +92,8 @@ def exact_delaunay(points: Sequence[tuple[float, float]]) -> ExactDelaunay:
         if quad is None:
             continue
         _, _, c, d = quad
-        t1, t2 = owner.pop((a, b)), owner.pop((b, a))
+        t1 = owner.pop((a, b))
+        t2 = owner.pop((b, a))
         for e in ((b, c), (c, a), (a, d), (d, b)):
             owner.pop(e, None)
         del tris[t1], tris[t2]
@@ -103,9 +104,9 @@ def exact_delaunay(points: Sequence[tuple[float, float]]) -> ExactDelaunay:
 
     degenerate = None
     for (a, b), t1 in owner.items():
-        t2 = owner.get((b, a))
-        if a < b and t2 is not None:
-            c, d = _third(tris[t1], a, b), _third(tris[t2], b, a)
+        twin = owner.get((b, a))
+        if a < b and twin is not None:
+            c, d = _third(tris[t1], a, b), _third(tris[twin], b, a)
             if incircle(pts[a], pts[b], pts[c], pts[d]) == 0:
                 degenerate = tuple(sorted((a, b, c, d)))
                 break

@@ -52,6 +52,9 @@ class Landmarks:
         object.__setattr__(self, "labels", tuple(str(lab) for lab in self.labels))
         if len(self.labels) != len(xy):
             raise LandmarkError(f"{len(self.labels)} labels for {len(xy)} points")
+        object.__setattr__(
+            self, "_index", {lab: i for i, lab in reversed(list(enumerate(self.labels)))}
+        )
 
     @classmethod
     def from_points(
@@ -76,8 +79,8 @@ class Landmarks:
     def index(self, label: str) -> int:
         """Position of ``label`` in :attr:`labels`."""
         try:
-            return self.labels.index(label)
-        except ValueError:
+            return self._index[label]  # type: ignore[attr-defined, no-any-return]
+        except KeyError:
             raise KeyError(f"no landmark labelled {label!r}") from None
 
     def points(self) -> list[tuple[float, float]]:
@@ -99,7 +102,8 @@ class Landmarks:
         return hash((self.labels, self.xy.tobytes()))
 
     def __repr__(self) -> str:
-        return f"Landmarks(n={len(self)}, labels={list(self.labels[:6])}{'...' if len(self) > 6 else ''})"
+        more = "..." if len(self) > 6 else ""
+        return f"Landmarks(n={len(self)}, labels={list(self.labels[:6])}{more})"
 
     # -- serialisation ---------------------------------------------------------------------
     def to_records(self) -> list[dict[str, Any]]:
@@ -152,15 +156,19 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     if "x" not in header or "y" not in header:
         raise LandmarkError(f"{source}: header must name columns 'x' and 'y' (got {rows[0]!r})")
     ix, iy = header.index("x"), header.index("y")
-    il = header.index("label") if "label" in header else (
-        header.index("name") if "name" in header else None
+    il = (
+        header.index("label")
+        if "label" in header
+        else (header.index("name") if "name" in header else None)
     )
     pts: list[tuple[float, float]] = []
     labs: list[str] = []
     for k, row in enumerate(rows[1:], start=2):
         if len(row) < len(header):
             raise LandmarkError(f"{source}:{k}: expected {len(header)} fields, got {len(row)}")
-        pts.append((_number(row[ix].strip(), f"{source}:{k}"), _number(row[iy].strip(), f"{source}:{k}")))
+        pts.append(
+            (_number(row[ix].strip(), f"{source}:{k}"), _number(row[iy].strip(), f"{source}:{k}"))
+        )
         if il is not None:
             lab = row[il].strip()
             if not lab:
@@ -251,20 +259,26 @@ def validate(L: Landmarks, *, source: str = "landmarks") -> Landmarks:
     for i, (x, y) in enumerate(L.xy.tolist()):
         j = pos.setdefault((x, y), i)
         if j != i:
-            raise LandmarkError(f"{source}: landmarks {_names(L, (j, i))} share position ({x!r}, {y!r})")
+            raise LandmarkError(
+                f"{source}: landmarks {_names(L, (j, i))} share position ({x!r}, {y!r})"
+            )
     trio = find_collinear(L)
     if trio is not None:
-        raise LandmarkError(f"{source}: landmarks {_names(L, trio)} are collinear (general position)")
+        raise LandmarkError(
+            f"{source}: landmarks {_names(L, trio)} are collinear (general position)"
+        )
     trio = find_equidistant(L)
     if trio is not None:
         a, b, c = trio
         raise LandmarkError(
-            f"{source}: landmark {L.labels[a]} is equidistant from {_names(L, (b, c))} (general position)"
+            f"{source}: landmark {L.labels[a]} is equidistant from {_names(L, (b, c))} "
+            "(general position)"
         )
     quad = find_empty_cocircular(L)
     if quad is not None:
         raise LandmarkError(
-            f"{source}: landmarks {_names(L, quad)} are cocircular on an empty circle (general position)"
+            f"{source}: landmarks {_names(L, quad)} are cocircular on an empty circle "
+            "(general position)"
         )
     return L
 
@@ -343,7 +357,9 @@ def find_empty_cocircular(L: Landmarks) -> tuple[int, int, int, int] | None:
 LAYOUTS = ("uniform", "clustered", "circle")
 
 
-def generate(n: int, *, seed: int | None = None, layout: str = "uniform", size: float = 100.0) -> Landmarks:
+def generate(
+    n: int, *, seed: int | None = None, layout: str = "uniform", size: float = 100.0
+) -> Landmarks:
     """Random landmarks in general position (guaranteed by rejection).
 
     Parameters
@@ -377,9 +393,13 @@ def generate(n: int, *, seed: int | None = None, layout: str = "uniform", size: 
             centres = rng.uniform(0.15 * size, 0.85 * size, size=(k, 2))
             which = rng.integers(0, k, size=m)
             return centres[which] + rng.normal(0.0, 0.06 * size, size=(m, 2))
+        # an ellipse close to a circle: strictly convex, so the points are in convex
+        # position, yet (unlike a circle) without four cocircular points
         theta = rng.uniform(0.0, 2 * math.pi, size=m)
-        r = 0.5 * size * (1.0 + rng.uniform(-1e-3, 1e-3, size=m))
-        return np.column_stack([0.5 * size + r * np.cos(theta), 0.5 * size + r * np.sin(theta)])
+        r = 0.5 * size
+        return np.column_stack(
+            [0.5 * size + r * np.cos(theta), 0.5 * size + 0.9 * r * np.sin(theta)]
+        )
 
     pts = draw(n)
     labels = tuple(default_labels(n))
@@ -410,9 +430,18 @@ def _first_culprit(L: Landmarks) -> int:
 
 # -- the embedded default set -----------------------------------------------------------------
 _DEFAULT = [
-    ("A", 12.0, 14.0), ("B", 47.0, 6.0), ("C", 83.0, 17.0), ("D", 29.0, 41.0),
-    ("E", 62.0, 33.0), ("F", 91.0, 52.0), ("G", 8.0, 63.0), ("H", 44.0, 71.0),
-    ("I", 71.0, 79.0), ("J", 23.0, 92.0), ("K", 56.0, 53.0), ("L", 95.0, 94.0),
+    ("A", 12.0, 14.0),
+    ("B", 47.0, 6.0),
+    ("C", 83.0, 17.0),
+    ("D", 29.0, 41.0),
+    ("E", 62.0, 33.0),
+    ("F", 91.0, 52.0),
+    ("G", 8.0, 63.0),
+    ("H", 44.0, 71.0),
+    ("I", 71.0, 79.0),
+    ("J", 23.0, 92.0),
+    ("K", 56.0, 53.0),
+    ("L", 95.0, 94.0),
 ]
 
 

@@ -18,9 +18,8 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
-from typing import Iterator
 
 from .engine.base import (
     BudgetError,
@@ -117,25 +116,35 @@ class Robot:
         """The distance ordering at the robot's position (of ``track`` only, if given)."""
         return self._engine.sense(self._track(track))
 
-    def run(self, policy: Policy, until: StopLike = None, *, track: Iterable[str] | None = None) -> Reading:
+    def run(
+        self, policy: Policy, until: StopLike = None, *, track: Iterable[str] | None = None
+    ) -> Reading:
         """Follow ``policy`` (reading -> primitive) until ``until`` holds at a change of
         reading, or a TOWARD terminates. Landmarks outside ``track`` are ignored (Lemma 5):
         the run costs only the tracked ones. Returns the reading where the run ended
         (restricted to ``track``)."""
         stop = _as_stop(until)
+        if track is not None and not isinstance(track, tuple | list):
+            track = list(track)
         if isinstance(stop, Equidistant):
-            seen = set(self._index) if track is None else set(track)
+            seen = self._index if track is None else track
             missing = [lab for lab in stop.labels if lab not in seen]
             if missing:
-                raise MotionError(f"stop condition names untracked or unknown labels: {', '.join(missing)}")
+                raise MotionError(
+                    f"stop condition names untracked or unknown labels: {', '.join(missing)}"
+                )
         return self._engine.run(policy, stop, self._track(track)).reading
 
-    def toward(self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None) -> Reading:
+    def toward(
+        self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
+    ) -> Reading:
         """TOWARD(label), until ``until`` holds or the robot arrives at the landmark."""
         self._check(label)
         return self.run(Constant(TOWARD(label)), until, track=track)
 
-    def away(self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None) -> Reading:
+    def away(
+        self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
+    ) -> Reading:
         """AWAY(label), until ``until`` holds (an error if the reading stops changing)."""
         self._check(label)
         return self.run(Constant(AWAY(label)), until, track=track)

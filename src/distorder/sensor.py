@@ -42,6 +42,8 @@ class Reading:
 
     _order: tuple[str, ...]
     _ties: frozenset[int]
+    _index: dict[str, int] | None
+    _group: dict[str, int] | None
 
     def __init__(self, order: Iterable[str], ties: Iterable[int] = ()) -> None:
         order_t = tuple(order)
@@ -141,7 +143,7 @@ class Reading:
             idx = {lab: i for i, lab in enumerate(self._order)}
             object.__setattr__(self, "_index", idx)
         try:
-            return idx[label]  # type: ignore[no-any-return]
+            return idx[label]
         except KeyError:
             raise KeyError(f"label {label!r} is not in this reading") from None
 

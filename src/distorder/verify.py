@@ -108,7 +108,9 @@ def on_hull_boundary(landmarks: Landmarks, subset: Iterable[str]) -> set[str]:
     return set(true_hull(landmarks, subset))
 
 
-def verify_patrol(landmarks: Landmarks, protect: Iterable[str], W: Iterable[str]) -> dict[str, object]:
+def verify_patrol(
+    landmarks: Landmarks, protect: Iterable[str], W: Iterable[str]
+) -> dict[str, object]:
     """Check a patrol set against the definition of Section IV-B.
 
     ``valid``: ``M ⊆ W`` and no landmark of ``M`` on ``∂hull(W)``. ``minimal``: removing any

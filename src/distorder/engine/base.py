@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from ..sensor import Reading
 from .record import Primitive, RunRecord
@@ -22,7 +22,7 @@ class MotionError(RuntimeError):
 
 
 class StuckError(MotionError):
-    """The direction field is undefined or contradictory where the robot is (Proposition 1, case 3)."""
+    """The direction field is undefined or contradictory where the robot is (Proposition 1)."""
 
 
 class EscapeError(MotionError):
@@ -44,6 +44,16 @@ class Budget:
     max_path: float | None = None
 
 
+def target_index(index: dict[str, int], prim: Primitive) -> int:
+    """The landmark index a primitive names, or a :class:`MotionError` saying what is wrong."""
+    try:
+        return index[prim.label]
+    except (KeyError, AttributeError, TypeError):
+        raise MotionError(
+            f"the policy returned {prim!r}, not TOWARD/AWAY of a known label"
+        ) from None
+
+
 class Stop:
     """A stop condition, checked at every change of reading.
 
@@ -62,8 +72,9 @@ class Equidistant(Stop):
     """Stop when all ``labels`` are equidistant: a midpoint for two labels, a circumcenter
     for three. Exact engine: the robot stops exactly there. Polling engine, which never
     samples the point itself: for two labels, when their order has switched since the run
-    began; for three, when the order of the three has taken three distinct values within
-    the last few polls (it cycles around the circumcenter, within O(δ) of it)."""
+    began; for three, when the orders of the three seen within the last few polls could
+    only be seen together near their circumcenter (the robot cycles or chatters around it,
+    within O(δ))."""
 
     def __init__(self, *labels: str) -> None:
         if len(labels) < 2:
@@ -106,8 +117,7 @@ class Never(Stop):
         return False
 
 
-@dataclass(frozen=True)
-class RunResult:
+class RunResult(NamedTuple):
     """How a run ended: ``"stopped"`` (stop condition) or ``"arrived"`` (TOWARD terminated)."""
 
     outcome: str
@@ -120,6 +130,7 @@ class Engine(Protocol):
 
     record: RunRecord
     labels: tuple[str, ...]
+    pos: tuple[int, int, int]  # homogeneous integer position; only the world reads it
 
     def sense(self, track: Sequence[int] | None = None) -> Reading: ...
 

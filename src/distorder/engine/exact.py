@@ -43,10 +43,12 @@ from .base import (
     BudgetError,
     EscapeError,
     MotionError,
+    Never,
     Policy,
     RunResult,
     Stop,
     StuckError,
+    target_index,
 )
 from .record import Primitive, RunRecord, Slide, Vertex
 
@@ -97,6 +99,9 @@ class ExactEngine:
         self.pos: Homogeneous = _normalise(*pos)
         self.budget = budget
         self.record = record
+        # tracked subsets seen so far -> their coordinates and labels (a strategy tracks the
+        # same few triples again and again)
+        self._tracked: dict[tuple[int, ...] | None, tuple[list[int], list[int], list[str]]] = {}
 
     # -- sensing -------------------------------------------------------------------------------
     @staticmethod
@@ -121,10 +126,7 @@ class ExactEngine:
     # -- deciding a direction ----------------------------------------------------------------
     def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
         """The direction of ``prim`` at a point (None: TOWARD(l) at l, the primitive is done)."""
-        try:
-            g = self._index[prim.label]
-        except (KeyError, AttributeError, TypeError):
-            raise MotionError(f"the policy returned {prim!r}, not TOWARD/AWAY of a known label") from None
+        g = target_index(self._index, prim)
         dx, dy = self._ix[g] * W - X, self._iy[g] * W - Y
         if prim.kind == "toward":
             return None if dx == 0 and dy == 0 else (dx, dy)
@@ -176,7 +178,9 @@ class ExactEngine:
         for _, members in groups:
             n_res *= math.factorial(len(members))
         if n_res > 5040:
-            raise StuckError(f"{n_res} preimages meet where the robot is; the direction is undefined")
+            raise StuckError(
+                f"{n_res} preimages meet where the robot is; the direction is undefined"
+            )
 
         def rate(j: int, dx: int, dy: int) -> int:
             return dx * (X - lx[j] * W) + dy * (Y - ly[j] * W)
@@ -203,10 +207,13 @@ class ExactEngine:
                 options[prim] = None
                 continue
             if all(
-                rate(a, *d) < rate(b, *d) for perm in combo for a, b in zip(perm, perm[1:])
+                rate(a, *d) < rate(b, *d)
+                for perm in combo
+                for a, b in zip(perm, perm[1:], strict=False)
             ):
                 options[prim] = (prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
 
+        cancel: list[str] = []
         for _, members in groups:
             for x, y in combinations(members, 2):
                 nx, ny = lx[y] - lx[x], ly[y] - ly[x]
@@ -216,7 +223,7 @@ class ExactEngine:
                     ok = True
                     for start, m in groups:
                         rs = sorted(m, key=lambda j: (rate(j, Dx, Dy), j))
-                        for a, b in zip(rs, rs[1:]):
+                        for a, b in zip(rs, rs[1:], strict=False):
                             if rate(a, Dx, Dy) == rate(b, Dx, Dy) and {a, b} != {x, y}:
                                 ok = False
                         o[start : start + len(m)] = rs
@@ -233,12 +240,21 @@ class ExactEngine:
                         continue
                     out1 = nx * d1[0] + ny * d1[1] > 0
                     out2 = nx * d2[0] + ny * d2[1] < 0
-                    if out1 and out2 and _proj_sign(Dx, Dy, d1, d2) > 0:
-                        sl = Slide(labs[x], labs[y], p1, p2)
-                        options[(x, y, sigma)] = ("slide", Dx, Dy, False, sl, (x, y))
+                    if out1 and out2:
+                        ps = _proj_sign(Dx, Dy, d1, d2)
+                        if ps > 0:
+                            sl = Slide(labs[x], labs[y], p1, p2)
+                            options[(x, y, sigma)] = ("slide", Dx, Dy, False, sl, (x, y))
+                        elif ps == 0:
+                            cancel.append(f"{p1} / {p2}")
         tied = "; ".join("=".join(labs[j] for j in m) for _, m in groups)
         if len(options) == 1:
             return next(iter(options.values()))
+        if not options and cancel:
+            raise StuckError(
+                f"the robot comes to rest where {tied}: the directions {cancel[0]} of the two "
+                "sides point out of them and cancel along the bisector (Proposition 1, case 1)"
+            )
         if not options:
             raise StuckError(
                 f"stuck where {tied}: no adjacent preimage's direction leaves the point "
@@ -252,161 +268,257 @@ class ExactEngine:
             f"(Proposition 1, case 3); candidates {names}"
         )
 
+    def _check_slide(
+        self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, until: tuple[int, int] | None
+    ) -> None:
+        """A slide goes on only while the projection of ``d1 + d2`` points along it.
+
+        TOWARD terms of the projection decrease monotonically along a line and AWAY terms
+        increase, so the sign at the next event (or far away, if there is none) tells
+        whether the robot comes to rest first, at a point where the two directions cancel
+        and its reading does not change: it is stuck there. (For a TOWARD/AWAY pair the
+        projection could, in principle, vanish twice between two events; only the sign at
+        the events is checked.)
+        """
+        # with no event ahead, look 2**64 world units down the bisector
+        num, den = until if until is not None else (W * self._scale << 64, 1)
+        PX, PY, PW = X * den + num * DX, Y * den + num * DY, W * den
+        d1 = self._direction(sl.first, PX, PY, PW)
+        d2 = self._direction(sl.second, PX, PY, PW)
+        # at an event the projection may just reach zero (the robot arrives there); with
+        # no event ahead, a projection that is not positive far away means it rests first
+        bad = -1 if until is not None else 0
+        if d1 is None or d2 is None or _proj_sign(DX, DY, d1, d2) <= bad:
+            where = (
+                "before its next change of reading"
+                if until is not None
+                else "and its reading never changes again"
+            )
+            raise StuckError(
+                f"{sl} ({sl.first} / {sl.second}) comes to rest where the two directions cancel, "
+                f"{where}: the robot is stuck on the bisector of {sl.a} and {sl.b}"
+            )
+
     # -- running -------------------------------------------------------------------------------
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> RunResult:
         """Execute ``policy`` until ``stop`` holds or a TOWARD terminates."""
-        T = list(range(len(self.labels))) if track is None else sorted(set(track))
-        k = len(T)
-        lx = [self._ix[g] for g in T]
-        ly = [self._iy[g] for g in T]
-        labs = [self.labels[g] for g in T]
+        key = None if track is None else tuple(track)
+        tracked = self._tracked.get(key)
+        if tracked is None:
+            T: Sequence[int] = range(len(self.labels)) if track is None else sorted(set(track))
+            tracked = (
+                [self._ix[g] for g in T],
+                [self._iy[g] for g in T],
+                [self.labels[g] for g in T],
+            )
+            if len(self._tracked) > 4096:
+                self._tracked.clear()
+            self._tracked[key] = tracked
+        lx, ly, labs = tracked
+        k = len(lx)
         rec = self.record
+        keep = rec.keep_trajectory
         cnt = rec.counters
         run_id = cnt.runs
         cnt.runs += 1
         max_events = self.budget.max_events
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
+        constant = getattr(policy, "constant", None)
+        never = isinstance(stop, Never)
+        trusted = Reading._trusted
         X, Y, W = self.pos
         events = 0
         path = 0.0
-        order, _, ties = self._order_at(X, Y, W, lx, ly)
-        at = Reading._trusted(tuple(labs[j] for j in order), frozenset(ties))
-        if stop(at):
+        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
+        at_order = sorted(range(k), key=lambda j: (G0[j], j))
+        at_ties = {p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]}
+        at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties) if at_ties else _EMPTY)
+        if not never and stop(at):
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return RunResult("stopped", at, 0)
-        move = self._decide(X, Y, W, lx, ly, labs, policy, order, ties)
+        move: _Move | None
+        if constant is not None:  # the fast path of _decide
+            d = self._direction(constant, X, Y, W)
+            move = (
+                None
+                if d is None
+                else (constant.kind, d[0], d[1], constant.kind == "toward", constant, None)
+            )
+        else:
+            move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
         previous: Primitive | Slide | None = None
         heappush, heappop = heapq.heappush, heapq.heappop
-        while True:
-            if move is None:  # TOWARD(l) at l: the primitive terminated
-                rec.add(Vertex(X, Y, W, at, None, None, run_id))
-                self.pos = (X, Y, W)
-                cnt.path_length += path
-                return RunResult("arrived", at, events)
-            kind, DX, DY, to_target, motion, _ = move
-            if motion != previous:  # a slide that goes on past a crossing is one slide
-                if kind == "slide":
-                    cnt.slides += 1
-                else:
-                    cnt.primitives += 1
-            previous = motion
-            G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-            G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
-            order = sorted(range(k), key=lambda j: (G0[j], G1[j], j))
-            ptie = {
-                p
-                for p in range(k - 1)
-                if G0[order[p]] == G0[order[p + 1]] and G1[order[p]] == G1[order[p + 1]]
-            }
-            after = Reading._trusted(
-                tuple(labs[j] for j in order), frozenset(p + 1 for p in ptie) if ptie else _EMPTY
-            )
-            rec.add(Vertex(X, Y, W, at, motion, after, run_id))
-            step = math.hypot(DX / W, DY / W) / self._scale  # world units
-            heap: list[tuple[float, int, int, int, int]] = []
-            stamp = [0] * max(k - 1, 0)
-
-            def push(p: int) -> None:
-                a, b = order[p], order[p + 1]
-                d1 = G1[b] - G1[a]
-                stamp[p] += 1
-                if d1 < 0:
-                    num, den = G0[b] - G0[a], -2 * d1
-                    heappush(heap, (num / den, num, den, p, stamp[p]))
-
-            for p in range(k - 1):
-                push(p)
-
+        fresh = True  # G0 holds the squared distances at (X, Y, W)
+        try:
             while True:
-                # -- the next event: the exact minimum over the heap -------------------------
-                while heap and stamp[heap[0][3]] != heap[0][4]:
-                    heappop(heap)
-                if heap:
-                    f = heap[0][0]
-                    group = []
-                    while heap and heap[0][0] == f:
-                        e = heappop(heap)
-                        if stamp[e[3]] == e[4]:
-                            group.append(e)
-                    best = group[0]
-                    for e in group[1:]:
-                        if e[1] * best[2] < best[1] * e[2]:
-                            best = e
-                    num, den = best[1], best[2]
-                    hits = []
-                    for e in group:
-                        if e[1] * den == num * e[2]:
-                            hits.append(e[3])
-                        else:
-                            heappush(heap, e)
-                else:
-                    num = den = 0
-                    hits = []
-                if to_target and (not hits or num > den):
-                    # arrival at the target landmark at s = 1
-                    path += step
-                    X, Y, W = _normalise(X + DX, Y + DY, W)
-                    order, _, ties = self._order_at(X, Y, W, lx, ly)
-                    at = Reading._trusted(tuple(labs[j] for j in order), frozenset(ties))
-                    move = None
-                    break
-                if not hits:
-                    what = f"sliding along the bisector of {motion[0]} and {motion[1]}" if kind == "slide" else str(motion)
-                    raise EscapeError(
-                        f"{what} meets no further bisector: the robot would move away forever"
-                    )
-                events += 1
-                cnt.sensor_events += 1
-                travelled = path + step * (num / den)
-                if events > max_events:
-                    raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
-                if travelled > max_path:
-                    raise BudgetError(f"run exceeded its path budget of {max_path:g}")
-                # -- the tied blocks at the event point ---------------------------------------
-                def tied(p: int) -> bool:
-                    a, b = order[p], order[p + 1]
-                    return (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) == 0
-
-                hits.sort()
-                blocks: list[tuple[int, int]] = []
-                for p in hits:
-                    if blocks and p < blocks[-1][1]:
-                        continue
-                    lo, hi = p, p + 1
-                    while lo > 0 and tied(lo - 1):
-                        lo -= 1
-                    while hi < k - 1 and tied(hi):
-                        hi += 1
-                    blocks.append((lo, hi))
-                at_ties = {p + 1 for p in ptie}
-                at_order = list(order)
-                for lo, hi in blocks:
-                    at_ties.update(range(lo + 1, hi + 1))
-                    at_order[lo : hi + 1] = sorted(order[lo : hi + 1])
-                    order[lo : hi + 1] = sorted(order[lo : hi + 1], key=lambda j: (G1[j], j))
-                    for p in range(lo, hi):
-                        if G1[order[p]] == G1[order[p + 1]]:
-                            ptie.add(p)
-                        else:
-                            ptie.discard(p)
-                    for p in range(max(lo - 1, 0), min(hi, k - 2) + 1):
-                        push(p)
-                at = Reading._trusted(tuple(labs[j] for j in at_order), frozenset(at_ties))
-                after = Reading._trusted(
-                    tuple(labs[j] for j in order), frozenset(p + 1 for p in ptie) if ptie else _EMPTY
-                )
-                EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
-                if stop(at) or stop(after):
-                    path = travelled
-                    X, Y, W = _normalise(EX, EY, EW)
-                    rec.add(Vertex(X, Y, W, at, None, None, run_id))
+                if move is None:  # TOWARD(l) at l: the primitive terminated
+                    if keep:
+                        rec.add(Vertex(X, Y, W, at, None, None, run_id))
                     self.pos = (X, Y, W)
                     cnt.path_length += path
-                    return RunResult("stopped", at, events)
-                if kind != "slide" and policy(after) == motion:
-                    rec.add(Vertex(EX, EY, EW, at, motion, after, run_id))
-                    continue
-                path = travelled
-                X, Y, W = _normalise(EX, EY, EW)
-                move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
-                break
+                    return RunResult("arrived", at, events)
+                kind, DX, DY, to_target, motion, _ = move
+                if motion != previous:  # a slide that goes on past a crossing is one slide
+                    if kind == "slide":
+                        cnt.slides += 1
+                    else:
+                        cnt.primitives += 1
+                previous = motion
+                if not fresh:
+                    G0 = [
+                        (X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)
+                    ]
+                fresh = False
+                G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
+                order = sorted(range(k), key=lambda j: (G0[j], G1[j], j))
+                ptie: set[int] = set()
+                if at_ties:
+                    for p in range(k - 1):
+                        a, b = order[p], order[p + 1]
+                        if G0[a] == G0[b] and G1[a] == G1[b]:
+                            ptie.add(p)
+                if keep:
+                    after = trusted(
+                        tuple(labs[j] for j in order),
+                        frozenset(p + 1 for p in ptie) if ptie else _EMPTY,
+                    )
+                    rec.add(Vertex(X, Y, W, at, motion, after, run_id))
+                ws = W * self._scale
+                step = math.hypot(DX / ws, DY / ws)  # world units
+                heap: list[tuple[float, int, int, int, int]] = []
+                stamp = [0] * k
+                for p in range(k - 1):
+                    a, b = order[p], order[p + 1]
+                    d1 = G1[b] - G1[a]
+                    if d1 < 0:
+                        num, den = G0[b] - G0[a], -2 * d1
+                        heap.append((num / den, num, den, p, 0))
+                heapq.heapify(heap)
+
+                while True:
+                    # -- the next event: the exact minimum over the heap -------------------------
+                    while heap and stamp[heap[0][3]] != heap[0][4]:
+                        heappop(heap)
+                    if heap:
+                        e = heappop(heap)
+                        f, num, den = e[0], e[1], e[2]
+                        hits = [e[3]]
+                        if heap and heap[0][0] == f:
+                            # equal floats: correctly rounded division is monotone, so the exact
+                            # minimum is among them; compare their rationals exactly
+                            later: list[tuple[float, int, int, int, int]] = []
+                            while heap and heap[0][0] == f:
+                                e2 = heappop(heap)
+                                if stamp[e2[3]] != e2[4]:
+                                    continue
+                                c = e2[1] * den - num * e2[2]
+                                if c == 0:
+                                    hits.append(e2[3])
+                                elif c < 0:
+                                    later.extend((f, num, den, p, stamp[p]) for p in hits)
+                                    num, den, hits = e2[1], e2[2], [e2[3]]
+                                else:
+                                    later.append(e2)
+                            for e2 in later:
+                                heappush(heap, e2)
+                    else:
+                        num = den = 0
+                        hits = []
+                    if to_target and (not hits or num > den):
+                        # arrival at the target landmark at s = 1
+                        path += step
+                        X, Y, W = _normalise(X + DX, Y + DY, W)
+                        G0 = [
+                            (X - ax * W) ** 2 + (Y - ay * W) ** 2
+                            for ax, ay in zip(lx, ly, strict=True)
+                        ]
+                        at_order = sorted(range(k), key=lambda j: (G0[j], j))
+                        ties = frozenset(
+                            p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]
+                        )
+                        at = trusted(tuple(labs[j] for j in at_order), ties)
+                        move = None
+                        break
+                    if kind == "slide":
+                        assert isinstance(motion, Slide)
+                        self._check_slide(motion, X, Y, W, DX, DY, (num, den) if hits else None)
+                    if not hits:
+                        raise EscapeError(
+                            f"{motion} meets no further bisector: the robot would move away forever"
+                        )
+                    events += 1
+                    travelled = path + step * (num / den)
+                    if events > max_events:
+                        raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
+                    if travelled > max_path:
+                        raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                    # -- the tied blocks at the event point ---------------------------------------
+                    if len(hits) > 1:
+                        hits.sort()
+                    at_ties = {p + 1 for p in ptie} if ptie else set()
+                    at_order = list(order)
+                    last_hi = -1
+                    for p in hits:
+                        if p < last_hi:
+                            continue
+                        lo, hi = p, p + 1
+                        while lo > 0:
+                            a, b = order[lo - 1], order[lo]
+                            if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
+                                break
+                            lo -= 1
+                        while hi < k - 1:
+                            a, b = order[hi], order[hi + 1]
+                            if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
+                                break
+                            hi += 1
+                        last_hi = hi
+                        at_ties.update(range(lo + 1, hi + 1))
+                        block = order[lo : hi + 1]
+                        if hi == lo + 1:
+                            a, b = block
+                            if a > b:
+                                at_order[lo], at_order[hi] = b, a
+                            if G1[b] < G1[a] or (G1[b] == G1[a] and b < a):
+                                order[lo], order[hi] = b, a
+                        else:
+                            at_order[lo : hi + 1] = sorted(block)
+                            order[lo : hi + 1] = sorted(block, key=lambda j: (G1[j], j))
+                        for q in range(lo, hi):
+                            if G1[order[q]] == G1[order[q + 1]]:
+                                ptie.add(q)
+                            else:
+                                ptie.discard(q)
+                        for q in range(max(lo - 1, 0), min(hi, k - 2) + 1):
+                            a, b = order[q], order[q + 1]
+                            d1 = G1[b] - G1[a]
+                            st = stamp[q] = stamp[q] + 1
+                            if d1 < 0:
+                                n2, d2 = G0[b] - G0[a], -2 * d1
+                                heappush(heap, (n2 / d2, n2, d2, q, st))
+                    need_after = keep or constant is None or not never
+                    if need_after or not never:
+                        at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties))
+                    if need_after:
+                        after = trusted(
+                            tuple(labs[j] for j in order),
+                            frozenset(p + 1 for p in ptie) if ptie else _EMPTY,
+                        )
+                    if not never and (stop(at) or stop(after)):
+                        path = travelled
+                        X, Y, W = _normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                        rec.add(Vertex(X, Y, W, at, None, None, run_id))
+                        self.pos = (X, Y, W)
+                        cnt.path_length += path
+                        return RunResult("stopped", at, events)
+                    if kind != "slide" and (constant is not None or policy(after) == motion):
+                        if keep:
+                            EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
+                            rec.add(Vertex(EX, EY, EW, at, motion, after, run_id))
+                        continue
+                    path = travelled
+                    X, Y, W = _normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                    move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
+                    break
+        finally:
+            cnt.sensor_events += events

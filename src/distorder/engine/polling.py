@@ -10,8 +10,9 @@ exactly at the sampled position, so motion is approximate but sensing never is.
 
 Stop conditions are decided from samples: :class:`~distorder.engine.base.Equidistant` of
 two labels fires once their order has switched since the run began; of three or more, once
-their order has taken three distinct values within the last :attr:`WINDOW` polls, which
-happens only within ``O(delta)`` of their common circumcenter.
+the orders seen within the last :attr:`WINDOW` polls are three or more, or two that are not
+one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
+them are equidistant (their circumcenter), where the robot cycles or chatters.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from .base import (
     Policy,
     RunResult,
     Stop,
+    target_index,
 )
 from .record import Primitive, RunRecord, Vertex
 
@@ -40,10 +42,23 @@ if TYPE_CHECKING:
 Homogeneous = tuple[int, int, int]
 
 
+def _near_vertex(orders: set[tuple[str, ...]]) -> bool:
+    """True when recently seen orders of the stop's labels can only all be seen near the
+    point where they are all equidistant: three or more distinct orders, or two that are
+    not one adjacent swap apart (preimages that meet only at that point)."""
+    if len(orders) >= 3:
+        return True
+    if len(orders) == 2:
+        a, b = orders
+        diff = [i for i in range(len(a)) if a[i] != b[i]]
+        return not (len(diff) == 2 and diff[1] == diff[0] + 1)
+    return False
+
+
 class PollingEngine:
     """Fixed-step simulation of a sensor with bounded polling rate (see module docstring)."""
 
-    WINDOW = 8
+    WINDOW = 3
 
     def __init__(
         self, world: World, pos: Homogeneous, budget: Budget, record: RunRecord, delta: float
@@ -64,6 +79,19 @@ class PollingEngine:
         return self._world.to_frame((Fraction(self._x), Fraction(self._y)))
 
     def _reading(self, T: Sequence[int]) -> Reading:
+        """The exact reading at the (float) position: float distances decide every pair
+        whose gap exceeds their rounding error; near-ties are decided in integers."""
+        x, y, fx, fy = self._x, self._y, self._fx, self._fy
+        d = [(x - fx[g]) ** 2 + (y - fy[g]) ** 2 for g in T]
+        order = sorted(range(len(T)), key=d.__getitem__)
+        for p in range(len(T) - 1):
+            a, b = d[order[p]], d[order[p + 1]]
+            if b - a <= 1e-14 * (a + b):  # rounding error is below 4 ulps of each
+                return self._reading_exact(T)
+        labels = self.labels
+        return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
+
+    def _reading_exact(self, T: Sequence[int]) -> Reading:
         X, Y, W = self._frame()
         G0 = [(X - self._ix[g] * W) ** 2 + (Y - self._iy[g] * W) ** 2 for g in T]
         order = sorted(range(len(T)), key=lambda j: (G0[j], j))
@@ -98,7 +126,9 @@ class PollingEngine:
                 events += 1
                 cnt.sensor_events += 1
                 if events > self.budget.max_events:
-                    raise BudgetError(f"run exceeded its budget of {self.budget.max_events} sensor events")
+                    raise BudgetError(
+                        f"run exceeded its budget of {self.budget.max_events} sensor events"
+                    )
             if eq_labels is None:
                 done = stop(reading)
             elif reading.equidistant(*eq_labels):
@@ -107,7 +137,7 @@ class PollingEngine:
                 done = reading.closer(*eq_labels) != initial_pair
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
-                done = len(set(history)) >= 3
+                done = _near_vertex(set(history))
             if done:
                 rec.add(Vertex(*self._frame(), reading, None, None, run_id))
                 cnt.path_length += path
@@ -115,10 +145,7 @@ class PollingEngine:
                 return RunResult("stopped", reading, events)
             strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
             prim = policy(strict)
-            try:
-                g = self._index[prim.label]
-            except (KeyError, AttributeError, TypeError):
-                raise MotionError(f"the policy returned {prim!r}, not TOWARD/AWAY of a known label") from None
+            g = target_index(self._index, prim)
             dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
             dist = math.hypot(dx, dy)
             if prim != last_prim:

@@ -133,7 +133,9 @@ def triangle_is_delaunay(reading: Reading, triple: Iterable[str]) -> bool:
     labels come first in the full reading (no landmark inside the circle)."""
     t = set(triple)
     first = reading.order[: len(t)]
-    return set(first) == t and (len(reading) == len(t) or not reading.equidistant(first[-1], reading.order[len(t)]))
+    return set(first) == t and (
+        len(reading) == len(t) or not reading.equidistant(first[-1], reading.order[len(t)])
+    )
 
 
 def is_delaunay(robot: Robot, A: str, B: str, C: str, memory: Memory | None = None) -> bool:

@@ -131,7 +131,9 @@ class Memory:
         bit = self._bit
         out = []
         for t, inside in self._inside.items():
-            if inside & S == 0 and (bit[t[0]] | bit[t[1]] | bit[t[2]]) & S == (bit[t[0]] | bit[t[1]] | bit[t[2]]):
+            if inside & S == 0 and (bit[t[0]] | bit[t[1]] | bit[t[2]]) & S == (
+                bit[t[0]] | bit[t[1]] | bit[t[2]]
+            ):
                 out.append(t)
         return sorted(out)
 
@@ -199,7 +201,9 @@ class LearnResult:
         try:
             import networkx as nx
         except ImportError:  # pragma: no cover - depends on the environment
-            raise ImportError("LearnResult.graph() needs networkx: pip install 'distorder[graph]'") from None
+            raise ImportError(
+                "LearnResult.graph() needs networkx: pip install 'distorder[graph]'"
+            ) from None
         g = nx.Graph()
         g.add_nodes_from(self.labels)
         g.add_edges_from(self.edges)

@@ -1,0 +1,284 @@
+"""The exact event-driven engine: readings, trajectories, Proposition 1, guards."""
+
+from __future__ import annotations
+
+from fractions import Fraction as F
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from distorder.engine.base import Budget, BudgetError, EscapeError, StuckError
+from distorder.landmarks import Landmarks, generate
+from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
+from distorder.world import World
+
+from .conftest import exact_circumcenter, landmark_sets, points, true_reading
+
+
+@given(landmark_sets(max_n=9), points)
+def test_reading_is_the_true_order(L, p):
+    robot = World(L).robot(start=p)
+    assert robot.sense() == true_reading(L, p)
+
+
+@given(landmark_sets(min_n=3, max_n=7), st.data())
+def test_ties_are_exact_on_bisectors(L, data):
+    a, b = data.draw(st.sampled_from([(x, y) for x in L.labels for y in L.labels if x < y]))
+    (ax, ay), (bx, by) = (tuple(map(F, L[x])) for x in (a, b))
+    t = F(data.draw(st.integers(-50, 50)), data.draw(st.integers(1, 7)))
+    p = ((ax + bx) / 2 - t * (by - ay), (ay + by) / 2 + t * (bx - ax))  # on the bisector
+    r = World(L).robot(start=p).sense()
+    assert r.equidistant(a, b)
+    assert r == true_reading(L, p)
+
+
+def _check_trajectory(world: World, robot, tracked) -> None:
+    L = world.landmarks
+    traj = robot.record.trajectory
+    for k, v in enumerate(traj):
+        q = world.vertex_point(v)
+        labs = [lab for lab in L.labels if lab in set(tracked)]
+        assert v.at == true_reading(L, q, labs), f"vertex {k}"
+        if v.after is not None and k + 1 < len(traj) and traj[k + 1].run == v.run:
+            q2 = world.vertex_point(traj[k + 1])
+            if q2 != q:
+                mid = ((q[0] + q2[0]) / 2, (q[1] + q2[1]) / 2)
+                assert v.after == true_reading(L, mid, labs), f"segment {k}"
+                # consecutive segment readings differ only where the next vertex has ties
+                nxt = traj[k + 1]
+                if nxt.after is not None:
+                    for x in labs:
+                        for y in labs:
+                            if v.after.closer(x, y) != nxt.after.closer(x, y):
+                                assert nxt.at.equidistant(x, y)
+
+
+@given(
+    landmark_sets(min_n=3, max_n=8), points, st.lists(st.integers(0, 100), min_size=1, max_size=6)
+)
+def test_segments_have_constant_readings(L, start, targets):
+    world = World(L)
+    robot = world.robot(start=start)
+    for t in targets:
+        lab = L.labels[t % len(L)]
+        robot.toward(lab)
+        assert world.position(robot) == tuple(map(F, L[lab]))  # TOWARD ends exactly at l
+    _check_trajectory(world, robot, L.labels)
+
+
+@given(landmark_sets(min_n=4, max_n=8), points)
+def test_feedback_runs_record_exact_trajectories(L, start):
+    # TOWARD(LAST) among three tracked landmarks: policy changes, slides, exact stop
+    world = World(L)
+    robot = world.robot(start=start)
+    a, b, c = L.labels[:3]
+    if acute(L, a, b, c):  # Lemma 3: TOWARD(LAST) ends exactly at the circumcenter
+        robot.run(lambda r: TOWARD(r.last), Equidistant(a, b, c), track=[a, b, c])
+        assert world.position(robot) == exact_circumcenter(L, a, b, c)
+    else:  # it may come to rest at the midpoint of the longest side, and must say so
+        try:
+            robot.run(lambda r: TOWARD(r.last), Equidistant(a, b, c), track=[a, b, c])
+            assert world.position(robot) == exact_circumcenter(L, a, b, c)
+        except StuckError as e:
+            assert "comes to rest" in str(e)
+    _check_trajectory(world, robot, [a, b, c])
+
+
+def acute(L, a, b, c) -> bool:
+    P = {x: tuple(map(F, L[x])) for x in (a, b, c)}
+    for x, y, z in ((a, b, c), (b, a, c), (c, a, b)):
+        (xx, xy), (yx, yy), (zx, zy) = P[x], P[y], P[z]
+        if (yx - xx) * (zx - xx) + (yy - xy) * (zy - xy) <= 0:
+            return False
+    return True
+
+
+def test_toward_lands_exactly_even_for_awkward_floats():
+    L = Landmarks.from_points([(0.1, 0.2), (1e-9, 3.3), (7.77, 1e6 / 3), (2.0**-30, -0.3)])
+    world = World(L)
+    robot = world.robot(start=(0.3, 0.7))
+    for lab in ("l3", "l1", "l4", "l2"):
+        robot.toward(lab)
+        assert world.position(robot) == tuple(map(F, L[lab]))
+        assert robot.sense().first == lab
+
+
+# -- Proposition 1 ------------------------------------------------------------------------------
+TWO = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)], labels=["a", "b", "c"])
+
+
+def test_case1_both_outward_slides_to_the_circumcenter():
+    world = World(TWO)
+    robot = world.robot(start=(2.0, 9.0))  # on the bisector of a and b, c closest? no: c
+
+    def policy(r):  # TOWARD the last of the three: outward on both sides of a bisector
+        return TOWARD(r.last)
+
+    robot.run(policy, Equidistant("a", "b", "c"))
+    assert world.position(robot) == exact_circumcenter(TWO, "a", "b", "c")
+    assert any(isinstance(v.motion, Slide) for v in robot.record.trajectory)
+    assert robot.counters.slides >= 1
+
+
+def test_case1_slide_direction_follows_the_larger_projection():
+    # on the bisector x = 2 of a and b; side a: AWAY(c) (c = (1, 3) above), side b:
+    # TOWARD(a); both point out of their side. At (2, 0.5) the projections on the bisector
+    # are -2.5/sqrt(7.25) = -0.93 and -0.5/sqrt(4.25) = -0.24: the robot must slide down,
+    # where it crosses bisectors with d = (2.5, -6) (an event) and stops when d is first.
+    L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0), (2.5, -6.0)], labels="abcd")
+    world = World(L)
+    robot = world.robot(start=(2.0, 0.5))
+
+    def policy(r):
+        return AWAY("c") if r.closer("a", "b") else TOWARD("a")
+
+    robot.run(policy, lambda r: r.first == "d")
+    first = robot.record.trajectory[0]
+    assert isinstance(first.motion, Slide) and {first.motion.a, first.motion.b} == {"a", "b"}
+    pts = world.trajectory_points(robot.record)
+    assert (pts[:, 0] == 2.0).all() and pts[-1][1] < pts[0][1]
+    end = world.position(robot)
+    assert true_reading(L, end).equidistant("a", "b")
+
+
+def test_case2_one_outward_is_followed():
+    world = World(TWO)
+    robot = world.robot(start=(2.0, -1.0))
+
+    def policy(r):  # side a: TOWARD(b) points out of it; side b: AWAY(a) points into it
+        return TOWARD("b") if r.closer("a", "b") else AWAY("a")
+
+    with pytest.raises(EscapeError, match="AWAY"):  # AWAY(a) leaves for good in the end
+        robot.run(policy, track=["a", "b", "c"])
+    first = robot.record.trajectory[0]
+    assert first.motion == AWAY("a")
+    assert first.after.closer("b", "a")  # it left into b's side
+
+
+def test_case3_both_inward_is_an_error_naming_the_landmarks():
+    world = World(TWO)
+    robot = world.robot(start=(2.0, -1.0))
+
+    def policy(r):  # each side pulls toward its own nearest landmark
+        return TOWARD(r.first)
+
+    with pytest.raises(StuckError, match=r"a=b.*case 3"):
+        robot.run(policy, Equidistant("a", "b", "c"), track=["a", "b", "c"])
+
+
+def test_slide_that_comes_to_rest_is_stuck():
+    world = World(TWO)
+    robot = world.robot(start=(2.0, -5.0))
+    with pytest.raises(StuckError, match="comes to rest"):
+        robot.run(lambda r: TOWARD("b") if r.closer("a", "b") else TOWARD("a"), track=["a", "b"])
+
+
+# -- guards -------------------------------------------------------------------------------------
+def test_away_into_empty_space_is_an_error():
+    robot = World(TWO).robot(start=(1.0, 1.0))
+    with pytest.raises(EscapeError, match="AWAY"):
+        robot.away("b", until=lambda r: r.first == "b")
+
+
+def test_away_at_its_landmark_is_undefined():
+    robot = World(TWO).robot(start="a")
+    with pytest.raises(MotionError, match="undefined"):
+        robot.away("a")
+
+
+def test_event_and_path_budgets():
+    L = generate(60, seed=2)
+    world = World(L)
+    robot = world.robot(budget=Budget(max_events=5))
+    with pytest.raises(BudgetError, match="5 sensor events"):
+        robot.toward(L.labels[0])
+    robot = world.robot(budget=Budget(max_path=1.0))
+    with pytest.raises(BudgetError, match="path budget"):
+        robot.toward(L.labels[0])
+
+
+def test_unknown_labels_are_errors():
+    robot = World(TWO).robot()
+    with pytest.raises(MotionError):
+        robot.toward("zz")
+    with pytest.raises(MotionError):
+        robot.run(lambda r: TOWARD("zz"))
+    with pytest.raises(MotionError):
+        robot.toward("a", until=Equidistant("a", "c"), track=["a", "b"])
+
+
+# -- ignoring landmarks costs only the tracked ones -------------------------------------
+def test_tracked_runs_see_only_tracked_events():
+    L = generate(200, seed=9)
+    world = World(L)
+    a, b, c = L.labels[:3]
+    full = world.robot(start=a)
+    full.toward(b)
+    part = world.robot(start=a)
+    part.toward(b, track=[a, b, c])
+    # count the swaps among a, b, c along the segment independently
+    (ax, ay), (bx, by) = (tuple(map(F, L[x])) for x in (a, b))
+    from itertools import combinations
+
+    swaps = 0
+    for x, y in combinations([a, b, c], 2):
+        (xx, xy), (yx, yy) = (tuple(map(F, L[z])) for z in (x, y))
+
+        def g(s, xx=xx, xy=xy, yx=yx, yy=yy):
+            px, py = ax + s * (bx - ax), ay + s * (by - ay)
+            return (px - xx) ** 2 + (py - xy) ** 2 - (px - yx) ** 2 - (py - yy) ** 2
+
+        swaps += (g(F(0)) > 0) != (g(F(1)) > 0) and g(F(1)) != 0
+    assert part.counters.sensor_events == swaps
+    assert full.counters.sensor_events > 20 * max(1, part.counters.sensor_events)
+    assert full.counters.path_length == pytest.approx(part.counters.path_length)
+
+
+def test_near_degenerate_circumcenters_are_read_exactly():
+    """Perturbations of ~1e-12 around a cocircular configuration: a float reading at the
+    circumcenter gets the order of the fourth landmark wrong, the robot's does not."""
+    import math
+    import random
+
+    from distorder.landmarks import LandmarkError
+    from distorder.strategies.paper import circumcenter
+
+    rng = random.Random(7)
+    float_wrong = 0
+    for _ in range(60):
+        angles = sorted(rng.uniform(0, 2 * math.pi) for _ in range(4))
+        pts = [(1000 + 1000 * math.cos(t), 1000 + 1000 * math.sin(t)) for t in angles]
+        x, y = pts[3]
+        eps = rng.uniform(-2e-12, 2e-12)  # move D off the circle by about 1e-12
+        pts[3] = (x + eps * (x - 1000) / 1000, y + eps * (y - 1000) / 1000)
+        L = Landmarks.from_points(pts, labels=["A", "B", "C", "D"])
+        try:
+            world = World(L)
+        except LandmarkError:
+            continue  # exactly cocircular after rounding: rejected, as it must be
+        robot = world.robot()
+        circumcenter(robot, "A", "B", "C")
+        o = exact_circumcenter(L, "A", "B", "C")
+        assert world.position(robot) == o
+        truth = true_reading(L, o)
+        assert robot.sense() == truth
+        # what a coordinate-based prototype would read: float circumcenter, float distances
+        (ax, ay), (bx, by), (cx, cy) = L["A"], L["B"], L["C"]
+        dd = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by))
+        ux = (
+            (ax * ax + ay * ay) * (by - cy)
+            + (bx * bx + by * by) * (cy - ay)
+            + (cx * cx + cy * cy) * (ay - by)
+        ) / dd
+        uy = (
+            (ax * ax + ay * ay) * (cx - bx)
+            + (bx * bx + by * by) * (ax - cx)
+            + (cx * cx + cy * cy) * (bx - ax)
+        ) / dd
+        d = {lab: math.hypot(ux - L[lab][0], uy - L[lab][1]) for lab in L.labels}
+        float_order = sorted(L.labels, key=d.__getitem__)
+        inside = truth.closer("D", "A")  # the truth: D before the tied A = B = C
+        float_right = float_order[0] == "D" if inside else float_order[-1] == "D"
+        float_wrong += not float_right
+    assert float_wrong >= 5, f"only {float_wrong} sets where float readings fail"

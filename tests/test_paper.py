@@ -1,0 +1,180 @@
+"""Sections III and IV of the paper, lemma by lemma, against independent ground truth."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+from fractions import Fraction as F
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from distorder.landmarks import Landmarks, generate
+from distorder.predicates import incircle, orient
+from distorder.strategies import learn
+from distorder.strategies.paper import (
+    angle_type,
+    circumcenter,
+    convex_hull,
+    is_delaunay,
+    learn_paper,
+    patrol,
+)
+from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
+from distorder.world import World
+
+from .conftest import exact_circumcenter, landmark_sets, points
+
+
+def true_angle(L, a, b, c) -> str:
+    (ax, ay), (bx, by), (cx, cy) = (tuple(map(F, L[x])) for x in (a, b, c))
+    dot = (ax - bx) * (cx - bx) + (ay - by) * (cy - by)
+    return "acute" if dot > 0 else "right" if dot == 0 else "obtuse"
+
+
+@given(landmark_sets(min_n=3, max_n=6), points, st.data())
+def test_algorithm1_angle_type(L, start, data):
+    a, b, c = data.draw(st.permutations(L.labels)).__getitem__(slice(0, 3))
+    robot = World(L).robot(start=start)
+    assert angle_type(robot, a, b, c) == true_angle(L, a, b, c)
+
+
+def test_algorithm1_and_2_right_angles():
+    L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (0.0, 3.0), (9.0, 7.0)], labels="BACD")
+    world = World(L)
+    robot = world.robot(start=(7.0, -2.0))
+    assert angle_type(robot, "A", "B", "C") == "right"
+    assert world.position(robot) == exact_circumcenter(L, "A", "B", "C")  # Lemma 2
+    circumcenter(robot, "C", "A", "B")
+    assert world.position(robot) == exact_circumcenter(L, "A", "B", "C")
+
+
+@given(landmark_sets(min_n=3, max_n=7), points, st.data())
+def test_algorithm5_reaches_the_circumcenter_exactly(L, start, data):
+    a, b, c = data.draw(st.permutations(L.labels))[:3]
+    world = World(L)
+    robot = world.robot(start=start)
+    r = circumcenter(robot, a, b, c)
+    assert r.equidistant(a, b, c)
+    assert world.position(robot) == exact_circumcenter(L, a, b, c)  # exact, not 1e-9
+    assert robot.counters.navigations == 1
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_algorithm5_polling_ends_within_a_few_delta(seed):
+    L = generate(5, seed=seed)
+    world = World(L)
+    delta = 0.05
+    rng = random.Random(seed)
+    for a, b, c in rng.sample(list(itertools.combinations(L.labels, 3)), 4):
+        o = exact_circumcenter(L, a, b, c)
+        radius = math.dist((float(o[0]), float(o[1])), L[a])
+        robot = world.robot(
+            engine="polling", delta=delta, start=(rng.uniform(0, 100), rng.uniform(0, 100))
+        )
+        circumcenter(robot, a, b, c)
+        p = world.position(robot)
+        err = math.hypot(float(p[0] - o[0]), float(p[1] - o[1]))
+        # O(delta): the constant grows for very flat triangles, whose circumcenter is far
+        assert err < 10 * delta * max(1.0, radius / 50), (a, b, c, err, radius)
+
+
+@given(landmark_sets(min_n=4, max_n=8), st.data())
+def test_algorithm6_is_the_empty_circle_test(L, data):
+    a, b, c = data.draw(st.permutations(L.labels))[:3]
+    robot = World(L).robot()
+    pa, pb, pc = L[a], L[b], L[c]
+    s = orient(pa, pb, pc)
+    empty = all(s * incircle(pa, pb, pc, L[d]) < 0 for d in L.labels if d not in (a, b, c))
+    assert is_delaunay(robot, a, b, c) == empty
+
+
+def _sets(count: int):
+    layouts = ("uniform", "clustered", "circle")
+    for i in range(count):
+        n = 4 + i % 27  # n from 4 to 30
+        yield generate(n, seed=1000 + i, layout=layouts[i % 3])
+
+
+def test_algorithm7_equals_qhull_on_200_sets():
+    for L in _sets(200):
+        res = learn_paper(World(L).robot(keep_trajectory=False))
+        assert res.triangles == true_triangles(L), len(L)
+        assert res.counters["navigations"] == math.comb(len(L), 3)
+        assert same_cycle(res.hull, true_hull(L))  # Algorithm 8 against ConvexHull
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_algorithm7_on_the_polling_engine(seed):
+    L = generate(5 + seed % 3, seed=seed)
+    res = learn_paper(World(L).robot(engine="polling", delta=0.1, keep_trajectory=False))
+    assert res.triangles == true_triangles(L)
+
+
+def test_algorithm8_hull_from_triangles():
+    L = generate(25, seed=3)
+    tris = true_triangles(L)
+    hull = convex_hull(tris)
+    assert same_cycle(hull, true_hull(L))
+    assert hull[0] == min(hull) and hull[1] < hull[-1]  # the documented convention
+    with pytest.raises(ValueError):
+        convex_hull([("a", "b", "c"), ("d", "e", "f")])  # two components
+
+
+@pytest.fixture(scope="module")
+def learned():
+    L = generate(16, seed=21)
+    res = learn(World(L).robot(keep_trajectory=False), "paper")
+    return L, res
+
+
+def test_memory_gives_subset_triangulations(learned):
+    """Section IV-A: from the remembered readings alone, the triangulation of any subset."""
+    L, res = learned
+    rng = random.Random(5)
+    for _ in range(40):
+        M = sorted(rng.sample(L.labels, rng.randint(3, len(L))))
+        truth = true_triangles(L.subset(M))
+        assert res.memory.triangulation(M) == truth
+    assert len(res.memory) == math.comb(len(L), 3)
+
+
+def test_patrol_sets_satisfy_the_definition_and_are_minimal(learned):
+    L, res = learned
+    interior = [lab for lab in L.labels if lab not in true_hull(L)]
+    rng = random.Random(9)
+    for k in (1, 1, 2, 3):
+        M = rng.sample(interior, k)
+        W = patrol(res.memory, M)
+        check = verify_patrol(L, M, W)
+        assert check["valid"] and check["minimal"], (M, W)
+        assert same_cycle(res.memory.hull(W), true_hull(L, W))
+    with pytest.raises(ValueError, match="convex hull"):
+        patrol(res.memory, [true_hull(L)[0]])
+    with pytest.raises(ValueError, match="unknown"):
+        patrol(res.memory, ["nope"])
+
+
+def test_result_as_a_networkx_graph(learned):
+    import networkx as nx
+
+    L, res = learned
+    g = res.graph()
+    assert set(g.nodes) == set(L.labels) and g.number_of_edges() == len(res.edges)
+    # the Euclidean minimum spanning tree is a subgraph of the Delaunay graph
+    full = nx.Graph()
+    for a, b in itertools.combinations(L.labels, 2):
+        full.add_edge(a, b, weight=math.dist(L[a], L[b]))
+    mst = nx.minimum_spanning_tree(full)
+    assert all(g.has_edge(u, v) for u, v in mst.edges)
+
+
+@settings(max_examples=15)
+@given(landmark_sets(min_n=4, max_n=7))
+def test_paper_strategy_from_any_start(L):
+    world = World(L)
+    for start in ((-30.0, 200.0), L.labels[0]):
+        res = learn(world.robot(start=start, keep_trajectory=False), "paper")
+        assert res.triangles == true_triangles(L)

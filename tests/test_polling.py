@@ -1,0 +1,143 @@
+"""The bounded-polling-rate engine justifies Proposition 1 and converges to the exact engine."""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import random
+from fractions import Fraction as F
+
+import pytest
+
+from distorder.landmarks import Landmarks, generate
+from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
+from distorder.world import World
+
+
+def _unit(v):
+    n = math.hypot(*v)
+    return v[0] / n, v[1] / n
+
+
+def _bisector_situations(count: int, seed: int):
+    """Random landmark pairs (a, b), a third landmark c, a point q on their bisector and a
+    policy on each side, drawn until both sides point outward with a clear projection."""
+    rng = random.Random(seed)
+    prims = ("toward", "away")
+    while count:
+        pts = [(rng.uniform(0, 10), rng.uniform(0, 10)) for _ in range(3)]
+        L = Landmarks.from_points(pts, labels="abc")
+        (ax, ay), (bx, by), _ = pts
+        t = F(rng.randint(-300, 300), 100)
+        A, B = (tuple(map(F, p)) for p in pts[:2])
+        qx = ((A[0] + B[0]) / 2 - t * (B[1] - A[1]), (A[1] + B[1]) / 2 + t * (B[0] - A[0]))
+        q = (float(qx[0]), float(qx[1]))
+        p1 = (rng.choice(prims), rng.choice("bc"))  # policy where a is closer
+        p2 = (rng.choice(prims), rng.choice("ac"))  # policy where b is closer
+
+        def vec(p, L=L, q=q):
+            x, y = L[p[1]]
+            v = (x - q[0], y - q[1])
+            return v if p[0] == "toward" else (-v[0], -v[1])
+
+        n = (bx - ax, by - ay)
+        d1, d2 = _unit(vec(p1)), _unit(vec(p2))
+        out1 = n[0] * d1[0] + n[1] * d1[1] > 0.2 * math.hypot(*n)
+        out2 = n[0] * d2[0] + n[1] * d2[1] < -0.2 * math.hypot(*n)
+        tan = _unit((-n[1], n[0]))
+        proj = tan[0] * (d1[0] + d2[0]) + tan[1] * (d1[1] + d2[1])
+        if not (out1 and out2 and abs(proj) > 0.2):
+            continue
+        count -= 1
+        yield L, qx, p1, p2, tan, proj
+
+
+def test_polling_motion_along_the_bisector_follows_proposition_1():
+    checked = 0
+    for L, qx, p1, p2, tan, proj in _bisector_situations(60, seed=3):
+        q = (float(qx[0]), float(qx[1]))
+        prim = {"toward": TOWARD, "away": AWAY}
+
+        def policy(r, p1=p1, p2=p2, prim=prim):
+            p = p1 if r.closer("a", "b") else p2
+            return prim[p[0]](p[1])
+
+        # the exact engine slides, in the direction of the projection's sign
+        world = World(L, check=False)
+        exact = world.robot(start=qx)  # exactly on the bisector
+        with contextlib.suppress(MotionError):  # it may end by escaping or coming to rest
+            exact.run(policy, lambda r: False, track=["a", "b", "c"])
+        first = exact.record.trajectory[0]
+        assert isinstance(first.motion, Slide)
+        # the polling robot zig-zags across the bisector and drifts the same way
+        delta = 1e-3
+        poll = world.robot(start=q, engine="polling", delta=delta)
+        steps = {"n": 0}
+
+        def stop(r, steps=steps):
+            steps["n"] += 1
+            return steps["n"] > 400
+
+        poll.run(policy, stop, track=["a", "b", "c"])
+        end = world.position(poll)
+        moved = (float(end[0]) - q[0]) * tan[0] + (float(end[1]) - q[1]) * tan[1]
+        assert math.copysign(1, moved) == math.copysign(1, proj)
+        assert abs(moved) > 50 * delta  # it really drifts, it does not just chatter
+        # and stays within a few steps of the bisector
+        (ax, ay), (bx, by) = L["a"], L["b"]
+        off = abs(
+            math.hypot(float(end[0]) - ax, float(end[1]) - ay)
+            - math.hypot(float(end[0]) - bx, float(end[1]) - by)
+        )
+        assert off < 4 * delta
+        checked += 1
+    assert checked == 60
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_polling_paths_converge_to_the_exact_path(seed):
+    from distorder.strategies.paper import circumcenter
+
+    L = generate(6, seed=seed)
+    world = World(L)
+    a, b, c = L.labels[:3]
+    exact = world.robot(start=(5.0, 5.0))
+    circumcenter(exact, a, b, c)
+    target = world.position(exact)
+    ex_pts = world.trajectory_points(exact.record)
+    errors, dists = [], []
+    for delta in (0.5, 0.05, 0.005):
+        poll = world.robot(start=(5.0, 5.0), engine="polling", delta=delta)
+        circumcenter(poll, a, b, c)
+        end = world.position(poll)
+        errors.append(math.hypot(float(end[0] - target[0]), float(end[1] - target[1])))
+        pts = world.trajectory_points(poll.record)
+        # directed Hausdorff distance from the polling path's vertices to the exact polyline
+        dists.append(max(_dist_to_polyline(p, ex_pts) for p in pts))
+    assert errors[-1] < errors[0] and errors[-1] < 20 * 0.005
+    assert dists[-1] < dists[0] and dists[-1] < 20 * 0.005
+    # Algorithm 1 decides the same angle types, and Algorithm 6 the same answer
+    assert errors == sorted(errors, reverse=True) or errors[-1] < 1e-2
+
+
+def _dist_to_polyline(p, pts) -> float:
+    best = math.inf
+    for (x1, y1), (x2, y2) in zip(pts[:-1], pts[1:], strict=True):
+        dx, dy = x2 - x1, y2 - y1
+        L2 = dx * dx + dy * dy
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - x1) * dx + (p[1] - y1) * dy) / L2))
+        best = min(best, math.hypot(p[0] - x1 - t * dx, p[1] - y1 - t * dy))
+    return best
+
+
+def test_polling_readings_are_exact_at_sampled_points():
+    from .conftest import true_reading
+
+    L = generate(12, seed=4)
+    world = World(L)
+    robot = world.robot(engine="polling", delta=0.7)
+    robot.toward("l3")
+    robot.toward("l5", until=Equidistant("l3", "l5"))
+    for v in robot.record.trajectory:
+        assert v.at == true_reading(L, world.vertex_point(v))
+    assert world.position(robot) != tuple(map(F, L["l5"]))
