@@ -199,3 +199,18 @@ def test_progress_bar_only_on_a_terminal():
     bar = Progress(100, "navigations", stream=quiet, delay=0.0, quiet=True)
     bar.update(50)
     assert quiet.getvalue() == ""
+
+
+def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
+    L, p = landmarks_file
+    out = tmp_path / "w.json"
+    assert main(["learn", str(p), "--strategy", "walk", "--json", str(out), "--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "lower bound" in text and "ratio" in text
+    doc = json.loads(out.read_text())
+    assert doc["strategy"] == "walk" and doc["verification"]["matches_qhull"] is True
+    assert doc["triangles"] == [list(t) for t in true_triangles(L)]
+    assert doc["stats"]["navigations"] < 84
+    inner = next(lab for lab in L.labels if lab not in true_hull(L))
+    assert main(["patrol", str(p), "--strategy", "walk", "--protect", inner, "--quiet"]) == 2
+    assert "the paper strategy" in capsys.readouterr().err

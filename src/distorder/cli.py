@@ -19,7 +19,13 @@ from .engine.base import MotionError
 from .landmarks import LAYOUTS, LandmarkError, Landmarks, default_landmarks, generate, load
 from .robot import Equidistant, Robot
 from .strategies import STRATEGIES, LearnResult, get, patrol
-from .verify import Verification, verify_patrol, verify_triangulation
+from .verify import (
+    Verification,
+    path_lower_bound,
+    true_triangles,
+    verify_patrol,
+    verify_triangulation,
+)
 from .world import World
 
 EXIT_USAGE = 2
@@ -165,12 +171,18 @@ def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: 
         ("primitives", str(c["primitives"])),
         ("sensor events", str(c["sensor_events"])),
         ("slides", str(c["slides"])),
-        ("path length", f"{c['path_length']:.6g}"),
+        ("path length", f"{c['path_length']:.6g}" + _bound(landmarks, c["path_length"])),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
     for k, v in rows:
         print(f"{k:>14}: {v}", file=out)
+
+
+def _bound(landmarks: Landmarks, path: float) -> str:
+    """' (lower bound B, ratio R)': the MST over the true Delaunay circumcenters."""
+    lb = path_lower_bound(landmarks, true_triangles(landmarks))
+    return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
 
 
 # -- commands -----------------------------------------------------------------------------------
@@ -214,9 +226,7 @@ def _patrol(
     L: Landmarks, result: LearnResult, protect: list[str]
 ) -> tuple[list[str], list[str], dict[str, object]]:
     if result.memory is None:
-        raise UsageError(
-            f"strategy {result.strategy!r} keeps no memory of circumcenters; patrol needs 'paper'"
-        )
+        raise UsageError(f"strategy {result.strategy!r} keeps no memory; patrol needs 'paper'")
     W = patrol(result.memory, protect)
     cycle = result.memory.hull(W)
     return W, cycle, verify_patrol(L, protect, W)

@@ -103,6 +103,35 @@ def verify_triangulation(
     return Verification(not missing and not extra, missing, extra, hull_ok, dt.flips)
 
 
+def circumcenters(landmarks: Landmarks, triangles: Iterable[Iterable[str]]) -> np.ndarray:
+    """Float circumcenters of the given triangles, one row each."""
+    from .predicates import circumcenter, exact
+
+    out = []
+    for t in triangles:
+        a, b, c = (exact(landmarks[x]) for x in t)
+        o = circumcenter(a, b, c)
+        out.append((float(o[0]), float(o[1])))
+    return np.asarray(out, dtype=np.float64).reshape(-1, 2)
+
+
+def path_lower_bound(landmarks: Landmarks, triangles: Iterable[Iterable[str]]) -> float:
+    """A lower bound on the path of any strategy that reaches the circumcenter of every
+    Delaunay triangle: the length of a minimum spanning tree over those circumcenters
+    (a path through points is a spanning tree of them)."""
+    from scipy.sparse.csgraph import minimum_spanning_tree
+    from scipy.spatial.distance import pdist, squareform
+
+    pts = circumcenters(landmarks, triangles)
+    if len(pts) < 2:
+        return 0.0
+    d = squareform(pdist(pts))
+    # coincident circumcenters (cocircular triangles cannot occur, but be safe): tiny weight
+    d[d == 0] = 1e-300
+    np.fill_diagonal(d, 0.0)
+    return float(minimum_spanning_tree(d).sum())
+
+
 def on_hull_boundary(landmarks: Landmarks, subset: Iterable[str]) -> set[str]:
     """The landmarks of ``subset`` on the boundary of its convex hull (exact)."""
     return set(true_hull(landmarks, subset))

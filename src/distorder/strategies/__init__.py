@@ -24,6 +24,7 @@ from .paper import (
     patrol,
 )
 from .result import LearnResult, Memory, timed
+from .walk import learn_walk
 
 Strategy = Callable[..., LearnResult]
 STRATEGIES: dict[str, Strategy] = {}
@@ -55,6 +56,7 @@ def learn(robot: Any, strategy: str = "paper", **options: Any) -> LearnResult:
 
 
 register("paper")(learn_paper)
+register("walk")(learn_walk)
 
 __all__ = [
     "STRATEGIES",
@@ -67,6 +69,7 @@ __all__ = [
     "is_delaunay",
     "learn",
     "learn_paper",
+    "learn_walk",
     "patrol",
     "register",
 ]

@@ -200,6 +200,11 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
     ValueError
         If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
     """
+    if not memory.complete:
+        raise ValueError(
+            "patrol needs the reading at every triple's circumcenter (the paper strategy); "
+            "this memory is partial"
+        )
     M = set(protect)
     if not M:
         raise ValueError("patrol needs at least one landmark to protect")

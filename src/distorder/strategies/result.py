@@ -6,6 +6,7 @@ labels and counters.
 
 from __future__ import annotations
 
+import math
 import time
 from array import array
 from collections.abc import Iterable, Sequence
@@ -92,6 +93,12 @@ class Memory:
     def __len__(self) -> int:
         return len(self._orders)
 
+    @property
+    def complete(self) -> bool:
+        """True when every triple was visited, as Algorithm 7 does: only then is
+        :meth:`triangulation` right for every subset."""
+        return len(self._orders) == math.comb(len(self.labels), 3)
+
     def __contains__(self, triple: object) -> bool:
         return isinstance(triple, tuple) and _tri(triple) in self._orders
 
@@ -126,7 +133,12 @@ class Memory:
         return m
 
     def triangulation(self, subset: Iterable[str] | None = None) -> list[Triangle]:
-        """Delaunay triangles of ``subset`` (default: all landmarks) from memory alone."""
+        """Delaunay triangles of ``subset`` (default: all landmarks) from memory alone.
+
+        Exact for every subset when the memory is :attr:`complete`; otherwise only the
+        remembered triples can be found (a partial memory, as the walk strategy keeps,
+        yields the Delaunay triangles of ``L`` itself but not those of every subset).
+        """
         S = self.mask(self.labels if subset is None else subset)
         bit = self._bit
         out = []

@@ -1,0 +1,83 @@
+"""The cost of learning: paper (Algorithm 7) against walk, on the exact engine.
+
+Prints Markdown tables (for the README): navigations, navigations per Delaunay triangle,
+primitives, sensor events, path length beside its lower bound (a minimum spanning tree over
+the Delaunay circumcenters), and wall time; then walk's navigations per triangle by layout.
+Every result is checked against Qhull.
+
+    python benchmarks/bench_strategies.py [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from distorder.landmarks import generate
+from distorder.strategies import learn
+from distorder.verify import path_lower_bound, true_triangles
+from distorder.world import World
+
+
+def row(strategy: str, n: int, layout: str = "uniform", seed: int = 1) -> dict[str, float]:
+    L = generate(n, seed=seed, layout=layout)
+    robot = World(L).robot(keep_trajectory=False)
+    t0 = time.perf_counter()
+    res = learn(robot, strategy)
+    wall = time.perf_counter() - t0
+    truth = true_triangles(L)
+    if res.triangles != truth:
+        raise SystemExit(f"{strategy} n={n} {layout}: WRONG triangulation")
+    c = res.counters
+    return {
+        "n": n,
+        "triangles": len(truth),
+        "navigations": c["navigations"],
+        "per_triangle": c["navigations"] / len(truth),
+        "primitives": c["primitives"],
+        "events": c["sensor_events"],
+        "path": c["path_length"],
+        "bound": path_lower_bound(L, truth),
+        "wall": wall,
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="smaller sizes")
+    args = ap.parse_args()
+    paper_ns = (10, 20, 50) if args.quick else (10, 20, 50, 100)
+    walk_ns = paper_ns + ((200,) if args.quick else (200, 500, 1000))
+    print(
+        "| strategy | n | triangles | navigations | per triangle | primitives | sensor events "
+        "| path length | lower bound | ratio | wall time |"
+    )
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for strategy, ns in (("paper", paper_ns), ("walk", walk_ns)):
+        for n in ns:
+            r = row(strategy, n)
+            print(
+                f"| {strategy} | {n} | {r['triangles']} | {r['navigations']:,} | "
+                f"{r['per_triangle']:.2f} | {r['primitives']:,} | {r['events']:,} | "
+                f"{r['path']:,.0f} | {r['bound']:,.0f} | {r['path'] / r['bound']:.1f} | "
+                f"{r['wall']:.2f} s |",
+                flush=True,
+            )
+    print()
+    print("walk, navigations per Delaunay triangle (seeds 1-3)")
+    print()
+    sizes = (50, 200) if args.quick else (50, 200, 1000)
+    print("| layout | " + " | ".join(f"n = {n}" for n in sizes) + " |")
+    print("|---|" + "---:|" * len(sizes))
+    for layout in ("uniform", "clustered", "circle"):
+        cells = []
+        for n in sizes:
+            rs = [row("walk", n, layout, seed) for seed in (1, 2, 3)]
+            nav = sum(r["navigations"] for r in rs)
+            tri = sum(r["triangles"] for r in rs)
+            cells.append(f"{nav / tri:.2f}")
+        print(f"| {layout} | " + " | ".join(cells) + " |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

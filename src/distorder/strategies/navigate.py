@@ -1,0 +1,126 @@
+"""Navigation with memory: Algorithm 5 that never measures the same thing twice.
+
+A :class:`Navigator` wraps a robot. It reaches the circumcenter of a triple with Algorithm 5
+(Theorem 1) and keeps two kinds of memory:
+
+* the full reading at every circumcenter reached (Section IV-A), so a triple is navigated to
+  at most once;
+* the full reading at every midpoint visited by Algorithm 1. At the midpoint ``M`` of ``XZ``
+  the reading tells the type of the angle ``∠XWZ`` for *every* landmark ``W`` (``W`` is
+  inside the circle on diameter ``XZ`` iff it comes before ``X`` and ``Z``), so a midpoint
+  is visited at most once and later triangles on ``XZ`` skip Algorithm 1 there.
+
+A *navigation* is one circumcenter reached for the first time, as the walk issue defines it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from ..robot import Equidistant, Robot
+from ..sensor import Reading
+from .paper import (
+    ACUTE,
+    OBTUSE,
+    RIGHT,
+    _obtuse_from_midpoint,
+    _type_at_midpoint,
+    circumcenter_acute,
+)
+from .result import Memory, Triangle
+
+# the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
+_ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
+
+
+class Navigator:
+    """Algorithm 5 with memory of circumcenter and midpoint readings (see module docstring).
+
+    Parameters
+    ----------
+    robot
+        The robot to drive.
+    progress
+        Optional object with ``update(n)``, told of every navigation.
+    """
+
+    def __init__(self, robot: Robot, progress: object = None) -> None:
+        self.robot = robot
+        self.memory = Memory(sorted(robot.labels))
+        self.midpoints: dict[frozenset[str], Reading] = {}
+        self.through: dict[frozenset[str], list[str]] = {}  # edge -> third vertices visited
+        self._tick = getattr(progress, "update", None)
+
+    def angle_type(self, X: str, Y: str, Z: str) -> str | None:
+        """The type of ``∠XYZ`` if a visit to the midpoint of ``XZ`` already told it."""
+        m = self.midpoints.get(frozenset((X, Z)))
+        return None if m is None else _type_at_midpoint(m, X, Y, Z)
+
+    def _goto_midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> None:
+        """Algorithm 1's motion: TOWARD(X), then TOWARD(Z) until X and Z are equidistant."""
+        self.robot.toward(X, track=track)
+        self.robot.toward(Z, until=Equidistant(X, Z), track=track)
+
+    def _midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> Reading:
+        """Visit the midpoint of ``XZ`` and remember the full reading there."""
+        self._goto_midpoint(X, Z, track)
+        r = self.robot.sense()
+        self.midpoints[frozenset((X, Z))] = r
+        return r
+
+    def _reach(self, A: str, B: str, C: str) -> None:
+        abc = (A, B, C)
+        plan = [(abc[i], abc[j], abc[k]) for i, j, k in _ORDERS]
+        for X, Y, Z in plan:  # an obtuse or right angle already known: go straight there
+            kind = self.angle_type(X, Y, Z)
+            if kind in (OBTUSE, RIGHT):
+                self._goto_midpoint(X, Z, abc)  # where Algorithm 4 starts, or Lemma 2
+                if kind == OBTUSE:
+                    _obtuse_from_midpoint(self.robot, X, Y, Z)
+                return
+        for X, Y, Z in plan:
+            if self.angle_type(X, Y, Z) == ACUTE:
+                continue
+            kind = _type_at_midpoint(self._midpoint(X, Z, abc), X, Y, Z)
+            if kind == OBTUSE:
+                _obtuse_from_midpoint(self.robot, X, Y, Z)
+                return
+            if kind == RIGHT:
+                return
+        circumcenter_acute(self.robot, A, B, C)
+
+    def circumcenter(self, A: str, B: str, C: str) -> Reading:
+        """The full reading at the circumcenter of ``ABC``: remembered, or reached now
+        (one navigation) by Algorithm 5 with the angle types already known."""
+        t = _sorted(A, B, C)
+        if t in self.memory:
+            return self.memory.reading(t)
+        with self.robot.navigation(",".join(t)):
+            self._reach(*t)
+            r = self.robot.sense()
+        self.memory.remember(t, r)
+        a, b, c = t
+        for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
+            self.through.setdefault(frozenset((x, y)), []).append(z)
+        if self._tick is not None:
+            self._tick(1)
+        return r
+
+    def inside(self, A: str, B: str, C: str) -> list[str]:
+        """Fact 2: the landmarks inside circle(ABC), nearest to its center first."""
+        r = self.circumcenter(A, B, C)
+        first = min(r.position(x) for x in (A, B, C))
+        return list(r.order[:first])
+
+    def circles_through(self, A: str, B: str) -> list[str]:
+        """The third vertices ``Z`` of every remembered circle(ABZ)."""
+        return list(self.through.get(frozenset((A, B)), ()))
+
+    def visited(self, triples: Iterable[Triangle]) -> list[Triangle]:
+        """Those of ``triples`` whose circumcenter the robot has reached."""
+        return [t for t in triples if _sorted(*t) in self.memory]
+
+
+def _sorted(a: str, b: str, c: str) -> Triangle:
+    x, y, z = sorted((a, b, c))
+    return x, y, z
