@@ -178,7 +178,7 @@ def test_console_script_runs_without_traceback(tmp_path):
 def test_progress_bar_only_on_a_terminal():
     import io
 
-    from distorder.cli import Progress
+    from distorder.progress import Progress
 
     class Tty(io.StringIO):
         def isatty(self):

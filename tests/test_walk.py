@@ -108,7 +108,7 @@ def test_fact8_nothing_is_measured_twice():
     robot = World(L).robot()
     res = learn(robot, "walk")
     assert res.counters["navigations"] == len(res.memory)  # one navigation per new triple
-    names = [name for name, _ in robot.record.navigations]
+    names = [name for name, _, _ in robot.record.navigations]
     assert len(names) == len(set(names))
 
 

@@ -10,13 +10,13 @@ import argparse
 import json
 import math
 import sys
-import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn, TextIO
 
 from .engine.base import MotionError
 from .landmarks import LAYOUTS, LandmarkError, Landmarks, default_landmarks, generate, load
+from .progress import Progress
 from .robot import Equidistant, Robot
 from .strategies import STRATEGIES, LearnResult, get, patrol
 from .verify import (
@@ -40,56 +40,6 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-class Progress:
-    """A progress bar on stderr, shown only for runs longer than ``delay`` seconds, only
-    when stderr is a terminal and not ``quiet``."""
-
-    def __init__(
-        self,
-        total: int | None,
-        what: str,
-        *,
-        quiet: bool = False,
-        stream: TextIO | None = None,
-        delay: float = 2.0,
-    ) -> None:
-        self.stream = stream or sys.stderr
-        self.enabled = not quiet and self.stream.isatty()
-        self.total, self.what, self.delay = total, what, delay
-        self.count = 0
-        self.t0 = time.perf_counter()
-        self._last = 0.0
-        self._shown = False
-
-    def update(self, n: int = 1) -> None:
-        self.count += n
-        if not self.enabled:
-            return
-        now = time.perf_counter()
-        if now - self.t0 < self.delay or now - self._last < 0.1:
-            return
-        self._last = now
-        self._shown = True
-        el = now - self.t0
-        if self.total:
-            frac = min(1.0, self.count / self.total)
-            bar = "#" * int(30 * frac)
-            eta = el * (1 - frac) / frac if frac > 0 else math.inf
-            line = (
-                f"\r[{bar:<30}] {100 * frac:5.1f}% {self.count}/{self.total} {self.what}, "
-                f"ETA {eta:4.0f}s"
-            )
-        else:
-            line = f"\r{self.count} {self.what}, {el:.0f}s"
-        self.stream.write(line)
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self._shown:
-            self.stream.write("\n")
-            self.stream.flush()
-
-
 def _start(text: str | None) -> tuple[float, float] | str | None:
     if text is None:
         return None
@@ -109,17 +59,23 @@ def _robot(world: World, args: argparse.Namespace) -> Robot:
     start = _start(getattr(args, "start", None))
     if isinstance(start, str) and start not in world.landmarks.labels:
         raise UsageError(f"--start {start!r}: no such landmark")
-    return world.robot(start=start, engine=args.engine, delta=args.delta)
+    keep = bool(getattr(args, "animate", None))  # a long run's trajectory is big: only if asked
+    return world.robot(start=start, engine=args.engine, delta=args.delta, keep_trajectory=keep)
 
 
 def _learn(world: World, args: argparse.Namespace) -> LearnResult:
+    result, _ = _learn_with_robot(world, args)
+    return result
+
+
+def _learn_with_robot(world: World, args: argparse.Namespace) -> tuple[LearnResult, Robot]:
     strategy = get(args.strategy)
     robot = _robot(world, args)
     n = len(world.landmarks)
     total = math.comb(n, 3) if args.strategy == "paper" else None
     bar = Progress(total, "navigations", quiet=args.quiet)
     try:
-        return strategy(robot, progress=bar)
+        return strategy(robot, progress=bar), robot
     finally:
         bar.close()
 
@@ -186,15 +142,69 @@ def _bound(landmarks: Landmarks, path: float) -> str:
 
 
 # -- commands -----------------------------------------------------------------------------------
+def _check_suffix(path: str | None, allowed: tuple[str, ...], option: str) -> None:
+    if path is not None and Path(path).suffix.lower() not in allowed:
+        raise UsageError(f"{option} {path}: expected a {' or '.join(allowed)} file")
+
+
+def _plot_result(path: str, L: Landmarks, result: LearnResult, **options: Any) -> None:
+    from .viz import new_axes, plot_result, save
+
+    ax = new_axes()
+    plot_result(L, result, ax, **options)
+    ax.set_title(
+        f"{result.strategy}: {len(result.triangles)} Delaunay triangles, "
+        f"{result.counters['navigations']} navigations",
+        fontsize=10,
+    )
+    try:
+        save(ax.figure, path)
+    except OSError as e:
+        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+
+
 def cmd_learn(args: argparse.Namespace) -> int:
+    _check_suffix(args.plot, (".png", ".pdf", ".svg"), "--plot")
+    _check_suffix(args.animate, (".gif", ".mp4", ".html"), "--animate")
     L = load(args.landmarks)
     world = World(L, check=False)
-    result = _learn(world, args)
+    result, robot = _learn_with_robot(world, args)
     ver = verify_triangulation(L, result.triangles, result.hull)
     _summary(L, result, ver, sys.stdout)
     if args.json:
         _write_json(args.json, result_document(L, result, ver))
+    if args.plot:
+        _plot_result(args.plot, L, result)
+        print(f"{'plot':>14}: {args.plot}")
+    if args.animate:
+        from .viz import animate
+
+        frames = animate(
+            world, robot.record, args.animate, budget=args.frames, quiet=args.quiet, result=result
+        )
+        print(f"{'animation':>14}: {args.animate} ({frames} frames)")
     return 0 if ver.matches_qhull else 1
+
+
+def cmd_preimages(args: argparse.Namespace) -> int:
+    _check_suffix(args.plot, (".png", ".pdf", ".svg"), "--plot")
+    L = load(args.landmarks)
+    if len(L) > 25:
+        raise UsageError(
+            f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
+            "the preimage map is drawn for at most 25"
+        )
+    from .viz import new_axes, plot_preimages, preimage_faces, save
+
+    ax = new_axes()
+    plot_preimages(L, ax)
+    ax.set_title(f"preimages of the distance-ordering sensor ({len(L)} landmarks)", fontsize=10)
+    try:
+        save(ax.figure, args.plot)
+    except OSError as e:
+        raise UsageError(f"cannot write {args.plot}: {e.strerror}") from None
+    print(f"{len(preimage_faces(L))} preimage faces in view; wrote {args.plot}")
+    return 0
 
 
 def cmd_hull(args: argparse.Namespace) -> int:
@@ -302,12 +312,14 @@ def cmd_demo(args: argparse.Namespace) -> int:
     _summary(L, result, ver, out)
     protect = ["K"]
     W, cycle, check = _patrol(L, result, protect)
+    _plot_result(args.out, L, result, patrol=W, protect=protect)
     print(
         f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "
         f"cycle {' '.join(cycle)}"
         f" ({'valid, minimal' if check['valid'] and check['minimal'] else 'CHECK FAILED'})",
         file=out,
     )
+    print(f"{'picture':>14}: {Path(args.out).resolve()}", file=out)
     return 0 if ver.matches_qhull and check["valid"] else 1
 
 
@@ -340,7 +352,16 @@ def build_parser() -> argparse.ArgumentParser:
 
     sp = sub.add_parser("learn", help="learn the Delaunay triangulation")
     learn_opts(sp)
+    sp.add_argument("--plot", metavar="OUT.png", help="draw the learned triangulation and hull")
+    sp.add_argument("--animate", metavar="OUT", help="animate the run: .gif, .mp4 or .html viewer")
+    sp.add_argument(
+        "--frames", type=int, default=200, help="frame budget of --animate (default 200)"
+    )
     sp.set_defaults(func=cmd_learn)
+    sp = sub.add_parser("preimages", help="draw the sensor's preimages (Fig. 2)")
+    sp.add_argument("landmarks")
+    sp.add_argument("--plot", metavar="OUT.png", required=True)
+    sp.set_defaults(func=cmd_preimages)
     sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
     learn_opts(sp)
     sp.set_defaults(func=cmd_hull)
@@ -359,6 +380,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_validate)
     sp = sub.add_parser("demo", help="the robot at work on the built-in landmarks")
     engine_opts(sp)
+    sp.add_argument("--out", default="distorder-demo.png", help="where to draw the result")
     sp.set_defaults(func=cmd_demo)
     return p
 
@@ -371,6 +393,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.delta > 0 and math.isfinite(args.delta)
         ):
             raise UsageError(f"--delta must be positive and finite, got {args.delta}")
+        if getattr(args, "frames", None) is not None and args.frames < 2:
+            raise UsageError(f"--frames must be at least 2, got {args.frames}")
         if getattr(args, "n", None) is not None and args.n < 3:
             raise UsageError(f"need at least 3 landmarks, got {args.n}")
         return int(args.func(args))

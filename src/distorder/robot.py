@@ -158,5 +158,6 @@ class Robot:
         """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter)."""
         rec = self._engine.record
         rec.counters.navigations += 1
-        rec.navigations.append((name, len(rec.trajectory)))
+        start = len(rec.trajectory)
         yield
+        rec.navigations.append((name, start, len(rec.trajectory) - 1))

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from .engine.base import Budget
 from .engine.record import RunRecord, Vertex
 from .landmarks import Landmarks, validate
+from .sensor import Reading
 
 if TYPE_CHECKING:
     from .robot import Robot
@@ -120,6 +121,17 @@ class World:
         """Where ``robot`` really is, exactly."""
         X, Y, W = robot._engine.pos  # the world may look behind the wall
         return self.from_frame(X, Y, W)
+
+    def reading_at(
+        self, p: Sequence[float | Fraction], labels: Sequence[str] | None = None
+    ) -> Reading:
+        """The exact reading at the point ``p`` (of ``labels`` only, if given)."""
+        X, Y, W = self.to_frame(p)
+        idx = range(len(self.ix)) if labels is None else [self.landmarks.index(x) for x in labels]
+        d = {i: (X - self.ix[i] * W) ** 2 + (Y - self.iy[i] * W) ** 2 for i in idx}
+        order = sorted(d, key=lambda i: (d[i], i))
+        ties = [k for k in range(1, len(order)) if d[order[k - 1]] == d[order[k]]]
+        return Reading([self.landmarks.labels[i] for i in order], ties)
 
     def vertex_point(self, v: Vertex) -> tuple[Fraction, Fraction]:
         """Exact coordinates of a trajectory vertex."""

@@ -330,7 +330,7 @@ class ExactEngine:
         events = 0
         path = 0.0
         G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        at_order = sorted(range(k), key=lambda j: (G0[j], j))
+        at_order = sorted(range(k), key=G0.__getitem__)  # stable: ties in label order
         at_ties = {p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]}
         at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties) if at_ties else _EMPTY)
         if not never and stop(at):
@@ -370,9 +370,11 @@ class ExactEngine:
                     ]
                 fresh = False
                 G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
-                order = sorted(range(k), key=lambda j: (G0[j], G1[j], j))
                 ptie: set[int] = set()
-                if at_ties:
+                if not at_ties:  # the order at the start point holds just after it
+                    order = list(at_order)
+                else:  # ties at the start are broken by the rate of change along the move
+                    order = sorted(range(k), key=lambda j: (G0[j], G1[j], j))
                     for p in range(k - 1):
                         a, b = order[p], order[p + 1]
                         if G0[a] == G0[b] and G1[a] == G1[b]:
@@ -432,7 +434,7 @@ class ExactEngine:
                             (X - ax * W) ** 2 + (Y - ay * W) ** 2
                             for ax, ay in zip(lx, ly, strict=True)
                         ]
-                        at_order = sorted(range(k), key=lambda j: (G0[j], j))
+                        at_order = sorted(range(k), key=G0.__getitem__)
                         ties = frozenset(
                             p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]
                         )

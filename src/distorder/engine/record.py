@@ -94,12 +94,13 @@ class RunRecord:
     """Everything a robot has done: trajectory vertices, counters, navigation marks.
 
     ``navigations`` holds, for each navigation a strategy announced, its name (for example
-    the triple whose circumcenter it seeks) and the index of its first trajectory vertex.
+    the triple whose circumcenter it seeks) and the indices of its first and last
+    trajectory vertices (the last is where it arrived).
     """
 
     trajectory: list[Vertex] = field(default_factory=list)
     counters: Counters = field(default_factory=Counters)
-    navigations: list[tuple[str, int]] = field(default_factory=list)
+    navigations: list[tuple[str, int, int]] = field(default_factory=list)
     keep_trajectory: bool = True
 
     def add(self, v: Vertex) -> None:

@@ -208,6 +208,24 @@ class LearnResult:
             extra=dict(extra),
         )
 
+    def _repr_html_(self) -> str:
+        c = self.counters
+        rows = "".join(
+            f"<tr><th style='text-align:left'>{k}</th><td>{v}</td></tr>"
+            for k, v in (
+                ("strategy", self.strategy),
+                ("landmarks", len(self.labels)),
+                ("Delaunay triangles", len(self.triangles)),
+                ("hull", " ".join(self.hull)),
+                ("navigations", c.get("navigations")),
+                ("primitives", c.get("primitives")),
+                ("sensor events", c.get("sensor_events")),
+                ("path length", f"{c.get('path_length', 0.0):.6g}"),
+                ("wall time", f"{self.wall_time:.2f} s"),
+            )
+        )
+        return f"<table>{rows}</table>"
+
     def graph(self) -> Any:
         """The learned triangulation as a ``networkx.Graph`` (needs the ``graph`` extra)."""
         try:

@@ -1,0 +1,41 @@
+"""Regenerate the pictures in the README: python docs/make_figures.py"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from distorder.landmarks import default_landmarks, generate
+from distorder.strategies import learn
+from distorder.viz import figure_obtuse, new_axes, plot_preimages, plot_result, save
+from distorder.world import World
+
+OUT = Path(__file__).parent / "img"
+
+
+def main() -> None:
+    OUT.mkdir(exist_ok=True)
+    save(figure_obtuse(), OUT / "algorithm4-obtuse.png", dpi=80)
+    ax = new_axes()
+    plot_preimages(generate(5, seed=3), ax)
+    ax.set_title("Fig. 2: preimages of the sensor, 5 landmarks", fontsize=10)
+    save(ax.figure, OUT / "preimages.png", dpi=80)
+    L = generate(60, seed=4)
+    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    ax = new_axes()
+    plot_result(L, res, ax)
+    ax.set_title(
+        f"walk: {len(res.triangles)} triangles in {res.counters['navigations']} navigations"
+        f" (paper: {math.comb(len(L), 3):,})",
+        fontsize=10,
+    )
+    save(ax.figure, OUT / "walk-result.png", dpi=80)
+    L = default_landmarks()
+    res = learn(World(L).robot(keep_trajectory=False), "paper")
+    ax = new_axes()
+    plot_result(L, res, ax, patrol=["E", "H", "I", "K"], protect=["K"])
+    save(ax.figure, OUT / "demo-result.png", dpi=80)
+
+
+if __name__ == "__main__":
+    main()

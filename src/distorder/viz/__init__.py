@@ -1,0 +1,95 @@
+"""Pictures of the robot at work, drawn from recorded runs and results (never inside the
+engine or a strategy). Every plotting function takes an optional matplotlib ``ax`` and
+returns the artists it drew; figures render headless on Agg.
+
+Examples
+--------
+>>> from distorder.landmarks import generate
+>>> from distorder.viz import plot_preimages
+>>> artists = plot_preimages(generate(4, seed=1))
+>>> len(artists) > 10
+True
+"""
+
+from __future__ import annotations
+
+import io
+from typing import Any
+
+from ..engine.record import RunRecord
+from ..landmarks import Landmarks
+from ..world import World
+from ._figure import new_axes, new_figure, save
+from .animate import animate, frame_indices
+from .html import read_viewer_data, viewer_data, write_viewer
+from .preimages import (
+    arrangement_face_count,
+    plot_landmarks,
+    plot_preimages,
+    preimage_faces,
+    view_box,
+)
+from .result import plot_result
+from .trajectory import figure_acute, figure_obtuse, navigation_ends, plot_trajectory
+
+
+class RunView:
+    """A run that displays itself in Jupyter (``_repr_png_``): the trajectory over the
+    landmarks. ``RunView(world, robot.record)``."""
+
+    def __init__(self, world: World, record: RunRecord) -> None:
+        self.world, self.record = world, record
+
+    def figure(self) -> Any:
+        ax = new_axes()
+        plot_trajectory(self.world, self.record, ax)
+        return ax.figure
+
+    def _repr_png_(self) -> bytes:
+        return _png(self.figure())
+
+
+class ResultView:
+    """A learned result that displays itself in Jupyter: triangulation, hull, errors in red.
+    ``ResultView(landmarks, result, patrol=W, protect=M)``."""
+
+    def __init__(self, landmarks: Landmarks, result: Any, **options: Any) -> None:
+        self.landmarks, self.result, self.options = landmarks, result, options
+
+    def figure(self) -> Any:
+        ax = new_axes()
+        plot_result(self.landmarks, self.result, ax, **self.options)
+        return ax.figure
+
+    def _repr_png_(self) -> bytes:
+        return _png(self.figure())
+
+
+def _png(fig: Any) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", bbox_inches="tight")
+    return buf.getvalue()
+
+
+__all__ = [
+    "ResultView",
+    "RunView",
+    "animate",
+    "arrangement_face_count",
+    "figure_acute",
+    "figure_obtuse",
+    "frame_indices",
+    "navigation_ends",
+    "new_axes",
+    "new_figure",
+    "plot_landmarks",
+    "plot_preimages",
+    "plot_result",
+    "plot_trajectory",
+    "preimage_faces",
+    "read_viewer_data",
+    "save",
+    "view_box",
+    "viewer_data",
+    "write_viewer",
+]

@@ -1,0 +1,238 @@
+"""Pictures check their content: pixels, frame counts, face counts, embedded data."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from PIL import Image
+
+from distorder.cli import main
+from distorder.landmarks import Landmarks, default_landmarks, generate
+from distorder.strategies import learn
+from distorder.viz import (
+    ResultView,
+    RunView,
+    animate,
+    arrangement_face_count,
+    figure_acute,
+    figure_obtuse,
+    frame_indices,
+    navigation_ends,
+    new_axes,
+    plot_preimages,
+    plot_result,
+    plot_trajectory,
+    preimage_faces,
+    read_viewer_data,
+    viewer_data,
+)
+from distorder.viz.trajectory import MOTION_COLOURS, segments
+from distorder.world import World
+
+from .conftest import landmark_sets, true_reading
+
+
+def _pixels(ax):
+    fig = ax.figure
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(int)
+
+
+def _pixel_at(ax, img, x, y):
+    px, py = ax.transData.transform((x, y))
+    h = img.shape[0]
+    return img[int(round(h - py)), int(round(px))]
+
+
+@settings(max_examples=15)
+@given(landmark_sets(min_n=3, max_n=6))
+def test_preimage_faces_are_the_arrangement(L):
+    faces = preimage_faces(L)
+    assert len(faces) == arrangement_face_count(L)
+    # each face carries the exact reading at a point inside it
+    for poly, reading in faces[:25]:
+        p = poly.representative_point()
+        assert reading == true_reading(L, (p.x, p.y))
+    # and the faces tile the view box
+    from distorder.viz import view_box
+
+    bx = view_box(L)
+    area = (bx[2] - bx[0]) * (bx[3] - bx[1])
+    assert sum(poly.area for poly, _ in faces) == pytest.approx(area, rel=1e-9)
+
+
+def test_preimage_plot_draws_landmarks_over_coloured_faces():
+    L = generate(4, seed=5)
+    ax = new_axes()
+    plot_preimages(L, ax)
+    img = _pixels(ax)
+    for _, x, y in L:
+        assert _pixel_at(ax, img, x, y).sum() < 150  # a black dot
+    # faces are coloured: hardly any white inside the axes
+    bb = ax.get_window_extent()
+    h = img.shape[0]
+    inner = img[int(h - bb.y1) + 2 : int(h - bb.y0) - 2, int(bb.x0) + 2 : int(bb.x1) - 2]
+    assert (inner.reshape(-1, 3).sum(axis=1) > 750).mean() < 0.02
+
+
+def test_trajectory_colours_follow_the_primitives():
+    fig = figure_obtuse()
+    ax = fig.axes[0]
+    from matplotlib.collections import LineCollection
+
+    lcs = [a for a in ax.collections if isinstance(a, LineCollection) and len(a.get_segments()) > 0]
+    colours = {tuple(np.round(c[:3], 3)) for lc in lcs for c in lc.get_colors()}
+    from matplotlib.colors import to_rgb
+
+    # Algorithm 4 uses TOWARD, AWAY and a slide (Fig. 5)
+    for kind in ("toward", "away", "slide"):
+        assert tuple(np.round(to_rgb(MOTION_COLOURS[kind]), 3)) in colours
+    assert figure_acute().axes[0].get_title().startswith("Algorithm 3")
+
+
+def test_trajectory_segments_and_navigation_ends():
+    L = default_landmarks()
+    world = World(L)
+    robot = world.robot()
+    res = learn(robot, "walk")
+    segs, kinds, starts = segments(world, robot.record)
+    assert len(segs) == len(kinds) == len(starts) > 100
+    ends = navigation_ends(robot.record)
+    assert len(ends) == res.counters["navigations"]
+    pts = world.trajectory_points(robot.record)
+    for e, (name, _, _) in zip(ends, robot.record.navigations, strict=True):
+        # the end of each navigation is the circumcenter of its triple: the triple is tied there
+        assert robot.record.trajectory[e].at.equidistant(*name.split(","))
+    ax = new_axes()
+    plot_trajectory(world, robot.record, ax, circle=tuple(res.triangles[0]))
+    img = _pixels(ax)
+    x, y = pts[ends[0]]
+    assert abs(_pixel_at(ax, img, x, y) - np.array([0xC2, 0x18, 0x5B])).sum() < 120  # a star
+
+
+def test_result_plot_marks_errors_in_red():
+    L = generate(12, seed=3)
+    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    ax = new_axes()
+    artists = plot_result(L, res, ax)
+    labels = [t.get_text() for t in artists[-1].get_texts()]
+    assert not any("missing" in s or "extra" in s for s in labels)
+    wrong = list(res.triangles[1:])  # drop a triangle: its private edges go missing
+    ax = new_axes()
+    artists = plot_result(L, None, ax, triangles=wrong, hull=res.hull)
+    labels = [t.get_text() for t in artists[-1].get_texts()]
+    assert any(s.startswith("missing") for s in labels)
+    img = _pixels(ax)
+    assert ((img[..., 0] > 190) & (img[..., 1] < 80) & (img[..., 2] < 80)).sum() > 30  # red pixels
+
+
+def test_frame_budget_keeps_navigation_ends():
+    ends = list(range(5, 10_000, 50))
+    idx = frame_indices(10_000, ends, 300)
+    assert len(idx) == 300 and idx == sorted(set(idx)) and idx[-1] == 9_999
+    assert set(ends) <= set(idx)
+    idx = frame_indices(10_000, list(range(0, 10_000, 3)), 120)
+    assert len(idx) == 120
+    assert frame_indices(50, [10], 300) == list(range(50))
+
+
+@pytest.fixture(scope="module")
+def walk_run():
+    L = default_landmarks()
+    world = World(L)
+    robot = world.robot()
+    res = learn(robot, "walk")
+    return world, robot, res
+
+
+def test_gif_has_the_budgeted_frames_streamed(walk_run, tmp_path):
+    world, robot, _ = walk_run
+    out = tmp_path / "run.gif"
+    assert animate(world, robot.record, out, budget=40) == 40
+    im = Image.open(out)
+    assert im.n_frames == 40 and im.size == (640, 600)
+    im.seek(39)
+    last = np.asarray(im.convert("RGB")).astype(int)
+    im.seek(0)
+    first = np.asarray(im.convert("RGB")).astype(int)
+    assert np.abs(last - first).sum() > 0  # the path grows
+
+
+def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):
+    import imageio_ffmpeg
+
+    world, robot, _ = walk_run
+    out = tmp_path / "run.mp4"
+    assert animate(world, robot.record, out, budget=24) == 24
+    frames, _secs = imageio_ffmpeg.count_frames_and_secs(str(out))
+    assert frames == 24
+
+
+def test_html_viewer_data_round_trips(walk_run, tmp_path):
+    world, robot, res = walk_run
+    out = tmp_path / "run.html"
+    n = animate(world, robot.record, out, result=res)
+    data = read_viewer_data(out)
+    assert data == viewer_data(world, robot.record, res)
+    assert len(data["frames"]) == n == len(robot.record.trajectory)
+    for f in data["frames"][::37]:
+        assert f["reading"] == str(robot.record.trajectory[f["vertex"]].at)
+    assert {tuple(sorted((e["a"], e["b"]))) for e in data["edges"]} == set(res.edges)
+    text = out.read_text()
+    assert "http" not in text.replace("http-equiv", "")  # no network
+
+
+def test_jupyter_display(walk_run):
+    world, robot, res = walk_run
+    for view in (RunView(world, robot.record), ResultView(world.landmarks, res)):
+        png = view._repr_png_()
+        assert png.startswith(b"\x89PNG")
+        assert Image.open(io.BytesIO(png)).size[0] > 200
+    assert "Delaunay triangles" in res._repr_html_()
+
+
+def test_cli_pictures(tmp_path, capsys):
+    L = generate(6, seed=8)
+    p = tmp_path / "l.csv"
+    L.save(p)
+    png, gif, html = tmp_path / "r.png", tmp_path / "r.gif", tmp_path / "r.html"
+    assert (
+        main(
+            [
+                "learn",
+                str(p),
+                "--strategy",
+                "walk",
+                "--plot",
+                str(png),
+                "--animate",
+                str(gif),
+                "--frames",
+                "20",
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    assert Image.open(png).size[0] > 200 and Image.open(gif).n_frames == 20
+    assert main(["learn", str(p), "--animate", str(html), "--quiet"]) == 0
+    assert read_viewer_data(html)["strategy"] == "paper"
+    pre = tmp_path / "pre.png"
+    assert main(["preimages", str(p), "--plot", str(pre)]) == 0
+    assert f"{arrangement_face_count(L)} preimage faces" in capsys.readouterr().out
+    demo = tmp_path / "demo.png"
+    assert main(["demo", "--quiet", "--out", str(demo)]) == 0
+    assert str(demo) in capsys.readouterr().out and Image.open(demo).size[0] > 200
+    assert main(["learn", str(p), "--animate", str(tmp_path / "x.avi")]) == 2
+    assert main(["learn", str(p), "--plot", str(tmp_path / "x.txt")]) == 2
+    big = tmp_path / "big.csv"
+    generate(40, seed=1).save(big)
+    assert main(["preimages", str(big), "--plot", str(pre)]) == 2
+
+
+def test_landmarks_from_points_plot_small_sets():
+    L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.5), (1.0, 3.0)], labels="abc")
+    assert len(preimage_faces(L)) == arrangement_face_count(L) == 6
