@@ -95,8 +95,10 @@ def test_random_and_validate(tmp_path, capsys):
     assert capsys.readouterr().out.startswith("label,x,y\n")
 
 
-def test_demo_runs_and_verifies(capsys):
+def test_demo_runs_and_verifies(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the demo draws to distorder-demo.png by default
     assert main(["demo", "--quiet"]) == 0
+    assert (tmp_path / "distorder-demo.png").stat().st_size > 10_000
     out = capsys.readouterr().out
     assert "matches Qhull" in out and "patrol" in out and "TOWARD(E)" in out
 

@@ -23,9 +23,9 @@ from .paper import (
     ACUTE,
     OBTUSE,
     RIGHT,
-    _obtuse_from_midpoint,
-    _type_at_midpoint,
     circumcenter_acute,
+    obtuse_from_midpoint,
+    type_at_midpoint,
 )
 from .result import Memory, Triangle
 
@@ -54,7 +54,7 @@ class Navigator:
     def angle_type(self, X: str, Y: str, Z: str) -> str | None:
         """The type of ``∠XYZ`` if a visit to the midpoint of ``XZ`` already told it."""
         m = self.midpoints.get(frozenset((X, Z)))
-        return None if m is None else _type_at_midpoint(m, X, Y, Z)
+        return None if m is None else type_at_midpoint(m, X, Y, Z)
 
     def _goto_midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> None:
         """Algorithm 1's motion: TOWARD(X), then TOWARD(Z) until X and Z are equidistant."""
@@ -76,14 +76,14 @@ class Navigator:
             if kind in (OBTUSE, RIGHT):
                 self._goto_midpoint(X, Z, abc)  # where Algorithm 4 starts, or Lemma 2
                 if kind == OBTUSE:
-                    _obtuse_from_midpoint(self.robot, X, Y, Z)
+                    obtuse_from_midpoint(self.robot, X, Y, Z)
                 return
         for X, Y, Z in plan:
             if self.angle_type(X, Y, Z) == ACUTE:
                 continue
-            kind = _type_at_midpoint(self._midpoint(X, Z, abc), X, Y, Z)
+            kind = type_at_midpoint(self._midpoint(X, Z, abc), X, Y, Z)
             if kind == OBTUSE:
-                _obtuse_from_midpoint(self.robot, X, Y, Z)
+                obtuse_from_midpoint(self.robot, X, Y, Z)
                 return
             if kind == RIGHT:
                 return

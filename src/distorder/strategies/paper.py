@@ -43,10 +43,11 @@ def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
     track = (A, B, C)
     robot.toward(A, track=track)
     r = robot.toward(C, until=Equidistant(A, C), track=track)
-    return _type_at_midpoint(r, A, B, C)
+    return type_at_midpoint(r, A, B, C)
 
 
-def _type_at_midpoint(r: Reading, X: str, Y: str, Z: str) -> str:
+def type_at_midpoint(r: Reading, X: str, Y: str, Z: str) -> str:
+    """The type of ∠XYZ from the reading ``r`` at the midpoint of XZ (Lemma 1)."""
     if r.equidistant(X, Y, Z):
         return RIGHT
     if r.closer(Y, X) and r.closer(Y, Z):
@@ -91,10 +92,11 @@ def circumcenter_obtuse(robot: Robot, A: str, B: str, C: str) -> Reading:
     abc = (A, B, C)
     robot.toward(A, track=abc)
     robot.toward(C, until=Equidistant(A, C), track=abc)
-    return _obtuse_from_midpoint(robot, A, B, C)
+    return obtuse_from_midpoint(robot, A, B, C)
 
 
-def _obtuse_from_midpoint(robot: Robot, A: str, B: str, C: str) -> Reading:
+def obtuse_from_midpoint(robot: Robot, A: str, B: str, C: str) -> Reading:
+    """Algorithm 4 after its first step: the robot is at the midpoint of AC."""
     abc = (A, B, C)
 
     def policy(r: Reading) -> Primitive:
@@ -120,9 +122,9 @@ def circumcenter(robot: Robot, A: str, B: str, C: str) -> Reading:
         for X, Y, Z in ((B, A, C), (A, B, C), (A, C, B)):
             robot.toward(X, track=abc)
             r = robot.toward(Z, until=Equidistant(X, Z), track=abc)
-            kind = _type_at_midpoint(r, X, Y, Z)
+            kind = type_at_midpoint(r, X, Y, Z)
             if kind == OBTUSE:
-                return _obtuse_from_midpoint(robot, X, Y, Z)
+                return obtuse_from_midpoint(robot, X, Y, Z)
             if kind == RIGHT:
                 return r
         return circumcenter_acute(robot, A, B, C)
