@@ -141,3 +141,14 @@ def test_polling_readings_are_exact_at_sampled_points():
     for v in robot.record.trajectory:
         assert v.at == true_reading(L, world.vertex_point(v))
     assert world.position(robot) != tuple(map(F, L["l5"]))
+
+
+def test_polling_away_into_empty_space_is_an_error():
+    from distorder.engine.base import EscapeError
+
+    L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)], labels="abc")
+    robot = World(L).robot(start=(1.0, 1.0), engine="polling", delta=0.05)
+    with pytest.raises(EscapeError, match="AWAY"):
+        robot.away("b", until=lambda r: r.first == "b")
+    # it said so after a bounded stretch of travel, not after a budget ran out
+    assert 64 * 0.05 <= robot.counters.path_length < 100

@@ -28,6 +28,7 @@ from .base import (
     Budget,
     BudgetError,
     Equidistant,
+    EscapeError,
     MotionError,
     Policy,
     RunResult,
@@ -98,6 +99,22 @@ class PollingEngine:
         ties = frozenset(p + 1 for p in range(len(T) - 1) if G0[order[p]] == G0[order[p + 1]])
         return Reading._trusted(tuple(self.labels[T[j]] for j in order), ties)
 
+    def _escapes(self, T: Sequence[int], reading: Reading, ux: float, uy: float) -> bool:
+        """True when, moving on along ``(ux, uy)``, the reading can never change again.
+
+        Along ``p + s u`` the gap ``|q - b|^2 - |q - a|^2`` of landmarks ``a`` before ``b``
+        changes at the rate ``2 u . (a - b)``; the first change of a sorted order is a swap
+        of neighbours, so none comes iff no neighbouring gap shrinks. Decided exactly.
+        """
+        index = self._index
+        fx, fy = Fraction(ux), Fraction(uy)
+        order = reading.order
+        for a, b in zip(order, order[1:], strict=False):
+            ia, ib = index[a], index[b]
+            if fx * (self._ix[ia] - self._ix[ib]) + fy * (self._iy[ia] - self._iy[ib]) < 0:
+                return False
+        return True
+
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(track)
         return self._reading(T)
@@ -120,8 +137,10 @@ class PollingEngine:
         last_prim: Primitive | None = None
         events = 0
         path = 0.0
+        quiet_polls = 0  # polls since the reading last changed
         while True:
             changed = reading != last
+            quiet_polls = 0 if changed else quiet_polls + 1
             if changed and last is not None:
                 events += 1
                 cnt.sensor_events += 1
@@ -167,6 +186,11 @@ class PollingEngine:
                 if dist == 0.0:
                     raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
                 ux, uy = -dx / dist, -dy / dist
+                if quiet_polls and quiet_polls % 64 == 0 and self._escapes(T, reading, ux, uy):
+                    cnt.path_length += path
+                    raise EscapeError(
+                        f"{prim} meets no further bisector: the robot would move away forever"
+                    )
             else:
                 raise MotionError(f"unknown primitive kind {prim.kind!r}")
             self._x += delta * ux
