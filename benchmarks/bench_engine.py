@@ -22,9 +22,12 @@ def events_per_second(k: int, seconds: float) -> tuple[float, int]:
     track = list(L.labels[:k])
     robot = world.robot(keep_trajectory=False)
     rng = random.Random(1)
+    here = None
     t0 = time.perf_counter()
     while time.perf_counter() - t0 < seconds:
-        robot.toward(rng.choice(track), track=track)
+        # a real move each time: never TOWARD the landmark the robot stands on
+        here = rng.choice([lab for lab in track if lab != here])
+        robot.toward(here, track=track)
     dt = time.perf_counter() - t0
     return robot.counters.sensor_events / dt, robot.counters.sensor_events
 
@@ -47,7 +50,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=3.0)
     args = ap.parse_args()
-    print("exact engine, TOWARD between random tracked landmarks of a uniform set")
+    print("exact engine, TOWARD from tracked landmark to another, chosen at random (uniform set)")
     print(f"{'k':>6} {'events/s':>12} {'events':>10}")
     for k in (3, 10, 100, 1000):
         rate, total = events_per_second(k, args.seconds)

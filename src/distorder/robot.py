@@ -72,9 +72,12 @@ class Constant:
         return self.constant
 
 
+_NEVER = Never()
+
+
 def _as_stop(until: StopLike) -> Stop:
     if until is None:
-        return Never()
+        return _NEVER
     if isinstance(until, Stop):
         return until
     return When(until)

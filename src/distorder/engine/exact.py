@@ -396,6 +396,7 @@ class ExactEngine:
                         num, den = G0[b] - G0[a], -2 * d1
                         heap.append((num / den, num, den, p, 0))
                 heapq.heapify(heap)
+                at_one = False
 
                 while True:
                     # -- the next event: the exact minimum over the heap -------------------------
@@ -429,16 +430,21 @@ class ExactEngine:
                     if to_target and (not hits or num > den):
                         # arrival at the target landmark at s = 1
                         path += step
-                        X, Y, W = _normalise(X + DX, Y + DY, W)
-                        G0 = [
-                            (X - ax * W) ** 2 + (Y - ay * W) ** 2
-                            for ax, ay in zip(lx, ly, strict=True)
-                        ]
-                        at_order = sorted(range(k), key=G0.__getitem__)
-                        ties = frozenset(
-                            p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]
-                        )
-                        at = trusted(tuple(labs[j] for j in at_order), ties)
+                        g = self._index[motion[1]]  # exactly the landmark: no gcd needed
+                        X, Y, W = self._ix[g], self._iy[g], 1
+                        if at_one or ptie:  # ties at l: read them off the distances
+                            G0 = [
+                                (X - ax) ** 2 + (Y - ay) ** 2 for ax, ay in zip(lx, ly, strict=True)
+                            ]
+                            at_order = sorted(range(k), key=G0.__getitem__)
+                            ties = frozenset(
+                                p + 1
+                                for p in range(k - 1)
+                                if G0[at_order[p]] == G0[at_order[p + 1]]
+                            )
+                            at = trusted(tuple(labs[j] for j in at_order), ties)
+                        else:  # no root at s = 1: the order of the last segment holds at l
+                            at = trusted(tuple(labs[j] for j in order), _EMPTY)
                         move = None
                         break
                     if kind == "slide":
@@ -449,6 +455,7 @@ class ExactEngine:
                             f"{motion} meets no further bisector: the robot would move away forever"
                         )
                     events += 1
+                    at_one = to_target and num == den
                     travelled = path + step * (num / den)
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
