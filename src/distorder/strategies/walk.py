@@ -71,24 +71,48 @@ def descend(nav: Navigator, A: str, B: str, D: str) -> Triangle:
         D = inside[0]
 
 
-NEAREST_TRIES = 3
-"""Candidates tried nearest-first (to the center of the known triangle) before an edge is
-suspected to be a hull edge."""
+class WalkMemory:
+    """What the walk has learned about hull edges so far (used to plan, never to decide).
+
+    ``far_at[v]``: the landmarks whose circle through a certified hull edge at ``v`` held
+    all others (the last circle of its ascent), most recent first. Neighbouring hull edges
+    have neighbouring such landmarks, so they are the first to try for the next one.
+    ``hull`` and ``interior`` count the edges settled each way: where hull edges are
+    common (points in convex position), a failed first candidate already suggests one.
+    """
+
+    def __init__(self) -> None:
+        self.far_at: dict[str, list[str]] = {}
+        self.hull = 0
+        self.interior = 0
+
+    def nearest_tries(self) -> int:
+        """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
+        settled = self.hull + self.interior
+        return 1 if settled >= 10 and self.hull > 0.25 * settled else 3
+
+    def certified(self, A: str, B: str, far: str | None) -> None:
+        self.hull += 1
+        if far is not None:
+            for v in (A, B):
+                self.far_at.setdefault(v, []).insert(0, far)
+                del self.far_at[v][4:]
 
 
 def across(
-    nav: Navigator, A: str, B: str, C: str, hull_far: list[str] | None = None
+    nav: Navigator, A: str, B: str, C: str, plan: WalkMemory | None = None
 ) -> Triangle | None:
     """The Delaunay triangle on the far side of edge ``AB`` of Delaunay triangle ``ABC``, or
     None when ``AB`` is a hull edge (Facts 3-6).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then up to :data:`NEAREST_TRIES` candidates nearest to the center of ``ABC`` (on the far
-    side, the nearest is most often the neighbour itself); then, suspecting a hull edge, an
-    ascent through ever larger circles through ``A`` and ``B``: the far vertex of a recently
-    certified hull edge (neighbouring hull edges share it), else the landmark farthest from
-    the last center. ``hull_far`` collects those far vertices (most recent first).
+    then a few candidates nearest to the center of ``ABC`` (on the far side, the nearest is
+    most often the neighbour itself; see :meth:`WalkMemory.nearest_tries`); then, suspecting
+    a hull edge, an ascent through ever larger circles through ``A`` and ``B``: the far
+    landmark of a hull edge already certified at ``A`` or ``B``, else the landmark farthest
+    from the last center.
     """
+    plan = plan if plan is not None else WalkMemory()
     at_c = nav.circumcenter(A, B, C)
     eliminated = {A, B, C}
     for Z in nav.circles_through(A, B):  # what is known costs nothing
@@ -98,28 +122,28 @@ def across(
             eliminated.add(Z)
             eliminated.update(nav.inside(A, B, Z))  # Fact 4
         else:
+            plan.interior += 1
             return descend(nav, A, B, Z)  # Fact 5
-    hull_far = [] if hull_far is None else hull_far
+    nearest = plan.nearest_tries()
     r = at_c
     tried = 0
     last = None
     while True:
-        ascent = tried >= NEAREST_TRIES
+        ascent = tried >= nearest
         remaining = [x for x in (r if ascent else at_c).order if x not in eliminated]
         if not remaining:
-            if last is not None:
-                hull_far.insert(0, last)
-                del hull_far[8:]
+            plan.certified(A, B, last)
             return None  # Fact 6: every landmark is on C's side
         if not ascent:
             D = remaining[0]
         else:
-            known = [x for x in hull_far[:3] if x not in eliminated]
+            known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
             D = known[0] if known else remaining[-1]
         tried += 1
         last = D
         r = nav.circumcenter(A, B, D)
         if not r.closer(C, A):
+            plan.interior += 1
             return descend(nav, A, B, D)  # Fact 3: D on the far side; Fact 5
         eliminated.add(D)  # Fact 3: C inside circle(ABD), D is on C's side
         eliminated.update(nav.inside(A, B, D))  # Fact 4
@@ -167,12 +191,12 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
                 pending.append((x, y, z))
 
     add(t0)
-    hull_far: list[str] = []
+    plan = WalkMemory()
     while pending:
         A, B, C = pending.pop()
         if sides[(A, B)] >= 2:
             continue
-        t = across(nav, A, B, C, hull_far)
+        t = across(nav, A, B, C, plan)
         if t is not None and t not in triangles:
             triangles.add(t)
             add(t)
