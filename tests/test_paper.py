@@ -22,7 +22,7 @@ from distorder.strategies.paper import (
     learn_paper,
     patrol,
 )
-from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
+from distorder.verify import qhull_hull, same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
 
 from .conftest import exact_circumcenter, landmark_sets, points
@@ -103,7 +103,8 @@ def test_algorithm7_equals_qhull_on_200_sets():
         res = learn_paper(World(L).robot(keep_trajectory=False))
         assert res.triangles == true_triangles(L), len(L)
         assert res.counters["navigations"] == math.comb(len(L), 3)
-        assert same_cycle(res.hull, true_hull(L))  # Algorithm 8 against ConvexHull
+        assert same_cycle(res.hull, true_hull(L))  # Algorithm 8 against the exact hull
+        assert same_cycle(res.hull, qhull_hull(L))  # and against scipy's ConvexHull
 
 
 @pytest.mark.parametrize("seed", range(6))

@@ -84,7 +84,45 @@ def exact_delaunay(points: Sequence[tuple[float, float]]) -> ExactDelaunay:
         d = _third(tris[t2], b, a)
         return (a, b, c, d) if incircle(pts[a], pts[b], pts[c], pts[d]) > 0 else None
 
+    # Qhull may leave out points it deems coincident with others ("coplanar"): insert each
+    # exactly, into the triangle that contains it or onto the hull edges it sees
+    used = {v for t in tris.values() for v in t}
     stack = [(a, b) for (a, b) in owner if a < b]
+    next_id = len(tris)
+    for p in range(len(pts)):
+        if p in used:
+            continue
+        home = next(
+            (
+                tid
+                for tid, (a, b, c) in tris.items()
+                if orient(pts[a], pts[b], pts[p]) > 0
+                and orient(pts[b], pts[c], pts[p]) > 0
+                and orient(pts[c], pts[a], pts[p]) > 0
+            ),
+            None,
+        )
+        if home is not None:
+            a, b, c = tris.pop(home)
+            for e in ((a, b), (b, c), (c, a)):
+                owner.pop(e)
+            for x, y in ((a, b), (b, c), (c, a)):
+                add(next_id, x, y, p)
+                next_id += 1
+                stack.append((x, y))
+        else:
+            visible = [
+                (a, b)
+                for (a, b) in list(owner)
+                if (b, a) not in owner and orient(pts[a], pts[b], pts[p]) < 0
+            ]
+            if not visible:
+                raise ValueError(f"point {p} lies on an edge: collinear points")
+            for a, b in visible:
+                add(next_id, a, p, b)
+                next_id += 1
+                stack.append((a, b))
+        used.add(p)
     flips = 0
     while stack:
         a, b = stack.pop()

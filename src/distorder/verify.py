@@ -63,19 +63,17 @@ def exact_hull(points: Sequence[tuple[float, float]]) -> list[int]:
 
 
 def true_hull(landmarks: Landmarks, subset: Iterable[str] | None = None) -> list[str]:
-    """Labels of the convex hull of ``subset`` (default all), counter-clockwise.
-
-    Computed by Qhull and checked against the exact monotone chain; a disagreement (Qhull
-    misjudging a nearly collinear hull vertex) raises, since ground truth must be right.
-    """
+    """Labels of the convex hull of ``subset`` (default all), counter-clockwise, by the
+    exact monotone chain (Qhull's ``ConvexHull`` agrees except where it merges nearly
+    coincident points; see :func:`qhull_hull`)."""
     labs = list(landmarks.labels if subset is None else subset)
     pts = [landmarks[lab] for lab in labs]
-    ex = [labs[i] for i in exact_hull(pts)]
-    if len(pts) >= 3:
-        qh = [labs[i] for i in ConvexHull(np.asarray(pts)).vertices.tolist()]
-        if not same_cycle(qh, ex):
-            raise AssertionError(f"Qhull's hull {qh} disagrees with the exact hull {ex}")
-    return ex
+    return [labs[i] for i in exact_hull(pts)]
+
+
+def qhull_hull(landmarks: Landmarks) -> list[str]:
+    """Labels of the hull vertices as ``scipy.spatial.ConvexHull`` gives them."""
+    return [landmarks.labels[i] for i in ConvexHull(landmarks.xy).vertices.tolist()]
 
 
 def same_cycle(a: Sequence[str], b: Sequence[str]) -> bool:

@@ -52,6 +52,7 @@ are taken last-found-first, which keeps the robot near where it just was.
 from __future__ import annotations
 
 from ..robot import Robot
+from ..sensor import Reading
 from .navigate import Navigator
 from .result import LearnResult, Triangle
 
@@ -61,14 +62,21 @@ def _tri(a: str, b: str, c: str) -> Triangle:
     return x, y, z
 
 
-def descend(nav: Navigator, A: str, B: str, D: str) -> Triangle:
-    """Fact 5: from circle(ABD), step to circle(ABX) for the nearest ``X`` inside, until the
-    circle is empty. Returns the Delaunay triangle on ``AB`` on ``D``'s side."""
+def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None) -> Triangle:
+    """Fact 5: from circle(ABD), step to circle(ABX) for an ``X`` inside, until the circle
+    is empty. Returns the Delaunay triangle on ``AB`` on ``D``'s side.
+
+    Any ``X`` inside works; the one to hope for is the neighbour itself, whose circle is the
+    last of the pencil through ``A`` and ``B`` to open on that side. ``near`` is the reading
+    at the center of the empty circle(ABC) on the other side: the landmark inside that comes
+    first there lies just outside circle(ABC), as the neighbour does. Without it, the
+    landmark nearest to the current center is taken.
+    """
     while True:
         inside = nav.inside(A, B, D)
         if not inside:
             return _tri(A, B, D)
-        D = inside[0]
+        D = min(inside, key=near.position) if near is not None else inside[0]
 
 
 class WalkMemory:
@@ -123,7 +131,7 @@ def across(
             eliminated.update(nav.inside(A, B, Z))  # Fact 4
         else:
             plan.interior += 1
-            return descend(nav, A, B, Z)  # Fact 5
+            return descend(nav, A, B, Z, at_c)  # Fact 5
     nearest = plan.nearest_tries()
     r = at_c
     tried = 0
@@ -144,7 +152,7 @@ def across(
         r = nav.circumcenter(A, B, D)
         if not r.closer(C, A):
             plan.interior += 1
-            return descend(nav, A, B, D)  # Fact 3: D on the far side; Fact 5
+            return descend(nav, A, B, D, at_c)  # Fact 3: D on the far side; Fact 5
         eliminated.add(D)  # Fact 3: C inside circle(ABD), D is on C's side
         eliminated.update(nav.inside(A, B, D))  # Fact 4
 

@@ -1,0 +1,60 @@
+"""The ground truth itself: Qhull certified and repaired by exact predicates."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from distorder.delaunay import exact_delaunay
+from distorder.landmarks import LandmarkError, Landmarks, validate
+from distorder.predicates import incircle, orient
+
+from .conftest import coord
+
+
+def brute_force(points):
+    out = []
+    for a, b, c in itertools.combinations(range(len(points)), 3):
+        s = orient(points[a], points[b], points[c])
+        if s == 0:
+            continue
+        if all(
+            s * incircle(points[a], points[b], points[c], points[d]) < 0
+            for d in range(len(points))
+            if d not in (a, b, c)
+        ):
+            out.append((a, b, c))
+    return tuple(sorted(out))
+
+
+near = st.tuples(coord, coord).flatmap(
+    lambda p: st.sampled_from(
+        [
+            p,
+            (math.nextafter(p[0], math.inf), p[1]),
+            (p[0], math.nextafter(p[1], -math.inf)),
+            (p[0] + 1e-13, p[1] - 1e-13),
+        ]
+    )
+)
+
+
+@given(st.lists(st.tuples(coord, coord), min_size=3, max_size=6), st.lists(near, max_size=3))
+def test_exact_delaunay_is_the_empty_circle_triangulation(pts, extra):
+    points = [(float(x), float(y)) for x, y in pts + extra]
+    try:
+        validate(Landmarks.from_points(points))
+    except LandmarkError:
+        return
+    assert exact_delaunay(points).triangles == brute_force(points)
+
+
+def test_nearly_coincident_points_are_not_dropped():
+    x = math.nextafter(100.0, 200.0)
+    points = [(0.0, 0.0), (0.0, 3.0), (100.0, 1.0), (x, 1.0)]
+    dt = exact_delaunay(points)
+    assert {v for t in dt.triangles for v in t} == {0, 1, 2, 3}
+    assert dt.triangles == brute_force(points)
