@@ -6,6 +6,7 @@ the Delaunay circumcenters), and wall time; then walk's navigations per triangle
 Every result is checked against Qhull.
 
     python benchmarks/bench_strategies.py [--quick]
+    python benchmarks/bench_strategies.py --convex   # walk on more sets in convex position
 """
 
 from __future__ import annotations
@@ -13,7 +14,10 @@ from __future__ import annotations
 import argparse
 import time
 
-from distorder.landmarks import generate
+import numpy as np
+from scipy.spatial import ConvexHull
+
+from distorder.landmarks import Landmarks, generate, validate
 from distorder.strategies import learn
 from distorder.verify import path_lower_bound, true_triangles
 from distorder.world import World
@@ -42,10 +46,44 @@ def row(strategy: str, n: int, layout: str = "uniform", seed: int = 1) -> dict[s
     }
 
 
+def convex_sets(n: int, seed: int) -> dict[str, Landmarks]:
+    """Points in convex position of two more kinds: on a parabola, and the first ``n``
+    vertices of the hull of many random points in a disk (a random convex polygon)."""
+    rng = np.random.default_rng(seed)
+    x = np.sort(rng.uniform(-1.0, 1.0, n))
+    parabola = np.column_stack([50 * x, 50 * x * x])
+    cloud = rng.normal(size=(20000, 2))
+    cloud /= np.linalg.norm(cloud, axis=1)[:, None]
+    cloud *= rng.uniform(0.0, 1.0, (20000, 1)) ** 0.02
+    polygon = 50 * cloud[ConvexHull(cloud).vertices][:n]
+    return {
+        "parabola": validate(Landmarks.from_points(parabola)),
+        "random convex polygon": validate(Landmarks.from_points(polygon)),
+    }
+
+
+def convex_table() -> None:
+    print("| convex set | n | triangles | navigations | per triangle |")
+    print("|---|---:|---:|---:|---:|")
+    for n in (50, 200):
+        for name, L in convex_sets(n, n).items():
+            res = learn(World(L).robot(keep_trajectory=False), "walk")
+            if res.triangles != true_triangles(L):
+                raise SystemExit(f"walk on {name} n={n}: WRONG triangulation")
+            nav = res.counters["navigations"]
+            print(
+                f"| {name} | {n} | {len(res.triangles)} | {nav} | {nav / len(res.triangles):.2f} |"
+            )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="smaller sizes")
+    ap.add_argument("--convex", action="store_true", help="only walk on other convex sets")
     args = ap.parse_args()
+    if args.convex:
+        convex_table()
+        return
     paper_ns = (10, 20, 50) if args.quick else (10, 20, 50, 100)
     walk_ns = paper_ns + ((200,) if args.quick else (200, 500, 1000))
     print(
