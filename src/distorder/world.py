@@ -75,9 +75,6 @@ class World:
         d = W * self.scale
         return Fraction(X, d), Fraction(Y, d)
 
-    def landmark_frame(self, i: int) -> Homogeneous:
-        return self.ix[i], self.iy[i], 1
-
     # -- robots ------------------------------------------------------------------------------
     def robot(
         self,

@@ -15,8 +15,6 @@ A *navigation* is one circumcenter reached for the first time, as the walk issue
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-
 from ..robot import Equidistant, Robot
 from ..sensor import Reading
 from .paper import (
@@ -115,10 +113,6 @@ class Navigator:
     def circles_through(self, A: str, B: str) -> list[str]:
         """The third vertices ``Z`` of every remembered circle(ABZ)."""
         return list(self.through.get(frozenset((A, B)), ()))
-
-    def visited(self, triples: Iterable[Triangle]) -> list[Triangle]:
-        """Those of ``triples`` whose circumcenter the robot has reached."""
-        return [t for t in triples if _sorted(*t) in self.memory]
 
 
 def _sorted(a: str, b: str, c: str) -> Triangle:
