@@ -127,7 +127,7 @@ def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: 
         ("primitives", str(c["primitives"])),
         ("sensor events", str(c["sensor_events"])),
         ("slides", str(c["slides"])),
-        ("path length", f"{c['path_length']:.6g}" + _bound(landmarks, c["path_length"])),
+        ("path length", f"{c['path_length']:.6g}" + _bound(landmarks, result, ver)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
@@ -135,9 +135,12 @@ def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: 
         print(f"{k:>14}: {v}", file=out)
 
 
-def _bound(landmarks: Landmarks, path: float) -> str:
-    """' (lower bound B, ratio R)': the MST over the true Delaunay circumcenters."""
-    lb = path_lower_bound(landmarks, true_triangles(landmarks))
+def _bound(landmarks: Landmarks, result: LearnResult, ver: Verification) -> str:
+    """' (lower bound B, ratio R)': the MST over the true Delaunay circumcenters (the
+    learned triangles when verification found them equal to the truth)."""
+    truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
+    lb = path_lower_bound(landmarks, truth)
+    path = float(result.counters["path_length"])
     return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
 
 
