@@ -107,8 +107,18 @@ class WalkMemory:
                 del self.far_at[v][4:]
 
 
+DEFER = ("", "", "")
+"""What :func:`across` returns, when asked to, instead of starting an ascent blind."""
+
+
 def across(
-    nav: Navigator, A: str, B: str, C: str, plan: WalkMemory | None = None
+    nav: Navigator,
+    A: str,
+    B: str,
+    C: str,
+    plan: WalkMemory | None = None,
+    defer: bool = False,
+    resumed: bool = False,
 ) -> Triangle | None:
     """The Delaunay triangle on the far side of edge ``AB`` of Delaunay triangle ``ABC``, or
     None when ``AB`` is a hull edge (Facts 3-6).
@@ -132,7 +142,7 @@ def across(
         else:
             plan.interior += 1
             return descend(nav, A, B, Z, at_c)  # Fact 5
-    nearest = plan.nearest_tries()
+    nearest = plan.nearest_tries() if defer or not resumed else 0
     r = at_c
     tried = 0
     last = None
@@ -146,6 +156,8 @@ def across(
             D = remaining[0]
         else:
             known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
+            if not known and defer and tried == nearest == 1:  # hull edges are common here
+                return DEFER  # a hull edge next to a certified one is cheaper: come back later
             D = known[0] if known else remaining[-1]
         tried += 1
         last = D
@@ -200,12 +212,28 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
 
     add(t0)
     plan = WalkMemory()
-    while pending:
-        A, B, C = pending.pop()
+    deferred: list[tuple[str, str, str]] = []
+    while pending or deferred:
+        if pending:
+            A, B, C = pending.pop()
+            defer = True
+        else:  # only suspected hull edges are left: first those next to a certified one
+            k = next(
+                (
+                    i
+                    for i, e in enumerate(deferred)
+                    if plan.far_at.get(e[0]) or plan.far_at.get(e[1])
+                ),
+                -1,
+            )
+            A, B, C = deferred.pop(k)
+            defer = False  # its nearest candidates were tried before it was deferred
         if sides[(A, B)] >= 2:
             continue
-        t = across(nav, A, B, C, plan)
-        if t is not None and t not in triangles:
+        t = across(nav, A, B, C, plan, defer, resumed=not defer)
+        if t == DEFER:
+            deferred.append((A, B, C))
+        elif t is not None and t not in triangles:
             triangles.add(t)
             add(t)
     return LearnResult.build("walk", robot.labels, triangles, robot, nav.memory)
