@@ -55,7 +55,11 @@ class Navigator:
         return None if m is None else type_at_midpoint(m, X, Y, Z)
 
     def _goto_midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> None:
-        """Algorithm 1's motion: TOWARD(X), then TOWARD(Z) until X and Z are equidistant."""
+        """Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until they are
+        equidistant. Either order ends at the midpoint; the robot starts with whichever its
+        reading says is closer, which shortens the path."""
+        if self.robot.sense(track=(X, Z)).closer(Z, X):
+            X, Z = Z, X
         self.robot.toward(X, track=track)
         self.robot.toward(Z, until=Equidistant(X, Z), track=track)
 
