@@ -110,7 +110,7 @@ class ExactEngine:
     ) -> tuple[list[int], list[int], set[int]]:
         """Local indices in reading order at a point, their ``G0`` and the tied positions."""
         G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        order = sorted(range(len(G0)), key=lambda j: (G0[j], j))
+        order = sorted(range(len(G0)), key=G0.__getitem__)  # stable: ties in label order
         ties = {p + 1 for p in range(len(order) - 1) if G0[order[p]] == G0[order[p + 1]]}
         return order, G0, ties
 
@@ -329,9 +329,7 @@ class ExactEngine:
         X, Y, W = self.pos
         events = 0
         path = 0.0
-        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        at_order = sorted(range(k), key=G0.__getitem__)  # stable: ties in label order
-        at_ties = {p + 1 for p in range(k - 1) if G0[at_order[p]] == G0[at_order[p + 1]]}
+        at_order, G0, at_ties = self._order_at(X, Y, W, lx, ly)
         at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties) if at_ties else _EMPTY)
         if not never and stop(at):
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
@@ -433,16 +431,8 @@ class ExactEngine:
                         g = self._index[motion[1]]  # exactly the landmark: no gcd needed
                         X, Y, W = self._ix[g], self._iy[g], 1
                         if at_one or ptie:  # ties at l: read them off the distances
-                            G0 = [
-                                (X - ax) ** 2 + (Y - ay) ** 2 for ax, ay in zip(lx, ly, strict=True)
-                            ]
-                            at_order = sorted(range(k), key=G0.__getitem__)
-                            ties = frozenset(
-                                p + 1
-                                for p in range(k - 1)
-                                if G0[at_order[p]] == G0[at_order[p + 1]]
-                            )
-                            at = trusted(tuple(labs[j] for j in at_order), ties)
+                            at_order, _, ties = self._order_at(X, Y, W, lx, ly)
+                            at = trusted(tuple(labs[j] for j in at_order), frozenset(ties))
                         else:  # no root at s = 1: the order of the last segment holds at l
                             at = trusted(tuple(labs[j] for j in order), _EMPTY)
                         move = None

@@ -93,11 +93,7 @@ class PollingEngine:
         return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
 
     def _reading_exact(self, T: Sequence[int]) -> Reading:
-        X, Y, W = self._frame()
-        G0 = [(X - self._ix[g] * W) ** 2 + (Y - self._iy[g] * W) ** 2 for g in T]
-        order = sorted(range(len(T)), key=lambda j: (G0[j], j))
-        ties = frozenset(p + 1 for p in range(len(T) - 1) if G0[order[p]] == G0[order[p + 1]])
-        return Reading._trusted(tuple(self.labels[T[j]] for j in order), ties)
+        return self._world.reading_at((self._x, self._y), [self.labels[g] for g in T])
 
     def _escapes(self, T: Sequence[int], reading: Reading, ux: float, uy: float) -> bool:
         """True when, moving on along ``(ux, uy)``, the reading can never change again.
