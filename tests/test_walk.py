@@ -7,15 +7,27 @@ import math
 import random
 from fractions import Fraction as F
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial import ConvexHull
+from shapely.geometry import Polygon
+from shapely.ops import unary_union
 
-from distorder.landmarks import generate
+from distorder.landmarks import Landmarks, generate, validate
 from distorder.predicates import incircle, orient
 from distorder.strategies import learn
 from distorder.strategies.navigate import Navigator
-from distorder.strategies.walk import across, descend, first_triangle
-from distorder.verify import true_hull, true_triangles
+from distorder.strategies.walk import (
+    WalkState,
+    across,
+    boundary_cycle,
+    certify_hull,
+    descend,
+    first_triangle,
+)
+from distorder.verify import same_cycle, true_hull, true_triangles
 from distorder.world import World
 
 from .conftest import landmark_sets
@@ -96,6 +108,149 @@ def test_facts5_and_6_descent_finds_the_neighbour_and_hull_edges_are_recognised(
             assert descend(nav, a, b, random.Random(0).choice(far)) == other[0]
 
 
+def _grown(tris, k, rng):
+    """``k`` true triangles grown from a random one across shared edges (how the walk grows)."""
+    tris = sorted(tris)
+    got = [rng.choice(tris)]
+    while len(got) < k:
+        nxt = [t for t in tris if t not in got and any(len(set(t) & set(g)) == 2 for g in got)]
+        got.append(rng.choice(nxt))
+    return got
+
+
+def _notched(tris, k, rng):
+    """The true triangles less ``k`` of them, each taken from the current boundary."""
+    got = set(tris)
+    for _ in range(k):
+        outer = {e for e in _edges_once(got)}
+        at_edge = sorted(t for t in got if set(itertools.combinations(sorted(t), 2)) & outer)
+        if len(at_edge) < 2:
+            break
+        got.discard(rng.choice(at_edge))
+    return got
+
+
+@settings(max_examples=25)
+@given(landmark_sets(min_n=5, max_n=11), st.randoms(use_true_random=False))
+def test_fact9_planarity_never_rules_out_the_true_neighbour(L, rng):
+    truth = true_triangles(L)
+    state = WalkState()
+    for t in _grown(truth, rng.randint(1, len(truth)), rng):
+        state.add(t)
+    for (a, b), on in state.third.items():
+        if len(on) != 1:
+            continue
+        (c,) = on
+        other = [t for t in truth if a in t and b in t and c not in t]
+        for t in other:
+            (d,) = set(t) - {a, b}
+            assert state.possible(a, b, d)
+        # and what it rules out is truly impossible: an edge in two known triangles
+        for d in L.labels:
+            if d not in (a, b, c) and not state.possible(a, b, d):
+                assert tuple(sorted((a, b, d))) not in truth
+
+
+def _union_is_a_disk(L, tris):
+    poly = unary_union([Polygon([L[v] for v in t]) for t in tris])
+    if not isinstance(poly, Polygon) or poly.interiors:
+        return False
+    ring = list(poly.exterior.coords)[:-1]
+    boundary = {v for e in _edges_once(tris) for v in e}
+    return len(ring) == len(set(ring)) == len(boundary)
+
+
+def _edges_once(tris):
+    count = {}
+    for t in tris:
+        for e in itertools.combinations(sorted(t), 2):
+            count[e] = count.get(e, 0) + 1
+    return [e for e, m in count.items() if m == 1]
+
+
+@settings(max_examples=30)
+@given(landmark_sets(min_n=4, max_n=12), st.randoms(use_true_random=False))
+def test_fact10_hull_certificate(L, rng):
+    truth = set(true_triangles(L))
+    nav = Navigator(World(L).robot())
+    assert certify_hull(nav, truth) is True  # the whole triangulation is certified
+    hull = true_hull(L)
+    assert sorted(boundary_cycle(truth, L.labels)) == sorted(hull)
+    if rng.random() < 0.5:
+        part = set(_grown(truth, rng.randint(1, len(truth)), rng))
+    else:
+        part = _notched(truth, rng.randint(1, 3), rng)
+    got = certify_hull(nav, part)
+    if part == truth:
+        assert got is True
+        return
+    assert got is not True  # never certifies an incomplete triangulation
+    if got is None:  # the premise really fails: a landmark missing, or not a simple disk
+        assert len({v for t in part for v in t}) < len(L) or not _union_is_a_disk(L, part)
+    else:  # a reflex boundary vertex: the triangle found across it is a missing one
+        assert got in truth - part
+    if len({v for t in part for v in t}) == len(L) and _union_is_a_disk(L, part):
+        assert got is not None
+
+
+def test_fact10_angle_test_matches_exact_orientation():
+    # every boundary vertex of a partial disk: reflex by the robot iff reflex by orient()
+    L = generate(40, seed=4)
+    truth = set(true_triangles(L))
+    rng = random.Random(1)
+    checked = 0
+    for _ in range(30):
+        part = _notched(truth, rng.randint(1, 4), rng)
+        if len({v for t in part for v in t}) < len(L) or not _union_is_a_disk(L, part):
+            continue
+        nav = Navigator(World(L).robot(keep_trajectory=False))
+        got = certify_hull(nav, part)
+        cycle = boundary_cycle(part, L.labels)
+        poly = Polygon([L[v] for v in cycle])
+        sign = 1 if poly.exterior.is_ccw else -1
+        reflex = [
+            v
+            for i, v in enumerate(cycle)
+            if sign * orient(L[cycle[i - 1]], L[v], L[cycle[(i + 1) % len(cycle)]]) < 0
+        ]
+        assert (got is True) == (not reflex)
+        checked += 1
+    assert checked >= 10
+
+
+def convex_position_sets(n: int, seed: int) -> dict[str, Landmarks]:
+    """Points on a parabola and the vertices of a random convex polygon."""
+    rng = np.random.default_rng(seed)
+    x = np.sort(rng.uniform(-1.0, 1.0, n))
+    angles = np.sort(rng.uniform(0.0, 2 * math.pi, n))
+    radius = rng.uniform(40.0, 60.0)
+    # a convex polygon: points on a circle pushed inward a little at random, then hulled
+    pts = np.column_stack([np.cos(angles), np.sin(angles)]) * radius
+    pts *= rng.uniform(0.97, 1.0, (n, 1))
+    polygon = pts[ConvexHull(pts).vertices]
+    return {
+        "parabola": validate(Landmarks.from_points(np.column_stack([50 * x, 50 * x * x]))),
+        "convex polygon": validate(Landmarks.from_points(polygon)),
+    }
+
+
+@pytest.mark.parametrize("n, seed", [(6, 1), (25, 2), (90, 3)])
+def test_walk_in_convex_position(n, seed):
+    for name, L in convex_position_sets(n, seed).items():
+        res = learn(World(L).robot(keep_trajectory=False), "walk")
+        assert res.triangles == true_triangles(L), name
+        assert same_cycle(res.hull, true_hull(L)), name
+
+
+@pytest.mark.parametrize("layout, target", [("uniform", 3.5), ("clustered", 3.5), ("circle", 5.0)])
+def test_walk_meets_the_navigation_targets(layout, target):
+    # the issue's targets, navigations per Delaunay triangle, at n = 200
+    L = generate(200, seed=5, layout=layout)
+    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    assert res.triangles == true_triangles(L)
+    assert res.counters["navigations"] / len(res.triangles) <= target
+
+
 def test_first_triangle_is_delaunay():
     for seed in range(10):
         L = generate(25, seed=seed)
@@ -138,8 +293,6 @@ def test_walk_on_a_perturbed_grid_and_from_any_start():
         for i in range(9)
         for j in range(7)
     ]
-    from distorder.landmarks import Landmarks, validate
-
     L = validate(Landmarks.from_points(pts))
     world = World(L)
     truth = true_triangles(L)

@@ -44,22 +44,58 @@ terminates by Theorem 1, or part of one.
 Fact 8 (memory). Circumcenter readings and midpoint readings (angle types) already measured
 are reused, never re-measured (:class:`~distorder.strategies.navigate.Navigator`).
 
-Before any new navigation for an edge, every circle through its endpoints already in memory
-is used (free side tests); candidates are then tried as :func:`across` says. Pending edges
-are taken last-found-first, which keeps the robot near where it just was.
+Two more facts, on what the triangles found so far already say, make the walk cheaper:
+
+Fact 9 (planarity). Delaunay triangles do not overlap, so an edge lies in at most two of
+them. If ``AD`` or ``BD`` already lies in two known triangles, ``ABD`` is not a Delaunay
+triangle: ``D`` is not the neighbour across ``AB`` and is never tried for it (it may still
+serve an ascent, which asks only for sides).
+
+Fact 10 (hull certificate). Let ``R`` be the union of Delaunay triangles found so far,
+adjacent ones sharing an edge, every landmark a vertex of one of them, and let the edges
+that lie in one triangle only form a single cycle through each of their vertices once.
+Then ``R`` is a closed disk bounded by that cycle (a connected planar surface with one
+boundary curve). If moreover the angle of ``R`` at every boundary vertex ``v`` is less than
+180 degrees, ``R`` is a convex polygon with all landmarks as vertices, so ``R`` is the
+convex hull; the Delaunay triangles tile it without overlap, so none is missing. The angle
+test is one navigation: with boundary neighbours ``u, w`` of ``v`` and the triangle ``uvX``
+on the boundary edge ``uv``, the angle is less than 180 degrees iff ``w`` is on ``X``'s side
+of line ``uv``, iff ``X`` is inside circle(uvw) (Fact 3). When it is not, ``w`` is on the far
+side of ``uv`` and the descent of Fact 5 from circle(uvw) finds the triangle across ``uv``:
+no navigation is wasted. A vertex whose fan is a single triangle needs no test. With ``n``
+hull vertices this costs at most one navigation per hull edge, where the ascent of Fact 6
+costs about two.
+
+Order of work (planning, which decides nothing): pending edges are taken last-found-first,
+which keeps the robot near where it just was. For each, every circle through its endpoints
+already in memory is used (free side tests); then candidates nearest to the current
+circumcenter are tried (:func:`across`, ranked by :meth:`WalkState.tier`). Where hull edges
+are common (points in convex position) an edge whose first candidate fails is deferred as a
+suspected hull edge; when nothing else is pending, Fact 10 certifies the deferred edges at
+once, or, while landmarks are still missing, the deferred edge whose circumcenter reading
+puts a missing landmark nearest is tried with that landmark (:meth:`WalkState.probe`).
 """
 
 from __future__ import annotations
 
+from collections import Counter
+from typing import Literal
+
 from ..robot import Robot
 from ..sensor import Reading
 from .navigate import Navigator
-from .result import LearnResult, Triangle
+from .result import LearnResult, Triangle, hull_from_triangles
+
+Edge = tuple[str, str]
 
 
 def _tri(a: str, b: str, c: str) -> Triangle:
     x, y, z = sorted((a, b, c))
     return x, y, z
+
+
+def _edge(a: str, b: str) -> Edge:
+    return (a, b) if a < b else (b, a)
 
 
 def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None) -> Triangle:
@@ -79,32 +115,99 @@ def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None)
         D = min(inside, key=near.position) if near is not None else inside[0]
 
 
-class WalkMemory:
-    """What the walk has learned about hull edges so far (used to plan, never to decide).
+class WalkState:
+    """What the walk has learned so far: its triangles, and what it suspects (to plan).
 
-    ``far_at[v]``: the landmarks whose circle through a certified hull edge at ``v`` held
-    all others (the last circle of its ascent), most recent first. Neighbouring hull edges
-    have neighbouring such landmarks, so they are the first to try for the next one.
-    ``hull`` and ``interior`` count the edges settled each way: where hull edges are
-    common (points in convex position), a failed first candidate already suggests one.
+    ``third[e]`` lists the third vertices of the known triangles on edge ``e`` (one or two),
+    ``fan[v]`` counts the known triangles at ``v``, ``deferred`` holds the suspected hull
+    edges with their triangle, in the order they were deferred. ``far_at[v]``: the landmarks
+    whose circle through a hull edge at ``v`` certified by an ascent held all others, most
+    recent first; neighbouring hull edges have neighbouring such landmarks, so they are the
+    first to try for the next one. ``hull`` and ``interior`` count the edges settled (or
+    deferred) each way: where hull edges are common, a failed first candidate already
+    suggests one.
     """
 
     def __init__(self) -> None:
+        self.triangles: set[Triangle] = set()
+        self.third: dict[Edge, list[str]] = {}
+        self.fan: Counter[str] = Counter()
+        self.deferred: dict[Edge, Triangle] = {}
         self.far_at: dict[str, list[str]] = {}
         self.hull = 0
         self.interior = 0
 
+    # -- knowledge ----------------------------------------------------------------------------
+    def add(self, t: Triangle) -> list[tuple[str, str, str]]:
+        """Record the Delaunay triangle ``t``; returns its edges ``(A, B, C)`` that now have
+        one known triangle (``C`` the third vertex), the edges still to cross."""
+        if t in self.triangles:
+            return []
+        self.triangles.add(t)
+        self.fan.update(t)
+        a, b, c = t
+        new = []
+        for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
+            on = self.third.setdefault((x, y), [])
+            on.append(z)
+            if len(on) == 1:
+                new.append((x, y, z))
+            else:
+                self.deferred.pop((x, y), None)
+        return new
+
+    def crossed(self, A: str, B: str) -> bool:
+        """Whether edge ``AB`` already has its two triangles."""
+        return len(self.third.get(_edge(A, B), ())) >= 2
+
+    def possible(self, A: str, B: str, D: str) -> bool:
+        """Fact 9: ``ABD`` can still be a Delaunay triangle."""
+        return len(self.third.get(_edge(A, D), ())) < 2 and len(self.third.get(_edge(B, D), ())) < 2
+
+    def tier(self, A: str, B: str, D: str) -> int:
+        """How unpromising ``D`` is as the neighbour across ``AB``: 0 best, 2 worst.
+
+        2: ``AD`` or ``BD`` is a suspected hull edge (which cannot take a second triangle),
+        or ``D`` ends the fan of known triangles at ``A`` (or ``B``) while that fan has at
+        most two triangles: closing it with ``ABD`` would need the fan to span more than
+        180 degrees, which two Delaunay triangles rarely do. 1: otherwise. 0: in convex
+        mode, ``D`` is in no known triangle yet (the walk's frontier is where new triangles
+        are; behind it, every landmark is on the known side).
+        """
+        for V in (A, B):
+            e = _edge(V, D)
+            if e in self.deferred or (len(self.third.get(e, ())) == 1 and self.fan[V] <= 2):
+                return 2
+        return 0 if self.convex_mode() and D not in self.fan else 1
+
+    def convex_mode(self) -> bool:
+        """Hull edges are common: more than a quarter of at least ten settled edges."""
+        settled = self.hull + self.interior
+        return settled >= 10 and self.hull > 0.25 * settled
+
     def nearest_tries(self) -> int:
         """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
-        settled = self.hull + self.interior
-        return 1 if settled >= 10 and self.hull > 0.25 * settled else 3
+        return 1 if self.convex_mode() else 3
 
     def certified(self, A: str, B: str, far: str | None) -> None:
+        """Note the hull edge ``AB`` certified by an ascent whose last circle was ``ABfar``."""
         self.hull += 1
         if far is not None:
             for v in (A, B):
                 self.far_at.setdefault(v, []).insert(0, far)
                 del self.far_at[v][4:]
+
+    def resume(self) -> tuple[str, str, str]:
+        """Take back a deferred edge for its ascent: the last deferred next to a hull edge
+        certified by an ascent (its far landmark is the first to try), else the last."""
+        keys = list(self.deferred)
+        e = next((k for k in reversed(keys) if self.far_at.keys() & set(k)), keys[-1])
+        return self.deferred.pop(e)
+
+    def defer(self, A: str, B: str, C: str) -> None:
+        """Set edge ``AB`` of triangle ``ABC`` aside as a suspected hull edge."""
+        self.deferred[_edge(A, B)] = (A, B, C)
+        self.hull += 1
 
 
 DEFER = ("", "", "")
@@ -116,21 +219,23 @@ def across(
     A: str,
     B: str,
     C: str,
-    plan: WalkMemory | None = None,
+    plan: WalkState | None = None,
     defer: bool = False,
     resumed: bool = False,
 ) -> Triangle | None:
     """The Delaunay triangle on the far side of edge ``AB`` of Delaunay triangle ``ABC``, or
-    None when ``AB`` is a hull edge (Facts 3-6).
+    None when ``AB`` is a hull edge (Facts 3-6, 9).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then a few candidates nearest to the center of ``ABC`` (on the far side, the nearest is
-    most often the neighbour itself; see :meth:`WalkMemory.nearest_tries`); then, suspecting
-    a hull edge, an ascent through ever larger circles through ``A`` and ``B``: the far
-    landmark of a hull edge already certified at ``A`` or ``B``, else the landmark farthest
-    from the last center.
+    then a few candidates nearest to the center of ``ABC``, skipping those Fact 9 rules out
+    and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
+    often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
+    hull edge, either :data:`DEFER` (``defer`` and convex mode: Fact 10 will settle it) or
+    an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
+    edge already certified at ``A`` or ``B``, else the landmark farthest from the last
+    center. ``resumed``: the nearest candidates were tried before; go straight to the ascent.
     """
-    plan = plan if plan is not None else WalkMemory()
+    plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
     eliminated = {A, B, C}
     for Z in nav.circles_through(A, B):  # what is known costs nothing
@@ -142,7 +247,7 @@ def across(
         else:
             plan.interior += 1
             return descend(nav, A, B, Z, at_c)  # Fact 5
-    nearest = plan.nearest_tries() if defer or not resumed else 0
+    nearest = 0 if resumed else plan.nearest_tries()
     r = at_c
     tried = 0
     last = None
@@ -153,11 +258,15 @@ def across(
             plan.certified(A, B, last)
             return None  # Fact 6: every landmark is on C's side
         if not ascent:
-            D = remaining[0]
+            candidates = [x for x in remaining if plan.possible(A, B, x)]  # Fact 9
+            if not candidates:
+                tried = nearest
+                continue
+            D = min(candidates, key=lambda x: plan.tier(A, B, x))  # nearest of the best tier
         else:
+            if defer and nearest == 1 and plan.convex_mode():
+                return DEFER  # Fact 10 settles suspected hull edges together, and cheaper
             known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
-            if not known and defer and tried == nearest == 1:  # hull edges are common here
-                return DEFER  # a hull edge next to a certified one is cheaper: come back later
             D = known[0] if known else remaining[-1]
         tried += 1
         last = D
@@ -167,6 +276,73 @@ def across(
             return descend(nav, A, B, D, at_c)  # Fact 3: D on the far side; Fact 5
         eliminated.add(D)  # Fact 3: C inside circle(ABD), D is on C's side
         eliminated.update(nav.inside(A, B, D))  # Fact 4
+
+
+def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[str] | None:
+    """The premise of Fact 10: the cycle of edges in one triangle only, if every label is a
+    vertex and those edges form one cycle through each of their vertices once; else None."""
+    if len({v for t in triangles for v in t}) != len(labels):
+        return None
+    try:
+        return hull_from_triangles(triangles)
+    except ValueError:
+        return None
+
+
+def certify_hull(nav: Navigator, triangles: set[Triangle]) -> Literal[True] | Triangle | None:
+    """Fact 10: True if the triangles are provably all the Delaunay triangles; a new Delaunay
+    triangle if a boundary vertex has an angle of more than 180 degrees (found across it);
+    None if the premise fails (a landmark missing, or the boundary not one simple cycle).
+
+    Examples
+    --------
+    >>> from distorder.landmarks import default_landmarks
+    >>> from distorder.verify import true_triangles
+    >>> from distorder.world import World
+    >>> L = default_landmarks()
+    >>> certify_hull(Navigator(World(L).robot()), set(true_triangles(L)))
+    True
+    """
+    cycle = boundary_cycle(triangles, nav.robot.labels)
+    if cycle is None:
+        return None
+    third: dict[Edge, list[str]] = {}
+    for a, b, c in triangles:
+        for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
+            third.setdefault((x, y), []).append(z)
+    for i, v in enumerate(cycle):
+        u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
+        if _tri(u, v, w) in triangles:
+            continue  # the fan at v is one triangle: its angle is less than 180 degrees
+        (X,) = third[_edge(u, v)]
+        if nav.circumcenter(u, v, w).closer(X, u):
+            continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
+        return descend(nav, u, v, w, nav.circumcenter(u, v, X))  # w across uv: Fact 5
+    return True
+
+
+def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
+    """While landmarks are missing from the known triangles: the deferred edge ``AB`` (with
+    its triangle ``ABC``) whose circumcenter reading puts a missing landmark ``M`` nearest,
+    among those not known to be on ``C``'s side, and that ``M``; None if there is none.
+    One side test with ``M`` (Fact 3) then either finds the triangle across ``AB`` (Fact 5)
+    or is remembered, and the next probe skips ``M`` for ``AB`` (Fact 4)."""
+    known = set(plan.fan)
+    best: tuple[int, Triangle, str] | None = None
+    for A, B, C in plan.deferred.values():
+        at_c = nav.circumcenter(A, B, C)
+        eliminated = {A, B, C}
+        for Z in nav.circles_through(A, B):
+            if Z not in eliminated and nav.circumcenter(A, B, Z).closer(C, A):
+                eliminated.add(Z)
+                eliminated.update(nav.inside(A, B, Z))
+        for i, x in enumerate(at_c.order):
+            if best is not None and i >= best[0]:
+                break
+            if x not in known and x not in eliminated:
+                best = (i, (A, B, C), x)
+                break
+    return None if best is None else (best[1], best[2])
 
 
 def first_triangle(nav: Navigator) -> Triangle:
@@ -184,8 +360,8 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
     """Learn the Delaunay triangulation by walking across triangle edges.
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
-    linear in ``n`` (about three per Delaunay triangle on uniform sets). See the module
-    docstring for the facts this rests on.
+    linear in ``n``: about two per Delaunay triangle on uniform sets and three in convex
+    position. See the module docstring for the facts this rests on.
 
     Examples
     --------
@@ -198,42 +374,38 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
     if len(robot.labels) < 3:
         raise ValueError("need at least 3 landmarks")
     nav = Navigator(robot, progress)
-    t0 = first_triangle(nav)
-    triangles = {t0}
-    sides: dict[tuple[str, str], int] = {}  # edge -> triangles known on it (at most 2)
-    pending: list[tuple[str, str, str]] = []
+    plan = WalkState()
+    pending = plan.add(first_triangle(nav))
 
-    def add(t: Triangle) -> None:
-        a, b, c = t
-        for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
-            sides[(x, y)] = sides.get((x, y), 0) + 1
-            if sides[(x, y)] == 1:
-                pending.append((x, y, z))
+    def found(t: Triangle | None) -> None:
+        if t is not None:
+            pending.extend(plan.add(t))
 
-    add(t0)
-    plan = WalkMemory()
-    deferred: list[tuple[str, str, str]] = []
-    while pending or deferred:
+    while True:
         if pending:
             A, B, C = pending.pop()
-            defer = True
-        else:  # only suspected hull edges are left: first those next to a certified one
-            k = next(
-                (
-                    i
-                    for i, e in enumerate(deferred)
-                    if plan.far_at.get(e[0]) or plan.far_at.get(e[1])
-                ),
-                -1,
-            )
-            A, B, C = deferred.pop(k)
-            defer = False  # its nearest candidates were tried before it was deferred
-        if sides[(A, B)] >= 2:
+            if plan.crossed(A, B):
+                continue
+            t = across(nav, A, B, C, plan, defer=True)
+            if t == DEFER:
+                plan.defer(A, B, C)
+            else:
+                found(t)
             continue
-        t = across(nav, A, B, C, plan, defer, resumed=not defer)
-        if t == DEFER:
-            deferred.append((A, B, C))
-        elif t is not None and t not in triangles:
-            triangles.add(t)
-            add(t)
-    return LearnResult.build("walk", robot.labels, triangles, robot, nav.memory)
+        if not plan.deferred:
+            break
+        settled = certify_hull(nav, plan.triangles)  # Fact 10
+        if settled is True:
+            break
+        if settled is not None:
+            found(settled)
+            continue
+        target = probe(nav, plan) if len(plan.fan) < len(robot.labels) else None
+        if target is not None:
+            (A, B, C), M = target
+            if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
+                plan.interior += 1
+                found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
+            continue
+        found(across(nav, *plan.resume(), plan, resumed=True))  # the ascent of Fact 6
+    return LearnResult.build("walk", robot.labels, plan.triangles, robot, nav.memory)
