@@ -26,6 +26,7 @@ from distorder.strategies.walk import (
     certify_hull,
     descend,
     first_triangle,
+    known_sides,
 )
 from distorder.verify import same_cycle, true_hull, true_triangles
 from distorder.world import World
@@ -106,6 +107,32 @@ def test_facts5_and_6_descent_finds_the_neighbour_and_hull_edges_are_recognised(
                 d for d in L.labels if d not in (a, b, c) and side(L, a, b, d) != side(L, a, b, c)
             ]
             assert descend(nav, a, b, random.Random(0).choice(far)) == other[0]
+
+
+@settings(max_examples=20)
+@given(landmark_sets(min_n=4, max_n=10))
+def test_fact11_the_diametral_circle_tells_sides(L):
+    nav = Navigator(World(L).robot())
+    for a, b, c in _delaunay_edge_cases(L):
+        nav._midpoint(a, b, (a, b))
+        _, far = known_sides(nav, a, b, c)
+        m = nav.midpoints[frozenset((a, b))]
+        inside = m.order[: min(m.position(a), m.position(b))]
+        exact = {
+            w
+            for w in L.labels
+            if w not in (a, b)
+            and (F(L[w][0]) - (F(L[a][0]) + F(L[b][0])) / 2) ** 2
+            + (F(L[w][1]) - (F(L[a][1]) + F(L[b][1])) / 2) ** 2
+            < ((F(L[a][0]) - F(L[b][0])) ** 2 + (F(L[a][1]) - F(L[b][1])) ** 2) / 4
+        }
+        assert set(inside) == exact  # the reading at the midpoint is the diametral test
+        if c in inside:  # obtuse at c: all inside on c's side
+            assert all(side(L, a, b, w) == side(L, a, b, c) for w in inside)
+        else:  # acute at c: all inside across ab, and one of them is offered for the descent
+            assert all(side(L, a, b, w) != side(L, a, b, c) for w in inside)
+            if inside:
+                assert far is not None and side(L, a, b, far) != side(L, a, b, c)
 
 
 def _grown(tris, k, rng):

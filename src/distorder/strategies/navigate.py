@@ -15,6 +15,8 @@ A *navigation* is one circumcenter reached for the first time, as the walk issue
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 from ..robot import Equidistant, Robot
 from ..sensor import Reading
 from .paper import (
@@ -29,6 +31,7 @@ from .result import Memory, Triangle
 
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
+_RECENT = 512  # reading objects kept at hand
 
 
 class Navigator:
@@ -48,6 +51,7 @@ class Navigator:
         self.midpoints: dict[frozenset[str], Reading] = {}
         self.through: dict[frozenset[str], list[str]] = {}  # edge -> third vertices visited
         self._tick = getattr(progress, "update", None)
+        self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
 
     def angle_type(self, X: str, Y: str, Z: str) -> str | None:
         """The type of ``∠XYZ`` if a visit to the midpoint of ``XZ`` already told it."""
@@ -95,17 +99,30 @@ class Navigator:
         """The full reading at the circumcenter of ``ABC``: remembered, or reached now
         (one navigation) by Algorithm 5 with the angle types already known."""
         t = _sorted(A, B, C)
+        r = self._recent.get(t)
+        if r is not None:
+            self._recent.move_to_end(t)
+            return r
         if t in self.memory:
-            return self.memory.reading(t)
+            return self._keep(t, self.memory.reading(t))
         with self.robot.navigation(",".join(t)):
             self._reach(*t)
             r = self.robot.sense()
         self.memory.remember(t, r)
+        self._keep(t, r)
         a, b, c = t
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
             self.through.setdefault(frozenset((x, y)), []).append(z)
         if self._tick is not None:
             self._tick(1)
+        return r
+
+    def _keep(self, t: Triangle, r: Reading) -> Reading:
+        """Keep the reading object for ``t`` among the most recently used (memory stores
+        readings compactly; rebuilding one costs ``O(n)``)."""
+        self._recent[t] = r
+        if len(self._recent) > _RECENT:
+            self._recent.popitem(last=False)
         return r
 
     def inside(self, A: str, B: str, C: str) -> list[str]:

@@ -44,7 +44,7 @@ terminates by Theorem 1, or part of one.
 Fact 8 (memory). Circumcenter readings and midpoint readings (angle types) already measured
 are reused, never re-measured (:class:`~distorder.strategies.navigate.Navigator`).
 
-Two more facts, on what the triangles found so far already say, make the walk cheaper:
+Three more facts, on what is known so far, make the walk cheaper:
 
 Fact 9 (planarity). Delaunay triangles do not overlap, so an edge lies in at most two of
 them. If ``AD`` or ``BD`` already lies in two known triangles, ``ABD`` is not a Delaunay
@@ -66,14 +66,24 @@ no navigation is wasted. A vertex whose fan is a single triangle needs no test. 
 hull vertices this costs at most one navigation per hull edge, where the ascent of Fact 6
 costs about two.
 
+Fact 11 (diametral circle). Let ``ABC`` be a Delaunay triangle and ``m`` the reading at the
+midpoint of ``AB`` (Algorithm 1 visits it to learn angle types; Fact 8 keeps it). The
+landmarks before ``A`` and ``B`` in ``m`` are those inside the circle on diameter ``AB``, a
+member of the pencil of Fact 3. If ``C`` is not among them (the angle at ``C`` is acute),
+that circle's cap on ``C``'s side lies inside circle(ABC), which is empty, so all of them
+are on the far side: the descent of Fact 5 can start from any of them. If ``C`` is among
+them (obtuse), its far cap lies inside circle(ABC)'s and all of them are on ``C``'s side.
+Free, like Fact 4.
+
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
-which keeps the robot near where it just was. For each, every circle through its endpoints
-already in memory is used (free side tests); then candidates nearest to the current
-circumcenter are tried (:func:`across`, ranked by :meth:`WalkState.tier`). Where hull edges
-are common (points in convex position) an edge whose first candidate fails is deferred as a
-suspected hull edge; when nothing else is pending, Fact 10 certifies the deferred edges at
-once, or, while landmarks are still missing, the deferred edge whose circumcenter reading
-puts a missing landmark nearest is tried with that landmark (:meth:`WalkState.probe`).
+which keeps the robot near where it just was. For each, what memory says is used first
+(:func:`known_sides`: Facts 3, 4, 11); then candidates nearest to the current circumcenter
+are tried (:func:`across`, ranked by :meth:`WalkState.tier`). Where hull edges are common
+(points in convex position) an edge whose first candidate fails, or that lies behind the
+walk's frontier (:meth:`WalkState.behind`), is deferred as a suspected hull edge; when
+nothing else is pending, Fact 10 certifies the deferred edges at once, or, while landmarks
+are still missing, a deferred edge is tried with a missing landmark (:func:`probe`); an
+ascent (Fact 6) is the last resort.
 """
 
 from __future__ import annotations
@@ -133,6 +143,7 @@ class WalkState:
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
         self.deferred: dict[Edge, Triangle] = {}
+        self.sides: dict[Edge, tuple[tuple[int, bool], set[str]]] = {}  # for probe()
         self.far_at: dict[str, list[str]] = {}
         self.hull = 0
         self.interior = 0
@@ -180,6 +191,19 @@ class WalkState:
                 return 2
         return 0 if self.convex_mode() and D not in self.fan else 1
 
+    def behind(self, A: str, B: str, D: str) -> bool:
+        """In convex mode, whether ``AB`` lies behind the walk's frontier, so that it is
+        most likely a hull edge and not worth a try with ``D``, its best candidate: ``D`` is
+        already in a known triangle, or so are two of ``A``'s and two of ``B``'s.
+
+        A planning rule, measured rather than proved: on three 200-point sets each of the
+        ``circle`` layout and of a parabola, all 613 edges it deferred were hull edges; on
+        random convex polygons, 133 of 216 were interior edges (found later by
+        :func:`probe`), and the rule costs about nothing there."""
+        if not self.convex_mode():
+            return False
+        return self.tier(A, B, D) > 0 or min(self.fan[A], self.fan[B]) >= 2
+
     def convex_mode(self) -> bool:
         """Hull edges are common: more than a quarter of at least ten settled edges."""
         settled = self.hull + self.interior
@@ -210,6 +234,36 @@ class WalkState:
         self.hull += 1
 
 
+def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str | None]:
+    """What memory says about sides of ``AB`` (``ABC`` a Delaunay triangle), without moving.
+
+    Returns the landmarks known to be on ``C``'s side (with ``A, B, C``), and a landmark
+    known to be on the far side, nearest to the center of ``ABC``, or None. Uses every
+    remembered circle through ``A`` and ``B`` (Facts 3-4) and the reading at the midpoint
+    of ``AB`` if it was visited (Fact 11).
+    """
+    at_c = nav.circumcenter(A, B, C)
+    eliminated = {A, B, C}
+    far: list[str] = []
+    for Z in nav.circles_through(A, B):
+        if Z in eliminated:
+            continue
+        if nav.circumcenter(A, B, Z).closer(C, A):  # Fact 3: Z on C's side
+            eliminated.add(Z)
+            eliminated.update(nav.inside(A, B, Z))  # Fact 4
+        else:
+            far.append(Z)
+    m = nav.midpoints.get(frozenset((A, B)))
+    if m is not None:  # Fact 11
+        inside = m.order[: min(m.position(A), m.position(B))]
+        if C in inside:
+            eliminated.update(inside)
+        else:
+            far.extend(inside)
+    far = [x for x in far if x not in eliminated]
+    return eliminated, (min(far, key=at_c.position) if far else None)
+
+
 DEFER = ("", "", "")
 """What :func:`across` returns, when asked to, instead of starting an ascent blind."""
 
@@ -237,16 +291,10 @@ def across(
     """
     plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
-    eliminated = {A, B, C}
-    for Z in nav.circles_through(A, B):  # what is known costs nothing
-        if Z in eliminated:
-            continue
-        if nav.circumcenter(A, B, Z).closer(C, A):  # Fact 3: Z on C's side
-            eliminated.add(Z)
-            eliminated.update(nav.inside(A, B, Z))  # Fact 4
-        else:
-            plan.interior += 1
-            return descend(nav, A, B, Z, at_c)  # Fact 5
+    eliminated, far = known_sides(nav, A, B, C)  # what is known costs nothing
+    if far is not None:
+        plan.interior += 1
+        return descend(nav, A, B, far, at_c)  # Fact 5
     nearest = 0 if resumed else plan.nearest_tries()
     r = at_c
     tried = 0
@@ -263,6 +311,8 @@ def across(
                 tried = nearest
                 continue
             D = min(candidates, key=lambda x: plan.tier(A, B, x))  # nearest of the best tier
+            if defer and plan.behind(A, B, D):
+                return DEFER  # a suspected hull edge: Fact 10 settles it with the others
         else:
             if defer and nearest == 1 and plan.convex_mode():
                 return DEFER  # Fact 10 settles suspected hull edges together, and cheaper
@@ -323,20 +373,20 @@ def certify_hull(nav: Navigator, triangles: set[Triangle]) -> Literal[True] | Tr
 
 def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
     """While landmarks are missing from the known triangles: the deferred edge ``AB`` (with
-    its triangle ``ABC``) whose circumcenter reading puts a missing landmark ``M`` nearest,
-    among those not known to be on ``C``'s side, and that ``M``; None if there is none.
-    One side test with ``M`` (Fact 3) then either finds the triangle across ``AB`` (Fact 5)
-    or is remembered, and the next probe skips ``M`` for ``AB`` (Fact 4)."""
+    its triangle ``ABC``) and a missing landmark ``M`` to try across it; None if there is
+    none: the pair whose circumcenter reading puts ``M`` nearest, among those not known
+    (:func:`known_sides`) to be on ``C``'s side. One side test with ``M`` (Fact 3) then
+    either finds the triangle across ``AB`` (Fact 5) or is remembered, and the next probe
+    skips ``M`` for ``AB`` (Fact 4)."""
     known = set(plan.fan)
     best: tuple[int, Triangle, str] | None = None
-    for A, B, C in plan.deferred.values():
-        at_c = nav.circumcenter(A, B, C)
-        eliminated = {A, B, C}
-        for Z in nav.circles_through(A, B):
-            if Z not in eliminated and nav.circumcenter(A, B, Z).closer(C, A):
-                eliminated.add(Z)
-                eliminated.update(nav.inside(A, B, Z))
-        for i, x in enumerate(at_c.order):
+    for e, (A, B, C) in plan.deferred.items():
+        stamp = (len(nav.circles_through(A, B)), frozenset(e) in nav.midpoints)
+        cached = plan.sides.get(e)
+        if cached is None or cached[0] != stamp:  # new circles through AB since: recompute
+            cached = plan.sides[e] = (stamp, known_sides(nav, A, B, C)[0])
+        eliminated = cached[1]
+        for i, x in enumerate(nav.circumcenter(A, B, C).order):
             if best is not None and i >= best[0]:
                 break
             if x not in known and x not in eliminated:
