@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from distorder.cli import main
-from distorder.landmarks import generate
+from distorder.landmarks import generate, sample
 from distorder.verify import same_cycle, true_hull, true_triangles
 
 
@@ -216,3 +216,15 @@ def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     inner = next(lab for lab in L.labels if lab not in true_hull(L))
     assert main(["patrol", str(p), "--strategy", "walk", "--protect", inner, "--quiet"]) == 2
     assert "the paper strategy" in capsys.readouterr().err
+
+
+def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
+    out = tmp_path / "capitals.json"
+    args = ["learn", "sample:european-capitals", "--strategy", "walk", "--json", str(out)]
+    assert main([*args, "--quiet"]) == 0
+    doc = json.loads(out.read_text())
+    L = sample("european-capitals")
+    assert doc["strategy"] == "walk"
+    assert doc["triangles"] == [list(t) for t in true_triangles(L)]
+    assert same_cycle(doc["hull"], true_hull(L))
+    assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}

@@ -19,6 +19,7 @@ from distorder.landmarks import (
     load,
     parse_csv,
     parse_json,
+    sample,
     validate,
 )
 
@@ -195,3 +196,11 @@ def test_default_landmarks_are_valid():
     L = default_landmarks()
     assert len(L) == 12 and valid(L) and brute_force_general_position(L)
     assert isinstance(L.xy, np.ndarray) and not L.xy.flags.writeable
+
+
+def test_shipped_sample_is_a_real_world_set_in_general_position():
+    L = sample("european-capitals")
+    assert len(L) == 49 and L["Reykjavik"] == (-21.94, 64.15)
+    assert load("sample:european-capitals") == L
+    with pytest.raises(LandmarkError, match="unknown sample 'atlantis'"):
+        sample("atlantis")

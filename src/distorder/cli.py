@@ -15,7 +15,15 @@ from pathlib import Path
 from typing import Any, NoReturn, TextIO
 
 from .engine.base import MotionError
-from .landmarks import LAYOUTS, LandmarkError, Landmarks, default_landmarks, generate, load
+from .landmarks import (
+    LAYOUTS,
+    SAMPLES,
+    LandmarkError,
+    Landmarks,
+    default_landmarks,
+    generate,
+    load,
+)
 from .progress import Progress
 from .robot import Equidistant, Robot
 from .strategies import STRATEGIES, LearnResult, get, patrol
@@ -29,6 +37,10 @@ from .verify import (
 from .world import World
 
 EXIT_USAGE = 2
+
+LANDMARKS_HELP = (
+    "CSV (x,y[,label]) or JSON landmark file, or sample:NAME with NAME one of " + ", ".join(SAMPLES)
+)
 
 
 class UsageError(Exception):
@@ -347,7 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--quiet", action="store_true", help="no progress bar")
 
     def learn_opts(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("landmarks", help="CSV (x,y[,label]) or JSON landmark file")
+        sp.add_argument("landmarks", help=LANDMARKS_HELP)
         sp.add_argument("--strategy", choices=sorted(STRATEGIES), default="paper")
         sp.add_argument("--start", help="robot start: X,Y or a landmark label")
         sp.add_argument("--json", metavar="OUT", help="write the result as JSON")
@@ -362,7 +374,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.set_defaults(func=cmd_learn)
     sp = sub.add_parser("preimages", help="draw the sensor's preimages (Fig. 2)")
-    sp.add_argument("landmarks")
+    sp.add_argument("landmarks", help=LANDMARKS_HELP)
     sp.add_argument("--plot", metavar="OUT.png", required=True)
     sp.set_defaults(func=cmd_preimages)
     sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
@@ -379,7 +391,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", help="file to write (.csv or .json); stdout (CSV) if absent")
     sp.set_defaults(func=cmd_random)
     sp = sub.add_parser("validate", help="check a landmark file for general position")
-    sp.add_argument("landmarks")
+    sp.add_argument("landmarks", help=LANDMARKS_HELP)
     sp.set_defaults(func=cmd_validate)
     sp = sub.add_parser("demo", help="the robot at work on the built-in landmarks")
     engine_opts(sp)

@@ -16,6 +16,7 @@ import json
 import math
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -203,11 +204,15 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
 def load(path: str | Path, *, check: bool = True) -> Landmarks:
     """Load landmarks from a CSV or JSON file and (by default) :func:`validate` them.
 
+    ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead.
+
     Raises
     ------
     LandmarkError
         With a one-line message naming the file and the problem.
     """
+    if isinstance(path, str) and path.startswith("sample:") and not Path(path).exists():
+        return sample(path.removeprefix("sample:"))
     p = Path(path)
     try:
         text = p.read_text()
@@ -223,6 +228,28 @@ def load(path: str | Path, *, check: bool = True) -> Landmarks:
     if check:
         validate(L, source=str(p))
     return L
+
+
+SAMPLES = {
+    "european-capitals": "49 capitals of Europe and its neighbours, from Reykjavik to Baku: "
+    "x = longitude, y = latitude in degrees (an equirectangular map), rounded to 0.01 degree",
+}
+"""The landmark sets shipped with distorder, by name, with what they are."""
+
+
+def sample(name: str) -> Landmarks:
+    """A real-world landmark set shipped with distorder (see :data:`SAMPLES`), validated.
+
+    Examples
+    --------
+    >>> L = sample("european-capitals")
+    >>> len(L), L["Paris"]
+    (49, (2.35, 48.86))
+    """
+    if name not in SAMPLES:
+        raise LandmarkError(f"unknown sample {name!r}; choose one of {', '.join(SAMPLES)}")
+    text = resources.files("distorder").joinpath("data", f"{name}.csv").read_text()
+    return validate(parse_csv(text, f"sample:{name}"), source=f"sample:{name}")
 
 
 # -- validation -------------------------------------------------------------------------------
