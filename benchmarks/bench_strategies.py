@@ -7,6 +7,7 @@ Every result is checked against Qhull.
 
     python benchmarks/bench_strategies.py [--quick]
     python benchmarks/bench_strategies.py --convex   # walk on more sets in convex position
+    python benchmarks/bench_strategies.py --patrol   # Algorithm 9 by walking
 """
 
 from __future__ import annotations
@@ -19,7 +20,8 @@ from scipy.spatial import ConvexHull
 
 from distorder.landmarks import Landmarks, generate, validate
 from distorder.strategies import learn
-from distorder.verify import path_lower_bound, true_triangles
+from distorder.strategies.walk import patrol_walk
+from distorder.verify import path_lower_bound, true_triangles, verify_patrol
 from distorder.world import World
 
 
@@ -76,13 +78,40 @@ def convex_table() -> None:
             )
 
 
+def patrol_table() -> None:
+    """Algorithm 9 by walking: the navigations it adds to the walk's, around the landmark
+    nearest the centre of the square, every W checked valid and minimal."""
+    print("| n | learn navigations | patrol navigations | per landmark | W | wall time |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    for n in (50, 100, 200, 500):
+        L = generate(n, seed=1)
+        robot = World(L).robot(keep_trajectory=False)
+        res = learn(robot, "walk")
+        learned = robot.counters.navigations
+        centre = min(L.labels, key=lambda lab: (L[lab][0] - 50) ** 2 + (L[lab][1] - 50) ** 2)
+        t0 = time.perf_counter()
+        W, _ = patrol_walk(robot, res, [centre])
+        wall = time.perf_counter() - t0
+        if verify_patrol(L, [centre], W) != {"valid": True, "minimal": True}:
+            raise SystemExit(f"patrol n={n}: W not valid and minimal")
+        extra = robot.counters.navigations - learned
+        print(
+            f"| {n} | {learned:,} | {extra:,} | {extra / n:.1f} | {len(W)} | {wall:.2f} s |",
+            flush=True,
+        )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="smaller sizes")
     ap.add_argument("--convex", action="store_true", help="only walk on other convex sets")
+    ap.add_argument("--patrol", action="store_true", help="only Algorithm 9 by walking")
     args = ap.parse_args()
     if args.convex:
         convex_table()
+        return
+    if args.patrol:
+        patrol_table()
         return
     paper_ns = (10, 20, 50) if args.quick else (10, 20, 50, 100)
     walk_ns = paper_ns + ((200,) if args.quick else (200, 500, 1000))

@@ -214,8 +214,17 @@ def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     assert doc["triangles"] == [list(t) for t in true_triangles(L)]
     assert doc["stats"]["navigations"] < 84
     inner = next(lab for lab in L.labels if lab not in true_hull(L))
-    assert main(["patrol", str(p), "--strategy", "walk", "--protect", inner, "--quiet"]) == 2
-    assert "the paper strategy" in capsys.readouterr().err
+    capsys.readouterr()
+    pj = tmp_path / "pw.json"
+    args = ["patrol", str(p), "--strategy", "walk", "--protect", inner, "--json", str(pj)]
+    assert main([*args, "--quiet"]) == 0
+    assert "valid and minimal" in capsys.readouterr().out
+    walked = json.loads(pj.read_text())
+    assert main(["patrol", str(p), "--protect", inner, "--json", str(pj), "--quiet"]) == 0
+    paper = json.loads(pj.read_text())
+    assert walked["W"] == paper["W"] and walked["cycle"] == paper["cycle"]  # same Algorithm 9
+    assert walked["check"] == {"valid": True, "minimal": True} == paper["check"]
+    assert walked["stats"]["patrol_navigations"] > 0 == paper["stats"]["patrol_navigations"]
 
 
 def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):

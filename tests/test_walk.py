@@ -17,7 +17,7 @@ from shapely.ops import unary_union
 
 from distorder.landmarks import Landmarks, generate, validate
 from distorder.predicates import incircle, orient
-from distorder.strategies import learn
+from distorder.strategies import learn, patrol
 from distorder.strategies.navigate import Navigator
 from distorder.strategies.walk import (
     WalkState,
@@ -27,8 +27,10 @@ from distorder.strategies.walk import (
     descend,
     first_triangle,
     known_sides,
+    patrol_walk,
+    without,
 )
-from distorder.verify import same_cycle, true_hull, true_triangles
+from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
 
 from .conftest import landmark_sets
@@ -341,3 +343,46 @@ def test_walk_at_scale(layout, n):
     L = generate(n, seed=11, layout=layout)
     res = learn(World(L).robot(keep_trajectory=False), "walk")
     assert res.triangles == true_triangles(L)
+
+
+@settings(max_examples=25)
+@given(landmark_sets(min_n=4, max_n=12), st.randoms(use_true_random=False))
+def test_removing_a_hull_vertex_walks_into_the_hole(L, rng):
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    nav = Navigator(robot, memory=res.memory)
+    gone = rng.choice(res.hull)
+    got = without(nav, set(res.triangles), res.hull, gone)
+    rest = [lab for lab in L.labels if lab != gone]
+    assert got == set(true_triangles(L.subset(rest)))
+
+
+@settings(max_examples=15)
+@given(landmark_sets(min_n=5, max_n=11), st.randoms(use_true_random=False))
+def test_patrol_by_walking_equals_algorithm_9_on_complete_memory(L, rng):
+    inner = [lab for lab in L.labels if lab not in true_hull(L)]
+    if not inner:
+        return
+    M = rng.sample(inner, rng.randint(1, min(2, len(inner))))
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    W, cycle = patrol_walk(robot, res, M)
+    paper = learn(World(L).robot(keep_trajectory=False), "paper")
+    assert patrol(paper.memory, M) == W
+    assert same_cycle(cycle, true_hull(L, W))
+    assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}
+
+
+def test_patrol_by_walking_at_scale_and_its_errors():
+    L = generate(150, seed=6)
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    centre = min(L.labels, key=lambda lab: (L[lab][0] - 50) ** 2 + (L[lab][1] - 50) ** 2)
+    before = robot.counters.navigations
+    W, _ = patrol_walk(robot, res, [centre])
+    assert verify_patrol(L, [centre], W) == {"valid": True, "minimal": True}
+    assert robot.counters.navigations - before < 20 * len(L)  # not C(n, 3) = 551,300
+    with pytest.raises(ValueError, match="convex hull"):
+        patrol_walk(robot, res, [res.hull[0]])
+    with pytest.raises(ValueError, match="unknown"):
+        patrol_walk(robot, res, ["nowhere"])

@@ -27,6 +27,7 @@ from .landmarks import (
 from .progress import Progress
 from .robot import Equidistant, Robot
 from .strategies import STRATEGIES, LearnResult, get, patrol
+from .strategies.walk import patrol_walk
 from .verify import (
     Verification,
     path_lower_bound,
@@ -248,12 +249,16 @@ def cmd_hull(args: argparse.Namespace) -> int:
 
 
 def _patrol(
-    L: Landmarks, result: LearnResult, protect: list[str]
+    L: Landmarks, result: LearnResult, robot: Robot, protect: list[str]
 ) -> tuple[list[str], list[str], dict[str, object]]:
-    if result.memory is None:
-        raise UsageError(f"strategy {result.strategy!r} keeps no memory; patrol needs 'paper'")
-    W = patrol(result.memory, protect)
-    cycle = result.memory.hull(W)
+    """Algorithm 9: from the complete memory (paper), or by walking into holes (walk)."""
+    if result.memory is not None and result.memory.complete:
+        W = patrol(result.memory, protect)
+        cycle = result.memory.hull(W)
+    elif result.strategy == "walk":
+        W, cycle = patrol_walk(robot, result, protect)
+    else:
+        raise UsageError(f"strategy {result.strategy!r} cannot patrol; use 'paper' or 'walk'")
     return W, cycle, verify_patrol(L, protect, W)
 
 
@@ -267,14 +272,27 @@ def cmd_patrol(args: argparse.Namespace) -> int:
             if unknown
             else "--protect: name at least one landmark"
         )
-    result = _learn(World(L, check=False), args)
-    W, cycle, check = _patrol(L, result, protect)
+    result, robot = _learn_with_robot(World(L, check=False), args)
+    learned = robot.counters.navigations
+    W, cycle, check = _patrol(L, result, robot, protect)
     print(f"protect: {' '.join(protect)}")
     print(f"W ({len(W)}): {' '.join(W)}")
     print(f"patrol cycle: {' '.join(cycle)}")
     print("valid and minimal" if check["valid"] and check["minimal"] else f"CHECK FAILED: {check}")
+    stats = {
+        "navigations": learned,
+        "patrol_navigations": robot.counters.navigations - learned,
+        "path_length": robot.counters.path_length,
+    }
+    print(
+        f"navigations: {stats['navigations']:,} to learn, {stats['patrol_navigations']:,} more "
+        "to patrol"
+    )
     if args.json:
-        _write_json(args.json, {"protect": protect, "W": W, "cycle": cycle, "check": check})
+        _write_json(
+            args.json,
+            {"protect": protect, "W": W, "cycle": cycle, "check": check, "stats": stats},
+        )
     return 0 if check["valid"] and check["minimal"] else 1
 
 
@@ -322,11 +340,11 @@ def cmd_demo(args: argparse.Namespace) -> int:
         )
     print("", file=out)
     args.strategy, args.start = "paper", None
-    result = _learn(world, args)
+    result, robot = _learn_with_robot(world, args)
     ver = verify_triangulation(L, result.triangles, result.hull)
     _summary(L, result, ver, out)
     protect = ["K"]
-    W, cycle, check = _patrol(L, result, protect)
+    W, cycle, check = _patrol(L, result, robot, protect)
     _plot_result(args.out, L, result, patrol=W, protect=protect)
     print(
         f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "

@@ -16,6 +16,7 @@ A *navigation* is one circumcenter reached for the first time, as the walk issue
 from __future__ import annotations
 
 from collections import OrderedDict
+from collections.abc import Iterable
 
 from ..robot import Equidistant, Robot
 from ..sensor import Reading
@@ -45,13 +46,41 @@ class Navigator:
         Optional object with ``update(n)``, told of every navigation.
     """
 
-    def __init__(self, robot: Robot, progress: object = None) -> None:
+    def __init__(
+        self,
+        robot: Robot,
+        progress: object = None,
+        memory: Memory | None = None,
+        sees: Iterable[str] | None = None,
+    ) -> None:
         self.robot = robot
-        self.memory = Memory(sorted(robot.labels))
+        self._keep = None if sees is None else frozenset(sees)
+        self.labels: tuple[str, ...] = tuple(
+            lab for lab in robot.labels if self._keep is None or lab in self._keep
+        )
+        self.memory = memory if memory is not None else Memory(sorted(robot.labels))
         self.midpoints: dict[frozenset[str], Reading] = {}
         self.through: dict[frozenset[str], list[str]] = {}  # edge -> third vertices visited
+        for a, b, c in self.memory.triples():
+            for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
+                self.through.setdefault(frozenset((x, y)), []).append(z)
         self._tick = getattr(progress, "update", None)
         self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
+
+    def restricted(self, labels: Iterable[str]) -> Navigator:
+        """The same robot and memory, for the sub-sensor that sees only ``labels`` (Lemma 5:
+        its readings are subsequences of the full ones, so everything remembered serves it
+        too, and what it measures serves this navigator)."""
+        view = Navigator(self.robot, sees=labels)
+        view.memory, view.midpoints, view.through = self.memory, self.midpoints, self.through
+        return view
+
+    def sense(self) -> Reading:
+        """The reading where the robot is, of the landmarks this navigator sees."""
+        return self._seen(self.robot.sense())
+
+    def _seen(self, r: Reading) -> Reading:
+        return r if self._keep is None else r.restrict(self._keep)
 
     def angle_type(self, X: str, Y: str, Z: str) -> str | None:
         """The type of ``∠XYZ`` if a visit to the midpoint of ``XZ`` already told it."""
@@ -102,22 +131,22 @@ class Navigator:
         r = self._recent.get(t)
         if r is not None:
             self._recent.move_to_end(t)
-            return r
+            return self._seen(r)
         if t in self.memory:
-            return self._keep(t, self.memory.reading(t))
+            return self._seen(self._hold(t, self.memory.reading(t)))
         with self.robot.navigation(",".join(t)):
             self._reach(*t)
             r = self.robot.sense()
         self.memory.remember(t, r)
-        self._keep(t, r)
+        self._hold(t, r)
         a, b, c = t
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
             self.through.setdefault(frozenset((x, y)), []).append(z)
         if self._tick is not None:
             self._tick(1)
-        return r
+        return self._seen(r)
 
-    def _keep(self, t: Triangle, r: Reading) -> Reading:
+    def _hold(self, t: Triangle, r: Reading) -> Reading:
         """Keep the reading object for ``t`` among the most recently used (memory stores
         readings compactly; rebuilding one costs ``O(n)``)."""
         self._recent[t] = r
@@ -133,7 +162,13 @@ class Navigator:
 
     def circles_through(self, A: str, B: str) -> list[str]:
         """The third vertices ``Z`` of every remembered circle(ABZ)."""
-        return list(self.through.get(frozenset((A, B)), ()))
+        zs = self.through.get(frozenset((A, B)), ())
+        return list(zs) if self._keep is None else [z for z in zs if z in self._keep]
+
+    def midpoint_reading(self, A: str, B: str) -> Reading | None:
+        """The reading at the midpoint of ``AB`` if it was visited (Algorithm 1), else None."""
+        m = self.midpoints.get(frozenset((A, B)))
+        return None if m is None else self._seen(m)
 
 
 def _sorted(a: str, b: str, c: str) -> Triangle:

@@ -17,8 +17,9 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from itertools import combinations
+from typing import TypeVar
 
 from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot
 from ..sensor import Reading
@@ -207,31 +208,62 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
             "patrol needs the reading at every triple's circumcenter (the paper strategy); "
             "this memory is partial"
         )
+    W = frozenset(memory.labels)
+    M = protected(protect, memory.labels, memory.hull(W))
+
+    def shrink(W: frozenset[str], lab: str) -> tuple[frozenset[str], list[str]] | None:
+        rest = W - {lab}
+        return None if len(rest) < 3 else (rest, memory.hull(rest))
+
+    # landmarks neither protected nor on the final hull do not shape the patrol route;
+    # dropping them makes W minimal under inclusion, not only under hull-vertex removal
+    return sorted(M.union(remove_greedily(M, W, memory.hull(W), shrink)))
+
+
+def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]) -> set[str]:
+    """Algorithm 9's input ``M``, checked: not empty, known labels, none on the hull of all.
+
+    Raises
+    ------
+    ValueError
+        Naming what is wrong.
+    """
     M = set(protect)
     if not M:
         raise ValueError("patrol needs at least one landmark to protect")
-    unknown = M.difference(memory.labels)
+    unknown = M.difference(labels)
     if unknown:
         raise ValueError(f"unknown landmarks to protect: {', '.join(sorted(unknown))}")
-    W = set(memory.labels)
-    hull = memory.hull(W)
     touching = M.intersection(hull)
     if touching:
         raise ValueError(
             f"landmarks {', '.join(sorted(touching))} lie on the convex hull of all landmarks; "
             "they cannot be patrolled around"
         )
+    return M
+
+
+S = TypeVar("S")
+
+
+def remove_greedily(
+    M: set[str],
+    state: S,
+    hull: list[str],
+    shrink: Callable[[S, str], tuple[S, list[str]] | None],
+) -> list[str]:
+    """Algorithm 9's loop: while some hull vertex ``l`` (not in ``M``) can go with ``M``
+    still off the hull, remove the first such (in label order); return the final hull.
+    ``shrink(state, l)`` gives the state and the hull without ``l`` (None: too few would
+    be left); ``state`` is what the caller needs for it (the set ``W``, or its triangles).
+    """
     removed = True
     while removed:
         removed = False
         for lab in sorted(set(hull) - M):
-            rest = W - {lab}
-            if len(rest) < 3:
-                continue
-            h = memory.hull(rest)
-            if not M.intersection(h):
-                W, hull, removed = rest, h, True
+            smaller = shrink(state, lab)
+            if smaller is not None and not M.intersection(smaller[1]):
+                state, hull = smaller
+                removed = True
                 break
-    # landmarks neither protected nor on the hull do not shape the patrol route; dropping
-    # them makes W minimal under inclusion, not only under the removal of hull vertices
-    return sorted(M.union(hull))
+    return hull

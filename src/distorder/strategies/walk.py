@@ -89,11 +89,13 @@ ascent (Fact 6) is the last resort.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Iterable
 from typing import Literal
 
 from ..robot import Robot
 from ..sensor import Reading
 from .navigate import Navigator
+from .paper import protected, remove_greedily
 from .result import LearnResult, Triangle, hull_from_triangles
 
 Edge = tuple[str, str]
@@ -253,7 +255,7 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str |
             eliminated.update(nav.inside(A, B, Z))  # Fact 4
         else:
             far.append(Z)
-    m = nav.midpoints.get(frozenset((A, B)))
+    m = nav.midpoint_reading(A, B)
     if m is not None:  # Fact 11
         inside = m.order[: min(m.position(A), m.position(B))]
         if C in inside:
@@ -339,10 +341,14 @@ def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[st
         return None
 
 
-def certify_hull(nav: Navigator, triangles: set[Triangle]) -> Literal[True] | Triangle | None:
-    """Fact 10: True if the triangles are provably all the Delaunay triangles; a new Delaunay
-    triangle if a boundary vertex has an angle of more than 180 degrees (found across it);
-    None if the premise fails (a landmark missing, or the boundary not one simple cycle).
+def certify_hull(
+    nav: Navigator, triangles: set[Triangle], corners: frozenset[Triangle] = frozenset()
+) -> Literal[True] | Triangle | None:
+    """Fact 10: True if the triangles are provably all the Delaunay triangles (of the
+    landmarks ``nav`` sees); a new Delaunay triangle if a boundary vertex has an angle of
+    more than 180 degrees (found across it); None if the premise fails (a landmark missing,
+    or the boundary not one simple cycle). ``corners``: boundary corners ``(u, v, w)``
+    (sorted) already known to be convex, which need no test.
 
     Examples
     --------
@@ -353,7 +359,7 @@ def certify_hull(nav: Navigator, triangles: set[Triangle]) -> Literal[True] | Tr
     >>> certify_hull(Navigator(World(L).robot()), set(true_triangles(L)))
     True
     """
-    cycle = boundary_cycle(triangles, nav.robot.labels)
+    cycle = boundary_cycle(triangles, nav.labels)
     if cycle is None:
         return None
     third: dict[Edge, list[str]] = {}
@@ -362,8 +368,8 @@ def certify_hull(nav: Navigator, triangles: set[Triangle]) -> Literal[True] | Tr
             third.setdefault((x, y), []).append(z)
     for i, v in enumerate(cycle):
         u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
-        if _tri(u, v, w) in triangles:
-            continue  # the fan at v is one triangle: its angle is less than 180 degrees
+        if _tri(u, v, w) in triangles or _tri(u, v, w) in corners:
+            continue  # the fan at v is one triangle (its angle is less than 180 degrees)
         (X,) = third[_edge(u, v)]
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
@@ -381,7 +387,7 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
     known = set(plan.fan)
     best: tuple[int, Triangle, str] | None = None
     for e, (A, B, C) in plan.deferred.items():
-        stamp = (len(nav.circles_through(A, B)), frozenset(e) in nav.midpoints)
+        stamp = (len(nav.circles_through(A, B)), nav.midpoint_reading(A, B) is not None)
         cached = plan.sides.get(e)
         if cached is None or cached[0] != stamp:  # new circles through AB since: recompute
             cached = plan.sides[e] = (stamp, known_sides(nav, A, B, C)[0])
@@ -398,34 +404,24 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
 def first_triangle(nav: Navigator) -> Triangle:
     """Facts 1 and 5: go to the landmark nearest the robot, take its nearest neighbour, and
     descend from the empty circle on their diameter."""
-    robot = nav.robot
-    A = robot.sense().first
-    robot.toward(A)
-    at_a = robot.sense()
+    A = nav.sense().first
+    nav.robot.toward(A)
+    at_a = nav.sense()
     B = at_a.order[1]  # Fact 1: AB is a Delaunay edge
     return descend(nav, A, B, at_a.order[2])
 
 
-def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
-    """Learn the Delaunay triangulation by walking across triangle edges.
-
-    A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
-    linear in ``n``: about two per Delaunay triangle on uniform sets and three in convex
-    position. See the module docstring for the facts this rests on.
-
-    Examples
-    --------
-    >>> from distorder.landmarks import default_landmarks
-    >>> from distorder.world import World
-    >>> res = learn_walk(World(default_landmarks()).robot())
-    >>> len(res.triangles), res.counters["navigations"] < 220
-    (15, True)
+def walk(
+    nav: Navigator,
+    plan: WalkState,
+    pending: list[tuple[str, str, str]],
+    corners: frozenset[Triangle] = frozenset(),
+) -> set[Triangle]:
+    """Complete the Delaunay triangulation of the landmarks ``nav`` sees, from the triangles
+    in ``plan`` and the edges ``pending`` (``(A, B, C)``: edge ``AB`` of known triangle
+    ``ABC``, still to cross); edges with one known triangle that are not pending are known
+    hull edges. Returns all the triangles. See the module docstring for the order of work.
     """
-    if len(robot.labels) < 3:
-        raise ValueError("need at least 3 landmarks")
-    nav = Navigator(robot, progress)
-    plan = WalkState()
-    pending = plan.add(first_triangle(nav))
 
     def found(t: Triangle | None) -> None:
         if t is not None:
@@ -443,14 +439,14 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
                 found(t)
             continue
         if not plan.deferred:
-            break
-        settled = certify_hull(nav, plan.triangles)  # Fact 10
+            return plan.triangles
+        settled = certify_hull(nav, plan.triangles, corners)  # Fact 10
         if settled is True:
-            break
+            return plan.triangles
         if settled is not None:
             found(settled)
             continue
-        target = probe(nav, plan) if len(plan.fan) < len(robot.labels) else None
+        target = probe(nav, plan) if len(plan.fan) < len(nav.labels) else None
         if target is not None:
             (A, B, C), M = target
             if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
@@ -458,4 +454,90 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
                 found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
             continue
         found(across(nav, *plan.resume(), plan, resumed=True))  # the ascent of Fact 6
-    return LearnResult.build("walk", robot.labels, plan.triangles, robot, nav.memory)
+
+
+def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
+    """Learn the Delaunay triangulation by walking across triangle edges.
+
+    A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
+    linear in ``n``: about two per Delaunay triangle on uniform sets and under three in
+    convex position. See the module docstring for the facts this rests on.
+
+    Examples
+    --------
+    >>> from distorder.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> res = learn_walk(World(default_landmarks()).robot())
+    >>> len(res.triangles), res.counters["navigations"] < 220
+    (15, True)
+    """
+    if len(robot.labels) < 3:
+        raise ValueError("need at least 3 landmarks")
+    nav = Navigator(robot, progress)
+    plan = WalkState()
+    triangles = walk(nav, plan, plan.add(first_triangle(nav)))
+    return LearnResult.build("walk", robot.labels, triangles, robot, nav.memory)
+
+
+def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str) -> set[Triangle]:
+    """The Delaunay triangulation of the landmarks of ``triangles`` less the hull vertex
+    ``gone``, by walking into the hole it leaves.
+
+    Removing a landmark leaves every Delaunay triangle not at it Delaunay (its circle stays
+    empty), and every hull edge not at it a hull edge; the triangles at ``gone`` leave a
+    hole bounded by its neighbours, which the walk fills from the edges facing it, seeing
+    only the remaining landmarks (:meth:`Navigator.restricted`). Corners of the old hull
+    away from ``gone`` keep their angles, so Fact 10 tests only the new ones.
+    """
+    rest = {v for t in triangles for v in t} - {gone}
+    view = nav.restricted(rest)
+    plan = WalkState()
+    for t in triangles:
+        if gone not in t:
+            plan.add(t)
+    facing = {_edge(*(set(t) - {gone})) for t in triangles if gone in t}
+    pending = [
+        (a, b, on[0]) for (a, b), on in plan.third.items() if len(on) == 1 and (a, b) in facing
+    ]
+    m = len(hull)
+    corners = frozenset(
+        _tri(hull[i - 1], hull[i], hull[(i + 1) % m])
+        for i in range(m)
+        if gone not in (hull[i - 1], hull[i], hull[(i + 1) % m])
+    )
+    if not plan.triangles:  # every triangle was at ``gone``: start afresh
+        pending = plan.add(first_triangle(view))
+    return walk(view, plan, pending, corners)
+
+
+def patrol_walk(
+    robot: Robot, result: LearnResult, protect: Iterable[str]
+) -> tuple[list[str], list[str]]:
+    """Algorithm 9 on a walk's result: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``,
+    and the patrol cycle ``∂hull(W)``.
+
+    The greedy removal of :func:`~distorder.strategies.paper.patrol`, in the same order, so
+    the same ``W``; where the paper reads the hull of each subset from the complete memory
+    of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
+    walking into the hole it leaves (:func:`without`), a few navigations per test.
+    ``robot`` is the robot that made ``result`` (its memory is reused, its counters grow).
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    """
+    M = protected(protect, result.labels, result.hull)
+    nav = Navigator(robot, memory=result.memory)
+    State = tuple[set[Triangle], list[str]]
+
+    def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
+        triangles, hull = state
+        if len({v for t in triangles for v in t}) <= 3:  # two would remain
+            return None
+        rest = without(nav, triangles, hull, lab)
+        h = hull_from_triangles(rest)
+        return (rest, h), h
+
+    hull = remove_greedily(M, (set(result.triangles), list(result.hull)), result.hull, shrink)
+    return sorted(M.union(hull)), hull
