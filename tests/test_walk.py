@@ -33,7 +33,7 @@ from distorder.strategies.walk import (
 from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
 
-from .conftest import landmark_sets
+from .conftest import exact_circumcenter, landmark_sets
 
 
 def side(L, a, b, p) -> int:
@@ -135,6 +135,56 @@ def test_fact11_the_diametral_circle_tells_sides(L):
             assert all(side(L, a, b, w) != side(L, a, b, c) for w in inside)
             if inside:
                 assert far is not None and side(L, a, b, far) != side(L, a, b, c)
+
+
+@settings(max_examples=25)
+@given(landmark_sets(min_n=5, max_n=11))
+def test_fact7_the_descent_in_one_slide(L):
+    world = World(L)
+    robot = world.robot()
+    nav = Navigator(robot)
+    tris = set(true_triangles(L))
+    for a, b, c in _delaunay_edge_cases(L):
+        other = [t for t in tris if a in t and b in t and c not in t]
+        far = [d for d in L.labels if d not in (a, b, c) and side(L, a, b, d) != side(L, a, b, c)]
+        for d in far:
+            if tuple(sorted((a, b, d))) in nav.memory:
+                continue
+            nav.circumcenter(a, b, d)
+            before = robot.counters.navigations
+            inside = nav.inside(a, b, d)
+            end = nav.slide_out(a, b, d, track=len(L))
+            if end is None:
+                assert robot.counters.navigations == before  # nothing done
+                continue
+            assert inside and robot.counters.navigations == before + 1
+            assert [end] == other  # the empty circle: the neighbour across ab
+            (x,) = set(end) - {a, b}
+            assert world.position(robot) == exact_circumcenter(L, a, b, x)
+            assert not nav.inside(*end)
+
+
+def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
+    ends = []
+    slide_out = Navigator.slide_out
+
+    def counted(self, *args, **kwargs):
+        end = slide_out(self, *args, **kwargs)
+        ends.append(end)
+        return end
+
+    monkeypatch.setattr(Navigator, "slide_out", counted)
+    L = generate(120, seed=8)
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    assert res.triangles == true_triangles(L)
+    made = [e for e in ends if e is not None]
+    assert len(made) > 10
+    truth = set(true_triangles(L))
+    for t in made:  # where the slide stopped: the circle's reading says whether it is empty
+        assert (t in truth) == (not res.memory.inside(t))
+    names = [name for name, _, _ in robot.record.navigations]
+    assert len(names) == len(set(names)) == res.counters["navigations"]
 
 
 def _grown(tris, k, rng):

@@ -157,10 +157,13 @@ class Robot:
             raise MotionError(f"no landmark labelled {label!r}")
 
     @contextmanager
-    def navigation(self, name: str) -> Iterator[None]:
-        """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter)."""
+    def navigation(self, name: str | Callable[[], str]) -> Iterator[None]:
+        """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter).
+        ``name`` may be a function, asked at the end (for a motion whose goal the reading
+        tells only on arrival)."""
         rec = self._engine.record
         rec.counters.navigations += 1
         start = len(rec.trajectory)
         yield
-        rec.navigations.append((name, start, len(rec.trajectory) - 1))
+        label = name if isinstance(name, str) else name()
+        rec.navigations.append((label, start, len(rec.trajectory) - 1))

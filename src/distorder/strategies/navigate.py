@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Iterable
 
-from ..robot import Equidistant, Robot
+from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot, When
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -137,6 +137,11 @@ class Navigator:
         with self.robot.navigation(",".join(t)):
             self._reach(*t)
             r = self.robot.sense()
+        self._record(t, r)
+        return self._seen(r)
+
+    def _record(self, t: Triangle, r: Reading) -> None:
+        """Remember the full reading ``r`` at the circumcenter of ``t``, just reached."""
         self.memory.remember(t, r)
         self._hold(t, r)
         a, b, c = t
@@ -144,7 +149,6 @@ class Navigator:
             self.through.setdefault(frozenset((x, y)), []).append(z)
         if self._tick is not None:
             self._tick(1)
-        return self._seen(r)
 
     def _hold(self, t: Triangle, r: Reading) -> Reading:
         """Keep the reading object for ``t`` among the most recently used (memory stores
@@ -153,6 +157,74 @@ class Navigator:
         if len(self._recent) > _RECENT:
             self._recent.popitem(last=False)
         return r
+
+    def slide_out(
+        self, A: str, B: str, D: str, near: Reading | None = None, track: int = 4
+    ) -> Triangle | None:
+        """The descent of Fact 5 in one motion (Fact 7's shortcut), when it is safe.
+
+        The robot is at the center of circle(ABD), whose inside ``I`` is not empty and lies
+        on one side of ``AB``; circles through ``A`` and ``B`` with centers farther toward
+        the other side hold ever fewer of ``I``. Sliding along the bisector of ``A`` and
+        ``B`` (Proposition 1: TOWARD the farther of the two, or AWAY from the nearer),
+        tracking ``A``, ``B`` and (at most ``track`` of) ``I``, the robot stops where the last
+        of them leaves: most often the center of the empty circle of the descent's end.
+        Returns the triangle reached; one navigation, one full reading there (remembered),
+        in place of one per step of the descent.
+
+        The slide's direction keeps to one side of the midpoint of ``AB``, where the two
+        directions would cancel, so the motion's end is certain: AWAY when the angle at
+        ``D`` is obtuse or right (the center is on the far side of ``AB`` from ``D`` and
+        moves away from the midpoint), TOWARD when it is acute and the remembered reading
+        at the midpoint puts every landmark of ``I`` strictly outside the circle on
+        diameter ``AB`` (all their centers lie on ``D``'s side). Otherwise, or when the robot
+        is not at the center of circle(ABD), or some circle(ABX), X in ``I``, is already
+        remembered, returns None and does nothing.
+        """
+        here = self.robot.sense(track=(A, B, D))
+        if not here.equidistant(A, B, D):
+            return None
+        inside = self.inside(A, B, D)
+        if not inside or any(_sorted(A, B, x) in self.memory for x in inside):
+            return None
+        kind = self.angle_type(A, D, B)
+        if kind in (OBTUSE, RIGHT):
+            away = True
+        else:
+            m = self.midpoints.get(frozenset((A, B)))
+            others = (self.angle_type(D, A, B), self.angle_type(A, B, D))
+            if not (kind == ACUTE or OBTUSE in others) or m is None:
+                return None  # the side of the midpoint is not known
+            if not all(m.closer(A, x) for x in inside):
+                return None
+            away = False
+        # the slide costs an event at every swap among the tracked landmarks: track only the
+        # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
+        # if another is still inside where they have left, the descent goes on from there
+        if near is not None:
+            inside = sorted(inside, key=near.position)
+        inside = inside[:track]
+        leaving = set(inside)
+
+        def policy(r: Reading) -> Primitive:
+            near, far = (A, B) if r.closer(A, B) else (B, A)
+            return AWAY(near) if away else TOWARD(far)
+
+        def emptied(r: Reading) -> bool:
+            return (
+                r.equidistant(A, B)
+                and not any(r.closer(x, A) for x in leaving)
+                and any(r.equidistant(x, A) for x in leaving)
+            )
+
+        end: list[Triangle] = []
+        with self.robot.navigation(lambda: ",".join(end[0])):
+            self.robot.run(policy, When(emptied), track=(A, B, *inside))
+            r = self.robot.sense()
+            (N,) = [x for x in inside if r.equidistant(x, A, B)]
+            end.append(_sorted(A, B, N))
+        self._record(end[0], r)
+        return end[0]
 
     def inside(self, A: str, B: str, C: str) -> list[str]:
         """Fact 2: the landmarks inside circle(ABC), nearest to its center first."""

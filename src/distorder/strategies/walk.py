@@ -39,7 +39,12 @@ decide it, usually long before ``n - 3`` candidates are tried.
 
 Fact 7 (safety). The robot changes behaviour only when its reading changes, so it never
 starts a move whose end is not certain: every move is a navigation of Algorithm 5, which
-terminates by Theorem 1, or part of one.
+terminates by Theorem 1, part of one, or a slide along the bisector of two landmarks
+``A, B`` from one remembered circle through them toward the center of the descent's end
+(:meth:`~distorder.strategies.navigate.Navigator.slide_out`), which ends where the last
+tracked landmark known to be inside leaves the circle: never a slide along a Voronoi edge
+beyond a hull edge, which would not end. The slide does the steps of a descent (Fact 5) in
+one motion and one navigation.
 
 Fact 8 (memory). Circumcenter readings and midpoint readings (angle types) already measured
 are reused, never re-measured (:class:`~distorder.strategies.navigate.Navigator`).
@@ -124,6 +129,10 @@ def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None)
         inside = nav.inside(A, B, D)
         if not inside:
             return _tri(A, B, D)
+        end = nav.slide_out(A, B, D, near)  # Fact 7: the rest of the descent in one slide
+        if end is not None:
+            (D,) = set(end) - {A, B}
+            continue
         D = min(inside, key=near.position) if near is not None else inside[0]
 
 
