@@ -237,3 +237,14 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
     assert doc["triangles"] == [list(t) for t in true_triangles(L)]
     assert same_cycle(doc["hull"], true_hull(L))
     assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}
+
+
+def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
+    # at delta = 0.1 the readings near one circumcenter of this set mislead the robot: the
+    # learned triangles then do not tile a disk; verification says so (exit 1) with a hint
+    p = tmp_path / "u15.csv"
+    generate(15, seed=0).save(p)
+    args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.1"]
+    assert main([*args, "--quiet"]) == 1
+    out = capsys.readouterr().out
+    assert "DIFFERS from Qhull" in out and "smaller one is more exact" in out

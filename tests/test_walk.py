@@ -436,3 +436,13 @@ def test_patrol_by_walking_at_scale_and_its_errors():
         patrol_walk(robot, res, [res.hull[0]])
     with pytest.raises(ValueError, match="unknown"):
         patrol_walk(robot, res, ["nowhere"])
+
+
+@pytest.mark.parametrize("seed", [0, 5])
+def test_walk_on_the_polling_engine(seed):
+    # the sensor polled every delta: no exact ties, so no slide (its stop needs them); the
+    # navigations of Algorithm 5 end within a few delta of the circumcenters
+    L = generate(10, seed=seed)
+    robot = World(L).robot(engine="polling", delta=0.02, keep_trajectory=False)
+    res = learn(robot, "walk")
+    assert res.triangles == true_triangles(L)

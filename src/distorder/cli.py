@@ -123,7 +123,9 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
 
 
-def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: TextIO) -> None:
+def _summary(
+    landmarks: Landmarks, result: LearnResult, ver: Verification, out: TextIO, engine: str
+) -> None:
     c = result.counters
     verdict = (
         "matches Qhull"
@@ -135,7 +137,11 @@ def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: 
         ("strategy", result.strategy),
         ("triangles", str(len(result.triangles))),
         ("edges", str(len(result.edges))),
-        ("hull", " ".join(result.hull) + ("" if ver.hull_matches else "  (DIFFERS from Qhull)")),
+        (
+            "hull",
+            (" ".join(result.hull) or "(the triangles do not tile a disk)")
+            + ("" if ver.hull_matches else "  (DIFFERS from Qhull)"),
+        ),
         ("navigations", str(c["navigations"])),
         ("primitives", str(c["primitives"])),
         ("sensor events", str(c["sensor_events"])),
@@ -144,6 +150,8 @@ def _summary(landmarks: Landmarks, result: LearnResult, ver: Verification, out: 
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
+    if not ver.matches_qhull and engine == "polling":
+        rows.append(("hint", "the sensor is polled every --delta: a smaller one is more exact"))
     for k, v in rows:
         print(f"{k:>14}: {v}", file=out)
 
@@ -186,7 +194,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
     world = World(L, check=False)
     result, robot = _learn_with_robot(world, args)
     ver = verify_triangulation(L, result.triangles, result.hull)
-    _summary(L, result, ver, sys.stdout)
+    _summary(L, result, ver, sys.stdout, args.engine)
     if args.json:
         _write_json(args.json, result_document(L, result, ver))
     if args.plot:
@@ -342,7 +350,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     args.strategy, args.start = "paper", None
     result, robot = _learn_with_robot(world, args)
     ver = verify_triangulation(L, result.triangles, result.hull)
-    _summary(L, result, ver, out)
+    _summary(L, result, ver, out, args.engine)
     protect = ["K"]
     W, cycle, check = _patrol(L, result, robot, protect)
     _plot_result(args.out, L, result, patrol=W, protect=protect)

@@ -197,12 +197,17 @@ class LearnResult:
         **extra: Any,
     ) -> LearnResult:
         tris = sorted({_tri(t) for t in triangles})
+        try:
+            hull = hull_from_triangles(tris)
+        except ValueError as e:  # not a triangulation of a disk (the polling engine's
+            hull = []  # readings, up to delta off, can mislead a strategy): verification says
+            extra = {**extra, "hull_error": str(e)}  # what differs
         return cls(
             strategy=strategy,
             labels=sorted(labels),
             triangles=tris,
             edges=edges_of(tris),
-            hull=hull_from_triangles(tris),
+            hull=hull,
             counters=robot.counters.as_dict(),
             memory=memory,
             extra=dict(extra),
