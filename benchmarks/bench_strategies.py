@@ -20,7 +20,7 @@ from scipy.spatial import ConvexHull
 
 from distorder.landmarks import Landmarks, generate, validate
 from distorder.strategies import learn
-from distorder.strategies.walk import patrol_walk
+from distorder.strategies.patrol import patrol_walk
 from distorder.verify import path_lower_bound, true_triangles, verify_patrol
 from distorder.world import World
 

@@ -20,8 +20,8 @@ from distorder.strategies.paper import (
     convex_hull,
     is_delaunay,
     learn_paper,
-    patrol,
 )
+from distorder.strategies.patrol import patrol
 from distorder.verify import qhull_hull, same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
 

@@ -19,6 +19,7 @@ from distorder.landmarks import Landmarks, generate, validate
 from distorder.predicates import incircle, orient
 from distorder.strategies import learn, patrol
 from distorder.strategies.navigate import Navigator
+from distorder.strategies.patrol import patrol_walk, without
 from distorder.strategies.walk import (
     WalkState,
     across,
@@ -27,8 +28,6 @@ from distorder.strategies.walk import (
     descend,
     first_triangle,
     known_sides,
-    patrol_walk,
-    without,
 )
 from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World

@@ -26,8 +26,7 @@ from .landmarks import (
 )
 from .progress import Progress
 from .robot import Equidistant, Robot
-from .strategies import STRATEGIES, LearnResult, get, patrol
-from .strategies.walk import patrol_walk
+from .strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
 from .verify import (
     Verification,
     path_lower_bound,

@@ -21,8 +21,8 @@ from .paper import (
     convex_hull,
     is_delaunay,
     learn_paper,
-    patrol,
 )
+from .patrol import patrol, patrol_walk
 from .result import LearnResult, Memory, timed
 from .walk import learn_walk
 
@@ -71,5 +71,6 @@ __all__ = [
     "learn_paper",
     "learn_walk",
     "patrol",
+    "patrol_walk",
     "register",
 ]

@@ -3,6 +3,7 @@
 Each function drives a :class:`~distorder.robot.Robot` with labels, readings and the
 primitives TOWARD/AWAY only. Navigations (reaching one circumcenter, Algorithm 5) are
 counted on the robot; the trajectory and all counters stay on ``robot.record``.
+Algorithm 9 (patrolling) is in :mod:`distorder.strategies.patrol`.
 
 Examples
 --------
@@ -17,9 +18,8 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from itertools import combinations
-from typing import TypeVar
 
 from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot
 from ..sensor import Reading
@@ -184,86 +184,3 @@ def convex_hull(triangles: Iterable[Triangle]) -> list[str]:
     smaller of its two neighbours.
     """
     return hull_from_triangles(triangles)
-
-
-def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
-    """Algorithm 9: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``, by greedy removal.
-
-    Starting from ``W = L``, repeatedly remove a hull vertex ``l`` of ``W`` (not in ``M``)
-    such that ``M`` still avoids ``∂hull(W \\ {l})``; stop when none can be removed, and
-    drop the landmarks of ``W`` that are neither in ``M`` nor on its hull (they never
-    affect it). The robot patrols ``M`` by going around ``∂hull(W)``. Hulls
-    of subsets come from the robot's memory of circumcenter readings (Section IV-A), so no
-    motion is needed. The result is *minimal* (no single landmark can be removed), not
-    necessarily *minimum*: the paper leaves open whether the smallest ``W`` can be found
-    efficiently.
-
-    Raises
-    ------
-    ValueError
-        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
-    """
-    if not memory.complete:
-        raise ValueError(
-            "patrol needs the reading at every triple's circumcenter (the paper strategy); "
-            "this memory is partial"
-        )
-    W = frozenset(memory.labels)
-    M = protected(protect, memory.labels, memory.hull(W))
-
-    def shrink(W: frozenset[str], lab: str) -> tuple[frozenset[str], list[str]] | None:
-        rest = W - {lab}
-        return None if len(rest) < 3 else (rest, memory.hull(rest))
-
-    # landmarks neither protected nor on the final hull do not shape the patrol route;
-    # dropping them makes W minimal under inclusion, not only under hull-vertex removal
-    return sorted(M.union(remove_greedily(M, W, memory.hull(W), shrink)))
-
-
-def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]) -> set[str]:
-    """Algorithm 9's input ``M``, checked: not empty, known labels, none on the hull of all.
-
-    Raises
-    ------
-    ValueError
-        Naming what is wrong.
-    """
-    M = set(protect)
-    if not M:
-        raise ValueError("patrol needs at least one landmark to protect")
-    unknown = M.difference(labels)
-    if unknown:
-        raise ValueError(f"unknown landmarks to protect: {', '.join(sorted(unknown))}")
-    touching = M.intersection(hull)
-    if touching:
-        raise ValueError(
-            f"landmarks {', '.join(sorted(touching))} lie on the convex hull of all landmarks; "
-            "they cannot be patrolled around"
-        )
-    return M
-
-
-S = TypeVar("S")
-
-
-def remove_greedily(
-    M: set[str],
-    state: S,
-    hull: list[str],
-    shrink: Callable[[S, str], tuple[S, list[str]] | None],
-) -> list[str]:
-    """Algorithm 9's loop: while some hull vertex ``l`` (not in ``M``) can go with ``M``
-    still off the hull, remove the first such (in label order); return the final hull.
-    ``shrink(state, l)`` gives the state and the hull without ``l`` (None: too few would
-    be left); ``state`` is what the caller needs for it (the set ``W``, or its triangles).
-    """
-    removed = True
-    while removed:
-        removed = False
-        for lab in sorted(set(hull) - M):
-            smaller = shrink(state, lab)
-            if smaller is not None and not M.intersection(smaller[1]):
-                state, hull = smaller
-                removed = True
-                break
-    return hull

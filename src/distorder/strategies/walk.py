@@ -94,13 +94,11 @@ ascent (Fact 6) is the last resort.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterable
 from typing import Literal
 
 from ..robot import Robot
 from ..sensor import Reading
 from .navigate import Navigator
-from .paper import protected, remove_greedily
 from .result import LearnResult, Triangle, hull_from_triangles
 
 Edge = tuple[str, str]
@@ -486,67 +484,3 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
     plan = WalkState()
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     return LearnResult.build("walk", robot.labels, triangles, robot, nav.memory)
-
-
-def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str) -> set[Triangle]:
-    """The Delaunay triangulation of the landmarks of ``triangles`` less the hull vertex
-    ``gone``, by walking into the hole it leaves.
-
-    Removing a landmark leaves every Delaunay triangle not at it Delaunay (its circle stays
-    empty), and every hull edge not at it a hull edge; the triangles at ``gone`` leave a
-    hole bounded by its neighbours, which the walk fills from the edges facing it, seeing
-    only the remaining landmarks (:meth:`Navigator.restricted`). Corners of the old hull
-    away from ``gone`` keep their angles, so Fact 10 tests only the new ones.
-    """
-    rest = {v for t in triangles for v in t} - {gone}
-    view = nav.restricted(rest)
-    plan = WalkState()
-    for t in triangles:
-        if gone not in t:
-            plan.add(t)
-    facing = {_edge(*(set(t) - {gone})) for t in triangles if gone in t}
-    pending = [
-        (a, b, on[0]) for (a, b), on in plan.third.items() if len(on) == 1 and (a, b) in facing
-    ]
-    m = len(hull)
-    corners = frozenset(
-        _tri(hull[i - 1], hull[i], hull[(i + 1) % m])
-        for i in range(m)
-        if gone not in (hull[i - 1], hull[i], hull[(i + 1) % m])
-    )
-    if not plan.triangles:  # every triangle was at ``gone``: start afresh
-        pending = plan.add(first_triangle(view))
-    return walk(view, plan, pending, corners)
-
-
-def patrol_walk(
-    robot: Robot, result: LearnResult, protect: Iterable[str]
-) -> tuple[list[str], list[str]]:
-    """Algorithm 9 on a walk's result: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``,
-    and the patrol cycle ``∂hull(W)``.
-
-    The greedy removal of :func:`~distorder.strategies.paper.patrol`, in the same order, so
-    the same ``W``; where the paper reads the hull of each subset from the complete memory
-    of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
-    walking into the hole it leaves (:func:`without`), a few navigations per test.
-    ``robot`` is the robot that made ``result`` (its memory is reused, its counters grow).
-
-    Raises
-    ------
-    ValueError
-        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
-    """
-    M = protected(protect, result.labels, result.hull)
-    nav = Navigator(robot, memory=result.memory)
-    State = tuple[set[Triangle], list[str]]
-
-    def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
-        triangles, hull = state
-        if len({v for t in triangles for v in t}) <= 3:  # two would remain
-            return None
-        rest = without(nav, triangles, hull, lab)
-        h = hull_from_triangles(rest)
-        return (rest, h), h
-
-    hull = remove_greedily(M, (set(result.triangles), list(result.hull)), result.hull, shrink)
-    return sorted(M.union(hull)), hull

@@ -1,0 +1,177 @@
+"""Patrolling (Section IV-B, Algorithm 9): a set ``W`` whose hull keeps ``M`` inside.
+
+To patrol a set ``M`` of landmarks, the robot circles the boundary of ``hull(W)`` for some
+``W ⊇ M`` with no landmark of ``M`` on that boundary. Algorithm 9 starts from ``W = L`` and
+greedily removes hull vertices while ``M`` stays off the hull. It needs the hull of many
+subsets: :func:`patrol` reads them from the paper strategy's complete memory of C(n, 3)
+circumcenter readings, without moving; :func:`patrol_walk` learns each by walking into the
+hole that a removed hull vertex leaves (:func:`without`), a few navigations per test, after
+the ``walk`` strategy. Both remove in the same order and return the same ``W``.
+
+Examples
+--------
+>>> from distorder.landmarks import default_landmarks
+>>> from distorder.world import World
+>>> from distorder.strategies import learn
+>>> robot = World(default_landmarks()).robot(keep_trajectory=False)
+>>> W, cycle = patrol_walk(robot, learn(robot, "walk"), ["K"])
+>>> W == patrol(learn(World(default_landmarks()).robot(), "paper").memory, ["K"])
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import TypeVar
+
+from ..robot import Robot
+from .navigate import Navigator
+from .result import LearnResult, Memory, Triangle, hull_from_triangles
+from .walk import WalkState, _edge, _tri, first_triangle, walk
+
+
+def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
+    """Algorithm 9: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``, by greedy removal.
+
+    Starting from ``W = L``, repeatedly remove a hull vertex ``l`` of ``W`` (not in ``M``)
+    such that ``M`` still avoids ``∂hull(W \\ {l})``; stop when none can be removed, and
+    drop the landmarks of ``W`` that are neither in ``M`` nor on its hull (they never
+    affect it). The robot patrols ``M`` by going around ``∂hull(W)``. Hulls
+    of subsets come from the robot's memory of circumcenter readings (Section IV-A), so no
+    motion is needed. The result is *minimal* (no single landmark can be removed), not
+    necessarily *minimum*: the paper leaves open whether the smallest ``W`` can be found
+    efficiently.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    """
+    if not memory.complete:
+        raise ValueError(
+            "patrol needs the reading at every triple's circumcenter (the paper strategy); "
+            "this memory is partial"
+        )
+    W = frozenset(memory.labels)
+    M = protected(protect, memory.labels, memory.hull(W))
+
+    def shrink(W: frozenset[str], lab: str) -> tuple[frozenset[str], list[str]] | None:
+        rest = W - {lab}
+        return None if len(rest) < 3 else (rest, memory.hull(rest))
+
+    # landmarks neither protected nor on the final hull do not shape the patrol route;
+    # dropping them makes W minimal under inclusion, not only under hull-vertex removal
+    return sorted(M.union(remove_greedily(M, W, memory.hull(W), shrink)))
+
+
+def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]) -> set[str]:
+    """Algorithm 9's input ``M``, checked: not empty, known labels, none on the hull of all.
+
+    Raises
+    ------
+    ValueError
+        Naming what is wrong.
+    """
+    M = set(protect)
+    if not M:
+        raise ValueError("patrol needs at least one landmark to protect")
+    unknown = M.difference(labels)
+    if unknown:
+        raise ValueError(f"unknown landmarks to protect: {', '.join(sorted(unknown))}")
+    touching = M.intersection(hull)
+    if touching:
+        raise ValueError(
+            f"landmarks {', '.join(sorted(touching))} lie on the convex hull of all landmarks; "
+            "they cannot be patrolled around"
+        )
+    return M
+
+
+S = TypeVar("S")
+
+
+def remove_greedily(
+    M: set[str],
+    state: S,
+    hull: list[str],
+    shrink: Callable[[S, str], tuple[S, list[str]] | None],
+) -> list[str]:
+    """Algorithm 9's loop: while some hull vertex ``l`` (not in ``M``) can go with ``M``
+    still off the hull, remove the first such (in label order); return the final hull.
+    ``shrink(state, l)`` gives the state and the hull without ``l`` (None: too few would
+    be left); ``state`` is what the caller needs for it (the set ``W``, or its triangles).
+    """
+    removed = True
+    while removed:
+        removed = False
+        for lab in sorted(set(hull) - M):
+            smaller = shrink(state, lab)
+            if smaller is not None and not M.intersection(smaller[1]):
+                state, hull = smaller
+                removed = True
+                break
+    return hull
+
+
+def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str) -> set[Triangle]:
+    """The Delaunay triangulation of the landmarks of ``triangles`` less the hull vertex
+    ``gone``, by walking into the hole it leaves.
+
+    Removing a landmark leaves every Delaunay triangle not at it Delaunay (its circle stays
+    empty), and every hull edge not at it a hull edge; the triangles at ``gone`` leave a
+    hole bounded by its neighbours, which the walk fills from the edges facing it, seeing
+    only the remaining landmarks (:meth:`Navigator.restricted`). Corners of the old hull
+    away from ``gone`` keep their angles, so Fact 10 tests only the new ones.
+    """
+    rest = {v for t in triangles for v in t} - {gone}
+    view = nav.restricted(rest)
+    plan = WalkState()
+    for t in triangles:
+        if gone not in t:
+            plan.add(t)
+    facing = {_edge(*(set(t) - {gone})) for t in triangles if gone in t}
+    pending = [
+        (a, b, on[0]) for (a, b), on in plan.third.items() if len(on) == 1 and (a, b) in facing
+    ]
+    m = len(hull)
+    corners = frozenset(
+        _tri(hull[i - 1], hull[i], hull[(i + 1) % m])
+        for i in range(m)
+        if gone not in (hull[i - 1], hull[i], hull[(i + 1) % m])
+    )
+    if not plan.triangles:  # every triangle was at ``gone``: start afresh
+        pending = plan.add(first_triangle(view))
+    return walk(view, plan, pending, corners)
+
+
+def patrol_walk(
+    robot: Robot, result: LearnResult, protect: Iterable[str]
+) -> tuple[list[str], list[str]]:
+    """Algorithm 9 on a walk's result: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``,
+    and the patrol cycle ``∂hull(W)``.
+
+    The greedy removal of :func:`~distorder.strategies.paper.patrol`, in the same order, so
+    the same ``W``; where the paper reads the hull of each subset from the complete memory
+    of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
+    walking into the hole it leaves (:func:`without`), a few navigations per test.
+    ``robot`` is the robot that made ``result`` (its memory is reused, its counters grow).
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    """
+    M = protected(protect, result.labels, result.hull)
+    nav = Navigator(robot, memory=result.memory)
+    State = tuple[set[Triangle], list[str]]
+
+    def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
+        triangles, hull = state
+        if len({v for t in triangles for v in t}) <= 3:  # two would remain
+            return None
+        rest = without(nav, triangles, hull, lab)
+        h = hull_from_triangles(rest)
+        return (rest, h), h
+
+    hull = remove_greedily(M, (set(result.triangles), list(result.hull)), result.hull, shrink)
+    return sorted(M.union(hull)), hull
