@@ -248,3 +248,20 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "DIFFERS from Qhull" in out and "smaller one is more exact" in out
+
+
+def test_an_event_budget_on_the_polling_engine_says_what_to_change(tmp_path, capsys, monkeypatch):
+    import distorder.cli as cli
+    from distorder.robot import BudgetError
+
+    def exhausted(robot, progress=None):
+        raise BudgetError("run exceeded its budget of 1000000 sensor events")
+
+    monkeypatch.setattr(cli, "get", lambda name: exhausted)
+    p = tmp_path / "l.csv"
+    generate(8, seed=2).save(p)
+    assert main(["learn", str(p), "--engine", "polling", "--delta", "0.05", "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "budget" in err[0] and "a larger --delta" in err[0]
+    assert main(["learn", str(p), "--quiet"]) == 2  # the exact engine: no polling hint
+    assert "--delta" not in capsys.readouterr().err

@@ -25,7 +25,7 @@ from .landmarks import (
     load,
 )
 from .progress import Progress
-from .robot import Equidistant, Robot
+from .robot import BudgetError, Equidistant, Robot
 from .strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
 from .verify import (
     Verification,
@@ -440,6 +440,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args))
     except (UsageError, LandmarkError, MotionError, ValueError, KeyError) as e:
         msg = e.args[0] if isinstance(e, KeyError) and e.args else str(e)
+        if isinstance(e, BudgetError) and getattr(args, "engine", None) == "polling":
+            msg += (
+                " (the polling engine takes a sensor event every --delta of travel, and far"
+                " circumcenters are far: a larger --delta, fewer landmarks or --strategy walk)"
+            )
         print(f"distorder: error: {msg}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
