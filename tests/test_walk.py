@@ -32,7 +32,7 @@ from distorder.strategies.walk import (
 from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
 
-from .conftest import exact_circumcenter, landmark_sets
+from .conftest import exact_circumcenter, grid, landmark_sets
 
 
 def side(L, a, b, p) -> int:
@@ -445,3 +445,13 @@ def test_walk_on_the_polling_engine(seed):
     robot = World(L).robot(engine="polling", delta=0.02, keep_trajectory=False)
     res = learn(robot, "walk")
     assert res.triangles == true_triangles(L)
+
+
+@settings(max_examples=60)
+@given(st.one_of(landmark_sets(min_n=3, max_n=14), landmark_sets(min_n=3, max_n=14, values=grid)))
+def test_walk_is_exact_on_arbitrary_sets_in_general_position(L):
+    # full-precision coordinates and near-degenerate small-integer grids (general position
+    # by exact validation), from any start
+    res = learn(World(L).robot(start=L.labels[-1], keep_trajectory=False), "walk")
+    assert res.triangles == true_triangles(L)
+    assert same_cycle(res.hull, true_hull(L))
