@@ -28,7 +28,7 @@ from .paper import (
     obtuse_from_midpoint,
     type_at_midpoint,
 )
-from .result import Memory, Triangle
+from .result import Memory, Triangle, triple
 
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
@@ -127,7 +127,7 @@ class Navigator:
     def circumcenter(self, A: str, B: str, C: str) -> Reading:
         """The full reading at the circumcenter of ``ABC``: remembered, or reached now
         (one navigation) by Algorithm 5 with the angle types already known."""
-        t = _sorted(A, B, C)
+        t = triple(A, B, C)
         r = self._recent.get(t)
         if r is not None:
             self._recent.move_to_end(t)
@@ -185,7 +185,7 @@ class Navigator:
         if not here.equidistant(A, B, D):
             return None
         inside = self.inside(A, B, D)
-        if not inside or any(_sorted(A, B, x) in self.memory for x in inside):
+        if not inside or any(triple(A, B, x) in self.memory for x in inside):
             return None
         kind = self.angle_type(A, D, B)
         if kind in (OBTUSE, RIGHT):
@@ -222,7 +222,7 @@ class Navigator:
             self.robot.run(policy, When(emptied), track=(A, B, *inside))
             r = self.robot.sense()
             (N,) = [x for x in inside if r.equidistant(x, A, B)]
-            end.append(_sorted(A, B, N))
+            end.append(triple(A, B, N))
         self._record(end[0], r)
         return end[0]
 
@@ -241,8 +241,3 @@ class Navigator:
         """The reading at the midpoint of ``AB`` if it was visited (Algorithm 1), else None."""
         m = self.midpoints.get(frozenset((A, B)))
         return None if m is None else self._seen(m)
-
-
-def _sorted(a: str, b: str, c: str) -> Triangle:
-    x, y, z = sorted((a, b, c))
-    return x, y, z

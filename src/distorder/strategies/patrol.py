@@ -26,8 +26,8 @@ from typing import TypeVar
 
 from ..robot import Robot
 from .navigate import Navigator
-from .result import LearnResult, Memory, Triangle, hull_from_triangles
-from .walk import WalkState, _edge, _tri, first_triangle, walk
+from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
+from .walk import WalkState, first_triangle, walk
 
 
 def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
@@ -129,13 +129,13 @@ def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str
     for t in triangles:
         if gone not in t:
             plan.add(t)
-    facing = {_edge(*(set(t) - {gone})) for t in triangles if gone in t}
+    facing = {edge(*(set(t) - {gone})) for t in triangles if gone in t}
     pending = [
         (a, b, on[0]) for (a, b), on in plan.third.items() if len(on) == 1 and (a, b) in facing
     ]
     m = len(hull)
     corners = frozenset(
-        _tri(hull[i - 1], hull[i], hull[(i + 1) % m])
+        triple(hull[i - 1], hull[i], hull[(i + 1) % m])
         for i in range(m)
         if gone not in (hull[i - 1], hull[i], hull[(i + 1) % m])
     )

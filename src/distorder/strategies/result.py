@@ -19,9 +19,20 @@ from ..sensor import Reading
 Triangle = tuple[str, str, str]
 
 
+def triple(a: str, b: str, c: str) -> Triangle:
+    """The triangle ``abc`` as its labels in sorted order (one key per triangle)."""
+    x, y, z = sorted((a, b, c))
+    return x, y, z
+
+
+def edge(a: str, b: str) -> tuple[str, str]:
+    """The edge ``ab`` as its labels in sorted order (one key per edge)."""
+    return (a, b) if a < b else (b, a)
+
+
 def _tri(t: Iterable[str]) -> Triangle:
-    a, b, c = sorted(t)
-    return a, b, c
+    a, b, c = t
+    return triple(a, b, c)
 
 
 def edges_of(triangles: Iterable[Triangle]) -> list[tuple[str, str]]:

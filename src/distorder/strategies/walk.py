@@ -99,18 +99,9 @@ from typing import Literal
 from ..robot import Robot
 from ..sensor import Reading
 from .navigate import Navigator
-from .result import LearnResult, Triangle, hull_from_triangles
+from .result import LearnResult, Triangle, edge, hull_from_triangles, triple
 
 Edge = tuple[str, str]
-
-
-def _tri(a: str, b: str, c: str) -> Triangle:
-    x, y, z = sorted((a, b, c))
-    return x, y, z
-
-
-def _edge(a: str, b: str) -> Edge:
-    return (a, b) if a < b else (b, a)
 
 
 def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None) -> Triangle:
@@ -126,7 +117,7 @@ def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None)
     while True:
         inside = nav.inside(A, B, D)
         if not inside:
-            return _tri(A, B, D)
+            return triple(A, B, D)
         end = nav.slide_out(A, B, D, near)  # Fact 7: the rest of the descent in one slide
         if end is not None:
             (D,) = set(end) - {A, B}
@@ -178,11 +169,11 @@ class WalkState:
 
     def crossed(self, A: str, B: str) -> bool:
         """Whether edge ``AB`` already has its two triangles."""
-        return len(self.third.get(_edge(A, B), ())) >= 2
+        return len(self.third.get(edge(A, B), ())) >= 2
 
     def possible(self, A: str, B: str, D: str) -> bool:
         """Fact 9: ``ABD`` can still be a Delaunay triangle."""
-        return len(self.third.get(_edge(A, D), ())) < 2 and len(self.third.get(_edge(B, D), ())) < 2
+        return len(self.third.get(edge(A, D), ())) < 2 and len(self.third.get(edge(B, D), ())) < 2
 
     def tier(self, A: str, B: str, D: str) -> int:
         """How unpromising ``D`` is as the neighbour across ``AB``: 0 best, 2 worst.
@@ -195,7 +186,7 @@ class WalkState:
         are; behind it, every landmark is on the known side).
         """
         for V in (A, B):
-            e = _edge(V, D)
+            e = edge(V, D)
             if e in self.deferred or (len(self.third.get(e, ())) == 1 and self.fan[V] <= 2):
                 return 2
         return 0 if self.convex_mode() and D not in self.fan else 1
@@ -239,7 +230,7 @@ class WalkState:
 
     def defer(self, A: str, B: str, C: str) -> None:
         """Set edge ``AB`` of triangle ``ABC`` aside as a suspected hull edge."""
-        self.deferred[_edge(A, B)] = (A, B, C)
+        self.deferred[edge(A, B)] = (A, B, C)
         self.hull += 1
 
 
@@ -375,9 +366,9 @@ def certify_hull(
             third.setdefault((x, y), []).append(z)
     for i, v in enumerate(cycle):
         u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
-        if _tri(u, v, w) in triangles or _tri(u, v, w) in corners:
+        if triple(u, v, w) in triangles or triple(u, v, w) in corners:
             continue  # the fan at v is one triangle (its angle is less than 180 degrees)
-        (X,) = third[_edge(u, v)]
+        (X,) = third[edge(u, v)]
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, nav.circumcenter(u, v, X))  # w across uv: Fact 5
@@ -447,13 +438,14 @@ def walk(
             continue
         if not plan.deferred:
             return plan.triangles
-        settled = certify_hull(nav, plan.triangles, corners)  # Fact 10
+        missing = len(plan.fan) < len(nav.labels)  # Fact 10's premise fails: probe instead
+        settled = None if missing else certify_hull(nav, plan.triangles, corners)  # Fact 10
         if settled is True:
             return plan.triangles
         if settled is not None:
             found(settled)
             continue
-        target = probe(nav, plan) if len(plan.fan) < len(nav.labels) else None
+        target = probe(nav, plan) if missing else None
         if target is not None:
             (A, B, C), M = target
             if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
