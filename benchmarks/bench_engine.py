@@ -11,9 +11,9 @@ import itertools
 import random
 import time
 
-from distorder.landmarks import generate
-from distorder.strategies.paper import circumcenter
+from distorder.robot.strategies.paper import circumcenter
 from distorder.world import World
+from distorder.world.landmarks import generate
 
 
 def events_per_second(k: int, seconds: float) -> tuple[float, int]:

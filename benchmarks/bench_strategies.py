@@ -18,16 +18,17 @@ import time
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from distorder.landmarks import Landmarks, generate, validate
-from distorder.strategies import learn
-from distorder.strategies.patrol import patrol_walk
-from distorder.verify import path_lower_bound, true_triangles, verify_patrol
+from distorder.robot.strategies import learn
+from distorder.robot.strategies.patrol import patrol_walk
 from distorder.world import World
+from distorder.world.landmarks import Landmarks, generate, validate
+from distorder.world.verify import path_lower_bound, true_triangles, verify_patrol
 
 
 def row(strategy: str, n: int, layout: str = "uniform", seed: int = 1) -> dict[str, float]:
     L = generate(n, seed=seed, layout=layout)
-    robot = World(L).robot(keep_trajectory=False)
+    world = World(L)
+    robot = world.robot(keep_trajectory=False)
     t0 = time.perf_counter()
     res = learn(robot, strategy)
     wall = time.perf_counter() - t0
@@ -42,7 +43,7 @@ def row(strategy: str, n: int, layout: str = "uniform", seed: int = 1) -> dict[s
         "per_triangle": c["navigations"] / len(truth),
         "primitives": c["primitives"],
         "events": c["sensor_events"],
-        "path": c["path_length"],
+        "path": world.path_length(robot),
         "bound": path_lower_bound(L, truth),
         "wall": wall,
     }

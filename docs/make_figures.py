@@ -5,10 +5,10 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from distorder.landmarks import default_landmarks, generate
-from distorder.strategies import learn
+from distorder.robot.strategies import learn
 from distorder.viz import figure_obtuse, new_axes, plot_preimages, plot_result, save
 from distorder.world import World
+from distorder.world.landmarks import default_landmarks, generate
 
 OUT = Path(__file__).parent / "img"
 

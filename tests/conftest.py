@@ -9,8 +9,8 @@ import pytest
 from hypothesis import HealthCheck, assume, settings
 from hypothesis import strategies as st
 
-from distorder.landmarks import LandmarkError, Landmarks, validate
-from distorder.sensor import Reading
+from distorder.robot.sensor import Reading
+from distorder.world.landmarks import LandmarkError, Landmarks, validate
 
 settings.register_profile(
     "default", deadline=None, max_examples=40, suppress_health_check=[HealthCheck.too_slow]
@@ -83,7 +83,7 @@ def exact_circumcenter(landmarks: Landmarks, a: str, b: str, c: str) -> tuple[Fr
 
 @pytest.fixture
 def default_world():
-    from distorder.landmarks import default_landmarks
     from distorder.world import World
+    from distorder.world.landmarks import default_landmarks
 
     return World(default_landmarks())

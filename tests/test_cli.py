@@ -9,8 +9,8 @@ import sys
 import pytest
 
 from distorder.cli import main
-from distorder.landmarks import generate, sample
-from distorder.verify import same_cycle, true_hull, true_triangles
+from distorder.world.landmarks import generate, sample
+from distorder.world.verify import same_cycle, true_hull, true_triangles
 
 
 @pytest.fixture

@@ -8,9 +8,9 @@ import math
 from hypothesis import given
 from hypothesis import strategies as st
 
-from distorder.delaunay import exact_delaunay
-from distorder.landmarks import LandmarkError, Landmarks, validate
-from distorder.predicates import incircle, orient
+from distorder.world.delaunay import exact_delaunay
+from distorder.world.landmarks import LandmarkError, Landmarks, validate
+from distorder.world.predicates import incircle, orient
 
 from .conftest import coord
 

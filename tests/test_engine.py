@@ -8,10 +8,18 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from distorder.engine.base import Budget, BudgetError, EscapeError, StuckError
-from distorder.landmarks import Landmarks, generate
-from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
-from distorder.world import World
+from distorder.robot import (
+    AWAY,
+    TOWARD,
+    BudgetError,
+    Equidistant,
+    EscapeError,
+    MotionError,
+    Slide,
+    StuckError,
+)
+from distorder.world import Budget, World
+from distorder.world.landmarks import Landmarks, generate
 
 from .conftest import exact_circumcenter, landmark_sets, points, true_reading
 
@@ -35,7 +43,7 @@ def test_ties_are_exact_on_bisectors(L, data):
 
 def _check_trajectory(world: World, robot, tracked) -> None:
     L = world.landmarks
-    traj = robot.record.trajectory
+    traj = world.record(robot).trajectory
     for k, v in enumerate(traj):
         q = world.vertex_point(v)
         labs = [lab for lab in L.labels if lab in set(tracked)]
@@ -117,7 +125,7 @@ def test_case1_both_outward_slides_to_the_circumcenter():
 
     robot.run(policy, Equidistant("a", "b", "c"))
     assert world.position(robot) == exact_circumcenter(TWO, "a", "b", "c")
-    assert any(isinstance(v.motion, Slide) for v in robot.record.trajectory)
+    assert any(isinstance(v.motion, Slide) for v in world.record(robot).trajectory)
     assert robot.counters.slides >= 1
 
 
@@ -134,9 +142,9 @@ def test_case1_slide_direction_follows_the_larger_projection():
         return AWAY("c") if r.closer("a", "b") else TOWARD("a")
 
     robot.run(policy, lambda r: r.first == "d")
-    first = robot.record.trajectory[0]
+    first = world.record(robot).trajectory[0]
     assert isinstance(first.motion, Slide) and {first.motion.a, first.motion.b} == {"a", "b"}
-    pts = world.trajectory_points(robot.record)
+    pts = world.trajectory_points(world.record(robot))
     assert (pts[:, 0] == 2.0).all() and pts[-1][1] < pts[0][1]
     end = world.position(robot)
     assert true_reading(L, end).equidistant("a", "b")
@@ -151,7 +159,7 @@ def test_case2_one_outward_is_followed():
 
     with pytest.raises(EscapeError, match="AWAY"):  # AWAY(a) leaves for good in the end
         robot.run(policy, track=["a", "b", "c"])
-    first = robot.record.trajectory[0]
+    first = world.record(robot).trajectory[0]
     assert first.motion == AWAY("a")
     assert first.after.closer("b", "a")  # it left into b's side
 
@@ -232,7 +240,7 @@ def test_tracked_runs_see_only_tracked_events():
         swaps += (g(F(0)) > 0) != (g(F(1)) > 0) and g(F(1)) != 0
     assert part.counters.sensor_events == swaps
     assert full.counters.sensor_events > 20 * max(1, part.counters.sensor_events)
-    assert full.counters.path_length == pytest.approx(part.counters.path_length)
+    assert world.path_length(full) == pytest.approx(world.path_length(part))
 
 
 def test_near_degenerate_circumcenters_are_read_exactly():
@@ -241,8 +249,8 @@ def test_near_degenerate_circumcenters_are_read_exactly():
     import math
     import random
 
-    from distorder.landmarks import LandmarkError
-    from distorder.strategies.paper import circumcenter
+    from distorder.robot.strategies.paper import circumcenter
+    from distorder.world.landmarks import LandmarkError
 
     rng = random.Random(7)
     float_wrong = 0

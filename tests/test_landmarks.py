@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from distorder.landmarks import (
+from distorder.world.landmarks import (
     LandmarkError,
     Landmarks,
     default_landmarks,

@@ -11,19 +11,19 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from distorder.landmarks import Landmarks, generate
-from distorder.predicates import incircle, orient
-from distorder.strategies import learn
-from distorder.strategies.paper import (
+from distorder.robot.strategies import learn
+from distorder.robot.strategies.paper import (
     angle_type,
     circumcenter,
     convex_hull,
     is_delaunay,
     learn_paper,
 )
-from distorder.strategies.patrol import patrol
-from distorder.verify import qhull_hull, same_cycle, true_hull, true_triangles, verify_patrol
+from distorder.robot.strategies.patrol import patrol
 from distorder.world import World
+from distorder.world.landmarks import Landmarks, generate
+from distorder.world.predicates import incircle, orient
+from distorder.world.verify import qhull_hull, same_cycle, true_hull, true_triangles, verify_patrol
 
 from .conftest import exact_circumcenter, landmark_sets, points
 

@@ -9,9 +9,9 @@ from fractions import Fraction as F
 
 import pytest
 
-from distorder.landmarks import Landmarks, generate
 from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
 from distorder.world import World
+from distorder.world.landmarks import Landmarks, generate
 
 
 def _unit(v):
@@ -67,7 +67,7 @@ def test_polling_motion_along_the_bisector_follows_proposition_1():
         exact = world.robot(start=qx)  # exactly on the bisector
         with contextlib.suppress(MotionError):  # it may end by escaping or coming to rest
             exact.run(policy, lambda r: False, track=["a", "b", "c"])
-        first = exact.record.trajectory[0]
+        first = world.record(exact).trajectory[0]
         assert isinstance(first.motion, Slide)
         # the polling robot zig-zags across the bisector and drifts the same way
         delta = 1e-3
@@ -96,7 +96,7 @@ def test_polling_motion_along_the_bisector_follows_proposition_1():
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_polling_paths_converge_to_the_exact_path(seed):
-    from distorder.strategies.paper import circumcenter
+    from distorder.robot.strategies.paper import circumcenter
 
     L = generate(6, seed=seed)
     world = World(L)
@@ -104,14 +104,14 @@ def test_polling_paths_converge_to_the_exact_path(seed):
     exact = world.robot(start=(5.0, 5.0))
     circumcenter(exact, a, b, c)
     target = world.position(exact)
-    ex_pts = world.trajectory_points(exact.record)
+    ex_pts = world.trajectory_points(world.record(exact))
     errors, dists = [], []
     for delta in (0.5, 0.05, 0.005):
         poll = world.robot(start=(5.0, 5.0), engine="polling", delta=delta)
         circumcenter(poll, a, b, c)
         end = world.position(poll)
         errors.append(math.hypot(float(end[0] - target[0]), float(end[1] - target[1])))
-        pts = world.trajectory_points(poll.record)
+        pts = world.trajectory_points(world.record(poll))
         # directed Hausdorff distance from the polling path's vertices to the exact polyline
         dists.append(max(_dist_to_polyline(p, ex_pts) for p in pts))
     assert errors[-1] < errors[0] and errors[-1] < 20 * 0.005
@@ -138,17 +138,18 @@ def test_polling_readings_are_exact_at_sampled_points():
     robot = world.robot(engine="polling", delta=0.7)
     robot.toward("l3")
     robot.toward("l5", until=Equidistant("l3", "l5"))
-    for v in robot.record.trajectory:
+    for v in world.record(robot).trajectory:
         assert v.at == true_reading(L, world.vertex_point(v))
     assert world.position(robot) != tuple(map(F, L["l5"]))
 
 
 def test_polling_away_into_empty_space_is_an_error():
-    from distorder.engine.base import EscapeError
+    from distorder.robot import EscapeError
 
     L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)], labels="abc")
-    robot = World(L).robot(start=(1.0, 1.0), engine="polling", delta=0.05)
+    world = World(L)
+    robot = world.robot(start=(1.0, 1.0), engine="polling", delta=0.05)
     with pytest.raises(EscapeError, match="AWAY"):
         robot.away("b", until=lambda r: r.first == "b")
     # it said so after a bounded stretch of travel, not after a budget ran out
-    assert 64 * 0.05 <= robot.counters.path_length < 100
+    assert 64 * 0.05 <= world.path_length(robot) < 100

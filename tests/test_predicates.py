@@ -7,7 +7,7 @@ from fractions import Fraction as F
 from hypothesis import given
 from hypothesis import strategies as st
 
-from distorder.predicates import circumcenter, compare_distance, exact, incircle, orient
+from distorder.world.predicates import circumcenter, compare_distance, exact, incircle, orient
 
 from .conftest import coord
 

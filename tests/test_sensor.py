@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from distorder.sensor import Reading
+from distorder.robot.sensor import Reading
 
 
 def test_paper_example():

@@ -10,10 +10,10 @@ import time
 
 import pytest
 
-from distorder.landmarks import default_landmarks
-from distorder.strategies import learn
+from distorder.robot.strategies import learn
 from distorder.viz import animate, read_viewer_data
 from distorder.world import World
+from distorder.world.landmarks import default_landmarks
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
@@ -50,7 +50,7 @@ def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
     robot = world.robot()
     res = learn(robot, "walk")
     page = tmp_path / "viewer.html"
-    animate(world, robot.record, page, result=res)
+    animate(world, world.record(robot), page, result=res)
     data = read_viewer_data(page)
     browser.get(page.as_uri())
     assert browser.execute_script("return window.distorderViewer.ready") is True
@@ -72,9 +72,9 @@ def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
         )
         shown = browser.find_element("id", "reading-text").text
         vertex = data["frames"][k]["vertex"]
-        assert shown == str(robot.record.trajectory[vertex].at)
+        assert shown == str(world.record(robot).trajectory[vertex].at)
         items = [li.text for li in browser.find_elements("css selector", "#reading li")]
-        assert items == [" = ".join(g) for g in robot.record.trajectory[vertex].at.groups()]
+        assert items == [" = ".join(g) for g in world.record(robot).trajectory[vertex].at.groups()]
     # step buttons move one frame
     browser.find_element("id", "next").click()
     assert (

@@ -10,8 +10,7 @@ from hypothesis import given, settings
 from PIL import Image
 
 from distorder.cli import main
-from distorder.landmarks import Landmarks, default_landmarks, generate
-from distorder.strategies import learn
+from distorder.robot.strategies import learn
 from distorder.viz import (
     ResultView,
     RunView,
@@ -31,6 +30,7 @@ from distorder.viz import (
 )
 from distorder.viz.trajectory import MOTION_COLOURS, segments
 from distorder.world import World
+from distorder.world.landmarks import Landmarks, default_landmarks, generate
 
 from .conftest import landmark_sets, true_reading
 
@@ -98,16 +98,16 @@ def test_trajectory_segments_and_navigation_ends():
     world = World(L)
     robot = world.robot()
     res = learn(robot, "walk")
-    segs, kinds, starts = segments(world, robot.record)
+    segs, kinds, starts = segments(world, world.record(robot))
     assert len(segs) == len(kinds) == len(starts) > 100
-    ends = navigation_ends(robot.record)
+    ends = navigation_ends(world.record(robot))
     assert len(ends) == res.counters["navigations"]
-    pts = world.trajectory_points(robot.record)
-    for e, (name, _, _) in zip(ends, robot.record.navigations, strict=True):
+    pts = world.trajectory_points(world.record(robot))
+    for e, (name, _, _) in zip(ends, world.record(robot).navigations, strict=True):
         # the end of each navigation is the circumcenter of its triple: the triple is tied there
-        assert robot.record.trajectory[e].at.equidistant(*name.split(","))
+        assert world.record(robot).trajectory[e].at.equidistant(*name.split(","))
     ax = new_axes()
-    plot_trajectory(world, robot.record, ax, circle=tuple(res.triangles[0]))
+    plot_trajectory(world, world.record(robot), ax, circle=tuple(res.triangles[0]))
     img = _pixels(ax)
     x, y = pts[ends[0]]
     assert abs(_pixel_at(ax, img, x, y) - np.array([0xC2, 0x18, 0x5B])).sum() < 120  # a star
@@ -151,7 +151,7 @@ def walk_run():
 def test_gif_has_the_budgeted_frames_streamed(walk_run, tmp_path):
     world, robot, _ = walk_run
     out = tmp_path / "run.gif"
-    assert animate(world, robot.record, out, budget=40) == 40
+    assert animate(world, world.record(robot), out, budget=40) == 40
     im = Image.open(out)
     assert im.n_frames == 40 and im.size == (640, 600)
     im.seek(39)
@@ -166,7 +166,7 @@ def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):
 
     world, robot, _ = walk_run
     out = tmp_path / "run.mp4"
-    assert animate(world, robot.record, out, budget=24) == 24
+    assert animate(world, world.record(robot), out, budget=24) == 24
     frames, _secs = imageio_ffmpeg.count_frames_and_secs(str(out))
     assert frames == 24
 
@@ -174,12 +174,12 @@ def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):
 def test_html_viewer_data_round_trips(walk_run, tmp_path):
     world, robot, res = walk_run
     out = tmp_path / "run.html"
-    n = animate(world, robot.record, out, result=res)
+    n = animate(world, world.record(robot), out, result=res)
     data = read_viewer_data(out)
-    assert data == viewer_data(world, robot.record, res)
-    assert len(data["frames"]) == n == len(robot.record.trajectory)
+    assert data == viewer_data(world, world.record(robot), res)
+    assert len(data["frames"]) == n == len(world.record(robot).trajectory)
     for f in data["frames"][::37]:
-        assert f["reading"] == str(robot.record.trajectory[f["vertex"]].at)
+        assert f["reading"] == str(world.record(robot).trajectory[f["vertex"]].at)
     assert {tuple(sorted((e["a"], e["b"]))) for e in data["edges"]} == set(res.edges)
     text = out.read_text()
     assert "http" not in text.replace("http-equiv", "")  # no network
@@ -187,7 +187,7 @@ def test_html_viewer_data_round_trips(walk_run, tmp_path):
 
 def test_jupyter_display(walk_run):
     world, robot, res = walk_run
-    for view in (RunView(world, robot.record), ResultView(world.landmarks, res)):
+    for view in (RunView(world, world.record(robot)), ResultView(world.landmarks, res)):
         png = view._repr_png_()
         assert png.startswith(b"\x89PNG")
         assert Image.open(io.BytesIO(png)).size[0] > 200

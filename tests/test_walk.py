@@ -15,12 +15,10 @@ from scipy.spatial import ConvexHull
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
-from distorder.landmarks import Landmarks, generate, validate
-from distorder.predicates import incircle, orient
-from distorder.strategies import learn, patrol
-from distorder.strategies.navigate import Navigator
-from distorder.strategies.patrol import patrol_walk, without
-from distorder.strategies.walk import (
+from distorder.robot.strategies import learn, patrol
+from distorder.robot.strategies.navigate import Navigator
+from distorder.robot.strategies.patrol import patrol_walk, without
+from distorder.robot.strategies.walk import (
     WalkState,
     across,
     boundary_cycle,
@@ -29,8 +27,10 @@ from distorder.strategies.walk import (
     first_triangle,
     known_sides,
 )
-from distorder.verify import same_cycle, true_hull, true_triangles, verify_patrol
 from distorder.world import World
+from distorder.world.landmarks import Landmarks, generate, validate
+from distorder.world.predicates import incircle, orient
+from distorder.world.verify import same_cycle, true_hull, true_triangles, verify_patrol
 
 from .conftest import exact_circumcenter, grid, landmark_sets
 
@@ -174,7 +174,8 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
 
     monkeypatch.setattr(Navigator, "slide_out", counted)
     L = generate(120, seed=8)
-    robot = World(L).robot(keep_trajectory=False)
+    world = World(L)
+    robot = world.robot(keep_trajectory=False)
     res = learn(robot, "walk")
     assert res.triangles == true_triangles(L)
     made = [e for e in ends if e is not None]
@@ -182,7 +183,7 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
     truth = set(true_triangles(L))
     for t in made:  # where the slide stopped: the circle's reading says whether it is empty
         assert (t in truth) == (not res.memory.inside(t))
-    names = [name for name, _, _ in robot.record.navigations]
+    names = [name for name, _, _ in world.record(robot).navigations]
     assert len(names) == len(set(names)) == res.counters["navigations"]
 
 
@@ -338,10 +339,11 @@ def test_first_triangle_is_delaunay():
 
 def test_fact8_nothing_is_measured_twice():
     L = generate(60, seed=2)
-    robot = World(L).robot()
+    world = World(L)
+    robot = world.robot()
     res = learn(robot, "walk")
     assert res.counters["navigations"] == len(res.memory)  # one navigation per new triple
-    names = [name for name, _, _ in robot.record.navigations]
+    names = [name for name, _, _ in world.record(robot).navigations]
     assert len(names) == len(set(names))
 
 

@@ -1,4 +1,5 @@
-"""The wall: strategies see labels, readings and primitives, never coordinates or scipy."""
+"""The wall: a strategy sees labels, readings, primitives and counts, never a coordinate,
+a distance, a path length or the truth (the paper's robot has no odometry)."""
 
 from __future__ import annotations
 
@@ -8,11 +9,13 @@ import importlib.util
 import pkgutil
 from pathlib import Path
 
-import distorder.strategies as strategies
-from distorder.landmarks import default_landmarks
-from distorder.world import World
+import distorder.robot.strategies as strategies
+from distorder.robot import AWAY, TOWARD, Equidistant, Reading, Robot
+from distorder.robot.strategies import learn
+from distorder.world import Landmarks, RunRecord, Vertex, World, default_landmarks, generate
+from distorder.world.engine import ExactEngine, PollingEngine
 
-ALLOWED_DISTORDER = {"distorder.robot", "distorder.sensor", "distorder.strategies"}
+ALLOWED_DISTORDER = {"distorder.robot"}  # the robot side: motion, sensor, robot, strategies
 ALLOWED_STDLIB = {
     "__future__",
     "array",
@@ -34,9 +37,9 @@ ALLOWED_STDLIB = {
 
 def _modules():
     root = Path(strategies.__file__).parent
-    for info in pkgutil.walk_packages([str(root)], prefix="distorder.strategies."):
+    for info in pkgutil.walk_packages([str(root)], prefix="distorder.robot.strategies."):
         yield info.name, Path(importlib.import_module(info.name).__file__)
-    yield "distorder.strategies", root / "__init__.py"
+    yield "distorder.robot.strategies", root / "__init__.py"
 
 
 def _absolute(module: str, path: Path, node: ast.ImportFrom) -> str:
@@ -69,35 +72,151 @@ def test_strategies_import_nothing_behind_the_wall():
     assert seen > 5
 
 
-def test_strategies_touch_no_private_state_or_trajectory():
+def _defined_private_names() -> set[str]:
+    """Underscore names the strategies package defines itself: its own functions, classes,
+    methods and the attributes it assigns on ``self``."""
+    names: set[str] = set()
+    for _, path in _modules():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+                names.add(node.name)
+            elif isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Store):
+                names.add(node.attr)
+            elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+                names.add(node.id)
+    return {n for n in names if n.startswith("_")}
+
+
+def test_strategies_read_no_private_attribute_they_did_not_define():
+    own = _defined_private_names()
+    seen = 0
     for name, path in _modules():
-        tree = ast.parse(path.read_text())
-        for node in ast.walk(tree):
+        for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Attribute):
+                seen += 1
                 attr = node.attr
-                base = node.value.id if isinstance(node.value, ast.Name) else None
-                if (
-                    attr.startswith("_")
-                    and not attr.startswith("__")
-                    and base not in ("self", "cls", "Reading")
-                ):
-                    raise AssertionError(f"{name}: reaches behind the wall via .{attr}")
-                assert attr not in {"trajectory", "xy", "ix", "iy", "pos", "landmarks"}, (
-                    name,
-                    attr,
+                if attr.startswith("_") and not (attr.startswith("__") and attr.endswith("__")):
+                    assert attr in own, f"{name}:{node.lineno} reaches behind the wall via .{attr}"
+                assert attr not in {"__dict__", "__closure__", "__self__", "__globals__"}, (
+                    f"{name}:{node.lineno} inspects an object via .{attr}"
                 )
+                assert attr not in {"trajectory", "xy", "ix", "iy", "pos", "record"}, (
+                    f"{name}:{node.lineno} reads .{attr}"
+                )
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+                assert node.func.id not in {"getattr", "vars", "setattr", "delattr"}, (
+                    f"{name}:{node.lineno} calls {node.func.id}()"
+                )
+    assert seen > 100
 
 
-def test_the_robot_exposes_only_labels_sensing_primitives_and_record():
+def test_the_ast_check_catches_a_cheat():
+    """The check above fails on the cheats tried from outside."""
+    cheats = [
+        "robot._body.pos",
+        "getattr(robot.counters, 'path' + '_length')",
+        "vars(robot)",
+        "robot.__dict__",
+    ]
+    own = _defined_private_names()
+    for src in cheats:
+        tree = ast.parse(src)
+        bad = any(
+            (isinstance(n, ast.Attribute) and n.attr.startswith("_") and n.attr not in own)
+            or (
+                isinstance(n, ast.Call)
+                and isinstance(n.func, ast.Name)
+                and n.func.id in {"getattr", "vars"}
+            )
+            for n in ast.walk(tree)
+        )
+        assert bad, src
+
+
+def test_the_robot_offers_labels_sensing_primitives_and_counts_only():
     robot = World(default_landmarks()).robot()
     public = {n for n in dir(robot) if not n.startswith("_")}
-    assert public == {
-        "labels",
-        "sense",
-        "toward",
-        "away",
-        "run",
-        "record",
-        "counters",
-        "navigation",
-    }
+    assert public == {"labels", "sense", "toward", "away", "run", "counters", "navigation"}
+    for cheat in ("record", "position", "path_length", "world", "engine", "pos"):
+        assert not hasattr(robot, cheat), cheat
+    assert not hasattr(robot.counters, "path_length")
+
+
+FORBIDDEN = (float, World, ExactEngine, PollingEngine, RunRecord, Vertex, Landmarks)
+
+
+def _reachable(root: object, limit: int = 200_000) -> list[object]:
+    """Every object reachable from ``root`` through public attributes (properties
+    included, methods not: they are called in the tests) and container items."""
+    seen: dict[int, object] = {}
+    stack = [root]
+    while stack and len(seen) < limit:
+        obj = stack.pop()
+        if id(obj) in seen or obj is None or isinstance(obj, str | int):
+            continue
+        seen[id(obj)] = obj
+        if isinstance(obj, dict):
+            stack.extend(obj.keys())
+            stack.extend(obj.values())
+            continue
+        if isinstance(obj, list | tuple | set | frozenset):
+            stack.extend(obj)
+            continue
+        if isinstance(obj, (*FORBIDDEN, type)):
+            continue
+        for name in dir(obj):
+            if name.startswith("_"):
+                continue
+            try:
+                value = getattr(obj, name)
+            except Exception:  # a property that raises shows nothing
+                continue
+            if callable(value) and not isinstance(value, type):
+                continue
+            stack.append(value)
+    return list(seen.values())
+
+
+def _leaks(root: object) -> list[str]:
+    return [type(o).__name__ for o in _reachable(root) if isinstance(o, FORBIDDEN)]
+
+
+def test_nothing_reachable_from_a_robot_holds_a_coordinate_or_a_distance():
+    world = World(generate(12, seed=5))
+    robot = world.robot()
+    got: list[object] = [robot, robot.counters, robot.sense(), robot.sense(["l1", "l2"])]
+    got.append(robot.toward("l3"))
+    got.append(robot.toward("l4", until=Equidistant("l3", "l4")))
+    got.append(robot.away("l4", until=lambda r: r.first != "l3" and r.first != "l4"))
+    got.append(
+        robot.run(
+            lambda r: TOWARD(r.last_of(("l1", "l2", "l3"))),
+            Equidistant("l1", "l2", "l3"),
+            track=("l1", "l2", "l3"),
+        )
+    )
+    with robot.navigation("somewhere"):
+        got.append(robot.toward("l5"))
+    got.append(robot.counters.as_dict())
+    res = learn(robot, "walk")  # a whole strategy later, the counts are still counts
+    got.append(robot.counters)
+    assert res.path_length is None and res.verification is None  # a strategy cannot know them
+    assert world.path_length(robot) > 0  # the world knows it ...
+    for obj in got:  # ... and nothing the strategy holds does
+        assert _leaks(obj) == [], (obj, _leaks(obj))
+    assert isinstance(got[2], Reading) and AWAY("l1").kind == "away"
+
+
+def test_the_object_graph_walk_finds_a_planted_leak():
+    """The walker is no rubber stamp: it finds a float, a world or a record where one is."""
+    world = World(default_landmarks())
+    robot = world.robot()
+
+    class Holder:
+        def __init__(self, x: object) -> None:
+            self.inner = {"k": [x]}
+
+    assert _leaks(Holder(1.5)) == ["float"]
+    assert _leaks(Holder(world)) == ["World"]
+    assert _leaks(Holder(world.record(robot))) == ["RunRecord"]
+    assert isinstance(robot, Robot)

@@ -1,11 +1,18 @@
 """distorder: a robot that senses only the order of distances to labelled landmarks learns
 their Delaunay triangulation, convex hull and patrolling sets (Katsev & LaValle, IROS 2011)."""
 
-from .engine.base import Budget
-from .landmarks import LandmarkError, Landmarks, default_landmarks, generate, load, validate
-from .robot import AWAY, TOWARD, Equidistant, Robot
-from .sensor import Reading
-from .world import World
+from .learning import attach, learn
+from .robot import AWAY, TOWARD, Equidistant, Reading, Robot
+from .world import (
+    Budget,
+    LandmarkError,
+    Landmarks,
+    World,
+    default_landmarks,
+    generate,
+    load,
+    validate,
+)
 
 __version__ = "0.1.0"
 
@@ -19,8 +26,10 @@ __all__ = [
     "Reading",
     "Robot",
     "World",
+    "attach",
     "default_landmarks",
     "generate",
+    "learn",
     "load",
     "validate",
 ]

@@ -14,8 +14,12 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn, TextIO
 
-from .engine.base import MotionError
-from .landmarks import (
+from .learning import attach
+from .progress import Progress
+from .robot import BudgetError, Equidistant, MotionError, Robot
+from .robot.strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
+from .world import World
+from .world.landmarks import (
     LAYOUTS,
     SAMPLES,
     LandmarkError,
@@ -24,17 +28,12 @@ from .landmarks import (
     generate,
     load,
 )
-from .progress import Progress
-from .robot import BudgetError, Equidistant, Robot
-from .strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
-from .verify import (
+from .world.verify import (
     Verification,
     path_lower_bound,
     true_triangles,
     verify_patrol,
-    verify_triangulation,
 )
-from .world import World
 
 EXIT_USAGE = 2
 
@@ -76,43 +75,24 @@ def _robot(world: World, args: argparse.Namespace) -> Robot:
 
 
 def _learn(world: World, args: argparse.Namespace) -> LearnResult:
-    result, _ = _learn_with_robot(world, args)
-    return result
+    return _learn_with_robot(world, args)[0]
 
 
-def _learn_with_robot(world: World, args: argparse.Namespace) -> tuple[LearnResult, Robot]:
+def _learn_with_robot(
+    world: World, args: argparse.Namespace
+) -> tuple[LearnResult, Robot, LearnResult]:
+    """Run the strategy; returns the result with the world's facts attached, the robot,
+    and the result as the strategy returned it (what a later strategy may be given)."""
     strategy = get(args.strategy)
     robot = _robot(world, args)
     n = len(world.landmarks)
     total = math.comb(n, 3) if args.strategy == "paper" else None
     bar = Progress(total, "navigations", quiet=args.quiet)
     try:
-        return strategy(robot, progress=bar), robot
+        own = strategy(robot, progress=bar)
     finally:
         bar.close()
-
-
-def result_document(landmarks: Landmarks, result: LearnResult, ver: Verification) -> dict[str, Any]:
-    """The JSON document of ``distorder learn --json``."""
-    c = result.counters
-    return {
-        "landmarks": landmarks.to_records(),
-        "strategy": result.strategy,
-        "triangles": [list(t) for t in result.triangles],
-        "edges": [list(e) for e in result.edges],
-        "hull": list(result.hull),
-        "stats": {
-            "navigations": int(c["navigations"]),
-            "primitives": int(c["primitives"]),
-            "sensor_events": int(c["sensor_events"]),
-            "path_length": float(c["path_length"]),
-        },
-        "verification": {
-            "matches_qhull": ver.matches_qhull,
-            "missing": ver.missing,
-            "extra": ver.extra,
-        },
-    }
+    return attach(world, robot, own), robot, own
 
 
 def _write_json(path: str, doc: dict[str, Any]) -> None:
@@ -122,10 +102,9 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
 
 
-def _summary(
-    landmarks: Landmarks, result: LearnResult, ver: Verification, out: TextIO, engine: str
-) -> None:
+def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str) -> None:
     c = result.counters
+    ver: Verification = result.verification
     verdict = (
         "matches Qhull"
         if ver.matches_qhull
@@ -145,7 +124,7 @@ def _summary(
         ("primitives", str(c["primitives"])),
         ("sensor events", str(c["sensor_events"])),
         ("slides", str(c["slides"])),
-        ("path length", f"{c['path_length']:.6g}" + _bound(landmarks, result, ver)),
+        ("path length", f"{result.path_length:.6g}" + _bound(landmarks, result, ver)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
@@ -160,7 +139,7 @@ def _bound(landmarks: Landmarks, result: LearnResult, ver: Verification) -> str:
     learned triangles when verification found them equal to the truth)."""
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     lb = path_lower_bound(landmarks, truth)
-    path = float(result.counters["path_length"])
+    path = float(result.path_length or 0.0)
     return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
 
 
@@ -191,11 +170,11 @@ def cmd_learn(args: argparse.Namespace) -> int:
     _check_suffix(args.animate, (".gif", ".mp4", ".html"), "--animate")
     L = load(args.landmarks)
     world = World(L, check=False)
-    result, robot = _learn_with_robot(world, args)
-    ver = verify_triangulation(L, result.triangles, result.hull)
-    _summary(L, result, ver, sys.stdout, args.engine)
+    result, robot, _ = _learn_with_robot(world, args)
+    ver = result.verification
+    _summary(L, result, sys.stdout, args.engine)
     if args.json:
-        _write_json(args.json, result_document(L, result, ver))
+        _write_json(args.json, result.to_dict())
     if args.plot:
         _plot_result(args.plot, L, result)
         print(f"{'plot':>14}: {args.plot}")
@@ -203,7 +182,12 @@ def cmd_learn(args: argparse.Namespace) -> int:
         from .viz import animate
 
         frames = animate(
-            world, robot.record, args.animate, budget=args.frames, quiet=args.quiet, result=result
+            world,
+            world.record(robot),
+            args.animate,
+            budget=args.frames,
+            quiet=args.quiet,
+            result=result,
         )
         print(f"{'animation':>14}: {args.animate} ({frames} frames)")
     return 0 if ver.matches_qhull else 1
@@ -233,7 +217,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
 def cmd_hull(args: argparse.Namespace) -> int:
     L = load(args.landmarks)
     result = _learn(World(L, check=False), args)
-    ver = verify_triangulation(L, result.triangles, result.hull)
+    ver = result.verification
     print(" ".join(result.hull))
     print(
         f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
@@ -246,10 +230,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
             {
                 "hull": result.hull,
                 "matches_qhull": ver.hull_matches,
-                "stats": {
-                    k: result.counters[k]
-                    for k in ("navigations", "primitives", "sensor_events", "path_length")
-                },
+                "stats": result.to_dict()["stats"],
             },
         )
     return 0 if ver.hull_matches else 1
@@ -279,9 +260,10 @@ def cmd_patrol(args: argparse.Namespace) -> int:
             if unknown
             else "--protect: name at least one landmark"
         )
-    result, robot = _learn_with_robot(World(L, check=False), args)
+    world = World(L, check=False)
+    _, robot, own = _learn_with_robot(world, args)
     learned = robot.counters.navigations
-    W, cycle, check = _patrol(L, result, robot, protect)
+    W, cycle, check = _patrol(L, own, robot, protect)
     print(f"protect: {' '.join(protect)}")
     print(f"W ({len(W)}): {' '.join(W)}")
     print(f"patrol cycle: {' '.join(cycle)}")
@@ -289,7 +271,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     stats = {
         "navigations": learned,
         "patrol_navigations": robot.counters.navigations - learned,
-        "path_length": robot.counters.path_length,
+        "path_length": world.path_length(robot),
     }
     print(
         f"navigations: {stats['navigations']:,} to learn, {stats['patrol_navigations']:,} more "
@@ -347,11 +329,11 @@ def cmd_demo(args: argparse.Namespace) -> int:
         )
     print("", file=out)
     args.strategy, args.start = "paper", None
-    result, robot = _learn_with_robot(world, args)
-    ver = verify_triangulation(L, result.triangles, result.hull)
-    _summary(L, result, ver, out, args.engine)
+    result, robot, own = _learn_with_robot(world, args)
+    ver = result.verification
+    _summary(L, result, out, args.engine)
     protect = ["K"]
-    W, cycle, check = _patrol(L, result, robot, protect)
+    W, cycle, check = _patrol(L, own, robot, protect)
     _plot_result(args.out, L, result, patrol=W, protect=protect)
     print(
         f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "

@@ -4,7 +4,7 @@ returns the artists it drew; figures render headless on Agg.
 
 Examples
 --------
->>> from distorder.landmarks import generate
+>>> from distorder.world.landmarks import generate
 >>> from distorder.viz import plot_preimages
 >>> artists = plot_preimages(generate(4, seed=1))
 >>> len(artists) > 10
@@ -16,9 +16,9 @@ from __future__ import annotations
 import io
 from typing import Any
 
-from ..engine.record import RunRecord
-from ..landmarks import Landmarks
 from ..world import World
+from ..world.landmarks import Landmarks
+from ..world.record import RunRecord
 from ._figure import new_axes, new_figure, save
 from .animate import animate, frame_indices
 from .html import read_viewer_data, viewer_data, write_viewer
@@ -35,7 +35,7 @@ from .trajectory import figure_acute, figure_obtuse, navigation_ends, plot_traje
 
 class RunView:
     """A run that displays itself in Jupyter (``_repr_png_``): the trajectory over the
-    landmarks. ``RunView(world, robot.record)``."""
+    landmarks. ``RunView(world, world.record(robot))``."""
 
     def __init__(self, world: World, record: RunRecord) -> None:
         self.world, self.record = world, record

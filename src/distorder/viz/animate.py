@@ -22,9 +22,9 @@ from matplotlib.collections import LineCollection
 from numpy.typing import NDArray
 from PIL import Image
 
-from ..engine.record import RunRecord
 from ..progress import Progress
 from ..world import World
+from ..world.record import RunRecord
 from ._figure import new_axes
 from .preimages import plot_landmarks, view_box
 from .trajectory import MOTION_COLOURS, navigation_ends, segments

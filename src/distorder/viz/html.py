@@ -12,8 +12,8 @@ import re
 from pathlib import Path
 from typing import Any
 
-from ..engine.record import RunRecord
 from ..world import World
+from ..world.record import RunRecord
 from .animate import frame_indices
 from .preimages import view_box
 from .trajectory import navigation_ends

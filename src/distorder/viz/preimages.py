@@ -21,9 +21,9 @@ from matplotlib.patches import Polygon as MplPolygon
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import polygonize
 
-from ..landmarks import Landmarks
-from ..sensor import Reading
+from ..robot.sensor import Reading
 from ..world import World
+from ..world.landmarks import Landmarks
 from ._figure import new_axes
 
 Box = tuple[float, float, float, float]

@@ -10,9 +10,9 @@ from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon as MplPolygon
 
-from ..landmarks import Landmarks
-from ..strategies.result import LearnResult, edges_of
-from ..verify import true_hull, true_triangles
+from ..robot.strategies.result import LearnResult, edges_of
+from ..world.landmarks import Landmarks
+from ..world.verify import true_hull, true_triangles
 from ._figure import new_axes
 from .preimages import plot_landmarks
 
@@ -86,7 +86,7 @@ def plot_result(
             Line2D([], [], color=ERROR, lw=2, ls="--", label=f"missing: in Qhull ({len(missing)})")
         )
     if cyc:
-        from ..verify import same_cycle
+        from ..world.verify import same_cycle
 
         ok = not compare or same_cycle(cyc, true_hull(landmarks))
         colour = "#1565c0" if ok else ERROR
@@ -104,7 +104,7 @@ def plot_result(
             )
         )
     if patrol:
-        from ..verify import true_hull as hull_of
+        from ..world.verify import true_hull as hull_of
 
         ring = [landmarks[x] for x in hull_of(landmarks, patrol)]
         patch = MplPolygon(

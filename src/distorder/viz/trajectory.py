@@ -13,9 +13,10 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 from numpy.typing import NDArray
 
-from ..engine.record import RunRecord, Slide
-from ..landmarks import Landmarks
+from ..robot.motion import Slide
 from ..world import World
+from ..world.landmarks import Landmarks
+from ..world.record import RunRecord
 from ._figure import figure_of, new_axes
 from .preimages import plot_landmarks, plot_preimages
 
@@ -122,7 +123,7 @@ def plot_trajectory(
 
 
 def _circle(landmarks: Landmarks, triple: tuple[str, str, str], ax: Axes) -> Circle:
-    from ..predicates import circumcenter, exact
+    from ..world.predicates import circumcenter, exact
 
     a, b, c = (exact(landmarks[x]) for x in triple)
     o = circumcenter(a, b, c)
@@ -137,13 +138,13 @@ def _circle(landmarks: Landmarks, triple: tuple[str, str, str], ax: Axes) -> Cir
 def _situation(
     points: list[tuple[float, float]], start: tuple[float, float], obtuse: bool
 ) -> Figure:
-    from ..strategies.paper import circumcenter_acute, circumcenter_obtuse
+    from ..robot.strategies.paper import circumcenter_acute, circumcenter_obtuse
 
     L = Landmarks.from_points(points, labels=["A", "B", "C"])
     world = World(L)
     robot = world.robot(start=start)
     (circumcenter_obtuse if obtuse else circumcenter_acute)(robot, "A", "B", "C")
-    from ..predicates import circumcenter, exact
+    from ..world.predicates import circumcenter, exact
 
     o = circumcenter(*(exact(p) for p in points))
     ox, oy = float(o[0]), float(o[1])
@@ -154,7 +155,7 @@ def _situation(
     bx = (min(xs) - m, min(ys) - m, max(xs) + m, max(ys) + m)
     ax = new_axes(6.0, 6.0)
     plot_preimages(L, ax, bx=bx, label_faces=True, alpha=0.35)
-    plot_trajectory(world, robot.record, ax, circle=("A", "B", "C"), landmarks=False)
+    plot_trajectory(world, world.record(robot), ax, circle=("A", "B", "C"), landmarks=False)
     ax.set_xlim(bx[0], bx[2])
     ax.set_ylim(bx[1], bx[3])
     kind = "obtuse" if obtuse else "acute"

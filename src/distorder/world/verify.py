@@ -3,7 +3,7 @@
 This is the world side of the wall. The Delaunay triangulation comes from
 ``scipy.spatial.Delaunay`` (Qhull), certified by exact in-circle tests (and repaired by
 exact flips if Qhull's floating point got an edge wrong: see
-:mod:`distorder.delaunay`); the hull from ``scipy.spatial.ConvexHull`` checked against an
+:mod:`distorder.world.delaunay`); the hull from ``scipy.spatial.ConvexHull`` checked against an
 exact monotone chain; patrol sets against their definition with exact orientation tests.
 """
 

@@ -6,17 +6,24 @@ labels and counters.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from array import array
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
-from ..robot import Robot
+from .. import Robot
 from ..sensor import Reading
 
 Triangle = tuple[str, str, str]
+
+
+class Progress(Protocol):
+    """Anything with tqdm's ``update(n)``: a strategy ticks it once per navigation."""
+
+    def update(self, n: int = 1) -> object: ...
 
 
 def triple(a: str, b: str, c: str) -> Triangle:
@@ -127,7 +134,7 @@ class Memory:
     def reading(self, triple: Iterable[str]) -> Reading:
         """The remembered reading at the circumcenter of ``triple``."""
         order, ties = self._orders[_tri(triple)]
-        return Reading._trusted(tuple(self.labels[i] for i in order), ties)
+        return Reading(tuple(self.labels[i] for i in order), ties)
 
     def triples(self) -> list[Triangle]:
         return sorted(self._orders)
@@ -182,9 +189,19 @@ class LearnResult:
     hull
         The convex hull as a cyclic order (Algorithm 8).
     counters
-        navigations, primitives, sensor_events, slides, path_length, runs.
+        What the robot counted: navigations, primitives, sensor_events, slides, runs.
     memory
         Circumcenter readings the robot kept (see :class:`Memory`), if the strategy kept them.
+    wall_time
+        Seconds the strategy ran.
+    extra
+        Strategy-specific notes (for example ``hull_error`` when the triangles do not tile
+        a disk).
+    path_length, verification, landmarks
+        Attached on the world side after the strategy has returned
+        (:func:`distorder.learning.attach`): the length of the robot's path, the
+        :class:`~distorder.world.verify.Verification` against the exact truth, and the
+        landmark records. ``None`` in the result a strategy returns: it cannot know them.
     """
 
     strategy: str
@@ -196,6 +213,36 @@ class LearnResult:
     memory: Memory | None = None
     wall_time: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
+    path_length: float | None = None
+    verification: Any = None
+    landmarks: list[dict[str, Any]] | None = None
+
+    @property
+    def correct(self) -> bool | None:
+        """True or False once verified on the world side (``None``: not verified)."""
+        return None if self.verification is None else bool(self.verification.matches_qhull)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``distorder learn --json``: landmarks, strategy, triangles,
+        edges, hull, stats and verification (the last two with what the world attached)."""
+        c = self.counters
+        ver = self.verification
+        return {
+            "landmarks": self.landmarks or [],
+            "strategy": self.strategy,
+            "triangles": [list(t) for t in self.triangles],
+            "edges": [list(e) for e in self.edges],
+            "hull": list(self.hull),
+            "stats": {
+                "navigations": int(c["navigations"]),
+                "primitives": int(c["primitives"]),
+                "sensor_events": int(c["sensor_events"]),
+                "path_length": None if self.path_length is None else float(self.path_length),
+            },
+            "verification": None
+            if ver is None
+            else {"matches_qhull": ver.matches_qhull, "missing": ver.missing, "extra": ver.extra},
+        }
 
     @classmethod
     def build(
@@ -236,7 +283,7 @@ class LearnResult:
                 ("navigations", c.get("navigations")),
                 ("primitives", c.get("primitives")),
                 ("sensor events", c.get("sensor_events")),
-                ("path length", f"{c.get('path_length', 0.0):.6g}"),
+                ("path length", "" if self.path_length is None else f"{self.path_length:.6g}"),
                 ("wall time", f"{self.wall_time:.2f} s"),
             )
         )
@@ -259,12 +306,11 @@ class LearnResult:
 def timed(fn: Any) -> Any:
     """Decorate a strategy so that its result carries its wall time."""
 
+    @functools.wraps(fn)
     def wrapper(robot: Robot, **kw: Any) -> LearnResult:
         t0 = time.perf_counter()
         res: LearnResult = fn(robot, **kw)
         res.wall_time = time.perf_counter() - t0
         return res
 
-    wrapper.__name__ = getattr(fn, "__name__", "strategy")
-    wrapper.__doc__ = fn.__doc__
     return wrapper

@@ -2,7 +2,7 @@
 
 Qhull (through ``scipy.spatial.Delaunay``) computes in floating point. Its triangulation is
 taken as a starting point and repaired by Lawson edge flips decided with the exact
-:func:`~distorder.predicates.incircle`, so the result is the exact Delaunay triangulation of
+:func:`~distorder.world.predicates.incircle`, so the result is the exact Delaunay triangulation of
 the float input. For points in general position it is unique; when four points are
 cocircular on an empty circle the quadruple is reported as :attr:`ExactDelaunay.degenerate`.
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Iterable
 
-from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot, When
+from .. import AWAY, TOWARD, Equidistant, Primitive, Robot, When
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -28,7 +28,7 @@ from .paper import (
     obtuse_from_midpoint,
     type_at_midpoint,
 )
-from .result import Memory, Triangle, triple
+from .result import Memory, Progress, Triangle, triple
 
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
@@ -49,7 +49,7 @@ class Navigator:
     def __init__(
         self,
         robot: Robot,
-        progress: object = None,
+        progress: Progress | None = None,
         memory: Memory | None = None,
         sees: Iterable[str] | None = None,
     ) -> None:
@@ -64,7 +64,7 @@ class Navigator:
         for a, b, c in self.memory.triples():
             for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
                 self.through.setdefault(frozenset((x, y)), []).append(z)
-        self._tick = getattr(progress, "update", None)
+        self._tick = None if progress is None else progress.update
         self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
 
     def restricted(self, labels: Iterable[str]) -> Navigator:

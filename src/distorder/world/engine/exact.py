@@ -23,7 +23,7 @@ several bisectors meet:
   both sides point out of their preimages (case 1) and the projection of the sum of their
   unit vectors on the bisector points along the slide;
 * exactly one such option must exist; none, or several (case 3: both sides pointing
-  inward), stop the run with :class:`~distorder.engine.base.StuckError`.
+  inward), stop the run with :class:`~distorder.robot.motion.StuckError`.
 
 Crossing a bisector with one side's direction pointing out and the other's in (case 2) is
 the consistent option on the far side.
@@ -35,39 +35,29 @@ import heapq
 import math
 from collections.abc import Sequence
 from itertools import combinations, permutations, product
-from typing import TYPE_CHECKING
 
-from ..sensor import Reading
-from .base import (
-    Budget,
+from ...robot.motion import (
     BudgetError,
+    Constant,
     EscapeError,
     MotionError,
     Never,
     Policy,
-    RunResult,
+    Primitive,
+    Slide,
     Stop,
     StuckError,
-    target_index,
 )
-from .record import Primitive, RunRecord, Slide, Vertex
+from ...robot.robot import Counters
+from ...robot.sensor import Reading
+from ..frame import Frame, Homogeneous, normalise, rank
+from ..record import RunRecord, Vertex
+from .base import Budget, target_index
 
-if TYPE_CHECKING:
-    from ..world import World
-
-Homogeneous = tuple[int, int, int]
+__all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
 # an internal motion: (kind, D_x, D_y, ends at its target, recorded motion, slide pair or None)
 _Move = tuple[str, int, int, bool, Primitive | Slide, tuple[int, int] | None]
-
-
-def _normalise(X: int, Y: int, W: int) -> Homogeneous:
-    if W < 0:
-        X, Y, W = -X, -Y, -W
-    g = math.gcd(math.gcd(X, Y), W)
-    if g > 1:
-        return X // g, Y // g, W // g
-    return X, Y, W
 
 
 def _proj_sign(Dx: int, Dy: int, d1: tuple[int, int], d2: tuple[int, int]) -> int:
@@ -91,14 +81,15 @@ def _proj_sign(Dx: int, Dy: int, d1: tuple[int, int], d2: tuple[int, int]) -> in
 class ExactEngine:
     """Event-to-event simulation with exact rational positions (see the module docstring)."""
 
-    def __init__(self, world: World, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
-        self.labels: tuple[str, ...] = world.landmarks.labels
+    def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
+        self.labels: tuple[str, ...] = frame.labels
         self._index = {lab: i for i, lab in enumerate(self.labels)}
-        self._ix, self._iy = world.ix, world.iy
-        self._scale = world.scale
-        self.pos: Homogeneous = _normalise(*pos)
+        self._ix, self._iy = frame.ix, frame.iy
+        self._scale = frame.scale
+        self.pos: Homogeneous = normalise(*pos)
         self.budget = budget
         self.record = record
+        self.counters = Counters()
         # tracked subsets seen so far -> their coordinates and labels (a strategy tracks the
         # same few triples again and again)
         self._tracked: dict[tuple[int, ...] | None, tuple[list[int], list[int], list[str]]] = {}
@@ -110,9 +101,16 @@ class ExactEngine:
     ) -> tuple[list[int], list[int], set[int]]:
         """Local indices in reading order at a point, their ``G0`` and the tied positions."""
         G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        order = sorted(range(len(G0)), key=G0.__getitem__)  # stable: ties in label order
-        ties = {p + 1 for p in range(len(order) - 1) if G0[order[p]] == G0[order[p + 1]]}
+        order, ties = rank(G0)
         return order, G0, ties
+
+    def begin_navigation(self) -> None:
+        """A strategy begins a navigation (the record marks where)."""
+        self.record.begin_navigation()
+
+    def end_navigation(self, name: str) -> None:
+        """The navigation begun last ends here."""
+        self.record.end_navigation(name)
 
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         """The exact reading at the robot's position (restricted to ``track``)."""
@@ -150,7 +148,7 @@ class ExactEngine:
     ) -> _Move | None:
         """The motion that leaves the point ``(X, Y, W)`` (Proposition 1, generalised),
         given the reading order of the tracked landmarks there and its tied positions."""
-        constant = getattr(policy, "constant", None)
+        constant = policy.primitive if isinstance(policy, Constant) else None
         if constant is not None:
             # the same primitive on every side: it is the only consistent option, and no
             # slide exists (a slide needs the two sides to point at each other)
@@ -300,7 +298,7 @@ class ExactEngine:
             )
 
     # -- running -------------------------------------------------------------------------------
-    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> RunResult:
+    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """Execute ``policy`` until ``stop`` holds or a TOWARD terminates."""
         key = None if track is None else tuple(track)
         tracked = self._tracked.get(key)
@@ -318,12 +316,12 @@ class ExactEngine:
         k = len(lx)
         rec = self.record
         keep = rec.keep_trajectory
-        cnt = rec.counters
+        cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
         max_events = self.budget.max_events
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
-        constant = getattr(policy, "constant", None)
+        constant = policy.primitive if isinstance(policy, Constant) else None
         never = isinstance(stop, Never)
         trusted = Reading._trusted
         X, Y, W = self.pos
@@ -333,7 +331,7 @@ class ExactEngine:
         at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties) if at_ties else _EMPTY)
         if not never and stop(at):
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
-            return RunResult("stopped", at, 0)
+            return at
         move: _Move | None
         if constant is not None:  # the fast path of _decide
             d = self._direction(constant, X, Y, W)
@@ -353,8 +351,8 @@ class ExactEngine:
                     if keep:
                         rec.add(Vertex(X, Y, W, at, None, None, run_id))
                     self.pos = (X, Y, W)
-                    cnt.path_length += path
-                    return RunResult("arrived", at, events)
+                    rec.path_length += path
+                    return at
                 kind, DX, DY, to_target, motion, _ = move
                 if motion != previous:  # a slide that goes on past a crossing is one slide
                     if kind == "slide":
@@ -505,18 +503,18 @@ class ExactEngine:
                         )
                     if not never and (stop(at) or stop(after)):
                         path = travelled
-                        X, Y, W = _normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                        X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                         rec.add(Vertex(X, Y, W, at, None, None, run_id))
                         self.pos = (X, Y, W)
-                        cnt.path_length += path
-                        return RunResult("stopped", at, events)
+                        rec.path_length += path
+                        return at
                     if kind != "slide" and (constant is not None or policy(after) == motion):
                         if keep:
                             EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
                             rec.add(Vertex(EX, EY, EW, at, motion, after, run_id))
                         continue
                     path = travelled
-                    X, Y, W = _normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                    X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                     move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
                     break
         finally:

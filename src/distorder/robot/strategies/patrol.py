@@ -10,9 +10,9 @@ the ``walk`` strategy. Both remove in the same order and return the same ``W``.
 
 Examples
 --------
->>> from distorder.landmarks import default_landmarks
+>>> from distorder.world.landmarks import default_landmarks
 >>> from distorder.world import World
->>> from distorder.strategies import learn
+>>> from distorder.robot.strategies import learn
 >>> robot = World(default_landmarks()).robot(keep_trajectory=False)
 >>> W, cycle = patrol_walk(robot, learn(robot, "walk"), ["K"])
 >>> W == patrol(learn(World(default_landmarks()).robot(), "paper").memory, ["K"])
@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from typing import TypeVar
 
-from ..robot import Robot
+from .. import Robot
 from .navigate import Navigator
 from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
 from .walk import WalkState, first_triangle, walk
@@ -150,7 +150,7 @@ def patrol_walk(
     """Algorithm 9 on a walk's result: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``,
     and the patrol cycle ``∂hull(W)``.
 
-    The greedy removal of :func:`~distorder.strategies.paper.patrol`, in the same order, so
+    The greedy removal of :func:`~distorder.robot.strategies.paper.patrol`, in the same order, so
     the same ``W``; where the paper reads the hull of each subset from the complete memory
     of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
     walking into the hole it leaves (:func:`without`), a few navigations per test.

@@ -248,7 +248,7 @@ def sample(name: str) -> Landmarks:
     """
     if name not in SAMPLES:
         raise LandmarkError(f"unknown sample {name!r}; choose one of {', '.join(SAMPLES)}")
-    text = resources.files("distorder").joinpath("data", f"{name}.csv").read_text()
+    text = resources.files("distorder.world").joinpath("data", f"{name}.csv").read_text()
     return validate(parse_csv(text, f"sample:{name}"), source=f"sample:{name}")
 
 
@@ -327,7 +327,7 @@ def find_collinear(L: Landmarks) -> tuple[int, int, int] | None:
     For each landmark ``i`` the directions to all others are sorted by angle modulo pi; a
     collinear triple has exactly equal directions, hence float angles within a few ulps (a
     float subtraction is correctly rounded relative to the exact difference). Candidates in
-    near-equal runs are decided with the exact :func:`~distorder.predicates.orient`.
+    near-equal runs are decided with the exact :func:`~distorder.world.predicates.orient`.
     """
     xy = L.xy
     pts = L.points()

@@ -2,74 +2,82 @@
 
 A strategy holds a :class:`Robot` and nothing else. It may read the landmark labels, take
 readings with :meth:`Robot.sense`, execute the primitives TOWARD(l) and AWAY(l) (alone or
-through a feedback policy), and read the counters of what it has done. It never sees a
-coordinate, a distance, or the ground truth.
+through a feedback policy) and read the :class:`Counters` of what it has done: navigations,
+primitives, sensor events, slides and runs. It never sees a coordinate, a distance, a path
+length (the paper's robot has no odometry) or the ground truth: the robot's position, its
+trajectory and the length of its path live on the world side
+(:meth:`distorder.world.World.record`), and are attached to a result only after the
+strategy has returned (:func:`distorder.learn`).
 
 Examples
 --------
->>> from distorder.landmarks import Landmarks
->>> from distorder.world import World
+>>> from distorder.world import Landmarks, World
 >>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot(start=(1.0, 1.0))
 >>> robot.toward("l2", until=Equidistant("l1", "l2")).order   # stops on the bisector of l1, l2
 ('l1', 'l2', 'l3')
 >>> robot.sense().equidistant("l1", "l2")
 True
+>>> robot.counters.primitives, robot.counters.sensor_events
+(1, 2)
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Protocol
 
-from .engine.base import (
-    BudgetError,
-    Engine,
-    Equidistant,
-    EscapeError,
-    MotionError,
-    Never,
-    Policy,
-    RunResult,
-    Stop,
-    StuckError,
-    When,
-)
-from .engine.record import AWAY, TOWARD, Counters, Primitive, RunRecord, Slide
+from .motion import AWAY, TOWARD, Constant, Equidistant, MotionError, Never, Policy, Stop, When
 from .sensor import Reading
 
-__all__ = [
-    "AWAY",
-    "TOWARD",
-    "BudgetError",
-    "Counters",
-    "Equidistant",
-    "EscapeError",
-    "MotionError",
-    "Never",
-    "Policy",
-    "Primitive",
-    "Robot",
-    "RunRecord",
-    "RunResult",
-    "Slide",
-    "Stop",
-    "StuckError",
-    "When",
-]
+__all__ = ["Body", "Counters", "Robot"]
 
 StopLike = Stop | Callable[[Reading], bool] | None
 
 
-class Constant:
-    """The policy that always returns one primitive (what TOWARD(l) and AWAY(l) alone are)."""
+@dataclass
+class Counters:
+    """What a strategy has done, counted (the costs the paper and its successors compare).
 
-    __slots__ = ("constant",)
+    Counts only: no path length, which the robot cannot measure (it lives on the world
+    side, :meth:`distorder.world.World.path_length`).
+    """
 
-    def __init__(self, prim: Primitive) -> None:
-        self.constant = prim
+    navigations: int = 0
+    primitives: int = 0
+    sensor_events: int = 0
+    slides: int = 0
+    runs: int = 0
 
-    def __call__(self, reading: Reading) -> Primitive:
-        return self.constant
+    def as_dict(self) -> dict[str, int]:
+        """The counts by name."""
+        return {
+            "navigations": self.navigations,
+            "primitives": self.primitives,
+            "sensor_events": self.sensor_events,
+            "slides": self.slides,
+            "runs": self.runs,
+        }
+
+
+class Body(Protocol):
+    """What a robot needs of the world: an engine that senses and moves it.
+
+    The world's engines (:mod:`distorder.world.engine`) implement it; the robot keeps its
+    body private and hands a strategy nothing of it but labels, readings and counts.
+    """
+
+    labels: tuple[str, ...]
+    counters: Counters
+
+    def sense(self, track: Sequence[int] | None = None) -> Reading: ...
+
+    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading: ...
+
+    def begin_navigation(self) -> None: ...
+
+    def end_navigation(self, name: str) -> None: ...
 
 
 _NEVER = Never()
@@ -86,26 +94,21 @@ def _as_stop(until: StopLike) -> Stop:
 class Robot:
     """A point robot with a distance-ordering sensor and the primitives TOWARD/AWAY."""
 
-    __slots__ = ("_engine", "_index")
+    __slots__ = ("_body", "_index", "__weakref__")
 
-    def __init__(self, engine: Engine) -> None:
-        self._engine = engine
-        self._index = {lab: i for i, lab in enumerate(engine.labels)}
+    def __init__(self, body: Body) -> None:
+        self._body = body
+        self._index = {lab: i for i, lab in enumerate(body.labels)}
 
     @property
     def labels(self) -> tuple[str, ...]:
         """The landmark labels (in no meaningful order)."""
-        return self._engine.labels
-
-    @property
-    def record(self) -> RunRecord:
-        """Everything this robot has done: trajectory and counters."""
-        return self._engine.record
+        return self._body.labels
 
     @property
     def counters(self) -> Counters:
-        """Navigations, primitives, sensor events, slides, path length, runs."""
-        return self._engine.record.counters
+        """Navigations, primitives, sensor events, slides and runs so far."""
+        return self._body.counters
 
     def _track(self, track: Iterable[str] | None) -> list[int] | None:
         if track is None:
@@ -117,7 +120,7 @@ class Robot:
 
     def sense(self, track: Iterable[str] | None = None) -> Reading:
         """The distance ordering at the robot's position (of ``track`` only, if given)."""
-        return self._engine.sense(self._track(track))
+        return self._body.sense(self._track(track))
 
     def run(
         self, policy: Policy, until: StopLike = None, *, track: Iterable[str] | None = None
@@ -136,7 +139,7 @@ class Robot:
                 raise MotionError(
                     f"stop condition names untracked or unknown labels: {', '.join(missing)}"
                 )
-        return self._engine.run(policy, stop, self._track(track)).reading
+        return self._body.run(policy, stop, self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
@@ -161,9 +164,8 @@ class Robot:
         """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter).
         ``name`` may be a function, asked at the end (for a motion whose goal the reading
         tells only on arrival)."""
-        rec = self._engine.record
-        rec.counters.navigations += 1
-        start = len(rec.trajectory)
+        body = self._body
+        body.counters.navigations += 1
+        body.begin_navigation()
         yield
-        label = name if isinstance(name, str) else name()
-        rec.navigations.append((label, start, len(rec.trajectory) - 1))
+        body.end_navigation(name if isinstance(name, str) else name())

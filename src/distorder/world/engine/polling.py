@@ -8,7 +8,7 @@ from its last reading, and TOWARD(l) ends on arrival at ``l`` (within one step i
 ``l``). Positions are floats (a float is an exact rational), and every reading is decided
 exactly at the sampled position, so motion is approximate but sensing never is.
 
-Stop conditions are decided from samples: :class:`~distorder.engine.base.Equidistant` of
+Stop conditions are decided from samples: :class:`~distorder.robot.motion.Equidistant` of
 two labels fires once their order has switched since the run began; of three or more, once
 the orders seen within the last :attr:`WINDOW` polls are three or more, or two that are not
 one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
@@ -21,26 +21,23 @@ import math
 from collections import deque
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import TYPE_CHECKING
 
-from ..sensor import Reading
-from .base import (
-    Budget,
+from ...robot.motion import (
     BudgetError,
     Equidistant,
     EscapeError,
     MotionError,
     Policy,
-    RunResult,
+    Primitive,
     Stop,
-    target_index,
 )
-from .record import Primitive, RunRecord, Vertex
+from ...robot.robot import Counters
+from ...robot.sensor import Reading
+from ..frame import Frame, Homogeneous
+from ..record import RunRecord, Vertex
+from .base import Budget, target_index
 
-if TYPE_CHECKING:
-    from ..world import World
-
-Homogeneous = tuple[int, int, int]
+__all__ = ["PollingEngine"]
 
 
 def _near_vertex(orders: set[tuple[str, ...]]) -> bool:
@@ -62,22 +59,31 @@ class PollingEngine:
     WINDOW = 3
 
     def __init__(
-        self, world: World, pos: Homogeneous, budget: Budget, record: RunRecord, delta: float
+        self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord, delta: float
     ) -> None:
-        self.labels: tuple[str, ...] = world.landmarks.labels
+        self.labels: tuple[str, ...] = frame.labels
         self._index = {lab: i for i, lab in enumerate(self.labels)}
-        self._world = world
-        self._ix, self._iy = world.ix, world.iy
-        self._fx = [float(x) for x, _ in world.landmarks.points()]
-        self._fy = [float(y) for _, y in world.landmarks.points()]
+        self._f = frame
+        self._ix, self._iy = frame.ix, frame.iy
+        self._fx = [x / frame.scale for x in frame.ix]
+        self._fy = [y / frame.scale for y in frame.iy]
         self.delta = float(delta)
         self.budget = budget
         self.record = record
-        self._x, self._y = (float(c) for c in world.from_frame(*pos))
-        self.pos = world.to_frame((self._x, self._y))
+        self.counters = Counters()
+        self._x, self._y = (float(c) for c in frame.from_frame(*pos))
+        self.pos = frame.to_frame(self._x, self._y)
 
     def _frame(self) -> Homogeneous:
-        return self._world.to_frame((Fraction(self._x), Fraction(self._y)))
+        return self._f.to_frame(self._x, self._y)
+
+    def begin_navigation(self) -> None:
+        """A strategy begins a navigation (the record marks where)."""
+        self.record.begin_navigation()
+
+    def end_navigation(self, name: str) -> None:
+        """The navigation begun last ends here."""
+        self.record.end_navigation(name)
 
     def _reading(self, T: Sequence[int]) -> Reading:
         """The exact reading at the (float) position: float distances decide every pair
@@ -93,7 +99,9 @@ class PollingEngine:
         return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
 
     def _reading_exact(self, T: Sequence[int]) -> Reading:
-        return self._world.reading_at((self._x, self._y), [self.labels[g] for g in T])
+        order, ties = self._f.order_at(*self._frame(), T)
+        labels = self.labels
+        return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset(ties))
 
     def _escapes(self, T: Sequence[int], reading: Reading, ux: float, uy: float) -> bool:
         """True when, moving on along ``(ux, uy)``, the reading can never change again.
@@ -115,10 +123,10 @@ class PollingEngine:
         T = list(range(len(self.labels))) if track is None else sorted(track)
         return self._reading(T)
 
-    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> RunResult:
+    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
         rec = self.record
-        cnt = rec.counters
+        cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
@@ -155,9 +163,9 @@ class PollingEngine:
                 done = _near_vertex(set(history))
             if done:
                 rec.add(Vertex(*self._frame(), reading, None, None, run_id))
-                cnt.path_length += path
+                rec.path_length += path
                 self.pos = self._frame()
-                return RunResult("stopped", reading, events)
+                return reading
             strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
             prim = policy(strict)
             g = target_index(self._index, prim)
@@ -174,16 +182,16 @@ class PollingEngine:
                     self._x, self._y = self._fx[g], self._fy[g]
                     reading = self._reading(T)
                     rec.add(Vertex(*self._frame(), reading, None, None, run_id))
-                    cnt.path_length += path
+                    rec.path_length += path
                     self.pos = self._frame()
-                    return RunResult("arrived", reading, events)
+                    return reading
                 ux, uy = dx / dist, dy / dist
             elif prim.kind == "away":
                 if dist == 0.0:
                     raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
                 ux, uy = -dx / dist, -dy / dist
                 if quiet_polls and quiet_polls % 64 == 0 and self._escapes(T, reading, ux, uy):
-                    cnt.path_length += path
+                    rec.path_length += path
                     raise EscapeError(
                         f"{prim} meets no further bisector: the robot would move away forever"
                     )

@@ -1,30 +1,30 @@
 """The world: true landmark positions and the robot's true position.
 
-This is the only holder of coordinates. It turns the float input into an exact integer
-frame (every float is ``m * 2**e``, so one power of two scales all coordinates to integers),
-builds robots on either engine, and, for verification and pictures, tells where a robot
-really is. Strategies never import this module.
+The world turns the float input into an exact integer frame (every float is ``m * 2**e``,
+so one power of two scales all coordinates to integers, :class:`~distorder.world.frame.Frame`),
+builds robots on either engine, and keeps, for each robot it built, what the robot cannot
+know: where it is, the trajectory it drove and the length of its path. Verification and
+pictures ask the world for them; strategies never import this package.
 """
 
 from __future__ import annotations
 
 import math
+import weakref
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from .engine.base import Budget
-from .engine.record import RunRecord, Vertex
+from ..robot.robot import Robot
+from ..robot.sensor import Reading
+from .engine import Budget, ExactEngine, PollingEngine
+from .frame import Frame, Homogeneous
 from .landmarks import Landmarks, validate
-from .sensor import Reading
+from .record import RunRecord, Vertex
 
-if TYPE_CHECKING:
-    from .robot import Robot
-
-Homogeneous = tuple[int, int, int]
+__all__ = ["World"]
 
 
 class World:
@@ -37,7 +37,7 @@ class World:
 
     Examples
     --------
-    >>> from distorder.landmarks import Landmarks
+    >>> from distorder.world.landmarks import Landmarks
     >>> w = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
     >>> r = w.robot(start=(1.0, 1.0))
     >>> r.sense().order
@@ -55,6 +55,10 @@ class World:
         self.scale: int = denom
         self.ix: list[int] = [int(fx * denom) for fx, _ in fr]
         self.iy: list[int] = [int(fy * denom) for _, fy in fr]
+        self.frame = Frame(landmarks.labels, tuple(self.ix), tuple(self.iy), denom)
+        self._bodies: weakref.WeakKeyDictionary[Robot, ExactEngine | PollingEngine] = (
+            weakref.WeakKeyDictionary()
+        )
         xy = landmarks.xy
         span = float(np.ptp(xy[:, 0]) + np.ptp(xy[:, 1])) or 1.0
         self.extent: float = span
@@ -66,14 +70,11 @@ class World:
     # -- frames ------------------------------------------------------------------------------
     def to_frame(self, p: Sequence[float | Fraction]) -> Homogeneous:
         """World coordinates (floats or rationals) to a homogeneous integer triple."""
-        fx, fy = Fraction(p[0]) * self.scale, Fraction(p[1]) * self.scale
-        w = fx.denominator * fy.denominator // math.gcd(fx.denominator, fy.denominator)
-        return fx.numerator * (w // fx.denominator), fy.numerator * (w // fy.denominator), w
+        return self.frame.to_frame(p[0], p[1])
 
     def from_frame(self, X: int, Y: int, W: int) -> tuple[Fraction, Fraction]:
         """A homogeneous integer triple to exact world coordinates."""
-        d = W * self.scale
-        return Fraction(X, d), Fraction(Y, d)
+        return self.frame.from_frame(X, Y, W)
 
     # -- robots ------------------------------------------------------------------------------
     def robot(
@@ -91,10 +92,6 @@ class World:
         ``delta`` is the polling engine's travel between sensor refreshes (default: 0.2% of
         the landmarks' extent).
         """
-        from .engine.exact import ExactEngine
-        from .engine.polling import PollingEngine
-        from .robot import Robot
-
         if isinstance(start, str):
             i = self.landmarks.index(start)
             pos: Homogeneous = (self.ix[i], self.iy[i], 1)
@@ -103,32 +100,48 @@ class World:
         budget = budget or Budget()
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
-            eng: ExactEngine | PollingEngine = ExactEngine(self, pos, budget, record)
+            eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)
         elif engine == "polling":
             d = delta if delta is not None else 0.002 * self.extent
             if not (d > 0 and math.isfinite(d)):
                 raise ValueError(f"polling step delta must be positive and finite, got {d!r}")
-            eng = PollingEngine(self, pos, budget, record, d)
+            eng = PollingEngine(self.frame, pos, budget, record, d)
         else:
             raise ValueError(f"unknown engine {engine!r}; choose 'exact' or 'polling'")
-        return Robot(eng)
+        robot = Robot(eng)
+        self._bodies[robot] = eng
+        return robot
 
     # -- the truth about a robot ---------------------------------------------------------------
+    def _body(self, robot: Robot) -> ExactEngine | PollingEngine:
+        try:
+            return self._bodies[robot]
+        except KeyError:
+            raise ValueError("this robot was not made by this world") from None
+
     def position(self, robot: Robot) -> tuple[Fraction, Fraction]:
         """Where ``robot`` really is, exactly."""
-        X, Y, W = robot._engine.pos  # the world may look behind the wall
-        return self.from_frame(X, Y, W)
+        return self.from_frame(*self._body(robot).pos)
+
+    def record(self, robot: Robot) -> RunRecord:
+        """What ``robot`` did as the world saw it: trajectory, navigation marks, path length."""
+        return self._body(robot).record
+
+    def path_length(self, robot: Robot) -> float:
+        """The length of the path ``robot`` has driven, in world units."""
+        return self._body(robot).record.path_length
 
     def reading_at(
         self, p: Sequence[float | Fraction], labels: Sequence[str] | None = None
     ) -> Reading:
         """The exact reading at the point ``p`` (of ``labels`` only, if given)."""
-        X, Y, W = self.to_frame(p)
-        idx = range(len(self.ix)) if labels is None else [self.landmarks.index(x) for x in labels]
-        d = {i: (X - self.ix[i] * W) ** 2 + (Y - self.iy[i] * W) ** 2 for i in idx}
-        order = sorted(d, key=lambda i: (d[i], i))
-        ties = [k for k in range(1, len(order)) if d[order[k - 1]] == d[order[k]]]
-        return Reading([self.landmarks.labels[i] for i in order], ties)
+        idx = (
+            list(range(len(self.ix)))
+            if labels is None
+            else sorted({self.landmarks.index(x) for x in labels})
+        )
+        order, ties = self.frame.order_at(*self.to_frame(p), idx)
+        return Reading([self.landmarks.labels[idx[j]] for j in order], ties)
 
     def vertex_point(self, v: Vertex) -> tuple[Fraction, Fraction]:
         """Exact coordinates of a trajectory vertex."""

@@ -41,13 +41,13 @@ Fact 7 (safety). The robot changes behaviour only when its reading changes, so i
 starts a move whose end is not certain: every move is a navigation of Algorithm 5, which
 terminates by Theorem 1, part of one, or a slide along the bisector of two landmarks
 ``A, B`` from one remembered circle through them toward the center of the descent's end
-(:meth:`~distorder.strategies.navigate.Navigator.slide_out`), which ends where the last
+(:meth:`~distorder.robot.strategies.navigate.Navigator.slide_out`), which ends where the last
 tracked landmark known to be inside leaves the circle: never a slide along a Voronoi edge
 beyond a hull edge, which would not end. The slide does the steps of a descent (Fact 5) in
 one motion and one navigation.
 
 Fact 8 (memory). Circumcenter readings and midpoint readings (angle types) already measured
-are reused, never re-measured (:class:`~distorder.strategies.navigate.Navigator`).
+are reused, never re-measured (:class:`~distorder.robot.strategies.navigate.Navigator`).
 
 Three more facts, on what is known so far, make the walk cheaper:
 
@@ -96,10 +96,10 @@ from __future__ import annotations
 from collections import Counter
 from typing import Literal
 
-from ..robot import Robot
+from .. import Robot
 from ..sensor import Reading
 from .navigate import Navigator
-from .result import LearnResult, Triangle, edge, hull_from_triangles, triple
+from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, triple
 
 Edge = tuple[str, str]
 
@@ -350,8 +350,8 @@ def certify_hull(
 
     Examples
     --------
-    >>> from distorder.landmarks import default_landmarks
-    >>> from distorder.verify import true_triangles
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world.verify import true_triangles
     >>> from distorder.world import World
     >>> L = default_landmarks()
     >>> certify_hull(Navigator(World(L).robot()), set(true_triangles(L)))
@@ -455,7 +455,7 @@ def walk(
         found(across(nav, *plan.resume(), plan, resumed=True))  # the ascent of Fact 6
 
 
-def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
+def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult:
     """Learn the Delaunay triangulation by walking across triangle edges.
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
@@ -464,7 +464,7 @@ def learn_walk(robot: Robot, *, progress: object = None) -> LearnResult:
 
     Examples
     --------
-    >>> from distorder.landmarks import default_landmarks
+    >>> from distorder.world.landmarks import default_landmarks
     >>> from distorder.world import World
     >>> res = learn_walk(World(default_landmarks()).robot())
     >>> len(res.triangles), res.counters["navigations"] < 220

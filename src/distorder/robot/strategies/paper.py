@@ -2,12 +2,12 @@
 
 Each function drives a :class:`~distorder.robot.Robot` with labels, readings and the
 primitives TOWARD/AWAY only. Navigations (reaching one circumcenter, Algorithm 5) are
-counted on the robot; the trajectory and all counters stay on ``robot.record``.
-Algorithm 9 (patrolling) is in :mod:`distorder.strategies.patrol`.
+counted on the robot; the trajectory and the path length stay on the world side.
+Algorithm 9 (patrolling) is in :mod:`distorder.robot.strategies.patrol`.
 
 Examples
 --------
->>> from distorder.landmarks import default_landmarks
+>>> from distorder.world.landmarks import default_landmarks
 >>> from distorder.world import World
 >>> robot = World(default_landmarks()).robot()
 >>> angle_type(robot, "A", "B", "E")
@@ -21,9 +21,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from itertools import combinations
 
-from ..robot import AWAY, TOWARD, Equidistant, Primitive, Robot
+from .. import AWAY, TOWARD, Equidistant, Primitive, Robot
 from ..sensor import Reading
-from .result import LearnResult, Memory, Triangle, hull_from_triangles
+from .result import LearnResult, Memory, Progress, Triangle, hull_from_triangles
 
 ACUTE, RIGHT, OBTUSE = "acute", "right", "obtuse"
 
@@ -155,7 +155,7 @@ def is_delaunay(robot: Robot, A: str, B: str, C: str, memory: Memory | None = No
     return triangle_is_delaunay(r, (A, B, C))
 
 
-def learn_paper(robot: Robot, *, progress: object = None) -> LearnResult:
+def learn_paper(robot: Robot, *, progress: Progress | None = None) -> LearnResult:
     """Algorithm 7: the Delaunay triangulation from the Delaunay test of every triple.
 
     Costs exactly C(n, 3) navigations. The robot remembers the full reading at every
@@ -165,7 +165,7 @@ def learn_paper(robot: Robot, *, progress: object = None) -> LearnResult:
     labels = sorted(robot.labels)
     memory = Memory(labels)
     triangles: list[Triangle] = []
-    tick = getattr(progress, "update", None)
+    tick = None if progress is None else progress.update
     for A, B, C in combinations(labels, 3):
         if is_delaunay(robot, A, B, C, memory):
             triangles.append((A, B, C))

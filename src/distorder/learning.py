@@ -1,0 +1,92 @@
+"""Learning runs end to end: build the world and its robot, run a strategy, and attach on
+the world side what the robot could not know.
+
+Data flows one way: landmarks -> :class:`~distorder.world.World` -> its engine -> the
+:class:`~distorder.robot.Robot` -> the strategy -> a
+:class:`~distorder.robot.strategies.LearnResult`. Only after the strategy has returned does
+:func:`attach` add the robot's path length (the paper's robot has no odometry) and the
+verification against the exact ground truth, so a wrong result is marked in the result
+itself.
+
+Examples
+--------
+>>> from distorder import generate
+>>> res = learn(generate(12, seed=3), "walk")
+>>> res.verification.matches_qhull, res.path_length > 0
+(True, True)
+>>> sorted(res.to_dict()["stats"])
+['navigations', 'path_length', 'primitives', 'sensor_events']
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from .robot import Robot
+from .robot.strategies import LearnResult, get
+from .world import Budget, Landmarks, World
+from .world.verify import verify_triangulation
+
+__all__ = ["attach", "learn"]
+
+
+def attach(world: World, robot: Robot, result: LearnResult, *, verify: bool = True) -> LearnResult:
+    """``result`` with the world-side facts of the run that made it: the landmarks, the
+    robot's path length and (if ``verify``) the exact verification. A copy: the strategy's
+    own result is left as it returned it."""
+    verification = (
+        verify_triangulation(world.landmarks, result.triangles, result.hull) if verify else None
+    )
+    return dataclasses.replace(
+        result,
+        path_length=world.path_length(robot),
+        verification=verification,
+        landmarks=world.landmarks.to_records(),
+    )
+
+
+def learn(
+    landmarks: Landmarks | World,
+    strategy: str = "walk",
+    *,
+    start: Sequence[float | Fraction] | str | None = None,
+    engine: str = "exact",
+    delta: float | None = None,
+    budget: Budget | None = None,
+    verify: bool = True,
+    **options: Any,
+) -> LearnResult:
+    """Learn the Delaunay triangulation of ``landmarks`` with the registered ``strategy``.
+
+    Parameters
+    ----------
+    landmarks
+        The landmarks (validated) or a :class:`~distorder.world.World` holding them.
+    strategy
+        A name from :data:`distorder.robot.strategies.STRATEGIES` (``"walk"``, ``"paper"``).
+    start, engine, delta, budget
+        Where the robot starts and how it moves (see :meth:`~distorder.world.World.robot`).
+    verify
+        Compare the result with the exact ground truth (``result.verification``).
+    options
+        Passed to the strategy (for example ``progress``).
+
+    Returns
+    -------
+    LearnResult
+        What the strategy learned, with ``path_length``, ``verification`` and ``landmarks``
+        attached from the world side.
+
+    Examples
+    --------
+    >>> from distorder import default_landmarks
+    >>> res = learn(default_landmarks(), "paper")
+    >>> len(res.triangles), res.verification.matches_qhull
+    (15, True)
+    """
+    world = landmarks if isinstance(landmarks, World) else World(landmarks)
+    robot = world.robot(start, engine=engine, delta=delta, budget=budget, keep_trajectory=False)
+    return attach(world, robot, get(strategy)(robot, **options), verify=verify)

@@ -1,0 +1,57 @@
+"""The robot side of the wall: what a strategy may know and do.
+
+A strategy sees a :class:`Robot` — landmark labels, :class:`Reading` values, the primitives
+``TOWARD``/``AWAY`` with their stop conditions, and counts of what it did — and nothing of
+the world (:mod:`distorder.world`), which holds every coordinate and the truth.
+
+Examples
+--------
+>>> from distorder.world import Landmarks, World
+>>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot("l1")
+>>> robot.sense().order
+('l1', 'l3', 'l2')
+>>> robot.toward("l2", until=Equidistant("l1", "l2")).equidistant("l1", "l2")
+True
+"""
+
+from .motion import (
+    AWAY,
+    TOWARD,
+    BudgetError,
+    Constant,
+    Equidistant,
+    EscapeError,
+    Motion,
+    MotionError,
+    Never,
+    Policy,
+    Primitive,
+    Slide,
+    Stop,
+    StuckError,
+    When,
+)
+from .robot import Body, Counters, Robot
+from .sensor import Reading
+
+__all__ = [
+    "AWAY",
+    "TOWARD",
+    "Body",
+    "BudgetError",
+    "Constant",
+    "Counters",
+    "Equidistant",
+    "EscapeError",
+    "Motion",
+    "MotionError",
+    "Never",
+    "Policy",
+    "Primitive",
+    "Reading",
+    "Robot",
+    "Slide",
+    "Stop",
+    "StuckError",
+    "When",
+]

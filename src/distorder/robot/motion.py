@@ -1,0 +1,177 @@
+"""The motion vocabulary a strategy speaks: primitives, policies, stop conditions, errors.
+
+Section II-A of the paper gives the robot two primitives, ``TOWARD(l)`` and ``AWAY(l)``; a
+strategy combines them into feedback policies (reading -> primitive) that run until a stop
+condition on the reading holds. Nothing here refers to a coordinate: these are the words a
+strategy uses to tell its robot what to do, and the world's engines carry them out.
+
+Examples
+--------
+>>> TOWARD("a"), str(AWAY("b"))
+(Primitive(kind='toward', label='a'), 'AWAY(b)')
+>>> from distorder.robot.sensor import Reading
+>>> Equidistant("a", "b")(Reading(("a", "b", "c"), {1}))
+True
+>>> Constant(TOWARD("c"))(Reading(("a", "b", "c")))
+Primitive(kind='toward', label='c')
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import NamedTuple
+
+from .sensor import Reading
+
+__all__ = [
+    "AWAY",
+    "TOWARD",
+    "BudgetError",
+    "Constant",
+    "Equidistant",
+    "EscapeError",
+    "Motion",
+    "MotionError",
+    "Never",
+    "Policy",
+    "Primitive",
+    "Slide",
+    "Stop",
+    "StuckError",
+    "When",
+]
+
+
+class Primitive(NamedTuple):
+    """A motion primitive of Section II-A: ``TOWARD(l)`` or ``AWAY(l)``."""
+
+    kind: str  # "toward" | "away"
+    label: str
+
+    def __str__(self) -> str:
+        return f"{self.kind.upper()}({self.label})"
+
+
+def TOWARD(label: str) -> Primitive:  # noqa: N802 - the paper's name
+    """TOWARD(l): move straight toward landmark ``l``; terminates on arrival."""
+    return Primitive("toward", label)
+
+
+def AWAY(label: str) -> Primitive:  # noqa: N802 - the paper's name
+    """AWAY(l): move straight away from landmark ``l``; undefined at ``l``."""
+    return Primitive("away", label)
+
+
+class Slide(NamedTuple):
+    """Motion along the bisector of ``a`` and ``b`` (Proposition 1, case 1).
+
+    ``first`` and ``second`` are the policy's primitives on the sides where ``a``, resp.
+    ``b``, is closer; both point out of their preimage, and the robot follows the
+    projection of their sum on the bisector.
+    """
+
+    a: str
+    b: str
+    first: Primitive
+    second: Primitive
+
+    def __str__(self) -> str:
+        return f"SLIDE({self.a}={self.b})"
+
+
+Motion = Primitive | Slide
+
+Policy = Callable[[Reading], Primitive]
+"""A strategy's feedback law: the primitive to execute, given the (strict) reading.
+
+The robot changes behaviour only when its reading changes (Section II-B), so a policy is a
+function of the reading alone. Engines call it on strict readings only: on a bisector they
+evaluate it on the readings of the adjacent preimages (Proposition 1)."""
+
+
+class Constant:
+    """The policy that always returns one primitive: what ``TOWARD(l)`` and ``AWAY(l)``
+    alone are. Engines recognise it and skip Proposition 1's case analysis, since the same
+    primitive on every side is the only consistent option and no slide exists."""
+
+    __slots__ = ("primitive",)
+
+    def __init__(self, primitive: Primitive) -> None:
+        self.primitive = primitive
+
+    def __call__(self, reading: Reading) -> Primitive:
+        return self.primitive
+
+    def __repr__(self) -> str:
+        return f"Constant({self.primitive})"
+
+
+class MotionError(RuntimeError):
+    """A run cannot go on; the message says why."""
+
+
+class StuckError(MotionError):
+    """The direction field is undefined or contradictory where the robot is (Proposition 1)."""
+
+
+class EscapeError(MotionError):
+    """The robot would move forever without its reading changing (AWAY into empty space)."""
+
+
+class BudgetError(MotionError):
+    """A run exceeded its budget of sensor events or path length."""
+
+
+class Stop:
+    """A stop condition, checked at every change of reading.
+
+    Called with the reading (restricted to the tracked labels) at every event point and on
+    every segment. Subclasses tell the polling engine how to decide them from samples.
+    """
+
+    def __call__(self, reading: Reading) -> bool:
+        raise NotImplementedError
+
+
+class Equidistant(Stop):
+    """Stop when all ``labels`` are equidistant: a midpoint for two labels, a circumcenter
+    for three. Exact engine: the robot stops exactly there. Polling engine, which never
+    samples the point itself: for two labels, when their order has switched since the run
+    began; for three, when the orders of the three seen within the last few polls could
+    only be seen together near their circumcenter (the robot cycles or chatters around it,
+    within O(δ))."""
+
+    def __init__(self, *labels: str) -> None:
+        if len(labels) < 2:
+            raise ValueError("Equidistant needs at least two labels")
+        self.labels: tuple[str, ...] = tuple(labels)
+
+    def __call__(self, reading: Reading) -> bool:
+        return reading.equidistant(*self.labels)
+
+    def __repr__(self) -> str:
+        return f"Equidistant({', '.join(self.labels)})"
+
+
+class When(Stop):
+    """Stop when ``predicate(reading)`` is true."""
+
+    def __init__(self, predicate: Callable[[Reading], bool], name: str = "") -> None:
+        self.predicate = predicate
+        self.name = name or getattr(predicate, "__name__", "predicate")
+
+    def __call__(self, reading: Reading) -> bool:
+        return bool(self.predicate(reading))
+
+    def __repr__(self) -> str:
+        return f"When({self.name})"
+
+
+class Never(Stop):
+    """Never stop (the run ends when its primitive terminates)."""
+
+    def __call__(self, reading: Reading) -> bool:
+        return False
+
+    def __repr__(self) -> str:
+        return "Never()"
