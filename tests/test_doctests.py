@@ -21,5 +21,6 @@ def test_docstring_examples(name):
 
 
 def test_there_are_examples():
-    total = sum(doctest.testmod(importlib.import_module(n)).attempted for n in MODULES)
+    finder = doctest.DocTestFinder()
+    total = sum(len(t.examples) for n in MODULES for t in finder.find(importlib.import_module(n)))
     assert total >= 20

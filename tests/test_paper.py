@@ -15,6 +15,7 @@ from distorder.robot.strategies import learn
 from distorder.robot.strategies.paper import (
     angle_type,
     circumcenter,
+    circumcenter_right,
     convex_hull,
     is_delaunay,
     learn_paper,
@@ -49,6 +50,26 @@ def test_algorithm1_and_2_right_angles():
     assert world.position(robot) == exact_circumcenter(L, "A", "B", "C")  # Lemma 2
     circumcenter(robot, "C", "A", "B")
     assert world.position(robot) == exact_circumcenter(L, "A", "B", "C")
+
+
+@given(
+    st.tuples(st.integers(-30, 30), st.integers(-30, 30)),
+    st.tuples(st.integers(-9, 9), st.integers(-9, 9)).filter(lambda d: d != (0, 0)),
+    st.integers(2, 5),  # not 1: B equidistant from A and C is not in general position
+    points,
+)
+def test_algorithm2_at_a_right_angle_the_circumcenter_is_the_midpoint(b, d, k, start):
+    # a right angle at B, any orientation: A = B + d, C = B + k * d rotated by 90 degrees
+    (bx, by), (u, v) = b, d
+    a, c = (bx + u, by + v), (bx - k * v, by + k * u)
+    L = Landmarks.from_points([a, b, c], labels="ABC")
+    assert true_angle(L, "A", "B", "C") == "right"
+    world = World(L)
+    robot = world.robot(start=start)
+    r = circumcenter_right(robot, "A", "B", "C")
+    assert r.equidistant("A", "B", "C")
+    midpoint = (F(a[0] + c[0]) / 2, F(a[1] + c[1]) / 2)
+    assert world.position(robot) == midpoint == exact_circumcenter(L, "A", "B", "C")  # Lemma 2
 
 
 @given(landmark_sets(min_n=3, max_n=7), points, st.data())
@@ -98,6 +119,7 @@ def _sets(count: int):
         yield generate(n, seed=1000 + i, layout=layouts[i % 3])
 
 
+@pytest.mark.slow
 def test_algorithm7_equals_qhull_on_200_sets():
     for L in _sets(200):
         res = learn_paper(World(L).robot(keep_trajectory=False))

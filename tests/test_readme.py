@@ -7,6 +7,8 @@ import re
 import shlex
 from pathlib import Path
 
+import pytest
+
 from distorder.cli import main
 
 README = Path(__file__).resolve().parents[1] / "README.md"
@@ -20,6 +22,7 @@ def _using_it() -> list[str]:
     return [line.split("#")[0].strip() for line in block.group(1).splitlines() if line.strip()]
 
 
+@pytest.mark.slow
 def test_the_using_it_block_runs_in_order(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     lines = _using_it()

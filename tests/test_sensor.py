@@ -59,9 +59,9 @@ def test_matrix_encoding_round_trips(r):
                 # antisymmetric except on ties, where both entries are +1
                 assert (m[i][j] == m[j][i]) == r.equidistant(a, b)
     back = Reading.from_matrix(m, labels)
-    assert back.groups() == tuple(tuple(sorted(g, key=r.position)) for g in r.groups()) or all(
-        set(g1) == set(g2) for g1, g2 in zip(back.groups(), r.groups(), strict=True)
-    )
+    # the matrix says nothing of the order within a tie group: the groups come back as sets
+    assert [set(g) for g in back.groups()] == [set(g) for g in r.groups()]
+    assert back.as_matrix(labels) == m
 
 
 @given(readings)

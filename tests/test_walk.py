@@ -9,7 +9,7 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 from shapely.geometry import Polygon
@@ -260,16 +260,13 @@ def test_fact10_hull_certificate(L, rng):
     else:
         part = _notched(truth, rng.randint(1, 3), rng)
     got = certify_hull(nav, part)
+    premise = len({v for t in part for v in t}) == len(L) and _union_is_a_disk(L, part)
     if part == truth:
         assert got is True
-        return
-    assert got is not True  # never certifies an incomplete triangulation
-    if got is None:  # the premise really fails: a landmark missing, or not a simple disk
-        assert len({v for t in part for v in t}) < len(L) or not _union_is_a_disk(L, part)
-    else:  # a reflex boundary vertex: the triangle found across it is a missing one
-        assert got in truth - part
-    if len({v for t in part for v in t}) == len(L) and _union_is_a_disk(L, part):
-        assert got is not None
+    elif premise:  # a disk with every landmark: a reflex boundary vertex, a missing triangle
+        assert got in truth - part  # never True for an incomplete one: a triangle it lacks
+    else:  # the premise fails: a landmark missing, or not a simple disk
+        assert got is None
 
 
 def test_fact10_angle_test_matches_exact_orientation():
@@ -323,7 +320,8 @@ def test_walk_in_convex_position(n, seed):
 
 @pytest.mark.parametrize("layout, target", [("uniform", 3.5), ("clustered", 3.5), ("circle", 5.0)])
 def test_walk_meets_the_navigation_targets(layout, target):
-    # the targets, navigations per Delaunay triangle, at n = 200
+    # navigations per Delaunay triangle at n = 200: at most 3.5 on uniform and clustered
+    # sets, 5 on the circle layout (Algorithm 7 makes C(200, 3) = 1,313,400 in all)
     L = generate(200, seed=5, layout=layout)
     res = learn(World(L).robot(keep_trajectory=False), "walk")
     assert res.triangles == true_triangles(L)
@@ -389,7 +387,9 @@ def test_walk_navigations_grow_linearly():
     assert counts[50] < math.comb(50, 3) / 20
 
 
-@pytest.mark.parametrize("layout, n", [("uniform", 1000), ("clustered", 500)])
+@pytest.mark.parametrize(
+    "layout, n", [pytest.param("uniform", 1000, marks=pytest.mark.slow), ("clustered", 500)]
+)
 def test_walk_at_scale(layout, n):
     L = generate(n, seed=11, layout=layout)
     res = learn(World(L).robot(keep_trajectory=False), "walk")
@@ -412,8 +412,7 @@ def test_removing_a_hull_vertex_walks_into_the_hole(L, rng):
 @given(landmark_sets(min_n=5, max_n=11), st.randoms(use_true_random=False))
 def test_patrol_by_walking_equals_algorithm_9_on_complete_memory(L, rng):
     inner = [lab for lab in L.labels if lab not in true_hull(L)]
-    if not inner:
-        return
+    assume(inner)
     M = rng.sample(inner, rng.randint(1, min(2, len(inner))))
     robot = World(L).robot(keep_trajectory=False)
     res = learn(robot, "walk")
@@ -439,6 +438,7 @@ def test_patrol_by_walking_at_scale_and_its_errors():
         patrol_walk(robot, res, ["nowhere"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [0, 5])
 def test_walk_on_the_polling_engine(seed):
     # the sensor polled every delta: no exact ties, so no slide (its stop needs them); the

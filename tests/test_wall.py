@@ -22,6 +22,7 @@ ALLOWED_STDLIB = {
     "collections",
     "contextlib",
     "dataclasses",
+    "enum",
     "functools",
     "heapq",
     "itertools",

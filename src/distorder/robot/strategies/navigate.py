@@ -10,7 +10,8 @@ A :class:`Navigator` wraps a robot. It reaches the circumcenter of a triple with
   inside the circle on diameter ``XZ`` iff it comes before ``X`` and ``Z``), so a midpoint
   is visited at most once and later triangles on ``XZ`` skip Algorithm 1 there.
 
-A *navigation* is one circumcenter reached for the first time, as the walk issue defines it.
+A *navigation* is one circumcenter reached for the first time (what
+:attr:`~distorder.robot.Counters.navigations` counts here).
 """
 
 from __future__ import annotations

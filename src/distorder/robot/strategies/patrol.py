@@ -150,7 +150,7 @@ def patrol_walk(
     """Algorithm 9 on a walk's result: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``,
     and the patrol cycle ``∂hull(W)``.
 
-    The greedy removal of :func:`~distorder.robot.strategies.paper.patrol`, in the same order, so
+    The greedy removal of :func:`patrol`, in the same order, so
     the same ``W``; where the paper reads the hull of each subset from the complete memory
     of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
     walking into the hole it leaves (:func:`without`), a few navigations per test.

@@ -94,6 +94,7 @@ ascent (Fact 6) is the last resort.
 from __future__ import annotations
 
 from collections import Counter
+from enum import Enum
 from typing import Literal
 
 from .. import Robot
@@ -264,8 +265,15 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str |
     return eliminated, (min(far, key=at_c.position) if far else None)
 
 
-DEFER = ("", "", "")
-"""What :func:`across` returns, when asked to, instead of starting an ascent blind."""
+class Deferred(Enum):
+    """What :func:`across` returns, when asked to (``defer=True``), instead of starting an
+    ascent blind: the edge is a suspected hull edge, set aside for Fact 10."""
+
+    EDGE = "deferred"
+
+
+DEFERRED = Deferred.EDGE
+"""The one value of :class:`Deferred`."""
 
 
 def across(
@@ -276,7 +284,7 @@ def across(
     plan: WalkState | None = None,
     defer: bool = False,
     resumed: bool = False,
-) -> Triangle | None:
+) -> Triangle | Literal[Deferred.EDGE] | None:
     """The Delaunay triangle on the far side of edge ``AB`` of Delaunay triangle ``ABC``, or
     None when ``AB`` is a hull edge (Facts 3-6, 9).
 
@@ -284,7 +292,7 @@ def across(
     then a few candidates nearest to the center of ``ABC``, skipping those Fact 9 rules out
     and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
     often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
-    hull edge, either :data:`DEFER` (``defer`` and convex mode: Fact 10 will settle it) or
+    hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
     center. ``resumed``: the nearest candidates were tried before; go straight to the ascent.
@@ -312,10 +320,10 @@ def across(
                 continue
             D = min(candidates, key=lambda x: plan.tier(A, B, x))  # nearest of the best tier
             if defer and plan.behind(A, B, D):
-                return DEFER  # a suspected hull edge: Fact 10 settles it with the others
+                return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
         else:
             if defer and nearest == 1 and plan.convex_mode():
-                return DEFER  # Fact 10 settles suspected hull edges together, and cheaper
+                return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
             D = known[0] if known else remaining[-1]
         tried += 1
@@ -431,7 +439,7 @@ def walk(
             if plan.crossed(A, B):
                 continue
             t = across(nav, A, B, C, plan, defer=True)
-            if t == DEFER:
+            if t is DEFERRED:
                 plan.defer(A, B, C)
             else:
                 found(t)
@@ -452,7 +460,9 @@ def walk(
                 plan.interior += 1
                 found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
             continue
-        found(across(nav, *plan.resume(), plan, resumed=True))  # the ascent of Fact 6
+        t = across(nav, *plan.resume(), plan, resumed=True)  # the ascent of Fact 6
+        assert t is not DEFERRED  # only defer=True defers
+        found(t)
 
 
 def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult:
