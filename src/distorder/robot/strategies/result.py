@@ -217,11 +217,6 @@ class LearnResult:
     verification: Any = None
     landmarks: list[dict[str, Any]] | None = None
 
-    @property
-    def correct(self) -> bool | None:
-        """True or False once verified on the world side (``None``: not verified)."""
-        return None if self.verification is None else bool(self.verification.matches_qhull)
-
     def to_dict(self) -> dict[str, Any]:
         """The JSON document of ``distorder learn --json``: landmarks, strategy, triangles,
         edges, hull, stats and verification (the last two with what the world attached)."""
