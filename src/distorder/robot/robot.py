@@ -92,7 +92,23 @@ def _as_stop(until: StopLike) -> Stop:
 
 
 class Robot:
-    """A point robot with a distance-ordering sensor and the primitives TOWARD/AWAY."""
+    """A point robot with a distance-ordering sensor and the primitives TOWARD/AWAY
+    (Section II of the paper). Worlds make robots (:meth:`distorder.world.World.robot`).
+
+    Parameters
+    ----------
+    body
+        What senses and moves it: one of the world's engines.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot()
+    >>> robot.labels, robot.sense().first
+    (('l1', 'l2', 'l3'), 'l1')
+    >>> robot.toward("l3").first  # TOWARD terminates on arrival
+    'l3'
+    """
 
     __slots__ = ("_body", "_index", "__weakref__")
 
@@ -128,7 +144,21 @@ class Robot:
         """Follow ``policy`` (reading -> primitive) until ``until`` holds at a change of
         reading, or a TOWARD terminates. Landmarks outside ``track`` are ignored (Lemma 5):
         the run costs only the tracked ones. Returns the reading where the run ended
-        (restricted to ``track``)."""
+        (restricted to ``track``).
+
+        Examples
+        --------
+        Algorithm 3 (Lemma 3): TOWARD the most distant of three until all are equidistant.
+
+        >>> from distorder.world import Landmarks, World
+        >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+        >>> robot = world.robot()
+        >>> abc = ("l1", "l2", "l3")
+        >>> print(robot.run(lambda r: TOWARD(r.last_of(abc)), Equidistant(*abc), track=abc))
+        l1 = l2 = l3
+        >>> world.position(robot)  # exactly the circumcenter
+        (Fraction(2, 1), Fraction(1, 1))
+        """
         stop = _as_stop(until)
         if track is not None and not isinstance(track, tuple | list):
             track = list(track)
@@ -163,7 +193,17 @@ class Robot:
     def navigation(self, name: str | Callable[[], str]) -> Iterator[None]:
         """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter).
         ``name`` may be a function, asked at the end (for a motion whose goal the reading
-        tells only on arrival)."""
+        tells only on arrival).
+
+        Examples
+        --------
+        >>> from distorder.world import Landmarks, World
+        >>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot()
+        >>> with robot.navigation("to l2"):
+        ...     _ = robot.toward("l2")
+        >>> robot.counters.navigations
+        1
+        """
         body = self._body
         body.counters.navigations += 1
         body.begin_navigation()

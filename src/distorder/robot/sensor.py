@@ -14,6 +14,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Any
 
+__all__ = ["Reading"]
+
 _NO_TIES: frozenset[int] = frozenset()
 
 

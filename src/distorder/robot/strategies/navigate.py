@@ -31,6 +31,8 @@ from .paper import (
 )
 from .result import Memory, Progress, Triangle, triple
 
+__all__ = ["Navigator"]
+
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
 _RECENT = 512  # reading objects kept at hand
@@ -45,6 +47,23 @@ class Navigator:
         The robot to drive.
     progress
         Optional object with ``update(n)``, told of every navigation.
+    memory
+        Circumcenter readings already taken (a :class:`Memory`), to reuse.
+    sees
+        The landmarks this navigator sees (default: all); see :meth:`restricted`.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> robot = World(default_landmarks()).robot()
+    >>> nav = Navigator(robot)
+    >>> print(nav.circumcenter("A", "B", "D"))  # one navigation: Algorithm 5
+    A = B = D < E < K < G < C < H < F < I < J < L
+    >>> nav.circumcenter("D", "B", "A") == nav.circumcenter("A", "B", "D")  # remembered
+    True
+    >>> robot.counters.navigations, nav.angle_type("A", "B", "D")  # the midpoint of AD
+    (1, 'acute')
     """
 
     def __init__(
@@ -71,7 +90,16 @@ class Navigator:
     def restricted(self, labels: Iterable[str]) -> Navigator:
         """The same robot and memory, for the sub-sensor that sees only ``labels`` (Lemma 5:
         its readings are subsequences of the full ones, so everything remembered serves it
-        too, and what it measures serves this navigator)."""
+        too, and what it measures serves this navigator).
+
+        Examples
+        --------
+        >>> from distorder.world.landmarks import default_landmarks
+        >>> from distorder.world import World
+        >>> nav = Navigator(World(default_landmarks()).robot())
+        >>> nav.inside("A", "B", "E"), nav.restricted(["A", "B", "E", "K"]).inside("A", "B", "E")
+        (['D'], [])
+        """
         view = Navigator(self.robot, sees=labels)
         view.memory, view.midpoints, view.through = self.memory, self.midpoints, self.through
         return view
@@ -228,7 +256,16 @@ class Navigator:
         return end[0]
 
     def inside(self, A: str, B: str, C: str) -> list[str]:
-        """Fact 2: the landmarks inside circle(ABC), nearest to its center first."""
+        """Fact 2: the landmarks inside circle(ABC), nearest to its center first (read at
+        its center, reached if not remembered).
+
+        Examples
+        --------
+        >>> from distorder.world.landmarks import default_landmarks
+        >>> from distorder.world import World
+        >>> Navigator(World(default_landmarks()).robot()).inside("A", "B", "K")
+        ['D', 'E']
+        """
         r = self.circumcenter(A, B, C)
         first = min(r.position(x) for x in (A, B, C))
         return list(r.order[:first])

@@ -25,6 +25,23 @@ from .. import AWAY, TOWARD, Equidistant, Primitive, Robot
 from ..sensor import Reading
 from .result import LearnResult, Memory, Progress, Triangle, hull_from_triangles
 
+__all__ = [
+    "ACUTE",
+    "OBTUSE",
+    "RIGHT",
+    "angle_type",
+    "circumcenter",
+    "circumcenter_acute",
+    "circumcenter_obtuse",
+    "circumcenter_right",
+    "convex_hull",
+    "is_delaunay",
+    "learn_paper",
+    "obtuse_from_midpoint",
+    "triangle_is_delaunay",
+    "type_at_midpoint",
+]
+
 ACUTE, RIGHT, OBTUSE = "acute", "right", "obtuse"
 
 
@@ -36,10 +53,25 @@ def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
     angle is acute) iff it is the most distant of the three at ``M``, inside (obtuse) iff it
     is the closest, and on it (right) iff all three are equidistant.
 
+    Parameters
+    ----------
+    robot
+        The robot; it ends at the midpoint of AC.
+    A, B, C
+        Labels of the angle's end, vertex and other end.
+
     Returns
     -------
     str
         ``"acute"``, ``"right"`` or ``"obtuse"``.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> L = Landmarks.from_points([(0, 0), (6, 0), (2, 1)])
+    >>> robot = World(L).robot()
+    >>> angle_type(robot, "l1", "l3", "l2"), angle_type(robot, "l3", "l1", "l2")
+    ('obtuse', 'acute')
     """
     track = (A, B, C)
     robot.toward(A, track=track)
@@ -48,7 +80,19 @@ def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
 
 
 def type_at_midpoint(r: Reading, X: str, Y: str, Z: str) -> str:
-    """The type of ∠XYZ from the reading ``r`` at the midpoint of XZ (Lemma 1)."""
+    """The type of ∠XYZ from the reading ``r`` at the midpoint of XZ (Lemma 1).
+
+    ``Y`` is inside the circle on diameter XZ (obtuse) iff it is closer than ``X`` and ``Z``
+    there, on it (right) iff the three are tied, outside (acute) iff it is farther.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> type_at_midpoint(Reading(("b", "a", "c"), {2}), "a", "b", "c")
+    'obtuse'
+    >>> type_at_midpoint(Reading(("a", "c", "b"), {1}), "a", "b", "c")
+    'acute'
+    """
     if r.equidistant(X, Y, Z):
         return RIGHT
     if r.closer(Y, X) and r.closer(Y, Z):
@@ -61,7 +105,26 @@ def type_at_midpoint(r: Reading, X: str, Y: str, Z: str) -> str:
 
 
 def circumcenter_right(robot: Robot, A: str, B: str, C: str) -> Reading:
-    """Algorithm 2 (Lemma 2): for ∠ABC = π/2 the circumcenter is the midpoint of AC."""
+    """Algorithm 2 (Lemma 2): for ∠ABC = π/2 the circumcenter is the midpoint of AC.
+
+    TOWARD(A), then TOWARD(C) until A and C are equidistant: the robot stops at the midpoint
+    of AC (Lemma 1), which for a right angle at B is the circumcenter of ABC.
+
+    Returns
+    -------
+    Reading
+        The reading of A, B, C where the robot stops (all three tied).
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (0, 3)], labels="BAC"))
+    >>> robot = world.robot()
+    >>> circumcenter_right(robot, "A", "B", "C")
+    Reading(['B', 'A', 'C'], ties=[1, 2])
+    >>> world.position(robot)
+    (Fraction(2, 1), Fraction(3, 2))
+    """
     track = (A, B, C)
     robot.toward(A, track=track)
     return robot.toward(C, until=Equidistant(A, C), track=track)
@@ -73,6 +136,16 @@ def circumcenter_acute(robot: Robot, A: str, B: str, C: str) -> Reading:
     The robot descends ``f(r) = d(r, LAST(r))``; on a bisector of the two most distant
     landmarks both sides point outward, so (Proposition 1) it slides along it, and it stops
     exactly at the circumcenter, the only local minimum of ``f`` for an acute triangle.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    >>> robot = world.robot()
+    >>> circumcenter_acute(robot, "l1", "l2", "l3").equidistant("l1", "l2", "l3")
+    True
+    >>> world.position(robot)
+    (Fraction(2, 1), Fraction(1, 1))
     """
     abc = (A, B, C)
 
@@ -89,6 +162,16 @@ def circumcenter_obtuse(robot: Robot, A: str, B: str, C: str) -> Reading:
     Starting at the midpoint of AC puts the robot where the strategy always terminates;
     Proposition 1 decides the direction on the bisectors where B becomes or stops being
     the closest (Fig. 5).
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (2, 1)]))
+    >>> robot = world.robot()
+    >>> circumcenter_obtuse(robot, "l1", "l3", "l2").equidistant("l1", "l2", "l3")
+    True
+    >>> world.position(robot)
+    (Fraction(3, 1), Fraction(-7, 2))
     """
     abc = (A, B, C)
     robot.toward(A, track=abc)
@@ -97,7 +180,17 @@ def circumcenter_obtuse(robot: Robot, A: str, B: str, C: str) -> Reading:
 
 
 def obtuse_from_midpoint(robot: Robot, A: str, B: str, C: str) -> Reading:
-    """Algorithm 4 after its first step: the robot is at the midpoint of AC."""
+    """Algorithm 4 (Lemma 4) after its first step: the robot is at the midpoint of AC.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> robot = World(Landmarks.from_points([(0, 0), (6, 0), (2, 1)])).robot()
+    >>> robot.toward("l2", until=Equidistant("l1", "l2")).order  # the midpoint of l1 l2
+    ('l3', 'l1', 'l2')
+    >>> print(obtuse_from_midpoint(robot, "l1", "l3", "l2"))
+    l1 = l2 = l3
+    """
     abc = (A, B, C)
 
     def policy(r: Reading) -> Primitive:
@@ -116,7 +209,22 @@ def circumcenter(robot: Robot, A: str, B: str, C: str) -> Reading:
     the angle at Y is obtuse (Y closer) or right (Y tied) and the robot is already at the
     midpoint where Algorithm 4, resp. 2, begins. If every angle is acute, Algorithm 3 runs
     from the last midpoint. Counts as one navigation; the landmarks other than A, B, C are
-    ignored throughout (Lemma 5). Returns the reading of A, B, C where the robot stops.
+    ignored throughout (Lemma 5).
+
+    Returns
+    -------
+    Reading
+        The reading of A, B, C where the robot stops: all three tied.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (2, 1), (9, 9)]))
+    >>> robot = world.robot()
+    >>> print(circumcenter(robot, "l1", "l2", "l3"))
+    l1 = l2 = l3
+    >>> world.position(robot), robot.counters.navigations
+    ((Fraction(3, 1), Fraction(-7, 2)), 1)
     """
     with robot.navigation(f"{A},{B},{C}"):
         abc = (A, B, C)
@@ -133,7 +241,16 @@ def circumcenter(robot: Robot, A: str, B: str, C: str) -> Reading:
 
 def triangle_is_delaunay(reading: Reading, triple: Iterable[str]) -> bool:
     """Lemma 5: at the circumcenter of a triple, the triple is Delaunay iff its three
-    labels come first in the full reading (no landmark inside the circle)."""
+    labels come first in the full reading (no landmark inside the circle).
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> triangle_is_delaunay(Reading(("a", "b", "c", "d"), {1, 2}), ("c", "b", "a"))
+    True
+    >>> triangle_is_delaunay(Reading(("d", "a", "b", "c"), {2, 3}), ("a", "b", "c"))
+    False
+    """
     t = set(triple)
     first = reading.order[: len(t)]
     return set(first) == t and (
@@ -147,6 +264,14 @@ def is_delaunay(robot: Robot, A: str, B: str, C: str, memory: Memory | None = No
     Navigates to the circumcenter ignoring all other landmarks (Algorithm 5), then takes
     the one full reading there. If ``memory`` is given the reading is kept in it
     (Section IV-A).
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> L = Landmarks.from_points([(0, 0), (5, 0), (1, 4), (6, 6)])
+    >>> robot = World(L).robot()
+    >>> [is_delaunay(robot, "l1", b, c) for b, c in (("l2", "l3"), ("l2", "l4"), ("l3", "l4"))]
+    [True, False, False]
     """
     circumcenter(robot, A, B, C)
     r = robot.sense()
@@ -161,6 +286,16 @@ def learn_paper(robot: Robot, *, progress: Progress | None = None) -> LearnResul
     Costs exactly C(n, 3) navigations. The robot remembers the full reading at every
     circumcenter (Section IV-A), so the triangulation of any subset can be computed later
     without moving (:meth:`Memory.triangulation`).
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> res = learn_paper(World(default_landmarks()).robot())
+    >>> len(res.triangles), res.counters["navigations"], res.hull
+    (15, 220, ['A', 'B', 'C', 'F', 'L', 'J', 'G'])
+    >>> res.memory.triangulation(["A", "B", "C", "D"])  # any subset, without moving
+    [('A', 'B', 'D'), ('B', 'C', 'D')]
     """
     labels = sorted(robot.labels)
     memory = Memory(labels)
@@ -182,5 +317,10 @@ def convex_hull(triangles: Iterable[Triangle]) -> list[str]:
     ``O(n log n)``). The sensor cannot tell a set from its mirror image, so the cycle's
     direction is fixed by convention: it starts at the smallest label and continues to the
     smaller of its two neighbours.
+
+    Examples
+    --------
+    >>> convex_hull([("a", "b", "c"), ("b", "c", "d")])
+    ['a', 'b', 'd', 'c']
     """
     return hull_from_triangles(triangles)

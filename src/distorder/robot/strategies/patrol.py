@@ -29,6 +29,8 @@ from .navigate import Navigator
 from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
 from .walk import WalkState, first_triangle, walk
 
+__all__ = ["patrol", "patrol_walk", "protected", "remove_greedily", "without"]
+
 
 def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
     """Algorithm 9: a minimal set ``W ⊇ M`` with ``M ∩ ∂hull(W) = ∅``, by greedy removal.
@@ -46,6 +48,15 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
     ------
     ValueError
         If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> from distorder.robot.strategies import learn
+    >>> memory = learn(World(default_landmarks()).robot(), "paper").memory
+    >>> patrol(memory, ["K"])  # K is inside triangle EHI
+    ['E', 'H', 'I', 'K']
     """
     if not memory.complete:
         raise ValueError(
@@ -71,6 +82,15 @@ def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]
     ------
     ValueError
         Naming what is wrong.
+
+    Examples
+    --------
+    >>> protected(["K"], "ABCK", ["A", "B", "C"])
+    {'K'}
+    >>> protected(["A"], "ABCK", ["A", "B", "C"])
+    Traceback (most recent call last):
+    ...
+    ValueError: landmarks A lie on the convex hull of all landmarks; they cannot be patrolled around
     """
     M = set(protect)
     if not M:
@@ -100,6 +120,14 @@ def remove_greedily(
     still off the hull, remove the first such (in label order); return the final hull.
     ``shrink(state, l)`` gives the state and the hull without ``l`` (None: too few would
     be left); ``state`` is what the caller needs for it (the set ``W``, or its triangles).
+
+    Examples
+    --------
+    >>> def shrink(W, lab):  # hulls of points on a line, for the example: the two ends
+    ...     rest = sorted(set(W) - {lab})
+    ...     return None if len(rest) < 2 else (rest, [rest[0], rest[-1]])
+    >>> remove_greedily({"c"}, list("abcde"), ["a", "e"], shrink)
+    ['b', 'd']
     """
     removed = True
     while removed:
@@ -122,6 +150,19 @@ def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str
     hole bounded by its neighbours, which the walk fills from the edges facing it, seeing
     only the remaining landmarks (:meth:`Navigator.restricted`). Corners of the old hull
     away from ``gone`` keep their angles, so Fact 10 tests only the new ones.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> from distorder.world.verify import true_triangles
+    >>> from distorder.robot.strategies import learn
+    >>> L = default_landmarks()
+    >>> robot = World(L).robot()
+    >>> res = learn(robot, "walk")
+    >>> got = without(Navigator(robot, memory=res.memory), set(res.triangles), res.hull, "C")
+    >>> sorted(got) == true_triangles(L.subset([x for x in L.labels if x != "C"]))
+    True
     """
     rest = {v for t in triangles for v in t} - {gone}
     view = nav.restricted(rest)
@@ -155,6 +196,7 @@ def patrol_walk(
     of C(n, 3) readings, the robot learns the triangulation of ``W`` less a hull vertex by
     walking into the hole it leaves (:func:`without`), a few navigations per test.
     ``robot`` is the robot that made ``result`` (its memory is reused, its counters grow).
+    See the module docstring for an example.
 
     Raises
     ------

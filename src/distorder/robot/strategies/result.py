@@ -17,6 +17,18 @@ from typing import Any, Protocol
 from .. import Robot
 from ..sensor import Reading
 
+__all__ = [
+    "LearnResult",
+    "Memory",
+    "Progress",
+    "Triangle",
+    "edge",
+    "edges_of",
+    "hull_from_triangles",
+    "timed",
+    "triple",
+]
+
 Triangle = tuple[str, str, str]
 
 
@@ -27,13 +39,25 @@ class Progress(Protocol):
 
 
 def triple(a: str, b: str, c: str) -> Triangle:
-    """The triangle ``abc`` as its labels in sorted order (one key per triangle)."""
+    """The triangle ``abc`` as its labels in sorted order (one key per triangle).
+
+    Examples
+    --------
+    >>> triple("c", "a", "b")
+    ('a', 'b', 'c')
+    """
     x, y, z = sorted((a, b, c))
     return x, y, z
 
 
 def edge(a: str, b: str) -> tuple[str, str]:
-    """The edge ``ab`` as its labels in sorted order (one key per edge)."""
+    """The edge ``ab`` as its labels in sorted order (one key per edge).
+
+    Examples
+    --------
+    >>> edge("b", "a")
+    ('a', 'b')
+    """
     return (a, b) if a < b else (b, a)
 
 
@@ -43,7 +67,14 @@ def _tri(t: Iterable[str]) -> Triangle:
 
 
 def edges_of(triangles: Iterable[Triangle]) -> list[tuple[str, str]]:
-    """All edges of the triangles, each a sorted pair, sorted."""
+    """All edges of the triangles, each a sorted pair, sorted: the Delaunay graph of a
+    Delaunay triangulation.
+
+    Examples
+    --------
+    >>> edges_of([("a", "b", "c"), ("b", "c", "d")])
+    [('a', 'b'), ('a', 'c'), ('b', 'c'), ('b', 'd'), ('c', 'd')]
+    """
     out: set[tuple[str, str]] = set()
     for t in triangles:
         a, b, c = sorted(t)
@@ -62,6 +93,15 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     ------
     ValueError
         If the boundary edges do not form a single cycle (not a triangulation of a disk).
+
+    Examples
+    --------
+    >>> hull_from_triangles([("a", "b", "c"), ("b", "c", "d")])
+    ['a', 'b', 'd', 'c']
+    >>> hull_from_triangles([("a", "b", "c"), ("a", "d", "e")])
+    Traceback (most recent call last):
+    ...
+    ValueError: boundary edges do not form a simple cycle
     """
     count: dict[tuple[str, str], int] = {}
     for t in triangles:
@@ -99,6 +139,17 @@ class Memory:
     ``M`` iff no landmark of ``M`` came before ``t`` in its reading (Lemma 5 applied to the
     sub-sensor that sees only ``M``). Readings are stored compactly (label indices), with a
     bit mask of the landmarks inside each circle.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> m = Memory(["a", "b", "c", "d"])
+    >>> m.remember(("c", "a", "b"), Reading(("d", "a", "b", "c"), {2, 3}))  # d inside
+    >>> m.remember(("a", "b", "d"), Reading(("a", "b", "d", "c"), {1, 2}))  # empty
+    >>> m.inside(("a", "b", "c")), m.triangulation()
+    (['d'], [('a', 'b', 'd')])
+    >>> m.triangulation(["a", "b", "c"])  # without d, circle(abc) is empty
+    [('a', 'b', 'c')]
     """
 
     def __init__(self, labels: Sequence[str]) -> None:
@@ -137,6 +188,7 @@ class Memory:
         return Reading(tuple(self.labels[i] for i in order), ties)
 
     def triples(self) -> list[Triangle]:
+        """The triples whose circumcenter reading is remembered, sorted."""
         return sorted(self._orders)
 
     def inside(self, triple: Iterable[str]) -> list[str]:
@@ -145,6 +197,7 @@ class Memory:
         return [lab for lab in self.labels if m & self._bit[lab]]
 
     def mask(self, labels: Iterable[str]) -> int:
+        """The bit mask of ``labels`` (bit ``i`` for ``self.labels[i]``)."""
         m = 0
         for lab in labels:
             m |= self._bit[lab]
@@ -202,6 +255,17 @@ class LearnResult:
         (:func:`distorder.learning.attach`): the length of the robot's path, the
         :class:`~distorder.world.verify.Verification` against the exact truth, and the
         landmark records. ``None`` in the result a strategy returns: it cannot know them.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> from distorder.robot.strategies.walk import learn_walk
+    >>> res = learn_walk(World(default_landmarks()).robot())
+    >>> res.hull, res.edges[:3], res.path_length is None
+    (['A', 'B', 'C', 'F', 'L', 'J', 'G'], [('A', 'B'), ('A', 'D'), ('A', 'G')], True)
+    >>> sorted(res.to_dict()["stats"])
+    ['navigations', 'path_length', 'primitives', 'sensor_events']
     """
 
     strategy: str
@@ -249,6 +313,9 @@ class LearnResult:
         memory: Memory | None = None,
         **extra: Any,
     ) -> LearnResult:
+        """The result of ``strategy``: the triangles sorted, their edges, the hull by
+        Algorithm 8 (empty, with ``extra["hull_error"]``, when the triangles do not tile a
+        disk) and the robot's counts."""
         tris = sorted({_tri(t) for t in triangles})
         try:
             hull = hull_from_triangles(tris)
@@ -299,7 +366,16 @@ class LearnResult:
 
 
 def timed(fn: Any) -> Any:
-    """Decorate a strategy so that its result carries its wall time."""
+    """Decorate a strategy so that its result carries its wall time.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> from distorder.robot.strategies.walk import learn_walk
+    >>> timed(learn_walk)(World(default_landmarks()).robot()).wall_time > 0
+    True
+    """
 
     @functools.wraps(fn)
     def wrapper(robot: Robot, **kw: Any) -> LearnResult:

@@ -102,18 +102,60 @@ from ..sensor import Reading
 from .navigate import Navigator
 from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, triple
 
+__all__ = [
+    "DEFERRED",
+    "Deferred",
+    "WalkState",
+    "across",
+    "boundary_cycle",
+    "certify_hull",
+    "descend",
+    "first_triangle",
+    "known_sides",
+    "learn_walk",
+    "probe",
+    "walk",
+]
+
 Edge = tuple[str, str]
 
 
 def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None) -> Triangle:
-    """Fact 5: from circle(ABD), step to circle(ABX) for an ``X`` inside, until the circle
-    is empty. Returns the Delaunay triangle on ``AB`` on ``D``'s side.
+    """Fact 5 (descent): from circle(ABD), step to circle(ABX) for an ``X`` inside, until the
+    circle is empty.
 
     Any ``X`` inside works; the one to hope for is the neighbour itself, whose circle is the
     last of the pencil through ``A`` and ``B`` to open on that side. ``near`` is the reading
     at the center of the empty circle(ABC) on the other side: the landmark inside that comes
     first there lies just outside circle(ABC), as the neighbour does. Without it, the
     landmark nearest to the current center is taken.
+
+    Parameters
+    ----------
+    nav
+        The navigator (its robot moves; every circumcenter reading is remembered).
+    A, B
+        A Delaunay edge, or any pair whose circles hold nothing on the far side of ``AB``
+        from ``D`` (Fact 5's premise).
+    D
+        The landmark whose circle the descent starts from.
+    near
+        The reading at the center of the Delaunay triangle on the other side, if known.
+
+    Returns
+    -------
+    Triangle
+        The Delaunay triangle on ``AB`` on ``D``'s side, sorted.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> nav.inside("A", "B", "K")  # circle(ABK) holds D and E, on K's side of AB
+    ['D', 'E']
+    >>> descend(nav, "A", "B", "K"), nav.robot.counters.navigations
+    (('A', 'B', 'D'), 2)
     """
     while True:
         inside = nav.inside(A, B, D)
@@ -137,6 +179,14 @@ class WalkState:
     first to try for the next one. ``hull`` and ``interior`` count the edges settled (or
     deferred) each way: where hull edges are common, a failed first candidate already
     suggests one.
+
+    Examples
+    --------
+    >>> plan = WalkState()
+    >>> plan.add(("A", "B", "D"))  # its three edges, each with its third vertex, to cross
+    [('A', 'B', 'D'), ('A', 'D', 'B'), ('B', 'D', 'A')]
+    >>> plan.crossed("A", "B"), plan.possible("A", "B", "C")
+    (False, True)
     """
 
     def __init__(self) -> None:
@@ -242,6 +292,15 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str |
     known to be on the far side, nearest to the center of ``ABC``, or None. Uses every
     remembered circle through ``A`` and ``B`` (Facts 3-4) and the reading at the midpoint
     of ``AB`` if it was visited (Fact 11).
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> on_c_side, far = known_sides(nav, "A", "B", "D")  # only circle(ABD) is known
+    >>> sorted(on_c_side), far
+    (['A', 'B', 'D'], None)
     """
     at_c = nav.circumcenter(A, B, C)
     eliminated = {A, B, C}
@@ -296,6 +355,20 @@ def across(
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
     center. ``resumed``: the nearest candidates were tried before; go straight to the ascent.
+
+    Returns
+    -------
+    Triangle, DEFERRED or None
+        The triangle across ``AB`` (sorted); :data:`DEFERRED` only if ``defer``; None for a
+        hull edge.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> across(nav, "A", "D", "B"), across(nav, "A", "B", "D")  # AB is a hull edge
+    (('A', 'D', 'G'), None)
     """
     plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
@@ -338,7 +411,15 @@ def across(
 
 def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[str] | None:
     """The premise of Fact 10: the cycle of edges in one triangle only, if every label is a
-    vertex and those edges form one cycle through each of their vertices once; else None."""
+    vertex and those edges form one cycle through each of their vertices once; else None.
+
+    Examples
+    --------
+    >>> boundary_cycle({("A", "B", "D"), ("B", "D", "E")}, ("A", "B", "D", "E"))
+    ['A', 'B', 'E', 'D']
+    >>> boundary_cycle({("A", "B", "D")}, ("A", "B", "D", "E")) is None  # E is missing
+    True
+    """
     if len({v for t in triangles for v in t}) != len(labels):
         return None
     try:
@@ -409,7 +490,16 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
 
 def first_triangle(nav: Navigator) -> Triangle:
     """Facts 1 and 5: go to the landmark nearest the robot, take its nearest neighbour, and
-    descend from the empty circle on their diameter."""
+    descend from the empty circle on their diameter.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> first_triangle(nav), nav.robot.counters.navigations
+    (('A', 'B', 'D'), 1)
+    """
     A = nav.sense().first
     nav.robot.toward(A)
     at_a = nav.sense()
@@ -426,7 +516,18 @@ def walk(
     """Complete the Delaunay triangulation of the landmarks ``nav`` sees, from the triangles
     in ``plan`` and the edges ``pending`` (``(A, B, C)``: edge ``AB`` of known triangle
     ``ABC``, still to cross); edges with one known triangle that are not pending are known
-    hull edges. Returns all the triangles. See the module docstring for the order of work.
+    hull edges. Returns all the triangles. See the module docstring for the order of work;
+    it rests on Facts 3-11.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> plan = WalkState()
+    >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
+    >>> len(triangles), nav.robot.counters.navigations
+    (15, 31)
     """
 
     def found(t: Triangle | None) -> None:
@@ -470,7 +571,7 @@ def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
     linear in ``n``: about two per Delaunay triangle on uniform sets and under three in
-    convex position. See the module docstring for the facts this rests on.
+    convex position. See the module docstring for the facts this rests on (Facts 1-11).
 
     Examples
     --------
