@@ -1,11 +1,10 @@
-"""Shared fixtures: hypothesis profiles, landmark-set strategies, an independent exact sensor."""
+"""Test helpers: hypothesis profiles, landmark-set strategies, an independent exact sensor."""
 
 from __future__ import annotations
 
 import os
 from fractions import Fraction
 
-import pytest
 from hypothesis import HealthCheck, assume, settings
 from hypothesis import strategies as st
 
@@ -79,11 +78,3 @@ def exact_circumcenter(landmarks: Landmarks, a: str, b: str, c: str) -> tuple[Fr
         (ax**2 + ay**2) * (cx - bx) + (bx**2 + by**2) * (ax - cx) + (cx**2 + cy**2) * (bx - ax)
     ) / d
     return ux, uy
-
-
-@pytest.fixture
-def default_world():
-    from distorder.world import World
-    from distorder.world.landmarks import default_landmarks
-
-    return World(default_landmarks())

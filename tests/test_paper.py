@@ -37,7 +37,7 @@ def true_angle(L, a, b, c) -> str:
 
 @given(landmark_sets(min_n=3, max_n=6), points, st.data())
 def test_algorithm1_angle_type(L, start, data):
-    a, b, c = data.draw(st.permutations(L.labels)).__getitem__(slice(0, 3))
+    a, b, c = data.draw(st.permutations(L.labels))[:3]
     robot = World(L).robot(start=start)
     assert angle_type(robot, a, b, c) == true_angle(L, a, b, c)
 

@@ -387,9 +387,8 @@ def test_walk_navigations_grow_linearly():
     assert counts[50] < math.comb(50, 3) / 20
 
 
-@pytest.mark.parametrize(
-    "layout, n", [pytest.param("uniform", 1000, marks=pytest.mark.slow), ("clustered", 500)]
-)
+@pytest.mark.slow
+@pytest.mark.parametrize("layout, n", [("uniform", 1000), ("clustered", 500)])
 def test_walk_at_scale(layout, n):
     L = generate(n, seed=11, layout=layout)
     res = learn(World(L).robot(keep_trajectory=False), "walk")
