@@ -1,0 +1,213 @@
+"""The smallest patrol set ``W`` (the paper's open question in Section V), from readings.
+
+A set ``W ⊇ M`` lets the robot patrol ``M`` when no landmark of ``M`` lies on the boundary
+of ``hull(W)`` (Section IV-B). Algorithm 9 finds a *minimal* such ``W`` greedily; this
+module finds a *smallest* one, exactly, in ``O(n^3)`` side tests and time.
+
+**Fact (smallest W as a shortest cycle).** Orient the plane and let ``G`` be the directed
+graph on ``L \\ M`` with an edge ``p → q`` whenever every landmark of ``M`` lies strictly
+to the left of the directed line ``pq``. Then the smallest valid ``W`` is ``M`` together
+with the vertices of a shortest directed cycle of ``G``.
+
+*Proof.* If ``W`` is valid, the vertices of ``∂hull(W)`` are not in ``M`` and, in
+counter-clockwise order, each boundary edge ``p → q`` has all of ``hull(W) \\ pq`` — in
+particular all of ``M``, which is off the boundary — strictly to its left: the hull
+vertices are a directed cycle of ``G`` of length ``h ≤ |W \\ M|``. Conversely, let
+``C`` be a directed cycle of ``G``. Every ``m ∈ M`` lies strictly left of every edge, so
+going around ``C`` the direction from ``m`` to the moving point turns strictly
+counter-clockwise: ``C`` winds around ``m`` a positive number of times. A point around
+which a closed polygon winds is in the convex hull of its vertices, and not on the hull's
+boundary: a supporting line through ``m`` would keep all vertices of ``C`` in a closed
+half-plane, and the edges that lie on the line would have ``m`` on them, not strictly to
+their left, while a polygon in a closed half-plane bounded by a line through ``m`` cannot
+wind around ``m`` otherwise. So ``W = M ∪ V(C)`` is valid, with ``|W| = |M| + |C|``. ∎
+
+**Side tests by the sensor.** The robot cannot tell an orientation (a landmark set and its
+mirror image give the same readings), but it can tell whether two landmarks ``x, y`` lie
+on the same side of the line through ``p, q``: the Delaunay triangulation of the four
+landmarks, read off the circumcenters of their four triples on the sub-sensor that sees
+only them (Lemma 5), gives their convex hull (Algorithm 8), and
+
+* a hull of four: ``x, y`` are on the same side iff ``p, q`` are adjacent on it;
+* a hull of three with ``x`` or ``y`` inside: the same side (``pq`` is a hull edge);
+* a hull of three with ``p`` or ``q`` inside: opposite sides (the line from a vertex through
+  an interior point separates the other two vertices).
+
+Declaring one Delaunay triangle counter-clockwise fixes an orientation; the sign of any
+triple then follows by a chain of at most three same-side tests, each changing one vertex
+(:meth:`Sides.orient`). The mirror image's answer is the same ``W``.
+
+Examples
+--------
+>>> from distorder.world import World, default_landmarks
+>>> from distorder.robot.strategies import learn
+>>> robot = World(default_landmarks()).robot(keep_trajectory=False)
+>>> res = learn(robot, "walk")
+>>> W = smallest_patrol(robot, ["K"], memory=res.memory)
+>>> "K" in W, len(W) <= 4
+(True, True)
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterable, Sequence
+
+from .. import Robot
+from .navigate import Navigator
+from .result import Memory, hull_from_triangles, triple
+
+__all__ = ["Sides", "shortest_cycle", "smallest_patrol"]
+
+
+class Sides:
+    """Same-side and orientation tests from circumcenter readings (module docstring).
+
+    Parameters
+    ----------
+    nav
+        The navigator whose circumcenter readings (remembered or reached) decide the tests.
+    reference
+        A triple declared counter-clockwise.
+    """
+
+    def __init__(self, nav: Navigator, reference: Sequence[str]) -> None:
+        self.nav = nav
+        self.reference = tuple(reference)
+        self.tests = 0  # same-side tests decided
+        self._same: dict[tuple[frozenset[str], frozenset[str]], bool] = {}
+
+    def hull4(self, four: Sequence[str]) -> list[str]:
+        """The convex hull of four landmarks, from the readings at their triples'
+        circumcenters restricted to the four (Lemma 5)."""
+        labs = tuple(four)
+        tris = []
+        for i in range(4):
+            t = tuple(lab for j, lab in enumerate(labs) if j != i)
+            r = self.nav.circumcenter(*t).restrict(labs)
+            if r.last == labs[i]:  # the fourth is outside the circle: Delaunay
+                tris.append(triple(*t))
+        return hull_from_triangles(tris)
+
+    def same_side(self, p: str, q: str, x: str, y: str) -> bool:
+        """True when ``x`` and ``y`` lie on the same side of the line through ``p`` and ``q``."""
+        if x == y:
+            return True
+        key = (frozenset((p, q)), frozenset((x, y)))
+        hit = self._same.get(key)
+        if hit is None:
+            self.tests += 1
+            hull = self.hull4((p, q, x, y))
+            if len(hull) == 4:
+                i, j = hull.index(p), hull.index(q)
+                hit = (i - j) % 4 in (1, 3)
+            else:
+                inside = ({p, q, x, y} - set(hull)).pop()
+                hit = inside in (x, y)
+            self._same[key] = hit
+        return hit
+
+    def orient(self, p: str, q: str, r: str) -> int:
+        """The orientation of ``(p, q, r)``: ``+1`` if it turns like the reference triple,
+        ``-1`` if the other way (a chain of same-side tests, one vertex changed at a time)."""
+        cur = list(self.reference)
+        sign = 1
+        for i, e in enumerate((p, q, r)):
+            if cur[i] == e:
+                continue
+            if e in cur:  # a transposition flips the orientation
+                j = cur.index(e)
+                cur[i], cur[j] = cur[j], cur[i]
+                sign = -sign
+                continue
+            # (x, y, cur[i]) is the same permutation of cur as (x, y, e) is of the new
+            # triple, so the sign changes exactly when e crosses the line xy
+            x, y = (cur[k] for k in range(3) if k != i)
+            if not self.same_side(x, y, cur[i], e):
+                sign = -sign
+            cur[i] = e
+        return sign
+
+
+def shortest_cycle(nodes: Iterable[str], succ: dict[str, list[str]]) -> list[str] | None:
+    """A shortest directed cycle (breadth-first search from every node, ``O(V (V + E))``),
+    its vertices in order, or ``None`` if the graph has none.
+
+    Examples
+    --------
+    >>> shortest_cycle("abcd", {"a": ["b"], "b": ["c", "a"], "c": ["d"], "d": ["a"]})
+    ['a', 'b']
+    """
+    best: list[str] | None = None
+    for s in sorted(nodes):
+        parent: dict[str, str | None] = {s: None}
+        queue = deque([s])
+        found: str | None = None
+        while queue and found is None:
+            u = queue.popleft()
+            for v in succ.get(u, ()):
+                if v == s:
+                    found = u
+                    break
+                if v not in parent:
+                    parent[v] = u
+                    queue.append(v)
+        if found is not None:
+            cycle = [found]
+            while parent[cycle[-1]] is not None:
+                cycle.append(parent[cycle[-1]])  # type: ignore[arg-type]
+            cycle.reverse()
+            if best is None or len(cycle) < len(best):
+                best = cycle
+    return best
+
+
+def smallest_patrol(
+    robot: Robot, protect: Iterable[str], *, memory: Memory | None = None
+) -> list[str]:
+    """A smallest ``W ⊇ M`` with no landmark of ``M`` on ``∂hull(W)`` (module docstring),
+    decided by same-side tests on circumcenter readings: remembered ones (``memory``, e.g.
+    the walk's or the paper strategy's) are free, others are reached (counted navigations).
+
+    Returns ``W`` sorted: ``M`` and the vertices of the patrol cycle.
+
+    Raises
+    ------
+    ValueError
+        If ``M`` is empty, names unknown labels, or no ``W`` exists (``M`` touches the hull
+        of all landmarks).
+    """
+    M = sorted(set(protect))
+    labels = sorted(robot.labels)
+    unknown = [m for m in M if m not in labels]
+    if not M or unknown:
+        raise ValueError(f"unknown landmarks {unknown}" if unknown else "protect at least one")
+    nav = Navigator(robot, memory=memory)
+    rest = [lab for lab in labels if lab not in M]
+    if len(rest) < 3:
+        raise ValueError("fewer than three landmarks outside M: nothing can surround it")
+    ref = _reference(memory, labels)
+    sides = Sides(nav, ref)
+    m0 = M[0]
+    succ: dict[str, list[str]] = {}
+    for p in rest:
+        for q in rest:
+            if p == q:
+                continue
+            if sides.orient(p, q, m0) != 1:
+                continue
+            if all(sides.same_side(p, q, m0, m) for m in M[1:]):
+                succ.setdefault(p, []).append(q)
+    cycle = shortest_cycle(rest, succ)
+    if cycle is None:
+        raise ValueError(f"no patrol set exists: {', '.join(M)} touch the hull of all landmarks")
+    return sorted(set(M) | set(cycle))
+
+
+def _reference(memory: Memory | None, labels: Sequence[str]) -> tuple[str, str, str]:
+    """A triple to call counter-clockwise: any will do (the answer is the same for the
+    mirror image); the first remembered one, else the first three labels."""
+    if memory is not None and len(memory):
+        a, b, c = memory.triples()[0]
+        return a, b, c
+    return labels[0], labels[1], labels[2]

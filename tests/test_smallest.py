@@ -1,0 +1,92 @@
+"""The smallest patrol set: a shortest cycle of side tests, against brute force over subsets
+(exact orientation over Fractions, written here)."""
+
+from __future__ import annotations
+
+import random
+from fractions import Fraction
+from itertools import combinations
+
+import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from distorder.robot.strategies import learn
+from distorder.robot.strategies.navigate import Navigator
+from distorder.robot.strategies.patrol import patrol_walk
+from distorder.robot.strategies.smallest import Sides, shortest_cycle, smallest_patrol
+from distorder.world import World, generate
+
+
+def _orient(L, a, b, c):
+    (ax, ay), (bx, by), (cx, cy) = (tuple(map(Fraction, L[x])) for x in (a, b, c))
+    d = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    return (d > 0) - (d < 0)
+
+
+def _strictly_inside_hull(L, W, m):
+    """m is strictly inside hull(W) iff no line through two points of W has all of W on
+    one closed side with m on it or beyond (exact brute force)."""
+    W = list(W)
+    for p, q in combinations(W, 2):
+        sides = {_orient(L, p, q, w) for w in W} - {0}
+        if len(sides) <= 1:  # pq is a hull edge (W in general position)
+            s = sides.pop() if sides else 0
+            if _orient(L, p, q, m) != s:
+                return False
+    return True
+
+
+def _valid(L, M, W):
+    return set(M) <= set(W) and all(_strictly_inside_hull(L, set(W) - {m}, m) for m in M)
+
+
+def _brute_smallest(L, M):
+    rest = [lab for lab in sorted(L.labels) if lab not in M]
+    for k in range(3, len(rest) + 1):
+        for S in combinations(rest, k):
+            if _valid(L, M, set(S) | set(M)):
+                return k + len(M)
+    return None
+
+
+@settings(max_examples=20, deadline=None)
+@given(n=st.integers(6, 11), seed=st.integers(0, 10_000), k=st.integers(1, 3))
+def test_smallest_patrol_set_is_smallest(n, seed, k):
+    L = generate(n, seed=seed)
+    rnd = random.Random(seed)
+    M = rnd.sample(sorted(L.labels), k)
+    best = _brute_smallest(L, M)
+    assume(best is not None)
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    W = smallest_patrol(robot, M, memory=res.memory)
+    assert _valid(L, M, W) and len(W) == best
+    greedy, _ = patrol_walk(robot, res, M)
+    assert len(greedy) >= len(W)
+
+
+def test_side_tests_agree_with_exact_orientation():
+    L = generate(9, seed=3)
+    robot = World(L).robot(keep_trajectory=False)
+    sides = Sides(Navigator(robot), ("l1", "l2", "l3"))
+    ref = _orient(L, "l1", "l2", "l3")
+    for p, q, r in combinations(sorted(L.labels), 3):
+        assert sides.orient(p, q, r) == _orient(L, p, q, r) * ref
+        assert sides.orient(q, p, r) == -_orient(L, p, q, r) * ref
+    assert robot.counters.navigations > 0  # circumcenters were reached by navigation
+    assert sides.tests > 0
+
+
+def test_no_patrol_set_when_m_touches_the_hull():
+    L = generate(8, seed=1)
+    from distorder.world.verify import true_hull
+
+    h = true_hull(L)[0]
+    with pytest.raises(ValueError, match="hull"):
+        smallest_patrol(World(L).robot(), [h])
+
+
+def test_shortest_cycle_on_small_graphs():
+    assert shortest_cycle("ab", {"a": ["b"]}) is None
+    assert shortest_cycle("abc", {"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c"]
