@@ -1,0 +1,58 @@
+"""The patrol drive: laps of hull(W) with TOWARD alone; the world checks the loop."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from distorder.robot.strategies import learn
+from distorder.robot.strategies.drive import drive_patrol
+from distorder.robot.strategies.patrol import patrol_walk
+from distorder.world import World, generate
+from distorder.world.drive import check_laps
+from distorder.world.verify import true_hull
+
+
+@settings(max_examples=15, deadline=None)
+@given(n=st.integers(8, 25), seed=st.integers(0, 10_000), laps=st.integers(1, 3))
+def test_every_protected_landmark_stays_inside_every_lap(n, seed, laps):
+    L = generate(n, seed=seed)
+    inner = sorted(set(L.labels) - set(true_hull(L)))
+    M = random.Random(seed).sample(inner, min(2, len(inner)))
+    world = World(L)
+    robot = world.robot()
+    res = learn(robot, "walk")
+    if not M:  # every landmark on the hull: patrol the hull itself around nothing
+        cycle = res.hull
+    else:
+        _, cycle = patrol_walk(robot, res, M)
+    before = world.path_length(robot)
+    legs = drive_patrol(robot, cycle, laps)
+    assert legs == 1 + laps * len(cycle)
+    check = check_laps(world, robot, cycle, laps, M)
+    assert check["inside"] and check["laps"] == laps, check
+    total = world.path_length(robot) - before
+    assert check["lap_length"] * laps <= total + 1e-6 * (1 + total)
+
+
+def test_a_loop_that_misses_a_landmark_is_caught():
+    L = generate(20, seed=3)
+    world = World(L)
+    robot = world.robot()
+    hull = true_hull(L)
+    inner = sorted(set(L.labels) - set(hull))
+    drive_patrol(robot, hull[:3], 1)  # a triangle of three hull vertices
+    check = check_laps(world, robot, hull[:3], 1, inner)
+    outside = [m for m in inner if any(m in f for f in check["failures"])]
+    assert not check["inside"] and outside
+
+
+def test_bad_cycles_are_refused():
+    robot = World(generate(6, seed=1)).robot()
+    with pytest.raises(ValueError, match="three"):
+        drive_patrol(robot, ["l1", "l2"], 1)
+    with pytest.raises(ValueError, match="laps"):
+        drive_patrol(robot, ["l1", "l2", "l3"], 0)
