@@ -90,7 +90,7 @@ def check_laps(
             poly.pop()
         lengths.append(
             sum(
-                float(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2)) ** 0.5
+                float((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5
                 for a, b in zip(poly, [*poly[1:], poly[0]], strict=True)
             )
         )
