@@ -42,7 +42,8 @@ def winding_number(polygon: Sequence[Point], p: Point) -> int | None:
     Examples
     --------
     >>> sq = [(Fraction(x), Fraction(y)) for x, y in [(0, 0), (2, 0), (2, 2), (0, 2)]]
-    >>> winding_number(sq, (Fraction(1), Fraction(1))), winding_number(sq, (Fraction(3), Fraction(1)))
+    >>> one, three = Fraction(1), Fraction(3)
+    >>> winding_number(sq, (one, one)), winding_number(sq, (three, one))
     (1, 0)
     """
     w = 0
