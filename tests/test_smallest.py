@@ -54,10 +54,12 @@ def _brute_smallest(L, M):
 @given(n=st.integers(6, 11), seed=st.integers(0, 10_000), k=st.integers(1, 3))
 def test_smallest_patrol_set_is_smallest(n, seed, k):
     L = generate(n, seed=seed)
-    rnd = random.Random(seed)
-    M = rnd.sample(sorted(L.labels), k)
+    labels = set(L.labels)
+    interior = sorted(m for m in labels if _strictly_inside_hull(L, labels - {m}, m))
+    assume(interior)
+    M = random.Random(seed).sample(interior, min(k, len(interior)))
     best = _brute_smallest(L, M)
-    assume(best is not None)
+    assert best is not None  # W = L surrounds every interior landmark
     robot = World(L).robot(keep_trajectory=False)
     res = learn(robot, "walk")
     W = smallest_patrol(robot, M, memory=res.memory)
