@@ -5,11 +5,12 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from distorder.cli import main
-from distorder.world.landmarks import generate, sample
+from distorder.world.landmarks import Landmarks, generate, sample
 from distorder.world.verify import same_cycle, true_hull, true_triangles
 
 
@@ -24,7 +25,7 @@ def landmarks_file(tmp_path):
 def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp_path, capsys):
     L, p = landmarks_file
     out = tmp_path / "r.json"
-    assert main(["learn", str(p), "--json", str(out), "--quiet"]) == 0
+    assert main(["learn", str(p), "--strategy", "paper", "--json", str(out), "--quiet"]) == 0
     text = capsys.readouterr().out
     for key in (
         "landmarks",
@@ -135,35 +136,6 @@ def test_bad_input_gives_exit_2_and_one_line(name, tmp_path, capsys):
         assert err.count("\n") == 1 and msg in err and "Traceback" not in err
 
 
-@pytest.mark.parametrize(
-    "argv, msg",
-    [
-        (["learn"], "required"),
-        (["learn", "x.csv", "--strategy", "nope"], "invalid choice"),
-        (["learn", "x.csv", "--engine", "warp"], "invalid choice"),
-        (["random", "2"], "at least 3"),
-        (["random", "ten"], "invalid int"),
-        (["learn", "x.csv", "--delta", "-1"], "--delta"),
-        (["frobnicate"], "invalid choice"),
-    ],
-)
-def test_usage_errors(argv, msg, capsys):
-    assert main(argv) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and msg in err
-
-
-def test_patrol_errors(landmarks_file, capsys):
-    L, p = landmarks_file
-    on_hull = true_hull(L)[0]
-    assert main(["patrol", str(p), "--protect", on_hull, "--quiet"]) == 2
-    assert "convex hull" in capsys.readouterr().err
-    assert main(["patrol", str(p), "--protect", "zz", "--quiet"]) == 2
-    assert "unknown" in capsys.readouterr().err
-    assert main(["learn", str(p), "--start", "nowhere", "--quiet"]) == 2
-    assert "no such landmark" in capsys.readouterr().err
-
-
 def test_console_script_runs_without_traceback(tmp_path):
     p = tmp_path / "bad.csv"
     p.write_text("x,y\n0,0\n")
@@ -175,32 +147,6 @@ def test_console_script_runs_without_traceback(tmp_path):
         and r.stderr.startswith("distorder: error:")
         and "Traceback" not in r.stderr
     )
-
-
-def test_progress_bar_only_on_a_terminal():
-    import io
-
-    from distorder.progress import Progress
-
-    class Tty(io.StringIO):
-        def isatty(self):
-            return True
-
-    s = Tty()
-    bar = Progress(100, "navigations", stream=s, delay=0.0)
-    bar._last = -1.0
-    bar.update(50)
-    bar.close()
-    assert "50/100 navigations" in s.getvalue() and " 50.0%" in s.getvalue()
-    plain = io.StringIO()
-    bar = Progress(100, "navigations", stream=plain, delay=0.0)
-    bar.update(50)
-    bar.close()
-    assert plain.getvalue() == ""
-    quiet = Tty()
-    bar = Progress(100, "navigations", stream=quiet, delay=0.0, quiet=True)
-    bar.update(50)
-    assert quiet.getvalue() == ""
 
 
 def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
@@ -220,7 +166,8 @@ def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     assert main([*args, "--quiet"]) == 0
     assert "valid and minimal" in capsys.readouterr().out
     walked = json.loads(pj.read_text())
-    assert main(["patrol", str(p), "--protect", inner, "--json", str(pj), "--quiet"]) == 0
+    args = ["patrol", str(p), "--strategy", "paper", "--protect", inner, "--json", str(pj)]
+    assert main([*args, "--quiet"]) == 0
     paper = json.loads(pj.read_text())
     assert walked["W"] == paper["W"] and walked["cycle"] == paper["cycle"]  # same Algorithm 9
     assert walked["check"] == {"valid": True, "minimal": True} == paper["check"]
@@ -250,18 +197,389 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     assert "DIFFERS from Qhull" in out and "smaller one is more exact" in out
 
 
-def test_an_event_budget_on_the_polling_engine_says_what_to_change(tmp_path, capsys, monkeypatch):
+# -- what the registry offers, asked instead of named ----------------------------------------------
+def _with(monkeypatch, name, **changes):
+    """Register ``name`` as the registered strategy ``name`` (or walk) with ``changes``."""
+    import dataclasses
+
+    from distorder.robot.strategies import STRATEGIES
+
+    base = STRATEGIES.get(name, STRATEGIES["walk"])
+    monkeypatch.setitem(STRATEGIES, name, dataclasses.replace(base, name=name, **changes))
+
+
+def test_the_command_line_names_no_strategy():
+    import ast
+    from pathlib import Path
+
     import distorder.cli as cli
+    from distorder.robot.strategies import STRATEGIES
+
+    tree = ast.parse(Path(cli.__file__).read_text())
+    named = [
+        n.value
+        for n in ast.walk(tree)
+        if isinstance(n, ast.Constant) and isinstance(n.value, str) and n.value in STRATEGIES
+    ]
+    assert named == []
+
+
+def test_walk_is_the_default_and_paper_is_algorithm_7(landmarks_file, tmp_path, capsys):
+    _, p = landmarks_file
+    out = tmp_path / "r.json"
+    assert main(["learn", str(p), "--json", str(out), "--quiet"]) == 0
+    assert json.loads(out.read_text())["strategy"] == "walk"
+    assert main(["learn", str(p), "--strategy", "paper", "--json", str(out), "--quiet"]) == 0
+    assert json.loads(out.read_text())["stats"]["navigations"] == 84  # C(9, 3)
+
+
+def test_the_registry_says_what_each_strategy_offers():
+    from math import comb
+
+    from distorder.cli import NOTICE_SECONDS
+    from distorder.robot.strategies import DEFAULT, STRATEGIES, info
+
+    assert DEFAULT == "walk" and DEFAULT in STRATEGIES
+    paper, walk = info("paper"), info("walk")
+    assert [paper.navigations(n) for n in (3, 9, 2000)] == [comb(n, 3) for n in (3, 9, 2000)]
+    assert walk.navigations is None  # depends on the set: a bar without a total
+    assert paper.force_above == 2000 and walk.force_above is None
+    assert paper.patrol is not None and walk.patrol is not None
+    assert all(s.description and s.function for s in STRATEGIES.values())
+    # the notice before a long run: Algorithm 7 says how long above 50 landmarks
+    assert paper.expected_seconds(50) <= NOTICE_SECONDS < paper.expected_seconds(51)
+
+
+def test_a_long_run_says_first_how_many_navigations(landmarks_file, monkeypatch, capsys):
+    _, p = landmarks_file
+    _with(monkeypatch, "paper", rate=1.0)  # 84 navigations would take 84 s at this rate
+    assert main(["learn", str(p), "--strategy", "paper"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and "C(9, 3) = 84 navigations, about 84 s" in err[0]
+    assert "--strategy walk" in err[0]
+    assert main(["learn", str(p), "--strategy", "paper", "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
+    assert main(["learn", str(p), "--quiet"]) == 0  # walk: nothing known in advance, no notice
+    assert capsys.readouterr().err == ""
+
+
+def test_a_strategy_above_its_size_needs_force(landmarks_file, monkeypatch, capsys):
+    _, p = landmarks_file
+    _with(monkeypatch, "paper", force_above=8)
+    assert main(["learn", str(p), "--strategy", "paper", "--quiet"]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and "C(9, 3) = 84 navigations" in err[0]
+    assert "--strategy walk" in err[0] and "--force" in err[0]
+    assert main(["learn", str(p), "--strategy", "paper", "--force", "--quiet"]) == 0
+    assert "navigations: 84" in capsys.readouterr().out
+
+
+def test_the_progress_bar_gets_the_registry_total(landmarks_file, monkeypatch, capsys):
+    import distorder.cli as cli
+
+    totals = []
+    real = cli.progress
+
+    def spy(total, what, **kw):
+        totals.append(total)
+        return real(total, what, **kw)
+
+    monkeypatch.setattr(cli, "progress", spy)
+    _, p = landmarks_file
+    assert main(["learn", str(p), "--strategy", "paper", "--quiet"]) == 0
+    assert main(["learn", str(p), "--strategy", "walk", "--quiet"]) == 0
+    assert totals == [84, None]
+
+
+class _Terminal:
+    """A stream that says it is a terminal."""
+
+    def __init__(self):
+        import io
+
+        self.buf = io.StringIO()
+
+    def isatty(self):
+        return True
+
+    def write(self, s):
+        return self.buf.write(s)
+
+    def flush(self):
+        pass
+
+
+def test_progress_is_tqdm_shown_only_on_a_terminal():
+    import io
+    import time
+
+    from distorder.progress import progress
+
+    term = _Terminal()
+    bar = progress(100, "navigations", stream=term, delay=0.0)
+    bar.update(40)
+    time.sleep(0.15)  # past tqdm's refresh interval
+    bar.update(10)
+    shown = term.buf.getvalue()
+    bar.close()
+    assert "navigations" in shown and "50/100" in shown and "50%" in shown
+    assert "<" in shown  # elapsed<remaining: the ETA
+    plain = io.StringIO()  # not a terminal
+    bar = progress(100, "navigations", stream=plain, delay=0.0)
+    bar.update(50)
+    bar.close()
+    assert plain.getvalue() == ""
+    quiet = _Terminal()
+    bar = progress(100, "navigations", stream=quiet, delay=0.0, quiet=True)
+    bar.update(50)
+    bar.close()
+    assert quiet.buf.getvalue() == ""
+    unknown = _Terminal()  # no total (walk): a count, no percentage
+    bar = progress(None, "navigations", stream=unknown, delay=0.0)
+    bar.update(7)
+    time.sleep(0.15)
+    bar.update(1)
+    assert "navigations: 8" in unknown.buf.getvalue()
+    bar.close()
+
+
+# -- errors before any work: exit 2 and one line ---------------------------------------------------
+MISTAKES = [
+    # output paths, checked before the landmarks are even read
+    (["learn", "{L}", "--json", "/nonexistent/dir/out.json"], "/nonexistent/dir does not exist"),
+    (["learn", "{L}", "--json", "{DIR}"], "is a folder"),
+    (["learn", "{L}", "--json", "{DIR}/out.txt"], "name a .json file"),
+    (["learn", "{L}", "--plot", "{DIR}/out.gif"], "name a .png, .svg, .pdf, .jpg or .jpeg"),
+    (["learn", "{L}", "--plot", "/nonexistent/p.png"], "does not exist"),
+    (["learn", "{L}", "--plot", "{L}/p.png"], "is a file, not a folder"),
+    (["learn", "{L}", "--animate", "/nonexistent/a.gif"], "does not exist"),
+    (["learn", "{L}", "--animate", "/nonexistent/a.html"], "does not exist"),
+    (["learn", "{L}", "--animate", "{DIR}"], "is a folder"),
+    (["learn", "{L}", "--animate", "{DIR}/a.avi"], "name a .gif, .mp4, .html or .htm"),
+    (["learn", "{L}", "--animate", "{DIR}/a.mp4"], "MP4 needs ffmpeg"),
+    (["hull", "{L}", "--json", "/nonexistent/h.json"], "does not exist"),
+    (["patrol", "{L}", "--protect", "{INNER}", "--json", "/nonexistent/p.json"], "not exist"),
+    (["random", "30", "--out", "{DIR}/x.txt"], "name a .csv or .json file"),
+    (["random", "5", "--out", "/nonexistent/x.csv"], "does not exist"),
+    (["demo", "--out", "{DIR}/x.bmp"], "name a .png"),
+    (["demo", "--out", "/nonexistent/demo.png"], "does not exist"),
+    (["preimages", "{L}", "--plot", "{DIR}/x.txt"], "name a .png"),
+    # the engine and its step
+    (["learn", "{L}", "--delta", "0.05"], "add --engine polling"),
+    (["demo", "--delta", "0.05"], "add --engine polling"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "1e-300"], "give --delta"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "1e-3"], "finer than 1e-05 times"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "1e6"], "or less"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "nan"], "positive and finite"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "inf"], "positive and finite"),
+    # the rest of what a run is asked
+    (["learn", "{L}", "--frames", "1"], "--frames"),
+    (["learn", "{L}", "--start", "1,nan"], "finite"),
+    (["learn", "{L}", "--start", "1,x"], "expected X,Y"),
+    (["learn", "{L}", "--start", "nowhere"], "no such landmark"),
+    (["patrol", "{L}", "--protect", "{HULL}"], "convex hull"),
+    (["patrol", "{L}", "--protect", "zz"], "unknown landmarks zz"),
+    (["patrol", "{L}", "--protect", ","], "at least one"),
+    (["patrol", "{L}", "--protect", "{INNER}", "--strategy", "lazy"], "cannot patrol"),
+    (["random", "2"], "at least 3"),
+    (["preimages", "{L26}", "--plot", "{DIR}/p.png"], "at most 25"),
+    (["learn", "{FAR}", "--engine", "polling"], "what a float position can step"),
+    # what argparse refuses
+    (["learn"], "required"),
+    (["learn", "{L}", "--strategy", "nope"], "invalid choice"),
+    (["learn", "{L}", "--engine", "warp"], "invalid choice"),
+    (["random", "ten"], "invalid int"),
+    (["learn", "{L}", "--delta", "-1"], "--delta"),
+    (["frobnicate"], "invalid choice"),
+]
+
+
+@pytest.fixture
+def mistake_files(tmp_path):
+    L = generate(9, seed=4)
+    p = tmp_path / "l.csv"
+    L.save(p)
+    p26 = tmp_path / "l26.csv"
+    generate(26, seed=1).save(p26)
+    far = tmp_path / "far.csv"  # at 1e9, a float position cannot step 0.2% of an extent of 100
+    Landmarks(L.labels, L.xy + 1e9).save(far)
+    folder = tmp_path / "out"
+    folder.mkdir()
+    hull = true_hull(L)
+    return {
+        "L": str(p),
+        "L26": str(p26),
+        "FAR": str(far),
+        "DIR": str(folder),
+        "HULL": hull[0],
+        "INNER": next(lab for lab in L.labels if lab not in hull),
+    }
+
+
+@pytest.mark.parametrize("argv, msg", MISTAKES, ids=[" ".join(a) for a, _ in MISTAKES])
+def test_a_mistake_is_one_line_exit_2_before_any_work(
+    argv, msg, mistake_files, monkeypatch, capsys
+):
+    import importlib
+
+    import distorder.cli as cli
+
+    animate = importlib.import_module("distorder.viz.animate")  # the module, not the function
+
+    def no_work(*args, **kw):
+        raise AssertionError("the run started before the mistake was found")
+
+    monkeypatch.setattr(cli, "_learn_with_robot", no_work)
+    monkeypatch.setattr(cli, "generate", no_work)
+    monkeypatch.setattr(animate, "ffmpeg_executable", lambda: None)
+    _with(monkeypatch, "lazy", patrol=None)
+    args = [a.format(**mistake_files) for a in argv]
+    assert main(args) == 2
+    captured = capsys.readouterr()
+    err = captured.err
+    assert err.startswith("distorder: error: ") and err.count("\n") == 1, err
+    assert msg in err and "Traceback" not in err
+    assert captured.out == ""
+    assert sorted(p.name for p in (Path(mistake_files["DIR"])).iterdir()) == []  # nothing written
+
+
+def test_distorder_alone_lists_the_commands(capsys):
+    assert main([]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("usage: distorder")
+    for command in ("learn", "preimages", "hull", "patrol", "random", "validate", "demo"):
+        assert any(line.split()[:1] == [command] for line in err.splitlines()), command
+    assert "exit status" in err
+
+
+def test_version(capsys):
+    import distorder
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert (
+        stop.value.code == 0 and capsys.readouterr().out == f"distorder {distorder.__version__}\n"
+    )
+
+
+def test_every_option_says_what_it_does_and_its_default():
+    import argparse
+
+    from distorder.cli import build_parser
+
+    top = build_parser()
+    (sub,) = [a for a in top._actions if isinstance(a, argparse._SubParsersAction)]
+    assert set(sub.choices) == {
+        "learn",
+        "preimages",
+        "hull",
+        "patrol",
+        "random",
+        "validate",
+        "demo",
+    }
+    assert all(choice.help for choice in sub._choices_actions)
+    for name, parser in sub.choices.items():
+        for action in parser._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            where = f"{name} {action.dest}"
+            assert action.help and len(action.help) > 10, where
+            takes_a_value = action.nargs != 0
+            if action.option_strings and takes_a_value and not action.required:
+                assert "(default: " in action.help, where
+
+
+def test_the_polling_summary_says_what_it_counts(landmarks_file, capsys):
+    _, p = landmarks_file
+    assert main(["learn", str(p), "--engine", "polling", "--delta", "0.2", "--quiet"]) == 0
+    rows = dict(line.split(":", 1) for line in capsys.readouterr().out.splitlines())
+    assert "between polls" in rows["    primitives"]
+    assert "seen at polls" in rows[" sensor events"]
+    assert main(["learn", str(p), "--quiet"]) == 0
+    rows = dict(line.split(":", 1) for line in capsys.readouterr().out.splitlines())
+    assert "TOWARD/AWAY motions" in rows["    primitives"]
+
+
+@pytest.mark.parametrize(
+    "suffix, magic", [(".jpg", b"\xff\xd8"), (".svg", b"<?xml"), (".pdf", b"%PDF")]
+)
+def test_every_picture_format_is_written(suffix, magic, landmarks_file, tmp_path, capsys):
+    _, p = landmarks_file
+    out = tmp_path / f"plot{suffix}"
+    assert main(["learn", str(p), "--plot", str(out), "--quiet"]) == 0
+    assert out.read_bytes().startswith(magic)
+
+
+def test_demo_draws_a_jpeg_too(tmp_path, capsys):
+    out = tmp_path / "demo.jpeg"
+    assert main(["demo", "--out", str(out), "--quiet"]) == 0
+    assert out.read_bytes().startswith(b"\xff\xd8")
+
+
+def test_a_patrol_is_not_computed_from_a_wrong_triangulation(tmp_path, capsys):
+    # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.1 misleads the robot
+    p = tmp_path / "u15.csv"
+    L = generate(15, seed=0)
+    L.save(p)
+    inner = next(lab for lab in L.labels if lab not in true_hull(L))
+    args = ["patrol", str(p), "--engine", "polling", "--delta", "0.1", "--protect", inner]
+    assert main([*args, "--quiet"]) == 1
+    assert "no patrol set computed" in capsys.readouterr().out
+
+
+# -- run failures and bugs -----------------------------------------------------------------------
+def _failing(error):
+    def strategy(robot, progress=None):
+        raise error
+
+    return strategy
+
+
+def test_an_event_budget_on_the_polling_engine_says_what_to_change(tmp_path, capsys, monkeypatch):
     from distorder.robot import BudgetError
 
-    def exhausted(robot, progress=None):
-        raise BudgetError("run exceeded its budget of 1000000 sensor events")
-
-    monkeypatch.setattr(cli, "get", lambda name: exhausted)
+    _with(monkeypatch, "broke", function=_failing(BudgetError("run exceeded its budget of 10")))
     p = tmp_path / "l.csv"
     generate(8, seed=2).save(p)
-    assert main(["learn", str(p), "--engine", "polling", "--delta", "0.05", "--quiet"]) == 2
+    argv = ["learn", str(p), "--strategy", "broke", "--quiet"]
+    assert main([*argv, "--engine", "polling", "--delta", "0.05"]) == 3
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "budget" in err[0] and "a larger --delta" in err[0]
-    assert main(["learn", str(p), "--quiet"]) == 2  # the exact engine: no polling hint
-    assert "--delta" not in capsys.readouterr().err
+    assert len(err) == 1 and "run failed" in err[0] and "budget" in err[0]
+    assert "a larger --delta" in err[0]
+    assert main(argv) == 3  # the exact engine: no polling hint
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "budget" in err and "--delta" not in err
+
+
+def test_a_stuck_polling_robot_is_a_run_failure_but_a_stuck_exact_one_is_a_bug(
+    tmp_path, capsys, monkeypatch
+):
+    from distorder.robot import StuckError
+
+    _with(monkeypatch, "stuck", function=_failing(StuckError("undefined direction")))
+    p = tmp_path / "l.csv"
+    generate(8, seed=2).save(p)
+    argv = ["learn", str(p), "--strategy", "stuck", "--quiet"]
+    assert main([*argv, "--engine", "polling"]) == 3
+    assert capsys.readouterr().err.count("\n") == 1
+    with pytest.raises(StuckError):  # exact motion on valid landmarks never gets stuck
+        main(argv)
+
+
+@pytest.mark.parametrize("error", [ValueError("oops"), KeyError("k"), TypeError("t")])
+def test_a_bug_stays_a_traceback(error, tmp_path, monkeypatch):
+    _with(monkeypatch, "buggy", function=_failing(error))
+    p = tmp_path / "l.csv"
+    generate(8, seed=2).save(p)
+    with pytest.raises(type(error)):
+        main(["learn", str(p), "--strategy", "buggy", "--quiet"])
+
+
+def test_networkx_and_tqdm_are_dependencies():
+    import tomllib
+    from pathlib import Path
+
+    doc = tomllib.loads((Path(__file__).resolve().parents[1] / "pyproject.toml").read_text())
+    names = {d.split(">")[0].split("=")[0].strip() for d in doc["project"]["dependencies"]}
+    assert {"networkx", "tqdm"} <= names

@@ -1,7 +1,23 @@
 """The ``distorder`` command line.
 
-Every command that reads landmarks validates them first. Bad input ends with exit code 2
-and one line on stderr; no traceback reaches a user.
+Every command checks what it is asked before any work: the landmarks (validated exactly),
+every output path (its folder exists, it is not a folder, its suffix is one distorder
+writes, ffmpeg is there for ``.mp4``), ``--delta`` against the landmarks' extent, and the
+strategy's size limit. The command line names no strategy: it asks the registry
+(:mod:`distorder.robot.strategies`) what each one offers.
+
+Exit status: 0 when the run ends and its result matches the exact ground truth; 1 when it
+ends but the result differs from the truth (or a patrol check fails); 2 for bad input or
+usage, with one line on stderr naming the problem, before any work; 3 when the run cannot
+finish (its budget of sensor events is spent, or the polling engine's robot, misled by
+stale readings, gets stuck or would move away forever), one line; 130 when interrupted.
+Anything else is a bug in distorder and ends in a traceback, to be reported.
+
+Examples
+--------
+>>> main(["validate", "sample:european-capitals"])
+sample:european-capitals: 49 landmarks in general position
+0
 """
 
 from __future__ import annotations
@@ -9,15 +25,17 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn, TextIO
 
+from . import __version__
 from .learning import attach
-from .progress import Progress
+from .progress import progress
 from .robot import BudgetError, Equidistant, MotionError, Robot
-from .robot.strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
+from .robot.strategies import DEFAULT, STRATEGIES, LearnResult, StrategyInfo, info
 from .world import World
 from .world.landmarks import (
     LAYOUTS,
@@ -31,11 +49,30 @@ from .world.landmarks import (
 from .world.verify import (
     Verification,
     path_lower_bound,
+    true_hull,
     true_triangles,
     verify_patrol,
 )
 
+__all__ = ["EXIT_RUN_FAILED", "EXIT_USAGE", "UsageError", "build_parser", "main"]
+
 EXIT_USAGE = 2
+EXIT_RUN_FAILED = 3
+
+PICTURES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
+"""What ``--plot`` and ``demo --out`` write: the format follows the suffix."""
+ANIMATIONS = (".gif", ".mp4", ".html", ".htm")
+LANDMARK_FILES = (".csv", ".json")
+JSON_FILES = (".json",)
+
+DELTA_MIN, DELTA_MAX = 1e-5, 0.1
+"""``--delta`` is refused outside these fractions of the landmarks' extent: finer, a run
+takes millions of polls per navigation; coarser, the robot jumps across whole preimages."""
+FLOAT_STEP = 1e-9
+"""...and below this fraction of the largest coordinate, where a step of a float position
+is lost to rounding (the robot would stand still forever)."""
+NOTICE_SECONDS = 10.0
+"""A run expected to take longer than this says so before it starts."""
 
 LANDMARKS_HELP = (
     "CSV (x,y[,label]) or JSON landmark file, or sample:NAME with NAME one of " + ", ".join(SAMPLES)
@@ -51,7 +88,108 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-def _start(text: str | None) -> tuple[float, float] | str | None:
+def _kinds(suffixes: Sequence[str]) -> str:
+    """``'.png, .svg or .pdf'``."""
+    return ", ".join(suffixes[:-1]) + " or " + suffixes[-1] if len(suffixes) > 1 else suffixes[0]
+
+
+def _duration(seconds: float) -> str:
+    """Roughly how long, in words: ``'about 11 minutes'``."""
+    for unit, size in (("day", 86400), ("hour", 3600), ("minute", 60)):
+        if seconds >= 1.5 * size:
+            return f"about {seconds / size:,.0f} {unit}s"
+    return f"about {max(1, round(seconds))} s"
+
+
+# -- checks before any work -----------------------------------------------------------------------
+def check_output(path: str | None, allowed: Sequence[str], option: str) -> None:
+    """Refuse (:class:`UsageError`) an output path that cannot be written as asked: a folder,
+    a suffix not in ``allowed``, a folder that does not exist or is not writable, or an
+    ``.mp4`` without ffmpeg. Nothing is written."""
+    if path is None:
+        return
+    p = Path(path)
+    if p.is_dir():
+        raise UsageError(
+            f"{option} {path}: is a folder; name a file in it, such as {p / ('out' + allowed[0])}"
+        )
+    if p.suffix.lower() not in allowed:
+        got = f"a {p.suffix} file" if p.suffix else "a file without a suffix"
+        raise UsageError(f"{option} {path}: cannot write {got}; name a {_kinds(allowed)} file")
+    folder = p.parent
+    if not folder.is_dir():
+        why = "is a file, not a folder" if folder.exists() else "does not exist: create it"
+        raise UsageError(f"{option} {path}: {folder} {why}, or write elsewhere")
+    if not os.access(folder, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise UsageError(f"{option} {path}: permission denied; write elsewhere")
+    if p.suffix.lower() == ".mp4":
+        from .viz.animate import ffmpeg_executable
+
+        if ffmpeg_executable() is None:
+            raise UsageError(
+                f"{option} {path}: MP4 needs ffmpeg: pip install 'distorder[video]' or install "
+                "ffmpeg, or write a .gif or .html"
+            )
+
+
+def _check_delta(world: World, args: argparse.Namespace) -> None:
+    """Refuse a polling step the run could not finish with, or that says nothing."""
+    if getattr(args, "engine", "exact") != "polling":
+        return
+    extent = world.extent
+    largest = float(abs(world.landmarks.xy).max())
+    lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
+    delta = args.delta if args.delta is not None else 0.002 * extent  # the world's default
+    given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
+    if delta < lo:
+        why = (
+            f"{DELTA_MIN:g} times the landmarks' extent {extent:.6g}"
+            if lo == DELTA_MIN * extent
+            else f"what a float position can step at coordinates near {largest:.3g}"
+        )
+        raise UsageError(f"{given} is finer than {why}: give --delta {lo:.3g} or more")
+    if delta > hi:
+        raise UsageError(
+            f"{given} is more than {DELTA_MAX:g} times the landmarks' extent "
+            f"{extent:.6g}: give --delta {hi:.3g} or less"
+        )
+
+
+def _check_size(strategy: StrategyInfo, n: int, args: argparse.Namespace) -> None:
+    """Refuse a strategy above its size limit without ``--force``; say how long a long run
+    will take before it starts."""
+    if strategy.navigations is None:
+        return
+    navs = strategy.navigations(n)
+    cost = f"{strategy.cost.format(n=n)} = {navs:,}" if strategy.cost else f"{navs:,}"
+    seconds = strategy.expected_seconds(n)
+    took = f", {_duration(seconds)}" if seconds is not None else ""
+    makes = f"--strategy {strategy.name} on {n:,} landmarks makes {cost} navigations{took}"
+    other = info(DEFAULT)
+    if strategy.force_above is not None and n > strategy.force_above and not args.force:
+        instead = f"use --strategy {other.name}, or " if other is not strategy else ""
+        raise UsageError(f"{makes}; {instead}add --force to run it anyway")
+    if seconds is not None and seconds > NOTICE_SECONDS and not args.quiet:
+        instead = f"; --strategy {other.name} makes {other.cost}" if other is not strategy else ""
+        print(f"distorder: {makes}{instead}", file=sys.stderr)
+
+
+def _strategy(world: World, args: argparse.Namespace, *, patrols: bool = False) -> StrategyInfo:
+    """The chosen strategy, after every check of the run it is about to make (the start, the
+    polling step, the size of the set)."""
+    strategy = info(args.strategy)
+    if patrols and strategy.patrol is None:
+        able = [s.name for s in STRATEGIES.values() if s.patrol is not None]
+        raise UsageError(
+            f"--strategy {strategy.name} cannot patrol; use --strategy {' or '.join(able)}"
+        )
+    _start(getattr(args, "start", None), world)
+    _check_delta(world, args)
+    _check_size(strategy, len(world.landmarks), args)
+    return strategy
+
+
+def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
     if text is None:
         return None
     parts = text.split(",")
@@ -63,33 +201,29 @@ def _start(text: str | None) -> tuple[float, float] | str | None:
         if not (math.isfinite(x) and math.isfinite(y)):
             raise UsageError(f"--start {text!r}: coordinates must be finite")
         return x, y
+    if text not in world.landmarks.labels:
+        raise UsageError(f"--start {text!r}: no such landmark")
     return text
 
 
-def _robot(world: World, args: argparse.Namespace) -> Robot:
-    start = _start(getattr(args, "start", None))
-    if isinstance(start, str) and start not in world.landmarks.labels:
-        raise UsageError(f"--start {start!r}: no such landmark")
-    keep = bool(getattr(args, "animate", None))  # a long run's trajectory is big: only if asked
-    return world.robot(start=start, engine=args.engine, delta=args.delta, keep_trajectory=keep)
-
-
-def _learn(world: World, args: argparse.Namespace) -> LearnResult:
-    return _learn_with_robot(world, args)[0]
-
-
+# -- running ------------------------------------------------------------------------------------
 def _learn_with_robot(
-    world: World, args: argparse.Namespace
+    world: World, args: argparse.Namespace, strategy: StrategyInfo
 ) -> tuple[LearnResult, Robot, LearnResult]:
     """Run the strategy; returns the result with the world's facts attached, the robot,
     and the result as the strategy returned it (what a later strategy may be given)."""
-    strategy = get(args.strategy)
-    robot = _robot(world, args)
+    keep = bool(getattr(args, "animate", None))  # a long run's trajectory is big: only if asked
+    robot = world.robot(
+        start=_start(getattr(args, "start", None), world),
+        engine=args.engine,
+        delta=args.delta,
+        keep_trajectory=keep,
+    )
     n = len(world.landmarks)
-    total = math.comb(n, 3) if args.strategy == "paper" else None
-    bar = Progress(total, "navigations", quiet=args.quiet)
+    total = strategy.navigations(n) if strategy.navigations is not None else None
+    bar = progress(total, "navigations", quiet=args.quiet)
     try:
-        own = strategy(robot, progress=bar)
+        own = strategy.function(robot, progress=bar)
     finally:
         bar.close()
     return attach(world, robot, own), robot, own
@@ -102,6 +236,20 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
 
 
+COUNTS = {
+    "exact": {
+        "primitives": "straight TOWARD/AWAY motions",
+        "sensor events": "tracked bisectors crossed",
+        "slides": "motions along a bisector, Proposition 1",
+    },
+    "polling": {
+        "primitives": "changes of primitive between polls, mostly zig-zags across bisectors",
+        "sensor events": "changes of reading seen at polls, one poll every --delta of travel",
+    },
+}
+"""What the summary's counts count, on each engine."""
+
+
 def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str) -> None:
     c = result.counters
     ver: Verification = result.verification
@@ -110,6 +258,11 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
         if ver.matches_qhull
         else (f"DIFFERS from Qhull: missing {ver.missing}, extra {ver.extra}")
     )
+    notes = COUNTS.get(engine, {})
+
+    def count(name: str, key: str) -> tuple[str, str]:
+        return name, str(c[key]) + (f"  ({notes[name]})" if name in notes else "")
+
     rows = [
         ("landmarks", str(len(landmarks))),
         ("strategy", result.strategy),
@@ -120,10 +273,10 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
             (" ".join(result.hull) or "(the triangles do not tile a disk)")
             + ("" if ver.hull_matches else "  (DIFFERS from Qhull)"),
         ),
-        ("navigations", str(c["navigations"])),
-        ("primitives", str(c["primitives"])),
-        ("sensor events", str(c["sensor_events"])),
-        ("slides", str(c["slides"])),
+        count("navigations", "navigations"),
+        count("primitives", "primitives"),
+        count("sensor events", "sensor_events"),
+        count("slides", "slides"),
         ("path length", f"{result.path_length:.6g}" + _bound(landmarks, result, ver)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
@@ -143,12 +296,6 @@ def _bound(landmarks: Landmarks, result: LearnResult, ver: Verification) -> str:
     return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
 
 
-# -- commands -----------------------------------------------------------------------------------
-def _check_suffix(path: str | None, allowed: tuple[str, ...], option: str) -> None:
-    if path is not None and Path(path).suffix.lower() not in allowed:
-        raise UsageError(f"{option} {path}: expected a {' or '.join(allowed)} file")
-
-
 def _plot_result(path: str, L: Landmarks, result: LearnResult, **options: Any) -> None:
     from .viz import new_axes, plot_result, save
 
@@ -165,12 +312,53 @@ def _plot_result(path: str, L: Landmarks, result: LearnResult, **options: Any) -
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
 
 
+def _patrol(
+    L: Landmarks,
+    strategy: StrategyInfo,
+    own: LearnResult,
+    robot: Robot,
+    protect: list[str],
+    ver: Verification,
+) -> tuple[list[str], list[str], dict[str, object]] | None:
+    """Algorithm 9 the strategy's way from its own result (what the robot side may be
+    given: nothing the world attached), checked; ``None`` (and a line on stdout) when the
+    verification ``ver`` found the learned triangulation wrong, for a patrol set computed
+    from it would be wrong too."""
+    if not (ver.matches_qhull and ver.hull_matches):
+        print(
+            f"the learned triangulation DIFFERS from Qhull (missing {ver.missing}, extra "
+            f"{ver.extra}): no patrol set computed"
+        )
+        return None
+    assert strategy.patrol is not None  # checked by _strategy(patrols=True)
+    W, cycle = strategy.patrol(robot, own, protect)
+    return W, cycle, verify_patrol(L, protect, W)
+
+
+def _protect(text: str, L: Landmarks) -> list[str]:
+    """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
+    protect = [p.strip() for p in text.split(",") if p.strip()]
+    unknown = [p for p in protect if p not in L.labels]
+    if unknown:
+        raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
+    if not protect:
+        raise UsageError("--protect: name at least one landmark")
+    on_hull = sorted(set(protect).intersection(true_hull(L)))
+    if on_hull:
+        are = "is" if len(on_hull) == 1 else "are"
+        raise UsageError(
+            f"--protect: {', '.join(on_hull)} {are} on the convex hull of all landmarks, where "
+            "no patrol can go around; name landmarks inside the hull"
+        )
+    return protect
+
+
+# -- commands -----------------------------------------------------------------------------------
 def cmd_learn(args: argparse.Namespace) -> int:
-    _check_suffix(args.plot, (".png", ".pdf", ".svg"), "--plot")
-    _check_suffix(args.animate, (".gif", ".mp4", ".html"), "--animate")
     L = load(args.landmarks)
     world = World(L, check=False)
-    result, robot, _ = _learn_with_robot(world, args)
+    strategy = _strategy(world, args)
+    result, robot, _ = _learn_with_robot(world, args, strategy)
     ver = result.verification
     _summary(L, result, sys.stdout, args.engine)
     if args.json:
@@ -194,7 +382,6 @@ def cmd_learn(args: argparse.Namespace) -> int:
 
 
 def cmd_preimages(args: argparse.Namespace) -> int:
-    _check_suffix(args.plot, (".png", ".pdf", ".svg"), "--plot")
     L = load(args.landmarks)
     if len(L) > 25:
         raise UsageError(
@@ -216,7 +403,8 @@ def cmd_preimages(args: argparse.Namespace) -> int:
 
 def cmd_hull(args: argparse.Namespace) -> int:
     L = load(args.landmarks)
-    result = _learn(World(L, check=False), args)
+    world = World(L, check=False)
+    result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
     print(" ".join(result.hull))
     print(
@@ -236,34 +424,17 @@ def cmd_hull(args: argparse.Namespace) -> int:
     return 0 if ver.hull_matches else 1
 
 
-def _patrol(
-    L: Landmarks, result: LearnResult, robot: Robot, protect: list[str]
-) -> tuple[list[str], list[str], dict[str, object]]:
-    """Algorithm 9: from the complete memory (paper), or by walking into holes (walk)."""
-    if result.memory is not None and result.memory.complete:
-        W = patrol(result.memory, protect)
-        cycle = result.memory.hull(W)
-    elif result.strategy == "walk":
-        W, cycle = patrol_walk(robot, result, protect)
-    else:
-        raise UsageError(f"strategy {result.strategy!r} cannot patrol; use 'paper' or 'walk'")
-    return W, cycle, verify_patrol(L, protect, W)
-
-
 def cmd_patrol(args: argparse.Namespace) -> int:
     L = load(args.landmarks)
-    protect = [p.strip() for p in args.protect.split(",") if p.strip()]
-    unknown = [p for p in protect if p not in L.labels]
-    if not protect or unknown:
-        raise UsageError(
-            f"--protect: unknown landmarks {', '.join(unknown)}"
-            if unknown
-            else "--protect: name at least one landmark"
-        )
+    protect = _protect(args.protect, L)
     world = World(L, check=False)
-    _, robot, own = _learn_with_robot(world, args)
+    strategy = _strategy(world, args, patrols=True)
+    result, robot, own = _learn_with_robot(world, args, strategy)
     learned = robot.counters.navigations
-    W, cycle, check = _patrol(L, own, robot, protect)
+    done = _patrol(L, strategy, own, robot, protect, result.verification)
+    if done is None:
+        return 1
+    W, cycle, check = done
     print(f"protect: {' '.join(protect)}")
     print(f"W ({len(W)}): {' '.join(W)}")
     print(f"patrol cycle: {' '.join(cycle)}")
@@ -286,6 +457,8 @@ def cmd_patrol(args: argparse.Namespace) -> int:
 
 
 def cmd_random(args: argparse.Namespace) -> int:
+    if args.n < 3:
+        raise UsageError(f"need at least 3 landmarks, got {args.n}")
     L = generate(args.n, seed=args.seed, layout=args.layout)
     if args.out:
         try:
@@ -307,6 +480,7 @@ def cmd_validate(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     L = default_landmarks()
     world = World(L)
+    strategy = _strategy(world, args, patrols=True)
     out = sys.stdout
     print(
         f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} "
@@ -328,12 +502,13 @@ def cmd_demo(args: argparse.Namespace) -> int:
             file=out,
         )
     print("", file=out)
-    args.strategy, args.start = "paper", None
-    result, robot, own = _learn_with_robot(world, args)
-    ver = result.verification
+    result, robot, own = _learn_with_robot(world, args, strategy)
     _summary(L, result, out, args.engine)
     protect = ["K"]
-    W, cycle, check = _patrol(L, own, robot, protect)
+    done = _patrol(L, strategy, own, robot, protect, result.verification)
+    if done is None:
+        return 1
+    W, cycle, check = done
     _plot_result(args.out, L, result, patrol=W, protect=protect)
     print(
         f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "
@@ -342,93 +517,200 @@ def cmd_demo(args: argparse.Namespace) -> int:
         file=out,
     )
     print(f"{'picture':>14}: {Path(args.out).resolve()}", file=out)
-    return 0 if ver.matches_qhull and check["valid"] else 1
+    return 0 if result.verification.matches_qhull and check["valid"] else 1
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The parser of every command; each option's help says what it does and its default."""
     p = _Parser(
         prog="distorder",
         description="A robot that senses only the order of distances "
         "to landmarks learns their Delaunay triangulation (Katsev & LaValle, IROS 2011).",
+        epilog="exit status: 0 done and verified; 1 done, but the result differs from the "
+        "exact truth; 2 bad input or usage (one line, before any work); 3 the run could not "
+        "finish (budget spent, or the polling robot stuck). Run 'distorder COMMAND --help' "
+        "for a command's options.",
     )
-    sub = p.add_subparsers(dest="command", parser_class=_Parser, required=True)
+    p.add_argument("--version", action="version", version=f"distorder {__version__}")
+    sub = p.add_subparsers(
+        dest="command", parser_class=_Parser, title="commands", metavar="COMMAND"
+    )
+    strategies = "; ".join(f"{s.name}: {s.description}" for s in STRATEGIES.values())
+    forced = ", ".join(
+        f"{s.name} above {s.force_above:,} landmarks"
+        for s in STRATEGIES.values()
+        if s.force_above is not None
+    )
 
     def engine_opts(sp: argparse.ArgumentParser) -> None:
         sp.add_argument(
             "--engine",
             choices=("exact", "polling"),
             default="exact",
-            help="exact event-to-event motion, or a sensor polled every --delta of travel",
+            help="how motion is simulated: exact (event to event, in rational arithmetic) or "
+            "polling (the sensor read every --delta of travel, Section II-B) "
+            "(default: exact)",
         )
         sp.add_argument(
-            "--delta", type=float, default=None, help="polling step (default 0.2%% of the extent)"
+            "--delta",
+            type=float,
+            default=None,
+            help="the polling engine's travel between readings; refused without --engine "
+            f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent "
+            "(default: 0.002 of the extent)",
         )
-        sp.add_argument("--quiet", action="store_true", help="no progress bar")
+        sp.add_argument(
+            "--quiet",
+            action="store_true",
+            help="no progress bar and no notice before a long run (the bar shows only on a "
+            "terminal anyway)",
+        )
+        sp.add_argument(
+            "--strategy",
+            choices=list(STRATEGIES),
+            default=DEFAULT,
+            help=f"how the robot explores (default: {DEFAULT}). {strategies}",
+        )
+        sp.add_argument(
+            "--force",
+            action="store_true",
+            help=f"run even where a strategy refuses a large set ({forced or 'none does'})",
+        )
 
     def learn_opts(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("landmarks", help=LANDMARKS_HELP)
-        sp.add_argument("--strategy", choices=sorted(STRATEGIES), default="paper")
-        sp.add_argument("--start", help="robot start: X,Y or a landmark label")
-        sp.add_argument("--json", metavar="OUT", help="write the result as JSON")
+        sp.add_argument(
+            "--start",
+            help="where the robot starts: X,Y or a landmark's label "
+            "(default: below and left of the landmarks)",
+        )
+        sp.add_argument(
+            "--json", metavar="OUT.json", help="also write the result as JSON (default: none)"
+        )
         engine_opts(sp)
 
-    sp = sub.add_parser("learn", help="learn the Delaunay triangulation")
+    pictures = _kinds(PICTURES[:4])
+    sp = sub.add_parser("learn", help="learn the Delaunay triangulation (and check it)")
     learn_opts(sp)
-    sp.add_argument("--plot", metavar="OUT.png", help="draw the learned triangulation and hull")
-    sp.add_argument("--animate", metavar="OUT", help="animate the run: .gif, .mp4 or .html viewer")
     sp.add_argument(
-        "--frames", type=int, default=200, help="frame budget of --animate (default 200)"
+        "--plot",
+        metavar="OUT",
+        help=f"draw the learned triangulation and hull: {pictures} (default: none)",
     )
-    sp.set_defaults(func=cmd_learn)
-    sp = sub.add_parser("preimages", help="draw the sensor's preimages (Fig. 2)")
-    sp.add_argument("landmarks", help=LANDMARKS_HELP)
-    sp.add_argument("--plot", metavar="OUT.png", required=True)
-    sp.set_defaults(func=cmd_preimages)
+    sp.add_argument(
+        "--animate",
+        metavar="OUT",
+        help="animate the run: .gif, .mp4 (needs ffmpeg) or .html viewer (default: none)",
+    )
+    sp.add_argument(
+        "--frames",
+        type=int,
+        default=200,
+        help="at most this many frames of --animate (default: 200)",
+    )
+    sp.set_defaults(
+        func=cmd_learn, outputs={"--json": JSON_FILES, "--plot": PICTURES, "--animate": ANIMATIONS}
+    )
+    sp = sub.add_parser("preimages", help="draw the sensor's preimages (the paper's Fig. 2)")
+    sp.add_argument("landmarks", help=LANDMARKS_HELP + " (at most 25 landmarks)")
+    sp.add_argument("--plot", metavar="OUT", required=True, help=f"the picture: {pictures}")
+    sp.set_defaults(func=cmd_preimages, outputs={"--plot": PICTURES})
     sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
     learn_opts(sp)
-    sp.set_defaults(func=cmd_hull)
+    sp.set_defaults(func=cmd_hull, outputs={"--json": JSON_FILES})
     sp = sub.add_parser("patrol", help="a minimal patrol set around --protect (Algorithm 9)")
     learn_opts(sp)
-    sp.add_argument("--protect", required=True, help="comma-separated labels to patrol around")
-    sp.set_defaults(func=cmd_patrol)
+    sp.add_argument(
+        "--protect",
+        required=True,
+        help="comma-separated labels of landmarks inside the convex hull to patrol around",
+    )
+    sp.set_defaults(func=cmd_patrol, outputs={"--json": JSON_FILES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
-    sp.add_argument("n", type=int)
-    sp.add_argument("--seed", type=int, default=None)
-    sp.add_argument("--layout", choices=LAYOUTS, default="uniform")
-    sp.add_argument("--out", help="file to write (.csv or .json); stdout (CSV) if absent")
-    sp.set_defaults(func=cmd_random)
+    sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
+    sp.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="seed of the random generator: the same seed, the same set "
+        "(default: a new set each time)",
+    )
+    sp.add_argument(
+        "--layout",
+        choices=LAYOUTS,
+        default="uniform",
+        help="uniform in a 100 x 100 square, clustered around a few centres, or near a circle "
+        "(in convex position) (default: uniform)",
+    )
+    sp.add_argument(
+        "--out",
+        metavar="OUT",
+        help="the file to write: .csv or .json (default: CSV on stdout)",
+    )
+    sp.set_defaults(func=cmd_random, outputs={"--out": LANDMARK_FILES})
     sp = sub.add_parser("validate", help="check a landmark file for general position")
     sp.add_argument("landmarks", help=LANDMARKS_HELP)
     sp.set_defaults(func=cmd_validate)
     sp = sub.add_parser("demo", help="the robot at work on the built-in landmarks")
     engine_opts(sp)
-    sp.add_argument("--out", default="distorder-demo.png", help="where to draw the result")
-    sp.set_defaults(func=cmd_demo)
+    sp.add_argument(
+        "--out",
+        metavar="OUT",
+        default="distorder-demo.png",
+        help=f"where to draw the result: {pictures} (default: distorder-demo.png)",
+    )
+    sp.set_defaults(func=cmd_demo, outputs={"--out": PICTURES})
     return p
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``distorder`` console script; returns the exit code."""
-    try:
-        args = build_parser().parse_args(argv)
-        if getattr(args, "delta", None) is not None and not (
-            args.delta > 0 and math.isfinite(args.delta)
-        ):
+def _check_args(args: argparse.Namespace) -> None:
+    """What can be checked from the arguments alone, before reading any file."""
+    if getattr(args, "delta", None) is not None:
+        if not (args.delta > 0 and math.isfinite(args.delta)):
             raise UsageError(f"--delta must be positive and finite, got {args.delta}")
-        if getattr(args, "frames", None) is not None and args.frames < 2:
-            raise UsageError(f"--frames must be at least 2, got {args.frames}")
-        if getattr(args, "n", None) is not None and args.n < 3:
-            raise UsageError(f"need at least 3 landmarks, got {args.n}")
-        return int(args.func(args))
-    except (UsageError, LandmarkError, MotionError, ValueError, KeyError) as e:
-        msg = e.args[0] if isinstance(e, KeyError) and e.args else str(e)
-        if isinstance(e, BudgetError) and getattr(args, "engine", None) == "polling":
-            msg += (
-                " (the polling engine takes a sensor event every --delta of travel, and far"
-                " circumcenters are far: a larger --delta, fewer landmarks or --strategy walk)"
+        if args.engine != "polling":
+            raise UsageError(
+                "--delta is the polling engine's step: add --engine polling (the exact engine "
+                "moves from event to event and takes no step)"
             )
-        print(f"distorder: error: {msg}", file=sys.stderr)
+    if getattr(args, "frames", None) is not None and args.frames < 2:
+        raise UsageError(f"--frames must be at least 2, got {args.frames}")
+    for option, allowed in getattr(args, "outputs", {}).items():
+        check_output(getattr(args, option.lstrip("-")), allowed, option)
+
+
+def _run_failed(e: MotionError, engine: str | None) -> str:
+    """The one line for a run that could not finish."""
+    msg = f"run failed: {e}"
+    if isinstance(e, BudgetError) and engine == "polling":
+        msg += (
+            " (the polling engine takes a sensor event every --delta of travel, and far"
+            " circumcenters are far: a larger --delta, fewer landmarks or another --strategy)"
+        )
+    return msg
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``distorder`` console script; returns the exit code (see the
+    module docstring)."""
+    args: argparse.Namespace | None = None
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        if args.command is None:
+            parser.print_help(sys.stderr)
+            return EXIT_USAGE
+        _check_args(args)
+        return int(args.func(args))
+    except (UsageError, LandmarkError) as e:
+        print(f"distorder: error: {e}", file=sys.stderr)
         return EXIT_USAGE
+    except MotionError as e:
+        engine = getattr(args, "engine", None)
+        if engine != "polling" and not isinstance(e, BudgetError):
+            raise  # the exact engine on validated landmarks never gets stuck: a bug
+        print(f"distorder: {_run_failed(e, engine)}", file=sys.stderr)
+        return EXIT_RUN_FAILED
     except KeyboardInterrupt:
         print("distorder: interrupted", file=sys.stderr)
         return 130
