@@ -218,7 +218,7 @@ def test_cli_pictures(tmp_path, capsys):
         == 0
     )
     assert Image.open(png).size[0] > 200 and Image.open(gif).n_frames == 20
-    assert main(["learn", str(p), "--animate", str(html), "--quiet"]) == 0
+    assert main(["learn", str(p), "--strategy", "paper", "--animate", str(html), "--quiet"]) == 0
     assert read_viewer_data(html)["strategy"] == "paper"
     pre = tmp_path / "pre.png"
     assert main(["preimages", str(p), "--plot", str(pre)]) == 0

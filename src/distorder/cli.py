@@ -102,7 +102,7 @@ def _duration(seconds: float) -> str:
 
 
 # -- checks before any work -----------------------------------------------------------------------
-def check_output(path: str | None, allowed: Sequence[str], option: str) -> None:
+def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None:
     """Refuse (:class:`UsageError`) an output path that cannot be written as asked: a folder,
     a suffix not in ``allowed``, a folder that does not exist or is not writable, or an
     ``.mp4`` without ffmpeg. Nothing is written."""
@@ -676,7 +676,7 @@ def _check_args(args: argparse.Namespace) -> None:
     if getattr(args, "frames", None) is not None and args.frames < 2:
         raise UsageError(f"--frames must be at least 2, got {args.frames}")
     for option, allowed in getattr(args, "outputs", {}).items():
-        check_output(getattr(args, option.lstrip("-")), allowed, option)
+        _check_output(getattr(args, option.lstrip("-")), allowed, option)
 
 
 def _run_failed(e: MotionError, engine: str | None) -> str:

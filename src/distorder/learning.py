@@ -26,7 +26,7 @@ from fractions import Fraction
 from typing import Any
 
 from .robot import Robot
-from .robot.strategies import LearnResult, get
+from .robot.strategies import DEFAULT, LearnResult, get
 from .world import Budget, Landmarks, World
 from .world.verify import verify_triangulation
 
@@ -50,7 +50,7 @@ def attach(world: World, robot: Robot, result: LearnResult, *, verify: bool = Tr
 
 def learn(
     landmarks: Landmarks | World,
-    strategy: str = "walk",
+    strategy: str = DEFAULT,
     *,
     start: Sequence[float | Fraction] | str | None = None,
     engine: str = "exact",
@@ -66,7 +66,8 @@ def learn(
     landmarks
         The landmarks (validated) or a :class:`~distorder.world.World` holding them.
     strategy
-        A name from :data:`distorder.robot.strategies.STRATEGIES` (``"walk"``, ``"paper"``).
+        A name from :data:`distorder.robot.strategies.STRATEGIES` (``"walk"``, ``"paper"``);
+        by default :data:`~distorder.robot.strategies.DEFAULT`, as on the command line.
     start, engine, delta, budget
         Where the robot starts and how it moves (see :meth:`~distorder.world.World.robot`).
     verify
