@@ -85,7 +85,7 @@ class UsageError(Exception):
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
-        raise UsageError(message)
+        raise UsageError(f"{message} (see '{self.prog} --help')")
 
 
 def _kinds(suffixes: Sequence[str]) -> str:
