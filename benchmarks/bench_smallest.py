@@ -48,7 +48,7 @@ def main() -> None:
             res = learn(robot, "walk")
             greedy, _ = patrol_walk(robot, res, M)
             before = robot.counters.navigations
-            W = smallest_patrol(robot, M, memory=res.memory)
+            W, _ = smallest_patrol(robot, M, memory=res.memory)
             navs.append(robot.counters.navigations - before)
             assert verify_patrol(L, M, W)["valid"], (n, seed)
             diffs[len(greedy) - len(W)] += 1

@@ -33,9 +33,9 @@ def test_every_protected_landmark_stays_inside_every_lap(n, seed, laps):
     legs = drive_patrol(robot, cycle, laps)
     assert legs == 1 + laps * len(cycle)
     check = check_laps(world, robot, cycle, laps, M)
-    assert check["inside"] and check["laps"] == laps, check
+    assert check.inside and check.laps == laps, check
     total = world.path_length(robot) - before
-    assert check["lap_length"] * laps <= total + 1e-6 * (1 + total)
+    assert check.lap_length * laps <= total + 1e-6 * (1 + total)
 
 
 def test_a_loop_that_misses_a_landmark_is_caught():
@@ -46,8 +46,8 @@ def test_a_loop_that_misses_a_landmark_is_caught():
     inner = sorted(set(L.labels) - set(hull))
     drive_patrol(robot, hull[:3], 1)  # a triangle of three hull vertices
     check = check_laps(world, robot, hull[:3], 1, inner)
-    outside = [m for m in inner if any(m in f for f in check["failures"])]
-    assert not check["inside"] and outside
+    outside = [m for m in inner if any(m in f for f in check.failures)]
+    assert not check.inside and outside
 
 
 def test_bad_cycles_are_refused():

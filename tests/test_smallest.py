@@ -62,7 +62,7 @@ def test_smallest_patrol_set_is_smallest(n, seed, k):
     assert best is not None  # W = L surrounds every interior landmark
     robot = World(L).robot(keep_trajectory=False)
     res = learn(robot, "walk")
-    W = smallest_patrol(robot, M, memory=res.memory)
+    W, _ = smallest_patrol(robot, M, memory=res.memory)
     assert _valid(L, M, W) and len(W) == best
     greedy, _ = patrol_walk(robot, res, M)
     assert len(greedy) >= len(W)

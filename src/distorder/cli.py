@@ -36,7 +36,25 @@ from .learning import attach
 from .progress import progress
 from .robot import BudgetError, Equidistant, MotionError, Robot
 from .robot.strategies import DEFAULT, STRATEGIES, LearnResult, StrategyInfo, info
+from .robot.strategies.drive import drive_patrol
+from .robot.strategies.graphs import (
+    ROUTING_RULES,
+    LandmarkReadings,
+    gabriel_graph,
+    nearest_neighbour_graph,
+    relative_neighbourhood_graph,
+    route,
+)
+from .robot.strategies.smallest import smallest_patrol
 from .world import World
+from .world.drive import check_laps
+from .world.graphs import (
+    check_graph,
+    route_metrics,
+    true_gabriel_graph,
+    true_nearest_neighbour_graph,
+    true_rng,
+)
 from .world.landmarks import (
     LAYOUTS,
     SAMPLES,
@@ -212,7 +230,8 @@ def _learn_with_robot(
 ) -> tuple[LearnResult, Robot, LearnResult]:
     """Run the strategy; returns the result with the world's facts attached, the robot,
     and the result as the strategy returned it (what a later strategy may be given)."""
-    keep = bool(getattr(args, "animate", None))  # a long run's trajectory is big: only if asked
+    # a long run's trajectory is big: kept only for an animation or laps to check
+    keep = bool(getattr(args, "animate", None)) or bool(getattr(args, "laps", 0))
     robot = world.robot(
         start=_start(getattr(args, "start", None), world),
         engine=args.engine,
@@ -361,8 +380,12 @@ def cmd_learn(args: argparse.Namespace) -> int:
     result, robot, _ = _learn_with_robot(world, args, strategy)
     ver = result.verification
     _summary(L, result, sys.stdout, args.engine)
+    doc = result.to_dict()
+    graphs_ok = True
+    if args.graphs:
+        graphs_ok = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
-        _write_json(args.json, result.to_dict())
+        _write_json(args.json, doc)
     if args.plot:
         _plot_result(args.plot, L, result)
         print(f"{'plot':>14}: {args.plot}")
@@ -378,7 +401,95 @@ def cmd_learn(args: argparse.Namespace) -> int:
             result=result,
         )
         print(f"{'animation':>14}: {args.animate} ({frames} frames)")
-    return 0 if ver.matches_qhull else 1
+    return 0 if ver.matches_qhull and graphs_ok else 1
+
+
+GRAPHS = ("nn", "gabriel", "rng")
+"""The graphs ``learn --graphs`` offers (:mod:`distorder.robot.strategies.graphs`)."""
+
+
+def _graphs(
+    L: Landmarks, result: LearnResult, robot: Robot, names: list[str], doc: dict[str, Any]
+) -> bool:
+    """Learn the proximity graphs ``names`` with the robot after the triangulation, check
+    each on the world side, print a line each and add them to the JSON ``doc``."""
+    before = robot.counters.navigations
+    at = LandmarkReadings(robot)
+    learned: dict[str, list[tuple[str, str]]] = {}
+    truth: dict[str, list[tuple[str, str]]] = {}
+    for name in names:
+        if name == "nn":
+            learned[name] = nearest_neighbour_graph(at)
+            truth[name] = true_nearest_neighbour_graph(L)
+        elif name == "gabriel":
+            learned[name] = gabriel_graph(robot, result.edges)[0]
+            truth[name] = true_gabriel_graph(L, true_triangles_edges(L))
+        else:
+            learned[name] = relative_neighbourhood_graph(at, result.edges)
+            truth[name] = true_rng(L, true_triangles_edges(L))
+    checks = {name: check_graph(learned[name], truth[name]) for name in names}
+    spent = robot.counters.navigations - before
+    for name in names:
+        c = checks[name]
+        verdict = (
+            "matches the truth" if c.matches else f"DIFFERS: missing {c.missing}, extra {c.extra}"
+        )
+        print(f"{name + ' graph':>14}: {len(learned[name])} edges, {verdict}")
+    print(f"{'graphs cost':>14}: {spent} navigations more")
+    doc["graphs"] = {name: [list(e) for e in learned[name]] for name in names}
+    doc["graphs_verification"] = {name: checks[name].as_dict() for name in names}
+    doc["stats"]["graph_navigations"] = spent
+    return all(c.matches for c in checks.values())
+
+
+def true_triangles_edges(L: Landmarks) -> list[tuple[str, str]]:
+    """The edges of the exact Delaunay triangulation (the candidates of GG and RNG)."""
+    out = set()
+    for a, b, c in true_triangles(L):
+        out.update({(a, b), (a, c), (b, c)})
+    return sorted(out)
+
+
+def cmd_route(args: argparse.Namespace) -> int:
+    L = load(args.landmarks)
+    for option, lab in (("--from", args.source), ("--to", args.target)):
+        if lab not in L.labels:
+            raise UsageError(f"{option} {lab!r}: no such landmark")
+    world = World(L, check=False)
+    strategy = _strategy(world, args)
+    result, robot, _ = _learn_with_robot(world, args, strategy)
+    ver = result.verification
+    if not ver.matches_qhull:
+        print(
+            f"the learned triangulation DIFFERS from Qhull (missing {ver.missing}, extra "
+            f"{ver.extra}): no route planned"
+        )
+        return 1
+    before = robot.counters.navigations
+    path = route(robot, result.edges, args.source, args.target, rule=args.rule)
+    m = route_metrics(L, path, true_triangles_edges(L))
+    print(f"route ({args.rule}, {len(path) - 1} hops): {' '.join(path)}")
+    print(
+        f"length {m['length']:.6g}, straight {m['straight']:.6g}, shortest in the Delaunay "
+        f"graph {m['shortest_in_graph']:.6g} (stretch {m['length'] / m['straight']:.3f})"
+        if m["straight"] > 0
+        else "length 0: the route starts at its end"
+    )
+    print(f"navigations: {before:,} to learn, {robot.counters.navigations - before:,} to route")
+    if args.json:
+        _write_json(
+            args.json,
+            {
+                "route": path,
+                "rule": args.rule,
+                **m,
+                "stats": {
+                    "navigations": before,
+                    "route_navigations": robot.counters.navigations - before,
+                },
+            },
+        )
+    return 0
 
 
 def cmd_preimages(args: argparse.Namespace) -> int:
@@ -435,25 +546,64 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     if done is None:
         return 1
     W, cycle, check = done
+    doc: dict[str, Any] = {"protect": protect}
+    ok = bool(check["valid"] and check["minimal"])
+    if args.smallest:
+        greedy = W
+        W, cycle = smallest_patrol(robot, protect, memory=own.memory)
+        check = verify_patrol(L, protect, W)
+        ok = bool(check["valid"]) and len(W) <= len(greedy)
+        doc["greedy_W"] = greedy
     print(f"protect: {' '.join(protect)}")
-    print(f"W ({len(W)}): {' '.join(W)}")
+    print(f"W ({len(W)}{', smallest' if args.smallest else ''}): {' '.join(W)}")
+    if args.smallest:
+        print(f"greedy W ({len(doc['greedy_W'])}, Algorithm 9): {' '.join(doc['greedy_W'])}")
     print(f"patrol cycle: {' '.join(cycle)}")
-    print("valid and minimal" if check["valid"] and check["minimal"] else f"CHECK FAILED: {check}")
+    if args.smallest:
+        print("valid and smallest" if ok else f"CHECK FAILED: {check}")
+    else:
+        print("valid and minimal" if ok else f"CHECK FAILED: {check}")
+    patrolled = robot.counters.navigations
+    if args.laps:
+        drive_patrol(robot, cycle, args.laps)
+        laps = check_laps(world, robot, cycle, args.laps, protect)
+        ok = ok and laps.inside
+        verdict = (
+            "every protected landmark strictly inside every lap"
+            if laps.inside
+            else f"LOOP CHECK FAILED: {'; '.join(laps.failures)}"
+        )
+        print(f"drove {laps.laps} laps of {laps.lap_length:.6g}: {verdict}")
+        doc.update(laps=laps.laps, lap_length=laps.lap_length, laps_check=laps.as_dict())
     stats = {
         "navigations": learned,
-        "patrol_navigations": robot.counters.navigations - learned,
+        "patrol_navigations": patrolled - learned,
+        "lap_navigations": robot.counters.navigations - patrolled,
         "path_length": world.path_length(robot),
     }
     print(
         f"navigations: {stats['navigations']:,} to learn, {stats['patrol_navigations']:,} more "
-        "to patrol"
+        f"to find W, {stats['lap_navigations']:,} to drive"
     )
-    if args.json:
-        _write_json(
-            args.json,
-            {"protect": protect, "W": W, "cycle": cycle, "check": check, "stats": stats},
+    if args.plot:
+        _plot_result(args.plot, L, result, patrol=W, protect=protect)
+        print(f"plot: {args.plot}")
+    if args.animate:
+        from .viz import animate
+
+        frames = animate(
+            world,
+            world.record(robot),
+            args.animate,
+            budget=args.frames,
+            quiet=args.quiet,
+            result=result,
         )
-    return 0 if check["valid"] and check["minimal"] else 1
+        print(f"animation: {args.animate} ({frames} frames)")
+    if args.json:
+        doc.update(W=W, cycle=cycle, check=check, stats=stats)
+        _write_json(args.json, doc)
+    return 0 if ok else 1
 
 
 def cmd_random(args: argparse.Namespace) -> int:
@@ -608,6 +758,16 @@ def build_parser() -> argparse.ArgumentParser:
         default=200,
         help="at most this many frames of --animate (default: 200)",
     )
+    sp.add_argument(
+        "--graphs",
+        type=_graph_list,
+        default=[],
+        metavar="LIST",
+        help="also learn these proximity graphs, comma-separated: "
+        f"{', '.join(GRAPHS)} (nearest neighbour, Gabriel, relative neighbourhood); the "
+        "minimum spanning tree is not decidable from the sensor (docs/graphs.md) "
+        "(default: none)",
+    )
     sp.set_defaults(
         func=cmd_learn, outputs={"--json": JSON_FILES, "--plot": PICTURES, "--animate": ANIMATIONS}
     )
@@ -625,7 +785,48 @@ def build_parser() -> argparse.ArgumentParser:
         required=True,
         help="comma-separated labels of landmarks inside the convex hull to patrol around",
     )
-    sp.set_defaults(func=cmd_patrol, outputs={"--json": JSON_FILES})
+    sp.add_argument(
+        "--smallest",
+        action="store_true",
+        help="a smallest W (a shortest cycle of side tests), with Algorithm 9's greedy W "
+        "beside it (default: Algorithm 9's minimal W)",
+    )
+    sp.add_argument(
+        "--laps",
+        type=int,
+        default=0,
+        help="then drive this many laps of hull(W) with TOWARD, checked on the world side "
+        "(default: 0, none)",
+    )
+    sp.add_argument(
+        "--plot", metavar="OUT", help=f"draw W and its cycle: {pictures} (default: none)"
+    )
+    sp.add_argument(
+        "--animate",
+        metavar="OUT",
+        help="animate the run and the laps: .gif, .mp4 or .html (default: none)",
+    )
+    sp.add_argument(
+        "--frames", type=int, default=200, help="at most this many frames (default: 200)"
+    )
+    sp.set_defaults(
+        func=cmd_patrol,
+        outputs={"--json": JSON_FILES, "--plot": PICTURES, "--animate": ANIMATIONS},
+    )
+    sp = sub.add_parser(
+        "route", help="learn, then drive from one landmark to another along learned edges"
+    )
+    learn_opts(sp)
+    sp.add_argument("--from", dest="source", required=True, help="the landmark to start at")
+    sp.add_argument("--to", dest="target", required=True, help="the landmark to reach")
+    sp.add_argument(
+        "--rule",
+        choices=ROUTING_RULES,
+        default="greedy",
+        help="greedy: the neighbour nearest the target; short: the nearest neighbour that is "
+        "closer to the target (default: greedy)",
+    )
+    sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
     sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
     sp.add_argument(
@@ -663,8 +864,26 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _graph_list(text: str) -> list[str]:
+    """``--graphs``: known names, each once."""
+    names = [t.strip().lower() for t in text.split(",") if t.strip()]
+    if "mst" in names:
+        raise argparse.ArgumentTypeError(
+            "mst: the minimum spanning tree cannot be decided by comparisons with a common "
+            "endpoint (two sets with the same readings have different trees: docs/graphs.md)"
+        )
+    bad = [t for t in names if t not in GRAPHS]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(
+            f"unknown graph {', '.join(bad) or repr(text)}; choose from {', '.join(GRAPHS)}"
+        )
+    return list(dict.fromkeys(names))
+
+
 def _check_args(args: argparse.Namespace) -> None:
     """What can be checked from the arguments alone, before reading any file."""
+    if getattr(args, "laps", 0) < 0:
+        raise UsageError(f"--laps must be 0 or more, got {args.laps}")
     if getattr(args, "delta", None) is not None:
         if not (args.delta > 0 and math.isfinite(args.delta)):
             raise UsageError(f"--delta must be positive and finite, got {args.delta}")

@@ -13,19 +13,20 @@ Examples
 >>> robot = world.robot()
 >>> _ = drive_patrol(robot, ["E", "H", "I"], laps=2)
 >>> check = check_laps(world, robot, ["E", "H", "I"], laps=2, protect=["K"])
->>> check["inside"], round(check["lap_length"], 3) > 0
+>>> check.inside, check.lap_length > 0
 (True, True)
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import asdict, dataclass
 from fractions import Fraction
 
 from ..robot import Robot
 from .world import World
 
-__all__ = ["check_laps", "winding_number"]
+__all__ = ["LapCheck", "check_laps", "winding_number"]
 
 Point = tuple[Fraction, Fraction]
 
@@ -64,9 +65,23 @@ def winding_number(polygon: Sequence[Point], p: Point) -> int | None:
     return w
 
 
+@dataclass(frozen=True)
+class LapCheck:
+    """What the world saw of a patrol drive."""
+
+    inside: bool  # every protected landmark strictly inside every lap, all laps driven
+    laps: int  # laps counted from the record
+    lap_length: float  # mean length of a lap, world units
+    failures: list[str]  # "lap k: m outside" or "lap k: m on the loop"
+
+    def as_dict(self) -> dict[str, object]:
+        """JSON-ready fields."""
+        return asdict(self)
+
+
 def check_laps(
     world: World, robot: Robot, cycle: Sequence[str], laps: int, protect: Sequence[str]
-) -> dict[str, object]:
+) -> LapCheck:
     """Check the laps the robot drove (its record must keep the trajectory): each lap's
     polygon from the recorded vertices, every protected landmark strictly inside each.
 
@@ -100,9 +115,9 @@ def check_laps(
             wn = winding_number(poly, (Fraction(x), Fraction(y)))
             if not wn:
                 failures.append(f"lap {k}: {m} " + ("on the loop" if wn is None else "outside"))
-    return {
-        "inside": not failures and len(by_lap) == laps,
-        "laps": len(by_lap),
-        "lap_length": sum(lengths) / len(lengths) if lengths else 0.0,
-        "failures": failures,
-    }
+    return LapCheck(
+        inside=not failures and len(by_lap) == laps,
+        laps=len(by_lap),
+        lap_length=sum(lengths) / len(lengths) if lengths else 0.0,
+        failures=failures,
+    )

@@ -43,8 +43,8 @@ Examples
 >>> from distorder.robot.strategies import learn
 >>> robot = World(default_landmarks()).robot(keep_trajectory=False)
 >>> res = learn(robot, "walk")
->>> W = smallest_patrol(robot, ["K"], memory=res.memory)
->>> "K" in W, len(W) <= 4
+>>> W, cycle = smallest_patrol(robot, ["K"], memory=res.memory)
+>>> "K" in W, len(W) == len(cycle) + 1
 (True, True)
 """
 
@@ -164,12 +164,13 @@ def shortest_cycle(nodes: Iterable[str], succ: dict[str, list[str]]) -> list[str
 
 def smallest_patrol(
     robot: Robot, protect: Iterable[str], *, memory: Memory | None = None
-) -> list[str]:
+) -> tuple[list[str], list[str]]:
     """A smallest ``W ⊇ M`` with no landmark of ``M`` on ``∂hull(W)`` (module docstring),
     decided by same-side tests on circumcenter readings: remembered ones (``memory``, e.g.
     the walk's or the paper strategy's) are free, others are reached (counted navigations).
 
-    Returns ``W`` sorted: ``M`` and the vertices of the patrol cycle.
+    Returns ``W`` sorted (``M`` and the vertices of the patrol cycle) and the cycle, the
+    boundary of ``hull(W)`` in order.
 
     Raises
     ------
@@ -201,7 +202,7 @@ def smallest_patrol(
     cycle = shortest_cycle(rest, succ)
     if cycle is None:
         raise ValueError(f"no patrol set exists: {', '.join(M)} touch the hull of all landmarks")
-    return sorted(set(M) | set(cycle))
+    return sorted(set(M) | set(cycle)), cycle
 
 
 def _reference(memory: Memory | None, labels: Sequence[str]) -> tuple[str, str, str]:

@@ -1,0 +1,101 @@
+"""The paper's tasks on the command line: routes, the smallest W, the patrol drive, graphs."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from distorder.cli import main
+from distorder.world import generate
+from distorder.world.verify import true_hull
+
+
+@pytest.fixture
+def lfile(tmp_path):
+    p = tmp_path / "l.csv"
+    p.write_text(generate(30, seed=7).to_csv())
+    return p
+
+
+def _inner(n=30, seed=7):
+    L = generate(n, seed=seed)
+    return sorted(set(L.labels) - set(true_hull(L)))
+
+
+def test_route_json_has_the_route_and_the_world_side_lengths(lfile, tmp_path, capsys):
+    out = tmp_path / "r.json"
+    assert (
+        main(["route", str(lfile), "--from", "l1", "--to", "l20", "--json", str(out), "--quiet"])
+        == 0
+    )
+    doc = json.loads(out.read_text())
+    assert doc["route"][0] == "l1" and doc["route"][-1] == "l20"
+    assert doc["straight"] <= doc["shortest_in_graph"] + 1e-9 <= doc["length"] + 2e-9
+    assert "hops" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("rule", ["greedy", "short"])
+def test_both_routing_rules_arrive(lfile, rule, capsys):
+    assert main(["route", str(lfile), "--from", "l3", "--to", "l9", "--rule", rule, "--quiet"]) == 0
+    assert f"route ({rule}" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["route", "{f}", "--from", "zz", "--to", "l2"], "--from 'zz'"),
+        (["route", "{f}", "--from", "l1", "--to", "zz"], "--to 'zz'"),
+        (["route", "{f}", "--from", "l1", "--to", "l2", "--rule", "compass"], "--rule"),
+        (["patrol", "{f}", "--protect", "{inner}", "--laps", "-2"], "--laps"),
+        (["learn", "{f}", "--graphs", "mst"], "minimum spanning tree"),
+        (["learn", "{f}", "--graphs", "nn,knn"], "unknown graph knn"),
+    ],
+)
+def test_task_mistakes_are_one_line_and_exit_2(lfile, argv, message, capsys):
+    argv = [a.format(f=lfile, inner=_inner()[0]) for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+
+
+def test_patrol_smallest_and_laps(lfile, tmp_path, capsys):
+    inner = _inner()[:2]
+    out = tmp_path / "p.json"
+    assert (
+        main(
+            [
+                "patrol",
+                str(lfile),
+                "--protect",
+                ",".join(inner),
+                "--smallest",
+                "--laps",
+                "2",
+                "--json",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    doc = json.loads(out.read_text())
+    assert set(inner) <= set(doc["W"]) and len(doc["W"]) <= len(doc["greedy_W"])
+    assert doc["laps"] == 2 and doc["lap_length"] > 0 and doc["laps_check"]["inside"]
+    assert doc["check"]["valid"]
+    assert "strictly inside every lap" in capsys.readouterr().out
+
+
+def test_learn_graphs_in_the_json(lfile, tmp_path):
+    out = tmp_path / "g.json"
+    assert (
+        main(["learn", str(lfile), "--graphs", "nn,gabriel,rng", "--json", str(out), "--quiet"])
+        == 0
+    )
+    doc = json.loads(out.read_text())
+    assert set(doc["graphs"]) == {"nn", "gabriel", "rng"}
+    assert all(v["matches"] for v in doc["graphs_verification"].values())
+    edges = {tuple(e) for e in doc["edges"]}
+    assert {tuple(e) for e in doc["graphs"]["rng"]} <= {tuple(e) for e in doc["graphs"]["gabriel"]}
+    assert {tuple(e) for e in doc["graphs"]["gabriel"]} <= edges
+    assert doc["stats"]["graph_navigations"] > 0
