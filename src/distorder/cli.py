@@ -386,8 +386,16 @@ def cmd_learn(args: argparse.Namespace) -> int:
         graphs_ok = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
         _write_json(args.json, doc)
+    _pictures(args, world, robot, result)
+    return 0 if ver.matches_qhull and graphs_ok else 1
+
+
+def _pictures(
+    args: argparse.Namespace, world: World, robot: Robot, result: LearnResult, **options: Any
+) -> None:
+    """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``."""
     if args.plot:
-        _plot_result(args.plot, L, result)
+        _plot_result(args.plot, world.landmarks, result, **options)
         print(f"{'plot':>14}: {args.plot}")
     if args.animate:
         from .viz import animate
@@ -401,7 +409,6 @@ def cmd_learn(args: argparse.Namespace) -> int:
             result=result,
         )
         print(f"{'animation':>14}: {args.animate} ({frames} frames)")
-    return 0 if ver.matches_qhull and graphs_ok else 1
 
 
 GRAPHS = ("nn", "gabriel", "rng")
@@ -585,21 +592,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         f"navigations: {stats['navigations']:,} to learn, {stats['patrol_navigations']:,} more "
         f"to find W, {stats['lap_navigations']:,} to drive"
     )
-    if args.plot:
-        _plot_result(args.plot, L, result, patrol=W, protect=protect)
-        print(f"plot: {args.plot}")
-    if args.animate:
-        from .viz import animate
-
-        frames = animate(
-            world,
-            world.record(robot),
-            args.animate,
-            budget=args.frames,
-            quiet=args.quiet,
-            result=result,
-        )
-        print(f"animation: {args.animate} ({frames} frames)")
+    _pictures(args, world, robot, result, patrol=W, protect=protect)
     if args.json:
         doc.update(W=W, cycle=cycle, check=check, stats=stats)
         _write_json(args.json, doc)
