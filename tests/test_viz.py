@@ -7,8 +7,10 @@ import io
 import numpy as np
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from PIL import Image
 
+from distorder import learn as distorder_learn
 from distorder.cli import main
 from distorder.robot.strategies import learn
 from distorder.viz import (
@@ -26,11 +28,17 @@ from distorder.viz import (
     plot_trajectory,
     preimage_faces,
     read_viewer_data,
+    save,
     viewer_data,
 )
-from distorder.viz.trajectory import MOTION_COLOURS, segments
+from distorder.viz.animate import _Renderer, map_view
+from distorder.viz.labels import Labels
+from distorder.viz.preimages import face_colour
+from distorder.viz.result import wrong_edges
+from distorder.viz.trajectory import MOTION_COLOURS, navigation_at, segments
 from distorder.world import World
-from distorder.world.landmarks import Landmarks, default_landmarks, generate
+from distorder.world.landmarks import Landmarks, default_landmarks, generate, sample
+from distorder.world.verify import true_triangles, verify_triangulation
 
 from .conftest import landmark_sets, true_reading
 
@@ -113,20 +121,105 @@ def test_trajectory_segments_and_navigation_ends():
     assert abs(_pixel_at(ax, img, x, y) - np.array([0xC2, 0x18, 0x5B])).sum() < 120  # a star
 
 
+def _red(img):
+    return ((img[..., 0] > 190) & (img[..., 1] < 80) & (img[..., 2] < 80)).sum()
+
+
 def test_result_plot_marks_errors_in_red():
     L = generate(12, seed=3)
-    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    res = distorder_learn(L, "walk")
     ax = new_axes()
     artists = plot_result(L, res, ax)
     labels = [t.get_text() for t in artists[-1].get_texts()]
-    assert not any("missing" in s or "extra" in s for s in labels)
+    assert not any("missing" in s or "extra" in s or "verified" in s for s in labels)
+    assert _red(_pixels(ax)) == 0
     wrong = list(res.triangles[1:])  # drop a triangle: its private edges go missing
     ax = new_axes()
-    artists = plot_result(L, None, ax, triangles=wrong, hull=res.hull)
+    ver = verify_triangulation(L, wrong, res.hull)
+    artists = plot_result(L, None, ax, triangles=wrong, hull=res.hull, verification=ver)
     labels = [t.get_text() for t in artists[-1].get_texts()]
     assert any(s.startswith("missing") for s in labels)
-    img = _pixels(ax)
-    assert ((img[..., 0] > 190) & (img[..., 1] < 80) & (img[..., 2] < 80)).sum() > 30  # red pixels
+    assert _red(_pixels(ax)) > 30
+    # no verification, no judgement: the same wrong triangles drawn without red
+    ax = new_axes()
+    artists = plot_result(L, None, ax, triangles=wrong, hull=res.hull)
+    assert any("not verified" in t.get_text() for t in artists[-1].get_texts())
+    assert _red(_pixels(ax)) == 0
+
+
+@settings(max_examples=10, deadline=None)
+@given(landmark_sets(min_n=4, max_n=9), st.data())
+def test_wrong_edges_are_the_symmetric_difference_with_the_truth(L, data):
+    truth = set(true_triangles(L))
+    learned = data.draw(st.sets(st.sampled_from(sorted(truth)))) | data.draw(
+        st.sets(st.tuples(*[st.sampled_from(L.labels)] * 3).map(lambda t: tuple(sorted(t))))
+    )
+    learned = {t for t in learned if len(set(t)) == 3}
+    extra, missing = wrong_edges(learned, verify_triangulation(L, learned))
+
+    def edges(ts):
+        return {e for a, b, c in ts for e in ((a, b), (a, c), (b, c))}
+
+    assert extra == edges(learned) - edges(truth)
+    assert missing == edges(truth) - edges(learned)
+
+
+@pytest.fixture(scope="module")
+def europe():
+    L = sample("european-capitals")
+    world = World(L)
+    robot = world.robot()
+    res = learn(robot, "walk")
+    return world, robot, res
+
+
+def _label_boxes(labels):
+    return [b for _, b in labels._placed]
+
+
+def test_plot_of_the_sample_reads_at_a_glance(europe, tmp_path):
+    world, _, res = europe
+    L = world.landmarks
+    ax = new_axes()
+    artists = plot_result(L, distorder_learn(L, "walk"), ax)
+    out = save(ax.figure, tmp_path / "eu.png")
+    assert max(Image.open(out).size) >= 800  # big enough by default
+    assert ax.get_xlabel().startswith("longitude") and ax.get_ylabel().startswith("latitude")
+    # a legend for every mark, outside the data
+    legend = artists[-1]
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert texts[0] == "landmark" and any(t.startswith("Delaunay") for t in texts)
+    assert any(t.startswith("convex hull") for t in texts)
+    ax.figure.canvas.draw()  # the layout on screen (saving shifts the origin)
+    r = ax.figure.canvas.get_renderer()
+    assert not legend.get_window_extent(r).overlaps(ax.get_window_extent(r))
+    # the labels do not pile up: pairwise disjoint, inside the axes, most of them shown
+    labels = next(a for a in artists if isinstance(a, Labels))
+    boxes = _label_boxes(labels)
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1 :]:
+            assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1]
+    bb = ax.bbox
+    assert all(bb.x0 <= b[0] and b[2] <= bb.x1 and bb.y0 <= b[1] and b[3] <= bb.y1 for b in boxes)
+    assert labels.shown + len(labels.omitted) == len(L) and labels.shown >= 0.8 * len(L)
+    # and no label covers a landmark's dot
+    pts = ax.transData.transform(L.xy)
+    for b in boxes:
+        inside = (pts[:, 0] > b[0]) & (pts[:, 0] < b[2]) & (pts[:, 1] > b[1]) & (pts[:, 1] < b[3])
+        assert not inside.any()
+
+
+def test_dpi_is_honoured_and_sets_without_units_have_bare_axes(tmp_path):
+    L = generate(8, seed=2)
+    ax = new_axes()
+    plot_result(L, distorder_learn(L, "walk"), ax)
+    assert ax.get_xlabel() == "" and ax.get_ylabel() == ""
+    small = Image.open(save(ax.figure, tmp_path / "a.png", dpi=50)).size
+    big = Image.open(save(ax.figure, tmp_path / "b.png", dpi=200)).size
+    assert big[0] == pytest.approx(4 * small[0], rel=0.03)
+    ax = new_axes()
+    plot_result(L, distorder_learn(L, "walk"), ax, xlabel="east (m)", ylabel="north (m)")
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("east (m)", "north (m)")
 
 
 def test_frame_budget_keeps_navigation_ends():
@@ -153,12 +246,49 @@ def test_gif_has_the_budgeted_frames_streamed(walk_run, tmp_path):
     out = tmp_path / "run.gif"
     assert animate(world, world.record(robot), out, budget=40) == 40
     im = Image.open(out)
-    assert im.n_frames == 40 and im.size == (640, 600)
+    assert im.n_frames == 40 and max(im.size) >= 800
     im.seek(39)
     last = np.asarray(im.convert("RGB")).astype(int)
     im.seek(0)
     first = np.asarray(im.convert("RGB")).astype(int)
     assert np.abs(last - first).sum() > 0  # the path grows
+
+
+def test_animation_says_in_words_where_the_run_is(europe):
+    world, robot, _ = europe
+    rec = world.record(robot)
+    n = len(rec.navigations)
+    for k, (name, start, end) in enumerate(rec.navigations[::17]):
+        k = rec.navigations.index((name, start, end))
+        caption = navigation_at(rec, end)
+        a, b, c = name.split(",")
+        assert caption == f"navigation {k + 1} of {n}: circumcenter of {a}, {b}, {c}"
+        assert rec.trajectory[end].at.equidistant(a, b, c)  # the robot is at the circumcenter
+    assert navigation_at(rec, 0).startswith("before the first")
+    r = _Renderer(world, rec, 6.4, 100)
+    r.frame(rec.navigations[3][2])
+    assert r.title.get_text() == navigation_at(rec, rec.navigations[3][2])
+    texts = [t.get_text() for t in r.fig.legends[0].get_texts()]
+    assert "robot" in texts and "circumcenter reached" in texts and "landmark" in texts
+
+
+def test_far_paths_get_an_inset_and_the_map_keeps_the_landmarks(europe, walk_run):
+    world, robot, _ = europe
+    pts = world.trajectory_points(world.record(robot))
+    view, whole = map_view(world, pts)
+    assert whole is not None  # this run goes far: an inset shows all of it
+    assert whole[0] <= pts[:, 0].min() and pts[:, 0].max() <= whole[2]
+    assert whole[1] <= pts[:, 1].min() and pts[:, 1].max() <= whole[3]
+    # the map is the landmarks' own frame, so they keep their size
+    lo, hi = world.landmarks.xy.min(axis=0), world.landmarks.xy.max(axis=0)
+    assert (view[2] - view[0]) < 1.5 * (hi[0] - lo[0])
+    r = _Renderer(world, world.record(robot), 6.4, 100)
+    far = int(np.argmax(np.abs(pts[:, 1] - pts[:, 1].mean())))
+    img = np.asarray(r.frame(far)).astype(int)
+    assert r.inset is not None and len(r.beyond.get_xdata()) == 1  # drawn at the edge
+    assert (np.abs(img - np.array([0xFF, 0xEB, 0x3B])).sum(axis=2) < 40).sum() > 20  # visible
+    w2, rob2, _ = walk_run
+    assert map_view(w2, np.array([[50.0, 50.0]]))[1] is None
 
 
 def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):
@@ -217,9 +347,9 @@ def test_cli_pictures(tmp_path, capsys):
         )
         == 0
     )
-    assert Image.open(png).size[0] > 200 and Image.open(gif).n_frames == 20
-    assert main(["learn", str(p), "--animate", str(html), "--quiet"]) == 0
-    assert read_viewer_data(html)["strategy"] == "paper"
+    assert max(Image.open(png).size) >= 800 and Image.open(gif).n_frames == 20
+    assert main(["learn", str(p), "--strategy", "walk", "--animate", str(html), "--quiet"]) == 0
+    assert read_viewer_data(html)["strategy"] == "walk"
     pre = tmp_path / "pre.png"
     assert main(["preimages", str(p), "--plot", str(pre)]) == 0
     assert f"{arrangement_face_count(L)} preimage faces" in capsys.readouterr().out
@@ -231,6 +361,25 @@ def test_cli_pictures(tmp_path, capsys):
     big = tmp_path / "big.csv"
     generate(40, seed=1).save(big)
     assert main(["preimages", str(big), "--plot", str(pre)]) == 2
+
+
+def test_preimages_have_a_colour_key():
+    L = generate(6, seed=4)
+    artists = plot_preimages(L, new_axes(), quiet=True)
+    legend = artists[-1]
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert texts == ["landmark"] + [f"nearest: {x}" for x in L.labels]
+    assert "nearest landmark" in legend.get_title().get_text()
+    # each key colour is the hue of the faces nearest to that landmark
+    import colorsys
+
+    for x, patch in zip(L.labels, legend.legend_handles[1:], strict=True):
+        hues = {
+            round(colorsys.rgb_to_hls(*face_colour(r, L.labels))[0], 6)
+            for _, r in preimage_faces(L)
+            if r.order[0] == x
+        }
+        assert hues == {round(colorsys.rgb_to_hls(*patch.get_facecolor()[:3])[0], 6)}
 
 
 def test_landmarks_from_points_plot_small_sets():

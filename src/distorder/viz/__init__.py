@@ -1,14 +1,19 @@
 """Pictures of the robot at work, drawn from recorded runs and results (never inside the
 engine or a strategy). Every plotting function takes an optional matplotlib ``ax`` and
-returns the artists it drew; figures render headless on Agg.
+returns the artists it drew; figures render headless on Agg. Without an ``ax`` the figure
+is sized to the data, legends sit outside the data, labels that have no room are left out
+rather than piled up, and :func:`save` writes at least 800 pixels on the long side.
 
 Examples
 --------
->>> from distorder.world.landmarks import generate
->>> from distorder.viz import plot_preimages
->>> artists = plot_preimages(generate(4, seed=1))
->>> len(artists) > 10
-True
+>>> from distorder import World, generate
+>>> from distorder.robot.strategies import learn
+>>> world = World(generate(8, seed=1))
+>>> robot = world.robot()
+>>> res = learn(robot, "walk")
+>>> png = RunView(world, world.record(robot))._repr_png_()
+>>> png[:4]
+b'\x89PNG'
 """
 
 from __future__ import annotations
@@ -19,8 +24,8 @@ from typing import Any
 from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
-from ._figure import new_axes, new_figure, save
-from .animate import animate, frame_indices
+from ._figure import MIN_PIXELS, fit_figure, new_axes, new_figure, save
+from .animate import animate
 from .html import read_viewer_data, viewer_data, write_viewer
 from .preimages import (
     arrangement_face_count,
@@ -30,17 +35,24 @@ from .preimages import (
     view_box,
 )
 from .result import plot_result
-from .trajectory import figure_acute, figure_obtuse, navigation_ends, plot_trajectory
+from .trajectory import (
+    figure_acute,
+    figure_obtuse,
+    frame_indices,
+    navigation_ends,
+    plot_trajectory,
+)
 
 
 class RunView:
     """A run that displays itself in Jupyter (``_repr_png_``): the trajectory over the
-    landmarks. ``RunView(world, world.record(robot))``."""
+    landmarks. ``RunView(world, world.record(robot))`` (see the module's example)."""
 
     def __init__(self, world: World, record: RunRecord) -> None:
         self.world, self.record = world, record
 
     def figure(self) -> Any:
+        """The figure shown."""
         ax = new_axes()
         plot_trajectory(self.world, self.record, ax)
         return ax.figure
@@ -50,13 +62,22 @@ class RunView:
 
 
 class ResultView:
-    """A learned result that displays itself in Jupyter: triangulation, hull, errors in red.
-    ``ResultView(landmarks, result, patrol=W, protect=M)``."""
+    """A learned result that displays itself in Jupyter: triangulation, hull, errors in red
+    (from the result's verification). ``ResultView(landmarks, result, patrol=W, protect=M)``;
+    the options are :func:`plot_result`'s.
+
+    Examples
+    --------
+    >>> from distorder import learn, default_landmarks
+    >>> ResultView(default_landmarks(), learn(default_landmarks(), "walk"))._repr_png_()[:4]
+    b'\x89PNG'
+    """
 
     def __init__(self, landmarks: Landmarks, result: Any, **options: Any) -> None:
         self.landmarks, self.result, self.options = landmarks, result, options
 
     def figure(self) -> Any:
+        """The figure shown."""
         ax = new_axes()
         plot_result(self.landmarks, self.result, ax, **self.options)
         return ax.figure
@@ -67,17 +88,19 @@ class ResultView:
 
 def _png(fig: Any) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight")
+    fig.savefig(buf, format="png", bbox_inches="tight", dpi=80)
     return buf.getvalue()
 
 
 __all__ = [
+    "MIN_PIXELS",
     "ResultView",
     "RunView",
     "animate",
     "arrangement_face_count",
     "figure_acute",
     "figure_obtuse",
+    "fit_figure",
     "frame_indices",
     "navigation_ends",
     "new_axes",

@@ -1,37 +1,183 @@
-"""Headless figures: matplotlib's Agg canvas, no pyplot state, no display needed."""
+"""Headless figures: matplotlib's Agg canvas, no pyplot state, no display needed.
+
+A figure made by :func:`new_axes` without a size is *fitted*: the plot drawn on it sizes it
+to its data (:func:`fit_figure`), so a wide map gets a wide picture, with room on the right
+for a legend outside the data. :func:`save` writes at least :data:`MIN_PIXELS` on the long
+side unless given a ``dpi``.
+
+Examples
+--------
+>>> ax = new_axes()
+>>> _ = ax.plot([0, 4], [0, 1])
+>>> fit_figure(ax, legend=False)
+>>> w, h = ax.figure.get_size_inches()
+>>> bool(w > 2 * h)
+True
+"""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
+from typing import Any
 
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure, FigureBase
+from matplotlib.legend import Legend
+
+__all__ = [
+    "MIN_PIXELS",
+    "figure_of",
+    "fit_figure",
+    "legend_outside",
+    "new_axes",
+    "new_figure",
+    "save",
+]
+
+MIN_PIXELS = 800
+"""The long side of a saved picture, in pixels, when no ``dpi`` is given."""
+
+_FIT = "distorder:fit"  # the label of a figure that its first plot may size
 
 
 def new_figure(width: float = 6.4, height: float = 6.0, dpi: int = 100) -> Figure:
-    """A figure on an Agg canvas (renders without a display)."""
+    """A figure on an Agg canvas (renders without a display).
+
+    Examples
+    --------
+    >>> new_figure(4, 3).get_size_inches().tolist()
+    [4.0, 3.0]
+    """
     fig = Figure(figsize=(width, height), dpi=dpi)
     FigureCanvasAgg(fig)
     return fig
 
 
-def new_axes(width: float = 6.4, height: float = 6.0, dpi: int = 100) -> Axes:
-    """A single equal-aspect axes on a new headless figure."""
-    ax = new_figure(width, height, dpi).add_subplot()
+def new_axes(width: float | None = None, height: float | None = None, dpi: int = 100) -> Axes:
+    """A single equal-aspect axes on a new headless figure.
+
+    Parameters
+    ----------
+    width, height
+        The figure's size in inches. Without them the figure is fitted to the data by the
+        first plot drawn on it (see :func:`fit_figure`).
+    dpi
+        Pixels per inch on screen (see :func:`save` for files).
+
+    Examples
+    --------
+    >>> new_axes(5, 4).figure.get_size_inches().tolist()
+    [5.0, 4.0]
+    """
+    fig = new_figure(width or 6.4, height or 6.0, dpi)
+    if width is None and height is None:
+        fig.set_label(_FIT)
+    ax = fig.add_subplot()
     ax.set_aspect("equal")
     return ax
 
 
 def figure_of(ax: Axes) -> Figure:
-    """The top-level figure that holds ``ax``."""
+    """The top-level figure that holds ``ax``.
+
+    Examples
+    --------
+    >>> ax = new_axes()
+    >>> figure_of(ax) is ax.figure
+    True
+    """
     fig = ax.get_figure(root=True)
     assert isinstance(fig, Figure)
     return fig
 
 
-def save(fig: FigureBase, path: str | Path, dpi: int | None = None) -> Path:
-    """Write ``fig`` to ``path`` (the format follows the suffix)."""
+def fit_figure(ax: Axes, *, long_side: float = 8.0, legend: bool = True) -> None:
+    """Size a fitted figure (see :func:`new_axes`) to the data of its only axes.
+
+    The axes box gets the data's aspect with ``long_side`` inches on its long side (at least
+    3 inches on the short one); ``legend`` leaves room on the right for a legend outside
+    the data. Figures made with an explicit size, or with more than one axes, are left
+    alone, and a figure is fitted once.
+
+    Examples
+    --------
+    >>> ax = new_axes(4, 4)
+    >>> fit_figure(ax)
+    >>> ax.figure.get_size_inches().tolist()
+    [4.0, 4.0]
+    """
+    fig = figure_of(ax)
+    if fig.get_label() != _FIT or len(fig.axes) != 1:
+        return
+    fig.set_label("")
+    ax.autoscale_view()
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    w, h = abs(x1 - x0) or 1.0, abs(y1 - y0) or 1.0
+    if w >= h:
+        aw, ah = long_side, max(3.0, long_side * h / w)
+    else:
+        aw, ah = max(3.0, long_side * w / h), long_side
+    left, bottom, top = 0.8, 0.6, 0.5
+    right = 3.4 if legend else 0.3
+    fw, fh = left + aw + right, bottom + ah + top
+    fig.set_size_inches(fw, fh)
+    ax.set_position((left / fw, bottom / fh, aw / fw, ah / fh))
+
+
+def legend_outside(ax: Axes, handles: list[Any], **kw: Any) -> Legend:
+    """A legend to the right of the axes, outside the data (keywords as ``ax.legend``).
+
+    Examples
+    --------
+    >>> from matplotlib.lines import Line2D
+    >>> ax = new_axes(4, 3)
+    >>> legend_outside(ax, [Line2D([], [], label="a line")]).get_texts()[0].get_text()
+    'a line'
+    """
+    style: dict[str, Any] = {
+        "loc": "upper left",
+        "bbox_to_anchor": (1.02, 1.0),
+        "fontsize": 8,
+        "frameon": False,
+    }
+    return ax.legend(handles=handles, **(style | kw))
+
+
+def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
+    """Write ``fig`` to ``path``, the format following the suffix (PNG, SVG, PDF, JPEG).
+
+    Parameters
+    ----------
+    fig
+        The figure.
+    path
+        Where to write.
+    dpi
+        Pixels per inch. By default the figure's own, raised so that the picture (cropped
+        to what is drawn) is at least :data:`MIN_PIXELS` on its long side.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from PIL import Image
+    >>> ax = new_axes(3, 2)
+    >>> _ = ax.plot([0, 3], [0, 2])
+    >>> out = save(ax.figure, pathlib.Path(tempfile.mkdtemp()) / "line.png")
+    >>> max(Image.open(out).size) >= MIN_PIXELS
+    True
+    """
     p = Path(path)
-    fig.savefig(p, dpi=dpi or fig.dpi, bbox_inches="tight")  # type: ignore[attr-defined]
+    root = fig.figure if isinstance(fig.figure, Figure) else fig
+    assert isinstance(root, Figure)
+    pad = 0.1
+    if dpi is None:
+        canvas = root.canvas
+        assert isinstance(canvas, FigureCanvasAgg)
+        bb = root.get_tightbbox(canvas.get_renderer())  # type: ignore[no-untyped-call]
+        inches = max(bb.width, bb.height) + 2 * pad
+        dpi = max(float(root.dpi), math.ceil((MIN_PIXELS + 2) / inches))
+    root.savefig(p, dpi=dpi, bbox_inches="tight", pad_inches=pad)
     return p

@@ -5,6 +5,22 @@ written frame by frame against one fixed palette, an MP4 is piped to ffmpeg, so 
 not grow with the length of the run. Long runs are subsampled to a frame budget; the
 circumcenters reached are drawn as markers that stay, so every navigation's end is visible
 even when its own frame was skipped.
+
+Each frame says in words where the run is ("navigation 12 of 46: circumcenter of a, b, c")
+and what the robot does; a legend sits beside the map. The map keeps the landmarks' frame,
+so they stay readable; when the path runs far outside it, an inset beside the map shows the
+whole run, the map's frame in it, and the robot wherever it is.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from distorder.world import World
+>>> from distorder.world.landmarks import Landmarks
+>>> world = World(Landmarks.from_points([(0, 0), (6, 1), (2, 5)]))
+>>> robot = world.robot("l3")
+>>> _ = robot.toward("l1")
+>>> animate(world, world.record(robot), pathlib.Path(tempfile.mkdtemp()) / "run.gif") > 1
+True
 """
 
 from __future__ import annotations
@@ -13,47 +29,38 @@ import io
 import shutil
 import struct
 import subprocess
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.collections import LineCollection
+from matplotlib.lines import Line2D
+from matplotlib.patches import Rectangle
 from numpy.typing import NDArray
 from PIL import Image
 
 from ..progress import Progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import new_axes
-from .preimages import plot_landmarks, view_box
-from .trajectory import MOTION_COLOURS, navigation_ends, segments
+from ._figure import new_figure
+from .html import write_viewer
+from .preimages import label_axes, plot_landmarks, view_box
+from .trajectory import (
+    MOTION_COLOURS,
+    NAVIGATION_COLOUR,
+    frame_indices,
+    legend_handles,
+    motion_words,
+    navigation_at,
+    navigation_ends,
+    segments,
+)
 
+Box = tuple[float, float, float, float]
 
-def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list[int]:
-    """Which trajectory vertices get a frame: all of them if they fit in ``budget``;
-    otherwise exactly ``budget`` frames: the ends of navigations first (all of them if they
-    fit), the last vertex, and evenly spaced vertices to fill up."""
-    if budget < 2:
-        raise ValueError("the frame budget must be at least 2")
-    if n_vertices <= budget:
-        return list(range(n_vertices))
-    chosen = {n_vertices - 1, 0}
-    ends = sorted(set(nav_ends))
-    if len(ends) <= budget - 2:
-        chosen.update(ends)
-    else:
-        chosen.update(ends[round(k * (len(ends) - 1) / (budget - 3))] for k in range(budget - 2))
-    grid = np.linspace(0, n_vertices - 1, num=budget).round().astype(int).tolist()
-    for g in grid:
-        if len(chosen) >= budget:
-            break
-        chosen.add(int(g))
-    k = 1
-    while len(chosen) < budget:  # rounding collisions: fill from the start
-        chosen.add(k)
-        k += 1
-    return sorted(chosen)[:budget] if len(chosen) > budget else sorted(chosen)
+__all__ = ["GifStream", "Mp4Stream", "animate", "ffmpeg_executable", "map_view"]
 
 
 class GifStream:
@@ -157,55 +164,233 @@ def ffmpeg_executable() -> str | None:
         return shutil.which("ffmpeg")
 
 
-class _Renderer:
-    """One figure, redrawn for each frame: the path so far, the robot, the circumcenters."""
+def map_view(world: World, points: NDArray[np.float64]) -> tuple[Box, Box | None]:
+    """The map of an animation and, when the path runs far, the box of the whole run.
 
-    def __init__(
-        self, world: World, record: RunRecord, size: tuple[float, float], dpi: int
-    ) -> None:
-        self.ax = new_axes(size[0], size[1], dpi)
-        ax = self.ax
-        bx = view_box(world.landmarks, 0.15)
+    The map is the landmarks' frame (:func:`~distorder.viz.preimages.view_box`), grown to
+    hold the path when that costs at most half the frame again on each side; otherwise it
+    stays the landmarks' frame and the second box holds everything, for an inset.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    >>> near, far = np.array([[1.0, 1.0]]), np.array([[100.0, 1.0]])
+    >>> map_view(world, near)[1] is None, map_view(world, far)[1] is not None
+    (True, True)
+    """
+    bx = view_box(world.landmarks, 0.12)
+    allpts = np.vstack([points, world.landmarks.xy]) if len(points) else world.landmarks.xy
+    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
+    pad = 0.04 * float(max(hi - lo))
+    whole = (float(lo[0]) - pad, float(lo[1]) - pad, float(hi[0]) + pad, float(hi[1]) + pad)
+    w, h = bx[2] - bx[0], bx[3] - bx[1]
+    if (
+        whole[0] >= bx[0] - w / 2
+        and whole[2] <= bx[2] + w / 2
+        and whole[1] >= bx[1] - h / 2
+        and whole[3] <= bx[3] + h / 2
+    ):
+        return (
+            min(bx[0], whole[0]),
+            min(bx[1], whole[1]),
+            max(bx[2], whole[2]),
+            max(bx[3], whole[3]),
+        ), None
+    return bx, whole
+
+
+class _Renderer:
+    """One figure, redrawn for each frame: the map with the path so far, the robot and the
+    circumcenters reached; beside it the legend and, if the path runs far, the whole run."""
+
+    def __init__(self, world: World, record: RunRecord, size: float, dpi: int) -> None:
         self.pts = world.trajectory_points(record)
-        allpts = np.vstack([self.pts, world.landmarks.xy]) if len(self.pts) else world.landmarks.xy
-        lo, hi = allpts.min(axis=0), allpts.max(axis=0)
-        pad = 0.05 * float(max(hi - lo))
-        # far circumcenters of nearly collinear triples would shrink the landmarks to a dot:
-        # keep the view near the landmarks, clip what leaves it
-        xa = max(lo[0] - pad, bx[0] - (bx[2] - bx[0]))
-        xb = min(hi[0] + pad, bx[2] + (bx[2] - bx[0]))
-        ya = max(lo[1] - pad, bx[1] - (bx[3] - bx[1]))
-        yb = min(hi[1] + pad, bx[3] + (bx[3] - bx[1]))
-        half = max(xb - xa, yb - ya) / 2  # a square view fills the square-ish frame
-        cx, cy = (xa + xb) / 2, (ya + yb) / 2
-        ax.set_xlim(cx - half, cx + half)
-        ax.set_ylim(cy - half, cy + half)
-        plot_landmarks(world.landmarks, ax)
+        self.record = record
         self.segs, kinds, self.starts = segments(world, record)
         self.colours = [MOTION_COLOURS[k] for k in kinds]
-        self.lines = LineCollection([], linewidths=1.2, zorder=3)
-        ax.add_collection(self.lines)
         self.ends = navigation_ends(record)
-        (self.stars,) = ax.plot([], [], marker="*", ms=9, color="#c2185b", ls="", zorder=6)
-        (self.robot,) = ax.plot(
-            [], [], marker="o", ms=9, mfc="#ffeb3b", mec="black", ls="", zorder=7
+        view, whole = map_view(world, self.pts)
+        self.view = view
+        handles = _legend(kinds, bool(self.ends), whole is not None)
+        # layout in inches: the map top left; the inset of the whole run (if the path runs
+        # far) beside it; the legend beside the map, or under it if the map is wide
+        w, h = view[2] - view[0], view[3] - view[1]
+        aw, ah = (size, max(2.5, size * h / w)) if w >= h else (max(2.5, size * w / h), size)
+        left, bottom, top = 0.75, 0.55, 0.8
+        wide = aw > 1.6 * ah
+        rows = -(-len(handles) // 3) if wide else len(handles)
+        legend_h = 0.19 * rows + 0.1
+        iw = ih = 0.0
+        if whole is not None:
+            iw, ih = (min(3.1, 1.2 * ah), ah) if wide else (3.1, min(3.0, ah - legend_h - 0.35))
+            ih = max(ih, 1.4)
+        if wide:
+            fw = left + aw + (0.3 + iw if iw else 0.0) + 0.3
+            fh = top + ah + bottom + legend_h + 0.1
+        else:
+            fw = left + aw + 0.3 + 3.4
+            fh = top + max(ah, (ih + 0.35 if ih else 0.0) + legend_h) + bottom
+        self.fig = fig = new_figure(fw, fh, dpi)
+        ax = fig.add_axes((left / fw, (fh - top - ah) / fh, aw / fw, ah / fh))
+        ax.set_xlim(view[0], view[2])
+        ax.set_ylim(view[1], view[3])
+        ax.set_aspect("equal")
+        label_axes(ax, world.landmarks)
+        ax.tick_params(labelsize=8)
+        plot_landmarks(world.landmarks, ax)
+        # the dots again, over the path (the labels stay in the background)
+        self.dots = ax.scatter(
+            world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5
         )
-        self.title = ax.set_title("", fontsize=9)
-        self.record = record
+        self.old = LineCollection([], linewidths=0.8, alpha=0.3, zorder=2)
+        self.lines = LineCollection([], linewidths=1.8, zorder=3)
+        ax.add_collection(self.old)
+        ax.add_collection(self.lines)
+        (self.stars,) = ax.plot([], [], marker="*", ms=8, color=NAVIGATION_COLOUR, ls="", zorder=6)
+        (self.robot,) = ax.plot([], [], marker="o", ms=10, mfc=ROBOT, mec="black", ls="", zorder=8)
+        (self.beyond,) = ax.plot(
+            [], [], marker="D", ms=9, mfc=ROBOT, mec="black", ls="", zorder=8, clip_on=False
+        )
+        x_side = (left + aw + 0.3) / fw
+        self.inset = None
+        if whole is not None:
+            inset = fig.add_axes((x_side, (fh - top - ih) / fh, iw / fw, ih / fh))
+            inset.set_aspect("equal", adjustable="box")
+            # the whole run, centred, with the inset's own aspect
+            s = max((whole[2] - whole[0]) / iw, (whole[3] - whole[1]) / ih) / 2
+            cx, cy = (whole[0] + whole[2]) / 2, (whole[1] + whole[3]) / 2
+            inset.set_xlim(cx - s * iw, cx + s * iw)
+            inset.set_ylim(cy - s * ih, cy + s * ih)
+            inset.set_xticks([])
+            inset.set_yticks([])
+            inset.set_title("the whole run", fontsize=8)
+            inset.add_collection(LineCollection(list(self.segs), colors="0.85", linewidths=0.6))
+            inset.scatter(
+                world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=3, c="black", zorder=3
+            )
+            inset.add_patch(
+                Rectangle((view[0], view[1]), w, h, fill=False, ec=FRAME, lw=1.0, zorder=4)
+            )
+            self.inset_lines = LineCollection([], linewidths=0.8, zorder=3)
+            inset.add_collection(self.inset_lines)
+            (self.inset_robot,) = inset.plot(
+                [], [], marker="o", ms=6, mfc=ROBOT, mec="black", ls="", zorder=6
+            )
+            self.inset = inset
+        fig.legend(
+            handles=handles,
+            loc="upper left",
+            bbox_to_anchor=(
+                (left / fw, (legend_h + 0.1) / fh)
+                if wide
+                else (x_side, (fh - top - (ih + 0.35 if ih else 0.0)) / fh)
+            ),
+            ncols=3 if wide else 1,
+            fontsize=8,
+            frameon=False,
+            borderaxespad=0.0,
+        )
+        self.ax = ax
+        mid = (left + aw / 2) / fw
+        self.title = fig.text(mid, 1 - 0.1 / fh, "", ha="center", va="top", fontsize=10.5)
+        self.subtitle = fig.text(
+            mid, 1 - 0.4 / fh, "", ha="center", va="top", fontsize=8.5, color="0.25"
+        )
+        self.moving: list[Artist] = [self.old, self.lines, self.dots, self.stars, self.robot]
+        self.moving += [self.beyond, self.title, self.subtitle]
+        if self.inset is not None:
+            self.moving += [self.inset_lines, self.inset_robot]
+        for a in self.moving:
+            a.set_animated(True)
+        self.background: Any = None
 
     def frame(self, idx: int) -> Image.Image:
         k = int(np.searchsorted(self.starts, idx))
-        self.lines.set_segments(list(self.segs[:k]))
-        self.lines.set_colors(self.colours[:k])
         ends = [e for e in self.ends if e <= idx]
+        # the path since the last circumcenter reached is bold, the earlier path faded
+        cut = int(np.searchsorted(self.starts, ends[-1])) if ends else 0
+        self.old.set_segments(list(self.segs[:cut]))
+        self.old.set_colors(self.colours[:cut])
+        self.lines.set_segments(list(self.segs[cut:k]))
+        self.lines.set_colors(self.colours[cut:k])
         self.stars.set_data(self.pts[ends, 0] if ends else [], self.pts[ends, 1] if ends else [])
-        self.robot.set_data([self.pts[idx, 0]], [self.pts[idx, 1]])
-        v = self.record.trajectory[idx]
-        self.title.set_text(f"vertex {idx}  navigations {len(ends)}\n{v.at}")
-        canvas = self.ax.figure.canvas
-        canvas.draw()
-        rgba: NDArray[np.uint8] = np.asarray(canvas.buffer_rgba())  # type: ignore[attr-defined]
+        x, y = float(self.pts[idx, 0]), float(self.pts[idx, 1])
+        v = self.view
+        inside = v[0] <= x <= v[2] and v[1] <= y <= v[3]
+        self.robot.set_data([x] if inside else [], [y] if inside else [])
+        self.beyond.set_data(
+            [] if inside else [min(max(x, v[0]), v[2])], [] if inside else [min(max(y, v[1]), v[3])]
+        )
+        if self.inset is not None:
+            self.inset_lines.set_segments(list(self.segs[:k]))
+            self.inset_lines.set_colors(self.colours[:k])
+            self.inset_robot.set_data([x], [y])
+        vertex = self.record.trajectory[idx]
+        self.title.set_text(navigation_at(self.record, idx))
+        groups = vertex.at.groups()
+        reading = " < ".join(" = ".join(g) for g in groups[:3]) + (
+            " < ..." if len(groups) > 3 else ""
+        )
+        self.subtitle.set_text(
+            f"{motion_words(vertex.motion)}   ·   nearest: {reading}   ·   "
+            f"step {idx} of {len(self.record.trajectory) - 1}"
+        )
+        # blitting: the still parts (axes, labels, legend) are drawn once, then each frame
+        # restores them and draws only what moves
+        canvas: Any = self.fig.canvas  # Agg (new_figure)
+        if self.background is None:
+            canvas.draw()
+            self.background = canvas.copy_from_bbox(self.fig.bbox)
+        canvas.restore_region(self.background)
+        for a in self.moving:
+            a.axes.draw_artist(a) if a.axes is not None else self.fig.draw_artist(a)
+        rgba: NDArray[np.uint8] = np.asarray(canvas.buffer_rgba())
         return Image.fromarray(rgba[..., :3].copy())
+
+
+ROBOT = "#ffeb3b"
+FRAME = "#1565c0"
+
+
+def _legend(kinds: list[str], navigations: bool, inset: bool) -> list[Line2D]:
+    """The animation's legend: the robot, the path by primitive, what is marked."""
+    robot = Line2D([], [], marker="o", ms=9, mfc=ROBOT, mec="black", ls="", label="robot")
+    handles = [robot]
+    if inset:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="D",
+                ms=7,
+                mfc=ROBOT,
+                mec="black",
+                ls="",
+                label="robot beyond the map's edge",
+            )
+        )
+    marks = legend_handles(kinds, navigations=navigations)
+    handles += [h for h in marks if h.get_label() not in ("start", "stop")]
+    handles.append(
+        Line2D([], [], color="0.5", lw=0.8, alpha=0.5, label="path before the last circumcenter")
+    )
+    if inset:
+        handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
+    return handles
+
+
+def _palette(frame: Image.Image) -> Image.Image:
+    """One palette for the whole GIF: the last frame's colours, with the colours of the
+    primitives, marks and robot kept exact (a block of each weighs in the median cut)."""
+    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, "#000000", "#ffffff"]
+    strip = Image.new("RGB", (frame.width, 60 * len(keys)), "white")
+    for k, c in enumerate(keys):
+        strip.paste(c, (0, 60 * k, frame.width, 60 * (k + 1)))
+    both = Image.new("RGB", (frame.width, frame.height + strip.height))
+    both.paste(frame, (0, 0))
+    both.paste(strip, (0, frame.height))
+    return both.quantize(colors=255, method=Image.Quantize.MEDIANCUT)
 
 
 def animate(
@@ -215,26 +400,49 @@ def animate(
     *,
     budget: int = 200,
     fps: float = 15.0,
-    size: tuple[float, float] = (6.4, 6.0),
+    size: float = 6.4,
     dpi: int = 100,
     quiet: bool = True,
     result: object = None,
 ) -> int:
     """Write an animation of ``record`` to ``path`` (``.gif``, ``.mp4`` or ``.html``) and
-    return the number of frames. At most ``budget`` frames (see :func:`frame_indices`)."""
+    return the number of frames.
+
+    Parameters
+    ----------
+    world, record
+        The world and the record of one of its robots (kept with ``keep_trajectory``).
+    path
+        ``.gif`` (Pillow), ``.mp4`` (ffmpeg) or ``.html``
+        (:func:`~distorder.viz.html.write_viewer`).
+    budget
+        At most this many frames (see :func:`~distorder.viz.trajectory.frame_indices`).
+    fps
+        Frames per second.
+    size, dpi
+        The map's long side in inches, and pixels per inch (the legend and the inset of
+        the whole run add a panel beside it).
+    quiet
+        No progress bar (one is shown on a terminal only).
+    result
+        The learned result (the HTML viewer draws its edges as they are found).
+
+    Returns
+    -------
+    int
+        The number of frames written.
+    """
     p = Path(path)
     if not record.trajectory:
         raise ValueError("the run recorded no trajectory (was keep_trajectory off?)")
     if p.suffix.lower() in (".html", ".htm"):
-        from .html import write_viewer
-
         return write_viewer(p, world, record, result=result)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi)
     last = r.frame(frames[-1])
     writer: GifStream | Mp4Stream
     if p.suffix.lower() == ".gif":
-        writer = GifStream(p, last.quantize(colors=255, method=Image.Quantize.MEDIANCUT), fps)
+        writer = GifStream(p, _palette(last), fps)
     elif p.suffix.lower() == ".mp4":
         writer = Mp4Stream(p, last.size, fps)
     else:

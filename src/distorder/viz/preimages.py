@@ -1,4 +1,4 @@
-"""Preimages of the distance-ordering sensor (the paper's Fig. 2).
+"""Preimages of the distance-ordering sensor (the paper's Fig. 2), and the landmarks.
 
 The perpendicular bisectors of all pairs of landmarks split the plane into polygons on
 which the reading is constant. The arrangement is built honestly: every pair of bisectors
@@ -6,6 +6,13 @@ is intersected in exact rational arithmetic, so the three bisectors of a triple 
 point (their circumcenter) rather than in a float sliver; each bisector is cut at its
 crossings inside the view box, and shapely's ``polygonize`` turns the noded segments into
 faces. Each face is labelled with the exact reading at an interior point.
+
+Examples
+--------
+>>> from distorder.world.landmarks import generate
+>>> L = generate(4, seed=1)
+>>> len(preimage_faces(L)) == arrangement_face_count(L)
+True
 """
 
 from __future__ import annotations
@@ -13,25 +20,55 @@ from __future__ import annotations
 import colorsys
 from collections.abc import Sequence
 from fractions import Fraction
+from functools import lru_cache
 from itertools import combinations
 from typing import Any
 
+import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.patches import Polygon as MplPolygon
+from matplotlib.collections import PolyCollection
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import polygonize
 
+from ..progress import Progress
 from ..robot.sensor import Reading
 from ..world import World
-from ..world.landmarks import Landmarks
-from ._figure import new_axes
+from ..world.landmarks import Landmarks, sample
+from ._figure import fit_figure, legend_outside, new_axes
+from .labels import CENTRE, Labels, add_labels
+
+__all__ = [
+    "SAMPLE_AXES",
+    "arrangement_face_count",
+    "axis_names",
+    "bisectors",
+    "face_colour",
+    "label_axes",
+    "landmark_handle",
+    "plot_landmarks",
+    "plot_preimages",
+    "preimage_faces",
+    "view_box",
+]
 
 Box = tuple[float, float, float, float]
 ExactLine = tuple[Fraction, Fraction, Fraction]  # a x + b y = c
+ExactPoint = tuple[Fraction, Fraction]
+
+SAMPLE_AXES = {"european-capitals": ("longitude (degrees east)", "latitude (degrees north)")}
+"""What the axes of each shipped sample (:data:`distorder.world.landmarks.SAMPLES`) measure."""
 
 
 def view_box(landmarks: Landmarks, margin: float = 0.25) -> Box:
-    """A box around the landmarks, ``margin`` times their extent on each side."""
+    """A box around the landmarks, ``margin`` times their extent on each side.
+
+    Examples
+    --------
+    >>> view_box(Landmarks.from_points([(0, 0), (4, 0), (1, 2)]), 0.5)
+    (-2.0, -1.0, 6.0, 3.0)
+    """
     xs, ys = landmarks.xy[:, 0], landmarks.xy[:, 1]
     w = float(xs.max() - xs.min()) or 1.0
     h = float(ys.max() - ys.min()) or 1.0
@@ -43,8 +80,59 @@ def view_box(landmarks: Landmarks, margin: float = 0.25) -> Box:
     )
 
 
+@lru_cache(maxsize=len(SAMPLE_AXES))
+def _sample_points(name: str) -> dict[str, tuple[float, float]]:
+    return {lab: (x, y) for lab, x, y in sample(name)}
+
+
+def axis_names(landmarks: Landmarks) -> tuple[str, str] | None:
+    """What the x and y axes measure, when the landmarks come from a shipped sample (all
+    their labels and coordinates are the sample's); None for sets without units.
+
+    Examples
+    --------
+    >>> axis_names(sample("european-capitals").subset(["Paris", "Rome", "Oslo"]))
+    ('longitude (degrees east)', 'latitude (degrees north)')
+    >>> axis_names(Landmarks.from_points([(0, 0), (4, 0), (1, 2)])) is None
+    True
+    """
+    for name, axes in SAMPLE_AXES.items():
+        pts = _sample_points(name)
+        if all(pts.get(lab) == (x, y) for lab, x, y in landmarks):
+            return axes
+    return None
+
+
+def label_axes(
+    ax: Axes, landmarks: Landmarks, xlabel: str | None = None, ylabel: str | None = None
+) -> None:
+    """Name the axes: ``xlabel``/``ylabel`` if given, else what the sample's axes measure
+    (:func:`axis_names`); sets without units keep bare numbers.
+
+    Examples
+    --------
+    >>> ax = new_axes()
+    >>> label_axes(ax, sample("european-capitals"))
+    >>> ax.get_xlabel()
+    'longitude (degrees east)'
+    """
+    names = axis_names(landmarks) or ("", "")
+    x, y = xlabel if xlabel is not None else names[0], ylabel if ylabel is not None else names[1]
+    if x:
+        ax.set_xlabel(x, fontsize=9)
+    if y:
+        ax.set_ylabel(y, fontsize=9)
+
+
 def bisectors(landmarks: Landmarks) -> list[tuple[str, str, ExactLine]]:
-    """The perpendicular bisector of every pair, as an exact line ``a x + b y = c``."""
+    """The perpendicular bisector of every pair, as an exact line ``a x + b y = c``.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (2, 0)])
+    >>> [(a, b, tuple(map(int, ln))) for a, b, ln in bisectors(L)]
+    [('l1', 'l2', (4, 0, 4))]
+    """
     out = []
     for (la, pa), (lb, pb) in combinations(
         zip(landmarks.labels, landmarks.points(), strict=True), 2
@@ -55,7 +143,7 @@ def bisectors(landmarks: Landmarks) -> list[tuple[str, str, ExactLine]]:
     return out
 
 
-def _meet(l1: ExactLine, l2: ExactLine) -> tuple[Fraction, Fraction] | None:
+def _meet(l1: ExactLine, l2: ExactLine) -> ExactPoint | None:
     a1, b1, c1 = l1
     a2, b2, c2 = l2
     det = a1 * b2 - a2 * b1
@@ -64,7 +152,11 @@ def _meet(l1: ExactLine, l2: ExactLine) -> tuple[Fraction, Fraction] | None:
     return (c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det
 
 
-def _inside(p: tuple[Fraction, Fraction], bx: Box) -> bool:
+def _exact_box(bx: Box) -> tuple[Fraction, Fraction, Fraction, Fraction]:
+    return (Fraction(bx[0]), Fraction(bx[1]), Fraction(bx[2]), Fraction(bx[3]))
+
+
+def _inside(p: ExactPoint, bx: tuple[Fraction, Fraction, Fraction, Fraction]) -> bool:
     return bx[0] < p[0] < bx[2] and bx[1] < p[1] < bx[3]
 
 
@@ -82,72 +174,125 @@ def _clip(line: ExactLine, bx: Box) -> tuple[tuple[float, float], tuple[float, f
     return (x0, y0), (x1, y1)
 
 
+def _crossings(
+    lines: list[ExactLine], bx: Box, bar: Progress | None = None
+) -> dict[int, set[ExactPoint]]:
+    """For each line, its exact crossings with the others strictly inside the box (each
+    pair intersected once)."""
+    ex = _exact_box(bx)
+    out: dict[int, set[ExactPoint]] = {i: set() for i in range(len(lines))}
+    for i, li in enumerate(lines):
+        for j in range(i + 1, len(lines)):
+            p = _meet(li, lines[j])
+            if p is not None and _inside(p, ex):
+                out[i].add(p)
+                out[j].add(p)
+        if bar is not None:
+            bar.update(1)
+    return out
+
+
 def arrangement_face_count(landmarks: Landmarks, bx: Box | None = None) -> int:
     """The number of faces of the bisector arrangement inside the box, by counting alone:
     ``1 + L + sum over crossing points of (lines through it - 1)`` for the ``L`` bisectors
-    that cross the box (inserting a line cut into ``k + 1`` pieces adds ``k + 1`` faces)."""
+    that cross the box (inserting a line cut into ``k + 1`` pieces adds ``k + 1`` faces).
+
+    Examples
+    --------
+    >>> arrangement_face_count(Landmarks.from_points([(0, 0), (4, 0.5), (1, 3)]))
+    6
+    """
     bx = bx or view_box(landmarks)
     lines = [ln for _, _, ln in bisectors(landmarks) if _clip(ln, bx) is not None]
-    through: dict[tuple[Fraction, Fraction], set[int]] = {}
-    for (i, l1), (j, l2) in combinations(enumerate(lines), 2):
-        p = _meet(l1, l2)
-        if p is not None and _inside(p, bx):
-            through.setdefault(p, set()).update((i, j))
+    through: dict[ExactPoint, set[int]] = {}
+    for i, cuts in _crossings(lines, bx).items():
+        for p in cuts:
+            through.setdefault(p, set()).add(i)
     return 1 + len(lines) + sum(len(s) - 1 for s in through.values())
 
 
-def preimage_faces(landmarks: Landmarks, bx: Box | None = None) -> list[tuple[Polygon, Reading]]:
-    """The faces of the arrangement inside the box, each with its (exact) reading."""
+def preimage_faces(
+    landmarks: Landmarks, bx: Box | None = None, *, quiet: bool = False
+) -> list[tuple[Polygon, Reading]]:
+    """The faces of the arrangement inside the box, each with its (exact) reading.
+
+    Parameters
+    ----------
+    landmarks
+        The landmarks.
+    bx
+        The box ``(x0, y0, x1, y1)``; by default :func:`view_box`.
+    quiet
+        No progress bar (one is shown on a terminal only, for runs longer than a second).
+
+    Examples
+    --------
+    >>> faces = preimage_faces(Landmarks.from_points([(0, 0), (4, 0.5), (1, 3)]))
+    >>> sorted("".join(r.order) for _, r in faces)[:3]
+    ['l1l2l3', 'l1l3l2', 'l2l1l3']
+    """
     bx = bx or view_box(landmarks)
+    return list(_faces(landmarks, bx, quiet))
+
+
+@lru_cache(maxsize=2)  # drawing and counting the same map build it once
+def _faces(landmarks: Landmarks, bx: Box, quiet: bool) -> tuple[tuple[Polygon, Reading], ...]:
     world = World(landmarks, check=False)
     lines = [ln for _, _, ln in bisectors(landmarks)]
+    bar = Progress(2 * len(lines), "bisectors crossed and cut", quiet=quiet, delay=1.0)
+    cuts = _crossings(lines, bx, bar)
     segments: list[LineString] = []
+    on_frame: set[tuple[float, float]] = set()
     for i, li in enumerate(lines):
+        bar.update(1)
         ends = _clip(li, bx)
         if ends is None:
             continue
-        cuts = {
-            p
-            for j, lj in enumerate(lines)
-            if j != i and (p := _meet(li, lj)) is not None and _inside(p, bx)
-        }
+        on_frame.update(ends)
         (x0, y0), (x1, y1) = ends
         dx, dy = x1 - x0, y1 - y0
         pts = sorted(
-            [(x0, y0), (x1, y1)] + [(float(p[0]), float(p[1])) for p in cuts],
+            [(x0, y0), (x1, y1)] + [(float(p[0]), float(p[1])) for p in cuts[i]],
             key=lambda q: (q[0] - x0) * dx + (q[1] - y0) * dy,
         )
         segments.extend(LineString([p, q]) for p, q in zip(pts, pts[1:], strict=False) if p != q)
+    bar.close()
     frame = box(*bx).exterior
-    corners = list(frame.coords)
-    on_frame = sorted(
-        {
-            c
-            for s in segments
-            for c in (s.coords[0], s.coords[-1])
-            if not _inside((Fraction(c[0]), Fraction(c[1])), bx)
-        }
-        | set(corners[:-1]),
-        key=lambda c: frame.project(Point(c)),
-    )
-    ring = on_frame + on_frame[:1]
+    ring = sorted(on_frame | set(list(frame.coords)[:-1]), key=lambda c: frame.project(Point(c)))
+    ring.append(ring[0])
     segments.extend(LineString([p, q]) for p, q in zip(ring, ring[1:], strict=False) if p != q)
+    polys = list(polygonize(segments))
+    bar = Progress(len(polys), "preimage faces read", quiet=quiet, delay=1.0)
     faces = []
-    for poly in polygonize(segments):
+    for poly in polys:
         p = poly.representative_point()
         faces.append((poly, world.reading_at((p.x, p.y))))
-    return faces
+        bar.update(1)
+    bar.close()
+    return tuple(faces)
 
 
 def face_colour(reading: Reading, labels: Sequence[str]) -> tuple[float, float, float]:
     """A colour per preimage: hue from the nearest landmark (its Voronoi cell), lightness
-    and saturation from the next two, so that neighbouring faces differ."""
+    and saturation from the next two, so that neighbouring faces differ.
+
+    Examples
+    --------
+    >>> r = Reading(["b", "a", "c"])
+    >>> face_colour(r, "abc") != face_colour(Reading(["b", "c", "a"]), "abc")
+    True
+    """
     k = len(labels)
     index = {lab: i for i, lab in enumerate(labels)}
     h = index[reading.order[0]] / k
     l2 = index[reading.order[1]] / k if len(reading) > 1 else 0.5
     l3 = index[reading.order[2]] / k if len(reading) > 2 else 0.5
     return colorsys.hls_to_rgb(h, 0.62 + 0.25 * l2, 0.35 + 0.5 * l3)
+
+
+def nearest_colour(label: str, labels: Sequence[str]) -> tuple[float, float, float]:
+    """The hue of the faces nearest to ``label``, at middle lightness (the colour key)."""
+    return colorsys.hls_to_rgb(list(labels).index(label) / len(labels), 0.72, 0.6)
 
 
 def plot_preimages(
@@ -157,49 +302,124 @@ def plot_preimages(
     bx: Box | None = None,
     label_faces: bool | None = None,
     alpha: float = 0.55,
+    key: bool = True,
+    quiet: bool = False,
 ) -> list[Any]:
     """Draw the preimage map (Fig. 2): faces coloured, bisectors, landmarks labelled.
 
-    ``label_faces`` writes each face's reading inside it (default: for at most 5 landmarks).
-    Returns the artists drawn.
+    Parameters
+    ----------
+    landmarks
+        The landmarks (at most about 25: the map has on the order of ``n**4`` faces).
+    ax
+        Where to draw; a new fitted figure by default.
+    bx
+        The box drawn; :func:`view_box` by default.
+    label_faces
+        Write each face's reading inside it where it fits (default: for at most 5
+        landmarks).
+    alpha
+        Opacity of the faces.
+    key
+        A colour key outside the data: each hue is the region nearest to one landmark.
+    quiet
+        No progress bar.
+
+    Returns
+    -------
+    list
+        The artists drawn: the faces, the landmarks, their labels, face labels and key.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import generate
+    >>> artists = plot_preimages(generate(4, seed=1), quiet=True)
+    >>> [type(a).__name__ for a in artists[:3]]
+    ['PolyCollection', 'Labels', 'PathCollection']
     """
     ax = ax or new_axes()
     bx = bx or view_box(landmarks)
     labels = list(landmarks.labels)
     label_faces = len(labels) <= 5 if label_faces is None else label_faces
-    artists: list[Any] = []
-    for poly, reading in preimage_faces(landmarks, bx):
-        patch = MplPolygon(
-            list(poly.exterior.coords),
-            closed=True,
-            facecolor=face_colour(reading, labels),
-            edgecolor="0.35",
-            linewidth=0.5,
-            alpha=alpha,
-        )
-        ax.add_patch(patch)
-        artists.append(patch)
-        if label_faces and poly.area > 1e-4 * (bx[2] - bx[0]) * (bx[3] - bx[1]):
-            p = poly.representative_point()
-            artists.append(
-                ax.text(p.x, p.y, "".join(reading.order), fontsize=6, ha="center", va="center")
+    faces = preimage_faces(landmarks, bx, quiet=quiet)
+    coll = PolyCollection(
+        [list(poly.exterior.coords) for poly, _ in faces],
+        facecolors=[face_colour(r, labels) for _, r in faces],
+        edgecolors="0.35",
+        linewidths=0.5,
+        alpha=alpha,
+        zorder=1,
+    )
+    ax.add_collection(coll)
+    artists: list[Any] = [coll]
+    if label_faces:
+        polys = [poly for poly, _ in faces]
+        sep = "" if all(len(x) == 1 for x in labels) else " "
+        anchors = [poly.representative_point() for poly in polys]
+        artists.append(
+            add_labels(
+                ax,
+                [sep.join(r.order) for _, r in faces],
+                np.array([[p.x, p.y] for p in anchors], dtype=np.float64),
+                sizes=(6.5, 5.5, 4.5),
+                spots=CENTRE,
+                obstacles=landmarks.xy,
+                within=polys,
+                zorder=4,
+                color="0.15",
             )
+        )
     artists.extend(plot_landmarks(landmarks, ax))
     ax.set_xlim(bx[0], bx[2])
     ax.set_ylim(bx[1], bx[3])
     ax.set_aspect("equal")
+    label_axes(ax, landmarks)
+    if key:
+        handles: list[Any] = [landmark_handle()]
+        handles += [
+            Patch(facecolor=nearest_colour(x, labels), edgecolor="0.35", label=f"nearest: {x}")
+            for x in labels
+        ]
+        artists.append(
+            legend_outside(
+                ax,
+                handles,
+                title="colour: the nearest landmark\nshade: the 2nd and 3rd nearest",
+                title_fontsize=7.5,
+                fontsize=7.5,
+                ncols=1 if len(labels) <= 14 else 2,
+            )
+        )
+    fit_figure(ax, legend=key)
     return artists
 
 
-def plot_landmarks(landmarks: Landmarks, ax: Axes, *, labels: bool = True, **kw: Any) -> list[Any]:
-    """Landmarks as black dots with their labels."""
+def landmark_handle() -> Line2D:
+    """The legend entry of a landmark, as :func:`plot_landmarks` draws it."""
+    return Line2D([], [], marker="o", color="black", ls="", ms=5, label="landmark")
+
+
+def plot_landmarks(
+    landmarks: Landmarks,
+    ax: Axes,
+    *,
+    labels: bool = True,
+    sizes: Sequence[float] = (8, 7, 6),
+    **kw: Any,
+) -> list[Any]:
+    """Landmarks as black dots with their labels, placed where they do not pile up
+    (:class:`~distorder.viz.labels.Labels`: a label with no room is left out).
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 2)])
+    >>> dots, names = plot_landmarks(L, new_axes())
+    >>> names.texts
+    ['l1', 'l2', 'l3']
+    """
     style: dict[str, Any] = {"s": 28, "c": "black", "zorder": 5} | kw
     out: list[Any] = [ax.scatter(landmarks.xy[:, 0], landmarks.xy[:, 1], **style)]
     if labels:
-        for lab, x, y in landmarks:
-            out.append(
-                ax.annotate(
-                    lab, (x, y), xytext=(4, 4), textcoords="offset points", fontsize=8, zorder=6
-                )
-            )
+        names: Labels = add_labels(ax, list(landmarks.labels), landmarks.xy, sizes=sizes)
+        out.append(names)
     return out

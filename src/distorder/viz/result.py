@@ -1,4 +1,18 @@
-"""What the robot learned: the triangulation, the hull, a patrol set; errors in red."""
+"""What the robot learned: the triangulation, the hull, a patrol set; errors in red.
+
+The picture draws a verification, it does not make one: which edges are wrong comes from a
+:class:`~distorder.world.verify.Verification` (the one :func:`distorder.learn` attaches to
+its result, or one passed in), never from ground truth computed while drawing.
+
+Examples
+--------
+>>> from distorder import learn, generate
+>>> L = generate(10, seed=2)
+>>> res = learn(L, "walk")
+>>> artists = plot_result(L, res)
+>>> [t.get_text() for t in artists[-1].get_texts()][:2]
+['landmark', 'Delaunay edges (...)']
+"""
 
 from __future__ import annotations
 
@@ -12,17 +26,42 @@ from matplotlib.patches import Polygon as MplPolygon
 
 from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
-from ..world.verify import true_hull, true_triangles
-from ._figure import new_axes
-from .preimages import plot_landmarks
+from ..world.verify import Verification, true_hull
+from ._figure import fit_figure, legend_outside, new_axes
+from .preimages import label_axes, landmark_handle, plot_landmarks
+
+__all__ = ["ERROR", "plot_result", "wrong_edges"]
 
 ERROR = "#d62728"
+"""The colour of what the verification found wrong."""
+
+Edge = tuple[str, str]
 
 
-def _lines(
-    landmarks: Landmarks, edges: Iterable[tuple[str, str]]
-) -> list[list[tuple[float, float]]]:
+def _lines(landmarks: Landmarks, edges: Iterable[Edge]) -> list[list[tuple[float, float]]]:
     return [[landmarks[a], landmarks[b]] for a, b in edges]
+
+
+def wrong_edges(
+    triangles: Iterable[Sequence[str]], verification: Verification
+) -> tuple[set[Edge], set[Edge]]:
+    """The learned edges that the true triangulation lacks (extra) and the true edges that
+    the learned triangles lack (missing), from the verification's missing and extra
+    triangles: the truth is the learned triangles less the extra, plus the missing.
+
+    Examples
+    --------
+    >>> from distorder.world.verify import Verification
+    >>> v = Verification(False, [["a", "b", "d"]], [["a", "b", "c"]], True, 0)
+    >>> [sorted(e) for e in wrong_edges([("a", "b", "c")], v)]
+    [[('a', 'c'), ('b', 'c')], [('a', 'd'), ('b', 'd')]]
+    """
+    learned = {tuple(sorted(t)) for t in triangles}
+    truth = (learned - {tuple(sorted(t)) for t in verification.extra}) | {
+        tuple(sorted(t)) for t in verification.missing
+    }
+    e_learned, e_truth = set(edges_of(learned)), set(edges_of(truth))  # type: ignore[arg-type]
+    return e_learned - e_truth, e_truth - e_learned
 
 
 def plot_result(
@@ -32,63 +71,86 @@ def plot_result(
     *,
     triangles: Iterable[Sequence[str]] | None = None,
     hull: Sequence[str] | None = None,
+    verification: Verification | None = None,
     patrol: Sequence[str] | None = None,
     protect: Sequence[str] = (),
-    compare: bool = True,
+    xlabel: str | None = None,
+    ylabel: str | None = None,
 ) -> list[Any]:
-    """Draw learned Delaunay edges, the hull cycle and, if given, a patrol set ``W`` with its
-    hull around the protected landmarks. With ``compare`` (default), edges that Qhull's
-    triangulation lacks (extra) or has and the result lacks (missing) are drawn in red, and
-    a hull that differs from the true one too; the legend lists them."""
+    """Draw learned Delaunay edges, the hull cycle and, if given, a patrol set ``W`` with
+    its hull around the protected landmarks ``M``.
+
+    Parameters
+    ----------
+    landmarks
+        The landmarks.
+    result
+        A learned result; its triangles, hull and (if attached) verification are drawn.
+    ax
+        Where to draw; a new figure fitted to the landmarks by default.
+    triangles, hull
+        Draw these instead of the result's.
+    verification
+        What is wrong, drawn in red: extra edges solid, missing edges dashed, a hull that
+        differs. By default ``result.verification``; with none, nothing is marked wrong
+        and the legend says the result is unverified.
+    patrol, protect
+        A patrol set ``W`` (its hull filled) and the landmarks it protects.
+    xlabel, ylabel
+        Axis names; by default what a shipped sample's axes measure (longitude, latitude),
+        none for sets without units.
+
+    Returns
+    -------
+    list
+        The artists drawn, the legend last. The legend sits outside the data, on the right.
+
+    Examples
+    --------
+    >>> from distorder.world.verify import verify_triangulation
+    >>> from distorder.world.landmarks import generate
+    >>> L = generate(8, seed=1)
+    >>> wrong = [("l1", "l2", "l3")]
+    >>> legend = plot_result(L, triangles=wrong, verification=verify_triangulation(L, wrong))[-1]
+    >>> [t.get_text().split(":")[0] for t in legend.get_texts() if "Qhull" in t.get_text()]
+    ['extra', 'missing']
+    """
     ax = ax or new_axes()
     tris = [
         tuple(sorted(t))
         for t in (triangles if triangles is not None else (result.triangles if result else []))
     ]
     cyc = list(hull if hull is not None else (result.hull if result else []))
+    if verification is None and result is not None and triangles is None:
+        verification = result.verification
     learned = set(edges_of(tris))  # type: ignore[arg-type]
+    extra, missing = wrong_edges(tris, verification) if verification else (set(), set())
     artists: list[Any] = []
-    handles: list[Any] = []
-    extra: set[tuple[str, str]] = set()
-    missing: set[tuple[str, str]] = set()
-    if compare:
-        truth = set(edges_of(true_triangles(landmarks)))
-        extra, missing = learned - truth, truth - learned
+    handles: list[Any] = [landmark_handle()]
     good = sorted(learned - extra)
     lc = LineCollection(_lines(landmarks, good), colors="0.25", linewidths=0.9, zorder=2)
     ax.add_collection(lc)
     artists.append(lc)
     handles.append(Line2D([], [], color="0.25", lw=1, label=f"Delaunay edges ({len(learned)})"))
-    if extra:
-        artists.append(
-            ax.add_collection(
-                LineCollection(
-                    _lines(landmarks, sorted(extra)), colors=ERROR, linewidths=2.0, zorder=4
+    for edges, style, text in (
+        (extra, "-", f"extra: learned, not in Qhull ({len(extra)})"),
+        (missing, "--", f"missing: in Qhull, not learned ({len(missing)})"),
+    ):
+        if edges:
+            artists.append(
+                ax.add_collection(
+                    LineCollection(
+                        _lines(landmarks, sorted(edges)),
+                        colors=ERROR,
+                        linewidths=2.0,
+                        linestyles=style,
+                        zorder=4,
+                    )
                 )
             )
-        )
-        handles.append(
-            Line2D([], [], color=ERROR, lw=2, label=f"extra: not in Qhull ({len(extra)})")
-        )
-    if missing:
-        artists.append(
-            ax.add_collection(
-                LineCollection(
-                    _lines(landmarks, sorted(missing)),
-                    colors=ERROR,
-                    linewidths=2.0,
-                    linestyles="--",
-                    zorder=4,
-                )
-            )
-        )
-        handles.append(
-            Line2D([], [], color=ERROR, lw=2, ls="--", label=f"missing: in Qhull ({len(missing)})")
-        )
+            handles.append(Line2D([], [], color=ERROR, lw=2, ls=style, label=text))
     if cyc:
-        from ..world.verify import same_cycle
-
-        ok = not compare or same_cycle(cyc, true_hull(landmarks))
+        ok = verification is None or verification.hull_matches
         colour = "#1565c0" if ok else ERROR
         ring = [landmarks[x] for x in cyc] + [landmarks[cyc[0]]]
         artists.append(
@@ -104,9 +166,7 @@ def plot_result(
             )
         )
     if patrol:
-        from ..world.verify import true_hull as hull_of
-
-        ring = [landmarks[x] for x in hull_of(landmarks, patrol)]
+        ring = [landmarks[x] for x in true_hull(landmarks, patrol)]
         patch = MplPolygon(
             ring, closed=True, facecolor="#ffd54f", edgecolor="#f57f17", alpha=0.45, lw=2, zorder=1
         )
@@ -137,7 +197,11 @@ def plot_result(
         handles.append(
             Line2D([], [], marker="o", mfc="none", mec="#f57f17", ls="", ms=10, label="protected M")
         )
-    artists.append(ax.legend(handles=handles, loc="best", fontsize=7, framealpha=0.85))
+    if verification is None:
+        handles.append(Line2D([], [], ls="", label="(not verified: no errors marked)"))
     ax.set_aspect("equal")
     ax.autoscale_view()
+    label_axes(ax, landmarks, xlabel, ylabel)
+    artists.append(legend_outside(ax, handles))
+    fit_figure(ax)
     return artists

@@ -1,8 +1,17 @@
-"""The robot's path: a polyline coloured by the primitive in force (Figs. 4 and 5)."""
+"""The robot's path: a polyline coloured by the primitive in force (Figs. 4 and 5).
+
+Examples
+--------
+>>> fig = figure_acute()
+>>> fig.axes[0].get_title()
+'Algorithm 3: the circumcenter of an acute triangle'
+"""
 
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -17,15 +26,43 @@ from ..robot.motion import Slide
 from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
-from ._figure import figure_of, new_axes
-from .preimages import plot_landmarks, plot_preimages
+from ._figure import figure_of, fit_figure, legend_outside, new_axes
+from .preimages import label_axes, landmark_handle, plot_landmarks, plot_preimages
+
+__all__ = [
+    "MOTION_COLOURS",
+    "MOTION_NAMES",
+    "NAVIGATION_COLOUR",
+    "figure_acute",
+    "figure_obtuse",
+    "frame_indices",
+    "legend_handles",
+    "motion_kind",
+    "motion_words",
+    "navigation_at",
+    "navigation_ends",
+    "plot_trajectory",
+    "segments",
+]
 
 MOTION_COLOURS = {"toward": "#1f62b4", "away": "#e4740f", "slide": "#2a9d3a"}
-MOTION_NAMES = {"toward": "TOWARD", "away": "AWAY", "slide": "slide along a bisector (Prop. 1)"}
+MOTION_NAMES = {
+    "toward": "path: TOWARD a landmark",
+    "away": "path: AWAY from a landmark",
+    "slide": "path: along a bisector (Prop. 1)",
+}
+NAVIGATION_COLOUR = "#c2185b"
 
 
 def motion_kind(motion: Any) -> str | None:
-    """``"toward"``, ``"away"``, ``"slide"`` or None for a recorded motion."""
+    """``"toward"``, ``"away"``, ``"slide"`` or None for a recorded motion.
+
+    Examples
+    --------
+    >>> from distorder.robot.motion import TOWARD
+    >>> motion_kind(TOWARD("a")), motion_kind(None)
+    ('toward', None)
+    """
     if motion is None:
         return None
     return "slide" if isinstance(motion, Slide) else str(motion.kind)
@@ -33,7 +70,18 @@ def motion_kind(motion: Any) -> str | None:
 
 def segments(world: World, record: RunRecord) -> tuple[NDArray[np.float64], list[str], list[int]]:
     """The recorded polyline as segments ``(m, 2, 2)``, their motion kinds and, for each,
-    the index of the vertex it leaves."""
+    the index of the vertex it leaves.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    >>> robot = world.robot("l2")
+    >>> _ = robot.toward("l3")
+    >>> segs, kinds, starts = segments(world, world.record(robot))
+    >>> segs.shape[1:], set(kinds)
+    ((2, 2), {'toward'})
+    """
     pts = world.trajectory_points(record)
     traj = record.trajectory
     segs, kinds, starts = [], [], []
@@ -50,8 +98,131 @@ def segments(world: World, record: RunRecord) -> tuple[NDArray[np.float64], list
 
 
 def navigation_ends(record: RunRecord) -> list[int]:
-    """Index of the last vertex of every announced navigation (where its circumcenter is)."""
+    """Index of the last vertex of every announced navigation (where its circumcenter is).
+
+    Examples
+    --------
+    >>> rec = RunRecord(navigations=[("a,b,c", 0, 4), ("a,b,d", 5, 9)])
+    >>> navigation_ends(rec)
+    [4, 9]
+    """
     return [end for _, start, end in record.navigations if end >= start]
+
+
+def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list[int]:
+    """Which trajectory vertices get a frame (in an animation or the HTML viewer): all of
+    them if they fit in ``budget``; otherwise exactly ``budget`` frames: the ends of
+    navigations first (all of them if they fit), the last vertex, and evenly spaced
+    vertices to fill up.
+
+    Examples
+    --------
+    >>> frame_indices(5, [2], 10)
+    [0, 1, 2, 3, 4]
+    >>> frame_indices(100, [10, 20, 30], 5)
+    [0, 10, 20, 30, 99]
+    """
+    if budget < 2:
+        raise ValueError("the frame budget must be at least 2")
+    if n_vertices <= budget:
+        return list(range(n_vertices))
+    chosen = {n_vertices - 1, 0}
+    ends = sorted(set(nav_ends))
+    if len(ends) <= budget - 2:
+        chosen.update(ends)
+    else:
+        chosen.update(ends[round(k * (len(ends) - 1) / (budget - 3))] for k in range(budget - 2))
+    grid = np.linspace(0, n_vertices - 1, num=budget).round().astype(int).tolist()
+    for g in grid:
+        if len(chosen) >= budget:
+            break
+        chosen.add(int(g))
+    k = 1
+    while len(chosen) < budget:  # rounding collisions: fill from the start
+        chosen.add(k)
+        k += 1
+    return sorted(chosen)[:budget] if len(chosen) > budget else sorted(chosen)
+
+
+def navigation_at(record: RunRecord, idx: int) -> str:
+    """In words, which navigation vertex ``idx`` belongs to: "navigation 12 of 46:
+    circumcenter of a, b, c", or where it is between them.
+
+    Examples
+    --------
+    >>> rec = RunRecord(navigations=[("a,b,c", 2, 4), ("a,b,d", 5, 9)])
+    >>> navigation_at(rec, 0)
+    'before the first of 2 navigations'
+    >>> navigation_at(rec, 3)
+    'navigation 1 of 2: circumcenter of a, b, c'
+    >>> navigation_at(rec, 12)
+    'after the last of 2 navigations'
+
+    """
+    navs = record.navigations
+    n = len(navs)
+    if not n:
+        return "no navigations"
+    k = bisect_left([end for _, _, end in navs], idx)
+    if k == n:
+        return f"after the last of {n} navigations"
+    name, start, _ = navs[k]
+    if idx < start:
+        return (
+            f"before the first of {n} navigations"
+            if k == 0
+            else f"on the way to navigation {k + 1} of {n}"
+        )
+    parts = name.split(",")
+    what = "circumcenter of " + ", ".join(parts) if len(parts) == 3 else name
+    return f"navigation {k + 1} of {n}: {what}"
+
+
+def motion_words(motion: Any) -> str:
+    """A recorded motion in words.
+
+    Examples
+    --------
+    >>> from distorder.robot.motion import AWAY, TOWARD, Slide
+    >>> motion_words(AWAY("E")), motion_words(Slide("a", "b", TOWARD("a"), TOWARD("b")))
+    ('AWAY from E', 'along the bisector of a and b')
+    """
+    kind = motion_kind(motion)
+    if kind is None:
+        return "stopped"
+    if kind == "slide":
+        return f"along the bisector of {motion.a} and {motion.b}"
+    return f"TOWARD {motion.label}" if kind == "toward" else f"AWAY from {motion.label}"
+
+
+def legend_handles(kinds: Iterable[str], *, navigations: bool = True) -> list[Line2D]:
+    """Legend entries for a drawn run: the primitives used, start, stop (or the robot),
+    circumcenters reached, landmarks.
+
+    Examples
+    --------
+    >>> [h.get_label() for h in legend_handles(["away"], navigations=False)]
+    ['path: AWAY from a landmark', 'start', 'stop', 'landmark']
+    """
+    used = sorted(set(kinds), key=list(MOTION_COLOURS).index)
+    handles = [Line2D([], [], color=MOTION_COLOURS[k], lw=2, label=MOTION_NAMES[k]) for k in used]
+    handles += [
+        Line2D([], [], marker="o", mfc="white", mec="black", ls="", label="start"),
+        Line2D([], [], marker="s", color="black", ls="", label="stop"),
+    ]
+    if navigations:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="*",
+                color=NAVIGATION_COLOUR,
+                ls="",
+                ms=10,
+                label="circumcenter reached",
+            )
+        )
+    return handles + [landmark_handle()]
 
 
 def plot_trajectory(
@@ -67,7 +238,35 @@ def plot_trajectory(
 ) -> list[Any]:
     """Draw the trajectory coloured by primitive, start and stop marked, the circumcenters
     reached (ends of navigations), and optionally the circle of the triangle ``circle``.
-    ``upto`` draws only the part up to that vertex. Returns the artists drawn."""
+
+    Parameters
+    ----------
+    world, record
+        The world and the record of one of its robots (:meth:`World.record`).
+    ax
+        Where to draw; a new figure fitted to the path by default.
+    circle
+        A triple whose circumcircle is drawn dashed.
+    landmarks, navigations, legend
+        Draw the landmarks, the circumcenters reached, a legend outside the data.
+    upto
+        Draw only the part up to that vertex.
+
+    Returns
+    -------
+    list
+        The artists drawn.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (5, 1), (1, 4), (6, 5)]))
+    >>> robot = world.robot("l4")
+    >>> _ = robot.toward("l1")
+    >>> legend = plot_trajectory(world, world.record(robot))[-1]
+    >>> [t.get_text() for t in legend.get_texts()]
+    ['path: TOWARD a landmark', 'start', 'stop', 'landmark']
+    """
     ax = ax or new_axes()
     artists: list[Any] = []
     segs, kinds, starts = segments(world, record)
@@ -94,31 +293,27 @@ def plot_trajectory(
         if ends:
             artists.append(
                 ax.plot(
-                    pts[ends, 0], pts[ends, 1], marker="*", ms=11, color="#c2185b", ls="", zorder=7
+                    pts[ends, 0],
+                    pts[ends, 1],
+                    marker="*",
+                    ms=11,
+                    color=NAVIGATION_COLOUR,
+                    ls="",
+                    zorder=7,
                 )[0]
             )
     if circle is not None:
         artists.append(_circle(world.landmarks, circle, ax))
     if landmarks:
         artists.extend(plot_landmarks(world.landmarks, ax))
-    if legend:
-        used = sorted(set(kinds), key=list(MOTION_COLOURS).index)
-        handles = [
-            Line2D([], [], color=MOTION_COLOURS[k], lw=2, label=MOTION_NAMES[k]) for k in used
-        ]
-        handles += [
-            Line2D([], [], marker="o", mfc="white", mec="black", ls="", label="start"),
-            Line2D([], [], marker="s", color="black", ls="", label="stop"),
-        ]
-        if navigations and navigation_ends(record):
-            handles.append(
-                Line2D(
-                    [], [], marker="*", color="#c2185b", ls="", ms=10, label="circumcenter reached"
-                )
-            )
-        artists.append(ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85))
     ax.set_aspect("equal")
     ax.autoscale_view()
+    if landmarks:
+        label_axes(ax, world.landmarks)
+    if legend:
+        handles = legend_handles(kinds, navigations=navigations and bool(navigation_ends(record)))
+        artists.append(legend_outside(ax, handles))
+    fit_figure(ax, legend=legend)
     return artists
 
 
