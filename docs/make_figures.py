@@ -1,13 +1,15 @@
-"""Regenerate the pictures in the README: python docs/make_figures.py"""
+"""Regenerate the pictures in the README: python docs/make_figures.py
+
+Each picture is written at the default size (at least 800 pixels on the long side).
+"""
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
 
-from distorder.robot.strategies import learn
+from distorder import learn
 from distorder.viz import figure_obtuse, new_axes, plot_preimages, plot_result, save
-from distorder.world import World
 from distorder.world.landmarks import default_landmarks, generate
 
 OUT = Path(__file__).parent / "img"
@@ -15,13 +17,13 @@ OUT = Path(__file__).parent / "img"
 
 def main() -> None:
     OUT.mkdir(exist_ok=True)
-    save(figure_obtuse(), OUT / "algorithm4-obtuse.png", dpi=80)
+    save(figure_obtuse(), OUT / "algorithm4-obtuse.png")
     ax = new_axes()
     plot_preimages(generate(5, seed=3), ax)
     ax.set_title("Fig. 2: preimages of the sensor, 5 landmarks", fontsize=10)
-    save(ax.figure, OUT / "preimages.png", dpi=80)
+    save(ax.figure, OUT / "preimages.png")
     L = generate(60, seed=4)
-    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    res = learn(L, "walk")
     ax = new_axes()
     plot_result(L, res, ax)
     ax.set_title(
@@ -29,12 +31,13 @@ def main() -> None:
         f" (paper: {math.comb(len(L), 3):,})",
         fontsize=10,
     )
-    save(ax.figure, OUT / "walk-result.png", dpi=80)
+    save(ax.figure, OUT / "walk-result.png")
     L = default_landmarks()
-    res = learn(World(L).robot(keep_trajectory=False), "paper")
+    res = learn(L, "paper")
     ax = new_axes()
     plot_result(L, res, ax, patrol=["E", "H", "I", "K"], protect=["K"])
-    save(ax.figure, OUT / "demo-result.png", dpi=80)
+    ax.set_title("the paper's strategy, and a patrol set protecting K", fontsize=10)
+    save(ax.figure, OUT / "demo-result.png")
 
 
 if __name__ == "__main__":

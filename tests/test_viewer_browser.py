@@ -5,15 +5,19 @@
 
 from __future__ import annotations
 
+import base64
+import io
 import shutil
 import time
 
+import numpy as np
 import pytest
+from PIL import Image
 
 from distorder.robot.strategies import learn
 from distorder.viz import animate, read_viewer_data
 from distorder.world import World
-from distorder.world.landmarks import default_landmarks
+from distorder.world.landmarks import default_landmarks, sample
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMEDRIVER = shutil.which("chromedriver") or "/usr/bin/chromedriver"
@@ -73,7 +77,7 @@ def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
         shown = browser.find_element("id", "reading-text").text
         vertex = data["frames"][k]["vertex"]
         assert shown == str(world.record(robot).trajectory[vertex].at)
-        items = [li.text for li in browser.find_elements("css selector", "#reading li")]
+        items = [li.text for li in browser.find_elements("css selector", "#reading .names")]
         assert items == [" = ".join(g) for g in world.record(robot).trajectory[vertex].at.groups()]
     # step buttons move one frame
     browser.find_element("id", "next").click()
@@ -85,3 +89,94 @@ def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
         browser.execute_script("return window.distorderViewer.current") == len(data["frames"]) - 2
     )
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+ROBOT = (0xFF, 0xEB, 0x3B)
+
+
+def _canvas_pixels(browser):
+    """The canvas as the page drew it, decoded here (not the viewer's own arithmetic)."""
+    url = browser.execute_script("return document.getElementById('stage').toDataURL('image/png')")
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB"))
+
+
+def _robot_pixels(img):
+    return np.argwhere(np.abs(img.astype(int) - np.array(ROBOT)).sum(axis=2) < 30)
+
+
+def _scrub(browser, k):
+    browser.execute_script(
+        "const s = document.getElementById('scrub'); s.value = arguments[0];"
+        "s.dispatchEvent(new Event('input'));",
+        k,
+    )
+
+
+@pytest.fixture(scope="module")
+def europe_page(tmp_path_factory):
+    world = World(sample("european-capitals"))
+    robot = world.robot()
+    res = learn(robot, "walk")
+    page = tmp_path_factory.mktemp("viewer") / "europe.html"
+    animate(world, world.record(robot), page, result=res)
+    return page, read_viewer_data(page)
+
+
+def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browser, europe_page):
+    page, data = europe_page
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    n = len(data["frames"])
+    h, w = _canvas_pixels(browser).shape[:2]
+    spans = {}
+    for view in ("path", "landmarks"):
+        if browser.execute_script("return window.distorderViewer.view") != view:
+            browser.find_element("id", "fit").click()
+        assert browser.execute_script("return window.distorderViewer.view") == view
+        assert view.replace("path", "whole path") in browser.find_element("id", "fit").text
+        for k in (0, n // 3, n - 1):
+            _scrub(browser, k)
+            img = _canvas_pixels(browser)
+            robot = _robot_pixels(img)
+            assert len(robot) > 20, (view, k)  # drawn, so on the canvas
+            ys, xs = robot[:, 0], robot[:, 1]
+            assert xs.min() > 0 and xs.max() < w - 1 and ys.min() > 0 and ys.max() < h - 1
+            if view == "path":  # the whole path is in view: the robot is where it is
+                cx, cy = browser.execute_script(
+                    "return window.distorderViewer.toCanvas(arguments[0], arguments[1])",
+                    data["frames"][k]["x"],
+                    data["frames"][k]["y"],
+                )
+                assert abs(xs.mean() - cx) < 3 and abs(ys.mean() - cy) < 3
+        # how far apart the landmarks are drawn in this view
+        pts = [
+            browser.execute_script(
+                "return window.distorderViewer.toCanvas(arguments[0], arguments[1])",
+                lm["x"],
+                lm["y"],
+            )
+            for lm in data["landmarks"]
+        ]
+        spans[view] = max(p[0] for p in pts) - min(p[0] for p in pts)
+        img = _canvas_pixels(browser)
+        for x, y in pts:  # a black dot at each landmark
+            assert img[int(round(y)), int(round(x))].sum() < 200
+    assert spans["landmarks"] > 3 * spans["path"]  # this run goes far: the views differ
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, europe_page):
+    page, data = europe_page
+    browser.get(page.as_uri())
+    ol = browser.find_element("id", "reading")
+    left = ol.rect["x"]
+    ranks = browser.find_elements("css selector", "#reading .rank")
+    assert len(ranks) == len(data["frames"][0]["groups"]) >= 10
+    for r in ranks[8:12]:
+        assert r.rect["x"] >= left
+        width = browser.execute_script("return arguments[0].scrollWidth", r)
+        assert width <= r.rect["width"] + 0.5  # the whole number fits in its box
+    assert ranks[9].text == "10."
+    legend = browser.find_element("id", "legend").text
+    for mark in ("landmark", "robot", "TOWARD", "AWAY", "bisector", "circumcenter"):
+        assert mark in legend

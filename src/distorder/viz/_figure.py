@@ -172,12 +172,10 @@ def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     p = Path(path)
     root = fig.figure if isinstance(fig.figure, Figure) else fig
     assert isinstance(root, Figure)
-    pad = 0.1
+    canvas: Any = root.canvas  # Agg (new_figure)
+    canvas.draw()  # lay out (labels are placed at draw time)
+    bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
     if dpi is None:
-        canvas = root.canvas
-        assert isinstance(canvas, FigureCanvasAgg)
-        bb = root.get_tightbbox(canvas.get_renderer())  # type: ignore[no-untyped-call]
-        inches = max(bb.width, bb.height) + 2 * pad
-        dpi = max(float(root.dpi), math.ceil((MIN_PIXELS + 2) / inches))
-    root.savefig(p, dpi=dpi, bbox_inches="tight", pad_inches=pad)
+        dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
+    root.savefig(p, dpi=dpi, bbox_inches=bb)
     return p

@@ -182,7 +182,7 @@ _PAGE = """<!doctype html>
   <select id="speed" title="frames per tick"><option value="1">1x</option>
    <option value="5" selected>5x</option><option value="25">25x</option>
    <option value="100">100x</option></select>
-  <button id="fit" title="switch between fitting the whole path and the landmarks">fit: whole path</button>
+  <button id="fit" title="switch the view between the whole path and the landmarks">view</button>
  </div>
  <input id="scrub" type="range" min="0" value="0">
  <p id="caption"></p>
@@ -209,7 +209,7 @@ _PAGE = """<!doctype html>
     s = Math.min((canvas.width - 2 * M) / (c - a), (canvas.height - 2 * M) / (d - b));
     x0 = a; y0 = b;
     ox = (canvas.width - 2 * M - (c - a) * s) / 2; oy = (canvas.height - 2 * M - (d - b) * s) / 2;
-    fitBtn.textContent = v === "path" ? "fit: whole path" : "fit: landmarks";
+    fitBtn.textContent = v === "path" ? "view: whole path" : "view: landmarks";
     draw();
   }
   const X = x => M + ox + (x - x0) * s, Y = y => canvas.height - M - oy - (y - y0) * s;
@@ -263,12 +263,16 @@ _PAGE = """<!doctype html>
       ctx.beginPath(); ctx.moveTo(X(pos[e.a].x), Y(pos[e.a].y));
       ctx.lineTo(X(pos[e.b].x), Y(pos[e.b].y)); ctx.stroke();
     });
-    ctx.lineWidth = 1.4;
+    // the path since the last circumcenter reached is bold, the earlier path faded
+    let last = -1;
+    data.centers.forEach(c => { if (c.vertex <= f.vertex) last = Math.max(last, c.vertex); });
     for (let i = 1; i <= current; i++) {
-      const p = frames[i - 1], q = frames[i];
+      const p = frames[i - 1], q = frames[i], old = q.vertex <= last;
+      ctx.globalAlpha = old ? 0.3 : 1; ctx.lineWidth = old ? 1 : 2;
       ctx.strokeStyle = C[p.kind] || "#999";
       ctx.beginPath(); ctx.moveTo(X(p.x), Y(p.y)); ctx.lineTo(X(q.x), Y(q.y)); ctx.stroke();
     }
+    ctx.globalAlpha = 1;
     ctx.fillStyle = C.navigation;
     data.centers.forEach(c => { if (c.vertex <= f.vertex) star(X(c.x), Y(c.y), 6); });
     ctx.fillStyle = "#000";
@@ -318,13 +322,15 @@ _PAGE = """<!doctype html>
       [svg('<circle cx="11" cy="7" r="3.5" fill="#000"/>'), "landmark"],
       [svg('<circle cx="11" cy="7" r="6" fill="#ffeb3b" stroke="#000" stroke-width="1.5"/>'), "robot"],
       [svg('<path d="M11 0 L19 7 L11 14 L3 7 Z" fill="#ffeb3b" stroke="#000" stroke-width="1.5"/>'),
-       "robot beyond the edge (fit: landmarks)"],
+       "robot beyond the edge (view: landmarks)"],
       [line(C.toward), "path: TOWARD a landmark"],
       [line(C.away), "path: AWAY from a landmark"],
       [line(C.slide), "path: along a bisector (Prop. 1)"],
       [svg('<path d="M11 1 L12.6 5.2 L17 5.2 L13.4 8 L14.8 12.6 L11 9.8 L7.2 12.6 L8.6 8 L5 5.2 L9.4 5.2 Z" fill="' + C.navigation + '"/>'),
        "circumcenter reached"],
     ];
+    items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="#888" stroke-opacity="0.4"/>'),
+                "path before the last circumcenter"]);
     if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);
     document.getElementById("legend").innerHTML =
       items.map(([icon, text]) => "<span>" + icon + text + "</span>").join("");

@@ -26,6 +26,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+from matplotlib import patheffects
 from matplotlib.artist import Artist
 from matplotlib.axes import Axes
 from matplotlib.backend_bases import RendererBase
@@ -94,7 +95,9 @@ class Labels(Artist):
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
         self.radius = radius
         self.within = list(within) if within is not None else [None] * len(self.texts)
-        self.text_props = {"color": "black"} | text
+        # a white halo keeps a label readable where it crosses a line
+        halo = [patheffects.withStroke(linewidth=2.2, foreground="white")]
+        self.text_props = {"color": "black", "path_effects": halo} | text
         self.set_zorder(zorder)
         self._key: tuple[Any, ...] | None = None
         self._placed: list[tuple[Text, Box]] = []

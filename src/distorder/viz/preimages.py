@@ -346,7 +346,7 @@ def plot_preimages(
         [list(poly.exterior.coords) for poly, _ in faces],
         facecolors=[face_colour(r, labels) for _, r in faces],
         edgecolors="0.35",
-        linewidths=0.5,
+        linewidths=0.5 if len(labels) <= 8 else 0.25,
         alpha=alpha,
         zorder=1,
     )
@@ -361,7 +361,7 @@ def plot_preimages(
                 ax,
                 [sep.join(r.order) for _, r in faces],
                 np.array([[p.x, p.y] for p in anchors], dtype=np.float64),
-                sizes=(6.5, 5.5, 4.5),
+                sizes=(6.5, 5.5),
                 spots=CENTRE,
                 obstacles=landmarks.xy,
                 within=polys,
