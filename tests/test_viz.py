@@ -31,11 +31,11 @@ from distorder.viz import (
     save,
     viewer_data,
 )
-from distorder.viz.animate import _Renderer, map_view
+from distorder.viz.animate import _Renderer
 from distorder.viz.labels import Labels
 from distorder.viz.preimages import face_colour
 from distorder.viz.result import wrong_edges
-from distorder.viz.trajectory import MOTION_COLOURS, navigation_at, segments
+from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, default_landmarks, generate, sample
 from distorder.world.verify import true_triangles, verify_triangulation
@@ -289,6 +289,11 @@ def test_far_paths_get_an_inset_and_the_map_keeps_the_landmarks(europe, walk_run
     assert (np.abs(img - np.array([0xFF, 0xEB, 0x3B])).sum(axis=2) < 40).sum() > 20  # visible
     w2, rob2, _ = walk_run
     assert map_view(w2, np.array([[50.0, 50.0]]))[1] is None
+    # the static picture does the same: the landmarks' frame, the whole run beside it
+    ax = new_axes()
+    inset = plot_trajectory(world, world.record(robot), ax)[-1]
+    assert ax.get_xlim() == pytest.approx(view[0::2]) and ax.get_ylim() == pytest.approx(view[1::2])
+    assert inset in ax.child_axes and inset.get_ylim()[0] <= pts[:, 1].min()
 
 
 def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):

@@ -46,21 +46,20 @@ from ..world import World
 from ..world.record import RunRecord
 from ._figure import new_figure
 from .html import write_viewer
-from .preimages import label_axes, plot_landmarks, view_box
+from .preimages import label_axes, plot_landmarks
 from .trajectory import (
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
     frame_indices,
     legend_handles,
+    map_view,
     motion_words,
     navigation_at,
     navigation_ends,
     segments,
 )
 
-Box = tuple[float, float, float, float]
-
-__all__ = ["GifStream", "Mp4Stream", "animate", "ffmpeg_executable", "map_view"]
+__all__ = ["GifStream", "Mp4Stream", "animate", "ffmpeg_executable"]
 
 
 class GifStream:
@@ -162,42 +161,6 @@ def ffmpeg_executable() -> str | None:
         return str(imageio_ffmpeg.get_ffmpeg_exe())
     except Exception:
         return shutil.which("ffmpeg")
-
-
-def map_view(world: World, points: NDArray[np.float64]) -> tuple[Box, Box | None]:
-    """The map of an animation and, when the path runs far, the box of the whole run.
-
-    The map is the landmarks' frame (:func:`~distorder.viz.preimages.view_box`), grown to
-    hold the path when that costs at most half the frame again on each side; otherwise it
-    stays the landmarks' frame and the second box holds everything, for an inset.
-
-    Examples
-    --------
-    >>> from distorder.world.landmarks import Landmarks
-    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
-    >>> near, far = np.array([[1.0, 1.0]]), np.array([[100.0, 1.0]])
-    >>> map_view(world, near)[1] is None, map_view(world, far)[1] is not None
-    (True, True)
-    """
-    bx = view_box(world.landmarks, 0.12)
-    allpts = np.vstack([points, world.landmarks.xy]) if len(points) else world.landmarks.xy
-    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
-    pad = 0.04 * float(max(hi - lo))
-    whole = (float(lo[0]) - pad, float(lo[1]) - pad, float(hi[0]) + pad, float(hi[1]) + pad)
-    w, h = bx[2] - bx[0], bx[3] - bx[1]
-    if (
-        whole[0] >= bx[0] - w / 2
-        and whole[2] <= bx[2] + w / 2
-        and whole[1] >= bx[1] - h / 2
-        and whole[3] <= bx[3] + h / 2
-    ):
-        return (
-            min(bx[0], whole[0]),
-            min(bx[1], whole[1]),
-            max(bx[2], whole[2]),
-            max(bx[3], whole[3]),
-        ), None
-    return bx, whole
 
 
 class _Renderer:

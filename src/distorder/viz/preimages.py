@@ -41,6 +41,7 @@ from .labels import CENTRE, Labels, add_labels
 
 __all__ = [
     "SAMPLE_AXES",
+    "Box",
     "arrangement_face_count",
     "axis_names",
     "bisectors",

@@ -19,7 +19,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Circle
+from matplotlib.patches import Circle, Rectangle
 from numpy.typing import NDArray
 
 from ..robot.motion import Slide
@@ -27,7 +27,7 @@ from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
 from ._figure import figure_of, fit_figure, legend_outside, new_axes
-from .preimages import label_axes, landmark_handle, plot_landmarks, plot_preimages
+from .preimages import Box, label_axes, landmark_handle, plot_landmarks, plot_preimages, view_box
 
 __all__ = [
     "MOTION_COLOURS",
@@ -37,6 +37,7 @@ __all__ = [
     "figure_obtuse",
     "frame_indices",
     "legend_handles",
+    "map_view",
     "motion_kind",
     "motion_words",
     "navigation_at",
@@ -225,6 +226,42 @@ def legend_handles(kinds: Iterable[str], *, navigations: bool = True) -> list[Li
     return handles + [landmark_handle()]
 
 
+def map_view(world: World, points: NDArray[np.float64]) -> tuple[Box, Box | None]:
+    """The map of an animation and, when the path runs far, the box of the whole run.
+
+    The map is the landmarks' frame (:func:`~distorder.viz.preimages.view_box`), grown to
+    hold the path when that costs at most half the frame again on each side; otherwise it
+    stays the landmarks' frame and the second box holds everything, for an inset.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    >>> near, far = np.array([[1.0, 1.0]]), np.array([[100.0, 1.0]])
+    >>> map_view(world, near)[1] is None, map_view(world, far)[1] is not None
+    (True, True)
+    """
+    bx = view_box(world.landmarks, 0.12)
+    allpts = np.vstack([points, world.landmarks.xy]) if len(points) else world.landmarks.xy
+    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
+    pad = 0.04 * float(max(hi - lo))
+    whole = (float(lo[0]) - pad, float(lo[1]) - pad, float(hi[0]) + pad, float(hi[1]) + pad)
+    w, h = bx[2] - bx[0], bx[3] - bx[1]
+    if (
+        whole[0] >= bx[0] - w / 2
+        and whole[2] <= bx[2] + w / 2
+        and whole[1] >= bx[1] - h / 2
+        and whole[3] <= bx[3] + h / 2
+    ):
+        return (
+            min(bx[0], whole[0]),
+            min(bx[1], whole[1]),
+            max(bx[2], whole[2]),
+            max(bx[3], whole[3]),
+        ), None
+    return bx, whole
+
+
 def plot_trajectory(
     world: World,
     record: RunRecord,
@@ -235,6 +272,7 @@ def plot_trajectory(
     navigations: bool = True,
     upto: int | None = None,
     legend: bool = True,
+    inset: bool = True,
 ) -> list[Any]:
     """Draw the trajectory coloured by primitive, start and stop marked, the circumcenters
     reached (ends of navigations), and optionally the circle of the triangle ``circle``.
@@ -249,6 +287,9 @@ def plot_trajectory(
         A triple whose circumcircle is drawn dashed.
     landmarks, navigations, legend
         Draw the landmarks, the circumcenters reached, a legend outside the data.
+    inset
+        When the path runs far (see :func:`map_view`), keep the view on the landmarks'
+        frame and show the whole run in an inset beside it, under the legend.
     upto
         Draw only the part up to that vertex.
 
@@ -310,11 +351,45 @@ def plot_trajectory(
     ax.autoscale_view()
     if landmarks:
         label_axes(ax, world.landmarks)
+    view, whole = map_view(world, pts[: last + 1]) if inset and len(pts) else (None, None)
+    if view is not None and whole is not None:
+        ax.set_xlim(view[0], view[2])
+        ax.set_ylim(view[1], view[3])
     if legend:
         handles = legend_handles(kinds, navigations=navigations and bool(navigation_ends(record)))
         artists.append(legend_outside(ax, handles))
-    fit_figure(ax, legend=legend)
+    fit_figure(ax, legend=legend or whole is not None)
+    if view is not None and whole is not None:
+        artists.append(_whole_run(ax, world, segs, kinds, view, whole))
     return artists
+
+
+def _whole_run(
+    ax: Axes, world: World, segs: NDArray[np.float64], kinds: list[str], view: Box, whole: Box
+) -> Axes:
+    """An inset beside ``ax``, under its legend: the whole run, and the frame ``ax`` shows."""
+    w, h = whole[2] - whole[0], whole[3] - whole[1]
+    box = ax.get_position()
+    fig = figure_of(ax)
+    fw, fh = fig.get_size_inches()
+    side = min(0.45 * box.height * fh, 2.6)  # inches: the inset's long side
+    iw, ih = (side, side * h / w) if w >= h else (side * w / h, side)
+    inset = ax.inset_axes((1.04, 0.0, iw / (box.width * fw), ih / (box.height * fh)))
+    inset.set_xlim(whole[0], whole[2])
+    inset.set_ylim(whole[1], whole[3])
+    inset.set_xticks([])
+    inset.set_yticks([])
+    inset.set_title("the whole run", fontsize=8)
+    inset.add_collection(
+        LineCollection(list(segs), colors=[MOTION_COLOURS[k] for k in kinds], linewidths=0.6)
+    )
+    inset.scatter(world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=2, c="black", zorder=3)
+    inset.add_patch(
+        Rectangle(
+            (view[0], view[1]), view[2] - view[0], view[3] - view[1], fill=False, ec="0.2", lw=0.8
+        )
+    )
+    return inset
 
 
 def _circle(landmarks: Landmarks, triple: tuple[str, str, str], ax: Axes) -> Circle:
@@ -349,8 +424,10 @@ def _situation(
     m = 0.06 * max(max(xs) - min(xs), max(ys) - min(ys))
     bx = (min(xs) - m, min(ys) - m, max(xs) + m, max(ys) + m)
     ax = new_axes(6.0, 6.0)
-    plot_preimages(L, ax, bx=bx, label_faces=True, alpha=0.35)
-    plot_trajectory(world, world.record(robot), ax, circle=("A", "B", "C"), landmarks=False)
+    plot_preimages(L, ax, bx=bx, label_faces=True, alpha=0.35, key=False)
+    plot_trajectory(
+        world, world.record(robot), ax, circle=("A", "B", "C"), landmarks=False, inset=False
+    )
     ax.set_xlim(bx[0], bx[2])
     ax.set_ylim(bx[1], bx[3])
     kind = "obtuse" if obtuse else "acute"
