@@ -173,10 +173,6 @@ def europe():
     return world, robot, res
 
 
-def _label_boxes(labels):
-    return [b for _, b in labels._placed]
-
-
 def test_plot_of_the_sample_reads_at_a_glance(europe, tmp_path):
     world, _, res = europe
     L = world.landmarks
@@ -195,7 +191,7 @@ def test_plot_of_the_sample_reads_at_a_glance(europe, tmp_path):
     assert not legend.get_window_extent(r).overlaps(ax.get_window_extent(r))
     # the labels do not pile up: pairwise disjoint, inside the axes, most of them shown
     labels = next(a for a in artists if isinstance(a, Labels))
-    boxes = _label_boxes(labels)
+    boxes = labels.boxes
     for i, a in enumerate(boxes):
         for b in boxes[i + 1 :]:
             assert a[2] <= b[0] or b[2] <= a[0] or a[3] <= b[1] or b[3] <= a[1]

@@ -46,7 +46,17 @@ from .trajectory import (
 
 class RunView:
     """A run that displays itself in Jupyter (``_repr_png_``): the trajectory over the
-    landmarks. ``RunView(world, world.record(robot))`` (see the module's example)."""
+    landmarks. ``RunView(world, world.record(robot))``.
+
+    Examples
+    --------
+    >>> from distorder import World, default_landmarks
+    >>> world = World(default_landmarks())
+    >>> robot = world.robot()
+    >>> _ = robot.toward("K")
+    >>> len(RunView(world, world.record(robot)).figure().axes)
+    1
+    """
 
     def __init__(self, world: World, record: RunRecord) -> None:
         self.world, self.record = world, record

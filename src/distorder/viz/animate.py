@@ -11,16 +11,7 @@ and what the robot does; a legend sits beside the map. The map keeps the landmar
 so they stay readable; when the path runs far outside it, an inset beside the map shows the
 whole run, the map's frame in it, and the robot wherever it is.
 
-Examples
---------
->>> import tempfile, pathlib
->>> from distorder.world import World
->>> from distorder.world.landmarks import Landmarks
->>> world = World(Landmarks.from_points([(0, 0), (6, 1), (2, 5)]))
->>> robot = world.robot("l3")
->>> _ = robot.toward("l1")
->>> animate(world, world.record(robot), pathlib.Path(tempfile.mkdtemp()) / "run.gif") > 1
-True
+See :func:`animate` for an example.
 """
 
 from __future__ import annotations
@@ -67,6 +58,18 @@ class GifStream:
 
     Pillow encodes each frame (LZW in C) as a one-frame GIF; its image block is appended to
     the file after a graphic-control extension carrying the frame delay.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "two.gif"
+    >>> frames = [Image.new("RGB", (8, 8), c) for c in ("red", "blue")]
+    >>> gif = GifStream(out, frames[0].quantize(colors=4), fps=2)
+    >>> for f in frames:
+    ...     gif.add(f)
+    >>> gif.close()
+    >>> Image.open(out).n_frames
+    2
     """
 
     def __init__(self, path: str | Path, palette: Image.Image, fps: float) -> None:
@@ -154,7 +157,14 @@ class Mp4Stream:
 
 
 def ffmpeg_executable() -> str | None:
-    """ffmpeg from imageio-ffmpeg if installed, else from the PATH, else None."""
+    """ffmpeg from imageio-ffmpeg if installed, else from the PATH, else None.
+
+    Examples
+    --------
+    >>> exe = ffmpeg_executable()
+    >>> exe is None or "ffmpeg" in exe
+    True
+    """
     try:
         import imageio_ffmpeg
 
@@ -394,6 +404,20 @@ def animate(
     -------
     int
         The number of frames written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (6, 1), (2, 5)]))
+    >>> robot = world.robot("l3")
+    >>> _ = robot.toward("l1")
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "run.gif"
+    >>> n = animate(world, world.record(robot), out)
+    >>> from PIL import Image
+    >>> Image.open(out).n_frames == n > 1
+    True
     """
     p = Path(path)
     if not record.trajectory:

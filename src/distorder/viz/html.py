@@ -9,19 +9,7 @@ the whole path unless that would shrink the landmarks' box to less than a third 
 canvas. Either way the robot is on the canvas: beyond the landmarks' view it is drawn at
 the edge, as a diamond. Landmark labels that have no room are left out.
 
-Examples
---------
->>> import tempfile, pathlib
->>> from distorder.world import World
->>> from distorder.world.landmarks import Landmarks
->>> world = World(Landmarks.from_points([(0, 0), (5, 1), (2, 4)]))
->>> robot = world.robot((1, 1))
->>> _ = robot.toward("l3")
->>> page = pathlib.Path(tempfile.mkdtemp()) / "run.html"
->>> write_viewer(page, world, world.record(robot)) > 1
-True
->>> [f["doing"] for f in read_viewer_data(page)["frames"]][-2:]
-['TOWARD l3', 'stopped']
+See :func:`write_viewer` for an example.
 """
 
 from __future__ import annotations
@@ -126,8 +114,22 @@ def viewer_data(
 
 
 def write_viewer(path: str | Path, world: World, record: RunRecord, result: Any = None) -> int:
-    """Write the viewer to ``path``; returns the number of frames embedded (see the
-    module's example)."""
+    """Write the viewer to ``path``; returns the number of frames embedded.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (5, 1), (2, 4)]))
+    >>> robot = world.robot((1, 1))
+    >>> _ = robot.toward("l3")
+    >>> page = pathlib.Path(tempfile.mkdtemp()) / "run.html"
+    >>> write_viewer(page, world, world.record(robot)) > 1
+    True
+    >>> [f["doing"] for f in read_viewer_data(page)["frames"]][-2:]
+    ['TOWARD l3', 'stopped']
+    """
     data = viewer_data(world, record, result)
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     Path(path).write_text(_PAGE.replace("/*DATA*/null", payload))
@@ -135,8 +137,8 @@ def write_viewer(path: str | Path, world: World, record: RunRecord, result: Any 
 
 
 def read_viewer_data(path: str | Path) -> dict[str, Any]:
-    """The data embedded in a viewer file (the inverse of :func:`write_viewer`; see the
-    module's example)."""
+    """The data embedded in a viewer file (the inverse of :func:`write_viewer`, whose
+    example reads one back)."""
     text = Path(path).read_text()
     m = re.search(r'<script id="distorder-data" type="application/json">(.*?)</script>', text, re.S)
     if m is None:

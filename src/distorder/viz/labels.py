@@ -73,6 +73,17 @@ class Labels(Artist):
         For each label, a region (data coordinates) the label must fit inside, or None.
     text
         Further :class:`matplotlib.text.Text` properties (colour, weight, ...).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from distorder.viz import new_axes
+    >>> ax = new_axes(2, 2)
+    >>> text = "a label far too long to fit in so small a picture, even at six points"
+    >>> labels = add_labels(ax, [text], np.array([[0.5, 0.5]]))
+    >>> ax.figure.canvas.draw()
+    >>> labels.omitted == [text], labels.shown
+    (True, 0)
     """
 
     def __init__(
@@ -108,6 +119,11 @@ class Labels(Artist):
     def shown(self) -> int:
         """How many labels the last layout placed."""
         return len(self._placed)
+
+    @property
+    def boxes(self) -> list[Box]:
+        """The display-space boxes ``(x0, y0, x1, y1)`` of the labels the last layout placed."""
+        return [b for _, b in self._placed]
 
     def _measure(self, s: str, size: float, renderer: RendererBase) -> tuple[float, float]:
         key = (s, size)
@@ -228,7 +244,8 @@ def _fits(
 
 
 def add_labels(ax: Axes, texts: Sequence[str], xy: NDArray[np.float64], **kw: Any) -> Labels:
-    """Add a :class:`Labels` artist to ``ax`` and return it (keywords as for ``Labels``)."""
+    """Add a :class:`Labels` artist to ``ax`` and return it (keywords as for ``Labels``;
+    see the examples there and in the module)."""
     labels = Labels(texts, xy, **kw)
     ax.add_artist(labels)
     return labels

@@ -396,7 +396,13 @@ def plot_preimages(
 
 
 def landmark_handle() -> Line2D:
-    """The legend entry of a landmark, as :func:`plot_landmarks` draws it."""
+    """The legend entry of a landmark, as :func:`plot_landmarks` draws it.
+
+    Examples
+    --------
+    >>> landmark_handle().get_label()
+    'landmark'
+    """
     return Line2D([], [], marker="o", color="black", ls="", ms=5, label="landmark")
 
 

@@ -1,10 +1,6 @@
 """The robot's path: a polyline coloured by the primitive in force (Figs. 4 and 5).
 
-Examples
---------
->>> fig = figure_acute()
->>> fig.axes[0].get_title()
-'Algorithm 3: the circumcenter of an acute triangle'
+See :func:`plot_trajectory` for an example.
 """
 
 from __future__ import annotations
@@ -437,10 +433,22 @@ def _situation(
 
 
 def figure_acute() -> Figure:
-    """Fig. 4: Algorithm 3 (TOWARD(LAST)) reaching the circumcenter of an acute triangle."""
+    """Fig. 4: Algorithm 3 (TOWARD(LAST)) reaching the circumcenter of an acute triangle.
+
+    Examples
+    --------
+    >>> figure_acute().axes[0].get_title()
+    'Algorithm 3: the circumcenter of an acute triangle'
+    """
     return _situation([(20.0, 20.0), (80.0, 25.0), (45.0, 75.0)], (95.0, 90.0), obtuse=False)
 
 
 def figure_obtuse() -> Figure:
-    """Fig. 5: Algorithm 4 reaching the circumcenter of an obtuse triangle (∠ABC > π/2)."""
+    """Fig. 5: Algorithm 4 reaching the circumcenter of an obtuse triangle (∠ABC > π/2).
+
+    Examples
+    --------
+    >>> figure_obtuse().axes[0].get_title()
+    'Algorithm 4: the circumcenter of an obtuse triangle'
+    """
     return _situation([(15.0, 45.0), (50.0, 62.0), (88.0, 40.0)], (30.0, 95.0), obtuse=True)
