@@ -474,6 +474,7 @@ def test_every_option_says_what_it_does_and_its_default():
         "preimages",
         "hull",
         "patrol",
+        "route",
         "random",
         "validate",
         "demo",
