@@ -99,3 +99,46 @@ def test_learn_graphs_in_the_json(lfile, tmp_path):
     assert {tuple(e) for e in doc["graphs"]["rng"]} <= {tuple(e) for e in doc["graphs"]["gabriel"]}
     assert {tuple(e) for e in doc["graphs"]["gabriel"]} <= edges
     assert doc["stats"]["graph_navigations"] > 0
+
+
+def test_pictures_of_the_tasks(lfile, tmp_path):
+    from PIL import Image
+
+    route_png, patrol_png = tmp_path / "r.png", tmp_path / "p.svg"
+    assert (
+        main(
+            [
+                "route",
+                str(lfile),
+                "--from",
+                "l1",
+                "--to",
+                "l20",
+                "--plot",
+                str(route_png),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    assert max(Image.open(route_png).size) >= 800
+    inner = ",".join(_inner()[:2])
+    assert (
+        main(
+            [
+                "patrol",
+                str(lfile),
+                "--protect",
+                inner,
+                "--smallest",
+                "--laps",
+                "1",
+                "--plot",
+                str(patrol_png),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    svg = patrol_png.read_text()
+    assert "greedy W (Algorithm 9)" in svg and "smallest W" in svg and "laps driven" in svg

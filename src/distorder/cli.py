@@ -457,6 +457,39 @@ def true_triangles_edges(L: Landmarks) -> list[tuple[str, str]]:
     return sorted(out)
 
 
+def _lap_points(world: World, robot: Robot) -> Any:
+    """The recorded points of the laps driven (the record's "lap k: u,v" navigations)."""
+    rec = world.record(robot)
+    idx = sorted(
+        {i for name, s, e in rec.navigations if name.startswith("lap ") for i in range(s, e + 1)}
+    )
+    return world.trajectory_points(rec)[idx] if idx else None
+
+
+def _plot_patrol(
+    path: str,
+    world: World,
+    robot: Robot,
+    result: LearnResult,
+    protect: list[str],
+    W: list[str],
+    cycle: list[str],
+    doc: dict[str, Any],
+) -> None:
+    from .viz import new_axes, save
+    from .viz.tasks import plot_patrol
+
+    ax = new_axes()
+    greedy = (doc["greedy_W"], doc["greedy_cycle"]) if "greedy_W" in doc else None
+    laps = _lap_points(world, robot) if world.record(robot).trajectory else None
+    plot_patrol(world.landmarks, result.edges, protect, W, cycle, ax, greedy=greedy, laps=laps)
+    try:
+        save(ax.figure, path)
+    except OSError as e:
+        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+    print(f"plot: {path}")
+
+
 def cmd_route(args: argparse.Namespace) -> int:
     L = load(args.landmarks)
     for option, lab in (("--from", args.source), ("--to", args.target)):
@@ -483,6 +516,17 @@ def cmd_route(args: argparse.Namespace) -> int:
         else "length 0: the route starts at its end"
     )
     print(f"navigations: {before:,} to learn, {robot.counters.navigations - before:,} to route")
+    if args.plot:
+        from .viz import new_axes, save
+        from .viz.tasks import plot_route
+
+        ax = new_axes()
+        plot_route(L, result.edges, path, ax, rule=args.rule)
+        try:
+            save(ax.figure, args.plot)
+        except OSError as e:
+            raise UsageError(f"cannot write {args.plot}: {e.strerror}") from None
+        print(f"plot: {args.plot}")
     if args.json:
         _write_json(
             args.json,
@@ -556,11 +600,12 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     doc: dict[str, Any] = {"protect": protect}
     ok = bool(check["valid"] and check["minimal"])
     if args.smallest:
-        greedy = W
+        greedy, greedy_cycle = W, cycle
         W, cycle = smallest_patrol(robot, protect, memory=own.memory)
         check = verify_patrol(L, protect, W)
         ok = bool(check["valid"]) and len(W) <= len(greedy)
         doc["greedy_W"] = greedy
+        doc["greedy_cycle"] = greedy_cycle
     print(f"protect: {' '.join(protect)}")
     print(f"W ({len(W)}{', smallest' if args.smallest else ''}): {' '.join(W)}")
     if args.smallest:
@@ -592,7 +637,10 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         f"navigations: {stats['navigations']:,} to learn, {stats['patrol_navigations']:,} more "
         f"to find W, {stats['lap_navigations']:,} to drive"
     )
-    _pictures(args, world, robot, result, patrol=W, protect=protect)
+    if args.plot:
+        _plot_patrol(args.plot, world, robot, result, protect, W, cycle, doc)
+        args.plot = None  # drawn: _pictures only animates
+    _pictures(args, world, robot, result)
     if args.json:
         doc.update(W=W, cycle=cycle, check=check, stats=stats)
         _write_json(args.json, doc)
@@ -792,7 +840,9 @@ def build_parser() -> argparse.ArgumentParser:
         "(default: 0, none)",
     )
     sp.add_argument(
-        "--plot", metavar="OUT", help=f"draw W and its cycle: {pictures} (default: none)"
+        "--plot",
+        metavar="OUT",
+        help=f"draw W and its cycle (and the greedy W, the laps): {pictures} (default: none)",
     )
     sp.add_argument(
         "--animate",
@@ -819,7 +869,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="greedy: the neighbour nearest the target; short: the nearest neighbour that is "
         "closer to the target (default: greedy)",
     )
-    sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES})
+    sp.add_argument(
+        "--plot", metavar="OUT", help=f"draw the route on the map: {pictures} (default: none)"
+    )
+    sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
     sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
     sp.add_argument(

@@ -15,7 +15,7 @@ from typing import Protocol, TextIO
 
 from tqdm import tqdm
 
-__all__ = ["Bar", "Progress", "progress"]
+__all__ = ["Bar", "progress"]
 
 
 class Bar(Protocol):
@@ -63,7 +63,3 @@ def progress(
         mininterval=0.1,
     )
     return bar
-
-
-Progress = progress
-"""The former class's name (``viz.animate`` calls it)."""

@@ -32,7 +32,7 @@ from matplotlib.patches import Rectangle
 from numpy.typing import NDArray
 from PIL import Image
 
-from ..progress import Progress
+from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
 from ._figure import new_figure
@@ -434,7 +434,7 @@ def animate(
         writer = Mp4Stream(p, last.size, fps)
     else:
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")
-    bar = Progress(len(frames), "frames", quiet=quiet, delay=1.0)
+    bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
     render: Callable[[int], Image.Image] = r.frame
     try:
         for idx in frames:

@@ -32,7 +32,7 @@ from matplotlib.patches import Patch
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import polygonize
 
-from ..progress import Progress
+from ..progress import Bar, progress
 from ..robot.sensor import Reading
 from ..world import World
 from ..world.landmarks import Landmarks, sample
@@ -176,7 +176,7 @@ def _clip(line: ExactLine, bx: Box) -> tuple[tuple[float, float], tuple[float, f
 
 
 def _crossings(
-    lines: list[ExactLine], bx: Box, bar: Progress | None = None
+    lines: list[ExactLine], bx: Box, bar: Bar | None = None
 ) -> dict[int, set[ExactPoint]]:
     """For each line, its exact crossings with the others strictly inside the box (each
     pair intersected once)."""
@@ -240,7 +240,7 @@ def preimage_faces(
 def _faces(landmarks: Landmarks, bx: Box, quiet: bool) -> tuple[tuple[Polygon, Reading], ...]:
     world = World(landmarks, check=False)
     lines = [ln for _, _, ln in bisectors(landmarks)]
-    bar = Progress(2 * len(lines), "bisectors crossed and cut", quiet=quiet, delay=1.0)
+    bar = progress(2 * len(lines), "bisectors crossed and cut", quiet=quiet, delay=1.0)
     cuts = _crossings(lines, bx, bar)
     segments: list[LineString] = []
     on_frame: set[tuple[float, float]] = set()
@@ -263,7 +263,7 @@ def _faces(landmarks: Landmarks, bx: Box, quiet: bool) -> tuple[tuple[Polygon, R
     ring.append(ring[0])
     segments.extend(LineString([p, q]) for p, q in zip(ring, ring[1:], strict=False) if p != q)
     polys = list(polygonize(segments))
-    bar = Progress(len(polys), "preimage faces read", quiet=quiet, delay=1.0)
+    bar = progress(len(polys), "preimage faces read", quiet=quiet, delay=1.0)
     faces = []
     for poly in polys:
         p = poly.representative_point()

@@ -1,0 +1,175 @@
+"""Pictures of the paper's tasks: a route on the learned map, a patrol set and its laps.
+
+Examples
+--------
+>>> from distorder import generate, learn
+>>> L = generate(12, seed=2)
+>>> res = learn(L, "walk")
+>>> artists = plot_route(L, res.edges, ["l1", "l5", "l9"])
+>>> [t.get_text() for t in artists[-1].get_texts()][:2]
+['landmark', 'learned Delaunay edges']
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.collections import LineCollection
+from matplotlib.lines import Line2D
+from matplotlib.patches import Polygon as MplPolygon
+from numpy.typing import NDArray
+
+from ..world.landmarks import Landmarks
+from ._figure import fit_figure, legend_outside, new_axes
+from .preimages import label_axes, landmark_handle, plot_landmarks
+
+__all__ = ["plot_patrol", "plot_route"]
+
+Edge = tuple[str, str]
+GREEDY, SMALLEST, ROUTE, LAPS = "#f57f17", "#6a1b9a", "#1565c0", "#2e7d32"
+
+
+def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
+    lines = [[landmarks[a], landmarks[b]] for a, b in edges]
+    lc = LineCollection(lines, colors="0.6", linewidths=0.7, zorder=1)
+    ax.add_collection(lc)
+    return [lc]
+
+
+def _finish(landmarks: Landmarks, ax: Axes, handles: list[Any], artists: list[Any]) -> list[Any]:
+    artists.extend(plot_landmarks(landmarks, ax))
+    label_axes(ax, landmarks)
+    ax.set_aspect("equal", adjustable="datalim")
+    fit_figure(ax)
+    artists.append(legend_outside(ax, handles))
+    return artists
+
+
+def plot_route(
+    landmarks: Landmarks,
+    edges: Iterable[Edge],
+    route: Sequence[str],
+    ax: Axes | None = None,
+    *,
+    rule: str | None = None,
+) -> list[Any]:
+    """The learned map with a route along its edges, its start and end, and the straight
+    line between them.
+
+    Returns the artists drawn, the legend last.
+    """
+    ax = ax or new_axes()
+    artists = _map(landmarks, edges, ax)
+    pts = np.asarray([landmarks[x] for x in route], dtype=float)
+    (a,) = ax.plot(pts[:, 0], pts[:, 1], color=ROUTE, lw=2.6, zorder=3)
+    (s,) = ax.plot(
+        [pts[0, 0], pts[-1, 0]], [pts[0, 1], pts[-1, 1]], color="0.2", lw=1, ls=":", zorder=2
+    )
+    ends = ax.scatter(
+        pts[[0, -1], 0],
+        pts[[0, -1], 1],
+        s=150,
+        c=["#43a047", "#e53935"],
+        zorder=6,
+        edgecolors="white",
+        linewidths=1.5,
+    )
+    artists += [a, s, ends]
+    handles = [
+        landmark_handle(),
+        Line2D([], [], color="0.6", lw=1, label="learned Delaunay edges"),
+        Line2D(
+            [],
+            [],
+            color=ROUTE,
+            lw=2.6,
+            label=f"route{f' ({rule})' if rule else ''}: {len(route) - 1} hops",
+        ),
+        Line2D([], [], color="0.2", lw=1, ls=":", label="straight line"),
+        Line2D([], [], marker="o", color="#43a047", ls="", ms=9, label=f"from {route[0]}"),
+        Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {route[-1]}"),
+    ]
+    ax.set_title(f"routing from {route[0]} to {route[-1]} on the learned map", fontsize=10)
+    return _finish(landmarks, ax, handles, artists)
+
+
+def plot_patrol(
+    landmarks: Landmarks,
+    edges: Iterable[Edge],
+    protect: Sequence[str],
+    W: Sequence[str],
+    cycle: Sequence[str],
+    ax: Axes | None = None,
+    *,
+    greedy: tuple[Sequence[str], Sequence[str]] | None = None,
+    laps: NDArray[np.float64] | None = None,
+) -> list[Any]:
+    """A patrol set ``W`` and its cycle around the protected ``M``; beside it, if given,
+    Algorithm 9's greedy set and its cycle (``greedy = (W, cycle)``), and the laps the robot
+    drove (``laps``: the recorded points, from the world's record).
+
+    Returns the artists drawn, the legend last.
+    """
+    ax = ax or new_axes()
+    artists = _map(landmarks, edges, ax)
+    handles: list[Any] = [
+        landmark_handle(),
+        Line2D([], [], color="0.6", lw=1, label="learned Delaunay edges"),
+    ]
+    sets = [(W, cycle, SMALLEST if greedy else GREEDY, "smallest W" if greedy else "patrol set W")]
+    if greedy is not None:
+        sets.insert(0, (greedy[0], greedy[1], GREEDY, "greedy W (Algorithm 9)"))
+    for members, cyc, colour, name in sets:
+        patch = MplPolygon(
+            [landmarks[x] for x in cyc],
+            closed=True,
+            facecolor=colour,
+            edgecolor=colour,
+            alpha=0.18,
+            lw=2.2,
+            zorder=2,
+        )
+        edge = MplPolygon(
+            [landmarks[x] for x in cyc],
+            closed=True,
+            fill=False,
+            edgecolor=colour,
+            lw=2.2,
+            zorder=3,
+        )
+        ax.add_patch(patch)
+        ax.add_patch(edge)
+        artists += [patch, edge]
+        handles.append(
+            MplPolygon(
+                [(0, 0)],
+                facecolor=colour,
+                edgecolor=colour,
+                alpha=0.5,
+                label=f"{name}: {len(members)} landmarks",
+            )
+        )
+    if laps is not None and len(laps):
+        (lap,) = ax.plot(laps[:, 0], laps[:, 1], color=LAPS, lw=1.2, ls="--", zorder=4)
+        artists.append(lap)
+        handles.append(Line2D([], [], color=LAPS, lw=1.2, ls="--", label="laps driven"))
+    P = landmarks.subset(protect)
+    artists.append(
+        ax.scatter(
+            P.xy[:, 0],
+            P.xy[:, 1],
+            s=160,
+            facecolors="none",
+            edgecolors="#c62828",
+            linewidths=2,
+            zorder=6,
+        )
+    )
+    handles.append(
+        Line2D([], [], marker="o", mfc="none", mec="#c62828", ls="", ms=10, label="protected M")
+    )
+    ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
+    return _finish(landmarks, ax, handles, artists)
