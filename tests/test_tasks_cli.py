@@ -142,3 +142,14 @@ def test_pictures_of_the_tasks(lfile, tmp_path):
     )
     svg = patrol_png.read_text()
     assert "greedy W (Algorithm 9)" in svg and "smallest W" in svg and "laps driven" in svg
+
+
+def test_dpi_sets_the_picture_size(lfile, tmp_path):
+    from PIL import Image
+
+    small, large = tmp_path / "s.png", tmp_path / "l.png"
+    assert main(["learn", str(lfile), "--plot", str(small), "--dpi", "40", "--quiet"]) == 0
+    assert main(["learn", str(lfile), "--plot", str(large), "--quiet"]) == 0
+    w40, w = Image.open(small).size[0], Image.open(large).size[0]
+    assert max(Image.open(large).size) >= 800 and w40 < w / 2
+    assert main(["learn", str(lfile), "--plot", str(small), "--dpi", "5000"]) == 2

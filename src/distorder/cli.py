@@ -315,8 +315,21 @@ def _bound(landmarks: Landmarks, result: LearnResult, ver: Verification) -> str:
     return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
 
 
-def _plot_result(path: str, L: Landmarks, result: LearnResult, **options: Any) -> None:
-    from .viz import new_axes, plot_result, save
+def _save(ax: Any, path: str, dpi: float | None) -> None:
+    """Write a picture at ``dpi`` (``--dpi``; ``None``: at least 800 px on the long side),
+    or one line naming why it cannot be written."""
+    from .viz import save
+
+    try:
+        save(ax.figure, path, dpi=dpi)
+    except OSError as e:
+        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+
+
+def _plot_result(
+    path: str, L: Landmarks, result: LearnResult, dpi: float | None = None, **options: Any
+) -> None:
+    from .viz import new_axes, plot_result
 
     ax = new_axes()
     plot_result(L, result, ax, **options)
@@ -325,10 +338,7 @@ def _plot_result(path: str, L: Landmarks, result: LearnResult, **options: Any) -
         f"{result.counters['navigations']} navigations",
         fontsize=10,
     )
-    try:
-        save(ax.figure, path)
-    except OSError as e:
-        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+    _save(ax, path, dpi)
 
 
 def _patrol(
@@ -395,7 +405,7 @@ def _pictures(
 ) -> None:
     """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``."""
     if args.plot:
-        _plot_result(args.plot, world.landmarks, result, **options)
+        _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
         print(f"{'plot':>14}: {args.plot}")
     if args.animate:
         from .viz import animate
@@ -407,6 +417,7 @@ def _pictures(
             budget=args.frames,
             quiet=args.quiet,
             result=result,
+            dpi=int(args.dpi or 100),
         )
         print(f"{'animation':>14}: {args.animate} ({frames} frames)")
 
@@ -475,18 +486,16 @@ def _plot_patrol(
     W: list[str],
     cycle: list[str],
     doc: dict[str, Any],
+    dpi: float | None,
 ) -> None:
-    from .viz import new_axes, save
+    from .viz import new_axes
     from .viz.tasks import plot_patrol
 
     ax = new_axes()
     greedy = (doc["greedy_W"], doc["greedy_cycle"]) if "greedy_W" in doc else None
     laps = _lap_points(world, robot) if world.record(robot).trajectory else None
     plot_patrol(world.landmarks, result.edges, protect, W, cycle, ax, greedy=greedy, laps=laps)
-    try:
-        save(ax.figure, path)
-    except OSError as e:
-        raise UsageError(f"cannot write {path}: {e.strerror}") from None
+    _save(ax, path, dpi)
     print(f"plot: {path}")
 
 
@@ -517,15 +526,12 @@ def cmd_route(args: argparse.Namespace) -> int:
     )
     print(f"navigations: {before:,} to learn, {robot.counters.navigations - before:,} to route")
     if args.plot:
-        from .viz import new_axes, save
+        from .viz import new_axes
         from .viz.tasks import plot_route
 
         ax = new_axes()
         plot_route(L, result.edges, path, ax, rule=args.rule)
-        try:
-            save(ax.figure, args.plot)
-        except OSError as e:
-            raise UsageError(f"cannot write {args.plot}: {e.strerror}") from None
+        _save(ax, args.plot, args.dpi)
         print(f"plot: {args.plot}")
     if args.json:
         _write_json(
@@ -550,15 +556,12 @@ def cmd_preimages(args: argparse.Namespace) -> int:
             f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
             "the preimage map is drawn for at most 25"
         )
-    from .viz import new_axes, plot_preimages, preimage_faces, save
+    from .viz import new_axes, plot_preimages, preimage_faces
 
     ax = new_axes()
     plot_preimages(L, ax)
     ax.set_title(f"preimages of the distance-ordering sensor ({len(L)} landmarks)", fontsize=10)
-    try:
-        save(ax.figure, args.plot)
-    except OSError as e:
-        raise UsageError(f"cannot write {args.plot}: {e.strerror}") from None
+    _save(ax, args.plot, args.dpi)
     print(f"{len(preimage_faces(L))} preimage faces in view; wrote {args.plot}")
     return 0
 
@@ -638,7 +641,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         f"to find W, {stats['lap_navigations']:,} to drive"
     )
     if args.plot:
-        _plot_patrol(args.plot, world, robot, result, protect, W, cycle, doc)
+        _plot_patrol(args.plot, world, robot, result, protect, W, cycle, doc, args.dpi)
         args.plot = None  # drawn: _pictures only animates
     _pictures(args, world, robot, result)
     if args.json:
@@ -700,7 +703,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     if done is None:
         return 1
     W, cycle, check = done
-    _plot_result(args.out, L, result, patrol=W, protect=protect)
+    _plot_result(args.out, L, result, args.dpi, patrol=W, protect=protect)
     print(
         f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "
         f"cycle {' '.join(cycle)}"
@@ -781,6 +784,16 @@ def build_parser() -> argparse.ArgumentParser:
         engine_opts(sp)
 
     pictures = _kinds(PICTURES[:4])
+
+    def dpi_opt(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument(
+            "--dpi",
+            type=float,
+            default=None,
+            help="pixels per inch of the pictures written, 10 to 1200 "
+            "(default: enough for 800 px on the long side)",
+        )
+
     sp = sub.add_parser("learn", help="learn the Delaunay triangulation (and check it)")
     learn_opts(sp)
     sp.add_argument(
@@ -809,12 +822,14 @@ def build_parser() -> argparse.ArgumentParser:
         "minimum spanning tree is not decidable from the sensor (docs/graphs.md) "
         "(default: none)",
     )
+    dpi_opt(sp)
     sp.set_defaults(
         func=cmd_learn, outputs={"--json": JSON_FILES, "--plot": PICTURES, "--animate": ANIMATIONS}
     )
     sp = sub.add_parser("preimages", help="draw the sensor's preimages (the paper's Fig. 2)")
     sp.add_argument("landmarks", help=LANDMARKS_HELP + " (at most 25 landmarks)")
     sp.add_argument("--plot", metavar="OUT", required=True, help=f"the picture: {pictures}")
+    dpi_opt(sp)
     sp.set_defaults(func=cmd_preimages, outputs={"--plot": PICTURES})
     sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
     learn_opts(sp)
@@ -852,6 +867,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--frames", type=int, default=200, help="at most this many frames (default: 200)"
     )
+    dpi_opt(sp)
     sp.set_defaults(
         func=cmd_patrol,
         outputs={"--json": JSON_FILES, "--plot": PICTURES, "--animate": ANIMATIONS},
@@ -872,6 +888,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--plot", metavar="OUT", help=f"draw the route on the map: {pictures} (default: none)"
     )
+    dpi_opt(sp)
     sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
     sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
@@ -906,6 +923,7 @@ def build_parser() -> argparse.ArgumentParser:
         default="distorder-demo.png",
         help=f"where to draw the result: {pictures} (default: distorder-demo.png)",
     )
+    dpi_opt(sp)
     sp.set_defaults(func=cmd_demo, outputs={"--out": PICTURES})
     return p
 
@@ -942,6 +960,9 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--frames must be at least 2, got {args.frames}")
     for option, allowed in getattr(args, "outputs", {}).items():
         _check_output(getattr(args, option.lstrip("-")), allowed, option)
+    dpi = getattr(args, "dpi", None)
+    if dpi is not None and not (10 <= dpi <= 1200):
+        raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 
 
 def _run_failed(e: MotionError, engine: str | None) -> str:
