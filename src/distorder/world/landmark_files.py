@@ -1,0 +1,294 @@
+"""Reading landmark files (CSV and JSON) and the shipped samples, with input limits.
+
+Every way a file can be wrong ends in one :class:`~distorder.world.landmark_set.LandmarkError`
+line naming the file and the problem, before any work and within a bounded time and
+memory: only regular files are opened (a FIFO or a device such as ``/dev/zero`` is
+refused without reading), at most :data:`MAX_FILE_BYTES` are read, lines and fields are
+bounded (:data:`MAX_LINE`, :data:`MAX_FIELD`), JSON nesting is bounded, and numbers are
+parsed strictly (decimal notation only: no ``1_0``, ``nan``, ``inf`` or hexadecimal).
+A UTF-8 byte-order mark is dropped; CSV may be separated by commas, semicolons or tabs.
+
+Examples
+--------
+>>> L = parse_csv("\\ufeffname;x;y\\np;1;2\\nq;3;1\\nr;0;0\\n")
+>>> L.labels, L["q"]
+(('p', 'q', 'r'), (3.0, 1.0))
+>>> parse_csv("x,y\\n1_0,2\\n3,1\\n0,0\\n")
+Traceback (most recent call last):
+...
+distorder.world.landmark_set.LandmarkError: <csv>:2: '1_0' is not a number
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import re
+import stat
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from .landmark_set import LandmarkError, Landmarks
+from .position import validate
+
+__all__ = [
+    "DELIMITERS",
+    "MAX_FIELD",
+    "MAX_FILE_BYTES",
+    "MAX_LINE",
+    "SAMPLES",
+    "load",
+    "parse_csv",
+    "parse_json",
+    "read_text",
+    "sample",
+]
+
+MAX_FILE_BYTES = 64 * 2**20
+"""The largest landmark file read (64 MiB, over a million landmarks)."""
+
+MAX_LINE = 4096
+"""The longest CSV line accepted, in characters."""
+
+MAX_FIELD = 1000
+"""The longest label or number accepted, in characters."""
+
+DELIMITERS = (",", ";", "\t")
+"""The CSV separators recognised, from the header line."""
+
+SAMPLES = {
+    "european-capitals": "49 capitals of Europe and its neighbours, from Reykjavik to Baku: "
+    "x = longitude, y = latitude in degrees (an equirectangular map), rounded to 0.01 degree",
+}
+"""The landmark sets shipped with distorder, by name, with what they are."""
+
+_DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
+_NONFINITE = {"nan", "inf", "infinity"}
+_CONTROL = re.compile(r"[\x00-\x1f\x7f]")
+
+
+def _number(value: Any, where: str) -> float:
+    """A coordinate from a decimal string (or a JSON number's text), strictly."""
+    if isinstance(value, bool) or not isinstance(value, str):
+        raise LandmarkError(f"{where}: {value!r} is not a number")
+    text = value.strip()
+    if len(text) > MAX_FIELD:
+        raise LandmarkError(f"{where}: a number of {len(text)} characters is too long")
+    if text.lower().lstrip("+-") in _NONFINITE:
+        raise LandmarkError(f"{where}: coordinate {text!r} is not finite")
+    if not _DECIMAL.fullmatch(text):
+        hint = " (use a decimal point)" if re.fullmatch(r"[+-]?\d+,\d+", text) else ""
+        raise LandmarkError(f"{where}: {text!r} is not a number{hint}")
+    v = float(text)
+    if math.isinf(v):
+        raise LandmarkError(f"{where}: {text!r} is beyond the range of floats")
+    if v == 0.0 and re.search(r"[1-9]", text.lower().split("e")[0]):
+        raise LandmarkError(f"{where}: {text!r} is too small for a float (it would read as 0)")
+    return v
+
+
+def _label(value: Any, where: str) -> str:
+    if isinstance(value, bool) or not isinstance(value, str | int):
+        raise LandmarkError(f"{where}: label {value!r} is not text")
+    lab = str(value).strip()
+    if not lab:
+        raise LandmarkError(f"{where}: empty label")
+    if len(lab) > MAX_FIELD:
+        raise LandmarkError(f"{where}: a label of {len(lab)} characters is too long")
+    if _CONTROL.search(lab):
+        raise LandmarkError(f"{where}: label {lab!r} contains a control character")
+    return lab
+
+
+def _delimiter(header: str, source: str) -> str:
+    for d in DELIMITERS:
+        names = [h.strip().lower() for h in header.split(d)]
+        if "x" in names and "y" in names:
+            return d
+    raise LandmarkError(
+        f"{source}: header must name columns 'x' and 'y', separated by commas, semicolons "
+        f"or tabs (got {header[:80]!r})"
+    )
+
+
+def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
+    """Parse CSV with a header naming ``x`` and ``y`` and optionally ``label`` or ``name``.
+
+    The separator (comma, semicolon or tab) is the one that splits the header into
+    ``x`` and ``y``; a leading byte-order mark is dropped.
+
+    Raises
+    ------
+    LandmarkError
+        Naming the file and line: no header, a missing field, a bad number or label, or
+        a line longer than :data:`MAX_LINE`.
+
+    Examples
+    --------
+    >>> parse_csv("y,x\\n1,2\\n3,1\\n0,0\\n")["l1"]
+    (2.0, 1.0)
+    """
+    text = text.removeprefix("\ufeff")
+    lines = text.splitlines()
+    for k, line in enumerate(lines, start=1):
+        if len(line) > MAX_LINE:
+            raise LandmarkError(f"{source}:{k}: line longer than {MAX_LINE} characters")
+    first = next((k for k, line in enumerate(lines) if line.strip()), None)
+    if first is None:
+        raise LandmarkError(f"{source}: empty file")
+    delim = _delimiter(lines[first], source)
+    try:
+        rows = [
+            (k, r)
+            for k, r in enumerate(csv.reader(io.StringIO(text), delimiter=delim), start=1)
+            if any(c.strip() for c in r)
+        ]
+    except csv.Error as e:
+        raise LandmarkError(f"{source}: not a CSV file ({e})") from None
+    (_, head), body = rows[0], rows[1:]
+    header = [h.strip().lower() for h in head]
+    ix, iy = header.index("x"), header.index("y")
+    il = next((header.index(h) for h in ("label", "name") if h in header), None)
+    pts: list[tuple[float, float]] = []
+    labs: list[str] = []
+    for k, row in body:
+        where = f"{source}:{k}"
+        if len(row) < len(header):
+            raise LandmarkError(f"{where}: expected {len(header)} fields, got {len(row)}")
+        pts.append((_number(row[ix], where), _number(row[iy], where)))
+        if il is not None:
+            labs.append(_label(row[il], where))
+    return Landmarks.from_points(pts, labs if il is not None else None)
+
+
+class _Number(str):
+    """The text of a JSON number, kept for :func:`_number` to parse strictly."""
+
+
+def _constant(name: str) -> Any:
+    return _Number(name)
+
+
+def parse_json(text: str, source: str = "<json>") -> Landmarks:
+    """Parse ``{"landmarks": [{"label": ..., "x": ..., "y": ...}, ...]}`` (label optional).
+
+    Raises
+    ------
+    LandmarkError
+        Naming the file and the entry: malformed or too deeply nested JSON, a missing or
+        bad coordinate, a bad label.
+
+    Examples
+    --------
+    >>> parse_json('{"landmarks": [{"x": 0, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}')
+    Landmarks(n=3, labels=['l1', 'l2', 'l3'])
+    """
+    text = text.removeprefix("\ufeff")
+    if not text.strip():
+        raise LandmarkError(f"{source}: empty file")
+    try:
+        doc = json.loads(text, parse_float=_Number, parse_int=_Number, parse_constant=_constant)
+    except json.JSONDecodeError as e:
+        raise LandmarkError(f"{source}: malformed JSON ({e.msg} at line {e.lineno})") from None
+    except RecursionError:
+        raise LandmarkError(f"{source}: JSON nested too deeply") from None
+    items = doc.get("landmarks") if isinstance(doc, dict) else None
+    if not isinstance(items, list):
+        raise LandmarkError(f"{source}: expected an object with a list 'landmarks'")
+    pts: list[tuple[float, float]] = []
+    labs: list[str] = []
+    for k, item in enumerate(items):
+        where = f"{source}: landmarks[{k}]"
+        if not isinstance(item, dict) or "x" not in item or "y" not in item:
+            raise LandmarkError(f"{where}: expected an object with 'x' and 'y'")
+        pts.append((_number(item["x"], where), _number(item["y"], where)))
+        lab = item.get("label", item.get("name"))
+        labs.append(f"l{k + 1}" if lab is None else _label(lab, where))
+    return Landmarks.from_points(pts, labs)
+
+
+def read_text(path: str | Path) -> str:
+    """The text of a regular file of at most :data:`MAX_FILE_BYTES`, as UTF-8.
+
+    Raises
+    ------
+    LandmarkError
+        For a missing file, a directory, a FIFO or device (never opened), a file too
+        large, unreadable, or not UTF-8.
+
+    Examples
+    --------
+    >>> read_text("/dev/null")
+    Traceback (most recent call last):
+    ...
+    distorder.world.landmark_set.LandmarkError: /dev/null: not a regular file
+    """
+    p = Path(path)
+    try:
+        st = os.stat(p)
+        if stat.S_ISDIR(st.st_mode):
+            raise LandmarkError(f"{p}: is a directory, not a landmark file")
+        if not stat.S_ISREG(st.st_mode):
+            raise LandmarkError(f"{p}: not a regular file")
+        if st.st_size > MAX_FILE_BYTES:
+            raise LandmarkError(f"{p}: {st.st_size:,} bytes; at most {MAX_FILE_BYTES:,} are read")
+        with open(p, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+    except FileNotFoundError:
+        raise LandmarkError(f"{p}: no such file") from None
+    except OSError as e:
+        raise LandmarkError(f"{p}: cannot read ({e.strerror or e.__class__.__name__})") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise LandmarkError(f"{p}: more than {MAX_FILE_BYTES:,} bytes")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise LandmarkError(f"{p}: not UTF-8 text (byte {e.start})") from None
+
+
+def load(path: str | Path, *, check: bool = True) -> Landmarks:
+    """Load landmarks from a CSV or JSON file and (by default) validate them.
+
+    ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead. A file is
+    read as JSON when its name ends in ``.json`` or its text starts with ``{``.
+
+    Raises
+    ------
+    LandmarkError
+        With a one-line message naming the file and the problem.
+
+    Examples
+    --------
+    >>> load("sample:european-capitals")["Paris"]
+    (2.35, 48.86)
+    """
+    if isinstance(path, str) and path.startswith("sample:") and not Path(path).exists():
+        return sample(path.removeprefix("sample:"))
+    p = Path(path)
+    text = read_text(p)
+    if p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{"):
+        L = parse_json(text, str(p))
+    else:
+        L = parse_csv(text, str(p))
+    if check:
+        validate(L, source=str(p))
+    return L
+
+
+def sample(name: str) -> Landmarks:
+    """A real-world landmark set shipped with distorder (see :data:`SAMPLES`), validated.
+
+    Examples
+    --------
+    >>> L = sample("european-capitals")
+    >>> len(L), L["Paris"]
+    (49, (2.35, 48.86))
+    """
+    if name not in SAMPLES:
+        raise LandmarkError(f"unknown sample {name!r}; choose one of {', '.join(SAMPLES)}")
+    text = resources.files("distorder.world").joinpath("data", f"{name}.csv").read_text()
+    return validate(parse_csv(text, f"sample:{name}"), source=f"sample:{name}")

@@ -1,0 +1,122 @@
+"""Landmark sets to run on: random layouts in general position and the demo's fixed set.
+
+Examples
+--------
+>>> L = generate(10, seed=1, layout="circle")
+>>> len(L), L.labels[-1]
+(10, 'l10')
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .landmark_set import LandmarkError, Landmarks, default_labels
+from .position import violation
+
+__all__ = ["LAYOUTS", "default_landmarks", "generate"]
+
+LAYOUTS = ("uniform", "clustered", "circle")
+"""The layouts :func:`generate` draws from."""
+
+_REDRAW = ("position", "collinear", "equidistant", "cocircular")
+
+
+def generate(
+    n: int, *, seed: int | None = None, layout: str = "uniform", size: float = 100.0
+) -> Landmarks:
+    """Random landmarks in general position (guaranteed by rejection).
+
+    A set that breaks general position has the highest-numbered landmark of the first
+    :func:`~distorder.world.position.violation` drawn again, until none is left.
+
+    Parameters
+    ----------
+    n
+        Number of landmarks (at least 3).
+    seed
+        Seed of numpy's default generator; the same seed gives the same set.
+    layout
+        ``uniform`` in a ``size x size`` square, ``clustered`` around a few Gaussian centres,
+        or ``circle``: near a circle of diameter ``size`` (points in convex position when
+        the radial jitter is small).
+    size
+        The side of the square the layout is drawn in.
+
+    Raises
+    ------
+    LandmarkError
+        For fewer than 3 landmarks or an unknown layout.
+
+    Examples
+    --------
+    >>> L = generate(10, seed=1)
+    >>> len(L), L.labels[0]
+    (10, 'l1')
+    >>> generate(10, seed=1) == L
+    True
+    """
+    if n < 3:
+        raise LandmarkError(f"need at least 3 landmarks, got {n}")
+    if layout not in LAYOUTS:
+        raise LandmarkError(f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}")
+    rng = np.random.default_rng(seed)
+
+    def draw(m: int) -> NDArray[np.float64]:
+        if layout == "uniform":
+            return rng.uniform(0.0, size, size=(m, 2))
+        if layout == "clustered":
+            k = max(1, round(math.sqrt(n) / 2))
+            centres = rng.uniform(0.15 * size, 0.85 * size, size=(k, 2))
+            which = rng.integers(0, k, size=m)
+            return centres[which] + rng.normal(0.0, 0.06 * size, size=(m, 2))
+        # an ellipse close to a circle: strictly convex, so the points are in convex
+        # position, yet (unlike a circle) without four cocircular points
+        theta = rng.uniform(0.0, 2 * math.pi, size=m)
+        r = 0.5 * size
+        return np.column_stack(
+            [0.5 * size + r * np.cos(theta), 0.5 * size + 0.9 * r * np.sin(theta)]
+        )
+
+    pts = draw(n)
+    labels = tuple(default_labels(n))
+    for _ in range(1000):
+        L = Landmarks(labels, pts)
+        found = violation(L)
+        if found is None:
+            return L
+        if found.kind not in _REDRAW:  # out of range: the size asked for is too large
+            raise LandmarkError(found.message)
+        pts = pts.copy()
+        pts[max(found.culprits)] = draw(1)[0]
+    raise LandmarkError("could not generate landmarks in general position")  # pragma: no cover
+
+
+_DEFAULT = [
+    ("A", 12.0, 14.0),
+    ("B", 47.0, 6.0),
+    ("C", 83.0, 17.0),
+    ("D", 29.0, 41.0),
+    ("E", 62.0, 33.0),
+    ("F", 91.0, 52.0),
+    ("G", 8.0, 63.0),
+    ("H", 44.0, 71.0),
+    ("I", 71.0, 79.0),
+    ("J", 23.0, 92.0),
+    ("K", 56.0, 53.0),
+    ("L", 95.0, 94.0),
+]
+
+
+def default_landmarks() -> Landmarks:
+    """The fixed set of twelve landmarks ``A..L`` that ``distorder demo`` uses.
+
+    Examples
+    --------
+    >>> default_landmarks()["K"]
+    (56.0, 53.0)
+    """
+    return Landmarks(tuple(r[0] for r in _DEFAULT), np.array([r[1:] for r in _DEFAULT]))

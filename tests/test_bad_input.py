@@ -1,0 +1,230 @@
+"""Every class of bad landmark input: exit 2, one line naming the problem, no traceback,
+within two seconds, through ``validate`` and ``learn`` alike; and the near-misses that
+must be accepted (a byte-order mark, semicolons, tabs)."""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+
+from distorder.cli import main
+from distorder.world.landmarks import (
+    MAX_FILE_BYTES,
+    MAX_LINE,
+    LandmarkError,
+    Landmarks,
+    load,
+)
+
+GOOD = "label,x,y\na,0,0\nb,4,0\nc,1,3\n"
+
+
+def _text(content: str | bytes, name: str = "l.csv") -> Callable[[Path], Path]:
+    def make(d: Path) -> Path:
+        p = d / name
+        if isinstance(content, bytes):
+            p.write_bytes(content)
+        else:
+            p.write_text(content, encoding="utf-8")
+        return p
+
+    return make
+
+
+def _json(doc: object) -> Callable[[Path], Path]:
+    return _text(json.dumps(doc), "l.json")
+
+
+def _big_integer_x(digits: int) -> Callable[[Path], Path]:
+    rest = '"y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}'
+    return _text('{"landmarks": [{"x": ' + "9" * digits + ", " + rest, "l.json")
+
+
+def _points(*xy: tuple[str, str]) -> Callable[[Path], Path]:
+    return _text("x,y\n" + "".join(f"{x},{y}\n" for x, y in xy))
+
+
+def _symlink_to_dev_zero(d: Path) -> Path:
+    p = d / "zero.csv"
+    p.symlink_to("/dev/zero")
+    return p
+
+
+def _fifo(d: Path) -> Path:
+    p = d / "pipe.csv"
+    os.mkfifo(p)
+    return p
+
+
+def _directory(d: Path) -> Path:
+    p = d / "folder.csv"
+    p.mkdir()
+    return p
+
+
+def _too_large(d: Path) -> Path:
+    p = d / "huge.csv"
+    with open(p, "wb") as f:  # sparse: no disk used
+        f.write(b"x,y\n")
+        f.truncate(MAX_FILE_BYTES + 1)
+    return p
+
+
+def _long_line(d: Path) -> Path:
+    p = d / "line.csv"
+    with open(p, "w") as f:
+        f.write("x,y,label\n0,0,")
+        f.write("a" * (50 * 2**20))
+        f.write("\n")
+    return p
+
+
+_NEST = 200_000
+
+BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
+    "missing file": (lambda d: d / "absent.csv", "no such file"),
+    "directory": (_directory, "is a directory"),
+    "symlink to /dev/zero": (_symlink_to_dev_zero, "not a regular file"),
+    "fifo": (_fifo, "not a regular file"),
+    "file over the size cap": (_too_large, "at most"),
+    "50 MB single line": (_long_line, f"longer than {MAX_LINE}"),
+    "1 MB label": (_text("label,x,y\n" + "a" * 2**20 + ",0,0\nb,1,0\nc,0,1\n"), "longer"),
+    "long label": (_text("label,x,y\n" + "a" * 1500 + ",0,0\nb,1,0\nc,0,1\n"), "too long"),
+    "empty file": (_text(""), "empty file"),
+    "blank lines only": (_text("\n  \n\n"), "empty file"),
+    "not UTF-8": (_text(b"x,y\n\xff\xfe,1\n"), "not UTF-8"),
+    "binary": (_text(bytes(range(256)) * 4), "not UTF-8"),
+    "NUL in a number": (_text("x,y\n0\x00,0\n1,0\n0,1\n"), "not a number"),
+    "no header": (_text("1,2\n3,4\n5,6\n"), "header"),
+    "header without y": (_text("x,z\n1,2\n3,4\n5,6\n"), "header"),
+    "pipe delimiter": (_text("x|y\n1|2\n3|4\n5|6\n"), "semicolons or tabs"),
+    "too few fields": (_text("x,y\n0,0\n1\n0,1\n"), "expected 2 fields"),
+    "underscore in a number": (_points(("1_0", "0"), ("1", "0"), ("0", "1")), "'1_0'"),
+    "hexadecimal": (_points(("0x10", "0"), ("1", "0"), ("0", "1")), "'0x10'"),
+    "nan": (_points(("nan", "0"), ("1", "0"), ("0", "1")), "not finite"),
+    "inf": (_points(("0", "-inf"), ("1", "0"), ("0", "1")), "not finite"),
+    "beyond floats": (_points(("1e400", "0"), ("1", "0"), ("0", "1")), "range of floats"),
+    "below floats": (_points(("1e-400", "0"), ("1", "0"), ("0", "1")), "too small"),
+    "decimal comma": (_text("x;y\n1,5;0\n1;0\n0;1\n"), "decimal point"),
+    "a 2000-digit number": (_points(("1" * 2000, "0"), ("1", "0"), ("0", "1")), "too long"),
+    "text": (_points(("foo", "0"), ("1", "0"), ("0", "1")), "'foo' is not a number"),
+    "empty label": (_text("label,x,y\n,0,0\nb,1,0\nc,0,1\n"), "empty label"),
+    "control character in a label": (_text('label,x,y\n"a\nb",0,0\nb,1,0\nc,0,1\n'), "control"),
+    "duplicate label": (_text("label,x,y\na,0,0\nb,1,0\na,0,1\n"), "duplicate label 'a'"),
+    "two landmarks": (_points(("0", "0"), ("1", "0")), "at least 3"),
+    "shared position": (_points(("0", "0"), ("1", "0"), ("0", "0"), ("3", "3")), "share"),
+    "collinear": (_points(("0", "0"), ("1", "1"), ("2", "2"), ("5", "0")), "collinear"),
+    "equidistant": (_points(("0", "0"), ("3", "4"), ("5", "0"), ("9", "7")), "equidistant"),
+    "cocircular": (_points(("0", "0"), ("4", "0"), ("0", "2"), ("4", "2")), "cocircular"),
+    "equidistant at 1e300": (
+        _points(("0", "0"), ("3e300", "1e300"), ("1e300", "3e300"), ("2.5e300", "2.6e300")),
+        "landmark l1 is equidistant from l2, l3",
+    ),
+    "coordinates near 1e308": (
+        _points(("0", "0"), ("1e308", "1e307"), ("3e307", "1.1e308"), ("-1e308", "5e307")),
+        "out of range",
+    ),
+    "malformed JSON": (_text("{not json", "l.json"), "malformed JSON"),
+    "JSON nested 200,000 deep": (_text("[" * _NEST + "]" * _NEST, "l.json"), "nested too deeply"),
+    "JSON not an object": (_json([1, 2, 3]), "'landmarks'"),
+    "JSON landmarks not a list": (_json({"landmarks": {"x": 1}}), "'landmarks'"),
+    "JSON entry not an object": (_json({"landmarks": [1, 2, 3]}), "'x' and 'y'"),
+    "JSON missing y": (_json({"landmarks": [{"x": 1}] * 3}), "'x' and 'y'"),
+    "JSON boolean coordinate": (
+        _json({"landmarks": [{"x": True, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),
+        "not a number",
+    ),
+    "JSON list coordinate": (
+        _json({"landmarks": [{"x": [1], "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),
+        "not a number",
+    ),
+    "JSON object label": (
+        _json({"landmarks": [{"label": {}, "x": 0, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),
+        "not text",
+    ),
+    "JSON NaN": (
+        _text('{"landmarks": [{"x": NaN, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}', "l.json"),
+        "not finite",
+    ),
+    "JSON 400-digit integer": (_big_integer_x(400), "range of floats"),
+    "JSON 5000-digit integer": (_big_integer_x(5000), "too long"),
+}
+
+
+@pytest.mark.parametrize("command", ["validate", "learn"])
+@pytest.mark.parametrize("name", sorted(BAD))
+def test_bad_input_is_one_line_and_exit_2_within_two_seconds(name, command, tmp_path, capsys):
+    make, expected = BAD[name]
+    path = make(tmp_path)
+    argv = ["validate", str(path)] if command == "validate" else ["learn", str(path)]
+    if command == "learn":
+        argv += ["--strategy", "walk", "--quiet"]
+    start = time.perf_counter()
+    code = main(argv)
+    elapsed = time.perf_counter() - start
+    out, err = capsys.readouterr()
+    assert code == 2, (name, out, err)
+    lines = err.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("distorder: error: "), (name, err)
+    assert "Traceback" not in err and expected in lines[0], (name, err)
+    assert elapsed < 2.0, (name, elapsed)  # a failure bound, not a benchmark
+
+
+def test_bad_input_raises_landmark_error_from_the_api(tmp_path):
+    for k, (name, (make, expected)) in enumerate(sorted(BAD.items())):
+        folder = tmp_path / str(k)
+        folder.mkdir()
+        with pytest.raises(LandmarkError) as e:
+            load(make(folder))
+        assert expected in str(e.value) and "\n" not in str(e.value), (name, str(e.value))
+
+
+ACCEPTED = {
+    "byte-order mark": "\ufeff" + GOOD,
+    "byte-order mark, semicolons": "\ufeff" + GOOD.replace(",", ";"),
+    "tabs": GOOD.replace(",", "\t"),
+    "spaces around fields": GOOD.replace(",", " , "),
+    "CRLF line ends": GOOD.replace("\n", "\r\n"),
+    "name column": GOOD.replace("label", "name"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(ACCEPTED))
+def test_near_misses_are_read_with_their_labels(name, tmp_path, capsys):
+    p = tmp_path / "l.csv"
+    p.write_text(ACCEPTED[name], encoding="utf-8", newline="")
+    L = load(p)
+    assert L.labels == ("a", "b", "c") and L["b"] == (4.0, 0.0)
+    assert main(["validate", str(p)]) == 0
+    assert "3 landmarks in general position" in capsys.readouterr().out
+
+
+def test_a_json_file_with_a_byte_order_mark(tmp_path):
+    p = tmp_path / "l.json"
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)], ["a", "b", "c"])
+    p.write_text("\ufeff" + L.to_json(), encoding="utf-8")
+    assert load(p) == L
+    q = tmp_path / "l.data"
+    q.write_text("\ufeff" + L.to_json(), encoding="utf-8")
+    assert load(q) == L  # recognised as JSON by its text
+
+
+def test_save_writes_the_type_asked_for_or_refuses(tmp_path, capsys):
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    for suffix in (".csv", ".json", ".CSV"):
+        L.save(tmp_path / f"l{suffix}")
+        assert load(tmp_path / f"l{suffix}") == L
+    assert (tmp_path / "l.json").read_text().startswith("{")
+    for name in ("l.txt", "l", "l.csv.bak"):
+        with pytest.raises(LandmarkError, match=r"use \.csv or \.json"):
+            L.save(tmp_path / name)
+        assert not (tmp_path / name).exists()
+    assert main(["random", "30", "--out", str(tmp_path / "x.txt")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and ".csv or .json" in err
+    assert not (tmp_path / "x.txt").exists()
