@@ -31,6 +31,7 @@ from .landmark_files import (
 from .landmark_set import FORMATS, LandmarkError, Landmarks, default_labels
 from .layouts import LAYOUTS, default_landmarks, generate
 from .position import (
+    BRUTE_FORCE_LIMIT,
     MAX_COORDINATE,
     Violation,
     find_collinear,
@@ -43,6 +44,7 @@ from .position import (
 )
 
 __all__ = [
+    "BRUTE_FORCE_LIMIT",
     "DELIMITERS",
     "FORMATS",
     "LAYOUTS",
