@@ -224,6 +224,8 @@ def find_collinear(L: Landmarks) -> tuple[int, int, int] | None:
     True
     """
     n = len(L)
+    if n < 3:
+        return None
     for axis in (0, 1):
         trio = _three_equal(L.xy[:, axis])
         if trio is not None:
@@ -276,6 +278,8 @@ def find_equidistant(L: Landmarks) -> tuple[int, int, int] | None:
     True
     """
     n = len(L)
+    if n < 3:
+        return None
     xy, _ = _working(L.xy)
     x, y = xy[:, 0], xy[:, 1]
     exact: tuple[list[int], list[int]] | None = None
