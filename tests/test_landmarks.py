@@ -463,3 +463,21 @@ def test_generate_redraws_the_culprit_the_validator_names(monkeypatch):
     assert len(calls) == 2
     assert np.array_equal(L.xy[:5], first[:5]) and np.array_equal(L.xy[6:], first[6:])
     assert not np.array_equal(L.xy[5], first[5])
+
+
+def test_a_failing_triangulation_falls_back_on_the_exact_brute_force(monkeypatch):
+    from scipy.spatial import QhullError
+
+    import distorder.world.position as position
+
+    def fails(points):
+        raise QhullError("QH6154 Qhull precision error: initial simplex is flat")
+
+    small, big = generate(12, seed=3), generate(position.BRUTE_FORCE_LIMIT + 1, seed=3)
+    monkeypatch.setattr(position, "exact_delaunay", fails)
+    box = Landmarks.from_points([(0, 0), (4, 0), (0, 2), (4, 2), (1.3, 7.9)])
+    assert position.find_empty_cocircular(box) == (0, 1, 2, 3)
+    assert position.find_empty_cocircular(small) is None
+    with pytest.raises(LandmarkError, match="cannot be ruled out") as e:
+        validate(big)
+    assert "\n" not in str(e.value)

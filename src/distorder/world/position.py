@@ -351,8 +351,8 @@ def find_empty_cocircular(L: Landmarks) -> tuple[int, int, int, int] | None:
     Raises
     ------
     LandmarkError
-        When Qhull fails on more than :data:`BRUTE_FORCE_LIMIT` landmarks (the check
-        cannot be decided; never seen on sets in general position at unit scale).
+        When the triangulation's floating-point first guess fails on more than
+        :data:`BRUTE_FORCE_LIMIT` landmarks: the check cannot be decided.
 
     Examples
     --------
@@ -363,7 +363,9 @@ def find_empty_cocircular(L: Landmarks) -> tuple[int, int, int, int] | None:
     xy, _ = _working(L.xy)
     try:
         return exact_delaunay([(float(p), float(q)) for p, q in xy.tolist()]).degenerate
-    except QhullError:
+    except (QhullError, ValueError):
+        # Qhull failed, or its output misled the repair (which then reports collinear
+        # points, ruled out before this check): an exact method decides instead
         if len(L) > BRUTE_FORCE_LIMIT:
             raise LandmarkError(
                 f"the floating-point Delaunay triangulation of these {len(L)} landmarks "
