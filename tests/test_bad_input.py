@@ -106,6 +106,11 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "too few fields": (_text("x,y\n0,0\n1\n0,1\n"), "expected 2 fields"),
     "underscore in a number": (_points(("1_0", "0"), ("1", "0"), ("0", "1")), "'1_0'"),
     "hexadecimal": (_points(("0x10", "0"), ("1", "0"), ("0", "1")), "'0x10'"),
+    "non-ASCII digits": (_points(("\u0661\u0662", "0"), ("1", "0"), ("0", "1")), "not a number"),
+    "line separator in a label": (
+        _text("label,x,y\na\u2028b,0,0\nb,1,0\nc,0,1\n"),
+        "control character",
+    ),
     "nan": (_points(("nan", "0"), ("1", "0"), ("0", "1")), "not finite"),
     "inf": (_points(("0", "-inf"), ("1", "0"), ("0", "1")), "not finite"),
     "beyond floats": (_points(("1e400", "0"), ("1", "0"), ("0", "1")), "range of floats"),
@@ -191,6 +196,7 @@ ACCEPTED = {
     "spaces around fields": GOOD.replace(",", " , "),
     "CRLF line ends": GOOD.replace("\n", "\r\n"),
     "name column": GOOD.replace("label", "name"),
+    "quoted header": GOOD.replace("label,x,y", '"label","x","y"'),
 }
 
 

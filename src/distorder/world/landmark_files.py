@@ -66,9 +66,9 @@ SAMPLES = {
 }
 """The landmark sets shipped with distorder, by name, with what they are."""
 
-_DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
+_DECIMAL = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
 _NONFINITE = {"nan", "inf", "infinity"}
-_CONTROL = re.compile(r"[\x00-\x1f\x7f]")
+_CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")  # what could break a line
 
 
 def _number(value: Any, where: str) -> float:
@@ -104,9 +104,13 @@ def _label(value: Any, where: str) -> str:
     return lab
 
 
+def _names(header: str, delimiter: str) -> list[str]:
+    return [h.strip().lower() for h in next(csv.reader([header], delimiter=delimiter), [])]
+
+
 def _delimiter(header: str, source: str) -> str:
     for d in DELIMITERS:
-        names = [h.strip().lower() for h in header.split(d)]
+        names = _names(header, d)
         if "x" in names and "y" in names:
             return d
     raise LandmarkError(
@@ -151,6 +155,8 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
         raise LandmarkError(f"{source}: not a CSV file ({e})") from None
     (_, head), body = rows[0], rows[1:]
     header = [h.strip().lower() for h in head]
+    if "x" not in header or "y" not in header:  # a header spread over lines by quotes
+        raise LandmarkError(f"{source}: header must name columns 'x' and 'y' (got {head!r})")
     ix, iy = header.index("x"), header.index("y")
     il = next((header.index(h) for h in ("label", "name") if h in header), None)
     pts: list[tuple[float, float]] = []
