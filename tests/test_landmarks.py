@@ -481,3 +481,28 @@ def test_a_failing_triangulation_falls_back_on_the_exact_brute_force(monkeypatch
     with pytest.raises(LandmarkError, match="cannot be ruled out") as e:
         validate(big)
     assert "\n" not in str(e.value)
+
+
+@pytest.mark.slow
+def test_two_thousand_near_degenerate_sets_against_fractions():
+    from collections import Counter
+
+    from hypothesis import settings
+
+    counts: Counter[str] = Counter()
+
+    @settings(max_examples=400, deadline=None, database=None)
+    @given(data=st.data(), family=st.sampled_from(sorted(FAMILIES)))
+    def run(data, family):
+        pts = data.draw(FAMILIES[family])
+        if family != "mixed magnitudes":
+            pts = data.draw(placed(pts))
+        L = Landmarks.from_points(pts)
+        agrees_with_brute_force(L)  # 0 wrong, and no exception but a LandmarkError
+        found = violation(L)
+        counts["valid" if found is None else found.kind] += 1
+
+    for _ in range(5):
+        run()
+    print(f"near-degenerate sets against Fractions, 0 wrong: {dict(counts)}")
+    assert counts["valid"] and sum(counts.values()) - counts["valid"]
