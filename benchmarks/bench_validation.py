@@ -1,6 +1,6 @@
-"""Validation of general position: wall time of each exact check for n landmarks, and
-the agreement with a brute force over Fractions on random near-degenerate sets. Prints
-numbers; asserts nothing.
+"""Validation of general position: wall time of each exact check for n landmarks (and the
+CPU time of all three), and the agreement with a brute force over Fractions on random
+near-degenerate sets. Prints numbers; asserts nothing.
 
     python benchmarks/bench_validation.py [--sizes 2000 10000 100000] [--sets 2000]
 """
@@ -25,8 +25,11 @@ from distorder.world.landmarks import (
 
 
 def timings(n: int) -> dict[str, float]:
+    """Wall seconds of each check on ``n`` uniform landmarks, and the CPU seconds of all
+    three (on a shared machine the CPU time is the fairer number)."""
     L = _uniform(n)
     out: dict[str, float] = {}
+    cpu = time.process_time()
     for name, check in (
         ("collinear", find_collinear),
         ("equidistant", find_equidistant),
@@ -35,9 +38,7 @@ def timings(n: int) -> dict[str, float]:
         t0 = time.perf_counter()
         assert check(L) is None
         out[name] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    assert violation(L) is None
-    out["validate"] = time.perf_counter() - t0
+    out["cpu"] = time.process_time() - cpu
     return out
 
 
@@ -128,12 +129,12 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="*", default=[2000, 10000, 100000])
     ap.add_argument("--sets", type=int, default=2000)
     args = ap.parse_args()
-    print(f"{'n':>8} {'collinear':>10} {'equidist.':>10} {'cocircular':>10} {'validate':>10}  (s)")
+    print(f"{'n':>8} {'collinear':>10} {'equidist.':>10} {'cocircular':>10} {'CPU':>8}  (s)")
     for n in args.sizes:
         t = timings(n)
         print(
             f"{n:>8} {t['collinear']:>10.2f} {t['equidistant']:>10.2f} "
-            f"{t['cocircular']:>10.2f} {t['validate']:>10.2f}",
+            f"{t['cocircular']:>10.2f} {t['cpu']:>8.2f}",
             flush=True,
         )
     print("near-degenerate sets against Fractions:", agreement(args.sets))
