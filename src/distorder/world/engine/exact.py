@@ -1,16 +1,24 @@
 """The exact, event-driven motion engine.
 
 The robot moves on straight segments ``q(s) = (X + s*DX, Y + s*DY) / W`` in the world's
-integer frame. For a tracked landmark ``a`` with ``u = X - a_x*W`` and ``v = Y - a_y*W``,
+integer frame (:class:`~distorder.world.frame.Frame`). For a tracked landmark ``a`` with
+``u = X - a_x*W`` and ``v = Y - a_y*W``,
 
     W^2 |q(s) - a|^2 = G0_a + 2 s G1_a + s^2 |D|^2,   G0_a = u^2 + v^2,   G1_a = DX*u + DY*v,
 
 so two landmarks swap places in the reading exactly where the *linear* function
-``(G0_b - G0_a) + 2 s (G1_b - G1_a)`` vanishes: at a rational ``s``. The engine keeps the
-tracked landmarks in reading order and a heap of the next swap of every adjacent pair (a
-kinetic sorted list): an event costs ``O(log k)`` for ``k`` tracked landmarks, a new
-primitive ``O(k log k)``. All arithmetic is on Python integers, so event points, ties,
-midpoints and circumcenters are exact; no reading is ever wrong because of rounding.
+``(G0_b - G0_a) + 2 s (G1_b - G1_a)`` vanishes: at a rational ``s`` (the fact every event
+rests on). The engine is built from three named parts, read top to bottom:
+
+* the **kinetic sorted order** of the tracked landmarks along one segment
+  (:class:`_KineticOrder`, a heap of the next swap of every adjacent pair: ``O(log k)`` an
+  event; :class:`_SmallOrder` for ``k <= 4`` tracked landmarks, as Algorithms 1-5 track,
+  with every pair's swap computed up front and no heap). Event times are compared as
+  integers, ``num1 * den2`` against ``num2 * den1``: every event point, tie, midpoint and
+  circumcenter is exact at every magnitude, and no reading is ever wrong because of rounding;
+* the **Proposition 1 resolver** (:class:`_Proposition1`), which decides the motion that
+  leaves a point where the reading has ties;
+* the **run loop** (:meth:`ExactEngine.run`), which follows segments event to event.
 
 At every event the stop condition sees the reading at the event point (ties included) and
 on the segment that follows; the policy sees strict readings only. Where the reading has
@@ -27,6 +35,16 @@ several bisectors meet:
 
 Crossing a bisector with one side's direction pointing out and the other's in (case 2) is
 the consistent option on the far side.
+
+Examples
+--------
+>>> from distorder.world import Landmarks, World
+>>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+>>> robot = world.robot("l1")
+>>> robot.toward("l2", until=lambda r: r.equidistant("l1", "l2")).order
+('l1', 'l2', 'l3')
+>>> world.position(robot)                  # exactly the midpoint of l1 l2
+(Fraction(2, 1), Fraction(0, 1))
 """
 
 from __future__ import annotations
@@ -35,10 +53,12 @@ import heapq
 import math
 from collections.abc import Sequence
 from itertools import combinations, permutations, product
+from typing import NamedTuple
 
 from ...robot.motion import (
     BudgetError,
     Constant,
+    Equidistant,
     EscapeError,
     MotionError,
     Never,
@@ -56,12 +76,102 @@ from .base import Budget, target_index
 
 __all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
-# an internal motion: (kind, D_x, D_y, ends at its target, recorded motion, slide pair or None)
-_Move = tuple[str, int, int, bool, Primitive | Slide, tuple[int, int] | None]
+_trusted = Reading._trusted
+
+
+class _Move(NamedTuple):
+    """A motion leaving a point: its kind, its direction ``(dx, dy)`` in the frame (for a
+    TOWARD, the vector to its landmark: the segment ends at ``s = 1``), the motion recorded
+    and, for a slide, the pair of local indices whose bisector it follows."""
+
+    kind: str  # "toward" | "away" | "slide"
+    dx: int
+    dy: int
+    to_target: bool
+    motion: Primitive | Slide
+    pair: tuple[int, int] | None
+
+
+class _Tracked(NamedTuple):
+    """The tracked landmarks of a run (sorted global indices), their coordinates and labels."""
+
+    lx: tuple[int, ...]
+    ly: tuple[int, ...]
+    labs: tuple[str, ...]
+
+
+# -- exact arithmetic helpers ---------------------------------------------------------------
+def _ratio(num: int, den: int) -> float:
+    """``num / den`` as a float that never raises: Python's integer true division is
+    correctly rounded at any size (so it is monotone: ``a/b < c/d`` implies
+    ``_ratio(a, b) <= _ratio(c, d)``), underflows gracefully to subnormals and 0.0, and a
+    quotient beyond the float range is ``inf``. Used for path lengths and heap filtering
+    only; equal results are compared exactly.
+
+    Examples
+    --------
+    >>> _ratio(1, 3), _ratio(10**400, 1), _ratio(1, 10**400)
+    (0.3333333333333333, inf, 0.0)
+    """
+    try:
+        return num / den
+    except OverflowError:
+        return math.inf if (num > 0) == (den > 0) else -math.inf
+
+
+def _length(DX: int, DY: int, d: int) -> float:
+    """``|(DX, DY)| / d`` in floats without overflow or underflow of the intermediates
+    (the result alone may be ``inf`` or ``0.0`` when it is beyond the float range).
+
+    Examples
+    --------
+    >>> _length(3, 4, 1), _length(3 * 10**400, 4 * 10**400, 10**400)
+    (5.0, 5.0)
+    """
+    try:
+        h = math.hypot(DX / d, DY / d)
+        if 1e-290 < h < 1e290:
+            return h
+    except OverflowError:
+        pass
+    # scale the integers to about 60 bits, take the hypotenuse, then the powers of two
+    e = max(abs(DX).bit_length(), abs(DY).bit_length()) - 60
+    f = d.bit_length() - 60
+    sx, sy = (DX >> e, DY >> e) if e > 0 else (DX << -e, DY << -e)
+    sd = d >> f if f > 0 else d << -f
+    try:
+        return math.ldexp(math.hypot(sx, sy) / sd, e - f)
+    except OverflowError:
+        return math.inf
+
+
+def _travel(step: float, DX: int, DY: int, d: int, num: int, den: int) -> float:
+    """The length of ``s * (DX, DY) / d`` for ``s = num / den``, given ``step``, the length
+    of ``(DX, DY) / d``: their float product where both factors are comfortably in range,
+    else exactly scaled by :func:`_length` (a huge ``s`` along a tiny step is common on
+    sets spanning many orders of magnitude).
+
+    Examples
+    --------
+    >>> _travel(5.0, 3, 4, 1, 1, 2)
+    2.5
+    >>> _travel(_length(3, 4, 2**1200), 3, 4, 2**1200, 2**1200, 1)
+    5.0
+    """
+    r = _ratio(num, den)
+    if 1e-290 < step < 1e290 and 1e-290 < r < 1e290:
+        return step * r
+    return _length(DX * num, DY * num, d * den)
 
 
 def _proj_sign(Dx: int, Dy: int, d1: tuple[int, int], d2: tuple[int, int]) -> int:
-    """Sign of ``D . (d1/|d1| + d2/|d2|)``, exactly (no square root taken)."""
+    """Sign of ``D . (d1/|d1| + d2/|d2|)``, exactly (no square root taken).
+
+    Examples
+    --------
+    >>> _proj_sign(0, 1, (1, 1), (-1, 2)), _proj_sign(0, 1, (1, -1), (-1, 1))
+    (1, 0)
+    """
     a1 = Dx * d1[0] + Dy * d1[1]
     a2 = Dx * d2[0] + Dy * d2[1]
     s1 = (a1 > 0) - (a1 < 0)
@@ -78,91 +188,232 @@ def _proj_sign(Dx: int, Dy: int, d1: tuple[int, int], d2: tuple[int, int]) -> in
     return s1 if lhs > rhs else s2
 
 
-class ExactEngine:
-    """Event-to-event simulation with exact rational positions (see the module docstring)."""
+def _reading(
+    labs: tuple[str, ...], order: Sequence[int], ties: set[int] | frozenset[int]
+) -> Reading:
+    """The reading of the tracked labels in ``order`` with 1-based tied positions ``ties``."""
+    return _trusted(tuple([labs[j] for j in order]), frozenset(ties) if ties else _EMPTY)
 
-    def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
-        self.labels: tuple[str, ...] = frame.labels
-        self._index = {lab: i for i, lab in enumerate(self.labels)}
-        self._ix, self._iy = frame.ix, frame.iy
-        self._scale = frame.scale
-        self.pos: Homogeneous = normalise(*pos)
-        self.budget = budget
-        self.record = record
-        self.counters = Counters()
-        # tracked subsets seen so far -> their coordinates and labels (a strategy tracks the
-        # same few triples again and again)
-        self._tracked: dict[tuple[int, ...] | None, tuple[list[int], list[int], list[str]]] = {}
 
-    # -- sensing -------------------------------------------------------------------------------
-    @staticmethod
-    def _order_at(
-        X: int, Y: int, W: int, lx: Sequence[int], ly: Sequence[int]
-    ) -> tuple[list[int], list[int], set[int]]:
-        """Local indices in reading order at a point, their ``G0`` and the tied positions."""
-        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        order, ties = rank(G0)
-        return order, G0, ties
+def _start_order(
+    G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
+) -> tuple[list[int], set[int]]:
+    """The order just after the start of a segment and its tied positions (1-based): the
+    order at the start point holds unless it has ties, which the rate of change of
+    distance ``G1`` along the motion breaks; a pair tied in ``G0`` and ``G1`` stays tied
+    along the whole segment (the robot moves on their bisector)."""
+    if not at_ties:
+        return list(at_order), set()
+    return _order_after(G0, G1)
 
-    def begin_navigation(self) -> None:
-        """A strategy begins a navigation (the record marks where)."""
-        self.record.begin_navigation()
 
-    def end_navigation(self, name: str) -> None:
-        """The navigation begun last ends here."""
-        self.record.end_navigation(name)
+def _order_after(G: list[int], G1: list[int]) -> tuple[list[int], set[int]]:
+    """The order on the segment just after a point with squared distances ``G``: ties
+    broken by the rates ``G1``, then by index; tied positions (1-based) where both agree."""
+    order = sorted(range(len(G)), key=lambda j: (G[j], G1[j]))  # stable: then by index
+    ptie = set()
+    for p in range(len(order) - 1):
+        a, b = order[p], order[p + 1]
+        if G[a] == G[b] and G1[a] == G1[b]:
+            ptie.add(p + 1)
+    return order, ptie
 
-    def sense(self, track: Sequence[int] | None = None) -> Reading:
-        """The exact reading at the robot's position (restricted to ``track``)."""
-        T = range(len(self.labels)) if track is None else sorted(track)
-        lx = [self._ix[g] for g in T]
-        ly = [self._iy[g] for g in T]
-        order, _, ties = self._order_at(*self.pos, lx, ly)
-        labs = [self.labels[g] for g in T]
-        return Reading._trusted(tuple(labs[j] for j in order), frozenset(ties))
 
-    # -- deciding a direction ----------------------------------------------------------------
-    def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
-        """The direction of ``prim`` at a point (None: TOWARD(l) at l, the primitive is done)."""
-        g = target_index(self._index, prim)
-        dx, dy = self._ix[g] * W - X, self._iy[g] * W - Y
-        if prim.kind == "toward":
-            return None if dx == 0 and dy == 0 else (dx, dy)
-        if prim.kind == "away":
-            if dx == 0 and dy == 0:
-                raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
-            return -dx, -dy
-        raise MotionError(f"unknown primitive kind {prim.kind!r}")
+# -- the kinetic sorted order -----------------------------------------------------------------
+class _KineticOrder:
+    """The tracked landmarks in reading order along one segment, with a heap of the next
+    swap of every adjacent pair (a kinetic sorted list).
 
-    def _decide(
+    Only adjacent landmarks can swap first (the fact above: distances are continuous along
+    the segment), and a swap changes the adjacency of at most three pairs, so an event
+    costs ``O(log k)``. Heap entries carry the exact time ``num / den`` and a float filter
+    :func:`_ratio` (monotone, never raising); entries with equal filters are compared
+    exactly, so the float never decides.
+
+    ``order`` is the order on the open segment after the last event, ``ptie`` its tied
+    positions (1-based; pairs tied all along the segment).
+    """
+
+    __slots__ = ("G0", "G1", "order", "ptie", "_heap", "_stamp", "_hits")
+
+    def __init__(
+        self, G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
+    ) -> None:
+        self.G0, self.G1 = G0, G1
+        self.order, self.ptie = _start_order(G0, G1, at_order, at_ties)
+        k = len(G0)
+        self._stamp = [0] * k
+        self._hits: list[int] = []
+        heap: list[tuple[float, int, int, int, int]] = []
+        order = self.order
+        for p in range(k - 1):
+            a, b = order[p], order[p + 1]
+            d1 = G1[b] - G1[a]
+            if d1 < 0:
+                num, den = G0[b] - G0[a], -2 * d1
+                heap.append((_ratio(num, den), num, den, p, 0))
+        heapq.heapify(heap)
+        self._heap = heap
+
+    def next_event(self) -> tuple[int, int] | None:
+        """The exact time ``(num, den)`` of the next swap, or None when none comes."""
+        heap, stamp = self._heap, self._stamp
+        while heap and stamp[heap[0][3]] != heap[0][4]:
+            heapq.heappop(heap)
+        if not heap:
+            return None
+        f, num, den, p0, _ = heapq.heappop(heap)
+        hits = [p0]
+        if heap and heap[0][0] == f:
+            # equal filters: the exact minimum is among them; compare their rationals exactly
+            later: list[tuple[float, int, int, int, int]] = []
+            while heap and heap[0][0] == f:
+                e2 = heapq.heappop(heap)
+                if stamp[e2[3]] != e2[4]:
+                    continue
+                c = e2[1] * den - num * e2[2]
+                if c == 0:
+                    hits.append(e2[3])
+                elif c < 0:
+                    later.extend((f, num, den, p, stamp[p]) for p in hits)
+                    num, den, hits = e2[1], e2[2], [e2[3]]
+                else:
+                    later.append(e2)
+            for e2 in later:
+                heapq.heappush(heap, e2)
+        self._hits = hits
+        return num, den
+
+    def cross(self, num: int, den: int) -> tuple[list[int], set[int]]:
+        """Pass the event at ``s = num / den`` returned by :meth:`next_event`: returns the
+        order at the event point (tied landmarks in index order) and its tied positions,
+        and moves :attr:`order` past the event (tied landmarks by their rate of change)."""
+        G0, G1, order, stamp, heap = self.G0, self.G1, self.order, self._stamp, self._heap
+        k = len(order)
+        hits = self._hits
+        if len(hits) > 1:
+            hits.sort()
+        ptie = self.ptie
+        at_ties = set(ptie)
+        at_order = list(order)
+        last_hi = -1
+        for p in hits:
+            if p < last_hi:
+                continue
+            # the block of landmarks tied at the event point around the adjacent pair p
+            lo, hi = p, p + 1
+            while lo > 0:
+                a, b = order[lo - 1], order[lo]
+                if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
+                    break
+                lo -= 1
+            while hi < k - 1:
+                a, b = order[hi], order[hi + 1]
+                if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
+                    break
+                hi += 1
+            last_hi = hi
+            at_ties.update(range(lo + 1, hi + 1))
+            block = order[lo : hi + 1]
+            if hi == lo + 1:
+                a, b = block
+                if a > b:
+                    at_order[lo], at_order[hi] = b, a
+                if G1[b] < G1[a] or (G1[b] == G1[a] and b < a):
+                    order[lo], order[hi] = b, a
+            else:
+                at_order[lo : hi + 1] = sorted(block)
+                order[lo : hi + 1] = sorted(block, key=lambda j: (G1[j], j))
+            for q in range(lo, hi):
+                if G1[order[q]] == G1[order[q + 1]]:
+                    ptie.add(q + 1)
+                else:
+                    ptie.discard(q + 1)
+            for q in range(max(lo - 1, 0), min(hi, k - 2) + 1):
+                a, b = order[q], order[q + 1]
+                d1 = G1[b] - G1[a]
+                st = stamp[q] = stamp[q] + 1
+                if d1 < 0:
+                    n2, d2 = G0[b] - G0[a], -2 * d1
+                    heapq.heappush(heap, (_ratio(n2, d2), n2, d2, q, st))
+        return at_order, at_ties
+
+
+class _SmallOrder:
+    """The kinetic order for ``k <= 4`` tracked landmarks (Algorithms 1-5 track three):
+    the crossing time of every pair is computed when the segment starts (a pair crosses at
+    most once, the fact above), and each event takes the exact minimum of at most six
+    times and re-sorts at most four exact distances. Same interface and results as
+    :class:`_KineticOrder`, with no heap and no float at all."""
+
+    __slots__ = ("G0", "G1", "order", "ptie", "_pending")
+
+    def __init__(
+        self, G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
+    ) -> None:
+        self.G0, self.G1 = G0, G1
+        self.order, self.ptie = _start_order(G0, G1, at_order, at_ties)
+        pending = []
+        k = len(G0)
+        for i in range(k):
+            g0, g1 = G0[i], G1[i]
+            for j in range(i + 1, k):
+                f0, f1 = G0[j] - g0, G1[j] - g1
+                if f0 > 0 > f1:
+                    pending.append((f0, -2 * f1))
+                elif f0 < 0 < f1:
+                    pending.append((-f0, 2 * f1))
+        self._pending = pending
+
+    def next_event(self) -> tuple[int, int] | None:
+        """The exact time ``(num, den)`` of the next swap, or None when none comes."""
+        pending = self._pending
+        if not pending:
+            return None
+        num, den = pending[0]
+        for n2, d2 in pending:
+            if n2 * den < num * d2:
+                num, den = n2, d2
+        self._pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
+        return num, den
+
+    def cross(self, num: int, den: int) -> tuple[list[int], set[int]]:
+        """As :meth:`_KineticOrder.cross`, from the exact distances at the event."""
+        G1 = self.G1
+        Gs = [g0 * den + 2 * num * g1 for g0, g1 in zip(self.G0, G1, strict=True)]
+        self.order, self.ptie = _order_after(Gs, G1)
+        return rank(Gs)
+
+
+# -- Proposition 1 ----------------------------------------------------------------------------
+class _Proposition1:
+    """The motion that leaves a point where the tracked reading has ties (Proposition 1,
+    generalised to points where several bisectors meet; see the module docstring).
+
+    The options are the primitives consistent with an adjacent preimage
+    (:meth:`consistent`) and the slides along a bisector of two tied landmarks whose sides
+    both point outward (:meth:`slides`); :meth:`resolve` returns the only one or says why
+    there is none.
+    """
+
+    def __init__(
         self,
-        X: int,
-        Y: int,
-        W: int,
-        lx: list[int],
-        ly: list[int],
-        labs: list[str],
+        engine: ExactEngine,
+        point: Homogeneous,
+        tr: _Tracked,
         policy: Policy,
         order: list[int],
         ties: set[int],
-    ) -> _Move | None:
-        """The motion that leaves the point ``(X, Y, W)`` (Proposition 1, generalised),
-        given the reading order of the tracked landmarks there and its tied positions."""
-        constant = policy.primitive if isinstance(policy, Constant) else None
-        if constant is not None:
-            # the same primitive on every side: it is the only consistent option, and no
-            # slide exists (a slide needs the two sides to point at each other)
-            d = self._direction(constant, X, Y, W)
-            if d is None:
-                return None
-            return (constant.kind, d[0], d[1], constant.kind == "toward", constant, None)
-        if not ties:
-            prim = policy(Reading._trusted(tuple(labs[j] for j in order), _EMPTY))
-            d = self._direction(prim, X, Y, W)
-            if d is None:
-                return None
-            return (prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
-        # tie groups as (start position, members)
+    ) -> None:
+        self.engine, self.point, self.tr, self.policy, self.order = engine, point, tr, policy, order
+        self.groups = self._tie_groups(order, ties)
+        self.options: dict[object, _Move | None] = {}
+        self.cancel: list[str] = []
+        self._choices: dict[tuple[int, ...], tuple[Primitive, tuple[int, int] | None]] = {}
+
+    @staticmethod
+    def _tie_groups(order: list[int], ties: set[int]) -> list[tuple[int, list[int]]]:
+        """The groups of tied landmarks as (start position, members in index order)."""
         groups: list[tuple[int, list[int]]] = []
         p = 0
         while p < len(order):
@@ -179,61 +430,68 @@ class ExactEngine:
             raise StuckError(
                 f"{n_res} preimages meet where the robot is; the direction is undefined"
             )
+        return groups
 
-        def rate(j: int, dx: int, dy: int) -> int:
-            return dx * (X - lx[j] * W) + dy * (Y - ly[j] * W)
+    def _rate(self, j: int, dx: int, dy: int) -> int:
+        """How fast the distance to tracked landmark ``j`` grows along ``(dx, dy)``."""
+        X, Y, W = self.point
+        return dx * (X - self.tr.lx[j] * W) + dy * (Y - self.tr.ly[j] * W)
 
-        def reading(o: list[int]) -> Reading:
-            return Reading._trusted(tuple(labs[j] for j in o), _EMPTY)
+    def _choice(self, o: list[int]) -> tuple[Primitive, tuple[int, int] | None]:
+        """The policy's primitive in the strict preimage with order ``o``, and its direction."""
+        key = tuple(o)
+        got = self._choices.get(key)
+        if got is None:
+            prim = self.policy(_reading(self.tr.labs, o, _EMPTY))
+            got = self._choices[key] = (prim, self.engine._direction(prim, *self.point))
+        return got
 
-        options: dict[object, _Move | None] = {}
-        cache: dict[tuple[int, ...], tuple[Primitive, tuple[int, int] | None]] = {}
-
-        def choice(o: list[int]) -> tuple[Primitive, tuple[int, int] | None]:
-            key = tuple(o)
-            if key not in cache:
-                prim = policy(reading(o))
-                cache[key] = (prim, self._direction(prim, X, Y, W))
-            return cache[key]
-
+    def consistent(self) -> None:
+        """Options of the first kind: the policy's choice in an adjacent preimage whose
+        direction leads into that preimage (or a TOWARD that is already done)."""
+        groups = self.groups
         for combo in product(*(permutations(m) for _, m in groups)):
-            o = list(order)
+            o = list(self.order)
             for (start, m), perm in zip(groups, combo, strict=True):
                 o[start : start + len(m)] = perm
-            prim, d = choice(o)
+            prim, d = self._choice(o)
             if d is None:
-                options[prim] = None
+                self.options[prim] = None
                 continue
+            rates = {j: self._rate(j, *d) for perm in combo for j in perm}
             if all(
-                rate(a, *d) < rate(b, *d)
-                for perm in combo
-                for a, b in zip(perm, perm[1:], strict=False)
+                rates[a] < rates[b] for perm in combo for a, b in zip(perm, perm[1:], strict=False)
             ):
-                options[prim] = (prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+                self.options[prim] = _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
 
-        cancel: list[str] = []
+    def slides(self) -> None:
+        """Options of the second kind (case 1): along the bisector of tied ``x, y``, in the
+        direction of the projection of the sum of the two sides' unit directions, when
+        both point out of their preimages. A projection that vanishes is noted: the robot
+        would come to rest."""
+        groups, lx, ly, labs = self.groups, self.tr.lx, self.tr.ly, self.tr.labs
         for _, members in groups:
             for x, y in combinations(members, 2):
                 nx, ny = lx[y] - lx[x], ly[y] - ly[x]
                 for sigma in (1, -1):
                     Dx, Dy = -ny * sigma, nx * sigma
-                    o = list(order)
+                    o = list(self.order)
                     ok = True
                     for start, m in groups:
-                        rs = sorted(m, key=lambda j: (rate(j, Dx, Dy), j))
+                        rate = {j: self._rate(j, Dx, Dy) for j in m}
+                        rs = sorted(m, key=lambda j: (rate[j], j))
                         for a, b in zip(rs, rs[1:], strict=False):
-                            if rate(a, Dx, Dy) == rate(b, Dx, Dy) and {a, b} != {x, y}:
+                            if rate[a] == rate[b] and {a, b} != {x, y}:
                                 ok = False
                         o[start : start + len(m)] = rs
                     if not ok:
                         continue
-                    ix_, iy_ = o.index(x), o.index(y)
+                    lo = min(o.index(x), o.index(y))
                     o1, o2 = list(o), list(o)
-                    lo = min(ix_, iy_)
                     o1[lo], o1[lo + 1] = x, y
                     o2[lo], o2[lo + 1] = y, x
-                    p1, d1 = choice(o1)
-                    p2, d2 = choice(o2)
+                    p1, d1 = self._choice(o1)
+                    p2, d2 = self._choice(o2)
                     if d1 is None or d2 is None:
                         continue
                     out1 = nx * d1[0] + ny * d1[1] > 0
@@ -242,15 +500,21 @@ class ExactEngine:
                         ps = _proj_sign(Dx, Dy, d1, d2)
                         if ps > 0:
                             sl = Slide(labs[x], labs[y], p1, p2)
-                            options[(x, y, sigma)] = ("slide", Dx, Dy, False, sl, (x, y))
+                            self.options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
                         elif ps == 0:
-                            cancel.append(f"{p1} / {p2}")
-        tied = "; ".join("=".join(labs[j] for j in m) for _, m in groups)
+                            self.cancel.append(f"{p1} / {p2}")
+
+    def resolve(self) -> _Move | None:
+        """The one option, or a :class:`StuckError` naming the tied landmarks and the case."""
+        self.consistent()
+        self.slides()
+        options = self.options
         if len(options) == 1:
             return next(iter(options.values()))
-        if not options and cancel:
+        tied = "; ".join("=".join(self.tr.labs[j] for j in m) for _, m in self.groups)
+        if not options and self.cancel:
             raise StuckError(
-                f"the robot comes to rest where {tied}: the directions {cancel[0]} of the two "
+                f"the robot comes to rest where {tied}: the directions {self.cancel[0]} of the two "
                 "sides point out of them and cancel along the bisector (Proposition 1, case 1)"
             )
         if not options:
@@ -259,12 +523,110 @@ class ExactEngine:
                 "consistently and no slide is defined (Proposition 1)"
             )
         names = ", ".join(
-            str(v[4]) if v is not None else f"stop at {k}" for k, v in options.items()
+            str(v.motion) if v is not None else f"stop at {k}" for k, v in options.items()
         )
         raise StuckError(
             f"direction undefined where {tied}: the adjacent preimages point inward "
             f"(Proposition 1, case 3); candidates {names}"
         )
+
+
+# -- the engine -------------------------------------------------------------------------------
+class ExactEngine:
+    """Event-to-event simulation with exact rational positions (see the module docstring).
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot("l1")
+    >>> robot.toward("l2").order, robot.counters.sensor_events
+    (('l2', 'l1', 'l3'), 2)
+    """
+
+    #: tracked sets of at most this many landmarks use :class:`_SmallOrder`
+    SMALL = 4
+
+    def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
+        self.labels: tuple[str, ...] = frame.labels
+        self._frame = frame
+        self._index = {lab: i for i, lab in enumerate(self.labels)}
+        self._ix, self._iy = frame.ix, frame.iy
+        self._scale = frame.scale
+        self.pos: Homogeneous = normalise(*pos)
+        self.budget = budget
+        self.record = record
+        self.counters = Counters()
+        # tracked subsets seen so far (a strategy tracks the same few triples again and again)
+        self._tracked: dict[tuple[int, ...] | None, _Tracked] = {}
+
+    def _tracked_set(self, track: Sequence[int] | None) -> _Tracked:
+        """The coordinates and labels of the tracked landmarks, sorted by index (cached)."""
+        key = None if track is None else tuple(track)
+        tr = self._tracked.get(key)
+        if tr is None:
+            T: Sequence[int] = range(len(self.labels)) if track is None else sorted(set(track))
+            tr = _Tracked(
+                tuple(self._ix[g] for g in T),
+                tuple(self._iy[g] for g in T),
+                tuple(self.labels[g] for g in T),
+            )
+            if len(self._tracked) > 4096:
+                self._tracked.clear()
+            self._tracked[key] = tr
+        return tr
+
+    # -- sensing -------------------------------------------------------------------------------
+    def begin_navigation(self) -> None:
+        """A strategy begins a navigation (the record marks where)."""
+        self.record.begin_navigation()
+
+    def end_navigation(self, name: str) -> None:
+        """The navigation begun last ends here."""
+        self.record.end_navigation(name)
+
+    def sense(self, track: Sequence[int] | None = None) -> Reading:
+        """The exact reading at the robot's position (restricted to ``track``)."""
+        if track is None:
+            order, ties = self._frame.order_at(*self.pos)
+            return _reading(self.labels, order, ties)
+        tr = self._tracked_set(track)
+        order, ties = rank(_squared(tr, *self.pos))
+        return _reading(tr.labs, order, ties)
+
+    # -- deciding a direction ----------------------------------------------------------------
+    def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
+        """The direction of ``prim`` at a point (None: TOWARD(l) at l, the primitive is done)."""
+        g = target_index(self._index, prim)
+        dx, dy = self._ix[g] * W - X, self._iy[g] * W - Y
+        if prim.kind == "toward":
+            return None if dx == 0 and dy == 0 else (dx, dy)
+        if prim.kind == "away":
+            if dx == 0 and dy == 0:
+                raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
+            return -dx, -dy
+        raise MotionError(f"unknown primitive kind {prim.kind!r}")
+
+    def _decide(
+        self, X: int, Y: int, W: int, tr: _Tracked, policy: Policy, order: list[int], ties: set[int]
+    ) -> _Move | None:
+        """The motion that leaves the point ``(X, Y, W)``, given the reading order of the
+        tracked landmarks there and its tied positions (None: a TOWARD is done).
+
+        The one fast path for a :class:`~distorder.robot.motion.Constant` policy: the same
+        primitive on every side is the only consistent option and no slide exists (a slide
+        needs the two sides to point out of their preimages, at each other). Without ties
+        the policy's choice is the motion; with ties :class:`_Proposition1` resolves it.
+        """
+        if isinstance(policy, Constant):
+            prim = policy.primitive
+        elif not ties:
+            prim = policy(_reading(tr.labs, order, _EMPTY))
+        else:
+            return _Proposition1(self, (X, Y, W), tr, policy, order, ties).resolve()
+        d = self._direction(prim, X, Y, W)
+        if d is None:
+            return None
+        return _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
 
     def _check_slide(
         self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, until: tuple[int, int] | None
@@ -299,21 +661,17 @@ class ExactEngine:
 
     # -- running -------------------------------------------------------------------------------
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
-        """Execute ``policy`` until ``stop`` holds or a TOWARD terminates."""
-        key = None if track is None else tuple(track)
-        tracked = self._tracked.get(key)
-        if tracked is None:
-            T: Sequence[int] = range(len(self.labels)) if track is None else sorted(set(track))
-            tracked = (
-                [self._ix[g] for g in T],
-                [self._iy[g] for g in T],
-                [self.labels[g] for g in T],
-            )
-            if len(self._tracked) > 4096:
-                self._tracked.clear()
-            self._tracked[key] = tracked
-        lx, ly, labs = tracked
-        k = len(lx)
+        """Execute ``policy`` until ``stop`` holds or a TOWARD terminates: the run loop.
+
+        Decide the motion at the start point (:meth:`_decide`), follow its segment in a
+        kinetic sorted order event to event, and at every event check ``stop`` on the
+        readings at and after the event point. Where the policy changes its choice (or a
+        slide meets a bisector) the segment ends, and Proposition 1 decides the next motion
+        at the event point. Readings nothing reads (a constant policy that never stops,
+        with no trajectory kept) are not built.
+        """
+        tr = self._tracked_set(track)
+        labs = tr.labs
         rec = self.record
         keep = rec.keep_trajectory
         cnt = self.counters
@@ -321,38 +679,27 @@ class ExactEngine:
         cnt.runs += 1
         max_events = self.budget.max_events
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
-        constant = policy.primitive if isinstance(policy, Constant) else None
         never = isinstance(stop, Never)
-        trusted = Reading._trusted
+        constant = isinstance(policy, Constant)
+        # an Equidistant stop is decided on the exact distances at each event (its labels
+        # are equidistant on the segment after an event only if they are at the event)
+        eq = [labs.index(lab) for lab in stop.labels] if isinstance(stop, Equidistant) else None
+        # readings are built only where something reads them
+        lean = constant and not keep and (never or eq is not None)
+        Order = _SmallOrder if len(labs) <= self.SMALL else _KineticOrder
         X, Y, W = self.pos
-        events = 0
-        path = 0.0
-        at_order, G0, at_ties = self._order_at(X, Y, W, lx, ly)
-        at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties) if at_ties else _EMPTY)
+        G0 = _squared(tr, X, Y, W)
+        at_order, at_ties = rank(G0)
+        at = _reading(labs, at_order, at_ties)
         if not never and stop(at):
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
-        move: _Move | None
-        if constant is not None:  # the fast path of _decide
-            d = self._direction(constant, X, Y, W)
-            move = (
-                None
-                if d is None
-                else (constant.kind, d[0], d[1], constant.kind == "toward", constant, None)
-            )
-        else:
-            move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
+        move = self._decide(X, Y, W, tr, policy, at_order, at_ties)
         previous: Primitive | Slide | None = None
-        heappush, heappop = heapq.heappush, heapq.heappop
-        fresh = True  # G0 holds the squared distances at (X, Y, W)
+        events = 0
+        path = 0.0
         try:
-            while True:
-                if move is None:  # TOWARD(l) at l: the primitive terminated
-                    if keep:
-                        rec.add(Vertex(X, Y, W, at, None, None, run_id))
-                    self.pos = (X, Y, W)
-                    rec.path_length += path
-                    return at
+            while move is not None:
                 kind, DX, DY, to_target, motion, _ = move
                 if motion != previous:  # a slide that goes on past a crossing is one slide
                     if kind == "slide":
@@ -360,147 +707,47 @@ class ExactEngine:
                     else:
                         cnt.primitives += 1
                 previous = motion
-                if not fresh:
-                    G0 = [
-                        (X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)
-                    ]
-                fresh = False
-                G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
-                ptie: set[int] = set()
-                if not at_ties:  # the order at the start point holds just after it
-                    order = list(at_order)
-                else:  # ties at the start are broken by the rate of change along the move
-                    order = sorted(range(k), key=lambda j: (G0[j], G1[j], j))
-                    for p in range(k - 1):
-                        a, b = order[p], order[p + 1]
-                        if G0[a] == G0[b] and G1[a] == G1[b]:
-                            ptie.add(p)
+                seg = Order(G0, _rates(tr, X, Y, W, DX, DY), at_order, at_ties)
                 if keep:
-                    after = trusted(
-                        tuple(labs[j] for j in order),
-                        frozenset(p + 1 for p in ptie) if ptie else _EMPTY,
+                    rec.add(
+                        Vertex(X, Y, W, at, motion, _reading(labs, seg.order, seg.ptie), run_id)
                     )
-                    rec.add(Vertex(X, Y, W, at, motion, after, run_id))
                 ws = W * self._scale
-                step = math.hypot(DX / ws, DY / ws)  # world units
-                heap: list[tuple[float, int, int, int, int]] = []
-                stamp = [0] * k
-                for p in range(k - 1):
-                    a, b = order[p], order[p + 1]
-                    d1 = G1[b] - G1[a]
-                    if d1 < 0:
-                        num, den = G0[b] - G0[a], -2 * d1
-                        heap.append((num / den, num, den, p, 0))
-                heapq.heapify(heap)
+                step = _length(DX, DY, ws)  # world units per unit of s
                 at_one = False
-
                 while True:
-                    # -- the next event: the exact minimum over the heap -------------------------
-                    while heap and stamp[heap[0][3]] != heap[0][4]:
-                        heappop(heap)
-                    if heap:
-                        e = heappop(heap)
-                        f, num, den = e[0], e[1], e[2]
-                        hits = [e[3]]
-                        if heap and heap[0][0] == f:
-                            # equal floats: correctly rounded division is monotone, so the exact
-                            # minimum is among them; compare their rationals exactly
-                            later: list[tuple[float, int, int, int, int]] = []
-                            while heap and heap[0][0] == f:
-                                e2 = heappop(heap)
-                                if stamp[e2[3]] != e2[4]:
-                                    continue
-                                c = e2[1] * den - num * e2[2]
-                                if c == 0:
-                                    hits.append(e2[3])
-                                elif c < 0:
-                                    later.extend((f, num, den, p, stamp[p]) for p in hits)
-                                    num, den, hits = e2[1], e2[2], [e2[3]]
-                                else:
-                                    later.append(e2)
-                            for e2 in later:
-                                heappush(heap, e2)
-                    else:
-                        num = den = 0
-                        hits = []
-                    if to_target and (not hits or num > den):
+                    ev = seg.next_event()
+                    if to_target and (ev is None or ev[0] > ev[1]):
                         # arrival at the target landmark at s = 1
                         path += step
                         g = self._index[motion[1]]  # exactly the landmark: no gcd needed
                         X, Y, W = self._ix[g], self._iy[g], 1
-                        if at_one or ptie:  # ties at l: read them off the distances
-                            at_order, _, ties = self._order_at(X, Y, W, lx, ly)
-                            at = trusted(tuple(labs[j] for j in at_order), frozenset(ties))
+                        if at_one or seg.ptie:  # ties at l: read them off the distances
+                            at = _reading(labs, *rank(_squared(tr, X, Y, W)))
                         else:  # no root at s = 1: the order of the last segment holds at l
-                            at = trusted(tuple(labs[j] for j in order), _EMPTY)
+                            at = _reading(labs, seg.order, _EMPTY)
                         move = None
                         break
                     if kind == "slide":
                         assert isinstance(motion, Slide)
-                        self._check_slide(motion, X, Y, W, DX, DY, (num, den) if hits else None)
-                    if not hits:
+                        self._check_slide(motion, X, Y, W, DX, DY, ev)
+                    if ev is None:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
                         )
+                    num, den = ev
                     events += 1
                     at_one = to_target and num == den
-                    travelled = path + step * (num / den)
+                    travelled = path + _travel(step, DX, DY, ws, num, den)
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
                     if travelled > max_path:
                         raise BudgetError(f"run exceeded its path budget of {max_path:g}")
-                    # -- the tied blocks at the event point ---------------------------------------
-                    if len(hits) > 1:
-                        hits.sort()
-                    at_ties = {p + 1 for p in ptie} if ptie else set()
-                    at_order = list(order)
-                    last_hi = -1
-                    for p in hits:
-                        if p < last_hi:
-                            continue
-                        lo, hi = p, p + 1
-                        while lo > 0:
-                            a, b = order[lo - 1], order[lo]
-                            if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
-                                break
-                            lo -= 1
-                        while hi < k - 1:
-                            a, b = order[hi], order[hi + 1]
-                            if (G0[b] - G0[a]) * den + 2 * num * (G1[b] - G1[a]) != 0:
-                                break
-                            hi += 1
-                        last_hi = hi
-                        at_ties.update(range(lo + 1, hi + 1))
-                        block = order[lo : hi + 1]
-                        if hi == lo + 1:
-                            a, b = block
-                            if a > b:
-                                at_order[lo], at_order[hi] = b, a
-                            if G1[b] < G1[a] or (G1[b] == G1[a] and b < a):
-                                order[lo], order[hi] = b, a
-                        else:
-                            at_order[lo : hi + 1] = sorted(block)
-                            order[lo : hi + 1] = sorted(block, key=lambda j: (G1[j], j))
-                        for q in range(lo, hi):
-                            if G1[order[q]] == G1[order[q + 1]]:
-                                ptie.add(q)
-                            else:
-                                ptie.discard(q)
-                        for q in range(max(lo - 1, 0), min(hi, k - 2) + 1):
-                            a, b = order[q], order[q + 1]
-                            d1 = G1[b] - G1[a]
-                            st = stamp[q] = stamp[q] + 1
-                            if d1 < 0:
-                                n2, d2 = G0[b] - G0[a], -2 * d1
-                                heappush(heap, (n2 / d2, n2, d2, q, st))
-                    need_after = keep or constant is None or not never
-                    if need_after or not never:
-                        at = trusted(tuple(labs[j] for j in at_order), frozenset(at_ties))
-                    if need_after:
-                        after = trusted(
-                            tuple(labs[j] for j in order),
-                            frozenset(p + 1 for p in ptie) if ptie else _EMPTY,
-                        )
+                    at_order, at_ties = seg.cross(num, den)
+                    if lean and (never or not _tied_at(seg, eq, num, den)):
+                        continue
+                    at = _reading(labs, at_order, at_ties)
+                    after = _reading(labs, seg.order, seg.ptie)
                     if not never and (stop(at) or stop(after)):
                         path = travelled
                         X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
@@ -508,14 +755,43 @@ class ExactEngine:
                         self.pos = (X, Y, W)
                         rec.path_length += path
                         return at
-                    if kind != "slide" and (constant is not None or policy(after) == motion):
+                    if kind != "slide" and (constant or policy(after) == motion):
                         if keep:
                             EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
                             rec.add(Vertex(EX, EY, EW, at, motion, after, run_id))
                         continue
+                    # the policy changes its choice here: Proposition 1 decides what follows
                     path = travelled
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-                    move = self._decide(X, Y, W, lx, ly, labs, policy, at_order, at_ties)
+                    G0 = _squared(tr, X, Y, W)
+                    move = self._decide(X, Y, W, tr, policy, at_order, at_ties)
                     break
+            # a TOWARD(l) arrived at l (or started there): the primitive terminated
+            if keep:
+                rec.add(Vertex(X, Y, W, at, None, None, run_id))
+            self.pos = (X, Y, W)
+            rec.path_length += path
+            return at
         finally:
             cnt.sensor_events += events
+
+
+def _tied_at(
+    seg: _KineticOrder | _SmallOrder, members: list[int] | None, num: int, den: int
+) -> bool:
+    """True when the tracked landmarks ``members`` are equidistant at ``s = num / den``."""
+    assert members is not None
+    G0, G1 = seg.G0, seg.G1
+    a = members[0]
+    ref = G0[a] * den + 2 * num * G1[a]
+    return all(G0[b] * den + 2 * num * G1[b] == ref for b in members[1:])
+
+
+def _squared(tr: _Tracked, X: int, Y: int, W: int) -> list[int]:
+    """``G0``: ``W^2`` times the squared distances from ``(X, Y, W)`` to the tracked landmarks."""
+    return [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(tr.lx, tr.ly, strict=True)]
+
+
+def _rates(tr: _Tracked, X: int, Y: int, W: int, DX: int, DY: int) -> list[int]:
+    """``G1``: half the rate of change of ``W^2 |q(s) - a|^2`` at ``s = 0`` along ``D``."""
+    return [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(tr.lx, tr.ly, strict=True)]

@@ -13,6 +13,27 @@ two labels fires once their order has switched since the run began; of three or 
 the orders seen within the last :attr:`WINDOW` polls are three or more, or two that are not
 one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
 them are equidistant (their circumcenter), where the robot cycles or chatters.
+
+Magnitudes: readings are exact at every magnitude (float distances are computed in units
+of the largest landmark coordinate, so they neither overflow nor lose the order, and
+near-ties are decided on integers). The motion itself is in floats, so a run needs a step
+the float position can take: ``delta`` at least about ``1e-15`` times the robot's distance
+from the origin, and positions and distances below about ``1e300``. Outside that range a
+run stops with a :class:`~distorder.robot.motion.MotionError` saying so, instead of
+standing still until its budget runs out; the exact engine has no such limit.
+
+Examples
+--------
+>>> from distorder.world import Landmarks, World
+>>> world = World(Landmarks.from_points([(0, 0), (4e150, 0), (1e150, 3e150)]))
+>>> robot = world.robot("l1", engine="polling", delta=1e148)
+>>> robot.toward("l2").first
+'l2'
+>>> robot = world.robot("l2", engine="polling", delta=1e-300)
+>>> robot.toward("l1")
+Traceback (most recent call last):
+...
+distorder.robot.motion.MotionError: the polling step delta = 1e-300 does not move the robot...
 """
 
 from __future__ import annotations
@@ -65,8 +86,13 @@ class PollingEngine:
         self._index = {lab: i for i, lab in enumerate(self.labels)}
         self._f = frame
         self._ix, self._iy = frame.ix, frame.iy
-        self._fx = [x / frame.scale for x in frame.ix]
+        self._fx = [x / frame.scale for x in frame.ix]  # the landmarks' own floats
         self._fy = [y / frame.scale for y in frame.iy]
+        # one power of two brings every landmark coordinate within [-1, 1] (exactly)
+        top = max(max(map(abs, self._fx)), max(map(abs, self._fy)), 2.0**-1000)
+        self._unit = 2.0 ** -math.frexp(top)[1]
+        self._ux = [x * self._unit for x in self._fx]
+        self._uy = [y * self._unit for y in self._fy]
         self.delta = float(delta)
         self.budget = budget
         self.record = record
@@ -87,14 +113,20 @@ class PollingEngine:
 
     def _reading(self, T: Sequence[int]) -> Reading:
         """The exact reading at the (float) position: float distances decide every pair
-        whose gap exceeds their rounding error; near-ties are decided in integers."""
-        x, y, fx, fy = self._x, self._y, self._fx, self._fy
-        d = [(x - fx[g]) ** 2 + (y - fy[g]) ** 2 for g in T]
+        whose gap exceeds their rounding error; near-ties are decided in integers.
+
+        Distances are taken in units of the largest landmark coordinate (an exact power of
+        two), so they overflow nowhere; the position and the landmarks are exact floats,
+        so each difference, square and sum carries a relative error of at most ``2**-53``
+        unless it falls below the normal range, where integers decide."""
+        c = self._unit
+        x, y, fx, fy = self._x * c, self._y * c, self._ux, self._uy
+        d = [(x - fx[g]) * (x - fx[g]) + (y - fy[g]) * (y - fy[g]) for g in T]
         order = sorted(range(len(T)), key=d.__getitem__)
         for p in range(len(T) - 1):
             a, b = d[order[p]], d[order[p + 1]]
-            if b - a <= 1e-14 * (a + b):  # rounding error is below 4 ulps of each
-                return self._reading_exact(T)
+            if not (b - a > 1e-14 * (a + b) and a > 1e-280 and b < 1e300):
+                return self._reading_exact(T)  # a near-tie, an underflow or an overflow
         labels = self.labels
         return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
 
@@ -171,6 +203,11 @@ class PollingEngine:
             g = target_index(self._index, prim)
             dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
             dist = math.hypot(dx, dy)
+            if not math.isfinite(dist):
+                raise MotionError(
+                    f"the polling engine cannot move {prim}: the distance overflows floats; "
+                    "use the exact engine"
+                )
             if prim != last_prim:
                 cnt.primitives += 1
             if changed or prim != last_prim:
@@ -197,8 +234,14 @@ class PollingEngine:
                     )
             else:
                 raise MotionError(f"unknown primitive kind {prim.kind!r}")
-            self._x += delta * ux
-            self._y += delta * uy
+            x, y = self._x + delta * ux, self._y + delta * uy
+            if x == self._x and y == self._y:
+                raise MotionError(
+                    f"the polling step delta = {delta:g} does not move the robot at "
+                    f"({self._x:g}, {self._y:g}) in floats: choose delta above "
+                    f"{4e-16 * max(abs(self._x), abs(self._y)):.1g} or the exact engine"
+                )
+            self._x, self._y = x, y
             path += delta
             if path > max_path:
                 raise BudgetError(f"run exceeded its path budget of {max_path:g}")
