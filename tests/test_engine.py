@@ -5,7 +5,7 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from distorder.robot import (
@@ -81,16 +81,36 @@ def test_feedback_runs_record_exact_trajectories(L, start):
     world = World(L)
     robot = world.robot(start=start)
     a, b, c = L.labels[:3]
-    if acute(L, a, b, c):  # Lemma 3: TOWARD(LAST) ends exactly at the circumcenter
+
+    def run():
         robot.run(lambda r: TOWARD(r.last), Equidistant(a, b, c), track=[a, b, c])
+
+    if acute(L, a, b, c):  # Lemma 3: TOWARD(LAST) ends exactly at the circumcenter
+        run()
         assert world.position(robot) == exact_circumcenter(L, a, b, c)
-    else:  # it may come to rest at the midpoint of the longest side, and must say so
+    else:
+        # not acute: the descent of d(r, LAST) may pass the circumcenter (and stop there)
+        # or come to rest sliding on the bisector of the longest side, toward its midpoint
         try:
-            robot.run(lambda r: TOWARD(r.last), Equidistant(a, b, c), track=[a, b, c])
-            assert world.position(robot) == exact_circumcenter(L, a, b, c)
+            run()
         except StuckError as e:
             assert "comes to rest" in str(e)
+            last = world.record(robot).trajectory[-1]
+            x, y = longest_side(L, a, b, c)
+            assert isinstance(last.motion, Slide) and {last.motion.a, last.motion.b} == {x, y}
+            q = world.vertex_point(last)
+            assert true_reading(L, q, [x, y]).equidistant(x, y)
+        else:
+            assert world.position(robot) == exact_circumcenter(L, a, b, c)
     _check_trajectory(world, robot, [a, b, c])
+
+
+def longest_side(L, a, b, c) -> tuple[str, str]:
+    def d2(x, y):
+        (xx, xy), (yx, yy) = (tuple(map(F, L[z])) for z in (x, y))
+        return (xx - yx) ** 2 + (xy - yy) ** 2
+
+    return max(((a, b), (a, c), (b, c)), key=lambda e: d2(*e))
 
 
 def acute(L, a, b, c) -> bool:
@@ -118,7 +138,7 @@ TWO = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)], labels=["a", "
 
 def test_case1_both_outward_slides_to_the_circumcenter():
     world = World(TWO)
-    robot = world.robot(start=(2.0, 9.0))  # on the bisector of a and b, c closest? no: c
+    robot = world.robot(start=(2.0, 9.0))  # on the bisector of a and b, c the closest
 
     def policy(r):  # TOWARD the last of the three: outward on both sides of a bisector
         return TOWARD(r.last)
@@ -290,3 +310,155 @@ def test_near_degenerate_circumcenters_are_read_exactly():
         float_right = float_order[0] == "D" if inside else float_order[-1] == "D"
         float_wrong += not float_right
     assert float_wrong >= 5, f"only {float_wrong} sets where float readings fail"
+
+
+# -- exact at every magnitude (issue 10) ---------------------------------------------------
+def _orientation(p, q, r) -> F:
+    return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+
+@st.composite
+def far_apart_triangles(draw):
+    """Three points at magnitudes from 1e-200 to 1e200, each point at its own magnitude
+    or all at one (e.g. 1e-115 and 1e63 in one set), checked non-collinear exactly."""
+    exps = draw(st.lists(st.integers(-200, 200), min_size=1, max_size=3))
+    pts = []
+    for k in range(3):
+        e = exps[k % len(exps)]
+        m = draw(st.tuples(st.integers(-999, 999), st.integers(-999, 999)))
+        pts.append((m[0] * 10.0**e, m[1] * 10.0**e))
+    P = [tuple(map(F, p)) for p in pts]
+    assume(len(set(P)) == 3 and _orientation(*P) != 0)
+    return Landmarks.from_points(pts, labels="abc")
+
+
+@given(far_apart_triangles(), st.sampled_from("abc"))
+def test_midpoints_and_circumcenters_are_exact_at_every_magnitude(L, start):
+    from distorder.robot.strategies.paper import circumcenter
+
+    world = World(L, check=False)  # three non-collinear points are in general position here
+    robot = world.robot(start=start, keep_trajectory=False)
+    a, b, c = L.labels
+    robot.toward(a)
+    r = robot.toward(c, until=Equidistant(a, c))
+    (ax, ay), (cx, cy) = (tuple(map(F, L[x])) for x in (a, c))
+    assert world.position(robot) == ((ax + cx) / 2, (ay + cy) / 2)
+    assert r == true_reading(L, world.position(robot))
+    circumcenter(robot, a, b, c)
+    o = exact_circumcenter(L, a, b, c)
+    assert world.position(robot) == o
+    assert robot.sense() == true_reading(L, o)
+    assert 0 < world.path_length(robot) < float("inf")
+
+
+def test_a_set_spanning_1e_minus_115_to_1e63_is_learned_exactly():
+    # the event heap once turned num / den into a float here and raised OverflowError
+    from distorder.robot.strategies import learn
+
+    pts = [(1e-115, 2e-115), (3e-115, -1e-115), (1e63, 2e63), (-3e63, 1e63), (2.5e-115, 3e-115)]
+    L = Landmarks.from_points(pts)
+    world = World(L, check=False)
+    robot = world.robot(keep_trajectory=False)
+    res = learn(robot, "paper")
+    assert res.triangles == brute_force_delaunay(L)
+    assert 1e63 < world.path_length(robot) < 1e70
+
+
+def brute_force_delaunay(L) -> list[tuple[str, ...]]:
+    """Delaunay triangles by exact empty-circle tests over all triples (Fractions)."""
+    from itertools import combinations
+
+    P = {lab: tuple(map(F, L[lab])) for lab in L.labels}
+    out = []
+    for t in combinations(sorted(L.labels), 3):
+        p, q, r = (P[x] for x in t)
+        if _orientation(p, q, r) == 0:
+            continue
+        o = exact_circumcenter(L, *t)
+        R = (p[0] - o[0]) ** 2 + (p[1] - o[1]) ** 2
+        if all((s[0] - o[0]) ** 2 + (s[1] - o[1]) ** 2 > R for x, s in P.items() if x not in t):
+            out.append(t)
+    return out
+
+
+@st.composite
+def many_landmarks_and_a_point(draw):
+    """17 to 24 landmarks (the full reading is float-filtered above 16) at one magnitude
+    from 1e-200 to 1e200, some on a common circle, and its center or a random point."""
+    e = draw(st.integers(-200, 200))
+    s = 10.0**e
+    n = draw(st.integers(17, 24))
+    ints = draw(
+        st.lists(st.tuples(st.integers(-60, 60), st.integers(-60, 60)), min_size=n, max_size=n)
+    )
+    # lattice points on the circle x^2 + y^2 = 25^2 give exact ties at the origin
+    circle = [(7, 24), (-24, 7), (15, -20), (-20, -15), (24, 7), (0, 25)]
+    pts = [(x * s, y * s) for x, y in circle[: draw(st.integers(0, 6))] + ints]
+    assume(len(set(pts)) == len(pts))
+    p = draw(st.sampled_from([(0.0, 0.0), (1.5 * s, -2.25 * s), pts[0]]))
+    return Landmarks.from_points(pts), p
+
+
+@given(many_landmarks_and_a_point())
+def test_full_readings_are_exact_at_every_magnitude(case):
+    L, p = case
+    assert World(L, check=False).robot(start=p).sense() == true_reading(L, p)
+
+
+@given(
+    st.integers(1, 10**400),
+    st.integers(1, 10**400),
+    st.integers(1, 10**400),
+    st.integers(1, 10**400),
+)
+def test_event_time_filter_is_monotone_and_never_raises(a, b, c, d):
+    from distorder.world.engine.exact import _ratio
+
+    assume(F(a, b) != F(c, d))
+    (lo, hi) = sorted([(a, b), (c, d)], key=lambda t: F(*t))
+    assert _ratio(*lo) <= _ratio(*hi)
+
+
+# -- the small-set order and the lean path give what the heap and full readings give -------
+def _drive(world, start, targets, tracked, small):
+    from distorder.world.engine import ExactEngine
+
+    robot = world.robot(start=start, keep_trajectory=True)
+    body = world._body(robot)
+    body.SMALL = ExactEngine.SMALL if small else 0
+    out = []
+    a, b, c = tracked[:3]
+    for t in targets:
+        out.append(robot.toward(t, track=tracked))
+        try:
+            out.append(robot.run(lambda r: TOWARD(r.last), Equidistant(a, b, c), track=tracked))
+        except StuckError as e:
+            out.append(str(e))
+        out.append(world.position(robot))
+    return out, robot.counters.as_dict(), world.record(robot).trajectory
+
+
+@given(landmark_sets(min_n=4, max_n=6), points, st.lists(st.integers(0, 5), min_size=1, max_size=4))
+def test_small_order_agrees_with_the_kinetic_heap(L, start, picks):
+    world = World(L)
+    tracked = list(L.labels[:4])
+    targets = [tracked[i % 4] for i in picks]
+    small = _drive(world, start, targets, tracked, small=True)
+    heap = _drive(world, start, targets, tracked, small=False)
+    assert small == heap
+
+
+@given(landmark_sets(min_n=3, max_n=6), points, st.lists(st.integers(0, 5), min_size=1, max_size=4))
+def test_keeping_the_trajectory_changes_nothing_the_robot_sees(L, start, picks):
+    def drive(keep):
+        world = World(L)
+        robot = world.robot(start=start, keep_trajectory=keep)
+        seen = []
+        for i in picks:
+            x, y = L.labels[i % len(L)], L.labels[(i + 1) % len(L)]
+            robot.toward(x)
+            seen.append(robot.toward(y, until=Equidistant(x, y)))
+            seen.append(robot.toward(y, track=[x, y]))
+        return seen, robot.counters.as_dict(), world.position(robot), world.path_length(robot)
+
+    assert drive(True) == drive(False)

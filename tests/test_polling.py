@@ -96,7 +96,7 @@ def test_polling_motion_along_the_bisector_follows_proposition_1():
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_polling_paths_converge_to_the_exact_path(seed):
-    from distorder.robot.strategies.paper import circumcenter
+    from distorder.robot.strategies.paper import angle_type, circumcenter
 
     L = generate(6, seed=seed)
     world = World(L)
@@ -116,8 +116,10 @@ def test_polling_paths_converge_to_the_exact_path(seed):
         dists.append(max(_dist_to_polyline(p, ex_pts) for p in pts))
     assert errors[-1] < errors[0] and errors[-1] < 20 * 0.005
     assert dists[-1] < dists[0] and dists[-1] < 20 * 0.005
-    # Algorithm 1 decides the same angle types, and Algorithm 6 the same answer
-    assert errors == sorted(errors, reverse=True) or errors[-1] < 1e-2
+    # at the finest step Algorithm 1 decides the angle types the exact engine decides
+    poll = world.robot(start=(5.0, 5.0), engine="polling", delta=0.005)
+    for X, Y, Z in ((b, a, c), (a, b, c), (a, c, b)):
+        assert angle_type(poll, X, Y, Z) == angle_type(exact, X, Y, Z)
 
 
 def _dist_to_polyline(p, pts) -> float:
@@ -153,3 +155,25 @@ def test_polling_away_into_empty_space_is_an_error():
         robot.away("b", until=lambda r: r.first == "b")
     # it said so after a bounded stretch of travel, not after a budget ran out
     assert 64 * 0.05 <= world.path_length(robot) < 100
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e-100, 1.0, 1e100, 1e200])
+def test_polling_readings_are_exact_at_every_magnitude(scale):
+    from .conftest import true_reading
+
+    L = Landmarks.from_points([(x * scale, y * scale) for x, y in generate(12, seed=4).points()])
+    world = World(L, check=False)
+    robot = world.robot(start=L.labels[0], engine="polling", delta=0.7 * scale)
+    robot.toward("l3")
+    robot.toward("l5", until=Equidistant("l3", "l5"))
+    traj = world.record(robot).trajectory
+    assert len(traj) > 10
+    for v in traj:
+        assert v.at == true_reading(L, world.vertex_point(v))
+
+
+def test_polling_step_below_float_resolution_is_a_clear_error():
+    L = Landmarks.from_points([(1e20, 0.0), (1e20 + 4e6, 0.0), (1e20 + 1e6, 3e6)], labels="abc")
+    robot = World(L).robot(start="a", engine="polling", delta=1.0)  # ulp(1e20) = 16384
+    with pytest.raises(MotionError, match="does not move the robot"):
+        robot.toward("b")
