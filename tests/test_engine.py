@@ -383,11 +383,11 @@ def brute_force_delaunay(L) -> list[tuple[str, ...]]:
 
 @st.composite
 def many_landmarks_and_a_point(draw):
-    """17 to 24 landmarks (the full reading is float-filtered above 16) at one magnitude
+    """49 to 60 landmarks (the full reading is float-filtered above 48) at one magnitude
     from 1e-200 to 1e200, some on a common circle, and its center or a random point."""
     e = draw(st.integers(-200, 200))
     s = 10.0**e
-    n = draw(st.integers(17, 24))
+    n = draw(st.integers(49, 60))
     ints = draw(
         st.lists(st.tuples(st.integers(-60, 60), st.integers(-60, 60)), min_size=n, max_size=n)
     )

@@ -60,7 +60,7 @@ class Frame:
     scale: int
 
     #: full readings of more landmarks than this are sorted in floats first
-    FILTER_FROM = 16
+    FILTER_FROM = 48
 
     def to_frame(self, x: float | Fraction, y: float | Fraction) -> Homogeneous:
         """World coordinates (floats or rationals) to a homogeneous integer triple."""
@@ -119,8 +119,8 @@ class Frame:
 
         Examples
         --------
-        >>> f = Frame(tuple("abcdefghijklmnopq"), tuple(range(17)), (0,) * 17, 1)
-        >>> f._filtered_order(17, 0, 2) == f.order_at(17, 0, 2, range(17))
+        >>> f = Frame(tuple(f"l{i}" for i in range(60)), tuple(range(60)), (0,) * 60, 1)
+        >>> f._filtered_order(17, 0, 2) == f.order_at(17, 0, 2, range(60))
         True
         """
         E, fx, fy = self._unit

@@ -234,7 +234,7 @@ class _KineticOrder:
     positions (1-based; pairs tied all along the segment).
     """
 
-    __slots__ = ("G0", "G1", "order", "ptie", "_heap", "_stamp", "_hits")
+    __slots__ = ("G0", "G1", "order", "ptie", "_heap", "_stamp", "_hits", "_at")
 
     def __init__(
         self, G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
@@ -284,10 +284,15 @@ class _KineticOrder:
         self._hits = hits
         return num, den
 
-    def cross(self, num: int, den: int) -> tuple[list[int], set[int]]:
-        """Pass the event at ``s = num / den`` returned by :meth:`next_event`: returns the
-        order at the event point (tied landmarks in index order) and its tied positions,
-        and moves :attr:`order` past the event (tied landmarks by their rate of change)."""
+    def at_event(self) -> tuple[list[int], set[int]]:
+        """The order at the last event point passed (tied landmarks in index order) and
+        its tied positions (1-based)."""
+        return self._at
+
+    def advance(self, num: int, den: int) -> None:
+        """Pass the event at ``s = num / den`` returned by :meth:`next_event`: moves
+        :attr:`order` past the event (tied landmarks by their rate of change) and keeps the
+        order at the event point for :meth:`at_event`."""
         G0, G1, order, stamp, heap = self.G0, self.G1, self.order, self._stamp, self._heap
         k = len(order)
         hits = self._hits
@@ -336,7 +341,7 @@ class _KineticOrder:
                 if d1 < 0:
                     n2, d2 = G0[b] - G0[a], -2 * d1
                     heapq.heappush(heap, (_ratio(n2, d2), n2, d2, q, st))
-        return at_order, at_ties
+        self._at = at_order, at_ties
 
 
 class _SmallOrder:
@@ -346,13 +351,15 @@ class _SmallOrder:
     times and re-sorts at most four exact distances. Same interface and results as
     :class:`_KineticOrder`, with no heap and no float at all."""
 
-    __slots__ = ("G0", "G1", "order", "ptie", "_pending")
+    __slots__ = ("G0", "G1", "_order", "_pending", "_last", "_start")
 
     def __init__(
         self, G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
     ) -> None:
         self.G0, self.G1 = G0, G1
-        self.order, self.ptie = _start_order(G0, G1, at_order, at_ties)
+        self._order: tuple[list[int], set[int]] | None = None
+        self._last = (0, 1)
+        self._start = at_order, at_ties
         pending = []
         k = len(G0)
         for i in range(k):
@@ -377,12 +384,36 @@ class _SmallOrder:
         self._pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
         return num, den
 
-    def cross(self, num: int, den: int) -> tuple[list[int], set[int]]:
-        """As :meth:`_KineticOrder.cross`, from the exact distances at the event."""
-        G1 = self.G1
-        Gs = [g0 * den + 2 * num * g1 for g0, g1 in zip(self.G0, G1, strict=True)]
-        self.order, self.ptie = _order_after(Gs, G1)
-        return rank(Gs)
+    def advance(self, num: int, den: int) -> None:
+        """Pass the event at ``s = num / den``; orders are computed when asked for."""
+        self._last = num, den
+        self._order = None
+
+    def _at_last(self) -> list[int]:
+        num, den = self._last
+        return [g0 * den + 2 * num * g1 for g0, g1 in zip(self.G0, self.G1, strict=True)]
+
+    def at_event(self) -> tuple[list[int], set[int]]:
+        """As :meth:`_KineticOrder.at_event`, from the exact distances at the event."""
+        return rank(self._at_last())
+
+    def _after(self) -> tuple[list[int], set[int]]:
+        if self._order is None:
+            if self._last[0]:
+                self._order = _order_after(self._at_last(), self.G1)
+            else:  # no event passed yet
+                self._order = _start_order(self.G0, self.G1, *self._start)
+        return self._order
+
+    @property
+    def order(self) -> list[int]:
+        """The order on the open segment after the last event."""
+        return self._after()[0]
+
+    @property
+    def ptie(self) -> set[int]:
+        """Its tied positions (1-based)."""
+        return self._after()[1]
 
 
 # -- Proposition 1 ----------------------------------------------------------------------------
@@ -432,10 +463,11 @@ class _Proposition1:
             )
         return groups
 
-    def _rate(self, j: int, dx: int, dy: int) -> int:
-        """How fast the distance to tracked landmark ``j`` grows along ``(dx, dy)``."""
+    def _rates(self, members: Sequence[int], dx: int, dy: int) -> dict[int, int]:
+        """How fast the distances to tracked landmarks ``members`` grow along ``(dx, dy)``."""
         X, Y, W = self.point
-        return dx * (X - self.tr.lx[j] * W) + dy * (Y - self.tr.ly[j] * W)
+        lx, ly = self.tr.lx, self.tr.ly
+        return {j: dx * (X - lx[j] * W) + dy * (Y - ly[j] * W) for j in members}
 
     def _choice(self, o: list[int]) -> tuple[Primitive, tuple[int, int] | None]:
         """The policy's primitive in the strict preimage with order ``o``, and its direction."""
@@ -458,7 +490,7 @@ class _Proposition1:
             if d is None:
                 self.options[prim] = None
                 continue
-            rates = {j: self._rate(j, *d) for perm in combo for j in perm}
+            rates = self._rates([j for perm in combo for j in perm], *d)
             if all(
                 rates[a] < rates[b] for perm in combo for a, b in zip(perm, perm[1:], strict=False)
             ):
@@ -478,7 +510,7 @@ class _Proposition1:
                     o = list(self.order)
                     ok = True
                     for start, m in groups:
-                        rate = {j: self._rate(j, Dx, Dy) for j in m}
+                        rate = self._rates(m, Dx, Dy)
                         rs = sorted(m, key=lambda j: (rate[j], j))
                         for a, b in zip(rs, rs[1:], strict=False):
                             if rate[a] == rate[b] and {a, b} != {x, y}:
@@ -686,7 +718,8 @@ class ExactEngine:
         eq = [labs.index(lab) for lab in stop.labels] if isinstance(stop, Equidistant) else None
         # readings are built only where something reads them
         lean = constant and not keep and (never or eq is not None)
-        Order = _SmallOrder if len(labs) <= self.SMALL else _KineticOrder
+        # few landmarks and no reading to build: every pair's crossing up front, no heap
+        Order = _SmallOrder if lean and len(labs) <= self.SMALL else _KineticOrder
         X, Y, W = self.pos
         G0 = _squared(tr, X, Y, W)
         at_order, at_ties = rank(G0)
@@ -743,18 +776,33 @@ class ExactEngine:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
                     if travelled > max_path:
                         raise BudgetError(f"run exceeded its path budget of {max_path:g}")
-                    at_order, at_ties = seg.cross(num, den)
-                    if lean and (never or not _tied_at(seg, eq, num, den)):
+                    seg.advance(num, den)
+                    # -- the stop condition at the event ----------------------------------------
+                    after: Reading | None = None
+                    if eq is not None:
+                        done = _tied_at(seg, eq, num, den)
+                    elif never:
+                        done = False
+                    else:
+                        done = None  # asked below, of the readings at and after the event
+                    if lean and not done:
                         continue
-                    at = _reading(labs, at_order, at_ties)
-                    after = _reading(labs, seg.order, seg.ptie)
-                    if not never and (stop(at) or stop(after)):
+                    at_order, at_ties = seg.at_event()
+                    if done is not False or keep:
+                        at = _reading(labs, at_order, at_ties)
+                    if done is None:
+                        after = _reading(labs, seg.order, seg.ptie)
+                        done = stop(at) or stop(after)
+                    if done:
                         path = travelled
                         X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                         rec.add(Vertex(X, Y, W, at, None, None, run_id))
                         self.pos = (X, Y, W)
                         rec.path_length += path
                         return at
+                    # -- the motion after the event ---------------------------------------------
+                    if after is None:  # (a lean run never gets here)
+                        after = _reading(labs, seg.order, seg.ptie)
                     if kind != "slide" and (constant or policy(after) == motion):
                         if keep:
                             EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
