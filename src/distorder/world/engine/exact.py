@@ -12,8 +12,9 @@ rests on). The engine is built from three named parts, read top to bottom:
 
 * the **kinetic sorted order** of the tracked landmarks along one segment
   (:class:`_KineticOrder`, a heap of the next swap of every adjacent pair: ``O(log k)`` an
-  event; :class:`_SmallOrder` for ``k <= 4`` tracked landmarks, as Algorithms 1-5 track,
-  with every pair's swap computed up front and no heap). Event times are compared as
+  event; :class:`_SmallOrder`, the lean path for a TOWARD or AWAY among ``k <= 4`` tracked
+  landmarks, as Algorithms 1-5 track, that builds no reading: every pair's swap computed up
+  front, no heap, orders only when asked for). Event times are compared as
   integers, ``num1 * den2`` against ``num2 * den1``: every event point, tie, midpoint and
   circumcenter is exact at every magnitude, and no reading is ever wrong because of rounding;
 * the **Proposition 1 resolver** (:class:`_Proposition1`), which decides the motion that
@@ -345,11 +346,14 @@ class _KineticOrder:
 
 
 class _SmallOrder:
-    """The kinetic order for ``k <= 4`` tracked landmarks (Algorithms 1-5 track three):
-    the crossing time of every pair is computed when the segment starts (a pair crosses at
-    most once, the fact above), and each event takes the exact minimum of at most six
-    times and re-sorts at most four exact distances. Same interface and results as
-    :class:`_KineticOrder`, with no heap and no float at all."""
+    """The kinetic order of a lean run: ``k <= 4`` tracked landmarks (Algorithms 1-5
+    track three), a constant policy, no trajectory kept and a stop condition that reads no
+    reading (none, or :class:`~distorder.robot.motion.Equidistant`, decided on the exact
+    distances). The crossing time of every pair is computed when the segment starts (a
+    pair crosses at most once, the fact above); an event takes the exact minimum of at most
+    six times, and the orders at and after it are sorted from exact distances only when
+    asked for. Same interface and results as :class:`_KineticOrder` (a test compares
+    them), with no heap and no float at all; cost per event independent of ``n``."""
 
     __slots__ = ("G0", "G1", "_order", "_pending", "_last", "_start")
 
@@ -575,7 +579,7 @@ class ExactEngine:
     (('l2', 'l1', 'l3'), 2)
     """
 
-    #: tracked sets of at most this many landmarks use :class:`_SmallOrder`
+    #: lean runs tracking at most this many landmarks use :class:`_SmallOrder`
     SMALL = 4
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
@@ -699,8 +703,9 @@ class ExactEngine:
         kinetic sorted order event to event, and at every event check ``stop`` on the
         readings at and after the event point. Where the policy changes its choice (or a
         slide meets a bisector) the segment ends, and Proposition 1 decides the next motion
-        at the event point. Readings nothing reads (a constant policy that never stops,
-        with no trajectory kept) are not built.
+        at the event point. Readings nothing reads are not built: in a lean run (a
+        constant policy, no trajectory kept, no stop or an Equidistant one) only the
+        reading where the run ends.
         """
         tr = self._tracked_set(track)
         labs = tr.labs
