@@ -1,34 +1,18 @@
-"""The ground truth itself: Qhull certified and repaired by exact predicates."""
+"""The ground truth itself: Qhull certified and repaired by exact predicates, or the exact
+incremental triangulation, against the rational brute force of :mod:`tests.test_truth`."""
 
 from __future__ import annotations
 
-import itertools
 import math
 
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from distorder.world.delaunay import exact_delaunay
 from distorder.world.landmarks import LandmarkError, Landmarks, validate
-from distorder.world.predicates import incircle, orient
 
 from .conftest import coord
-
-
-def brute_force(points):
-    out = []
-    for a, b, c in itertools.combinations(range(len(points)), 3):
-        s = orient(points[a], points[b], points[c])
-        if s == 0:
-            continue
-        if all(
-            s * incircle(points[a], points[b], points[c], points[d]) < 0
-            for d in range(len(points))
-            if d not in (a, b, c)
-        ):
-            out.append((a, b, c))
-    return tuple(sorted(out))
-
+from .test_truth import brute_delaunay as brute_force
 
 near = st.tuples(coord, coord).flatmap(
     lambda p: st.sampled_from(
@@ -48,8 +32,9 @@ def test_exact_delaunay_is_the_empty_circle_triangulation(pts, extra):
     try:
         validate(Landmarks.from_points(points))
     except LandmarkError:
-        return
+        assume(False)
     assert exact_delaunay(points).triangles == brute_force(points)
+    assert exact_delaunay(points, qhull=False).triangles == brute_force(points)
 
 
 def test_nearly_coincident_points_are_not_dropped():

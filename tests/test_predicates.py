@@ -4,10 +4,20 @@ from __future__ import annotations
 
 from fractions import Fraction as F
 
-from hypothesis import given
+import numpy as np
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from distorder.world.predicates import circumcenter, compare_distance, exact, incircle, orient
+from distorder.world.predicates import (
+    circumcenter,
+    circumcenter_float,
+    compare_distance,
+    exact,
+    incircle,
+    incircle_signs,
+    orient,
+    orient_signs,
+)
 
 from .conftest import coord
 
@@ -79,8 +89,72 @@ def test_cocircular_incircle_is_zero_and_perturbation_is_seen():
 
 @given(pt, pt, pt)
 def test_circumcenter_is_equidistant(a, b, c):
-    if orient_ref(a, b, c) == 0:
-        return
+    assume(orient_ref(a, b, c) != 0)
     o = circumcenter(exact(a), exact(b), exact(c))
     d = [(o[0] - p[0]) ** 2 + (o[1] - p[1]) ** 2 for p in (exact(a), exact(b), exact(c))]
     assert d[0] == d[1] == d[2]
+
+
+# every magnitude: huge (products overflow), tiny and subnormal (products underflow), mixed
+wide = st.one_of(
+    st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300),
+    st.integers(-320, 300).flatmap(
+        lambda e: st.floats(-9.0, 9.0, allow_nan=False).map(lambda m: m * 10.0**e)
+    ),
+)
+wpt = st.tuples(wide, wide)
+
+
+@given(wpt, wpt, wpt)
+def test_orient_is_exact_at_every_magnitude(a, b, c):
+    assert orient(a, b, c) == orient_ref(a, b, c)
+
+
+@given(wpt, wpt, wpt, wpt)
+def test_incircle_is_exact_at_every_magnitude(a, b, c, d):
+    assert incircle(a, b, c, d) == incircle_ref(a, b, c, d)
+
+
+@given(wpt, wpt, wpt)
+def test_compare_distance_is_exact_at_every_magnitude(p, a, b):
+    px, py = exact(p)
+    (ax, ay), (bx, by) = exact(a), exact(b)
+    ref = sign((px - ax) ** 2 + (py - ay) ** 2 - (px - bx) ** 2 - (py - by) ** 2)
+    assert compare_distance(p, a, b) == ref
+
+
+def test_filters_do_not_decide_on_underflowed_products():
+    # differences near 1e-160 square to about 1e-320 (subnormal): the float determinant's
+    # rounding is absolute there, so only the exact evaluation may decide
+    for s in (1e-160, 1e-200, 1e-300, 5e-324):
+        for k in range(1, 40):
+            a, b = (0.0, 0.0), (3.0 * s, 1.0 * s)
+            c = (6.0 * s, (2.0 + k * 1e-15) * s)
+            assert orient(a, b, c) == orient_ref(a, b, c)
+            d = (s * k / 7, s * (1 + k / 11))
+            assert incircle(a, b, c, d) == incircle_ref(a, b, c, d)
+    big = (3e300, 1e300), (1e300, 3e300)
+    assert compare_distance((0.0, 0.0), *big) == 0  # overflow to inf never decides
+    assert orient((0.0, 0.0), (3e300, 1e300), (6e300, 2e300)) == 0
+
+
+@given(st.lists(st.tuples(wpt, wpt, wpt, wpt), min_size=1, max_size=20))
+def test_vectorised_signs_match_the_scalar_predicates(quads):
+    pts = [p for q in quads for p in q]
+    xy = np.array(pts, dtype=np.float64)
+    idx = np.arange(len(pts)).reshape(-1, 4)
+    a, b, c, d = idx[:, 0], idx[:, 1], idx[:, 2], idx[:, 3]
+    assert orient_signs(xy, a, b, c).tolist() == [orient_ref(*q[:3]) for q in quads]
+    assert incircle_signs(xy, a, b, c, d).tolist() == [incircle_ref(*q) for q in quads]
+
+
+@given(wpt, wpt, wpt)
+def test_circumcenter_float_is_the_rounded_exact_circumcenter(a, b, c):
+    assume(orient_ref(a, b, c) != 0)
+    o = circumcenter(exact(a), exact(b), exact(c))
+    got = circumcenter_float(a, b, c)
+    for exact_coord, rounded in zip(o, got, strict=True):
+        try:
+            assert float(exact_coord) == rounded
+        except OverflowError:
+            assert abs(rounded) == float("inf")

@@ -252,7 +252,7 @@ def _quotient(num: int, den: int) -> float:
     try:
         return num / den
     except OverflowError:
-        return math.copysign(math.inf, num) * math.copysign(1.0, den)
+        return math.inf if (num > 0) == (den > 0) else -math.inf
 
 
 def _tiny(*diffs: NDArray[np.float64], small: float) -> NDArray[np.bool_]:
