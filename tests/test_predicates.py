@@ -42,7 +42,16 @@ def incircle_ref(a, b, c, d) -> int:
     return sign(det)
 
 
-pt = st.tuples(coord, coord)
+# every magnitude: huge (products overflow), tiny and subnormal (products underflow), mixed
+wide = st.one_of(
+    st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300),
+    st.integers(-320, 300).flatmap(
+        lambda e: st.floats(-9.0, 9.0, allow_nan=False).map(lambda m: m * 10.0**e)
+    ),
+)
+wpt = st.tuples(wide, wide)
+# full-precision moderate floats, and every magnitude
+pt = st.one_of(st.tuples(coord, coord), wpt)
 
 
 @given(pt, pt, pt)
@@ -93,34 +102,6 @@ def test_circumcenter_is_equidistant(a, b, c):
     o = circumcenter(exact(a), exact(b), exact(c))
     d = [(o[0] - p[0]) ** 2 + (o[1] - p[1]) ** 2 for p in (exact(a), exact(b), exact(c))]
     assert d[0] == d[1] == d[2]
-
-
-# every magnitude: huge (products overflow), tiny and subnormal (products underflow), mixed
-wide = st.one_of(
-    st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300),
-    st.integers(-320, 300).flatmap(
-        lambda e: st.floats(-9.0, 9.0, allow_nan=False).map(lambda m: m * 10.0**e)
-    ),
-)
-wpt = st.tuples(wide, wide)
-
-
-@given(wpt, wpt, wpt)
-def test_orient_is_exact_at_every_magnitude(a, b, c):
-    assert orient(a, b, c) == orient_ref(a, b, c)
-
-
-@given(wpt, wpt, wpt, wpt)
-def test_incircle_is_exact_at_every_magnitude(a, b, c, d):
-    assert incircle(a, b, c, d) == incircle_ref(a, b, c, d)
-
-
-@given(wpt, wpt, wpt)
-def test_compare_distance_is_exact_at_every_magnitude(p, a, b):
-    px, py = exact(p)
-    (ax, ay), (bx, by) = exact(a), exact(b)
-    ref = sign((px - ax) ** 2 + (py - ay) ** 2 - (px - bx) ** 2 - (py - by) ** 2)
-    assert compare_distance(p, a, b) == ref
 
 
 def test_filters_do_not_decide_on_underflowed_products():

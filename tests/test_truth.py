@@ -9,6 +9,7 @@ points equal, no three collinear, no four cocircular) is decided by the same bru
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import random
@@ -19,7 +20,7 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from distorder.world.delaunay import exact_delaunay, exact_hull
+from distorder.world.delaunay import _repair, exact_delaunay, exact_hull
 from distorder.world.landmarks import Landmarks
 from distorder.world.verify import mst_length, path_lower_bound, true_triangles
 
@@ -255,6 +256,56 @@ def test_collinear_input_is_refused():
         exact_delaunay([(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)], qhull=False)
     with pytest.raises(ValueError, match="coincide"):
         exact_delaunay([(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 0.0)])
+
+
+# -- the exact repair of a wrong first guess ------------------------------------------------
+general_sets = st.lists(st.tuples(unit, unit), min_size=5, max_size=9, unique=True).filter(
+    in_general_position
+)
+
+
+def fan(points: list[tuple[float, float]]) -> list[tuple[int, int, int]]:
+    """A triangulation that is seldom Delaunay and seldom convex at its boundary: the fan
+    from the lowest point over the others in exact angular order (a star polygon)."""
+    P = rational(points)
+    low = min(range(len(P)), key=lambda i: (P[i][1], P[i][0]))
+    rest = [i for i in range(len(P)) if i != low]
+    rest.sort(key=functools.cmp_to_key(lambda i, j: -1 if area2(P[low], P[i], P[j]) > 0 else 1))
+    return [(low, i, j) for i, j in itertools.pairwise(rest)]
+
+
+@given(general_sets)
+def test_a_fan_is_made_convex_and_flipped_to_the_delaunay_triangulation(points):
+    mesh = _repair(points, np.array(fan(points)))
+    assert not isinstance(mesh, str), mesh
+    assert mesh.result("Qhull repaired").triangles == brute_delaunay(points)
+
+
+@given(general_sets, st.integers(3, 8))
+def test_points_a_guess_leaves_out_are_inserted(points, m):
+    m = min(m, len(points) - 1)
+    mesh = _repair(points, np.array(brute_delaunay(points[:m])))
+    assert not isinstance(mesh, str), mesh
+    dt = mesh.result("Qhull repaired")
+    assert dt.triangles == brute_delaunay(points)
+    assert dt.inserted == len(points) - m
+
+
+@given(general_sets, st.data())
+def test_a_guess_with_a_triangle_missing_is_repaired_or_refused(points, data):
+    truth = brute_delaunay(points)
+    k = data.draw(st.integers(0, len(truth) - 1))
+    got = _repair(points, np.array(truth[:k] + truth[k + 1 :]))
+    inner = all(
+        any(set(e) <= set(t) for t in truth if t != truth[k])
+        for e in itertools.combinations(truth[k], 2)
+    )
+    if inner:  # a hole: the boundary is two cycles
+        assert isinstance(got, str) and "rejected" in got
+    elif isinstance(got, str):  # the boundary would pass twice through a hull vertex
+        assert "twice" in got
+    else:
+        assert got.result("Qhull repaired").triangles == truth
 
 
 # -- the path's lower bound -----------------------------------------------------------------

@@ -115,7 +115,7 @@ def exact_delaunay(points: Sequence[tuple[float, float]], *, qhull: bool = True)
     if qhull and len(pts) > 3:
         guess = _qhull_guess(pts)
         if isinstance(guess, _Mesh):
-            return guess.result(f"Qhull repaired: {guess.flips} flips, {guess.inserted} inserted")
+            return guess.result("Qhull repaired")
         mesh = _incremental(pts)
         return mesh.result(f"incremental; Qhull {guess}")
     return _incremental(pts).result("incremental")
@@ -162,6 +162,7 @@ class _Mesh:
         self.flips = 0
         self.inserted = 0
         self.ears = 0
+        self.ghosts = 0  # hull edges, right after build
 
     # -- construction --------------------------------------------------------------------
     def build(self, triangles: NDArray[np.int64]) -> str | None:
@@ -197,6 +198,7 @@ class _Mesh:
         ghost_nb = np.column_stack(
             [hull // 3, by_first[tail[hull]], by_second[head[hull]]]
         )  # across b -> a, a -> GHOST (the ghost (a, x, GHOST)), GHOST -> b ((x, b, GHOST))
+        self.ghosts = len(hull)
         self.v = np.concatenate([tail, ghosts.reshape(-1)]).tolist()
         self.nb = np.concatenate([nb, ghost_nb.reshape(-1)]).tolist()
         self.last = 0
@@ -379,10 +381,17 @@ class _Mesh:
         V, _, real = self.arrays()
         tris = np.sort(V[real], axis=1)
         tris = tris[np.lexsort((tris[:, 2], tris[:, 1], tris[:, 0]))]
-        if how.startswith("Qhull repaired") and not (self.flips or self.inserted or self.ears):
-            how = "Qhull confirmed"
-        elif self.ears:
-            how += f", {self.ears} hull triangles added"
+        if how == "Qhull repaired":
+            done = [
+                f"{k} {what}"
+                for k, what in (
+                    (self.flips, "flips"),
+                    (self.inserted, "inserted"),
+                    (self.ears, "hull triangles added"),
+                )
+                if k
+            ]
+            how = f"Qhull repaired: {', '.join(done)}" if done else "Qhull confirmed"
         return ExactDelaunay(
             tuple(map(tuple, tris.tolist())),
             self.flips,
@@ -395,12 +404,30 @@ class _Mesh:
 def _qhull_guess(pts: list[Point]) -> _Mesh | str:
     """Qhull's triangulation checked exactly and repaired (ears on the hull, Lawson flips,
     missing points inserted), or why it could not be used."""
-    xy = np.asarray(pts, dtype=np.float64)
     try:
-        simplices = Delaunay(xy).simplices.astype(np.intp)
+        simplices = Delaunay(np.asarray(pts, dtype=np.float64)).simplices
     except QhullError as err:
         code = str(err).split()[0] if str(err).split() else ""
         return f"failed: {type(err).__name__} {code}".rstrip()
+    return _repair(pts, simplices)
+
+
+def _repair(pts: list[Point], guess: NDArray[np.int64]) -> _Mesh | str:
+    """The exact Delaunay triangulation from a guess (triangles as index triples, any
+    orientation): checked to be a triangulation of the points it uses, its boundary made
+    convex, flipped to Delaunay, the points it lacks inserted; or why the guess is not a
+    triangulation (a flat triangle, an edge twice, a boundary that is not the convex hull).
+
+    Examples
+    --------
+    >>> pts = [(0.0, 0.0), (4.0, 0.0), (0.0, 3.0), (4.0, 4.0), (1.0, 1.0)]
+    >>> _repair(pts, np.array([(0, 1, 2), (1, 3, 2)])).result("Qhull repaired").truth
+    'exact (Qhull repaired: 1 inserted)'
+    >>> _repair(pts, np.array([(0, 1, 2), (0, 1, 3)]))
+    'output rejected: output has the edge 0 -> 1 twice'
+    """
+    xy = np.asarray(pts, dtype=np.float64)
+    simplices = np.asarray(guess, dtype=np.intp).reshape(-1, 3)
     a, b, c = simplices[:, 0], simplices[:, 1], simplices[:, 2]
     s = orient_signs(xy, a, b, c)
     if (s == 0).any():
@@ -418,7 +445,12 @@ def _qhull_guess(pts: list[Point]) -> _Mesh | str:
             mesh.ears = len(ears)
             problem = mesh.build(np.concatenate([tris, np.asarray(ears, dtype=np.int64)]))
     if problem is None:
-        problem = _not_convex(pts, mesh.hull_cycle())
+        cycle = mesh.hull_cycle()
+        problem = (
+            _not_convex(pts, cycle)
+            if len(cycle) == mesh.ghosts
+            else f"boundary is {len(cycle)} of {mesh.ghosts} edges: more than one cycle"
+        )
     if problem is not None:
         return f"output rejected: {problem}"
     signs, where, _ = mesh.incircle_edges()
