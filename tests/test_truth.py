@@ -24,6 +24,8 @@ from distorder.world.delaunay import _repair, exact_delaunay, exact_hull
 from distorder.world.landmarks import Landmarks
 from distorder.world.verify import mst_length, path_lower_bound, true_triangles
 
+from .test_predicates import wpt
+
 Q = tuple[Fraction, Fraction]
 
 
@@ -256,6 +258,16 @@ def test_collinear_input_is_refused():
         exact_delaunay([(0.0, 0.0), (1.0, 1.0), (2.0, 2.0)], qhull=False)
     with pytest.raises(ValueError, match="coincide"):
         exact_delaunay([(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 0.0)])
+
+
+@given(st.lists(wpt, min_size=3, max_size=8, unique=True))
+def test_exact_hull_at_every_magnitude(points):
+    P = rational(points)
+    assume(len(set(P)) == len(P))
+    assume(all(area2(a, b, c) != 0 for a, b, c in itertools.combinations(P, 3)))
+    hull = exact_hull(points)
+    assert set(hull) == brute_hull(points)
+    assert all(area2(P[hull[k - 2]], P[hull[k - 1]], P[hull[k]]) > 0 for k in range(len(hull)))
 
 
 # -- the exact repair of a wrong first guess ------------------------------------------------
