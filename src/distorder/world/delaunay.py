@@ -88,7 +88,7 @@ def exact_delaunay(points: Sequence[tuple[float, float]], *, qhull: bool = True)
     Parameters
     ----------
     points
-        The sites; floats (or ints) are taken as the exact rationals they are.
+        The sites, as floats: each is taken as the exact rational it is.
     qhull
         Start from Qhull's triangulation, certified and repaired exactly (the default,
         fast); ``False`` builds it by exact incremental insertion alone.
