@@ -59,6 +59,8 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
     assert same_cycle(doc["hull"], true_hull(L))
     assert set(doc["stats"]) == {"navigations", "primitives", "sensor_events", "path_length"}
     assert doc["stats"]["navigations"] == 84 and isinstance(doc["stats"]["path_length"], float)
+    truth = doc["verification"].pop("truth")
+    assert truth.startswith("exact (")  # which exact truth was used
     assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}
 
 
@@ -183,6 +185,8 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
     assert doc["strategy"] == "walk"
     assert doc["triangles"] == [list(t) for t in true_triangles(L)]
     assert same_cycle(doc["hull"], true_hull(L))
+    truth = doc["verification"].pop("truth")
+    assert truth.startswith("exact (")  # which exact truth was used
     assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}
 
 

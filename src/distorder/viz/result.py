@@ -52,7 +52,7 @@ def wrong_edges(
     Examples
     --------
     >>> from distorder.world.verify import Verification
-    >>> v = Verification(False, [["a", "b", "d"]], [["a", "b", "c"]], True, 0)
+    >>> v = Verification(False, [["a", "b", "d"]], [["a", "b", "c"]], True, 0, "exact")
     >>> [sorted(e) for e in wrong_edges([("a", "b", "c")], v)]
     [[('a', 'c'), ('b', 'c')], [('a', 'd'), ('b', 'd')]]
     """

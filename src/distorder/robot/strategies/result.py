@@ -300,7 +300,12 @@ class LearnResult:
             },
             "verification": None
             if ver is None
-            else {"matches_qhull": ver.matches_qhull, "missing": ver.missing, "extra": ver.extra},
+            else {
+                "matches_qhull": ver.matches_qhull,
+                "missing": ver.missing,
+                "extra": ver.extra,
+                "truth": ver.truth,
+            },
         }
 
     @classmethod
