@@ -129,7 +129,9 @@ def test_algorithm7_equals_qhull_on_200_sets():
         assert same_cycle(res.hull, qhull_hull(L))  # and against scipy's ConvexHull
 
 
-@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize(
+    "seed", [0] + [pytest.param(s, marks=pytest.mark.slow) for s in range(1, 6)]
+)
 def test_algorithm7_on_the_polling_engine(seed):
     L = generate(5 + seed % 3, seed=seed)
     res = learn_paper(World(L).robot(engine="polling", delta=0.1, keep_trajectory=False))

@@ -286,6 +286,7 @@ def fan(points: list[tuple[float, float]]) -> list[tuple[int, int, int]]:
     return [(low, i, j) for i, j in itertools.pairwise(rest)]
 
 
+@pytest.mark.slow
 @given(general_sets)
 def test_a_fan_is_made_convex_and_flipped_to_the_delaunay_triangulation(points):
     mesh = _repair(points, np.array(fan(points)))
@@ -293,6 +294,7 @@ def test_a_fan_is_made_convex_and_flipped_to_the_delaunay_triangulation(points):
     assert mesh.result("Qhull repaired").triangles == brute_delaunay(points)
 
 
+@pytest.mark.slow
 @given(general_sets, st.integers(3, 8))
 def test_points_a_guess_leaves_out_are_inserted(points, m):
     m = min(m, len(points) - 1)
