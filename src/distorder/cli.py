@@ -18,6 +18,7 @@ from .learning import attach
 from .progress import Progress
 from .robot import BudgetError, Equidistant, MotionError, Robot
 from .robot.strategies import STRATEGIES, LearnResult, get, patrol, patrol_walk
+from .study.cli import add_study_commands
 from .world import World
 from .world.landmarks import (
     LAYOUTS,
@@ -404,6 +405,7 @@ def build_parser() -> argparse.ArgumentParser:
     engine_opts(sp)
     sp.add_argument("--out", default="distorder-demo.png", help="where to draw the result")
     sp.set_defaults(func=cmd_demo)
+    add_study_commands(sub)
     return p
 
 

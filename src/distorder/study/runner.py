@@ -1,0 +1,337 @@
+"""Running a study: every run on a Dask cluster, in batches, each committed as it finishes.
+
+The cluster is an embedded ``dask.distributed.LocalCluster`` (one single-threaded worker
+process per core) unless the caller passes a client of another one (``--scheduler``) or a
+SLURM cluster from ``dask-jobqueue`` (:func:`slurm_cluster`). Runs are grouped into batches
+of about a second or more of work (:func:`batches`; by an estimate of their cost, the most
+expensive first) so that the scheduler handles tens of tasks, not thousands. A run that
+raises is a row with its error and traceback; a worker that dies (killed, out of memory)
+costs its batch a retry, run by run, and the run that kills it gets an error row.
+
+Examples
+--------
+>>> from distorder.study.spec import parse_spec
+>>> spec = parse_spec('[grid]\\nstrategy = "walk"\\nn = [10, 12]\\nseeds = [1, 2]')
+>>> rows = run_batch(list(spec.runs))
+>>> [(r["n"], r["seed"], r["triangles"], r["correct"]) for r in rows]
+[(10, 1, 11, True), (10, 2, 13, True), (12, 1, 13, True), (12, 2, 16, True)]
+>>> [len(b) for b in batches(list(spec.runs), workers=2, size=3)]
+[3, 1]
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import resource
+import sys
+import time
+import traceback
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+from ..learning import learn
+from ..progress import Progress
+from ..world.verify import path_lower_bound, true_triangles
+from .spec import Run
+from .store import RESULT_COLUMNS, Store
+
+__all__ = [
+    "Outcome",
+    "batches",
+    "connect",
+    "cost",
+    "execute",
+    "local_cluster",
+    "run_batch",
+    "run_one",
+    "slurm_cluster",
+]
+
+SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.03 s)
+
+
+def cost(run: Run) -> float:
+    """A rough estimate of a run's work: ``C(n, 3)`` navigations for the paper's strategy
+    (Algorithm 7), about ``n^1.5`` for walk (linear navigations, longer runs each).
+
+    Examples
+    --------
+    >>> from distorder.study.spec import parse_spec
+    >>> a, b = parse_spec('[grid]\\nstrategy = ["walk", "paper"]\\nn = 50\\nseeds = 1').runs
+    >>> cost(a) < cost(b)
+    True
+    """
+    n = int(run.params["n"])
+    if run.params["strategy"] == "paper":
+        return 1.5 * math.comb(n, 3)
+    return float(n**1.5)
+
+
+def batches(
+    runs: Sequence[Run], workers: int, *, size: int | None = None, per_worker: int = 8
+) -> list[list[Run]]:
+    """The runs in batches, the most expensive first: ``size`` runs each if given, else
+    batches of about ``total / (workers * per_worker)`` estimated cost, between one and
+    five seconds of work (a long run is a batch of its own)."""
+    order = sorted(runs, key=cost, reverse=True)
+    if size is not None:
+        return [order[i : i + size] for i in range(0, len(order), size)]
+    seconds = sum(cost(r) for r in order) * SECONDS_PER_COST
+    budget = min(max(seconds / (max(1, workers) * per_worker), 1.0), 5.0) / SECONDS_PER_COST
+    out: list[list[Run]] = []
+    current: list[Run] = []
+    spent = 0.0
+    for r in order:
+        current.append(r)
+        spent += cost(r)
+        if spent >= budget:
+            out.append(current)
+            current, spent = [], 0.0
+    if current:
+        out.append(current)
+    return out
+
+
+def _reset_peak() -> None:
+    """Reset the process's peak resident set size (Linux; elsewhere the peak stays the
+    process's own since it started)."""
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+    except OSError:
+        pass
+
+
+def _peak_memory() -> int:
+    """The peak resident set size, in bytes, since :func:`_reset_peak`."""
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return int(peak) * (1 if sys.platform == "darwin" else 1024)
+
+
+def run_one(run: Run) -> dict[str, Any]:
+    """One run as one row: its parameters and what it measured, or its error.
+
+    ``path_bound`` is :func:`~distorder.world.verify.path_lower_bound` over the true
+    Delaunay triangles (the learned ones when they are right); ``peak_memory`` is the
+    worker's peak resident set during the run, in bytes.
+    """
+    row: dict[str, Any] = {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
+    _reset_peak()
+    t0 = time.perf_counter()
+    try:
+        L = run.landmarks()
+        res = learn(L, run.params["strategy"], **run.options())
+        correct = bool(res.verification.matches_qhull)
+        bound = path_lower_bound(L, res.triangles if correct else true_triangles(L))
+    except Exception as e:  # the study goes on: a failed run is a row with its error
+        row.update(error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
+        row.update(wall_time=time.perf_counter() - t0, peak_memory=_peak_memory())
+        return row
+    c = res.counters
+    tri = len(res.triangles)
+    row.update(
+        triangles=tri,
+        navigations=c["navigations"],
+        per_triangle=c["navigations"] / tri if tri else None,
+        primitives=c["primitives"],
+        sensor_events=c["sensor_events"],
+        slides=c["slides"],
+        path_length=res.path_length,
+        path_bound=bound,
+        correct=correct,
+        wall_time=res.wall_time,
+        peak_memory=_peak_memory(),
+    )
+    return row
+
+
+def run_batch(runs: Sequence[Run]) -> list[dict[str, Any]]:
+    """The rows of a batch of runs, in order (the task a worker is given)."""
+    return [run_one(r) for r in runs]
+
+
+def _lost(run: Run, error: BaseException) -> dict[str, Any]:
+    """The row of a run whose worker died under it."""
+    row: dict[str, Any] = {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
+    row["error"] = f"{type(error).__name__}: {error}"
+    return row
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What :func:`execute` did: runs done now, runs found done, errors, seconds."""
+
+    done: int
+    skipped: int
+    errors: int
+    seconds: float
+
+    @property
+    def rate(self) -> float:
+        """Runs per second."""
+        return self.done / self.seconds if self.seconds > 0 else math.inf
+
+
+def execute(
+    runs: Sequence[Run],
+    store: Store,
+    *,
+    client: Any = None,
+    workers: int = 1,
+    batch_size: int | None = None,
+    quiet: bool = False,
+    report: Callable[[int], None] | None = None,
+) -> Outcome:
+    """Run every run whose id is not in ``store`` yet, on the Dask ``client`` (or in this
+    process, a plain loop, when it is ``None``), committing each batch as it finishes.
+    ``report(k)`` (if given) hears of every ``k`` runs committed."""
+    have = store.ids()
+    todo = [r for r in runs if r.run_id not in have]
+    bar = Progress(len(todo), "runs", quiet=quiet)
+    errors = 0
+    t0 = time.perf_counter()
+
+    def commit(rows: list[dict[str, Any]]) -> None:
+        nonlocal errors
+        store.commit(rows)
+        errors += sum(r["error"] is not None for r in rows)
+        bar.update(len(rows))
+        if report is not None:
+            report(len(rows))
+
+    try:
+        work = batches(todo, workers, size=batch_size)
+        if client is None:
+            for b in work:
+                commit(run_batch(b))
+        else:
+            _on_cluster(client, work, commit)
+    finally:
+        bar.close()
+    return Outcome(len(todo), len(runs) - len(todo), errors, time.perf_counter() - t0)
+
+
+def _on_cluster(
+    client: Any, work: list[list[Run]], commit: Callable[[list[dict[str, Any]]], None]
+) -> None:
+    """Submit the batches, most expensive first, and commit each as it completes; a batch
+    whose worker died is tried again run by run."""
+    from distributed import as_completed
+    from distributed.scheduler import KilledWorker
+
+    pending = {client.submit(run_batch, b, pure=False): b for b in work}
+    done = as_completed(list(pending))  # type: ignore[no-untyped-call]
+    for fut in done:
+        batch = pending.pop(fut)
+        try:
+            rows = fut.result()
+        except KilledWorker as e:
+            if len(batch) == 1:
+                rows = [_lost(batch[0], e)]
+            else:
+                for r in batch:
+                    again = client.submit(run_batch, [r], pure=False)
+                    pending[again] = [r]
+                    done.add(again)  # type: ignore[no-untyped-call]
+                continue
+        finally:
+            fut.release()
+        commit(rows)
+
+
+@contextmanager
+def connect(
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    slurm: Any = None,
+    jobs: int = 1,
+    cores: int = 1,
+) -> Iterator[tuple[Any, int]]:
+    """A Dask client and the number of workers to plan batches for: of the running cluster
+    at ``scheduler``, of the SLURM cluster ``slurm`` scaled to ``jobs`` jobs of ``cores``
+    workers, or of an
+    embedded LocalCluster of ``workers`` processes (default: one per core). Closes what it
+    started."""
+    from distributed import Client
+
+    cluster = None
+    if scheduler is not None:
+        client = Client(scheduler)  # type: ignore[no-untyped-call]
+        count = len(client.scheduler_info()["workers"])
+    elif slurm is not None:
+        slurm.scale(jobs=jobs)
+        client = Client(slurm)  # type: ignore[no-untyped-call]
+        count = jobs * cores  # the workers come as the jobs start
+    else:
+        cluster = local_cluster(workers or os.cpu_count() or 1)
+        client = Client(cluster)  # type: ignore[no-untyped-call]
+        count = len(client.scheduler_info()["workers"])
+    try:
+        yield client, max(1, count)
+    finally:
+        client.close()  # type: ignore[no-untyped-call]
+        if cluster is not None:
+            cluster.close()
+
+
+def local_cluster(workers: int) -> Any:
+    """An embedded LocalCluster: ``workers`` single-threaded worker processes."""
+    import logging
+
+    from distributed import LocalCluster
+
+    return LocalCluster(  # type: ignore[no-untyped-call]
+        n_workers=workers,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
+
+
+def _pythonpath() -> list[str]:
+    """The job script's line that gives the workers this process's ``PYTHONPATH``."""
+    paths = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    if not paths:
+        return []
+    return ["export PYTHONPATH=" + os.pathsep.join(os.path.abspath(p) for p in paths)]
+
+
+def slurm_cluster(
+    *,
+    cores: int,
+    memory: str,
+    walltime: str,
+    queue: str | None = None,
+    account: str | None = None,
+    extra: Sequence[str] = (),
+) -> Any:
+    """A ``dask_jobqueue.SLURMCluster`` whose jobs each run ``cores`` single-threaded worker
+    processes with ``memory`` between them for ``walltime`` (``HH:MM:SS``); ``extra`` lines
+    go into the job script as ``#SBATCH`` directives. Scale it with ``.scale(jobs=J)``; its
+    ``job_script()`` shows what ``sbatch`` is given."""
+    from dask_jobqueue.slurm import SLURMCluster
+
+    return SLURMCluster(
+        cores=cores,
+        processes=cores,
+        memory=memory,
+        walltime=walltime,
+        queue=queue,
+        account=account,
+        job_extra_directives=list(extra),
+        python=sys.executable,
+        scheduler_options={"dashboard_address": None},
+        job_script_prologue=_pythonpath(),
+    )

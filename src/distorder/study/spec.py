@@ -1,0 +1,302 @@
+"""Study specifications: a TOML grid whose every combination is one learning run.
+
+A spec names one grid (``[grid]``) or several (``[[grid]]``, their runs united). An axis
+is a list of values, or one value; ``seeds`` may also be a range ``{from = 1, to = 20}``
+(both ends included). The landmark set of a run is either generated, exactly as
+``distorder random N --seed S --layout L`` writes it (axes ``layout``, ``n``, ``seeds``), or
+read from ``landmarks`` (files, relative to the spec's folder, or ``sample:NAME``). Every
+keyword parameter of :func:`distorder.learn` that takes one value (``engine``, ``delta``,
+``start``, and whatever a later version adds) is an axis under its own name; any other name
+is an error, found before any run starts.
+
+Examples
+--------
+>>> spec = parse_spec('''
+... [grid]
+... strategy = ["walk", "paper"]
+... n = [10, 20]
+... seeds = {from = 1, to = 3}
+... ''')
+>>> len(spec.runs), spec.runs[0].params["layout"], spec.runs[0].params["engine"]
+(12, 'uniform', 'exact')
+>>> parse_spec('[grid]\\nstrategy = "walk"\\nn = 10\\nseeds = 1\\nnoise = [0.1]')
+Traceback (most recent call last):
+...
+distorder.study.spec.StudyError: <spec>: [grid] noise: no such parameter; the axes are ...
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import itertools
+import json
+import math
+import tomllib
+import types
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+from ..learning import learn
+from ..robot.strategies import STRATEGIES
+from ..world.landmarks import LAYOUTS, LandmarkError, Landmarks, generate, load
+
+__all__ = [
+    "COLUMN_TYPES",
+    "LANDMARK_AXES",
+    "Run",
+    "Spec",
+    "StudyError",
+    "learn_axes",
+    "load_spec",
+    "parse_spec",
+]
+
+
+class StudyError(ValueError):
+    """A study that cannot run as asked (one line naming the culprit; exit code 2)."""
+
+
+#: The axes that choose a run's landmark set, with their column types.
+LANDMARK_AXES: dict[str, str] = {
+    "strategy": "string",
+    "layout": "string",
+    "n": "int64",
+    "seed": "int64",
+    "landmarks": "string",
+}
+#: The column type of each Python type an axis may hold.
+COLUMN_TYPES: dict[type, str] = {bool: "bool", int: "int64", float: "float64", str: "string"}
+_NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that are no axis
+_TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
+
+
+@cache
+def learn_axes() -> dict[str, tuple[str, Any]]:
+    """The keyword parameters of :func:`distorder.learn` that a grid may vary: name ->
+    (column type, default). A parameter whose type admits a single string or number is
+    an axis; its column type is that of the first such type.
+
+    Examples
+    --------
+    >>> learn_axes()["engine"], learn_axes()["delta"]
+    (('string', 'exact'), ('float64', None))
+    """
+    hints = typing.get_type_hints(learn)
+    out: dict[str, tuple[str, Any]] = {}
+    for p in inspect.signature(learn).parameters.values():
+        if p.kind is not p.KEYWORD_ONLY or p.name in _NOT_AXES:
+            continue
+        hint = hints.get(p.name)
+        args = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
+        scalar = [COLUMN_TYPES[a] for a in args if a in COLUMN_TYPES]
+        if scalar:
+            out[p.name] = (scalar[0], p.default)
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class Run:
+    """One learning run: its parameters (one per column, ``None`` where a parameter does
+    not apply), its id (a hash of them) and, for a landmark file, the set itself."""
+
+    run_id: str
+    params: dict[str, Any]
+    landmark_set: Landmarks | None = None
+
+    def landmarks(self) -> Landmarks:
+        """The run's landmark set (generated as ``distorder random`` does, or read)."""
+        if self.landmark_set is not None:
+            return self.landmark_set
+        p = self.params
+        return generate(p["n"], seed=p["seed"], layout=p["layout"])
+
+    def options(self) -> dict[str, Any]:
+        """The keyword arguments of :func:`distorder.learn` this run sets."""
+        return {k: self.params[k] for k in learn_axes() if self.params[k] is not None}
+
+
+@dataclass(frozen=True)
+class Spec:
+    """A parsed study: its name and its runs, each once, in the order the grids give them."""
+
+    name: str
+    runs: tuple[Run, ...]
+
+    @property
+    def columns(self) -> dict[str, str]:
+        """Parameter column -> column type (``string``, ``int64``, ``float64``, ``bool``)."""
+        return {**LANDMARK_AXES, **{k: t for k, (t, _) in learn_axes().items()}}
+
+
+def run_id(params: Mapping[str, Any], digest: str | None = None) -> str:
+    """A hash of a run's parameters (and of its landmark file's contents): parameters left
+    at :func:`distorder.learn`'s defaults do not count, so naming a default changes no id.
+
+    Examples
+    --------
+    >>> a = run_id({"strategy": "walk", "n": 10, "engine": "exact", "delta": None})
+    >>> a == run_id({"strategy": "walk", "n": 10}), len(a)
+    (True, 16)
+    """
+    defaults = {k: d for k, (_, d) in learn_axes().items()}
+    key = {
+        k: v for k, v in params.items() if v is not None and (k not in defaults or v != defaults[k])
+    }
+    if digest is not None:
+        key["landmarks_digest"] = digest
+    return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def load_spec(path: str | Path) -> Spec:
+    """Read and parse the spec file ``path`` (landmark files relative to its folder)."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except FileNotFoundError:
+        raise StudyError(f"{p}: no such file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise StudyError(f"{p}: cannot read ({e.__class__.__name__})") from None
+    return parse_spec(text, source=str(p), base=p.parent, default_name=p.stem)
+
+
+def parse_spec(
+    text: str, *, source: str = "<spec>", base: Path = Path("."), default_name: str = "study"
+) -> Spec:
+    """Parse a study spec (see the module docstring); every problem is a :class:`StudyError`
+    naming the spec, the grid and the axis, raised before any run starts."""
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise StudyError(f"{source}: {e}") from None
+    unknown = sorted(set(doc) - {"study", "grid"})
+    if unknown:
+        raise StudyError(f"{source}: unknown table [{unknown[0]}]; a spec has [study] and [grid]")
+    study = doc.get("study", {})
+    if not isinstance(study, dict) or set(study) - {"name", "description"}:
+        raise StudyError(f"{source}: [study] takes name and description")
+    grids = doc.get("grid")
+    if isinstance(grids, dict):
+        grids = [grids]
+    if not grids or not isinstance(grids, list):
+        raise StudyError(f"{source}: no [grid] table")
+    runs: dict[str, Run] = {}
+    for i, grid in enumerate(grids):
+        where = f"{source}: [grid]" if len(grids) == 1 else f"{source}: [[grid]] {i + 1}"
+        for run in _expand(grid, where, base):
+            runs.setdefault(run.run_id, run)
+    return Spec(name=str(study.get("name", default_name)), runs=tuple(runs.values()))
+
+
+def _values(where: str, axis: str, raw: Any, kind: str) -> list[Any]:
+    """The values of one axis, each checked against the axis's column type."""
+    if axis == "seeds" and isinstance(raw, dict):
+        lo, hi = raw.get("from"), raw.get("to")
+        if set(raw) != {"from", "to"} or not all(type(v) is int for v in (lo, hi)):
+            raise StudyError(f"{where} seeds: a range is {{from = A, to = B}} with integers")
+        assert isinstance(lo, int) and isinstance(hi, int)
+        if lo > hi:
+            raise StudyError(f"{where} seeds: empty range from {lo} to {hi}")
+        return list(range(lo, hi + 1))
+    values = raw if isinstance(raw, list) else [raw]
+    if not values:
+        raise StudyError(f"{where} {axis}: an empty list (no runs)")
+    for v in values:
+        ok = {
+            "string": isinstance(v, str),
+            "int64": type(v) is int,
+            "float64": type(v) in (int, float) and math.isfinite(v),
+            "bool": type(v) is bool,
+        }[kind]
+        if not ok:
+            need = {"string": "a string", "int64": "an integer", "float64": "a finite number"}
+            raise StudyError(f"{where} {axis} = {v!r}: expected {need.get(kind, 'true or false')}")
+    return [float(v) if kind == "float64" else v for v in values]
+
+
+def _sources(
+    grid: dict[str, list[Any]], where: str, base: Path
+) -> list[tuple[dict[str, Any], Landmarks | None, str | None]]:
+    """The landmark sets of a grid: (their parameters, the set if read, its digest)."""
+    out: list[tuple[dict[str, Any], Landmarks | None, str | None]] = []
+    if "landmarks" in grid:
+        clash = [a for a in ("layout", "n", "seeds") if a in grid]
+        if clash:
+            raise StudyError(f"{where} landmarks: a landmark file is one set; drop {clash[0]}")
+        for name in grid["landmarks"]:
+            path = name if name.startswith("sample:") else str(base / name)
+            try:
+                L = load(path)
+            except LandmarkError as e:
+                raise StudyError(f"{where} landmarks: {e}") from None
+            digest = hashlib.sha256(L.to_csv().encode()).hexdigest()
+            out.append(({"landmarks": name, "n": len(L)}, L, digest))
+        return out
+    for axis in ("n", "seeds"):
+        if axis not in grid:
+            raise StudyError(f"{where}: no {axis} (or landmarks) to say which landmark sets")
+    for layout in grid.get("layout", ["uniform"]):
+        if layout not in LAYOUTS:
+            raise StudyError(f"{where} layout = {layout!r}: choose one of {', '.join(LAYOUTS)}")
+    for n in grid["n"]:
+        if n < 3:
+            raise StudyError(f"{where} n = {n}: need at least 3 landmarks")
+    for seed in grid["seeds"]:
+        if seed < 0:
+            raise StudyError(f"{where} seeds: {seed} is negative")
+    for layout, n, seed in itertools.product(
+        grid.get("layout", ["uniform"]), grid["n"], grid["seeds"]
+    ):
+        out.append(({"layout": layout, "n": n, "seed": seed}, None, None))
+    return out
+
+
+def _expand(raw: Any, where: str, base: Path) -> list[Run]:
+    """Every combination of one grid's axes as a run, after checking each axis."""
+    if not isinstance(raw, dict):
+        raise StudyError(f"{where}: a grid is a table of axes")
+    axes = {"strategy": "string", "layout": "string", "n": "int64", "seeds": "int64"}
+    axes |= {"landmarks": "string", **{k: t for k, (t, _) in learn_axes().items()}}
+    for axis in raw:
+        if axis not in axes:
+            raise StudyError(f"{where} {axis}: no such parameter; the axes are {', '.join(axes)}")
+    grid = {axis: _values(where, axis, v, axes[axis]) for axis, v in raw.items()}
+    if "strategy" not in grid:
+        raise StudyError(f"{where}: no strategy; choose from {', '.join(sorted(STRATEGIES))}")
+    for s in grid["strategy"]:
+        if s not in STRATEGIES:
+            raise StudyError(
+                f"{where} strategy = {s!r}: choose from {', '.join(sorted(STRATEGIES))}"
+            )
+    sources = _sources(grid, where, base)
+    names = [k for k in learn_axes() if k in grid]
+    combos = [
+        dict(zip(names, vs, strict=True)) for vs in itertools.product(*(grid[k] for k in names))
+    ]
+    for strategy, opts in itertools.product(grid["strategy"], combos):
+        _trial(where, strategy, {k: v for k, v in opts.items() if k != "start"})
+    defaults = {k: d for k, (_, d) in learn_axes().items()}
+    runs = []
+    for (source, L, digest), strategy, opts in itertools.product(sources, grid["strategy"], combos):
+        params = {
+            **dict.fromkeys(LANDMARK_AXES),
+            **defaults,
+            **source,
+            "strategy": strategy,
+            **opts,
+        }
+        runs.append(Run(run_id(params, digest), params, L))
+    return runs
+
+
+def _trial(where: str, strategy: str, options: dict[str, Any]) -> None:
+    """Learn three landmarks with these options: a value the code refuses is a spec error."""
+    try:
+        learn(_TINY, strategy, **options)
+    except (ValueError, LandmarkError) as e:
+        shown = ", ".join(f"{k} = {v!r}" for k, v in options.items())
+        raise StudyError(f"{where} {shown}: {e}") from None
