@@ -124,6 +124,7 @@ def figures(df: pd.DataFrame) -> dict[str, Figure]:
     fig, ax = _fig("navigations per Delaunay triangle (band: spread over seeds)", "n", "")
     _band(ax, ok, ok["navigations"] / ok["triangles"], keys)
     ax.set_xscale("log")
+    ax.set_yscale("log")
     out["per_triangle"] = fig
     fig, ax = _fig("path length over its lower bound", "n", "path / bound")
     _band(ax, ok, ok["path_length"] / ok["path_bound"].where(ok["path_bound"] > 0), keys)
@@ -134,10 +135,13 @@ def figures(df: pd.DataFrame) -> dict[str, Figure]:
     for values, g in ok[ok["wall_time"] > 0].groupby(keys, dropna=False, sort=True):
         s = g.groupby("n")["wall_time"].mean().sort_index()
         label = _label(keys, values)
-        if len(s) >= 2:
-            slope = np.polyfit(np.log(s.index.to_numpy(float)), np.log(s.to_numpy(float)), 1)[0]
-            label += f": slope {slope:.2f}"
-        ax.plot(g["n"], g["wall_time"], "o", ms=3, label=label)
+        x = s.index.to_numpy(float)
+        fit = np.polyfit(np.log(x), np.log(s.to_numpy(float)), 1) if len(s) >= 2 else None
+        if fit is not None:
+            label += f": slope {fit[0]:.2f}"
+        (dots,) = ax.plot(g["n"], g["wall_time"], "o", ms=3, label=label)
+        if fit is not None:
+            ax.plot(x, np.exp(np.polyval(fit, np.log(x))), "--", lw=1, color=dots.get_color())
     ax.set_xscale("log")
     ax.set_yscale("log")
     out["wall_time"] = fig

@@ -95,18 +95,19 @@ def batches(
     return out
 
 
-def _reset_peak() -> None:
-    """Reset the process's peak resident set size (Linux; elsewhere the peak stays the
-    process's own since it started)."""
+def _reset_peak() -> int:
+    """Reset the process's peak resident set size to the present one (Linux) and return
+    the peak as it is now, in bytes."""
     try:
         with open("/proc/self/clear_refs", "w") as f:
             f.write("5")
     except OSError:
-        pass
+        pass  # elsewhere the peak is the process's own since it started
+    return _peak()
 
 
-def _peak_memory() -> int:
-    """The peak resident set size, in bytes, since :func:`_reset_peak`."""
+def _peak() -> int:
+    """The process's peak resident set size, in bytes (since the last reset on Linux)."""
     try:
         with open("/proc/self/status") as f:
             for line in f:
@@ -122,11 +123,11 @@ def run_one(run: Run) -> dict[str, Any]:
     """One run as one row: its parameters and what it measured, or its error.
 
     ``path_bound`` is :func:`~distorder.world.verify.path_lower_bound` over the true
-    Delaunay triangles (the learned ones when they are right); ``peak_memory`` is the
-    worker's peak resident set during the run, in bytes.
+    Delaunay triangles (the learned ones when they are right); ``peak_memory`` is by how
+    much the run raised the worker's resident set at its peak, in bytes.
     """
     row: dict[str, Any] = {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
-    _reset_peak()
+    base = _reset_peak()
     t0 = time.perf_counter()
     try:
         L = run.landmarks()
@@ -135,7 +136,7 @@ def run_one(run: Run) -> dict[str, Any]:
         bound = path_lower_bound(L, res.triangles if correct else true_triangles(L))
     except Exception as e:  # the study goes on: a failed run is a row with its error
         row.update(error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
-        row.update(wall_time=time.perf_counter() - t0, peak_memory=_peak_memory())
+        row.update(wall_time=time.perf_counter() - t0, peak_memory=_peak() - base)
         return row
     c = res.counters
     tri = len(res.triangles)
@@ -150,7 +151,7 @@ def run_one(run: Run) -> dict[str, Any]:
         path_bound=bound,
         correct=correct,
         wall_time=res.wall_time,
-        peak_memory=_peak_memory(),
+        peak_memory=_peak() - base,
     )
     return row
 
