@@ -41,7 +41,12 @@ def add_study_commands(sub: Any) -> None:
         help="local worker processes (default: one per core); 0: a plain loop in this process",
     )
     sp.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
-    sp.add_argument("--cluster", choices=("local", "slurm"), default="local")
+    sp.add_argument(
+        "--cluster",
+        choices=("local", "slurm"),
+        default="local",
+        help="an embedded LocalCluster (default), or SLURM jobs through dask-jobqueue",
+    )
     sp.add_argument("--cores", type=int, default=4, help="slurm: worker processes per job")
     sp.add_argument("--memory", default="8GB", help="slurm: memory per job (default 8GB)")
     sp.add_argument("--walltime", default="01:00:00", help="slurm: time per job (HH:MM:SS)")
