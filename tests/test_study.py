@@ -316,6 +316,7 @@ def test_slurm_job_script(tmp_path, capsys):
     ):
         assert line in script
     assert "--nworkers 4" in script and "--nthreads 1" in script and sys.executable in script
+    assert "export DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False" in script
     assert not list(out.glob("part-*"))
 
 
@@ -375,3 +376,33 @@ def test_the_report_is_one_self_contained_html_file(reference, tmp_path, capsys)
 def test_a_report_of_nothing_is_a_usage_error(tmp_path, capsys):
     assert main(["report", str(tmp_path), "--out", str(tmp_path / "r.html")]) == 2
     assert "no study results" in capsys.readouterr().err
+
+
+def test_the_readme_study_gives_the_readmes_numbers():
+    """studies/readme.toml's rows (uniform, seed 1) are README's first Performance table,
+    which benchmarks/bench_strategies.py printed (the cheap rows; wall time aside)."""
+    root = Path(__file__).parents[1]
+    spec = load_spec(root / "studies" / "readme.toml")
+    runs = {
+        (r.params["strategy"], r.params["n"]): r
+        for r in spec.runs
+        if r.params["layout"] == "uniform" and r.params["seed"] == 1
+    }
+    table = re.findall(
+        r"^\| (paper|walk) \| (\d+) \| (.*) \|$", (root / "README.md").read_text(), re.M
+    )
+    cheap = [(s, int(n), cells) for s, n, cells in table if int(n) <= (20 if s == "paper" else 100)]
+    assert len(cheap) == 6 and {(s, int(n)) for s, n, _ in table} <= set(runs)
+    for strategy, n, cells in cheap:
+        row = run_one(runs[strategy, n])
+        got = [
+            f"{row['triangles']}",
+            f"{row['navigations']:,}",
+            f"{row['per_triangle']:.2f}",
+            f"{row['primitives']:,}",
+            f"{row['sensor_events']:,}",
+            f"{row['path_length']:,.0f}",
+            f"{row['path_bound']:,.0f}",
+            f"{row['path_length'] / row['path_bound']:.1f}",
+        ]
+        assert got == cells.split(" | ")[:8], (strategy, n)

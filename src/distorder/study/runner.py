@@ -6,7 +6,9 @@ SLURM cluster from ``dask-jobqueue`` (:func:`slurm_cluster`). Runs are grouped i
 of about a second or more of work (:func:`batches`; by an estimate of their cost, the most
 expensive first) so that the scheduler handles tens of tasks, not thousands. A run that
 raises is a row with its error and traceback; a worker that dies (killed, out of memory)
-costs its batch a retry, run by run, and the run that kills it gets an error row.
+costs its batch a retry, run by run, and the run that kills it gets an error row. The
+workers started here run without Dask's statistical profiler (:data:`WORKER_CONFIG`); a
+cluster of one's own does best with ``distributed.worker.profile.enabled: false`` too.
 
 Examples
 --------
@@ -39,6 +41,7 @@ from .spec import Run
 from .store import RESULT_COLUMNS, Store
 
 __all__ = [
+    "WORKER_CONFIG",
     "Outcome",
     "batches",
     "connect",
@@ -50,6 +53,9 @@ __all__ = [
     "slurm_cluster",
 ]
 
+#: Dask settings for the workers a study starts: no statistical profiler, whose thread
+#: samples the stack every 10 ms and takes the GIL from the runs (pure Python).
+WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
 SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.03 s)
 
 
@@ -126,7 +132,7 @@ def run_one(run: Run) -> dict[str, Any]:
     Delaunay triangles (the learned ones when they are right); ``peak_memory`` is by how
     much the run raised the worker's resident set at its peak, in bytes.
     """
-    row: dict[str, Any] = {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
+    row = _blank(run)
     base = _reset_peak()
     t0 = time.perf_counter()
     try:
@@ -161,11 +167,14 @@ def run_batch(runs: Sequence[Run]) -> list[dict[str, Any]]:
     return [run_one(r) for r in runs]
 
 
+def _blank(run: Run) -> dict[str, Any]:
+    """A row with the run's parameters and nothing measured."""
+    return {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
+
+
 def _lost(run: Run, error: BaseException) -> dict[str, Any]:
     """The row of a run whose worker died under it."""
-    row: dict[str, Any] = {"run_id": run.run_id, **run.params, **dict.fromkeys(RESULT_COLUMNS)}
-    row["error"] = f"{type(error).__name__}: {error}"
-    return row
+    return {**_blank(run), "error": f"{type(error).__name__}: {error}"}
 
 
 @dataclass(frozen=True)
@@ -191,11 +200,10 @@ def execute(
     workers: int = 1,
     batch_size: int | None = None,
     quiet: bool = False,
-    report: Callable[[int], None] | None = None,
 ) -> Outcome:
     """Run every run whose id is not in ``store`` yet, on the Dask ``client`` (or in this
-    process, a plain loop, when it is ``None``), committing each batch as it finishes.
-    ``report(k)`` (if given) hears of every ``k`` runs committed."""
+    process, a plain loop, when it is ``None``), committing each batch as it finishes,
+    with a progress bar and its ETA on a terminal."""
     have = store.ids()
     todo = [r for r in runs if r.run_id not in have]
     bar = Progress(len(todo), "runs", quiet=quiet)
@@ -207,8 +215,6 @@ def execute(
         store.commit(rows)
         errors += sum(r["error"] is not None for r in rows)
         bar.update(len(rows))
-        if report is not None:
-            report(len(rows))
 
     try:
         work = batches(todo, workers, size=batch_size)
@@ -290,23 +296,30 @@ def local_cluster(workers: int) -> Any:
     """An embedded LocalCluster: ``workers`` single-threaded worker processes."""
     import logging
 
+    import dask
     from distributed import LocalCluster
 
-    return LocalCluster(  # type: ignore[no-untyped-call]
-        n_workers=workers,
-        threads_per_worker=1,
-        processes=True,
-        dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
+    with dask.config.set(WORKER_CONFIG):  # the nannies hand it to their workers
+        return LocalCluster(  # type: ignore[no-untyped-call]
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
 
 
-def _pythonpath() -> list[str]:
-    """The job script's line that gives the workers this process's ``PYTHONPATH``."""
+def _prologue() -> list[str]:
+    """The job script's lines that give the workers :data:`WORKER_CONFIG` and this
+    process's ``PYTHONPATH``."""
+    lines = [
+        "export DASK_" + k.upper().replace(".", "__").replace("-", "_") + f"={v}"
+        for k, v in WORKER_CONFIG.items()
+    ]
     paths = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
-    if not paths:
-        return []
-    return ["export PYTHONPATH=" + os.pathsep.join(os.path.abspath(p) for p in paths)]
+    if paths:
+        lines.append("export PYTHONPATH=" + os.pathsep.join(os.path.abspath(p) for p in paths))
+    return lines
 
 
 def slurm_cluster(
@@ -333,6 +346,6 @@ def slurm_cluster(
         account=account,
         job_extra_directives=list(extra),
         python=sys.executable,
-        scheduler_options={"dashboard_address": None},
-        job_script_prologue=_pythonpath(),
+        scheduler_options={"dashboard_address": ":0"},  # any free port
+        job_script_prologue=_prologue(),
     )
