@@ -46,6 +46,7 @@ from .robot.strategies.graphs import (
     route,
 )
 from .robot.strategies.smallest import smallest_patrol
+from .study.cli import add_study_commands
 from .world import World
 from .world.drive import check_laps
 from .world.graphs import (
@@ -925,6 +926,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     dpi_opt(sp)
     sp.set_defaults(func=cmd_demo, outputs={"--out": PICTURES})
+    add_study_commands(sub)
     return p
 
 
