@@ -482,6 +482,8 @@ def test_every_option_says_what_it_does_and_its_default():
         "random",
         "validate",
         "demo",
+        "study",
+        "report",
     }
     assert all(choice.help for choice in sub._choices_actions)
     for name, parser in sub.choices.items():

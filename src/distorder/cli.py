@@ -47,6 +47,7 @@ from .robot.strategies.graphs import (
 )
 from .robot.strategies.smallest import smallest_patrol
 from .study.cli import add_study_commands
+from .study.spec import StudyError
 from .world import World
 from .world.drive import check_laps
 from .world.graphs import (
@@ -990,7 +991,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_USAGE
         _check_args(args)
         return int(args.func(args))
-    except (UsageError, LandmarkError) as e:
+    except (UsageError, LandmarkError, StudyError) as e:
         print(f"distorder: error: {e}", file=sys.stderr)
         return EXIT_USAGE
     except MotionError as e:

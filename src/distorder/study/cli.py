@@ -40,19 +40,27 @@ def add_study_commands(sub: Any) -> None:
         default=None,
         help="local worker processes (default: one per core); 0: a plain loop in this process",
     )
-    sp.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler")
+    sp.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="send the runs to an existing Dask scheduler (default: none, a local cluster)",
+    )
     sp.add_argument(
         "--cluster",
         choices=("local", "slurm"),
         default="local",
-        help="an embedded LocalCluster (default), or SLURM jobs through dask-jobqueue",
+        help="an embedded LocalCluster, or SLURM jobs through dask-jobqueue (default: local)",
     )
-    sp.add_argument("--cores", type=int, default=4, help="slurm: worker processes per job")
-    sp.add_argument("--memory", default="8GB", help="slurm: memory per job (default 8GB)")
-    sp.add_argument("--walltime", default="01:00:00", help="slurm: time per job (HH:MM:SS)")
-    sp.add_argument("--jobs", type=int, default=1, help="slurm: jobs to submit (default 1)")
-    sp.add_argument("--queue", help="slurm: partition")
-    sp.add_argument("--account", help="slurm: account")
+    sp.add_argument(
+        "--cores", type=int, default=4, help="slurm: worker processes per job (default: 4)"
+    )
+    sp.add_argument("--memory", default="8GB", help="slurm: memory per job (default: 8GB)")
+    sp.add_argument(
+        "--walltime", default="01:00:00", help="slurm: time per job, HH:MM:SS (default: 01:00:00)"
+    )
+    sp.add_argument("--jobs", type=int, default=1, help="slurm: jobs to submit (default: 1)")
+    sp.add_argument("--queue", help="slurm: the partition (default: the site's)")
+    sp.add_argument("--account", help="slurm: the account to charge (default: yours)")
     sp.add_argument("--batch-size", type=int, help="runs per task (default: by their cost)")
     sp.add_argument(
         "--dry-run",
@@ -63,8 +71,10 @@ def add_study_commands(sub: Any) -> None:
     sp.set_defaults(func=cmd_study)
     rp = sub.add_parser("report", help="plots and a table of a study's results, in one HTML file")
     rp.add_argument("directory", metavar="DIR", help="a folder written by distorder study")
-    rp.add_argument("--out", required=True, metavar="REPORT.html")
-    rp.add_argument("--png", metavar="FOLDER", help="also write each plot as a PNG there")
+    rp.add_argument("--out", required=True, metavar="REPORT.html", help="the HTML report to write")
+    rp.add_argument(
+        "--png", metavar="FOLDER", help="also write each plot as a PNG there (default: none)"
+    )
     rp.set_defaults(func=cmd_report)
 
 
