@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from ..robot.robot import Robot
 from ..robot.sensor import Reading
+from . import nearest
 from .engine import Budget, ExactEngine, PollingEngine
 from .frame import Frame, Homogeneous
 from .landmarks import Landmarks, validate
@@ -134,7 +135,10 @@ class World:
     def reading_at(
         self, p: Sequence[float | Fraction], labels: Sequence[str] | None = None
     ) -> Reading:
-        """The exact reading at the point ``p`` (of ``labels`` only, if given)."""
+        """The exact reading at the point ``p`` (of ``labels`` only, if given); of all
+        landmarks, computed as far as it is read (:mod:`distorder.world.nearest`)."""
+        if labels is None:
+            return nearest.reading_at(self.frame, *self.to_frame(p))
         idx = (
             list(range(len(self.ix)))
             if labels is None

@@ -4,7 +4,7 @@ A :class:`Navigator` wraps a robot. It reaches the circumcenter of a triple with
 (Theorem 1) and keeps two kinds of memory:
 
 * the full reading at every circumcenter reached (Section IV-A), so a triple is navigated to
-  at most once;
+  at most once (a :class:`~distorder.robot.strategies.result.Memory`, lean);
 * the full reading at every midpoint visited by Algorithm 1. At the midpoint ``M`` of ``XZ``
   the reading tells the type of the angle ``∠XWZ`` for *every* landmark ``W`` (``W`` is
   inside the circle on diameter ``XZ`` iff it comes before ``X`` and ``Z``), so a midpoint
@@ -17,7 +17,8 @@ A *navigation* is one circumcenter reached for the first time (what
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Iterable
+from collections.abc import Container, Iterable, Iterator
+from itertools import islice
 
 from .. import AWAY, TOWARD, Equidistant, Primitive, Robot, When
 from ..sensor import Reading
@@ -31,11 +32,91 @@ from .paper import (
 )
 from .result import Memory, Progress, Triangle, triple
 
-__all__ = ["Navigator"]
+__all__ = ["Inside", "Navigator"]
 
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
 _RECENT = 512  # reading objects kept at hand
+
+
+class Inside:
+    """The landmarks inside circle(ABC), from the reading at its center (Fact 2: those
+    before ``A``, ``B`` and ``C``, nearest to the center first), read only as far as asked:
+    a membership test is one comparison, whatever the size of the circle.
+
+    Parameters
+    ----------
+    reading
+        The reading at the center of the circle.
+    abc
+        The landmarks on the circle (equidistant in ``reading``): three, or the two ends
+        of a diameter at its midpoint.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> inside = Inside(Reading(("d", "a", "b", "c", "e"), {2, 3}), ("a", "b", "c"))
+    >>> list(inside), "d" in inside, "e" in inside, bool(inside)
+    (['d'], True, False, True)
+    """
+
+    __slots__ = ("reading", "abc", "_first")
+
+    def __init__(self, reading: Reading, abc: tuple[str, ...]) -> None:
+        self.reading = reading
+        self.abc = abc
+        self._first = reading.first_of(abc)  # the inside ends where it stands
+
+    def __contains__(self, x: object) -> bool:
+        r, f = self.reading, self._first
+        if not isinstance(x, str) or x in self.abc or x not in r:
+            return False
+        if r.closer(x, f):
+            return True
+        if r.closer(f, x):
+            return False
+        return r.in_order((x, f))[0] == x  # on the circle: before it in the reading?
+
+    def __bool__(self) -> bool:
+        return self.reading.first != self._first
+
+    def __iter__(self) -> Iterator[str]:
+        f = self._first
+        for x in self.reading:
+            if x == f:
+                return
+            yield x
+
+    def head(self, k: int) -> list[str]:
+        """The first ``k`` of them (all, if fewer), nearest to the center first."""
+        return list(islice(self, k))
+
+    def upto(self, k: int) -> list[str] | None:
+        """All of them if they are at most ``k``, else None (reads at most ``k + 1``)."""
+        got = self.head(k + 1)
+        return got if len(got) <= k else None
+
+    def nearest(self, near: Reading, k: int, skip: Container[str] = ()) -> list[str]:
+        """The first ``k`` of them not in ``skip``, in the order of ``near`` (what
+        ``near.in_order([x for x in self if x not in skip])[:k]`` gives): ``near`` is read
+        until they are found, unless the circle turns out to hold few, which are then
+        compared directly."""
+        got: list[str] = []
+        scanned, budget = 0, 8
+        labels = iter(near)
+        while True:
+            for x in islice(labels, budget - scanned):
+                scanned += 1
+                if x in self and x not in skip:
+                    got.append(x)
+                    if len(got) == k:
+                        return got
+            if scanned >= len(near):
+                return got
+            few = self.upto(budget)
+            if few is not None:
+                return near.in_order([x for x in few if x not in skip])[:k]
+            budget *= 2
 
 
 class Navigator:
@@ -114,7 +195,7 @@ class Navigator:
     def angle_type(self, X: str, Y: str, Z: str) -> str | None:
         """The type of ``∠XYZ`` if a visit to the midpoint of ``XZ`` already told it."""
         m = self.midpoints.get(frozenset((X, Z)))
-        return None if m is None else type_at_midpoint(m, X, Y, Z)
+        return None if m is None else type_at_midpoint(m.lean(), X, Y, Z)
 
     def _goto_midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> None:
         """Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until they are
@@ -129,7 +210,7 @@ class Navigator:
         """Visit the midpoint of ``XZ`` and remember the full reading there."""
         self._goto_midpoint(X, Z, track)
         r = self.robot.sense()
-        self.midpoints[frozenset((X, Z))] = r
+        self.midpoints[frozenset((X, Z))] = r.lean()
         return r
 
     def _reach(self, A: str, B: str, C: str) -> None:
@@ -180,8 +261,8 @@ class Navigator:
             self._tick(1)
 
     def _hold(self, t: Triangle, r: Reading) -> Reading:
-        """Keep the reading object for ``t`` among the most recently used (memory stores
-        readings compactly; rebuilding one costs ``O(n)``)."""
+        """Keep the reading object for ``t`` among the most recently used, with what was
+        read of it (memory keeps readings lean: what was read is computed again)."""
         self._recent[t] = r
         if len(self._recent) > _RECENT:
             self._recent.popitem(last=False)
@@ -213,8 +294,9 @@ class Navigator:
         here = self.robot.sense(track=(A, B, D))
         if not here.equidistant(A, B, D):
             return None
-        inside = self.inside(A, B, D)
-        if not inside or any(triple(A, B, x) in self.memory for x in inside):
+        inside = self.circle(A, B, D)
+        # every remembered circle(ABX) is one of circles_through(A, B): _record keeps both
+        if not inside or any(x in inside for x in self.circles_through(A, B)):
             return None
         kind = self.angle_type(A, D, B)
         if kind in (OBTUSE, RIGHT):
@@ -224,16 +306,18 @@ class Navigator:
             others = (self.angle_type(D, A, B), self.angle_type(A, B, D))
             if not (kind == ACUTE or OBTUSE in others) or m is None:
                 return None  # the side of the midpoint is not known
-            if not all(m.closer(A, x) for x in inside):
-                return None
+            m = m.lean()
+            for x in m:  # the landmarks not strictly outside the circle on diameter AB
+                if m.closer(A, x):
+                    break
+                if x in inside:
+                    return None
             away = False
         # the slide costs an event at every swap among the tracked landmarks: track only the
         # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
         # if another is still inside where they have left, the descent goes on from there
-        if near is not None:
-            inside = sorted(inside, key=near.position)
-        inside = inside[:track]
-        leaving = set(inside)
+        tracked = inside.nearest(near, track) if near is not None else inside.head(track)
+        leaving = set(tracked)
 
         def policy(r: Reading) -> Primitive:
             near, far = (A, B) if r.closer(A, B) else (B, A)
@@ -248,9 +332,9 @@ class Navigator:
 
         end: list[Triangle] = []
         with self.robot.navigation(lambda: ",".join(end[0])):
-            self.robot.run(policy, When(emptied), track=(A, B, *inside))
+            self.robot.run(policy, When(emptied), track=(A, B, *tracked))
             r = self.robot.sense()
-            (N,) = [x for x in inside if r.equidistant(x, A, B)]
+            (N,) = [x for x in tracked if r.equidistant(x, A, B)]
             end.append(triple(A, B, N))
         self._record(end[0], r)
         return end[0]
@@ -266,9 +350,21 @@ class Navigator:
         >>> Navigator(World(default_landmarks()).robot()).inside("A", "B", "K")
         ['D', 'E']
         """
-        r = self.circumcenter(A, B, C)
-        first = min(r.position(x) for x in (A, B, C))
-        return list(r.order[:first])
+        return list(self.circle(A, B, C))
+
+    def circle(self, A: str, B: str, C: str) -> Inside:
+        """Fact 2, read only as far as asked: the landmarks inside circle(ABC) as an
+        :class:`Inside` of the reading at its center (reached if not remembered).
+
+        Examples
+        --------
+        >>> from distorder.world.landmarks import default_landmarks
+        >>> from distorder.world import World
+        >>> inside = Navigator(World(default_landmarks()).robot()).circle("A", "B", "K")
+        >>> bool(inside), "E" in inside, "K" in inside, inside.upto(1), inside.upto(2)
+        (True, True, False, None, ['D', 'E'])
+        """
+        return Inside(self.circumcenter(A, B, C), (A, B, C))
 
     def circles_through(self, A: str, B: str) -> list[str]:
         """The third vertices ``Z`` of every remembered circle(ABZ)."""
@@ -278,4 +374,4 @@ class Navigator:
     def midpoint_reading(self, A: str, B: str) -> Reading | None:
         """The reading at the midpoint of ``AB`` if it was visited (Algorithm 1), else None."""
         m = self.midpoints.get(frozenset((A, B)))
-        return None if m is None else self._seen(m)
+        return None if m is None else self._seen(m.lean())

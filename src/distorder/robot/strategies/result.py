@@ -137,8 +137,11 @@ class Memory:
     From these alone, without moving, the robot computes the Delaunay triangulation of any
     subset ``M`` of the landmarks: a remembered triple ``t ⊆ M`` is a Delaunay triangle of
     ``M`` iff no landmark of ``M`` came before ``t`` in its reading (Lemma 5 applied to the
-    sub-sensor that sees only ``M``). Readings are stored compactly (label indices), with a
-    bit mask of the landmarks inside each circle.
+    sub-sensor that sees only ``M``). Memory is linear in the number of triples: each
+    reading is kept lean (:meth:`~distorder.robot.sensor.Reading.lean`: a reading taken by
+    the robot keeps the point where it was taken, on the world side, not its labels) with
+    the indices of the landmarks inside the circle if they are at most :attr:`CAP` (a
+    larger inside is read again from the reading when it is asked for).
 
     Examples
     --------
@@ -152,55 +155,76 @@ class Memory:
     [('a', 'b', 'c')]
     """
 
+    CAP = 256
+    """The most landmarks inside a circle that are listed with its reading."""
+
     def __init__(self, labels: Sequence[str]) -> None:
         self.labels: tuple[str, ...] = tuple(labels)
-        self._bit = {lab: 1 << i for i, lab in enumerate(self.labels)}
         self._idx = {lab: i for i, lab in enumerate(self.labels)}
-        self._orders: dict[Triangle, tuple[array[int], frozenset[int]]] = {}
-        self._inside: dict[Triangle, int] = {}
+        self._code = "H" if len(self.labels) <= 1 << 16 else "L"  # label indices
+        self._readings: dict[Triangle, Reading] = {}
+        self._inside: dict[Triangle, array[int] | None] = {}
 
     def __len__(self) -> int:
-        return len(self._orders)
+        return len(self._readings)
 
     @property
     def complete(self) -> bool:
         """True when every triple was visited, as Algorithm 7 does: only then is
         :meth:`triangulation` right for every subset."""
-        return len(self._orders) == math.comb(len(self.labels), 3)
+        return len(self._readings) == math.comb(len(self.labels), 3)
 
     def __contains__(self, triple: object) -> bool:
-        return isinstance(triple, tuple) and _tri(triple) in self._orders
+        return isinstance(triple, tuple) and _tri(triple) in self._readings
 
     def remember(self, triple: Iterable[str], reading: Reading) -> None:
         """Keep the full reading taken at the circumcenter of ``triple``."""
         t = _tri(triple)
-        self._orders[t] = (array("H", (self._idx[lab] for lab in reading.order)), reading.ties)
-        last = max(reading.position(x) for x in t)
-        mask = 0
-        for lab in reading.order[:last]:
-            if lab not in t:
-                mask |= self._bit[lab]
-        self._inside[t] = mask
+        self._readings[t] = reading.lean()
+        self._inside[t] = self._list(t, reading, self.CAP)
+
+    def _list(self, t: Triangle, reading: Reading, cap: float) -> array[int] | None:
+        """The indices of the landmarks before the last of ``t`` in ``reading``, other
+        than ``t``, sorted (None if more than ``cap``)."""
+        idx = self._idx
+        out: list[int] = []
+        left = 3
+        for lab in reading:
+            if lab in t:
+                left -= 1
+                if not left:
+                    return array(self._code, sorted(out))
+            else:
+                out.append(idx[lab])
+                if len(out) > cap:
+                    return None
+        raise KeyError(f"{t} is not in the reading")
+
+    def _inside_of(self, t: Triangle) -> array[int]:
+        inside = self._inside[t]
+        if inside is None:
+            inside = self._list(t, self._readings[t].lean(), math.inf)
+            assert inside is not None
+        return inside
 
     def reading(self, triple: Iterable[str]) -> Reading:
         """The remembered reading at the circumcenter of ``triple``."""
-        order, ties = self._orders[_tri(triple)]
-        return Reading(tuple(self.labels[i] for i in order), ties)
+        return self._readings[_tri(triple)].lean()
 
     def triples(self) -> list[Triangle]:
         """The triples whose circumcenter reading is remembered, sorted."""
-        return sorted(self._orders)
+        return sorted(self._readings)
 
     def inside(self, triple: Iterable[str]) -> list[str]:
         """The landmarks strictly inside the circumcircle of ``triple``, from its reading."""
-        m = self._inside[_tri(triple)]
-        return [lab for lab in self.labels if m & self._bit[lab]]
+        labels = self.labels
+        return [labels[i] for i in self._inside_of(_tri(triple))]
 
     def mask(self, labels: Iterable[str]) -> int:
         """The bit mask of ``labels`` (bit ``i`` for ``self.labels[i]``)."""
         m = 0
         for lab in labels:
-            m |= self._bit[lab]
+            m |= 1 << self._idx[lab]
         return m
 
     def triangulation(self, subset: Iterable[str] | None = None) -> list[Triangle]:
@@ -210,15 +234,21 @@ class Memory:
         remembered triples can be found (a partial memory, as the walk strategy keeps,
         yields the Delaunay triangles of ``L`` itself but not those of every subset).
         """
-        S = self.mask(self.labels if subset is None else subset)
-        bit = self._bit
-        out = []
-        for t, inside in self._inside.items():
-            if inside & S == 0 and (bit[t[0]] | bit[t[1]] | bit[t[2]]) & S == (
-                bit[t[0]] | bit[t[1]] | bit[t[2]]
-            ):
-                out.append(t)
-        return sorted(out)
+        if subset is None:  # a listed inside may be empty; one not listed is not
+            return sorted(
+                t for t, inside in self._inside.items() if inside is not None and not inside
+            )
+        labels = set(subset)
+        idx = self._idx
+        S = {idx[lab] for lab in labels}
+        return sorted(
+            t
+            for t, inside in self._inside.items()
+            if t[0] in labels
+            and t[1] in labels
+            and t[2] in labels
+            and S.isdisjoint(self._inside_of(t) if inside is None else inside)
+        )
 
     def hull(self, subset: Iterable[str] | None = None) -> list[str]:
         """Convex hull of ``subset`` (Algorithm 8 on :meth:`triangulation`)."""

@@ -94,17 +94,20 @@ ascent (Fact 6) is the last resort.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Iterable, Iterator
 from enum import Enum
+from itertools import islice
 from typing import Literal
 
 from .. import Robot
 from ..sensor import Reading
-from .navigate import Navigator
+from .navigate import Inside, Navigator
 from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, triple
 
 __all__ = [
     "DEFERRED",
     "Deferred",
+    "Eliminated",
     "WalkState",
     "across",
     "boundary_cycle",
@@ -113,6 +116,7 @@ __all__ = [
     "first_triangle",
     "known_sides",
     "learn_walk",
+    "nearest_candidate",
     "probe",
     "walk",
 ]
@@ -158,14 +162,14 @@ def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None)
     (('A', 'B', 'D'), 2)
     """
     while True:
-        inside = nav.inside(A, B, D)
+        inside = nav.circle(A, B, D)
         if not inside:
             return triple(A, B, D)
         end = nav.slide_out(A, B, D, near)  # Fact 7: the rest of the descent in one slide
         if end is not None:
             (D,) = set(end) - {A, B}
             continue
-        D = min(inside, key=near.position) if near is not None else inside[0]
+        D = (inside.nearest(near, 1) if near is not None else inside.head(1))[0]
 
 
 class WalkState:
@@ -194,10 +198,11 @@ class WalkState:
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
         self.deferred: dict[Edge, Triangle] = {}
-        self.sides: dict[Edge, tuple[tuple[int, bool], set[str]]] = {}  # for probe()
+        self.sides: dict[Edge, tuple[tuple[int, bool], Eliminated]] = {}  # for probe()
         self.far_at: dict[str, list[str]] = {}
         self.hull = 0
         self.interior = 0
+        self._unplaced: set[str] | None = None
 
     # -- knowledge ----------------------------------------------------------------------------
     def add(self, t: Triangle) -> list[tuple[str, str, str]]:
@@ -207,6 +212,8 @@ class WalkState:
             return []
         self.triangles.add(t)
         self.fan.update(t)
+        if self._unplaced is not None:
+            self._unplaced.difference_update(t)
         a, b, c = t
         new = []
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
@@ -217,6 +224,13 @@ class WalkState:
             else:
                 self.deferred.pop((x, y), None)
         return new
+
+    def unplaced(self, labels: Iterable[str]) -> set[str]:
+        """The landmarks of ``labels`` in no known triangle, kept up to date as triangles
+        are added (``labels``, all the landmarks walked, is read at the first call only)."""
+        if self._unplaced is None:
+            self._unplaced = set(labels).difference(self.fan)
+        return self._unplaced
 
     def crossed(self, A: str, B: str) -> bool:
         """Whether edge ``AB`` already has its two triangles."""
@@ -285,7 +299,7 @@ class WalkState:
         self.hull += 1
 
 
-def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str | None]:
+def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str | None]:
     """What memory says about sides of ``AB`` (``ABC`` a Delaunay triangle), without moving.
 
     Returns the landmarks known to be on ``C``'s side (with ``A, B, C``), and a landmark
@@ -303,25 +317,71 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[set[str], str |
     (['A', 'B', 'D'], None)
     """
     at_c = nav.circumcenter(A, B, C)
-    eliminated = {A, B, C}
+    eliminated = Eliminated((A, B, C))
     far: list[str] = []
     for Z in nav.circles_through(A, B):
         if Z in eliminated:
             continue
         if nav.circumcenter(A, B, Z).closer(C, A):  # Fact 3: Z on C's side
             eliminated.add(Z)
-            eliminated.update(nav.inside(A, B, Z))  # Fact 4
+            eliminated.update(nav.circle(A, B, Z))  # Fact 4
         else:
             far.append(Z)
     m = nav.midpoint_reading(A, B)
+    nearest: list[str] = []
     if m is not None:  # Fact 11
-        inside = m.order[: min(m.position(A), m.position(B))]
-        if C in inside:
-            eliminated.update(inside)
+        diametral = Inside(m, (A, B))
+        if C in diametral:
+            eliminated.update(diametral)
+        else:  # of them, only the nearest to the center of ABC matters
+            nearest = diametral.nearest(at_c, 1, skip=eliminated)
+    far = [x for x in far if x not in eliminated] + nearest
+    return eliminated, (at_c.first_of(far) if far else None)
+
+
+class Eliminated:
+    """The landmarks known to be on ``C``'s side of ``AB`` (Facts 3, 4, 11): some listed,
+    and the insides of circles (:class:`~distorder.robot.strategies.navigate.Inside`),
+    which are tested, not read: a circle through ``A`` and ``B`` may hold half of the
+    landmarks.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> from distorder.robot.strategies.navigate import Inside
+    >>> e = Eliminated(("a", "b", "c"))
+    >>> e.update(Inside(Reading(("e", "a", "b", "d", "f"), {2, 3}), ("a", "b", "d")))
+    >>> "e" in e, "f" in e, sorted(e)
+    (True, False, ['a', 'b', 'c', 'e'])
+    """
+
+    def __init__(self, labels: Iterable[str] = ()) -> None:
+        self.listed: set[str] = set(labels)
+        self.circles: list[Inside] = []
+
+    def add(self, x: str) -> None:
+        """Eliminate ``x``."""
+        self.listed.add(x)
+
+    def update(self, labels: Iterable[str]) -> None:
+        """Eliminate ``labels``: an :class:`Inside` is kept as it is, to be tested."""
+        if isinstance(labels, Inside):
+            self.circles.append(labels)
         else:
-            far.extend(inside)
-    far = [x for x in far if x not in eliminated]
-    return eliminated, (min(far, key=at_c.position) if far else None)
+            self.listed.update(labels)
+
+    def __contains__(self, x: object) -> bool:
+        return x in self.listed or any(x in c for c in reversed(self.circles))
+
+    def __iter__(self) -> Iterator[str]:
+        """Every eliminated landmark once (reads every circle: for tests and examples)."""
+        seen = set(self.listed)
+        yield from self.listed
+        for c in self.circles:
+            for x in c:
+                if x not in seen:
+                    seen.add(x)
+                    yield x
 
 
 class Deferred(Enum):
@@ -333,6 +393,63 @@ class Deferred(Enum):
 
 DEFERRED = Deferred.EDGE
 """The one value of :class:`Deferred`."""
+
+
+def nearest_candidate(
+    nav: Navigator, at_c: Reading, A: str, B: str, eliminated: Eliminated, plan: WalkState
+) -> tuple[str | None, bool]:
+    """The landmark to try first across ``AB``: of those not eliminated that Fact 9 allows,
+    the nearest to the center of ``ABC`` (``at_c``) of the best :meth:`WalkState.tier`, or
+    None if there is none; and whether any landmark is not eliminated at all.
+
+    It reads ``at_c`` only as far as it must: up to the first candidate of the lowest tier
+    that can occur (0 in convex mode while some landmark not eliminated is in no known
+    triangle, else 1), or until every landmark not eliminated has been read. In convex mode
+    the tier-0 candidates are exactly the landmarks not eliminated in no known triangle;
+    once they are fewer than the labels read, the nearest of them is compared directly.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot())
+    >>> plan = WalkState()
+    >>> at_c = Reading(("A", "B", "D", "E", "K", "G") + tuple("CHFIJL"), {1, 2})
+    >>> nearest_candidate(nav, at_c, "A", "B", Eliminated("ABDE"), plan)
+    ('K', True)
+    """
+    # at most this many are not eliminated (the listed are labels of nav's readings)
+    left = len(nav.labels) - len(eliminated.listed)
+    if left <= 0:
+        return None, False
+    unplaced: set[str] | None = None
+    floor = 1
+    if plan.convex_mode():
+        unplaced = plan.unplaced(nav.labels)
+        if any(x not in eliminated for x in unplaced):
+            floor = 0
+    best, best_tier = None, 3
+    seen = 0
+    check = 16
+    for i, x in enumerate(at_c):
+        if x in eliminated:
+            continue
+        seen += 1
+        if plan.possible(A, B, x):
+            t = plan.tier(A, B, x)
+            if t < best_tier:
+                best, best_tier = x, t
+                if t <= floor:
+                    return best, True
+        if seen >= left:
+            return best, True  # every landmark not eliminated has been read
+        if floor == 0 and i >= check:
+            check *= 2
+            assert unplaced is not None
+            if len(unplaced) <= i:  # the tier-0 candidates: compare them directly
+                return at_c.first_of(x for x in unplaced if x not in eliminated), True
+    return best, seen > 0
 
 
 def across(
@@ -382,23 +499,27 @@ def across(
     last = None
     while True:
         ascent = tried >= nearest
-        remaining = [x for x in (r if ascent else at_c).order if x not in eliminated]
-        if not remaining:
-            plan.certified(A, B, last)
-            return None  # Fact 6: every landmark is on C's side
         if not ascent:
-            candidates = [x for x in remaining if plan.possible(A, B, x)]  # Fact 9
-            if not candidates:
+            found, others = nearest_candidate(nav, at_c, A, B, eliminated, plan)  # Fact 9
+            if not others:
+                plan.certified(A, B, last)
+                return None  # Fact 6: every landmark is on C's side
+            if found is None:
                 tried = nearest
                 continue
-            D = min(candidates, key=lambda x: plan.tier(A, B, x))  # nearest of the best tier
+            D = found
             if defer and plan.behind(A, B, D):
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
         else:
+            known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
+            if not known:  # the farthest from the last center of those not eliminated
+                known = [x for x in islice((x for x in reversed(r) if x not in eliminated), 1)]
+            if not known:
+                plan.certified(A, B, last)
+                return None  # Fact 6: every landmark is on C's side
             if defer and nearest == 1 and plan.convex_mode():
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
-            known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
-            D = known[0] if known else remaining[-1]
+            D = known[0]
         tried += 1
         last = D
         r = nav.circumcenter(A, B, D)
@@ -406,7 +527,7 @@ def across(
             plan.interior += 1
             return descend(nav, A, B, D, at_c)  # Fact 3: D on the far side; Fact 5
         eliminated.add(D)  # Fact 3: C inside circle(ABD), D is on C's side
-        eliminated.update(nav.inside(A, B, D))  # Fact 4
+        eliminated.update(nav.circle(A, B, D))  # Fact 4
 
 
 def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[str] | None:
@@ -471,7 +592,7 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
     (:func:`known_sides`) to be on ``C``'s side. One side test with ``M`` (Fact 3) then
     either finds the triangle across ``AB`` (Fact 5) or is remembered, and the next probe
     skips ``M`` for ``AB`` (Fact 4)."""
-    known = set(plan.fan)
+    missing = plan.unplaced(nav.labels)
     best: tuple[int, Triangle, str] | None = None
     for e, (A, B, C) in plan.deferred.items():
         stamp = (len(nav.circles_through(A, B)), nav.midpoint_reading(A, B) is not None)
@@ -479,10 +600,12 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
         if cached is None or cached[0] != stamp:  # new circles through AB since: recompute
             cached = plan.sides[e] = (stamp, known_sides(nav, A, B, C)[0])
         eliminated = cached[1]
-        for i, x in enumerate(nav.circumcenter(A, B, C).order):
+        if all(x in eliminated for x in missing):
+            continue  # no landmark to try across AB
+        for i, x in enumerate(nav.circumcenter(A, B, C)):  # read only as far as needed
             if best is not None and i >= best[0]:
                 break
-            if x not in known and x not in eliminated:
+            if x in missing and x not in eliminated:
                 best = (i, (A, B, C), x)
                 break
     return None if best is None else (best[1], best[2])
@@ -501,10 +624,9 @@ def first_triangle(nav: Navigator) -> Triangle:
     (('A', 'B', 'D'), 1)
     """
     A = nav.sense().first
-    nav.robot.toward(A)
-    at_a = nav.sense()
-    B = at_a.order[1]  # Fact 1: AB is a Delaunay edge
-    return descend(nav, A, B, at_a.order[2])
+    nav.robot.toward(A, track=(A,))  # the others need not be watched on the way
+    _, B, D = nav.sense().head(3)  # Fact 1: AB is a Delaunay edge
+    return descend(nav, A, B, D)
 
 
 def walk(

@@ -51,6 +51,7 @@ from ...robot.motion import (
 from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
+from ..nearest import reading_at
 from ..record import RunRecord, Vertex
 from .base import Budget, target_index
 
@@ -83,6 +84,7 @@ class ExactEngine:
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
         self.labels: tuple[str, ...] = frame.labels
+        self._frame = frame
         self._index = {lab: i for i, lab in enumerate(self.labels)}
         self._ix, self._iy = frame.ix, frame.iy
         self._scale = frame.scale
@@ -114,6 +116,8 @@ class ExactEngine:
 
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         """The exact reading at the robot's position (restricted to ``track``)."""
+        if track is None:  # all landmarks: computed as far as it is read
+            return reading_at(self._frame, *self.pos)
         T = range(len(self.labels)) if track is None else sorted(track)
         lx = [self._ix[g] for g in T]
         ly = [self._iy[g] for g in T]
