@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 from ...robot.motion import MotionError, Primitive
 
@@ -12,18 +13,29 @@ __all__ = ["Budget", "target_index"]
 @dataclass(frozen=True)
 class Budget:
     """Limits on one run: at most ``max_events`` sensor events and ``max_path`` of travel
-    in world units (``None``: unlimited; the circumcenter of a nearly collinear triple is
-    legitimately far away, and a run that would never end is caught exactly as an
-    :class:`~distorder.robot.EscapeError` or by the event budget).
+    in world units (``max_path=None``: unlimited; the circumcenter of a nearly collinear
+    triple is legitimately far away, and a run that would never end is caught exactly as
+    an :class:`~distorder.robot.EscapeError` or by the event budget). ``max_events=None``
+    (the default) scales the event budget with what the run tracks (:meth:`events`).
 
     Examples
     --------
-    >>> Budget(max_events=10).max_events
-    10
+    >>> Budget(max_events=10).events(1000), Budget().events(3), Budget().events(10_000)
+    (10, 1000006, 100990000)
     """
 
-    max_events: int = 1_000_000
+    max_events: int | None = None
     max_path: float | None = None
+
+    BASE: ClassVar[int] = 1_000_000
+
+    def events(self, k: int) -> int:
+        """The event budget of a run tracking ``k`` landmarks: ``max_events`` if given;
+        else :attr:`BASE` plus ``k (k - 1)``, twice the most events one straight motion can
+        meet (the squared distances of two landmarks differ by a linear function along a
+        line, so their order changes at most once). A correct motion through a large set is
+        not cut short; a run that has gone wrong, turning without end, still is."""
+        return self.max_events if self.max_events is not None else self.BASE + k * (k - 1)
 
 
 def target_index(index: dict[str, int], prim: Primitive) -> int:

@@ -323,7 +323,7 @@ class ExactEngine:
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
-        max_events = self.budget.max_events
+        max_events = self.budget.events(k)
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
         constant = policy.primitive if isinstance(policy, Constant) else None
         never = isinstance(stop, Never)

@@ -148,9 +148,9 @@ class PollingEngine:
             if changed and last is not None:
                 events += 1
                 cnt.sensor_events += 1
-                if events > self.budget.max_events:
+                if events > self.budget.events(len(T)):
                     raise BudgetError(
-                        f"run exceeded its budget of {self.budget.max_events} sensor events"
+                        f"run exceeded its budget of {self.budget.events(len(T))} sensor events"
                     )
             if eq_labels is None:
                 done = stop(reading)
