@@ -21,7 +21,7 @@ from distorder.robot.sensor import Reading
 from distorder.robot.strategies import learn
 from distorder.robot.strategies.navigate import Inside
 from distorder.robot.strategies.result import Memory
-from distorder.world import World
+from distorder.world import World, nearest
 from distorder.world.landmarks import Landmarks, generate, validate
 from distorder.world.nearest import EPS, PointSource, index_of
 from distorder.world.verify import true_triangles
@@ -60,6 +60,12 @@ def _points(rng: random.Random, L: Landmarks) -> list[tuple[F, F]]:
 
 
 KINDS = ["uniform", "grid", "nudged"]
+
+
+@pytest.fixture(autouse=True)
+def _queries_even_on_small_sets(monkeypatch):
+    """Small sets are sorted in full at once; here they go through the queries too."""
+    monkeypatch.setattr(nearest, "_BRUTE", 8)
 
 
 @pytest.mark.parametrize("kind", KINDS)

@@ -53,7 +53,7 @@ __all__ = ["EPS", "NearestIndex", "PointSource", "index_of", "reading_at"]
 EPS = 2.0**-40
 """Relative bound (of ``|p|_1 + max|l|_1``) on the error of a float distance, generously."""
 
-_BRUTE = 24  # at most this many landmarks: sort them all
+_BRUTE = 256  # at most this many landmarks: sort them all (as fast as a query)
 _NO_TIES: frozenset[int] = frozenset()
 _BY_FRAME: dict[int, NearestIndex] = {}
 
