@@ -72,6 +72,7 @@ from ...robot.motion import (
 from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
+from ..nearest import reading_at
 from ..record import RunRecord, Vertex
 from .base import Budget, target_index
 
@@ -622,9 +623,8 @@ class ExactEngine:
 
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         """The exact reading at the robot's position (restricted to ``track``)."""
-        if track is None:
-            order, ties = self._frame.order_at(*self.pos)
-            return _reading(self.labels, order, ties)
+        if track is None:  # all landmarks: computed as far as it is read
+            return reading_at(self._frame, *self.pos)
         tr = self._tracked_set(track)
         order, ties = rank(_squared(tr, *self.pos))
         return _reading(tr.labs, order, ties)
@@ -714,7 +714,7 @@ class ExactEngine:
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
-        max_events = self.budget.max_events
+        max_events = self.budget.events(len(labs))
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
         never = isinstance(stop, Never)
         constant = isinstance(policy, Constant)
