@@ -27,7 +27,10 @@ from typing import Any
 
 from .robot import Robot
 from .robot.strategies import DEFAULT, LearnResult, get
+from .robot.strategies.noisy import learn_noisy
 from .world import Budget, Landmarks, World
+from .world.scores import score_learned
+from .world.sensors import Sensor
 from .world.verify import verify_triangulation
 
 __all__ = ["attach", "learn"]
@@ -40,11 +43,18 @@ def attach(world: World, robot: Robot, result: LearnResult, *, verify: bool = Tr
     verification = (
         verify_triangulation(world.landmarks, result.triangles, result.hull) if verify else None
     )
+    extra = dict(result.extra)
+    if verify:  # precision, recall and F1 (all exactly 1 when the triangulation is exact)
+        extra["scores"] = {
+            k: s.as_dict() for k, s in score_learned(world.landmarks, result.triangles).items()
+        }
+    extra["sensor"] = world.sensor.params()
     return dataclasses.replace(
         result,
         path_length=world.path_length(robot),
         verification=verification,
         landmarks=world.landmarks.to_records(),
+        extra=extra,
     )
 
 
@@ -53,10 +63,12 @@ def learn(
     strategy: str = DEFAULT,
     *,
     start: Sequence[float | Fraction] | str | None = None,
-    engine: str = "exact",
+    engine: str | None = None,
     delta: float | None = None,
     budget: Budget | None = None,
     verify: bool = True,
+    sensor: Sensor | None = None,
+    votes: int = 5,
     **options: Any,
 ) -> LearnResult:
     """Learn the Delaunay triangulation of ``landmarks`` with the registered ``strategy``.
@@ -70,6 +82,11 @@ def learn(
         by default :data:`~distorder.robot.strategies.DEFAULT`, as on the command line.
     start, engine, delta, budget
         Where the robot starts and how it moves (see :meth:`~distorder.world.World.robot`).
+    sensor
+        The robot's sensor (:mod:`distorder.world.sensors`; default the world's, ideal for
+        a set of landmarks). A noisy one runs the strategy behind
+        :func:`~distorder.robot.strategies.noisy.learn_noisy`, with ``votes`` readings per
+        circumcenter.
     verify
         Compare the result with the exact ground truth (``result.verification``).
     options
@@ -88,6 +105,15 @@ def learn(
     >>> len(res.triangles), res.verification.matches_qhull
     (15, True)
     """
-    world = landmarks if isinstance(landmarks, World) else World(landmarks)
+    if isinstance(landmarks, World):
+        world = landmarks
+        if sensor is not None and sensor != world.sensor:
+            raise ValueError("give the sensor to the World, or landmarks with the sensor")
+    else:
+        world = World(landmarks, sensor=sensor)
     robot = world.robot(start, engine=engine, delta=delta, budget=budget, keep_trajectory=False)
-    return attach(world, robot, get(strategy)(robot, **options), verify=verify)
+    if world.sensor.noisy:
+        result = learn_noisy(robot, get(strategy), strategy, votes=votes, **options)
+    else:
+        result = get(strategy)(robot, **options)
+    return attach(world, robot, result, verify=verify)

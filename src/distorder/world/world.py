@@ -23,6 +23,7 @@ from .engine import Budget, ExactEngine, PollingEngine
 from .frame import Frame, Homogeneous
 from .landmarks import Landmarks, validate
 from .record import RunRecord, Vertex
+from .sensors import ExactSensor, FlipSensor, RSSISensor, Sensor
 
 __all__ = ["World"]
 
@@ -34,6 +35,10 @@ class World:
     ----------
     landmarks
         The landmarks; validated for general position unless ``check=False``.
+    sensor
+        The robots' sensor (:mod:`distorder.world.sensors`): the ideal
+        :class:`~distorder.world.sensors.ExactSensor` by default; a noisy one runs on the
+        polling engine only, each robot with a fresh bound copy (the same seed, the same run).
 
     Examples
     --------
@@ -44,10 +49,13 @@ class World:
     ('l1', 'l3', 'l2')
     """
 
-    def __init__(self, landmarks: Landmarks, *, check: bool = True) -> None:
+    def __init__(
+        self, landmarks: Landmarks, *, check: bool = True, sensor: Sensor | None = None
+    ) -> None:
         if check:
             validate(landmarks)
         self.landmarks = landmarks
+        self.sensor: Sensor = ExactSensor() if sensor is None else sensor
         fr = [(Fraction(x), Fraction(y)) for x, y in landmarks.points()]
         denom = 1
         for fx, fy in fr:
@@ -81,23 +89,45 @@ class World:
         self,
         start: Sequence[float | Fraction] | str | None = None,
         *,
-        engine: str = "exact",
+        engine: str | None = None,
         delta: float | None = None,
         budget: Budget | None = None,
         keep_trajectory: bool = True,
     ) -> Robot:
         """A robot placed at ``start`` (coordinates, a landmark's label, or the default point
-        below and left of the landmarks), on the ``exact`` or the ``polling`` engine.
+        below and left of the landmarks), on the ``exact`` or the ``polling`` engine
+        (default: exact for the ideal sensor, polling for a noisy one).
 
         ``delta`` is the polling engine's travel between sensor refreshes (default: 0.2% of
-        the landmarks' extent).
+        the landmarks' extent). A noisy sensor's robot without a ``budget`` gets one that
+        ends every run after ``4`` extents of travel (noise can keep a stop condition from
+        ever holding).
+
+        Examples
+        --------
+        >>> from distorder.world.landmarks import Landmarks
+        >>> from distorder.world.sensors import FlipSensor
+        >>> w = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]), sensor=FlipSensor())
+        >>> w.robot(engine="exact")
+        Traceback (most recent call last):
+        ...
+        ValueError: the flip sensor is noisy: it runs on the polling engine, not the exact one
         """
+        noisy = self.sensor.noisy
+        if engine is None:
+            engine = "polling" if noisy else "exact"
+        if noisy and engine == "exact":
+            raise ValueError(
+                f"the {self.sensor.params()['model']} sensor is noisy: it runs on the polling "
+                "engine, not the exact one"
+            )
         if isinstance(start, str):
             i = self.landmarks.index(start)
             pos: Homogeneous = (self.ix[i], self.iy[i], 1)
         else:
             pos = self.to_frame(self.default_start if start is None else start)
-        budget = budget or Budget()
+        if budget is None:
+            budget = Budget(max_path=4 * self.extent) if noisy else Budget()
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
             eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)
@@ -105,7 +135,13 @@ class World:
             d = delta if delta is not None else 0.002 * self.extent
             if not (d > 0 and math.isfinite(d)):
                 raise ValueError(f"polling step delta must be positive and finite, got {d!r}")
-            eng = PollingEngine(self.frame, pos, budget, record, d)
+            sensor = self.sensor
+            bound = (
+                sensor.bind(self.landmarks.points())
+                if isinstance(sensor, RSSISensor | FlipSensor)
+                else None
+            )
+            eng = PollingEngine(self.frame, pos, budget, record, d, bound)
         else:
             raise ValueError(f"unknown engine {engine!r}; choose 'exact' or 'polling'")
         robot = Robot(eng)

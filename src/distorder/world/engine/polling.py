@@ -56,6 +56,7 @@ from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
+from ..sensors import BoundSensor
 from .base import Budget, target_index
 
 __all__ = ["PollingEngine"]
@@ -80,7 +81,13 @@ class PollingEngine:
     WINDOW = 3
 
     def __init__(
-        self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord, delta: float
+        self,
+        frame: Frame,
+        pos: Homogeneous,
+        budget: Budget,
+        record: RunRecord,
+        delta: float,
+        sensor: BoundSensor | None = None,
     ) -> None:
         self.labels: tuple[str, ...] = frame.labels
         self._index = {lab: i for i, lab in enumerate(self.labels)}
@@ -99,6 +106,8 @@ class PollingEngine:
         self.counters = Counters()
         self._x, self._y = (float(c) for c in frame.from_frame(*pos))
         self.pos = frame.to_frame(self._x, self._y)
+        self._sensor = sensor  # a noisy sensor (distorder.world.sensors), or None: exact
+        self._scores: dict[str, float] = {}  # the noisy sensor's last scores, by label
 
     def _frame(self) -> Homogeneous:
         return self._f.to_frame(self._x, self._y)
@@ -118,7 +127,12 @@ class PollingEngine:
         Distances are taken in units of the largest landmark coordinate (an exact power of
         two), so they overflow nowhere; the position and the landmarks are exact floats,
         so each difference, square and sum carries a relative error of at most ``2**-53``
-        unless it falls below the normal range, where integers decide."""
+        unless it falls below the normal range, where integers decide.
+
+        With a noisy sensor, the reading is the sensor's: ordered by descending score,
+        neighbours within its tolerance tied (its scores are kept for hysteresis)."""
+        if self._sensor is not None:
+            return self._noisy_reading(T)
         c = self._unit
         x, y, fx, fy = self._x * c, self._y * c, self._ux, self._uy
         d = [(x - fx[g]) * (x - fx[g]) + (y - fy[g]) * (y - fy[g]) for g in T]
@@ -129,6 +143,28 @@ class PollingEngine:
                 return self._reading_exact(T)  # a near-tie, an underflow or an overflow
         labels = self.labels
         return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
+
+    def _noisy_reading(self, T: Sequence[int]) -> Reading:
+        sensor = self._sensor
+        assert sensor is not None
+        sc = sensor.scores(self._x, self._y, T)
+        order = sorted(range(len(T)), key=lambda j: -sc[j])
+        labels = self.labels
+        out = tuple(labels[T[j]] for j in order)
+        tie = sensor.tie
+        ties = (
+            frozenset(p + 1 for p in range(len(T) - 1) if sc[order[p]] - sc[order[p + 1]] <= tie)
+            if tie > 0
+            else frozenset()
+        )
+        self._scores = {labels[T[j]]: float(sc[j]) for j in range(len(T))}
+        return Reading._trusted(out, ties)
+
+    def _switched(self, a: str, b: str) -> bool:
+        """Hysteresis: a switch of ``a`` and ``b`` counts only past the sensor's margin."""
+        if self._sensor is None:
+            return True
+        return abs(self._scores[a] - self._scores[b]) >= self._sensor.margin
 
     def _reading_exact(self, T: Sequence[int]) -> Reading:
         order, ties = self._f.order_at(*self._frame(), T)
@@ -189,7 +225,7 @@ class PollingEngine:
             elif reading.equidistant(*eq_labels):
                 done = True
             elif len(eq_labels) == 2:
-                done = reading.closer(*eq_labels) != initial_pair
+                done = reading.closer(*eq_labels) != initial_pair and self._switched(*eq_labels)
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
                 done = _near_vertex(set(history))
@@ -227,7 +263,15 @@ class PollingEngine:
                 if dist == 0.0:
                     raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
                 ux, uy = -dx / dist, -dy / dist
-                if quiet_polls and quiet_polls % 64 == 0 and self._escapes(T, reading, ux, uy):
+                if self._sensor is not None:  # noisy readings never go quiet: ask the truth
+                    escaping = False
+                    if round(path / delta) % 64 == 63:  # the truth never changes again, and
+                        true = self._reading_exact(T)  # on it the policy moves away too
+                        escaping = policy(true) == prim and self._escapes(T, true, ux, uy)
+                else:
+                    escaping = bool(quiet_polls) and quiet_polls % 64 == 0
+                    escaping = escaping and self._escapes(T, reading, ux, uy)
+                if escaping:
                     rec.path_length += path
                     raise EscapeError(
                         f"{prim} meets no further bisector: the robot would move away forever"

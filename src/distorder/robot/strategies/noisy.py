@@ -1,0 +1,238 @@
+"""Strategies that cope with a noisy sensor: every run bounded, every decision voted on.
+
+The registered strategies (``paper``, ``walk``) are exact algorithms: with the ideal sensor
+each run ends where Theorem 1 says and each Delaunay test (Lemma 5) is one reading. With a
+noisy sensor a stop condition may never hold (the run meets its budget), a reading at a
+circumcenter may list the triple first by chance, and a strategy's invariants may break.
+:func:`learn_noisy` runs a registered strategy unchanged behind a :class:`Guard`, a
+robot-side body over the robot that
+
+- ends a run that fails (a :class:`~distorder.robot.motion.MotionError`: its budget, an
+  escape, a stuck robot) where it is, and abandons the rest of that navigation, whose
+  triple is recorded as *unsettled* with the reason;
+- after every navigation to the circumcenter of a triple takes ``votes`` fresh readings
+  there and records the fraction that pass Lemma 5's test (the triple first): the
+  triangle's confidence, in votes;
+- caps the whole run: at most ``max_navigations`` navigations (scaled with ``n``) and
+  ``20`` runs per navigation, past which the strategy is stopped with a reason
+  (:class:`GlobalBudgetError`).
+
+The learned triangles are those whose votes say "empty" by a majority, and, among those the
+strategy kept without visiting, the strategy's own. A triple is *unsettled* when its votes
+are between 1/3 and 2/3 or its navigation failed; its edges are listed as unsettled unless
+a confidently learned triangle holds them. Everything here is read from readings and
+counts: nothing crosses the wall.
+
+Examples
+--------
+>>> from distorder.world import World
+>>> from distorder.world.landmarks import default_landmarks
+>>> from distorder.world.sensors import FlipSensor
+>>> from distorder.robot.strategies.walk import learn_walk
+>>> robot = World(default_landmarks(), sensor=FlipSensor(p=0.0)).robot()
+>>> res = learn_noisy(robot, learn_walk, "walk")
+>>> len(res.triangles), res.extra["unsettled"], res.extra["stop_reason"]
+(15, [], None)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import AbstractContextManager
+
+from .. import Robot
+from ..motion import BudgetError, MotionError, Policy, Stop
+from ..robot import Counters
+from ..sensor import Reading
+from .paper import triangle_is_delaunay
+from .result import LearnResult, Progress, Triangle, edge, triple
+
+__all__ = ["Guard", "GlobalBudgetError", "learn_noisy", "navigation_budget"]
+
+Edge = tuple[str, str]
+
+
+class GlobalBudgetError(BudgetError):
+    """The whole noisy run met its budget of navigations or runs."""
+
+
+def navigation_budget(strategy: str, n: int) -> int:
+    """The global budget of navigations for ``strategy`` on ``n`` landmarks: ``C(n, 3)``
+    plus slack for ``paper``, ``30 n + 50`` (about ten times the ideal run's) otherwise.
+
+    Examples
+    --------
+    >>> navigation_budget("paper", 12), navigation_budget("walk", 30)
+    (340, 950)
+    """
+    if strategy == "paper":
+        return math.comb(n, 3) + 10 * n
+    return 30 * n + 50
+
+
+def _triple_of(name: str, labels: set[str]) -> Triangle | None:
+    parts = name.split(",")
+    if len(parts) == 3 and len(set(parts)) == 3 and set(parts) <= labels:
+        return triple(*parts)
+    return None
+
+
+class Guard:
+    """A robot-side :class:`~distorder.robot.robot.Body` over a robot: bounded runs,
+    abandoned failed navigations, votes at circumcenters (see the module docstring).
+
+    Examples
+    --------
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> g = Guard(World(default_landmarks()).robot(), max_navigations=1, votes=3)
+    >>> r = Robot(g)
+    >>> with r.navigation("A,B,D"):
+    ...     _ = r.toward("A")
+    >>> with r.navigation("B,C,D"):
+    ...     pass
+    Traceback (most recent call last):
+    ...
+    distorder.robot.strategies.noisy.GlobalBudgetError: the noisy run met its budget of 1 ...
+    """
+
+    def __init__(self, robot: Robot, *, max_navigations: int, votes: int = 5) -> None:
+        if votes < 1:
+            raise ValueError(f"votes must be at least 1, got {votes}")
+        self.robot = robot
+        self.labels: tuple[str, ...] = robot.labels
+        self.counters: Counters = robot.counters
+        self.max_navigations = max_navigations
+        self.max_runs = 20 * max_navigations + 100
+        self.votes = votes
+        self.navigations = 0
+        self.runs = 0
+        self.confidence: dict[Triangle, float] = {}  # votes for "empty", by visited triple
+        self.unsettled: dict[Triangle, str] = {}  # failed navigations, with the reason
+        self.stray: list[str] = []  # failed runs outside any navigation
+        self._failed: str | None = None
+        self._open: AbstractContextManager[None] | None = None
+        self._name = ""
+
+    def _labels(self, track: Sequence[int] | None) -> list[str] | None:
+        return None if track is None else [self.labels[i] for i in track]
+
+    def sense(self, track: Sequence[int] | None = None) -> Reading:
+        """The robot's reading (a fresh poll of a noisy sensor)."""
+        return self.robot.sense(self._labels(track))
+
+    def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
+        """The robot's run, unless the navigation has failed; a failing run ends where the
+        robot is, with its reason recorded."""
+        self.runs += 1
+        if self.runs > self.max_runs:
+            raise GlobalBudgetError(f"the noisy run met its budget of {self.max_runs} runs")
+        labels = self._labels(track)
+        if self._failed is not None:
+            return self.robot.sense(labels)  # the navigation is abandoned: no more moves
+        try:
+            return self.robot.run(policy, stop, track=labels)
+        except MotionError as e:
+            reason = f"{type(e).__name__}: {e}"
+            if self._open is not None:
+                self._failed = reason
+            else:
+                self.stray.append(reason)
+            return self.robot.sense(labels)
+
+    def begin_navigation(self) -> None:
+        """A navigation begins (within the global budget)."""
+        self.navigations += 1
+        if self.navigations > self.max_navigations:
+            raise GlobalBudgetError(
+                f"the noisy run met its budget of {self.max_navigations} navigations"
+            )
+        self._failed = None
+        self._open = self.robot.navigation(lambda: self._name)
+        self._open.__enter__()
+        self.counters.navigations -= 1  # the outer robot has counted it already
+
+    def end_navigation(self, name: str) -> None:
+        """The navigation ends: a circumcenter's triple is voted on, or marked unsettled."""
+        self._name = name
+        if self._open is not None:
+            self._open.__exit__(None, None, None)
+            self._open = None
+        t = _triple_of(name, set(self.labels))
+        if t is not None:
+            if self._failed is not None:
+                self.unsettled[t] = self._failed
+            else:
+                yes = sum(triangle_is_delaunay(self.robot.sense(), t) for _ in range(self.votes))
+                self.confidence[t] = yes / self.votes
+        self._failed = None
+
+
+def _edges(t: Triangle) -> Iterator[Edge]:
+    a, b, c = t
+    yield edge(a, b)
+    yield edge(a, c)
+    yield edge(b, c)
+
+
+def learn_noisy(
+    robot: Robot,
+    strategy: Callable[..., LearnResult],
+    name: str,
+    *,
+    votes: int = 5,
+    max_navigations: int | None = None,
+    progress: Progress | None = None,
+) -> LearnResult:
+    """Run ``strategy`` (registered as ``name``) behind a :class:`Guard` and decide its
+    triangles by votes (module docstring).
+
+    Returns
+    -------
+    LearnResult
+        The learned triangles, with ``extra``: ``edge_confidence`` (edge ``"A-B"`` -> the
+        best vote fraction of a learned triangle on it, ``None`` if the strategy inferred it
+        without a visit), ``unsettled`` (``[A, B, reason]`` for each edge it could not
+        settle), ``stop_reason`` (why the strategy stopped early, or ``None``), ``votes``.
+    """
+    labels = robot.labels
+    budget = max_navigations or navigation_budget(name, len(labels))
+    guard = Guard(robot, max_navigations=budget, votes=votes)
+    inner = Robot(guard)
+    stop_reason: str | None = None
+    kept: set[Triangle] = set()
+    try:
+        kept = set(strategy(inner, progress=progress).triangles)
+    except GlobalBudgetError as e:
+        stop_reason = str(e)
+    except ValueError as e:  # an exact strategy's invariant, contradicted by noisy readings
+        stop_reason = f"inconsistent readings: {e}"
+    conf = guard.confidence
+    learned = {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
+    best: dict[Edge, float | None] = {}
+    for t in sorted(learned):
+        c = conf.get(t)
+        for ed in _edges(t):
+            old = best.get(ed, -1.0)
+            best[ed] = None if (c is None or old is None) else max(old, c)
+    doubtful: dict[Edge, str] = {}
+    shaky = dict(guard.unsettled)
+    shaky.update({t: f"votes {c:.2f}" for t, c in conf.items() if 1 / 3 <= c <= 2 / 3})
+    for t in sorted(shaky):
+        for ed in _edges(t):
+            c = best.get(ed, 0.0)
+            if (c is not None and c <= 2 / 3) and ed not in doubtful:
+                doubtful[ed] = f"{','.join(t)}: {shaky[t]}"
+    res = LearnResult.build(
+        name,
+        labels,
+        learned,
+        inner,
+        edge_confidence={f"{a}-{b}": c for (a, b), c in sorted(best.items())},
+        unsettled=[[a, b, why] for (a, b), why in sorted(doubtful.items())],
+        stop_reason=stop_reason,
+        votes=votes,
+        stray_failures=len(guard.stray),
+    )
+    return res

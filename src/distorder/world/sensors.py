@@ -1,0 +1,325 @@
+"""Sensor models: the ideal distance order, and the noisy sensors of a real robot.
+
+The paper's sensor is ideal: the exact order of Euclidean distances (:class:`ExactSensor`).
+Its motivating robot orders radio beacons by received signal strength (Section I), which is
+noisy, and Section V asks whether the sensor can be more general. Two noisy models:
+
+- :class:`RSSISensor`: the log-distance path-loss model
+  ``RSS_i(x) = P_i - 10 gamma log10(|x - l_i| / d0) + S_i(x) + eps``, read in descending
+  RSS (the strongest beacon first: the nearest, if there were no noise). ``P_i`` are static
+  per-beacon transmit offsets (given, or drawn ``N(0, offset_sigma^2)`` dB), ``S_i`` an
+  optional static shadowing field (Gaussian, correlation ``exp(-|dx| / d_c)``, drawn as
+  random Fourier features with Cauchy frequencies, the spectrum of that correlation),
+  ``eps ~ N(0, sigma^2)`` dB drawn afresh at every poll. With ``polls = K > 1`` the sensor
+  is filtered: ``K`` polls at the point, ordered by their median RSS.
+- :class:`FlipSensor`: the exact order with each adjacent pair swapped with probability
+  ``p`` at every poll (one pass, left to right: the noise model of the ordinal-embedding
+  literature), a model-free comparison; filtered, ``K`` polls ordered by mean rank.
+
+A sensor is an immutable value (its parameters). :meth:`bind` turns it, for one set of
+landmarks, into a :class:`BoundSensor` holding the static draws and the one numpy
+``Generator`` (seeded by ``seed``) that every later poll draws from: identical inputs give
+identical runs. Bound sensors live inside the world's polling engine, never on the robot's
+side: the robot sees only the :class:`~distorder.robot.sensor.Reading` built from them.
+
+Scores: a bound sensor returns one float per landmark, higher meaning "nearer" (RSS in dB
+for :class:`RSSISensor`, minus the mean rank for :class:`FlipSensor`). Two scores within
+``tie_db`` are a tie; ``hysteresis`` (same units) is the margin past which a stop
+condition "until A and B switch" counts the switch (so chatter near a bisector does not end
+a primitive early).
+
+Examples
+--------
+>>> s = RSSISensor(sigma=4.0, polls=9, seed=7)
+>>> s.noisy, s.params()["sigma"], s.params()["polls"]
+(True, 4.0, 9)
+>>> b = s.bind([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)])
+>>> len(b.scores(1.0, 0.5, [0, 1, 2]))
+3
+>>> ExactSensor().noisy
+False
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = [
+    "BoundSensor",
+    "ExactSensor",
+    "FlipSensor",
+    "RSSISensor",
+    "Sensor",
+    "make_sensor",
+]
+
+_FEATURES = 64  # random Fourier features per beacon for the shadowing field
+
+
+@dataclass(frozen=True)
+class ExactSensor:
+    """The paper's ideal sensor: the exact order of Euclidean distances (the default).
+
+    Examples
+    --------
+    >>> ExactSensor().params()
+    {'model': 'exact'}
+    """
+
+    noisy: bool = field(default=False, init=False)
+
+    def params(self) -> dict[str, Any]:
+        """The model and its parameters, for the JSON document."""
+        return {"model": "exact"}
+
+
+def _check_polls(polls: int) -> None:
+    if not (isinstance(polls, int) and polls >= 1):
+        raise ValueError(f"polls must be an integer of at least 1, got {polls!r}")
+
+
+def _check_nonneg(name: str, v: float) -> None:
+    if not (math.isfinite(v) and v >= 0):
+        raise ValueError(f"{name} must be finite and at least 0, got {v!r}")
+
+
+@dataclass(frozen=True)
+class RSSISensor:
+    """Received signal strength with log-distance path loss, shadowing and noise (module
+    docstring). ``offsets`` (dB, one per landmark) override ``offset_sigma``; ``shadowing``
+    is ``(sigma_S, d_c)`` in dB and world units, or ``None``. ``hysteresis=None`` means
+    one standard deviation of the filtered noise, ``1.25 sigma / sqrt(polls)`` (the median's).
+
+    Examples
+    --------
+    >>> RSSISensor(sigma=-1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: sigma must be finite and at least 0, got -1.0
+    >>> RSSISensor(sigma=2.0, polls=4).margin
+    1.25
+    """
+
+    gamma: float = 2.5
+    sigma: float = 0.0
+    offset_sigma: float = 0.0
+    offsets: tuple[float, ...] | None = None
+    shadowing: tuple[float, float] | None = None
+    tie_db: float = 0.0
+    polls: int = 1
+    hysteresis: float | None = None
+    seed: int = 0
+    d0: float = 1.0
+    noisy: bool = field(default=True, init=False)
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.gamma) and self.gamma > 0):
+            raise ValueError(f"gamma must be positive and finite, got {self.gamma!r}")
+        _check_nonneg("sigma", self.sigma)
+        _check_nonneg("offset_sigma", self.offset_sigma)
+        _check_nonneg("tie_db", self.tie_db)
+        _check_polls(self.polls)
+        if self.hysteresis is not None:
+            _check_nonneg("hysteresis", self.hysteresis)
+        if self.shadowing is not None:
+            s, dc = self.shadowing
+            _check_nonneg("shadowing sigma", s)
+            if not (math.isfinite(dc) and dc > 0):
+                raise ValueError(f"shadowing distance d_c must be positive, got {dc!r}")
+        if not (math.isfinite(self.d0) and self.d0 > 0):
+            raise ValueError(f"d0 must be positive and finite, got {self.d0!r}")
+
+    @property
+    def margin(self) -> float:
+        """The hysteresis margin in dB (given, or the filtered noise's standard deviation)."""
+        if self.hysteresis is not None:
+            return self.hysteresis
+        return 1.25 * self.sigma / math.sqrt(self.polls) if self.polls > 1 else self.sigma
+
+    def params(self) -> dict[str, Any]:
+        """The model and its parameters, for the JSON document."""
+        return {
+            "model": "rssi",
+            "gamma": self.gamma,
+            "sigma": self.sigma,
+            "offset_sigma": self.offset_sigma,
+            "offsets": None if self.offsets is None else list(self.offsets),
+            "shadowing": None if self.shadowing is None else list(self.shadowing),
+            "tie_db": self.tie_db,
+            "polls": self.polls,
+            "hysteresis": self.margin,
+            "seed": self.seed,
+        }
+
+    def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
+        """This sensor for the landmarks at ``points``: the static offsets and shadowing
+        drawn (in that order) from the sensor's one generator, which later polls continue."""
+        n = len(points)
+        rng = np.random.default_rng(self.seed)
+        if self.offsets is not None:
+            if len(self.offsets) != n:
+                raise ValueError(f"{len(self.offsets)} offsets given for {n} landmarks")
+            P = np.array(self.offsets, dtype=float)
+        elif self.offset_sigma > 0:
+            P = rng.normal(0.0, self.offset_sigma, n)
+        else:
+            P = np.zeros(n)
+        shadow = None
+        if self.shadowing is not None and self.shadowing[0] > 0:
+            s, dc = self.shadowing
+            # exp(-r/d_c) in 2-D has a bivariate Cauchy spectrum: normal / sqrt(chi^2_1)
+            w = rng.normal(size=(n, _FEATURES, 2)) / np.abs(rng.normal(size=(n, _FEATURES, 1)))
+            shadow = (w / dc, rng.uniform(0, 2 * math.pi, (n, _FEATURES)), s)
+        return BoundSensor(self, np.asarray(points, dtype=float), P, rng, shadow=shadow)
+
+
+@dataclass(frozen=True)
+class FlipSensor:
+    """The exact order with each adjacent pair swapped with probability ``p`` per poll.
+
+    Examples
+    --------
+    >>> FlipSensor(p=0.7)
+    Traceback (most recent call last):
+    ...
+    ValueError: p must be in [0, 0.5], got 0.7
+    """
+
+    p: float = 0.05
+    polls: int = 1
+    tie_db: float = 0.0
+    hysteresis: float | None = None
+    seed: int = 0
+    noisy: bool = field(default=True, init=False)
+
+    def __post_init__(self) -> None:
+        if not (0 <= self.p <= 0.5):
+            raise ValueError(f"p must be in [0, 0.5], got {self.p!r}")
+        _check_polls(self.polls)
+        _check_nonneg("tie_db", self.tie_db)
+        if self.hysteresis is not None:
+            _check_nonneg("hysteresis", self.hysteresis)
+
+    @property
+    def margin(self) -> float:
+        """The hysteresis margin in ranks (given, or 0: any switch of mean ranks counts)."""
+        return 0.0 if self.hysteresis is None else self.hysteresis
+
+    def params(self) -> dict[str, Any]:
+        """The model and its parameters, for the JSON document."""
+        return {
+            "model": "flip",
+            "p": self.p,
+            "polls": self.polls,
+            "tie_db": self.tie_db,
+            "hysteresis": self.margin,
+            "seed": self.seed,
+        }
+
+    def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
+        """This sensor for the landmarks at ``points``, with its seeded generator."""
+        return BoundSensor(
+            self, np.asarray(points, dtype=float), None, np.random.default_rng(self.seed)
+        )
+
+
+Sensor = ExactSensor | RSSISensor | FlipSensor
+
+
+class BoundSensor:
+    """A noisy sensor bound to landmarks: static draws and the generator of its polls.
+
+    Lives inside the polling engine (the world side). Positions are floats in world units.
+
+    Examples
+    --------
+    >>> b = FlipSensor(p=0.0).bind([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)])
+    >>> [int(i) for i in np.argsort(-b.scores(3.5, 0.0, [0, 1, 2]))]
+    [1, 0, 2]
+    """
+
+    def __init__(
+        self,
+        model: RSSISensor | FlipSensor,
+        points: NDArray[np.float64],
+        offsets: NDArray[np.float64] | None,
+        rng: np.random.Generator,
+        *,
+        shadow: tuple[NDArray[np.float64], NDArray[np.float64], float] | None = None,
+    ) -> None:
+        self.model = model
+        self.tie = model.tie_db
+        self.margin = model.margin
+        self._pts = points
+        self._P = offsets
+        self._rng = rng
+        self._shadow = shadow
+        top = float(np.max(np.abs(points))) if len(points) else 1.0
+        self._tiny = (top * 1e-150) ** 2 if top > 0 else 1e-300
+
+    def _d2(self, x: float, y: float, T: Sequence[int]) -> NDArray[np.float64]:
+        pts = self._pts[list(T)]
+        d2 = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
+        return np.maximum(d2, self._tiny)
+
+    def scores(self, x: float, y: float, T: Sequence[int]) -> NDArray[np.float64]:
+        """One (filtered) reading's scores of the landmarks ``T`` at ``(x, y)``: higher is
+        nearer. Draws ``polls`` fresh samples from the generator."""
+        m = self.model
+        if isinstance(m, RSSISensor):
+            idx = list(T)
+            assert self._P is not None
+            base = self._P[idx] - 5.0 * m.gamma * np.log10(self._d2(x, y, T) / (m.d0 * m.d0))
+            if self._shadow is not None:
+                w, b, s = self._shadow
+                phase = w[idx, :, 0] * x + w[idx, :, 1] * y + b[idx]
+                base = base + s * math.sqrt(2.0 / _FEATURES) * np.cos(phase).sum(axis=1)
+            if m.sigma == 0:
+                return base
+            eps = self._rng.normal(0.0, m.sigma, (m.polls, len(idx)))
+            if m.polls == 1:
+                return np.asarray(base + eps[0], dtype=float)
+            eps.sort(axis=0)
+            k = m.polls
+            med = eps[k // 2] if k % 2 else 0.5 * (eps[k // 2 - 1] + eps[k // 2])
+            return np.asarray(base + med, dtype=float)
+        true = np.argsort(self._d2(x, y, T), kind="stable")
+        k = len(true)
+        ranks = np.zeros(k)
+        for _ in range(m.polls):
+            order = true.copy()
+            flips = self._rng.random(max(k - 1, 0)) < m.p
+            for i in np.flatnonzero(flips):
+                order[i], order[i + 1] = order[i + 1], order[i]
+            ranks[order] += np.arange(k)
+        return -ranks / m.polls
+
+
+def make_sensor(model: str, **params: Any) -> Sensor:
+    """A sensor by name (``exact``, ``rssi``, ``flip``) with its parameters; parameters the
+    model does not take are refused.
+
+    Examples
+    --------
+    >>> make_sensor("flip", p=0.1, seed=3)
+    FlipSensor(p=0.1, polls=1, tie_db=0.0, hysteresis=None, seed=3, noisy=True)
+    >>> make_sensor("radar")
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown sensor 'radar'; choose exact, rssi or flip
+    """
+    if model == "exact":
+        if params:
+            raise ValueError(f"the exact sensor takes no parameters: {', '.join(params)}")
+        return ExactSensor()
+    if model == "rssi":
+        return RSSISensor(**params)
+    if model == "flip":
+        return FlipSensor(**params)
+    raise ValueError(f"unknown sensor {model!r}; choose exact, rssi or flip")
