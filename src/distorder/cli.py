@@ -45,6 +45,7 @@ from .robot.strategies.graphs import (
     relative_neighbourhood_graph,
     route,
 )
+from .robot.strategies.noisy import learn_noisy
 from .robot.strategies.smallest import smallest_patrol
 from .world import World
 from .world.drive import check_laps
@@ -64,6 +65,7 @@ from .world.landmarks import (
     generate,
     load,
 )
+from .world.sensors import make_sensor
 from .world.verify import (
     Verification,
     path_lower_bound,
@@ -242,7 +244,10 @@ def _learn_with_robot(
     total = strategy.navigations(n) if strategy.navigations is not None else None
     bar = progress(total, "navigations", quiet=args.quiet)
     try:
-        own = strategy.function(robot, progress=bar)
+        if world.sensor.noisy:
+            own = learn_noisy(robot, strategy.function, strategy.name, progress=bar)
+        else:
+            own = strategy.function(robot, progress=bar)
     finally:
         bar.close()
     return attach(world, robot, own), robot, own
@@ -300,7 +305,19 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
-    if not ver.matches_qhull and engine == "polling":
+    scores = result.extra.get("scores")
+    if scores is not None and result.extra.get("sensor", {}).get("model", "exact") != "exact":
+        e = scores["edges"]
+        rows.append(("sensor", ", ".join(f"{k} {v}" for k, v in result.extra["sensor"].items())))
+        rows.append(
+            ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
+        )
+        rows.append(("hull F1", f"{scores['hull']['f1']:.3f}"))
+        unsettled = result.extra.get("unsettled", [])
+        rows.append(("unsettled", " ".join(f"{a}{b}" for a, b, _ in unsettled) or "none"))
+        if result.extra.get("stop_reason"):
+            rows.append(("stopped", str(result.extra["stop_reason"])))
+    elif not ver.matches_qhull and engine == "polling":
         rows.append(("hint", "the sensor is polled every --delta: a smaller one is more exact"))
     for k, v in rows:
         print(f"{k:>14}: {v}", file=out)
@@ -385,19 +402,29 @@ def _protect(text: str, L: Landmarks) -> list[str]:
 # -- commands -----------------------------------------------------------------------------------
 def cmd_learn(args: argparse.Namespace) -> int:
     L = load(args.landmarks)
-    world = World(L, check=False)
+    world = World(L, check=False, sensor=args.sensor_model)
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
     ver = result.verification
     _summary(L, result, sys.stdout, args.engine)
     doc = result.to_dict()
+    doc["sensor"] = world.sensor.params()
+    if doc["verification"] is not None:
+        doc["verification"]["edges"] = {
+            **{k: result.extra["scores"]["edges"][k] for k in ("precision", "recall", "f1")},
+            "confidence": result.extra.get("edge_confidence"),
+            "unsettled": result.extra.get("unsettled", []),
+        }
+        doc["verification"]["hull_vertices"] = {
+            k: result.extra["scores"]["hull"][k] for k in ("precision", "recall", "f1")
+        }
     graphs_ok = True
     if args.graphs:
         graphs_ok = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
         _write_json(args.json, doc)
     _pictures(args, world, robot, result)
-    return 0 if ver.matches_qhull and graphs_ok else 1
+    return 0 if (ver.matches_qhull or world.sensor.noisy) and graphs_ok else 1
 
 
 def _pictures(
@@ -740,10 +767,10 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument(
             "--engine",
             choices=("exact", "polling"),
-            default="exact",
+            default=None,
             help="how motion is simulated: exact (event to event, in rational arithmetic) or "
             "polling (the sensor read every --delta of travel, Section II-B) "
-            "(default: exact)",
+            "(default: exact; polling for a noisy --sensor)",
         )
         sp.add_argument(
             "--delta",
@@ -783,6 +810,26 @@ def build_parser() -> argparse.ArgumentParser:
         )
         engine_opts(sp)
 
+    def sensor_opts(sp: argparse.ArgumentParser) -> None:
+        g = sp.add_argument_group("sensor (issue 15: a radio robot's noisy sensor)")
+        g.add_argument(
+            "--sensor",
+            choices=("exact", "rssi", "flip"),
+            default="exact",
+            help="exact: the ideal order; rssi: signal strength with log-distance path loss "
+            "and noise; flip: adjacent pairs swapped with probability --p (default: exact)",
+        )
+        g.add_argument("--sigma", type=float, default=0.0, help="rssi noise, dB (default: 0)")
+        g.add_argument("--gamma", type=float, default=2.5, help="path-loss exponent (2.5)")
+        g.add_argument(
+            "--offset-sigma", type=float, default=0.0, help="rssi transmit offsets, dB (0)"
+        )
+        g.add_argument("--p", type=float, default=0.05, help="flip probability (0.05)")
+        g.add_argument(
+            "--polls", type=int, default=1, help="polls per reading, ordered by median (1)"
+        )
+        g.add_argument("--seed", type=int, default=0, help="the sensor's noise seed (0)")
+
     pictures = _kinds(PICTURES[:4])
 
     def dpi_opt(sp: argparse.ArgumentParser) -> None:
@@ -796,6 +843,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     sp = sub.add_parser("learn", help="learn the Delaunay triangulation (and check it)")
     learn_opts(sp)
+    sensor_opts(sp)
     sp.add_argument(
         "--plot",
         metavar="OUT",
@@ -946,6 +994,7 @@ def _graph_list(text: str) -> list[str]:
 
 def _check_args(args: argparse.Namespace) -> None:
     """What can be checked from the arguments alone, before reading any file."""
+    _check_sensor(args)
     if getattr(args, "laps", 0) < 0:
         raise UsageError(f"--laps must be 0 or more, got {args.laps}")
     if getattr(args, "delta", None) is not None:
@@ -963,6 +1012,34 @@ def _check_args(args: argparse.Namespace) -> None:
     dpi = getattr(args, "dpi", None)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
+
+
+def _check_sensor(args: argparse.Namespace) -> None:
+    """The sensor from --sensor and its parameters (refused in one line), and the engine."""
+    model = getattr(args, "sensor", "exact")
+    if model == "exact":
+        args.sensor_model = None
+    else:
+        if args.engine == "exact":
+            raise UsageError(f"--sensor {model} is noisy: it runs on --engine polling only")
+        if model == "rssi":
+            params: dict[str, Any] = {
+                "sigma": args.sigma,
+                "gamma": args.gamma,
+                "offset_sigma": args.offset_sigma,
+                "polls": args.polls,
+                "seed": args.seed,
+            }
+        else:
+            params = {"p": args.p, "polls": args.polls, "seed": args.seed}
+        if args.polls < 1:
+            raise UsageError(f"--polls must be at least 1, got {args.polls}")
+        try:
+            args.sensor_model = make_sensor(model, **params)
+        except ValueError as e:
+            raise UsageError(f"--sensor {model}: {e}") from None
+    if getattr(args, "engine", "exact") is None:
+        args.engine = "exact" if model == "exact" else "polling"
 
 
 def _run_failed(e: MotionError, engine: str | None) -> str:

@@ -100,7 +100,7 @@ class World:
 
         ``delta`` is the polling engine's travel between sensor refreshes (default: 0.2% of
         the landmarks' extent). A noisy sensor's robot without a ``budget`` gets one that
-        ends every run after ``4`` extents of travel (noise can keep a stop condition from
+        ends every run after ``2`` extents of travel (noise can keep a stop condition from
         ever holding).
 
         Examples
@@ -127,7 +127,7 @@ class World:
         else:
             pos = self.to_frame(self.default_start if start is None else start)
         if budget is None:
-            budget = Budget(max_path=4 * self.extent) if noisy else Budget()
+            budget = Budget(max_path=2 * self.extent) if noisy else Budget()
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
             eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)

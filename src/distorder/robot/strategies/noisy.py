@@ -13,9 +13,9 @@ robot-side body over the robot that
 - after every navigation to the circumcenter of a triple takes ``votes`` fresh readings
   there and records the fraction that pass Lemma 5's test (the triple first): the
   triangle's confidence, in votes;
-- caps the whole run: at most ``max_navigations`` navigations (scaled with ``n``) and
-  ``20`` runs per navigation, past which the strategy is stopped with a reason
-  (:class:`GlobalBudgetError`).
+- caps the whole run: at most ``max_navigations`` navigations (scaled with ``n``), ``20``
+  runs, ``50`` readings and ``2000`` sensor events per navigation, past which the strategy
+  is stopped with a reason (:class:`GlobalBudgetError`).
 
 The learned triangles are those whose votes say "empty" by a majority, and, among those the
 strategy kept without visiting, the strategy's own. A triple is *unsettled* when its votes
@@ -59,16 +59,16 @@ class GlobalBudgetError(BudgetError):
 
 def navigation_budget(strategy: str, n: int) -> int:
     """The global budget of navigations for ``strategy`` on ``n`` landmarks: ``C(n, 3)``
-    plus slack for ``paper``, ``30 n + 50`` (about ten times the ideal run's) otherwise.
+    plus slack for ``paper``, ``10 n + 20`` (about three times the ideal walk's) otherwise.
 
     Examples
     --------
     >>> navigation_budget("paper", 12), navigation_budget("walk", 30)
-    (340, 950)
+    (340, 320)
     """
     if strategy == "paper":
         return math.comb(n, 3) + 10 * n
-    return 30 * n + 50
+    return 10 * n + 20
 
 
 def _triple_of(name: str, labels: set[str]) -> Triangle | None:
@@ -105,9 +105,12 @@ class Guard:
         self.counters: Counters = robot.counters
         self.max_navigations = max_navigations
         self.max_runs = 20 * max_navigations + 100
+        self.max_events = 2000 * max_navigations  # sensor events (polls that change it)
         self.votes = votes
+        self.max_senses = 50 * max_navigations + 100
         self.navigations = 0
         self.runs = 0
+        self.senses = 0
         self.confidence: dict[Triangle, float] = {}  # votes for "empty", by visited triple
         self.unsettled: dict[Triangle, str] = {}  # failed navigations, with the reason
         self.stray: list[str] = []  # failed runs outside any navigation
@@ -119,7 +122,11 @@ class Guard:
         return None if track is None else [self.labels[i] for i in track]
 
     def sense(self, track: Sequence[int] | None = None) -> Reading:
-        """The robot's reading (a fresh poll of a noisy sensor)."""
+        """The robot's reading (a fresh poll of a noisy sensor), within the budget of
+        readings (a strategy misled by noise may loop over remembered readings, sensing)."""
+        self.senses += 1
+        if self.senses > self.max_senses:
+            raise GlobalBudgetError(f"the noisy run met its budget of {self.max_senses} readings")
         return self.robot.sense(self._labels(track))
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
@@ -128,6 +135,10 @@ class Guard:
         self.runs += 1
         if self.runs > self.max_runs:
             raise GlobalBudgetError(f"the noisy run met its budget of {self.max_runs} runs")
+        if self.counters.sensor_events > self.max_events:
+            raise GlobalBudgetError(
+                f"the noisy run met its budget of {self.max_events} sensor events"
+            )
         labels = self._labels(track)
         if self._failed is not None:
             return self.robot.sense(labels)  # the navigation is abandoned: no more moves

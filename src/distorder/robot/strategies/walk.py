@@ -157,10 +157,12 @@ def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None)
     >>> descend(nav, "A", "B", "K"), nav.robot.counters.navigations
     (('A', 'B', 'D'), 2)
     """
+    tried: set[str] = set()  # Fact 5: the inside strictly shrinks, so no D comes back
     while True:
         inside = nav.inside(A, B, D)
-        if not inside:
+        if not inside or D in tried:  # (only a noisy sensor brings one back: stop there)
             return triple(A, B, D)
+        tried.add(D)
         end = nav.slide_out(A, B, D, near)  # Fact 7: the rest of the descent in one slide
         if end is not None:
             (D,) = set(end) - {A, B}

@@ -1,0 +1,190 @@
+"""Noisy sensors (issue 15): the ideal sensor unchanged, noisy ones seeded, filtered by the
+median, with hysteresis, never crashing or hanging a strategy, and the scores of what is
+learned (precision, recall, F1) against hand-made truths."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from distorder import generate, learn
+from distorder.robot import Equidistant
+from distorder.world import Landmarks, World
+from distorder.world.landmarks import default_landmarks
+from distorder.world.scores import (
+    boundary_vertices,
+    edges_of_triangles,
+    score,
+    score_learned,
+    weighted_dual_edges,
+)
+from distorder.world.sensors import ExactSensor, FlipSensor, RSSISensor, make_sensor
+from distorder.world.verify import true_triangles
+
+
+def _doc(res):
+    d = res.to_dict()
+    d["extra"] = {k: v for k, v in res.extra.items()}
+    return d
+
+
+def test_the_exact_sensor_is_unchanged():
+    L = generate(15, seed=4)
+    for strategy in ("walk", "paper"):
+        a = learn(L, strategy)
+        b = learn(World(L, sensor=ExactSensor()), strategy)
+        assert a.to_dict() == b.to_dict()
+        assert a.verification.matches_qhull
+        assert a.extra["scores"]["edges"]["f1"] == 1.0
+        assert a.extra["scores"]["hull"]["f1"] == 1.0
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_ideal_sensor_scores_exactly_one(seed):
+    L = generate(20, seed=seed)
+    s = score_learned(L, learn(L, "walk").triangles)
+    assert (s["edges"].precision, s["edges"].recall, s["edges"].f1) == (1.0, 1.0, 1.0)
+    assert s["hull"].f1 == 1.0
+
+
+@pytest.mark.parametrize(
+    "sensor", [RSSISensor(sigma=3.0, polls=3, seed=5), FlipSensor(p=0.1, polls=3, seed=5)]
+)
+def test_a_seed_gives_identical_runs(sensor):
+    L = generate(8, seed=2)
+    a, b = learn(L, "walk", sensor=sensor), learn(L, "walk", sensor=sensor)
+    assert _doc(a) == _doc(b)
+    assert a.path_length == b.path_length
+
+
+def test_different_seeds_give_different_readings():
+    pts = [(0.0, 0.0), (4.0, 0.0), (1.0, 3.0), (5.0, 5.0)]
+    a = RSSISensor(sigma=4.0, seed=1).bind(pts).scores(1.0, 1.0, [0, 1, 2, 3])
+    b = RSSISensor(sigma=4.0, seed=2).bind(pts).scores(1.0, 1.0, [0, 1, 2, 3])
+    assert not np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("K", [1, 4, 9, 25])
+def test_the_filter_is_the_median_of_K_polls(K):
+    pts = [(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)]
+    sensor = RSSISensor(gamma=2.0, sigma=3.0, polls=K, seed=11)
+    got = sensor.bind(pts).scores(1.0, 1.0, [0, 1, 2])
+    # the truth, independently: path loss by hand, the same generator, numpy's median
+    d = [math.dist((1.0, 1.0), p) for p in pts]
+    base = np.array([-10 * 2.0 * math.log10(di) for di in d])
+    eps = np.random.default_rng(11).normal(0.0, 3.0, (K, 3))
+    assert np.allclose(got, base + np.median(eps, axis=0))
+
+
+def test_offsets_shift_the_rss():
+    pts = [(0.0, 0.0), (4.0, 0.0)]
+    b = RSSISensor(offsets=(0.0, 10.0)).bind(pts)
+    s = b.scores(1.0, 0.0, [0, 1])
+    assert s[1] - s[0] == pytest.approx(10.0 - 25.0 * math.log10(3.0))
+
+
+def test_flip_with_p_zero_is_the_exact_order():
+    L = generate(9, seed=3)
+    b = FlipSensor(p=0.0).bind(L.points())
+    w = World(L)
+    for x, y in [(0.1, 0.2), (0.7, 0.4), (0.33, 0.9)]:
+        order = [L.labels[i] for i in np.argsort(-b.scores(x, y, range(len(L))))]
+        assert tuple(order) == w.reading_at((x, y)).order
+
+
+@pytest.mark.parametrize("h", [0.0, 3.0])
+def test_hysteresis_delays_a_switch_by_its_margin(h):
+    """TOWARD(l2) from l1 until l1 and l2 switch: without noise, the switch counts where
+    the RSS gap ``10 gamma log10(d1 / d2)`` first reaches h dB."""
+    L = Landmarks.from_points([(0, 0), (10, 0), (3, 20)])
+    world = World(L, sensor=RSSISensor(gamma=2.5, hysteresis=h))
+    robot = world.robot("l1", delta=0.01)
+    robot.toward("l2", until=Equidistant("l1", "l2"))
+    x = float(world.position(robot)[0])
+    ratio = 10 ** (h / 25.0)  # d1 / d2 at the switch
+    expect = 10 * ratio / (1 + ratio)
+    assert expect < x <= expect + 0.011 or (h == 0 and 5 < x <= 5.011)
+
+
+def test_noisy_sensors_refuse_the_exact_engine():
+    w = World(default_landmarks(), sensor=RSSISensor(sigma=1.0))
+    with pytest.raises(ValueError, match="polling engine"):
+        w.robot(engine="exact")
+    assert World(default_landmarks()).robot().sense().first  # the ideal one takes either
+
+
+@pytest.mark.parametrize(
+    "bad",
+    [
+        lambda: RSSISensor(sigma=-1),
+        lambda: RSSISensor(polls=0),
+        lambda: RSSISensor(gamma=0),
+        lambda: FlipSensor(p=0.6),
+        lambda: FlipSensor(p=-0.1),
+        lambda: make_sensor("exact", sigma=1),
+    ],
+)
+def test_bad_parameters_are_refused(bad):
+    with pytest.raises(ValueError):
+        bad()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("strategy", ["walk", "paper"])
+@pytest.mark.parametrize(
+    "sensor",
+    [
+        RSSISensor(sigma=0.0),
+        RSSISensor(sigma=4.0, seed=1),
+        RSSISensor(sigma=12.0, seed=2),
+        RSSISensor(sigma=4.0, polls=9, seed=3),
+        RSSISensor(sigma=2.0, offset_sigma=6.0, shadowing=(3.0, 0.2), seed=4),
+        FlipSensor(p=0.1, seed=5),
+        FlipSensor(p=0.3, polls=3, seed=6),
+    ],
+)
+def test_no_crash_no_hang_over_a_grid_of_noise(strategy, sensor):
+    L = generate(7, seed=8)
+    res = learn(L, strategy, sensor=sensor)
+    s = res.extra["scores"]["edges"]
+    assert 0.0 <= s["f1"] <= 1.0
+    assert res.counters["navigations"] <= 10 * 7 + 20 + math.comb(7, 3) + 1
+    for a, b, why in res.extra["unsettled"]:
+        assert a in L.labels and b in L.labels and why
+    for key, c in res.extra["edge_confidence"].items():
+        assert c is None or 0.5 < c <= 1.0, key
+
+
+def test_precision_and_recall_of_a_hand_made_example():
+    truth = {("a", "b"), ("b", "c"), ("a", "c"), ("c", "d")}
+    learned = {("a", "b"), ("b", "c"), ("b", "d")}
+    s = score(learned, truth)
+    assert (s.true_positives, s.learned, s.truth) == (2, 3, 4)
+    assert s.precision == pytest.approx(2 / 3) and s.recall == pytest.approx(1 / 2)
+    assert s.f1 == pytest.approx(2 * (2 / 3) * (1 / 2) / (2 / 3 + 1 / 2))
+
+
+def test_hull_vertices_of_a_hand_made_triangulation():
+    # a square a b c d with its centre e: four triangles, the hull is the square
+    tris = [("a", "b", "e"), ("b", "c", "e"), ("c", "d", "e"), ("a", "d", "e")]
+    assert boundary_vertices(tris) == {"a", "b", "c", "d"}
+    assert len(edges_of_triangles(tris)) == 8
+
+
+def test_the_weighted_dual_without_offsets_is_delaunay():
+    L = default_landmarks()
+    dual = weighted_dual_edges(L, [0.0] * len(L), 2.5, pixels=600)
+    delaunay = edges_of_triangles(true_triangles(L))
+    assert dual <= delaunay
+    assert len(dual) >= len(delaunay) - 3  # only edges shorter than a pixel or off the box
+
+
+def test_a_heavy_offset_grows_a_cell():
+    """A beacon far louder than the others wins a large disk-like cell: more neighbours."""
+    L = generate(12, seed=1)
+    zero = weighted_dual_edges(L, [0.0] * 12, 2.5, pixels=300)
+    loud = weighted_dual_edges(L, [30.0] + [0.0] * 11, 2.5, pixels=300)
+    deg = lambda E: sum(1 for e in E if L.labels[0] in e)  # noqa: E731
+    assert deg(loud) > deg(zero)
