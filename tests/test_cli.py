@@ -48,7 +48,10 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
         "hull",
         "stats",
         "verification",
+        "sensor",
     ]
+    assert doc["sensor"] == {"model": "exact"}
+    assert doc["verification"]["edges"]["f1"] == 1.0
     assert doc["landmarks"] == [{"label": lab, "x": x, "y": y} for lab, x, y in L]
     assert doc["strategy"] == "paper"
     assert doc["triangles"] == [list(t) for t in true_triangles(L)]
@@ -59,7 +62,8 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
     assert same_cycle(doc["hull"], true_hull(L))
     assert set(doc["stats"]) == {"navigations", "primitives", "sensor_events", "path_length"}
     assert doc["stats"]["navigations"] == 84 and isinstance(doc["stats"]["path_length"], float)
-    assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}
+    ver = {k: doc["verification"][k] for k in ("matches_qhull", "missing", "extra")}
+    assert ver == {"matches_qhull": True, "missing": [], "extra": []}
 
 
 def test_learn_on_the_polling_engine(landmarks_file, capsys):
@@ -183,7 +187,8 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
     assert doc["strategy"] == "walk"
     assert doc["triangles"] == [list(t) for t in true_triangles(L)]
     assert same_cycle(doc["hull"], true_hull(L))
-    assert doc["verification"] == {"matches_qhull": True, "missing": [], "extra": []}
+    ver = {k: doc["verification"][k] for k in ("matches_qhull", "missing", "extra")}
+    assert ver == {"matches_qhull": True, "missing": [], "extra": []}
 
 
 def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):

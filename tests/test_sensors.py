@@ -188,3 +188,40 @@ def test_a_heavy_offset_grows_a_cell():
     loud = weighted_dual_edges(L, [30.0] + [0.0] * 11, 2.5, pixels=300)
     deg = lambda E: sum(1 for e in E if L.labels[0] in e)  # noqa: E731
     assert deg(loud) > deg(zero)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--sensor", "rssi", "--sigma", "-1"],
+        ["--sensor", "flip", "--p", "0.7"],
+        ["--sensor", "rssi", "--polls", "0"],
+        ["--sensor", "rssi", "--engine", "exact"],
+    ],
+)
+def test_the_cli_refuses_bad_sensor_parameters(args, tmp_path, capsys):
+    from distorder.cli import main
+
+    p = tmp_path / "L.csv"
+    generate(6, seed=1).save(p)
+    assert main(["learn", str(p), "--quiet", *args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("distorder: error:")
+
+
+def test_the_cli_learns_with_a_noisy_sensor(tmp_path, capsys):
+    import json
+
+    from distorder.cli import main
+
+    p, out = tmp_path / "L.csv", tmp_path / "r.json"
+    generate(8, seed=1).save(p)
+    argv = ["learn", str(p), "--quiet", "--sensor", "rssi", "--sigma", "2", "--polls", "3"]
+    assert main([*argv, "--seed", "7", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "edge F1" in text and "unsettled" in text
+    doc = json.loads(out.read_text())
+    assert doc["sensor"]["model"] == "rssi" and doc["sensor"]["sigma"] == 2.0
+    edges = doc["verification"]["edges"]
+    assert 0 <= edges["precision"] <= 1 and 0 <= edges["recall"] <= 1
+    assert set(edges["confidence"]) == {f"{a}-{b}" for a, b in doc["edges"]}

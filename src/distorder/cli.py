@@ -819,16 +819,36 @@ def build_parser() -> argparse.ArgumentParser:
             help="exact: the ideal order; rssi: signal strength with log-distance path loss "
             "and noise; flip: adjacent pairs swapped with probability --p (default: exact)",
         )
-        g.add_argument("--sigma", type=float, default=0.0, help="rssi noise, dB (default: 0)")
-        g.add_argument("--gamma", type=float, default=2.5, help="path-loss exponent (2.5)")
         g.add_argument(
-            "--offset-sigma", type=float, default=0.0, help="rssi transmit offsets, dB (0)"
+            "--sigma",
+            type=float,
+            default=0.0,
+            help="rssi noise sigma, dB, at every poll (default: 0)",
         )
-        g.add_argument("--p", type=float, default=0.05, help="flip probability (0.05)")
         g.add_argument(
-            "--polls", type=int, default=1, help="polls per reading, ordered by median (1)"
+            "--gamma", type=float, default=2.5, help="rssi path-loss exponent gamma (default: 2.5)"
         )
-        g.add_argument("--seed", type=int, default=0, help="the sensor's noise seed (0)")
+        g.add_argument(
+            "--offset-sigma",
+            type=float,
+            default=0.0,
+            help="rssi static transmit offsets sigma_P, dB (default: 0)",
+        )
+        g.add_argument(
+            "--p",
+            type=float,
+            default=0.05,
+            help="flip sensor: probability of each adjacent swap (default: 0.05)",
+        )
+        g.add_argument(
+            "--polls",
+            type=int,
+            default=1,
+            help="polls per reading, ordered by the median (default: 1)",
+        )
+        g.add_argument(
+            "--seed", type=int, default=0, help="the seed of the sensor's noise (default: 0)"
+        )
 
     pictures = _kinds(PICTURES[:4])
 
