@@ -165,13 +165,22 @@ def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browse
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
 
 
-def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, europe_page):
-    page, data = europe_page
+def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, tmp_path):
+    # the walk tracks a few landmarks at a time and records the readings it takes of them;
+    # a primitive that tracks them all records all 49 ranks
+    world = World(sample("european-capitals"))
+    robot = world.robot()
+    robot.toward("Paris")
+    robot.toward("Oslo")
+    page = tmp_path / "ranks.html"
+    animate(world, world.record(robot), page)
+    data = read_viewer_data(page)
     browser.get(page.as_uri())
+    k = 0
     ol = browser.find_element("id", "reading")
     left = ol.rect["x"]
     ranks = browser.find_elements("css selector", "#reading .rank")
-    assert len(ranks) == len(data["frames"][0]["groups"]) >= 10
+    assert len(ranks) == len(data["frames"][k]["groups"]) >= 10
     for r in ranks[8:12]:
         assert r.rect["x"] >= left
         width = browser.execute_script("return arguments[0].scrollWidth", r)

@@ -96,6 +96,10 @@ def learn_axes() -> dict[str, tuple[str, Any]]:
         scalar = [COLUMN_TYPES[a] for a in args if a in COLUMN_TYPES]
         if scalar:
             out[p.name] = (scalar[0], p.default)
+    if "engine" in out and out["engine"][1] is None:
+        # learn's engine=None is the sensor's own engine; a grid has no sensor axis, so the
+        # ideal sensor's exact engine (a grid naming engine = "exact" is the same run)
+        out["engine"] = (out["engine"][0], "exact")
     return out
 
 
