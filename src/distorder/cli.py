@@ -469,7 +469,8 @@ def _graphs(
             learned[name] = nearest_neighbour_graph(at)
             truth[name] = true_nearest_neighbour_graph(L)
         elif name == "gabriel":
-            learned[name] = gabriel_graph(robot, result.edges)[0]
+            # the midpoints the strategy remembers cost nothing
+            learned[name] = gabriel_graph(robot, result.edges, result.extra.get("midpoints"))[0]
             truth[name] = true_gabriel_graph(L, true_triangles_edges(L))
         else:
             learned[name] = relative_neighbourhood_graph(at, result.edges)

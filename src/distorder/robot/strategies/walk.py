@@ -710,4 +710,7 @@ def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult
     nav = Navigator(robot, progress)
     plan = WalkState()
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
-    return LearnResult.build("walk", robot.labels, triangles, robot, nav.memory)
+    # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
+    return LearnResult.build(
+        "walk", robot.labels, triangles, robot, nav.memory, midpoints=nav.midpoints
+    )
