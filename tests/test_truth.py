@@ -17,7 +17,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from distorder.world.delaunay import _repair, exact_delaunay, exact_hull
@@ -229,6 +229,10 @@ FAMILIES = {
 
 
 @pytest.mark.parametrize("family", sorted(FAMILIES))
+@settings(
+    deadline=None,  # sets on a circle are often degenerate: assume() rightly drops many
+    suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+)
 @given(data=st.data())
 def test_near_degenerate_sets_against_the_brute_force(family, data):
     points = data.draw(FAMILIES[family])
