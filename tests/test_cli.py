@@ -193,6 +193,7 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
     assert ver == {"matches_qhull": True, "missing": [], "extra": []}
 
 
+@pytest.mark.slow
 def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     # at delta = 0.1 the readings near one circumcenter of this set mislead the robot: the
     # learned triangles then do not tile a disk; verification says so (exit 1) with a hint
@@ -527,6 +528,7 @@ def test_demo_draws_a_jpeg_too(tmp_path, capsys):
     assert out.read_bytes().startswith(b"\xff\xd8")
 
 
+@pytest.mark.slow
 def test_a_patrol_is_not_computed_from_a_wrong_triangulation(tmp_path, capsys):
     # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.1 misleads the robot
     p = tmp_path / "u15.csv"

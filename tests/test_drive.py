@@ -16,6 +16,7 @@ from distorder.world.drive import check_laps
 from distorder.world.verify import true_hull
 
 
+@pytest.mark.slow
 @settings(max_examples=15, deadline=None)
 @given(n=st.integers(8, 25), seed=st.integers(0, 10_000), laps=st.integers(1, 3))
 def test_every_protected_landmark_stays_inside_every_lap(n, seed, laps):

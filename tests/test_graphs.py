@@ -72,6 +72,7 @@ def brute_emst(L):
     return sorted(out)
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None)
 @given(
     n=st.integers(4, 22),

@@ -50,6 +50,7 @@ def _brute_smallest(L, M):
     return None
 
 
+@pytest.mark.slow
 @settings(max_examples=20, deadline=None)
 @given(n=st.integers(6, 11), seed=st.integers(0, 10_000), k=st.integers(1, 3))
 def test_smallest_patrol_set_is_smallest(n, seed, k):

@@ -353,6 +353,7 @@ def test_a_study_killed_part_way_resumes_with_every_run_once(tmp_path):
 
 
 # -- the report -------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_the_report_is_one_self_contained_html_file(reference, tmp_path, capsys):
     html, png = tmp_path / "report.html", tmp_path / "png"
     assert main(["report", str(reference), "--out", str(html), "--png", str(png)]) == 0

@@ -59,6 +59,7 @@ def test_task_mistakes_are_one_line_and_exit_2(lfile, argv, message, capsys):
     assert len(err) == 1 and message in err[0]
 
 
+@pytest.mark.slow
 def test_patrol_smallest_and_laps(lfile, tmp_path, capsys):
     inner = _inner()[:2]
     out = tmp_path / "p.json"
@@ -101,6 +102,7 @@ def test_learn_graphs_in_the_json(lfile, tmp_path):
     assert doc["stats"]["graph_navigations"] > 0
 
 
+@pytest.mark.slow
 def test_pictures_of_the_tasks(lfile, tmp_path):
     from PIL import Image
 

@@ -121,6 +121,7 @@ def test_a_qhull_error_falls_back_to_the_exact_route():
 
 
 # -- larger sets --------------------------------------------------------------------------------
+@pytest.mark.slow
 @given(st.integers(10, 12), st.integers(0, 2**32 - 1))
 def test_exact_delaunay_on_sets_larger_than_nine_points(n, seed):
     rng = random.Random(seed)
@@ -309,6 +310,7 @@ def test_points_a_guess_leaves_out_are_inserted(points, m):
     assert dt.inserted == len(points) - m
 
 
+@pytest.mark.slow
 @given(general_sets, st.data())
 def test_a_guess_with_a_triangle_missing_is_repaired_or_refused(points, data):
     truth = brute_delaunay(points)

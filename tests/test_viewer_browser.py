@@ -49,6 +49,7 @@ def browser():
     driver.quit()
 
 
+@pytest.mark.slow
 def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
     world = World(default_landmarks())
     robot = world.robot()
@@ -122,6 +123,7 @@ def europe_page(tmp_path_factory):
     return page, read_viewer_data(page)
 
 
+@pytest.mark.slow
 def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browser, europe_page):
     page, data = europe_page
     browser.get(page.as_uri())

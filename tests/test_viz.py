@@ -237,6 +237,7 @@ def walk_run():
     return world, robot, res
 
 
+@pytest.mark.slow
 def test_gif_has_the_budgeted_frames_streamed(walk_run, tmp_path):
     world, robot, _ = walk_run
     out = tmp_path / "run.gif"
@@ -292,6 +293,7 @@ def test_far_paths_get_an_inset_and_the_map_keeps_the_landmarks(europe, walk_run
     assert inset in ax.child_axes and inset.get_ylim()[0] <= pts[:, 1].min()
 
 
+@pytest.mark.slow
 def test_mp4_when_ffmpeg_is_present(walk_run, tmp_path):
     import imageio_ffmpeg
 
@@ -325,6 +327,7 @@ def test_jupyter_display(walk_run):
     assert "Delaunay triangles" in res._repr_html_()
 
 
+@pytest.mark.slow
 def test_cli_pictures(tmp_path, capsys):
     L = generate(6, seed=8)
     p = tmp_path / "l.csv"

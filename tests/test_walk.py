@@ -422,6 +422,7 @@ def test_patrol_by_walking_equals_algorithm_9_on_complete_memory(L, rng):
     assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}
 
 
+@pytest.mark.slow
 def test_patrol_by_walking_at_scale_and_its_errors():
     L = generate(150, seed=6)
     robot = World(L).robot(keep_trajectory=False)
