@@ -30,7 +30,7 @@ from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
-__all__ = ["ERROR", "plot_result", "wrong_edges"]
+__all__ = ["ERROR", "plot_protected", "plot_result", "wrong_edges"]
 
 ERROR = "#d62728"
 """The colour of what the verification found wrong."""
@@ -62,6 +62,31 @@ def wrong_edges(
     }
     e_learned, e_truth = set(edges_of(learned)), set(edges_of(truth))  # type: ignore[arg-type]
     return e_learned - e_truth, e_truth - e_learned
+
+
+def plot_protected(
+    landmarks: Landmarks, protect: Sequence[str], ax: Axes, colour: str = "#f57f17"
+) -> tuple[Any, Line2D]:
+    """Rings around the protected landmarks ``M`` of a patrol, and their legend entry.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    >>> plot_protected(L, ["l3"], new_axes())[1].get_label()
+    'protected M'
+    """
+    P = landmarks.subset(protect)
+    ring = ax.scatter(
+        P.xy[:, 0],
+        P.xy[:, 1],
+        s=150,
+        facecolors="none",
+        edgecolors=colour,
+        linewidths=2,
+        zorder=6,
+    )
+    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label="protected M")
+    return ring, handle
 
 
 def plot_result(
@@ -182,21 +207,9 @@ def plot_result(
         )
     artists.extend(plot_landmarks(landmarks, ax))
     if protect:
-        P = landmarks.subset(protect)
-        artists.append(
-            ax.scatter(
-                P.xy[:, 0],
-                P.xy[:, 1],
-                s=140,
-                facecolors="none",
-                edgecolors="#f57f17",
-                linewidths=2,
-                zorder=6,
-            )
-        )
-        handles.append(
-            Line2D([], [], marker="o", mfc="none", mec="#f57f17", ls="", ms=10, label="protected M")
-        )
+        ring, handle = plot_protected(landmarks, protect, ax)
+        artists.append(ring)
+        handles.append(handle)
     if verification is None:
         handles.append(Line2D([], [], ls="", label="(not verified: no errors marked)"))
     ax.set_aspect("equal")

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 from ..world.landmarks import Landmarks
 from ._figure import fit_figure, legend_outside, new_axes
 from .preimages import label_axes, landmark_handle, plot_landmarks
+from .result import plot_protected
 
 __all__ = ["plot_patrol", "plot_route"]
 
@@ -156,20 +157,8 @@ def plot_patrol(
         (lap,) = ax.plot(laps[:, 0], laps[:, 1], color=LAPS, lw=1.2, ls="--", zorder=4)
         artists.append(lap)
         handles.append(Line2D([], [], color=LAPS, lw=1.2, ls="--", label="laps driven"))
-    P = landmarks.subset(protect)
-    artists.append(
-        ax.scatter(
-            P.xy[:, 0],
-            P.xy[:, 1],
-            s=160,
-            facecolors="none",
-            edgecolors="#c62828",
-            linewidths=2,
-            zorder=6,
-        )
-    )
-    handles.append(
-        Line2D([], [], marker="o", mfc="none", mec="#c62828", ls="", ms=10, label="protected M")
-    )
+    ring, handle = plot_protected(landmarks, protect, ax, colour="#c62828")
+    artists.append(ring)
+    handles.append(handle)
     ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
     return _finish(landmarks, ax, handles, artists)
