@@ -46,6 +46,7 @@ from .robot.strategies.graphs import (
     route,
 )
 from .robot.strategies.noisy import learn_noisy
+from .robot.strategies.result import edges_of
 from .robot.strategies.smallest import smallest_patrol
 from .study.cli import add_study_commands
 from .study.spec import StudyError
@@ -462,6 +463,7 @@ def _graphs(
     each on the world side, print a line each and add them to the JSON ``doc``."""
     before = robot.counters.navigations
     at = LandmarkReadings(robot)
+    true_edges = edges_of(true_triangles(L))  # the candidates of GG and RNG
     learned: dict[str, list[tuple[str, str]]] = {}
     truth: dict[str, list[tuple[str, str]]] = {}
     for name in names:
@@ -471,10 +473,10 @@ def _graphs(
         elif name == "gabriel":
             # the midpoints the strategy remembers cost nothing
             learned[name] = gabriel_graph(robot, result.edges, result.extra.get("midpoints"))[0]
-            truth[name] = true_gabriel_graph(L, true_triangles_edges(L))
+            truth[name] = true_gabriel_graph(L, true_edges)
         else:
             learned[name] = relative_neighbourhood_graph(at, result.edges)
-            truth[name] = true_rng(L, true_triangles_edges(L))
+            truth[name] = true_rng(L, true_edges)
     checks = {name: check_graph(learned[name], truth[name]) for name in names}
     spent = robot.counters.navigations - before
     for name in names:
@@ -488,14 +490,6 @@ def _graphs(
     doc["graphs_verification"] = {name: checks[name].as_dict() for name in names}
     doc["stats"]["graph_navigations"] = spent
     return all(c.matches for c in checks.values())
-
-
-def true_triangles_edges(L: Landmarks) -> list[tuple[str, str]]:
-    """The edges of the exact Delaunay triangulation (the candidates of GG and RNG)."""
-    out = set()
-    for a, b, c in true_triangles(L):
-        out.update({(a, b), (a, c), (b, c)})
-    return sorted(out)
 
 
 def _lap_points(world: World, robot: Robot) -> Any:
@@ -546,7 +540,7 @@ def cmd_route(args: argparse.Namespace) -> int:
         return 1
     before = robot.counters.navigations
     path = route(robot, result.edges, args.source, args.target, rule=args.rule)
-    m = route_metrics(L, path, true_triangles_edges(L))
+    m = route_metrics(L, path, edges_of(true_triangles(L)))
     print(f"route ({args.rule}, {len(path) - 1} hops): {' '.join(path)}")
     print(
         f"length {m['length']:.6g}, straight {m['straight']:.6g}, shortest in the Delaunay "

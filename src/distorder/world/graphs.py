@@ -38,9 +38,10 @@ __all__ = [
 Edge = tuple[str, str]
 
 
-def _squared(world: World) -> tuple[dict[str, int], list[int], list[int]]:
-    f = world.frame
-    return {lab: i for i, lab in enumerate(f.labels)}, list(f.ix), list(f.iy)
+def _exact(landmarks: Landmarks) -> tuple[dict[str, int], list[int], list[int], tuple[str, ...]]:
+    """Label -> index, and the integer coordinates and labels of the world's exact frame."""
+    f = World(landmarks, check=False).frame
+    return {lab: i for i, lab in enumerate(f.labels)}, list(f.ix), list(f.iy), f.labels
 
 
 def _d2(ix: list[int], iy: list[int], i: int, j: int) -> int:
@@ -53,9 +54,7 @@ def _edge(a: str, b: str) -> Edge:
 
 def true_nearest_neighbour_graph(landmarks: Landmarks) -> list[Edge]:
     """Each landmark joined to its nearest neighbour (exact; ``O(n^2)``)."""
-    world = World(landmarks, check=False)
-    index, ix, iy = _squared(world)
-    labs = world.frame.labels
+    index, ix, iy, labs = _exact(landmarks)
     n = len(labs)
     out = set()
     for i in range(n):
@@ -67,8 +66,7 @@ def true_nearest_neighbour_graph(landmarks: Landmarks) -> list[Edge]:
 def true_gabriel_graph(landmarks: Landmarks, delaunay_edges: Iterable[Edge]) -> list[Edge]:
     """Delaunay edges ``AB`` whose diametral circle holds no other landmark: ``C`` is
     inside iff ``∠ACB`` is obtuse, iff ``(A - C) · (B - C) < 0`` (exact)."""
-    world = World(landmarks, check=False)
-    index, ix, iy = _squared(world)
+    index, ix, iy, _ = _exact(landmarks)
     n = len(ix)
     out = []
     for a, b in delaunay_edges:
@@ -84,8 +82,7 @@ def true_gabriel_graph(landmarks: Landmarks, delaunay_edges: Iterable[Edge]) -> 
 
 def true_rng(landmarks: Landmarks, delaunay_edges: Iterable[Edge]) -> list[Edge]:
     """Delaunay edges ``AB`` with no ``C`` such that ``max(|AC|, |BC|) < |AB|`` (exact)."""
-    world = World(landmarks, check=False)
-    index, ix, iy = _squared(world)
+    index, ix, iy, _ = _exact(landmarks)
     n = len(ix)
     out = []
     for a, b in delaunay_edges:
@@ -102,10 +99,9 @@ def true_emst(landmarks: Landmarks, delaunay_edges: Iterable[Edge]) -> list[Edge
     """The Euclidean minimum spanning tree (Kruskal over the Delaunay edges, exact integer
     weights; unique in general position up to equal edge lengths, which it breaks by
     label)."""
-    world = World(landmarks, check=False)
-    index, ix, iy = _squared(world)
+    index, ix, iy, labs = _exact(landmarks)
     edges = sorted((_d2(ix, iy, index[a], index[b]), _edge(a, b)) for a, b in delaunay_edges)
-    parent = {lab: lab for lab in world.frame.labels}
+    parent = {lab: lab for lab in labs}
 
     def root(x: str) -> str:
         while parent[x] != x:
