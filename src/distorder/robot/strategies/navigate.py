@@ -167,6 +167,7 @@ class Navigator:
                 self.through.setdefault(frozenset((x, y)), []).append(z)
         self._tick = None if progress is None else progress.update
         self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
+        self.extreme: set[str] = set()  # hull vertices: the last label of a reading taken
 
     def restricted(self, labels: Iterable[str]) -> Navigator:
         """The same robot and memory, for the sub-sensor that sees only ``labels`` (Lemma 5:
@@ -187,7 +188,19 @@ class Navigator:
 
     def sense(self) -> Reading:
         """The reading where the robot is, of the landmarks this navigator sees."""
-        return self._seen(self.robot.sense())
+        return self._note(self._seen(self.robot.sense()))
+
+    def _note(self, r: Reading, on: tuple[str, ...] = ()) -> Reading:
+        """Keep the last label of a reading of the landmarks this navigator sees, and the
+        labels ``on`` the circle about the point if they are tied with it: the landmarks
+        farthest from a point are vertices of their convex hull (a disk about the point
+        holds them all, and a point on the boundary of a disk that holds a set is an
+        extreme point of it), read for free."""
+        last = r.last
+        self.extreme.add(last)
+        if last in on and r.equidistant(*on):
+            self.extreme.update(on)
+        return r
 
     def _seen(self, r: Reading) -> Reading:
         return r if self._keep is None else r.restrict(self._keep)
@@ -197,7 +210,7 @@ class Navigator:
         m = self.midpoints.get(frozenset((X, Z)))
         return None if m is None else type_at_midpoint(m.lean(), X, Y, Z)
 
-    def _goto_midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> None:
+    def _goto_midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> None:
         """Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until they are
         equidistant. Either order ends at the midpoint; the robot starts with whichever its
         reading says is closer, which shortens the path."""
@@ -206,12 +219,18 @@ class Navigator:
         self.robot.toward(X, track=track)
         self.robot.toward(Z, until=Equidistant(X, Z), track=track)
 
-    def _midpoint(self, X: str, Z: str, track: tuple[str, str, str]) -> Reading:
+    def _midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> Reading:
         """Visit the midpoint of ``XZ`` and remember the full reading there."""
         self._goto_midpoint(X, Z, track)
         r = self.robot.sense()
         self.midpoints[frozenset((X, Z))] = r.lean()
+        self._note(self._seen(r), (X, Z))
         return r
+
+    def midpoint(self, X: str, Z: str) -> Reading:
+        """The reading at the midpoint of ``XZ``: remembered, or visited now (Lemma 1)."""
+        m = self.midpoint_reading(X, Z)
+        return m if m is not None else self._seen(self._midpoint(X, Z, (X, Z)))
 
     def _reach(self, A: str, B: str, C: str) -> None:
         abc = (A, B, C)
@@ -254,6 +273,7 @@ class Navigator:
         """Remember the full reading ``r`` at the circumcenter of ``t``, just reached."""
         self.memory.remember(t, r)
         self._hold(t, r)
+        self._note(self._seen(r), t)
         a, b, c = t
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
             self.through.setdefault(frozenset((x, y)), []).append(z)

@@ -80,15 +80,42 @@ are on the far side: the descent of Fact 5 can start from any of them. If ``C`` 
 them (obtuse), its far cap lies inside circle(ABC)'s and all of them are on ``C``'s side.
 Free, like Fact 4.
 
+Fact 12 (hull vertices for free). The landmark farthest from any point is a vertex of the
+convex hull: the disk about the point through it holds every landmark, and a landmark on
+the boundary of a disk that holds them all is an extreme point. So the last label of every
+reading the walk takes names a hull vertex (all of the labels tied with it on a circle
+whose center the robot stands at, too), and Fact 10's angle test is skipped at a boundary
+vertex ``v`` so named: ``R`` lies in the hull, so its angle at a hull vertex is at most the
+hull's, less than 180 degrees. Free, like Facts 4 and 11.
+
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
-which keeps the robot near where it just was. For each, what memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11); then candidates nearest to the current circumcenter
-are tried (:func:`across`, ranked by :meth:`WalkState.tier`). Where hull edges are common
-(points in convex position) an edge whose first candidate fails, or that lies behind the
-walk's frontier (:meth:`WalkState.behind`), is deferred as a suspected hull edge; when
-nothing else is pending, Fact 10 certifies the deferred edges at once, or, while landmarks
-are still missing, a deferred edge is tried with a missing landmark (:func:`probe`); an
-ascent (Fact 6) is the last resort.
+which keeps the robot near where it just was. Before crossing edge ``AB`` the robot visits
+its midpoint once (Algorithm 1's motion; Fact 8 keeps the reading): Fact 11 then decides the
+side of every landmark inside the diametral circle, and the candidates are ranked by their
+distance from the midpoint, not from the center of ``ABC`` (the neighbour across ``AB`` lies
+just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
+center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
+are large: a failed try there is a long trip out and back). What memory says is used first
+(:func:`known_sides`: Facts 3, 4, 11); then candidates nearest to the midpoint are tried
+(:func:`across`, ranked by :meth:`WalkState.tier`). An edge whose nearest candidates fail,
+or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
+deferred as a suspected hull edge; when nothing else is pending, Fact 10 certifies the
+deferred edges at once, or, while landmarks are still missing, a deferred edge is tried with
+a missing landmark (:func:`probe`); an ascent (Fact 6) is the last resort.
+
+Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
+Fact 10, whose tests are circles through three boundary vertices, usually near the walk;
+``"navigations"`` defers them only in convex position and otherwise certifies each by the
+ascent of Fact 6 at once: about 4% fewer navigations, but its ever larger circles through
+the edge make the path about half as long again (``benchmarks/bench_paths.py``).
+
+The path's cost that remains is the certificate of flat hull vertices: at a hull vertex
+``v`` whose hull neighbours ``u, w`` are nearly collinear with it, every way the walk can
+settle that the angle there is convex (a reading with ``v`` last, the test at the center of
+circle(uvw), or a circle through ``u, v`` or ``v, w`` holding the third) puts the robot in
+the region where ``v`` is at least as far as ``u`` and ``w``, a wedge whose apex is the
+center of circle(uvw), at the circle's radius from the landmarks
+(:func:`~distorder.world.verify.walk_lower_bound`).
 """
 
 from __future__ import annotations
@@ -106,6 +133,7 @@ from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, 
 
 __all__ = [
     "DEFERRED",
+    "OBJECTIVES",
     "Deferred",
     "Eliminated",
     "WalkState",
@@ -122,6 +150,10 @@ __all__ = [
 ]
 
 Edge = tuple[str, str]
+Objective = Literal["path", "navigations"]
+
+OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
+"""What the walk's planning favours, when the two conflict (see the module docstring)."""
 
 
 def descend(nav: Navigator, A: str, B: str, D: str, near: Reading | None = None) -> Triangle:
@@ -195,7 +227,12 @@ class WalkState:
     (False, True)
     """
 
-    def __init__(self) -> None:
+    def __init__(self, objective: Objective = "path") -> None:
+        if objective not in OBJECTIVES:
+            raise ValueError(
+                f"unknown objective {objective!r}; choose one of {', '.join(OBJECTIVES)}"
+            )
+        self.objective = objective
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
@@ -491,6 +528,7 @@ def across(
     """
     plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
+    mid = nav.midpoint(A, B)  # remembered, or visited once (see the module docstring)
     eliminated, far = known_sides(nav, A, B, C)  # what is known costs nothing
     if far is not None:
         plan.interior += 1
@@ -502,7 +540,7 @@ def across(
     while True:
         ascent = tried >= nearest
         if not ascent:
-            found, others = nearest_candidate(nav, at_c, A, B, eliminated, plan)  # Fact 9
+            found, others = nearest_candidate(nav, mid, A, B, eliminated, plan)  # Fact 9
             if not others:
                 plan.certified(A, B, last)
                 return None  # Fact 6: every landmark is on C's side
@@ -519,7 +557,7 @@ def across(
             if not known:
                 plan.certified(A, B, last)
                 return None  # Fact 6: every landmark is on C's side
-            if defer and nearest == 1 and plan.convex_mode():
+            if defer and (plan.objective == "path" or (nearest == 1 and plan.convex_mode())):
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             D = known[0]
         tried += 1
@@ -580,6 +618,8 @@ def certify_hull(
         u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
         if triple(u, v, w) in triangles or triple(u, v, w) in corners:
             continue  # the fan at v is one triangle (its angle is less than 180 degrees)
+        if v in nav.extreme:
+            continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
         (X,) = third[edge(u, v)]
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
@@ -651,7 +691,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 31)
+    (15, 25)
     """
 
     def found(t: Triangle | None) -> None:
@@ -690,12 +730,16 @@ def walk(
         found(t)
 
 
-def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult:
+def learn_walk(
+    robot: Robot, *, progress: Progress | None = None, objective: Objective = "path"
+) -> LearnResult:
     """Learn the Delaunay triangulation by walking across triangle edges.
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
-    linear in ``n``: about two per Delaunay triangle on uniform sets and under three in
-    convex position. See the module docstring for the facts this rests on (Facts 1-11).
+    linear in ``n``: under two per Delaunay triangle on uniform sets and under three in
+    convex position. See the module docstring for the facts this rests on (Facts 1-12) and
+    for ``objective`` (``"path"`` or ``"navigations"``, :data:`OBJECTIVES`); the result's
+    ``extra["objective"]`` says which was used.
 
     Examples
     --------
@@ -707,10 +751,16 @@ def learn_walk(robot: Robot, *, progress: Progress | None = None) -> LearnResult
     """
     if len(robot.labels) < 3:
         raise ValueError("need at least 3 landmarks")
+    plan = WalkState(objective)  # refuses an unknown objective before the robot moves
     nav = Navigator(robot, progress)
-    plan = WalkState()
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
     return LearnResult.build(
-        "walk", robot.labels, triangles, robot, nav.memory, midpoints=nav.midpoints
+        "walk",
+        robot.labels,
+        triangles,
+        robot,
+        nav.memory,
+        midpoints=nav.midpoints,
+        objective=objective,
     )
