@@ -168,6 +168,8 @@ class Navigator:
         self._tick = None if progress is None else progress.update
         self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
         self.extreme: set[str] = set()  # hull vertices: the last label of a reading taken
+        # the midpoint the robot last arrived at, with its count of primitives then
+        self._at: tuple[frozenset[str], int] | None = None
 
     def restricted(self, labels: Iterable[str]) -> Navigator:
         """The same robot and memory, for the sub-sensor that sees only ``labels`` (Lemma 5:
@@ -213,11 +215,16 @@ class Navigator:
     def _goto_midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> None:
         """Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until they are
         equidistant. Either order ends at the midpoint; the robot starts with whichever its
-        reading says is closer, which shortens the path."""
+        reading says is closer, which shortens the path. Nothing, if the robot has not
+        moved since it last arrived there (its own count of primitives says so)."""
+        here = frozenset((X, Z))
+        if self._at == (here, self.robot.counters.primitives):
+            return
         if self.robot.sense(track=(X, Z)).closer(Z, X):
             X, Z = Z, X
         self.robot.toward(X, track=track)
         self.robot.toward(Z, until=Equidistant(X, Z), track=track)
+        self._at = (here, self.robot.counters.primitives)
 
     def _midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> Reading:
         """Visit the midpoint of ``XZ`` and remember the full reading there."""
