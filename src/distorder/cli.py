@@ -23,6 +23,7 @@ sample:european-capitals: 49 landmarks in general position
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import os
@@ -51,6 +52,7 @@ from .robot.strategies.smallest import smallest_patrol
 from .study.cli import add_study_commands
 from .study.spec import StudyError
 from .world import World
+from .world.bounds import BOUNDS
 from .world.drive import check_laps
 from .world.graphs import (
     check_graph,
@@ -206,10 +208,28 @@ def _strategy(world: World, args: argparse.Namespace, *, patrols: bool = False) 
         raise UsageError(
             f"--strategy {strategy.name} cannot patrol; use --strategy {' or '.join(able)}"
         )
+    objective = getattr(args, "objective", None)
+    if objective is not None and objective not in strategy.objectives:
+        able = [s.name for s in STRATEGIES.values() if objective in s.objectives]
+        raise UsageError(
+            f"--objective {objective}: --strategy {strategy.name} has no choice of objective; "
+            f"use --strategy {' or '.join(able)}"
+        )
     _start(getattr(args, "start", None), world)
     _check_delta(world, args)
     _check_size(strategy, len(world.landmarks), args)
     return strategy
+
+
+def _start_point(args: argparse.Namespace, world: World) -> tuple[float, float]:
+    """Where the robot started, as a point (for the path's lower bound)."""
+    start = _start(getattr(args, "start", None), world)
+    if start is None:
+        return world.default_start
+    if isinstance(start, str):
+        x, y = world.landmarks.points()[world.landmarks.index(start)]
+        return float(x), float(y)
+    return start
 
 
 def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
@@ -246,11 +266,15 @@ def _learn_with_robot(
     n = len(world.landmarks)
     total = strategy.navigations(n) if strategy.navigations is not None else None
     bar = progress(total, "navigations", quiet=args.quiet)
+    objective = getattr(args, "objective", None)
+    function = strategy.function
+    if objective is not None:
+        function = functools.partial(function, objective=objective)
     try:
         if world.sensor.noisy:
-            own = learn_noisy(robot, strategy.function, strategy.name, progress=bar)
+            own = learn_noisy(robot, function, strategy.name, progress=bar)
         else:
-            own = strategy.function(robot, progress=bar)
+            own = function(robot, progress=bar)
     finally:
         bar.close()
     return attach(world, robot, own), robot, own
@@ -277,7 +301,13 @@ COUNTS = {
 """What the summary's counts count, on each engine."""
 
 
-def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str) -> None:
+def _summary(
+    landmarks: Landmarks,
+    result: LearnResult,
+    out: TextIO,
+    engine: str,
+    start: tuple[float, float] | None = None,
+) -> None:
     c = result.counters
     ver: Verification = result.verification
     verdict = (
@@ -292,7 +322,9 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
 
     rows = [
         ("landmarks", str(len(landmarks))),
-        ("strategy", result.strategy),
+        ("strategy", result.strategy)
+        if "objective" not in result.extra
+        else ("strategy", f"{result.strategy} (objective: {result.extra['objective']})"),
         ("triangles", str(len(result.triangles))),
         ("edges", str(len(result.edges))),
         (
@@ -304,7 +336,7 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
         count("primitives", "primitives"),
         count("sensor events", "sensor_events"),
         count("slides", "slides"),
-        ("path length", f"{result.path_length:.6g}" + _bound(landmarks, result, ver)),
+        ("path length", f"{result.path_length:.6g}" + _bound(landmarks, result, ver, start)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
@@ -326,13 +358,29 @@ def _summary(landmarks: Landmarks, result: LearnResult, out: TextIO, engine: str
         print(f"{k:>14}: {v}", file=out)
 
 
-def _bound(landmarks: Landmarks, result: LearnResult, ver: Verification) -> str:
-    """' (lower bound B, ratio R)': the MST over the true Delaunay circumcenters (the
-    learned triangles when verification found them equal to the truth)."""
+def _bound(
+    landmarks: Landmarks,
+    result: LearnResult,
+    ver: Verification,
+    start: tuple[float, float] | None = None,
+) -> str:
+    """' (lower bound B, ratio R; the walk's own bound B2, ratio R2)': the MST over the true
+    Delaunay circumcenters (the learned triangles when verification found them equal to
+    the truth), the common yardstick, and the bound proved for the strategy
+    (:mod:`distorder.world.bounds`) where it has one and it is cheap (the paper's is over
+    C(n, 3) points: up to 20,000 of them)."""
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     lb = path_lower_bound(landmarks, truth)
     path = float(result.path_length or 0.0)
-    return f"  (lower bound {lb:.6g}, ratio {path / lb:.1f})" if lb > 0 else ""
+    if lb <= 0:
+        return ""
+    out = f"  (lower bound {lb:.6g}, ratio {path / lb:.1f}"
+    own = BOUNDS.get(result.strategy)
+    n = len(landmarks)
+    if own is not None and (result.strategy != "paper" or math.comb(n, 3) <= 20_000):
+        b = own(landmarks, start)
+        out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {path / b:.1f}"
+    return out + ")"
 
 
 def _save(ax: Any, path: str, dpi: float | None) -> None:
@@ -409,8 +457,9 @@ def cmd_learn(args: argparse.Namespace) -> int:
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
     ver = result.verification
-    _summary(L, result, sys.stdout, args.engine)
+    _summary(L, result, sys.stdout, args.engine, _start_point(args, world))
     doc = result.to_dict()
+    doc["objective"] = result.extra.get("objective")
     doc["sensor"] = world.sensor.params()
     if doc["verification"] is not None:
         doc["verification"]["edges"] = {
@@ -721,7 +770,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         )
     print("", file=out)
     result, robot, own = _learn_with_robot(world, args, strategy)
-    _summary(L, result, out, args.engine)
+    _summary(L, result, out, args.engine, _start_point(args, world))
     protect = ["K"]
     done = _patrol(L, strategy, own, robot, protect, result.verification)
     if done is None:
@@ -788,6 +837,13 @@ def build_parser() -> argparse.ArgumentParser:
             choices=list(STRATEGIES),
             default=DEFAULT,
             help=f"how the robot explores (default: {DEFAULT}). {strategies}",
+        )
+        sp.add_argument(
+            "--objective",
+            choices=sorted({o for s in STRATEGIES.values() for o in s.objectives}),
+            default=None,
+            help="what the strategy's planning favours where path length and navigations "
+            "conflict (walk: path, the default, or navigations)",
         )
         sp.add_argument(
             "--force",

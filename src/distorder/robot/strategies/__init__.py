@@ -33,7 +33,7 @@ from .paper import (
 )
 from .patrol import patrol, patrol_walk
 from .result import LearnResult, Memory, timed
-from .walk import learn_walk
+from .walk import OBJECTIVES, learn_walk
 
 Strategy = Callable[..., LearnResult]
 Patrol = Callable[[Robot, LearnResult, Iterable[str]], tuple[list[str], list[str]]]
@@ -65,6 +65,9 @@ class StrategyInfo:
         More landmarks than this are refused unless forced (``None``: never refused).
     patrol
         Algorithm 9 from its result and robot, or ``None`` if it cannot patrol.
+    objectives
+        What its planning can favour when path and navigations conflict (its keyword
+        ``objective``; the first is its default); empty if it has no choice.
     """
 
     name: str
@@ -75,6 +78,7 @@ class StrategyInfo:
     rate: float | None = None
     force_above: int | None = None
     patrol: Patrol | None = None
+    objectives: tuple[str, ...] = ()
 
     def expected_seconds(self, n: int) -> float | None:
         """Roughly how long a run on ``n`` landmarks takes, when both the number of
@@ -104,6 +108,7 @@ def register(
     rate: float | None = None,
     force_above: int | None = None,
     patrol: Patrol | None = None,
+    objectives: tuple[str, ...] = (),
 ) -> Callable[[Strategy], Strategy]:
     """Register ``fn`` as the strategy ``name`` (its result gets its wall time), with what it
     offers (see :class:`StrategyInfo`).
@@ -120,7 +125,7 @@ def register(
 
     def deco(fn: Strategy) -> Strategy:
         STRATEGIES[name] = StrategyInfo(
-            name, timed(fn), description, navigations, cost, rate, force_above, patrol
+            name, timed(fn), description, navigations, cost, rate, force_above, patrol, objectives
         )
         return fn
 
@@ -176,6 +181,7 @@ register(
     "patrols by walking into holes",
     cost="about 2 per Delaunay triangle",
     patrol=patrol_walk,
+    objectives=OBJECTIVES,
 )(learn_walk)
 register(
     "paper",
