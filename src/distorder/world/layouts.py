@@ -19,7 +19,7 @@ from .position import violation
 
 __all__ = ["LAYOUTS", "default_landmarks", "generate"]
 
-LAYOUTS = ("uniform", "clustered", "circle")
+LAYOUTS = ("uniform", "clustered", "circle", "convex")
 """The layouts :func:`generate` draws from."""
 
 _REDRAW = ("position", "collinear", "equidistant", "cocircular")
@@ -41,8 +41,10 @@ def generate(
         Seed of numpy's default generator; the same seed gives the same set.
     layout
         ``uniform`` in a ``size x size`` square, ``clustered`` around a few Gaussian centres,
-        or ``circle``: near a circle of diameter ``size`` (points in convex position when
-        the radial jitter is small).
+        ``circle``: on an ellipse close to a circle of diameter ``size`` (in convex position,
+        nearly cocircular), or ``convex``: on a smooth convex curve far from a circle (an
+        ellipse of axes ``size`` and ``0.6 size`` with a convex ripple of three lobes), in
+        convex position with circumcenters spread over its inside.
     size
         The side of the square the layout is drawn in.
 
@@ -64,6 +66,7 @@ def generate(
     if layout not in LAYOUTS:
         raise LandmarkError(f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}")
     rng = np.random.default_rng(seed)
+    phase = float(rng.uniform(0.0, 2 * math.pi)) if layout == "convex" else 0.0
 
     def draw(m: int) -> NDArray[np.float64]:
         if layout == "uniform":
@@ -77,8 +80,15 @@ def generate(
         # position, yet (unlike a circle) without four cocircular points
         theta = rng.uniform(0.0, 2 * math.pi, size=m)
         r = 0.5 * size
+        if layout == "circle":
+            return np.column_stack(
+                [0.5 * size + r * np.cos(theta), 0.5 * size + 0.9 * r * np.sin(theta)]
+            )
+        # rho = 1 + e cos(3 theta + phase) is convex for e < 0.1 (rho^2 + 2 rho'^2 - rho rho''
+        # >= (1 - e)(1 - 10 e) > 0), and so is its image under the axis scaling
+        rho = 1.0 + 0.08 * np.cos(3 * theta + phase)
         return np.column_stack(
-            [0.5 * size + r * np.cos(theta), 0.5 * size + 0.9 * r * np.sin(theta)]
+            [0.5 * size + r * rho * np.cos(theta), 0.5 * size + 0.6 * r * rho * np.sin(theta)]
         )
 
     pts = draw(n)
