@@ -161,3 +161,29 @@ def test_the_flat_hull_vertex_is_what_the_bound_adds():
     # yardstick by about the radius of the circle through that corner and its neighbours
     L = generate(300, seed=1)
     assert walk_lower_bound(L) > 2 * path_lower_bound(L, true_triangles(L))
+
+
+def test_the_command_line_takes_an_objective(tmp_path, capsys):
+    import json
+
+    from distorder.cli import main
+
+    p = tmp_path / "l.csv"
+    generate(40, seed=4).save(p)
+    out = tmp_path / "r.json"
+    assert main(["learn", str(p), "--objective", "navigations", "--json", str(out), "--quiet"]) == 0
+    text = capsys.readouterr().out
+    assert "objective: navigations" in text and "the walk's own bound" in text
+    assert json.loads(out.read_text())["objective"] == "navigations"
+    assert main(["learn", str(p), "--json", str(out), "--quiet"]) == 0
+    assert json.loads(out.read_text())["objective"] == "path"  # the walk's default
+
+
+def test_an_objective_for_a_strategy_without_one_is_a_usage_error(tmp_path, capsys):
+    from distorder.cli import main
+
+    p = tmp_path / "l.csv"
+    generate(6, seed=4).save(p)
+    assert main(["learn", str(p), "--strategy", "paper", "--objective", "path"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--objective path" in err[0] and "--strategy walk" in err[0]

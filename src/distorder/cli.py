@@ -367,8 +367,8 @@ def _bound(
     """' (lower bound B, ratio R; the walk's own bound B2, ratio R2)': the MST over the true
     Delaunay circumcenters (the learned triangles when verification found them equal to
     the truth), the common yardstick, and the bound proved for the strategy
-    (:mod:`distorder.world.bounds`) where it has one and it is cheap (the paper's is over
-    C(n, 3) points: up to 20,000 of them)."""
+    (:mod:`distorder.world.bounds`) where it has one and it is cheap (over as many points
+    as the navigations, when they are known in advance: up to 20,000 of them)."""
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     lb = path_lower_bound(landmarks, truth)
     path = float(result.path_length or 0.0)
@@ -376,8 +376,9 @@ def _bound(
         return ""
     out = f"  (lower bound {lb:.6g}, ratio {path / lb:.1f}"
     own = BOUNDS.get(result.strategy)
-    n = len(landmarks)
-    if own is not None and (result.strategy != "paper" or math.comb(n, 3) <= 20_000):
+    info = STRATEGIES.get(result.strategy)
+    known = None if info is None or info.navigations is None else info.navigations(len(landmarks))
+    if own is not None and (known is None or known <= 20_000):  # its points grow as they do
         b = own(landmarks, start)
         out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {path / b:.1f}"
     return out + ")"
@@ -459,7 +460,8 @@ def cmd_learn(args: argparse.Namespace) -> int:
     ver = result.verification
     _summary(L, result, sys.stdout, args.engine, _start_point(args, world))
     doc = result.to_dict()
-    doc["objective"] = result.extra.get("objective")
+    if "objective" in result.extra:  # what the strategy's planning favoured (walk)
+        doc["objective"] = result.extra["objective"]
     doc["sensor"] = world.sensor.params()
     if doc["verification"] is not None:
         doc["verification"]["edges"] = {
@@ -843,7 +845,7 @@ def build_parser() -> argparse.ArgumentParser:
             choices=sorted({o for s in STRATEGIES.values() for o in s.objectives}),
             default=None,
             help="what the strategy's planning favours where path length and navigations "
-            "conflict (walk: path, the default, or navigations)",
+            "conflict: path or navigations (default: the strategy's own, path for walk)",
         )
         sp.add_argument(
             "--force",
