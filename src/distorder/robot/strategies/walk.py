@@ -106,8 +106,9 @@ a missing landmark (:func:`probe`); an ascent (Fact 6) is the last resort.
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
 Fact 10, whose tests are circles through three boundary vertices, usually near the walk;
 ``"navigations"`` defers them only in convex position and otherwise certifies each by the
-ascent of Fact 6 at once: about 4% fewer navigations, but its ever larger circles through
-the edge make the path about half as long again (``benchmarks/bench_paths.py``).
+ascent of Fact 6 at once: 2-5% fewer navigations, but from a few hundred landmarks on its
+ever larger circles through the edge make the path a third to a half longer (below that
+the two are about even; ``benchmarks/bench_paths.py``).
 
 The path's cost that remains is the certificate of flat hull vertices: at a hull vertex
 ``v`` whose hull neighbours ``u, w`` are nearly collinear with it, every way the walk can
