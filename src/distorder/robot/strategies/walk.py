@@ -135,6 +135,7 @@ from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, 
 __all__ = [
     "DEFERRED",
     "OBJECTIVES",
+    "RESUMED_TRIES",
     "Deferred",
     "Eliminated",
     "WalkState",
@@ -152,6 +153,11 @@ __all__ = [
 
 Edge = tuple[str, str]
 Objective = Literal["path", "navigations"]
+
+RESUMED_TRIES = 3
+"""Nearest candidates tried again when a deferred edge is taken back for its ascent (those
+tried before are eliminated): an interior edge deferred on a clustered set is then most
+often crossed near where it is, not by an ascent through circles far away."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -511,7 +517,8 @@ def across(
     hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
-    center. ``resumed``: the nearest candidates were tried before; go straight to the ascent.
+    center. ``resumed``: the nearest candidates were tried before; try the next
+    :data:`RESUMED_TRIES` before the ascent.
 
     Returns
     -------
@@ -534,7 +541,7 @@ def across(
     if far is not None:
         plan.interior += 1
         return descend(nav, A, B, far, at_c)  # Fact 5
-    nearest = 0 if resumed else plan.nearest_tries()
+    nearest = RESUMED_TRIES if resumed else plan.nearest_tries()
     r = at_c
     tried = 0
     last = None
