@@ -95,11 +95,13 @@ class _Move(NamedTuple):
 
 
 class _Tracked(NamedTuple):
-    """The tracked landmarks of a run (sorted global indices), their coordinates and labels."""
+    """The tracked landmarks of a run (sorted global indices), their coordinates and labels,
+    and the readings of them at each of them (where a TOWARD arrives), kept as computed."""
 
     lx: tuple[int, ...]
     ly: tuple[int, ...]
     labs: tuple[str, ...]
+    at_landmark: dict[int, Reading]
 
 
 # -- exact arithmetic helpers ---------------------------------------------------------------
@@ -219,6 +221,27 @@ def _order_after(G: list[int], G1: list[int]) -> tuple[list[int], set[int]]:
         if G[a] == G[b] and G1[a] == G1[b]:
             ptie.add(p + 1)
     return order, ptie
+
+
+class _Choices:
+    """A run's policy, asked at most once in each reading of the tracked landmarks: a
+    policy is a function of the reading alone (:data:`~distorder.robot.motion.Policy`),
+    and a run meets the same few preimages again and again (Proposition 1 asks about the
+    preimages around a tie, the run loop about the one it enters)."""
+
+    __slots__ = ("policy", "labs", "_seen")
+
+    def __init__(self, policy: Policy, labs: tuple[str, ...]) -> None:
+        self.policy, self.labs = policy, labs
+        self._seen: dict[tuple[tuple[int, ...], frozenset[int]], Primitive] = {}
+
+    def __call__(self, order: Sequence[int], ties: set[int] | frozenset[int]) -> Primitive:
+        """The policy's primitive in the reading ``order`` with tied positions ``ties``."""
+        key = (tuple(order), frozenset(ties) if ties else _EMPTY)
+        prim = self._seen.get(key)
+        if prim is None:
+            prim = self._seen[key] = self.policy(_reading(self.labs, order, ties))
+        return prim
 
 
 # -- the kinetic sorted order -----------------------------------------------------------------
@@ -347,10 +370,8 @@ class _KineticOrder:
 
 
 class _SmallOrder:
-    """The kinetic order of a lean run: ``k <= 4`` tracked landmarks (Algorithms 1-5
-    track three), a constant policy, no trajectory kept and a stop condition that reads no
-    reading (none, or :class:`~distorder.robot.motion.Equidistant`, decided on the exact
-    distances). The crossing time of every pair is computed when the segment starts (a
+    """The kinetic order of a run among ``k <= 4`` tracked landmarks (Algorithms 1-5
+    track three). The crossing time of every pair is computed when the segment starts (a
     pair crosses at most once, the fact above); an event takes the exact minimum of at most
     six times, and the orders at and after it are sorted from exact distances only when
     asked for. Same interface and results as :class:`_KineticOrder` (a test compares
@@ -365,17 +386,7 @@ class _SmallOrder:
         self._order: tuple[list[int], set[int]] | None = None
         self._last = (0, 1)
         self._start = at_order, at_ties
-        pending = []
-        k = len(G0)
-        for i in range(k):
-            g0, g1 = G0[i], G1[i]
-            for j in range(i + 1, k):
-                f0, f1 = G0[j] - g0, G1[j] - g1
-                if f0 > 0 > f1:
-                    pending.append((f0, -2 * f1))
-                elif f0 < 0 < f1:
-                    pending.append((-f0, 2 * f1))
-        self._pending = pending
+        self._pending = _crossings(G0, G1, toward=False)
 
     def next_event(self) -> tuple[int, int] | None:
         """The exact time ``(num, den)`` of the next swap, or None when none comes."""
@@ -437,7 +448,7 @@ class _Proposition1:
         engine: ExactEngine,
         point: Homogeneous,
         tr: _Tracked,
-        policy: Policy,
+        policy: _Choices,
         order: list[int],
         ties: set[int],
     ) -> None:
@@ -479,7 +490,7 @@ class _Proposition1:
         key = tuple(o)
         got = self._choices.get(key)
         if got is None:
-            prim = self.policy(_reading(self.tr.labs, o, _EMPTY))
+            prim = self.policy(o, _EMPTY)
             got = self._choices[key] = (prim, self.engine._direction(prim, *self.point))
         return got
 
@@ -541,10 +552,49 @@ class _Proposition1:
                         elif ps == 0:
                             self.cancel.append(f"{p1} / {p2}")
 
+    def pair(self, start: int, x: int, y: int) -> None:
+        """:meth:`consistent` and :meth:`slides` where only ``x`` and ``y`` (in index
+        order, at positions ``start`` and ``start + 1``) are tied, as on every bisector
+        Algorithms 3 and 4 meet: the same options in the same order, without the general
+        enumeration (two preimages; the rates of ``x`` and ``y`` along the bisector are
+        equal, so its preimages are the same two)."""
+        X, Y, W = self.point
+        lx, ly, options = self.tr.lx, self.tr.ly, self.options
+        o1, o2 = list(self.order), list(self.order)
+        o2[start], o2[start + 1] = y, x
+        p1, d1 = self._choice(o1)
+        p2, d2 = self._choice(o2)
+        ux, uy, vx, vy = X - lx[x] * W, Y - ly[x] * W, X - lx[y] * W, Y - ly[y] * W
+        # consistent: the choice on the side where x is closer leads to where x is closer
+        for prim, d, x_first in ((p1, d1, True), (p2, d2, False)):
+            if d is None:
+                options[prim] = None
+                continue
+            rx, ry = d[0] * ux + d[1] * uy, d[0] * vx + d[1] * vy  # the rates of x and y
+            if rx < ry if x_first else ry < rx:
+                options[prim] = _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+        if d1 is None or d2 is None:
+            return
+        nx, ny = lx[y] - lx[x], ly[y] - ly[x]
+        if nx * d1[0] + ny * d1[1] > 0 and nx * d2[0] + ny * d2[1] < 0:  # both point out
+            for sigma in (1, -1):
+                Dx, Dy = -ny * sigma, nx * sigma
+                ps = _proj_sign(Dx, Dy, d1, d2)
+                if ps > 0:
+                    sl = Slide(self.tr.labs[x], self.tr.labs[y], p1, p2)
+                    options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
+                elif ps == 0:
+                    self.cancel.append(f"{p1} / {p2}")
+
     def resolve(self) -> _Move | None:
         """The one option, or a :class:`StuckError` naming the tied landmarks and the case."""
-        self.consistent()
-        self.slides()
+        groups = self.groups
+        if len(groups) == 1 and len(groups[0][1]) == 2:
+            start, (x, y) = groups[0]
+            self.pair(start, x, y)
+        else:
+            self.consistent()
+            self.slides()
         options = self.options
         if len(options) == 1:
             return next(iter(options.values()))
@@ -606,6 +656,7 @@ class ExactEngine:
                 tuple(self._ix[g] for g in T),
                 tuple(self._iy[g] for g in T),
                 tuple(self.labels[g] for g in T),
+                {},
             )
             if len(self._tracked) > 4096:
                 self._tracked.clear()
@@ -643,7 +694,15 @@ class ExactEngine:
         raise MotionError(f"unknown primitive kind {prim.kind!r}")
 
     def _decide(
-        self, X: int, Y: int, W: int, tr: _Tracked, policy: Policy, order: list[int], ties: set[int]
+        self,
+        X: int,
+        Y: int,
+        W: int,
+        tr: _Tracked,
+        policy: Policy,
+        choices: _Choices,
+        order: list[int],
+        ties: set[int],
     ) -> _Move | None:
         """The motion that leaves the point ``(X, Y, W)``, given the reading order of the
         tracked landmarks there and its tied positions (None: a TOWARD is done).
@@ -656,9 +715,9 @@ class ExactEngine:
         if isinstance(policy, Constant):
             prim = policy.primitive
         elif not ties:
-            prim = policy(_reading(tr.labs, order, _EMPTY))
+            prim = choices(order, _EMPTY)
         else:
-            return _Proposition1(self, (X, Y, W), tr, policy, order, ties).resolve()
+            return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
         d = self._direction(prim, X, Y, W)
         if d is None:
             return None
@@ -696,6 +755,64 @@ class ExactEngine:
             )
 
     # -- running -------------------------------------------------------------------------------
+    def _lean_constant(self, tr: _Tracked, prim: Primitive, eq: list[int] | None) -> Reading:
+        """A lean run of one primitive among ``k <= 4`` tracked landmarks: no trajectory
+        kept, no path budget, and a stop condition that reads no reading (``eq``: the
+        tracked landmarks an :class:`~distorder.robot.motion.Equidistant` stop names, None
+        for none). The same run as :meth:`run`'s loop, computed at once: every pair's
+        crossing time on the segment (a pair crosses at most once, the fact above), the
+        stop at the one crossing where the named landmarks are tied, the sensor events the
+        distinct crossing times before it, and the one reading where the run ends."""
+        cnt = self.counters
+        cnt.runs += 1
+        labs, lx, ly = tr.labs, tr.lx, tr.ly
+        X, Y, W = self.pos
+        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
+        if eq is not None and all(G0[b] == G0[eq[0]] for b in eq[1:]):
+            return _reading(labs, *rank(G0))  # the stop holds where the run starts
+        g = target_index(self._index, prim)
+        DX, DY = self._ix[g] * W - X, self._iy[g] * W - Y
+        kind = prim.kind
+        if kind == "toward":
+            if DX == 0 and DY == 0:  # TOWARD(l) at l: done before it starts
+                return _reading(labs, *rank(G0))
+        elif kind == "away":
+            if DX == 0 and DY == 0:
+                raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
+            DX, DY = -DX, -DY
+        else:
+            raise MotionError(f"unknown primitive kind {kind!r}")
+        cnt.primitives += 1
+        G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
+        toward = kind == "toward"
+        times = _crossings(G0, G1, toward)
+        end = None if eq is None else _stop_time(G0, G1, eq, toward)
+        if end is None:
+            cnt.sensor_events += _distinct(times)
+            if not toward:
+                raise EscapeError(
+                    f"{prim} meets no further bisector: the robot would move away forever"
+                )
+            # arrival at the target landmark at s = 1: its reading is that of the landmark
+            self.record.path_length += _length(DX, DY, W * self._scale)
+            self.pos = (self._ix[g], self._iy[g], 1)
+            at = tr.at_landmark.get(g)
+            if at is None:
+                gx, gy = self.pos[0], self.pos[1]
+                at = tr.at_landmark[g] = _reading(
+                    labs,
+                    *rank([(gx - ax) ** 2 + (gy - ay) ** 2 for ax, ay in zip(lx, ly, strict=True)]),
+                )
+            return at
+        num, den = end
+        cnt.sensor_events += _distinct([t for t in times if t[0] * den <= num * t[1]])
+        ws = W * self._scale
+        self.record.path_length += _travel(_length(DX, DY, ws), DX, DY, ws, num, den)
+        self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+        return _reading(
+            labs, *rank([g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)])
+        )
+
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """Execute ``policy`` until ``stop`` holds or a TOWARD terminates: the run loop.
 
@@ -711,6 +828,19 @@ class ExactEngine:
         labs = tr.labs
         rec = self.record
         keep = rec.keep_trajectory
+        if (
+            not keep
+            and isinstance(policy, Constant)
+            and len(labs) <= self.SMALL
+            and self.budget.max_path is None
+            and self.budget.events(len(labs)) >= _PAIRS
+        ):
+            if isinstance(stop, Never):
+                return self._lean_constant(tr, policy.primitive, None)
+            if isinstance(stop, Equidistant):
+                return self._lean_constant(
+                    tr, policy.primitive, [labs.index(x) for x in stop.labels]
+                )
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
@@ -723,16 +853,21 @@ class ExactEngine:
         eq = [labs.index(lab) for lab in stop.labels] if isinstance(stop, Equidistant) else None
         # readings are built only where something reads them
         lean = constant and not keep and (never or eq is not None)
-        # few landmarks and no reading to build: every pair's crossing up front, no heap
-        Order = _SmallOrder if lean and len(labs) <= self.SMALL else _KineticOrder
+        # few landmarks: every pair's crossing up front, no heap
+        Order = _SmallOrder if len(labs) <= self.SMALL else _KineticOrder
         X, Y, W = self.pos
         G0 = _squared(tr, X, Y, W)
         at_order, at_ties = rank(G0)
         at = _reading(labs, at_order, at_ties)
-        if not never and stop(at):
+        if eq is not None:
+            stopped = all(G0[b] == G0[eq[0]] for b in eq[1:])
+        else:
+            stopped = not never and stop(at)
+        if stopped:
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
-        move = self._decide(X, Y, W, tr, policy, at_order, at_ties)
+        choices = _Choices(policy, labs)
+        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
         previous: Primitive | Slide | None = None
         events = 0
         path = 0.0
@@ -806,10 +941,10 @@ class ExactEngine:
                         rec.path_length += path
                         return at
                     # -- the motion after the event ---------------------------------------------
-                    if after is None:  # (a lean run never gets here)
-                        after = _reading(labs, seg.order, seg.ptie)
-                    if kind != "slide" and (constant or policy(after) == motion):
+                    if kind != "slide" and (constant or choices(seg.order, seg.ptie) == motion):
                         if keep:
+                            if after is None:
+                                after = _reading(labs, seg.order, seg.ptie)
                             EX, EY, EW = X * den + num * DX, Y * den + num * DY, W * den
                             rec.add(Vertex(EX, EY, EW, at, motion, after, run_id))
                         continue
@@ -817,7 +952,9 @@ class ExactEngine:
                     path = travelled
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                     G0 = _squared(tr, X, Y, W)
-                    move = self._decide(X, Y, W, tr, policy, at_order, at_ties)
+                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+                    if move is None:  # a TOWARD done where the policy changed: read it here
+                        at = _reading(labs, at_order, at_ties)
                     break
             # a TOWARD(l) arrived at l (or started there): the primitive terminated
             if keep:
@@ -827,6 +964,57 @@ class ExactEngine:
             return at
         finally:
             cnt.sensor_events += events
+
+
+_PAIRS = ExactEngine.SMALL * (ExactEngine.SMALL - 1) // 2
+"""The most crossings one straight motion among ``SMALL`` landmarks meets."""
+
+
+def _crossings(G0: list[int], G1: list[int], toward: bool) -> list[tuple[int, int]]:
+    """The exact times ``(num, den)`` at which two of the landmarks swap on the segment
+    (for a TOWARD, up to its arrival at ``s = 1``), one for each pair that swaps."""
+    out = []
+    k = len(G0)
+    for i in range(k):
+        g0, g1 = G0[i], G1[i]
+        for j in range(i + 1, k):
+            f0, f1 = G0[j] - g0, G1[j] - g1
+            if f0 > 0 > f1:
+                num, den = f0, -2 * f1
+            elif f0 < 0 < f1:
+                num, den = -f0, 2 * f1
+            else:
+                continue
+            if not toward or num <= den:
+                out.append((num, den))
+    return out
+
+
+def _distinct(times: list[tuple[int, int]]) -> int:
+    """How many different rationals ``times`` holds (the sensor events they are)."""
+    seen: list[tuple[int, int]] = []
+    for n1, d1 in times:
+        if not any(n1 * d2 == n2 * d1 for n2, d2 in seen):
+            seen.append((n1, d1))
+    return len(seen)
+
+
+def _stop_time(G0: list[int], G1: list[int], eq: list[int], toward: bool) -> tuple[int, int] | None:
+    """The time at which the landmarks ``eq`` become equidistant on the segment (None:
+    never, or after a TOWARD arrives), given that they are not at its start: that is the
+    crossing of any two of them apart at the start, if all are tied there."""
+    a = eq[0]
+    b = next(b for b in eq[1:] if G0[b] != G0[a])
+    f0, f1 = G0[b] - G0[a], G1[b] - G1[a]
+    if not (f0 > 0 > f1 or f0 < 0 < f1):
+        return None
+    num, den = abs(f0), 2 * abs(f1)
+    if toward and num > den:
+        return None
+    ref = G0[a] * den + 2 * num * G1[a]
+    if all(G0[c] * den + 2 * num * G1[c] == ref for c in eq[1:]):
+        return num, den
+    return None
 
 
 def _tied_at(
