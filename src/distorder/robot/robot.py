@@ -110,11 +110,16 @@ class Robot:
     'l3'
     """
 
-    __slots__ = ("_body", "_index", "__weakref__")
+    __slots__ = ("_body", "_index", "_tracks", "_const", "__weakref__")
+
+    # tracked label sequences whose indices are kept (a strategy tracks a few again and again)
+    _TRACKS = 4096
 
     def __init__(self, body: Body) -> None:
         self._body = body
         self._index = {lab: i for i, lab in enumerate(body.labels)}
+        self._tracks: dict[tuple[str, ...], tuple[int, ...]] = {}
+        self._const: dict[tuple[str, str], Constant] = {}
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -126,13 +131,20 @@ class Robot:
         """Navigations, primitives, sensor events, slides and runs so far."""
         return self._body.counters
 
-    def _track(self, track: Iterable[str] | None) -> list[int] | None:
+    def _track(self, track: Iterable[str] | None) -> tuple[int, ...] | None:
         if track is None:
             return None
-        try:
-            return [self._index[lab] for lab in track]
-        except KeyError as e:
-            raise MotionError(f"cannot track unknown label {e.args[0]!r}") from None
+        key = track if type(track) is tuple else tuple(track)
+        got = self._tracks.get(key)
+        if got is None:
+            try:
+                got = tuple([self._index[lab] for lab in key])
+            except KeyError as e:
+                raise MotionError(f"cannot track unknown label {e.args[0]!r}") from None
+            if len(self._tracks) >= self._TRACKS:
+                self._tracks.clear()
+            self._tracks[key] = got
+        return got
 
     def sense(self, track: Iterable[str] | None = None) -> Reading:
         """The distance ordering at the robot's position (of ``track`` only, if given)."""
@@ -161,7 +173,7 @@ class Robot:
         """
         stop = _as_stop(until)
         if track is not None and not isinstance(track, tuple | list):
-            track = list(track)
+            track = tuple(track)
         if isinstance(stop, Equidistant):
             seen = self._index if track is None else track
             missing = [lab for lab in stop.labels if lab not in seen]
@@ -175,19 +187,23 @@ class Robot:
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """TOWARD(label), until ``until`` holds or the robot arrives at the landmark."""
-        self._check(label)
-        return self.run(Constant(TOWARD(label)), until, track=track)
+        return self.run(self._constant("toward", label), until, track=track)
 
     def away(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """AWAY(label), until ``until`` holds (an error if the reading stops changing)."""
-        self._check(label)
-        return self.run(Constant(AWAY(label)), until, track=track)
+        return self.run(self._constant("away", label), until, track=track)
 
-    def _check(self, label: str) -> None:
-        if label not in self._index:
-            raise MotionError(f"no landmark labelled {label!r}")
+    def _constant(self, kind: str, label: str) -> Constant:
+        """The policy of TOWARD(label) or AWAY(label) alone (one for each, kept)."""
+        policy = self._const.get((kind, label))
+        if policy is None:
+            if label not in self._index:
+                raise MotionError(f"no landmark labelled {label!r}")
+            prim = TOWARD(label) if kind == "toward" else AWAY(label)
+            policy = self._const[kind, label] = Constant(prim)
+        return policy
 
     @contextmanager
     def navigation(self, name: str | Callable[[], str]) -> Iterator[None]:

@@ -28,6 +28,7 @@ __all__ = ["Reading", "Source"]
 _NO_TIES: frozenset[int] = frozenset()
 _SMALL = 64  # a restriction to at most this many labels is computed at once
 _FIRST = 8  # the first request for a head asks for at least this many labels
+_FEW = 8  # a known reading of at most this many labels is searched, not indexed
 
 
 class Source(Protocol):
@@ -117,17 +118,16 @@ class Reading:
         self._fill(order_t, ties_f, None)
 
     def _fill(self, order: tuple[str, ...], ties: frozenset[int], source: Source | None) -> None:
-        s = object.__setattr__
-        s(self, "_order", order)
-        s(self, "_ties", ties)
-        s(self, "_index", None)
-        s(self, "_group", None)
-        s(self, "_n", len(order))
-        s(self, "_source", source)
-        s(self, "_head", order)
-        s(self, "_hties", ties)
-        s(self, "_tail", order)
-        s(self, "_tties", ties)
+        _set_order(self, order)
+        _set_ties(self, ties)
+        _set_index(self, None)
+        _set_group(self, None)
+        _set_n(self, len(order))
+        _set_source(self, source)
+        _set_head(self, order)
+        _set_hties(self, ties)
+        _set_tail(self, order)
+        _set_tties(self, ties)
 
     @classmethod
     def _trusted(cls, order: tuple[str, ...], ties: frozenset[int]) -> Reading:
@@ -211,6 +211,9 @@ class Reading:
         src = self._source
         if src is not None:
             return src.compare(a, b)
+        if not self._ties and self._n <= _FEW:
+            pa, pb = self.position(a), self.position(b)
+            return (pa > pb) - (pa < pb)
         g = self._groups_index()
         try:
             ga, gb = g[a], g[b]
@@ -351,6 +354,12 @@ class Reading:
 
     def position(self, label: str) -> int:
         """0-based index of ``label`` in :attr:`order` (computed as far as it lies)."""
+        order = self._order
+        if order is not None and self._n <= _FEW:
+            try:
+                return order.index(label)
+            except ValueError:
+                raise _unknown(label) from None
         while True:
             h = self._head
             idx = self._index
@@ -485,6 +494,16 @@ class Reading:
         if r.as_matrix(labels) != [list(row) for row in matrix]:
             raise ValueError("matrix is not a total preorder")
         return r
+
+
+# the slots' own setters: what ``object.__setattr__`` calls, without its lookup (a reading
+# is immutable to everyone else; the engines build many)
+_set_order, _set_ties, _set_index, _set_group, _set_n = (
+    Reading.__dict__[name].__set__ for name in ("_order", "_ties", "_index", "_group", "_n")
+)
+_set_source, _set_head, _set_hties, _set_tail, _set_tties = (
+    Reading.__dict__[name].__set__ for name in ("_source", "_head", "_hties", "_tail", "_tties")
+)
 
 
 def _subsequence(

@@ -252,9 +252,9 @@ def triangle_is_delaunay(reading: Reading, triple: Iterable[str]) -> bool:
     False
     """
     t = set(triple)
-    first = reading.order[: len(t)]
-    return set(first) == t and (
-        len(reading) == len(t) or not reading.equidistant(first[-1], reading.order[len(t)])
+    head = reading.head(len(t) + 1)
+    return set(head[: len(t)]) == t and (
+        len(head) == len(t) or not reading.equidistant(head[len(t) - 1], head[len(t)])
     )
 
 

@@ -187,18 +187,18 @@ class Memory:
         """The indices of the landmarks before the last of ``t`` in ``reading``, other
         than ``t``, sorted (None if more than ``cap``)."""
         idx = self._idx
-        out: list[int] = []
-        left = 3
-        for lab in reading:
-            if lab in t:
-                left -= 1
-                if not left:
-                    return array(self._code, sorted(out))
-            else:
-                out.append(idx[lab])
-                if len(out) > cap:
-                    return None
-        raise KeyError(f"{t} is not in the reading")
+        m = 8
+        while True:  # read the head as far as the last of t, doubling (never past cap)
+            head = reading.head(m)
+            seen = [p for p, lab in enumerate(head) if lab in t]
+            if len(seen) == 3:
+                out = [idx[lab] for lab in head[: seen[2]] if lab not in t]
+                return array(self._code, sorted(out)) if len(out) <= cap else None
+            if len(head) - len(seen) > cap:
+                return None
+            if len(head) >= len(reading):
+                raise KeyError(f"{t} is not in the reading")
+            m = 2 * len(head)
 
     def _inside_of(self, t: Triangle) -> array[int]:
         inside = self._inside[t]
