@@ -1,9 +1,15 @@
 """Engine throughput: sensor events per second for k tracked landmarks, Algorithm 5
-navigations per second, and the paper's Algorithm 7 at n = 20, 50, 100 (uniform, seed 1).
-Prints numbers and the targets of issue 11; asserts nothing. Times are CPU times of this
-process (``time.process_time``), so other jobs on the machine disturb them less.
+navigations per second, the paper's Algorithm 7 at n = 20, 50, 100 (uniform, seed 1), and
+the exact engine against the polling engine on the same work. Prints numbers and the
+targets of issue 11; asserts nothing. Times are CPU times of this process
+(``time.process_time``), so other jobs on the machine disturb them less.
 
-    python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100]
+Exact against polling: a strategy learns small uniform sets (seeds 1-3) on both engines.
+The polling step ``delta`` halves from 1 until polling learns the exact triangulation of
+every seed (a seed that fails ends that step's trial); the ratio is the polling engine's
+time over the exact engine's on all seeds at that ``delta``.
+
+    python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100] [--polling walk:20,paper:10]
 """
 
 from __future__ import annotations
@@ -13,10 +19,12 @@ import itertools
 import random
 import time
 
+from distorder.robot import MotionError
 from distorder.robot.strategies import learn
 from distorder.robot.strategies.paper import circumcenter
 from distorder.world import World
 from distorder.world.landmarks import generate
+from distorder.world.verify import true_triangles
 
 clock = time.process_time
 
@@ -59,10 +67,54 @@ def paper(n: int) -> tuple[float, dict[str, int]]:
     return clock() - t0, res.counters
 
 
+def _learned(world: World, strategy: str, truth: object, **engine: object) -> tuple[float, bool]:
+    """CPU seconds of ``strategy`` on a fresh robot of ``world`` and whether it learned
+    ``truth`` (a run the polling engine cannot finish has not)."""
+    robot = world.robot(keep_trajectory=False, **engine)  # type: ignore[arg-type]
+    t0 = clock()
+    try:
+        ok = learn(robot, strategy).triangles == truth
+    except MotionError:
+        ok = False
+    return clock() - t0, ok
+
+
+def polling_against_exact(
+    strategy: str, n: int, seeds: tuple[int, ...] = (1, 2, 3), coarsest: float = 1.0
+) -> tuple[float | None, float, float]:
+    """The largest ``delta = coarsest / 2**i`` (down to 1/1024) at which the polling engine
+    learns the exact triangulation of every seed, and the CPU seconds of both engines on
+    all seeds there (the exact engine's: the best of three)."""
+    worlds = [World(generate(n, seed=s), check=False) for s in seeds]
+    truths = [true_triangles(w.landmarks) for w in worlds]
+    exact = 0.0
+    for w, truth in zip(worlds, truths, strict=True):
+        times = [_learned(w, strategy, truth) for _ in range(3)]
+        assert all(ok for _, ok in times), f"the exact engine got {strategy} n={n} wrong"
+        exact += min(t for t, _ in times)
+    delta = coarsest
+    while delta >= 2.0**-10:
+        polling = 0.0
+        for w, truth in zip(worlds, truths, strict=True):
+            secs, ok = _learned(w, strategy, truth, engine="polling", delta=delta)
+            polling += secs
+            if not ok:
+                break
+        else:
+            return delta, exact, polling
+        delta /= 2
+    return None, exact, 0.0
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=3.0)
     ap.add_argument("--paper", default="20,50,100", help="sizes for Algorithm 7 ('' for none)")
+    ap.add_argument(
+        "--polling",
+        default="walk:20,paper:10",
+        help="strategy:n pairs for exact against polling ('' for none)",
+    )
     args = ap.parse_args()
     print("exact engine, TOWARD from tracked landmark to another, chosen at random (uniform set)")
     print(f"{'k':>6} {'events/s':>12} {'events':>10}")
@@ -81,6 +133,19 @@ def main() -> None:
             f"paper (Algorithm 7) n = {n}: {secs:.2f} s, {c['navigations']:,} navigations "
             f"({c['navigations'] / secs:,.0f}/s), {c['primitives']:,} primitives, "
             f"{c['sensor_events']:,} sensor events{target}"
+        )
+    for work in (w for w in args.polling.split(",") if w):
+        strategy, n_text = work.split(":")
+        delta, exact, polling = polling_against_exact(strategy, int(n_text))
+        head = f"exact against polling, {strategy} n = {n_text} (seeds 1-3):"
+        if delta is None:
+            print(f"{head} polling wrong at every delta down to 1/1024 (exact: {exact:.3f} s)")
+            continue
+        ratio = polling / exact
+        print(
+            f"{head} largest correct delta = {delta:g}; exact {exact:.3f} s, polling "
+            f"{polling:.2f} s: {ratio:,.0f} times faster   (target: at least 100 times: "
+            f"{'met' if ratio >= 100 else 'NOT met'})"
         )
 
 

@@ -12,14 +12,17 @@ rests on). The engine is built from three named parts, read top to bottom:
 
 * the **kinetic sorted order** of the tracked landmarks along one segment
   (:class:`_KineticOrder`, a heap of the next swap of every adjacent pair: ``O(log k)`` an
-  event; :class:`_SmallOrder`, the lean path for a TOWARD or AWAY among ``k <= 4`` tracked
-  landmarks, as Algorithms 1-5 track, that builds no reading: every pair's swap computed up
-  front, no heap, orders only when asked for). Event times are compared as
+  event; :class:`_SmallOrder` among ``k <= 4`` tracked landmarks, as Algorithms 1-5 track:
+  every pair's swap computed up front, no heap, orders only when asked for). Event times
+  are compared as
   integers, ``num1 * den2`` against ``num2 * den1``: every event point, tie, midpoint and
   circumcenter is exact at every magnitude, and no reading is ever wrong because of rounding;
 * the **Proposition 1 resolver** (:class:`_Proposition1`), which decides the motion that
   leaves a point where the reading has ties;
-* the **run loop** (:meth:`ExactEngine.run`), which follows segments event to event.
+* the **run loop** (:meth:`ExactEngine.run`), which follows segments event to event, asking
+  the policy once in each preimage it meets (:class:`_Choices`), with a **lean path** for a
+  lone TOWARD or AWAY among ``k <= 4`` tracked landmarks and no trajectory kept
+  (:meth:`ExactEngine._lean_constant`: the run computed at once, one reading built).
 
 At every event the stop condition sees the reading at the event point (ties included) and
 on the segment that follows; the policy sees strict readings only. Where the reading has
@@ -377,7 +380,7 @@ class _SmallOrder:
     asked for. Same interface and results as :class:`_KineticOrder` (a test compares
     them), with no heap and no float at all; cost per event independent of ``n``."""
 
-    __slots__ = ("G0", "G1", "_order", "_pending", "_last", "_start")
+    __slots__ = ("G0", "G1", "_order", "_pending", "_last", "_start", "_G")
 
     def __init__(
         self, G0: list[int], G1: list[int], at_order: list[int], at_ties: set[int]
@@ -385,6 +388,7 @@ class _SmallOrder:
         self.G0, self.G1 = G0, G1
         self._order: tuple[list[int], set[int]] | None = None
         self._last = (0, 1)
+        self._G: list[int] | None = None
         self._start = at_order, at_ties
         self._pending = _crossings(G0, G1, toward=False)
 
@@ -404,10 +408,15 @@ class _SmallOrder:
         """Pass the event at ``s = num / den``; orders are computed when asked for."""
         self._last = num, den
         self._order = None
+        self._G = None
 
     def _at_last(self) -> list[int]:
-        num, den = self._last
-        return [g0 * den + 2 * num * g1 for g0, g1 in zip(self.G0, self.G1, strict=True)]
+        """``den`` times the squared distances at the last event (kept until the next)."""
+        G = self._G
+        if G is None:
+            num, den = self._last
+            G = self._G = [g0 * den + 2 * num * g1 for g0, g1 in zip(self.G0, self.G1, strict=True)]
+        return G
 
     def at_event(self) -> tuple[list[int], set[int]]:
         """As :meth:`_KineticOrder.at_event`, from the exact distances at the event."""
@@ -630,7 +639,8 @@ class ExactEngine:
     (('l2', 'l1', 'l3'), 2)
     """
 
-    #: lean runs tracking at most this many landmarks use :class:`_SmallOrder`
+    #: runs tracking at most this many landmarks use :class:`_SmallOrder` (and the lean
+    #: path of :meth:`_lean_constant`; 0 turns both off)
     SMALL = 4
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
@@ -927,6 +937,13 @@ class ExactEngine:
                         done = None  # asked below, of the readings at and after the event
                     if lean and not done:
                         continue
+                    if (
+                        done is False
+                        and not keep
+                        and kind != "slide"
+                        and (constant or choices(seg.order, seg.ptie) == motion)
+                    ):
+                        continue  # the motion goes on, and nothing reads the event point
                     at_order, at_ties = seg.at_event()
                     if done is not False or keep:
                         at = _reading(labs, at_order, at_ties)
