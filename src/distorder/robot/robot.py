@@ -141,9 +141,10 @@ class Robot:
                 got = tuple([self._index[lab] for lab in key])
             except KeyError as e:
                 raise MotionError(f"cannot track unknown label {e.args[0]!r}") from None
-            if len(self._tracks) >= self._TRACKS:
-                self._tracks.clear()
-            self._tracks[key] = got
+            if len(key) <= 8:  # few labels, tracked again and again (Algorithms 1-5)
+                if len(self._tracks) >= self._TRACKS:
+                    self._tracks.clear()
+                self._tracks[key] = got
         return got
 
     def sense(self, track: Iterable[str] | None = None) -> Reading:
