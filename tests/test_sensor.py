@@ -68,3 +68,20 @@ def test_matrix_encoding_round_trips(r):
 def test_first_last_of_subset(r):
     sub = r.order[1:4]
     assert r.first_of(sub) == sub[0] and r.last_of(sub) == sub[-1]
+
+
+@given(st.lists(st.integers(0, 4), min_size=1, max_size=12), st.data())
+def test_comparisons_follow_the_distances(dist, data):
+    # labels at the given distance levels (ties within a level): every comparison, on the
+    # few-label path and the indexed one, says what the levels say
+    labels = [f"l{i}" for i in range(len(dist))]
+    d = dict(zip(labels, dist, strict=True))
+    order = sorted(labels, key=lambda lab: d[lab])
+    r = Reading(order, {i for i in range(1, len(order)) if d[order[i - 1]] == d[order[i]]})
+    a, b = data.draw(st.sampled_from(labels)), data.draw(st.sampled_from(labels))
+    assert r.closer(a, b) == (d[a] < d[b])
+    assert r.equidistant(a, b) == (d[a] == d[b])
+    assert r.position(a) == order.index(a)
+    assert r.rank(a) == sum(1 for lab in labels if d[lab] < d[a])
+    with pytest.raises(KeyError):
+        r.closer(a, "nowhere")

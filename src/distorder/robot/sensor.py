@@ -211,8 +211,16 @@ class Reading:
         src = self._source
         if src is not None:
             return src.compare(a, b)
-        if not self._ties and self._n <= _FEW:
-            pa, pb = self.position(a), self.position(b)
+        if self._n <= _FEW:  # a few labels: positions, moved back to their group's first
+            order, ties = self._full(), self._ties
+            try:
+                pa, pb = order.index(a), order.index(b)
+            except ValueError:
+                raise _unknown(b if a in order else a) from None
+            while pa in ties:
+                pa -= 1
+            while pb in ties:
+                pb -= 1
             return (pa > pb) - (pa < pb)
         g = self._groups_index()
         try:
