@@ -53,7 +53,7 @@ seeds = 3
 start = "l10"
 """
 SQUARE = "x,y,label\n0,0,a\n10,1,b\n9,13,c\n-3,10,d\n4,7,e\n"
-TIMINGS = ["wall_time", "peak_memory", "traceback"]
+TIMINGS = ["wall_time", "cpu_time", "peak_memory", "traceback"]
 
 
 def write_spec(folder: Path, text: str = SMALL) -> Path:

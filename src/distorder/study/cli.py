@@ -149,11 +149,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         finally:
             if cluster is not None:
                 cluster.close()
-        print(
-            f"{out.done} runs in {out.seconds:.1f} s {where} ({out.rate:.1f} runs/s; "
-            f"{start:.1f} s to start the cluster, {start + out.seconds:.1f} s in all), "
-            f"{out.errors} errors"
-        )
+        print("\n".join(out.report(where, start)))
     return _exit(args.out, spec)
 
 

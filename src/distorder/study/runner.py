@@ -3,8 +3,9 @@
 The cluster is an embedded ``dask.distributed.LocalCluster`` (one single-threaded worker
 process per core) unless the caller passes a client of another one (``--scheduler``) or a
 SLURM cluster from ``dask-jobqueue`` (:func:`slurm_cluster`). Runs are grouped into batches
-of about a second or more of work (:func:`batches`; by an estimate of their cost, the most
-expensive first) so that the scheduler handles tens of tasks, not thousands. A run that
+(:func:`batches`; by an estimate of their cost, the most expensive first, the batches
+shrinking from five seconds of work to a fifth of one as the study nears its end) so that
+the scheduler handles tens of tasks, not thousands, and no worker idles long at the end. A run that
 raises is a row with its error and traceback; a worker that dies (killed, out of memory)
 costs its batch a retry, run by run, and the run that kills it gets an error row. The
 workers started here run without Dask's statistical profiler (:data:`WORKER_CONFIG`); a
@@ -19,6 +20,9 @@ Examples
 [(10, 1, 11, True), (10, 2, 13, True), (12, 1, 13, True), (12, 2, 16, True)]
 >>> [len(b) for b in batches(list(spec.runs), workers=2, size=3)]
 [3, 1]
+>>> out = Outcome(done=4, skipped=0, errors=0, seconds=2.0, workers=2, times=(1.0,) * 4)
+>>> out.ratio, out.efficiency, out.best
+(0.5, 1.0, 2.0)
 """
 
 from __future__ import annotations
@@ -56,12 +60,16 @@ __all__ = [
 #: Dask settings for the workers a study starts: no statistical profiler, whose thread
 #: samples the stack every 10 ms and takes the GIL from the runs (pure Python).
 WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
-SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.03 s)
+SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.04 s)
+POLLING_COST = 20.0  # the polling engine (a noisy sensor's) against the exact one, n = 20
+TARGET_RATIO = 0.6  # issue 16: 2 workers take at most 0.6 of one process's time
+TARGET_EFFICIENCY = 0.8  # issue 16: runs/s per worker at least 80% of a plain loop's
 
 
 def cost(run: Run) -> float:
     """A rough estimate of a run's work: ``C(n, 3)`` navigations for the paper's strategy
-    (Algorithm 7), about ``n^1.5`` for walk (linear navigations, longer runs each).
+    (Algorithm 7), ``n`` for walk (about 2.4 ms a landmark, measured for n = 20 to 1,000),
+    :data:`POLLING_COST` times as much on the polling engine.
 
     Examples
     --------
@@ -71,30 +79,32 @@ def cost(run: Run) -> float:
     True
     """
     n = int(run.params["n"])
-    if run.params["strategy"] == "paper":
-        return 1.5 * math.comb(n, 3)
-    return float(n**1.5)
+    work = 1.5 * math.comb(n, 3) if run.params["strategy"] == "paper" else 8.0 * n
+    return work * (POLLING_COST if run.params.get("engine") == "polling" else 1.0)
 
 
 def batches(
-    runs: Sequence[Run], workers: int, *, size: int | None = None, per_worker: int = 8
+    runs: Sequence[Run], workers: int, *, size: int | None = None, per_worker: int = 4
 ) -> list[list[Run]]:
     """The runs in batches, the most expensive first: ``size`` runs each if given, else
-    batches of about ``total / (workers * per_worker)`` estimated cost, between one and
-    five seconds of work (a long run is a batch of its own)."""
+    (guided self-scheduling) each batch about ``left / (workers * per_worker)`` of the
+    estimated cost still left, between a fifth of a second and five seconds of work (a
+    long run is a batch of its own), so that the last batches are short."""
     order = sorted(runs, key=cost, reverse=True)
     if size is not None:
         return [order[i : i + size] for i in range(0, len(order), size)]
-    seconds = sum(cost(r) for r in order) * SECONDS_PER_COST
-    budget = min(max(seconds / (max(1, workers) * per_worker), 1.0), 5.0) / SECONDS_PER_COST
+    lo, hi = 0.2 / SECONDS_PER_COST, 5.0 / SECONDS_PER_COST
+    left = sum(cost(r) for r in order)
+    share = max(1, workers) * per_worker
     out: list[list[Run]] = []
     current: list[Run] = []
     spent = 0.0
     for r in order:
         current.append(r)
         spent += cost(r)
-        if spent >= budget:
+        if spent >= min(max(left / share, lo), hi):
             out.append(current)
+            left -= spent
             current, spent = [], 0.0
     if current:
         out.append(current)
@@ -129,12 +139,16 @@ def run_one(run: Run) -> dict[str, Any]:
     """One run as one row: its parameters and what it measured, or its error.
 
     ``path_bound`` is :func:`~distorder.world.verify.path_lower_bound` over the true
-    Delaunay triangles (the learned ones when they are right); ``peak_memory`` is by how
-    much the run raised the worker's resident set at its peak, in bytes.
+    Delaunay triangles (the learned ones when they are right); ``f1``, ``precision`` and
+    ``recall`` score the learned Delaunay edges against the true ones
+    (:mod:`distorder.world.scores`; all 1 for a correct run); ``wall_time`` is the
+    strategy's own, ``cpu_time`` the CPU seconds of the whole row (landmarks, learning,
+    verification, bound) in its thread, what it costs in a plain loop; ``peak_memory`` is
+    by how much the run raised the worker's resident set at its peak, in bytes.
     """
     row = _blank(run)
     base = _reset_peak()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     try:
         L = run.landmarks()
         res = learn(L, run.params["strategy"], **run.options())
@@ -143,9 +157,11 @@ def run_one(run: Run) -> dict[str, Any]:
     except Exception as e:  # the study goes on: a failed run is a row with its error
         row.update(error=f"{type(e).__name__}: {e}", traceback=traceback.format_exc())
         row.update(wall_time=time.perf_counter() - t0, peak_memory=_peak() - base)
+        row.update(cpu_time=time.thread_time() - c0)
         return row
     c = res.counters
     tri = len(res.triangles)
+    edges = res.extra["scores"]["edges"]
     row.update(
         triangles=tri,
         navigations=c["navigations"],
@@ -156,15 +172,26 @@ def run_one(run: Run) -> dict[str, Any]:
         path_length=res.path_length,
         path_bound=bound,
         correct=correct,
+        f1=edges["f1"],
+        precision=edges["precision"],
+        recall=edges["recall"],
         wall_time=res.wall_time,
+        cpu_time=time.thread_time() - c0,
         peak_memory=_peak() - base,
     )
     return row
 
 
 def run_batch(runs: Sequence[Run]) -> list[dict[str, Any]]:
-    """The rows of a batch of runs, in order (the task a worker is given)."""
+    """The rows of a batch of runs, in order."""
     return [run_one(r) for r in runs]
+
+
+def _task(runs: Sequence[Run]) -> tuple[list[dict[str, Any]], float]:
+    """The task a worker is given: the rows of a batch and the seconds they took there."""
+    t0 = time.perf_counter()
+    rows = run_batch(runs)
+    return rows, time.perf_counter() - t0
 
 
 def _blank(run: Run) -> dict[str, Any]:
@@ -179,17 +206,100 @@ def _lost(run: Run, error: BaseException) -> dict[str, Any]:
 
 @dataclass(frozen=True)
 class Outcome:
-    """What :func:`execute` did: runs done now, runs found done, errors, seconds."""
+    """What :func:`execute` did: runs done now, runs found done, errors, seconds, on how
+    many workers (0: a plain loop in this process), each run's CPU seconds
+    (``cpu_time``), the seconds the workers spent on their batches and the load average
+    at the start and at the end."""
 
     done: int
     skipped: int
     errors: int
     seconds: float
+    workers: int = 0
+    times: tuple[float, ...] = ()
+    busy: float = 0.0
+    load: tuple[float, float] = (math.nan, math.nan)
 
     @property
     def rate(self) -> float:
         """Runs per second."""
         return self.done / self.seconds if self.seconds > 0 else math.inf
+
+    @property
+    def cpu(self) -> float:
+        """The runs' CPU seconds: what one process takes for them in a plain loop."""
+        return sum(self.times)
+
+    @property
+    def ratio(self) -> float:
+        """The time taken over one process's (:attr:`cpu`): ``1 / workers`` at best."""
+        return self.seconds / self.cpu if self.cpu > 0 else math.nan
+
+    @property
+    def efficiency(self) -> float:
+        """Runs per second per worker over a plain loop's (``1 / (ratio * workers)``)."""
+        return 1 / (self.ratio * max(1, self.workers)) if self.ratio > 0 else math.nan
+
+    @property
+    def best(self) -> float:
+        """A lower bound on the seconds any schedule of these runs on the workers takes:
+        their total over the workers, the longest run, and (more runs than workers) the
+        ``W``-th and ``W+1``-th longest together, which some worker runs both of."""
+        t = sorted(self.times, reverse=True)
+        w = max(1, self.workers)
+        pair = t[w - 1] + t[w] if len(t) > w else 0.0
+        return max(sum(t) / w, t[0] if t else 0.0, pair)
+
+    def report(self, where: str, start: float) -> list[str]:
+        """What a user needs to judge the run's speed, one line each: how long, runs per
+        second (per worker), against one process's plain loop, the targets of issue 16
+        (two workers), the best any schedule could do and the machine's load."""
+        w = max(1, self.workers)
+        lines = [
+            f"{self.done} runs in {self.seconds:.1f} s {where}: {self.rate:.2f} runs/s"
+            + (f", {self.rate / w:.2f} per worker" if self.workers else "")
+            + (f" ({start:.1f} s to start the cluster before)" if self.workers else "")
+            + f", {self.errors} errors"
+        ]
+        if self.cpu > 0:
+            loop = self.done / self.cpu
+            lines.append(
+                f"one process's plain loop: {self.cpu:.1f} s ({loop:.2f} runs/s; the runs' "
+                "CPU time in their threads)"
+            )
+        if self.workers and self.cpu > 0:
+            met = {True: "met", False: "NOT met"}
+            lines.append(
+                f"{self.ratio:.2f} of one process's time (ideal {1 / w:.2f}; "
+                f"target <= {TARGET_RATIO} on 2 workers: "
+                f"{met[self.ratio <= TARGET_RATIO] if w == 2 else 'not 2 workers'}); per "
+                f"worker {self.efficiency:.0%} of a plain loop's runs/s (target >= "
+                f"{TARGET_EFFICIENCY:.0%}: {met[self.efficiency >= TARGET_EFFICIENCY]})"
+            )
+            lines.append(
+                f"no schedule of these runs on {w} workers takes less than {self.best:.1f} s "
+                f"({self.best / self.cpu:.2f} of one process's time)"
+            )
+            lines.append(
+                f"the workers were busy {self.busy / (w * self.seconds):.0%} of the time "
+                f"(the rest: starting, waiting for the scheduler, idle at the end); their "
+                f"runs had a core {self.cpu / self.busy:.0%} of their time (the rest: "
+                "other processes, this one's scheduler and commits)"
+            )
+        cores = os.cpu_count() or 1
+        lines.append(
+            f"load average {self.load[0]:.2f} at the start, {self.load[1]:.2f} at the end, on "
+            f"{cores} cores (other processes' load slows all of the above)"
+        )
+        return lines
+
+
+def _load() -> float:
+    """The one-minute load average (``nan`` where there is none)."""
+    try:
+        return os.getloadavg()[0]
+    except OSError:
+        return math.nan
 
 
 def execute(
@@ -208,52 +318,61 @@ def execute(
     todo = [r for r in runs if r.run_id not in have]
     bar = progress(len(todo), "runs", quiet=quiet)
     errors = 0
+    times: list[float] = []
+    busy = 0.0
+    load = _load()
     t0 = time.perf_counter()
 
-    def commit(rows: list[dict[str, Any]]) -> None:
-        nonlocal errors
+    def commit(rows: list[dict[str, Any]], seconds: float) -> None:
+        nonlocal errors, busy
+        busy += seconds
         store.commit(rows)
         errors += sum(r["error"] is not None for r in rows)
+        times.extend(r["cpu_time"] for r in rows if r["cpu_time"] is not None)
         bar.update(len(rows))
 
     try:
         work = batches(todo, workers, size=batch_size)
         if client is None:
             for b in work:
-                commit(run_batch(b))
+                commit(*_task(b))
         else:
             _on_cluster(client, work, commit)
     finally:
         bar.close()
-    return Outcome(len(todo), len(runs) - len(todo), errors, time.perf_counter() - t0)
+    seconds = time.perf_counter() - t0
+    w = 0 if client is None else workers
+    done = len(todo)
+    load2 = (load, _load())
+    return Outcome(done, len(runs) - done, errors, seconds, w, tuple(times), busy, load2)
 
 
 def _on_cluster(
-    client: Any, work: list[list[Run]], commit: Callable[[list[dict[str, Any]]], None]
+    client: Any, work: list[list[Run]], commit: Callable[[list[dict[str, Any]], float], None]
 ) -> None:
     """Submit the batches, most expensive first, and commit each as it completes; a batch
     whose worker died is tried again run by run."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
 
-    pending = {client.submit(run_batch, b, pure=False): b for b in work}
+    pending = {client.submit(_task, b, pure=False): b for b in work}
     done = as_completed(list(pending))  # type: ignore[no-untyped-call]
     for fut in done:
         batch = pending.pop(fut)
         try:
-            rows = fut.result()
+            rows, seconds = fut.result()
         except KilledWorker as e:
             if len(batch) == 1:
-                rows = [_lost(batch[0], e)]
+                rows, seconds = [_lost(batch[0], e)], 0.0
             else:
                 for r in batch:
-                    again = client.submit(run_batch, [r], pure=False)
+                    again = client.submit(_task, [r], pure=False)
                     pending[again] = [r]
                     done.add(again)  # type: ignore[no-untyped-call]
                 continue
         finally:
             fut.release()
-        commit(rows)
+        commit(rows, seconds)
 
 
 @contextmanager

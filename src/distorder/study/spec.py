@@ -6,8 +6,13 @@ is a list of values, or one value; ``seeds`` may also be a range ``{from = 1, to
 ``distorder random N --seed S --layout L`` writes it (axes ``layout``, ``n``, ``seeds``), or
 read from ``landmarks`` (files, relative to the spec's folder, or ``sample:NAME``). Every
 keyword parameter of :func:`distorder.learn` that takes one value (``engine``, ``delta``,
-``start``, and whatever a later version adds) is an axis under its own name; any other name
-is an error, found before any run starts.
+``start``, ``votes``, and whatever a later version adds) is an axis under its own name.
+``sensor`` names a model of :mod:`distorder.world.sensors` (``exact``, the default,
+``rssi``, ``flip``) and each scalar parameter of the model is an axis too (``sigma``,
+``polls``, ``p``, ...; its ``seed`` is ``sensor_seed``, by default the run's ``seed``, so
+a row is ``distorder learn F --sensor rssi --sigma S --polls K --seed SEED``); a noisy
+sensor runs on the polling engine unless the grid names another. Any other name, or a
+parameter that a grid's sensor does not have, is an error, found before any run starts.
 
 Examples
 --------
@@ -23,10 +28,19 @@ Examples
 Traceback (most recent call last):
 ...
 distorder.study.spec.StudyError: <spec>: [grid] noise: no such parameter; the axes are ...
+>>> noisy = parse_spec('[grid]\\nstrategy = "walk"\\nn = 10\\nseeds = 1\\nsensor = "flip"\\n'
+...     'p = [0.0, 0.1]')
+>>> [(r.params["engine"], r.params["p"], r.params["sensor_seed"]) for r in noisy.runs]
+[('polling', 0.0, 1), ('polling', 0.1, 1)]
+>>> parse_spec('[grid]\\nstrategy = "walk"\\nn = 10\\nseeds = 1\\nsensor = "flip"\\nsigma = 1')
+Traceback (most recent call last):
+...
+distorder.study.spec.StudyError: <spec>: [grid] sigma: the flip sensor has no such parameter; ...
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import inspect
 import itertools
@@ -43,7 +57,10 @@ from typing import Any
 
 from ..learning import learn
 from ..robot.strategies import STRATEGIES
+from ..robot.strategies.noisy import Guard
 from ..world.landmarks import LAYOUTS, LandmarkError, Landmarks, generate, load
+from ..world.sensors import Sensor, make_sensor
+from ..world.world import World
 
 __all__ = [
     "COLUMN_TYPES",
@@ -54,6 +71,7 @@ __all__ = [
     "learn_axes",
     "load_spec",
     "parse_spec",
+    "sensor_axes",
 ]
 
 
@@ -75,6 +93,14 @@ _NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that 
 _TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
 
 
+def _column_type(hint: Any) -> str | None:
+    """The column type of a parameter annotated ``hint``: that of its first type that is
+    a single string or number (``float | None`` is ``float64``), else ``None``."""
+    args = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
+    scalar = [COLUMN_TYPES[a] for a in args if a in COLUMN_TYPES]
+    return scalar[0] if scalar else None
+
+
 @cache
 def learn_axes() -> dict[str, tuple[str, Any]]:
     """The keyword parameters of :func:`distorder.learn` that a grid may vary: name ->
@@ -91,15 +117,46 @@ def learn_axes() -> dict[str, tuple[str, Any]]:
     for p in inspect.signature(learn).parameters.values():
         if p.kind is not p.KEYWORD_ONLY or p.name in _NOT_AXES:
             continue
-        hint = hints.get(p.name)
-        args = typing.get_args(hint) if isinstance(hint, types.UnionType) else (hint,)
-        scalar = [COLUMN_TYPES[a] for a in args if a in COLUMN_TYPES]
-        if scalar:
-            out[p.name] = (scalar[0], p.default)
+        kind = _column_type(hints.get(p.name))
+        if kind is not None:
+            out[p.name] = (kind, p.default)
     if "engine" in out and out["engine"][1] is None:
-        # learn's engine=None is the sensor's own engine; a grid has no sensor axis, so the
-        # ideal sensor's exact engine (a grid naming engine = "exact" is the same run)
+        # learn's engine=None is the sensor's own engine: the ideal sensor's exact one (a
+        # grid naming engine = "exact" is the same run); a noisy sensor's grid sets polling
         out["engine"] = (out["engine"][0], "exact")
+    return out
+
+
+@cache
+def sensor_axes() -> dict[str, dict[str, tuple[str, Any]]]:
+    """Each sensor model of :data:`distorder.world.sensors.Sensor` -> the axes of its
+    scalar parameters: name -> (column type, default). The sensor's ``seed`` is the axis
+    ``sensor_seed`` (its default, ``None``, is the run's seed).
+
+    Examples
+    --------
+    >>> axes = sensor_axes()
+    >>> list(axes), axes["exact"], axes["rssi"]["sigma"], axes["flip"]["polls"]
+    (['exact', 'rssi', 'flip'], {}, ('float64', 0.0), ('int64', 1))
+    """
+    out: dict[str, dict[str, tuple[str, Any]]] = {}
+    for cls in typing.get_args(Sensor):
+        hints = typing.get_type_hints(cls)
+        axes: dict[str, tuple[str, Any]] = {}
+        for f in dataclasses.fields(cls):
+            kind = _column_type(hints[f.name]) if f.init else None
+            if kind is not None:
+                name = "sensor_seed" if f.name == "seed" else f.name
+                axes[name] = (kind, None if f.name == "seed" else f.default)
+        out[str(cls().params()["model"])] = axes
+    return out
+
+
+def _sensor_columns() -> dict[str, str]:
+    """``sensor`` and every sensor parameter's column, each once, with its type."""
+    out = {"sensor": "string"}
+    for axes in sensor_axes().values():
+        out |= {k: t for k, (t, _) in axes.items()}
     return out
 
 
@@ -120,8 +177,26 @@ class Run:
         return generate(p["n"], seed=p["seed"], layout=p["layout"])
 
     def options(self) -> dict[str, Any]:
-        """The keyword arguments of :func:`distorder.learn` this run sets."""
-        return {k: self.params[k] for k in learn_axes() if self.params[k] is not None}
+        """The keyword arguments of :func:`distorder.learn` this run sets (with its
+        ``sensor`` if that is noisy)."""
+        out = {k: self.params[k] for k in learn_axes() if self.params[k] is not None}
+        sensor = _sensor(self.params)
+        if sensor is not None:
+            out["sensor"] = sensor
+        return out
+
+
+def _sensor(params: Mapping[str, Any]) -> Sensor | None:
+    """The noisy sensor a run's parameters name (``None`` for the ideal one)."""
+    model = params.get("sensor")
+    if model in (None, "exact"):
+        return None
+    kw = {
+        ("seed" if k == "sensor_seed" else k): params[k]
+        for k in sensor_axes()[model]
+        if params[k] is not None
+    }
+    return make_sensor(model, **kw)
 
 
 @dataclass(frozen=True)
@@ -134,7 +209,8 @@ class Spec:
     @property
     def columns(self) -> dict[str, str]:
         """Parameter column -> column type (``string``, ``int64``, ``float64``, ``bool``)."""
-        return {**LANDMARK_AXES, **{k: t for k, (t, _) in learn_axes().items()}}
+        learned = {k: t for k, (t, _) in learn_axes().items()}
+        return {**LANDMARK_AXES, **learned, **_sensor_columns()}
 
 
 def run_id(params: Mapping[str, Any], digest: str | None = None) -> str:
@@ -147,7 +223,7 @@ def run_id(params: Mapping[str, Any], digest: str | None = None) -> str:
     >>> a == run_id({"strategy": "walk", "n": 10}), len(a)
     (True, 16)
     """
-    defaults = {k: d for k, (_, d) in learn_axes().items()}
+    defaults = {k: d for k, (_, d) in learn_axes().items()} | {"sensor": "exact"}
     key = {
         k: v for k, v in params.items() if v is not None and (k not in defaults or v != defaults[k])
     }
@@ -265,6 +341,7 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
         raise StudyError(f"{where}: a grid is a table of axes")
     axes = {"strategy": "string", "layout": "string", "n": "int64", "seeds": "int64"}
     axes |= {"landmarks": "string", **{k: t for k, (t, _) in learn_axes().items()}}
+    axes |= _sensor_columns()
     for axis in raw:
         if axis not in axes:
             raise StudyError(f"{where} {axis}: no such parameter; the axes are {', '.join(axes)}")
@@ -276,31 +353,79 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
             raise StudyError(
                 f"{where} strategy = {s!r}: choose from {', '.join(sorted(STRATEGIES))}"
             )
+    models = _models(grid, where)
     sources = _sources(grid, where, base)
-    names = [k for k in learn_axes() if k in grid]
+    names = [k for k in [*learn_axes(), *_sensor_columns()] if k in grid]
     combos = [
         dict(zip(names, vs, strict=True)) for vs in itertools.product(*(grid[k] for k in names))
     ]
-    for strategy, opts in itertools.product(grid["strategy"], combos):
-        _trial(where, strategy, {k: v for k, v in opts.items() if k != "start"})
     defaults = {k: d for k, (_, d) in learn_axes().items()}
+    for combo in combos:
+        model = combo.setdefault("sensor", models[0])
+        if model != "exact":
+            combo.setdefault("engine", "polling")  # a noisy sensor's own engine
+            combo = {**{k: d for k, (_, d) in sensor_axes()[model].items()}, **combo}
+        for strategy in grid["strategy"]:
+            _trial(where, strategy, {**defaults, **combo})
     runs = []
     for (source, L, digest), strategy, opts in itertools.product(sources, grid["strategy"], combos):
         params = {
             **dict.fromkeys(LANDMARK_AXES),
             **defaults,
+            **dict.fromkeys(_sensor_columns()),
             **source,
             "strategy": strategy,
             **opts,
         }
+        model = params["sensor"]
+        if model != "exact":
+            params |= {k: d for k, (_, d) in sensor_axes()[model].items() if k not in opts}
+            if params["sensor_seed"] is None:
+                params["sensor_seed"] = source.get("seed", 0)
         runs.append(Run(run_id(params, digest), params, L))
     return runs
 
 
-def _trial(where: str, strategy: str, options: dict[str, Any]) -> None:
-    """Learn three landmarks with these options: a value the code refuses is a spec error."""
+def _models(grid: dict[str, list[Any]], where: str) -> list[str]:
+    """The grid's sensor models (``exact`` if it names none), each of which must have
+    every sensor parameter the grid names."""
+    models = grid.get("sensor", ["exact"])
+    own = sensor_axes()
+    for m in models:
+        if m not in own:
+            raise StudyError(f"{where} sensor = {m!r}: choose one of {', '.join(own)}")
+    for axis in grid:
+        if axis == "sensor" or axis not in _sensor_columns():
+            continue
+        noisy = ", ".join(x for x in own if own[x])
+        for m in models:
+            if axis not in own[m]:
+                have = own[m]
+                theirs = (
+                    f"its parameters are {', '.join(have)}"
+                    if have
+                    else f"it takes none (name sensor = one of {noisy})"
+                )
+                raise StudyError(f"{where} {axis}: the {m} sensor has no such parameter; {theirs}")
+    return models
+
+
+def _trial(where: str, strategy: str, params: dict[str, Any]) -> None:
+    """Learn three landmarks with these parameters (the sensor's seed aside): a value the
+    code refuses is a spec error naming the parameters that differ from the defaults."""
+    params = {**params, "start": None}  # a start names one of the run's own landmarks
+    opts = Run("", {**dict.fromkeys(_sensor_columns()), **params, "sensor_seed": 0}).options
     try:
-        learn(_TINY, strategy, **options)
+        options = opts()
+        sensor = options.pop("sensor", None)
+        if sensor is None:
+            learn(_TINY, strategy, **options)
+        else:  # a noisy run may fail by chance: check its options without running it
+            votes = options.pop("votes")
+            Guard(World(_TINY, sensor=sensor).robot(**options), max_navigations=1, votes=votes)
     except (ValueError, LandmarkError) as e:
-        shown = ", ".join(f"{k} = {v!r}" for k, v in options.items())
+        defaults = {k: d for k, (_, d) in learn_axes().items()}
+        shown = ", ".join(
+            f"{k} = {v!r}" for k, v in params.items() if v is not None and v != defaults.get(k)
+        )
         raise StudyError(f"{where} {shown}: {e}") from None

@@ -49,7 +49,11 @@ RESULT_COLUMNS: dict[str, str] = {
     "path_length": "float64",
     "path_bound": "float64",
     "correct": "bool",
+    "f1": "float64",
+    "precision": "float64",
+    "recall": "float64",
     "wall_time": "float64",
+    "cpu_time": "float64",
     "peak_memory": "int64",
     "error": "string",
     "traceback": "string",
@@ -86,6 +90,14 @@ class Store:
         files = sorted(self.directory.glob("part-*.parquet"))
         if not files:
             return set()
+        have = pq.read_schema(files[0])
+        if not have.equals(self.schema):
+            theirs, ours = set(have.names), set(self.schema.names)
+            diff = sorted(theirs ^ ours) or ["the column types"]
+            raise StudyError(
+                f"{self.directory}: its rows have other columns ({', '.join(diff)}): another "
+                "study or version of distorder wrote them; choose a new --out"
+            )
         table = ds.dataset([str(f) for f in files], format="parquet").to_table(columns=["run_id"])
         return set(table.column("run_id").to_pylist())
 
