@@ -3,8 +3,10 @@
 The plots answer a study's usual questions: navigations per Delaunay triangle against
 ``n`` (by strategy, layout and every other parameter that varies; the band is the spread
 over seeds), the path length over its lower bound, the wall time against ``n`` on log-log
-axes with fitted slopes, and the share of correct results against each numeric parameter
-that varies (sensor noise, the polling step) or else against ``n``. Images are embedded as
+axes with fitted slopes and the share of correct results against ``n`` (when ``n``
+varies), and the F1 score of the learned edges against each numeric parameter with three
+values or more (sensor noise ``sigma`` or ``p``, the polling step), with how many runs
+failed in each curve's label. Images are embedded as
 base64 PNG: the file needs nothing else. The table groups the runs that differ only by
 seed; its ``per triangle`` is total navigations over total triangles.
 
@@ -28,11 +30,21 @@ from typing import Any
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter
 
 from .spec import StudyError
 from .store import RESULT_COLUMNS
 
-__all__ = ["aggregate", "figures", "load_results", "parameters", "render", "write_report"]
+__all__ = [
+    "REPLICATES",
+    "aggregate",
+    "figures",
+    "load_results",
+    "noise_axes",
+    "parameters",
+    "render",
+    "write_report",
+]
 
 
 def load_results(directory: str | Path) -> pd.DataFrame:
@@ -48,11 +60,35 @@ def parameters(df: pd.DataFrame) -> list[str]:
     return [c for c in df.columns if c != "run_id" and c not in RESULT_COLUMNS]
 
 
-def _series(df: pd.DataFrame) -> list[str]:
-    """The parameters (other than n and the seed) that vary: one curve per combination."""
-    keys = [c for c in parameters(df) if c not in ("n", "seed")]
+#: The parameters that only replicate a run (another draw of the same experiment).
+REPLICATES = ("seed", "sensor_seed")
+
+
+def _series(df: pd.DataFrame, *, besides: tuple[str, ...] = ("n",)) -> list[str]:
+    """The parameters (other than ``besides`` and the seeds) that vary among the rows:
+    one curve per combination."""
+    keys = [c for c in parameters(df) if c not in (*besides, *REPLICATES)]
     varying = [c for c in keys if df[c].nunique(dropna=False) > 1]
     return varying or ["strategy"]
+
+
+def noise_axes(df: pd.DataFrame) -> list[str]:
+    """The numeric parameters (other than ``n`` and the seeds) with three values or more:
+    each the x axis of an F1 plot (sensor noise ``sigma`` or ``p``, a polling step).
+
+    Examples
+    --------
+    >>> noise_axes(pd.DataFrame({"run_id": list("abc"), "n": [20] * 3, "seed": [1, 2, 3],
+    ...     "sigma": [0.0, 1.0, 2.0], "polls": [1, 9, 9], "error": [None] * 3}))
+    ['sigma']
+    """
+    return [
+        c
+        for c in parameters(df)
+        if c not in ("n", *REPLICATES)
+        and pd.api.types.is_numeric_dtype(df[c])
+        and df[c].nunique() >= 3
+    ]
 
 
 def _label(keys: list[str], values: Any) -> str:
@@ -66,11 +102,12 @@ def _label(keys: list[str], values: Any) -> str:
 
 def aggregate(df: pd.DataFrame) -> pd.DataFrame:
     """One row per combination of parameters other than the seed: runs, errors, share
-    correct, mean triangles and navigations, navigations per triangle (their totals'
-    ratio), mean path over bound, mean wall time and the largest peak memory."""
-    keys = [c for c in parameters(df) if c != "seed" and df[c].notna().any()]
+    correct, mean F1 of the edges, mean triangles and navigations, navigations per
+    triangle (their totals' ratio), mean path over bound, mean wall time and the largest
+    rise of a worker's peak memory."""
+    keys = [c for c in parameters(df) if c not in REPLICATES and df[c].notna().any()]
     ok = df[df["error"].isna()].copy()
-    for col in ("correct", "path_length", "path_bound", "wall_time", "peak_memory"):
+    for col in ("correct", "f1", "path_length", "path_bound", "wall_time", "peak_memory"):
         if col not in ok:
             ok[col] = np.nan
     ok["ratio"] = ok["path_length"] / ok["path_bound"]
@@ -80,18 +117,19 @@ def aggregate(df: pd.DataFrame) -> pd.DataFrame:
     good = ok.groupby(keys, dropna=False, sort=True).agg(
         **{
             "correct": ("correct", "mean"),
+            "F1": ("f1", "mean"),
             "triangles": ("triangles", "mean"),
             "navigations": ("navigations", "mean"),
             "nav_sum": ("navigations", "sum"),
             "tri_sum": ("triangles", "sum"),
             "path / bound": ("ratio", "mean"),
             "wall time (s)": ("wall_time", "mean"),
-            "peak memory (MB)": ("peak_memory", lambda m: m.max() / 2**20),
+            "peak memory rise (MB)": ("peak_memory", lambda m: m.max() / 2**20),
         }
     )
     good["per triangle"] = good.pop("nav_sum") / good.pop("tri_sum").replace(0, np.nan)
     out = runs.join(good, how="left").reset_index()
-    order = [*keys, "runs", "errors", "correct", "triangles", "navigations", "per triangle"]
+    order = [*keys, "runs", "errors", "correct", "F1", "triangles", "navigations", "per triangle"]
     return out[order + [c for c in out.columns if c not in order]]
 
 
@@ -105,33 +143,103 @@ def _fig(title: str, xlabel: str, ylabel: str) -> tuple[Figure, Any]:
     return fig, ax
 
 
-def _band(ax: Any, df: pd.DataFrame, y: pd.Series, keys: list[str], x: str = "n") -> None:
-    """Per curve: the mean of ``y`` over seeds against ``x``, shaded from min to max."""
+#: The x labels of the sensors' noise parameters (others are labelled by their name).
+UNITS = {
+    "sigma": "sigma: RSSI noise per poll (dB)",
+    "offset_sigma": "offset_sigma: static transmit offsets (dB)",
+    "p": "p: probability of swapping each adjacent pair per poll",
+    "delta": "delta: the polling engine's travel between polls",
+}
+MARKERS = "osD^vP*X"  # one per curve, so curves that coincide all stay visible
+
+
+def _log(ax: Any, *axes: str) -> None:
+    """Log scales on ``axes`` ("x", "y") labelled in plain numbers (1, 2, 5, 10, 20, ...),
+    not powers of ten."""
+    plain = FuncFormatter(lambda v, _: f"{v:g}")
+    some = FuncFormatter(lambda v, _: f"{v:g}" if f"{v:.0e}"[0] in "25" else "")
+    for name in axes:
+        getattr(ax, f"set_{name}scale")("log")
+        axis = getattr(ax, f"{name}axis")
+        axis.set_major_formatter(plain)
+        axis.set_minor_formatter(some)
+
+
+def _band(
+    ax: Any, df: pd.DataFrame, y: pd.Series, keys: list[str], x: str = "n", failed: Any = None
+) -> None:
+    """Per curve: the mean of ``y`` over seeds against ``x``, shaded from min to max; a
+    curve with failed runs (``failed``: their rows) says how many in its label."""
     data = df.assign(_y=y).dropna(subset=["_y"])
-    for values, g in data.groupby(keys, dropna=False, sort=True):
+    lost = {} if failed is None else failed.groupby(keys, dropna=False).size().to_dict()
+    groups = data.groupby(keys, dropna=False, sort=True)
+    for i, (values, g) in enumerate(groups):
         s = g.groupby(x)["_y"].agg(["mean", "min", "max"]).sort_index()
-        (line,) = ax.plot(s.index, s["mean"], marker="o", ms=3, label=_label(keys, values))
+        label = _label(keys, values)
+        k = lost.get(values if len(keys) > 1 else values[0], 0) if lost else 0
+        if k:
+            label += f" ({k} failed)"
+        style = {"marker": MARKERS[i % len(MARKERS)], "ms": max(7 - i, 3), "mfc": "none"}
+        (line,) = ax.plot(s.index, s["mean"], label=label, **style)
         ax.fill_between(s.index, s["min"], s["max"], color=line.get_color(), alpha=0.2)
 
 
 def figures(df: pd.DataFrame) -> dict[str, Figure]:
-    """The report's plots, by file name (without ``.png``)."""
+    """The report's plots, by file name (without ``.png``): against ``n`` when it takes
+    two values or more, and the F1 score against each of :func:`noise_axes`."""
     ok = df[df["error"].isna()]
-    keys = _series(df)
     out: dict[str, Figure] = {}
     if ok.empty:
         return out
-    fig, ax = _fig("navigations per Delaunay triangle (band: spread over seeds)", "n", "")
+    if ok["n"].nunique() >= 2:
+        keys = _series(df)
+        _against_n(ok, keys, out)
+    for x in noise_axes(df):
+        sub = df[df[x].notna()]
+        keys = _series(sub, besides=("n", x))
+        shared = [
+            c
+            for c in ("strategy", "layout", "sensor", "n")
+            if c in sub and sub[c].notna().all() and sub[c].nunique() == 1
+        ]
+        fixed = ", ".join(f"{c} {sub[c].iloc[0]}" for c in shared)
+        fig, ax = _fig(
+            f"F1 of the learned Delaunay edges against {x} (band: spread over seeds)"
+            + (f"\n{fixed}" if fixed else ""),
+            UNITS.get(x, x),
+            "F1 (edges)",
+        )
+        good = sub[sub["error"].isna()]
+        _band(ax, good, good["f1"], keys, x=x, failed=sub[sub["error"].notna()])
+        ax.set_ylim(-0.05, 1.05)
+        out[f"f1_{x}"] = fig
+    for fig in out.values():
+        for ax in fig.axes:
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=7)
+    return out
+
+
+def _against_n(ok: pd.DataFrame, keys: list[str], out: dict[str, Figure]) -> None:
+    """The plots against ``n`` (log axes): navigations per triangle, path over its bound,
+    wall time with fitted slopes, and the share of correct results."""
+    fig, ax = _fig(
+        "navigations per Delaunay triangle (band: spread over seeds)", "n", "navigations / triangle"
+    )
     _band(ax, ok, ok["navigations"] / ok["triangles"], keys)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log(ax, "x", "y")
     out["per_triangle"] = fig
-    fig, ax = _fig("path length over its lower bound", "n", "path / bound")
+    fig, ax = _fig(
+        "path length over its lower bound (band: spread over seeds)", "n", "path / bound"
+    )
     _band(ax, ok, ok["path_length"] / ok["path_bound"].where(ok["path_bound"] > 0), keys)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log(ax, "x", "y")
     out["path_ratio"] = fig
-    fig, ax = _fig("wall time (log-log; slope fitted per curve)", "n", "wall time (s)")
+    fig, ax = _fig(
+        "wall time of the strategy (dots: runs; dashed: fit of the means, log-log)",
+        "n",
+        "wall time (s)",
+    )
     for values, g in ok[ok["wall_time"] > 0].groupby(keys, dropna=False, sort=True):
         s = g.groupby("n")["wall_time"].mean().sort_index()
         label = _label(keys, values)
@@ -142,25 +250,13 @@ def figures(df: pd.DataFrame) -> dict[str, Figure]:
         (dots,) = ax.plot(g["n"], g["wall_time"], "o", ms=3, label=label)
         if fit is not None:
             ax.plot(x, np.exp(np.polyval(fit, np.log(x))), "--", lw=1, color=dots.get_color())
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log(ax, "x", "y")
     out["wall_time"] = fig
-    numeric = [
-        c
-        for c in parameters(df)
-        if c not in ("n", "seed") and pd.api.types.is_numeric_dtype(df[c]) and df[c].nunique() > 1
-    ]
-    for x in numeric or ["n"]:
-        fig, ax = _fig(f"share of correct results against {x}", x, "correct")
-        rest = [k for k in keys if k != x] or ["strategy"]
-        _band(ax, ok.dropna(subset=[x]), ok["correct"].astype(float), rest, x=x)
-        ax.set_ylim(-0.05, 1.05)
-        out[f"correct_{x}"] = fig
-    for fig in out.values():
-        for ax in fig.axes:
-            if ax.get_legend_handles_labels()[0]:
-                ax.legend(fontsize=7)
-    return out
+    fig, ax = _fig("share of correct results against n", "n", "correct")
+    _band(ax, ok, ok["correct"].astype(float), keys)
+    _log(ax, "x")
+    ax.set_ylim(-0.05, 1.05)
+    out["correct_n"] = fig
 
 
 def _png(fig: Figure) -> bytes:
@@ -170,8 +266,15 @@ def _png(fig: Figure) -> bytes:
 
 
 def render(df: pd.DataFrame, title: str, images: dict[str, bytes]) -> str:
-    """The report as one self-contained HTML page (images inline, no external URL)."""
-    table = aggregate(df).to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")
+    """The report as one self-contained HTML page (images inline, no external URL); the
+    parameters every run shares are said once, above the table, not in a column each."""
+    agg = aggregate(df)
+    same = [c for c in parameters(df) if c in agg and len(agg) > 1 and agg[c].nunique() == 1]
+    same = [c for c in same if agg[c].notna().all()]
+    shared = ", ".join(f"{c} = {html.escape(str(agg[c].iloc[0]))}" for c in same)
+    table = (f"<p>Every run: {shared}.</p>" if shared else "") + agg.drop(columns=same).to_html(
+        index=False, float_format=lambda v: f"{v:.4g}", na_rep=""
+    )
     errors = df[df["error"].notna()]
     shown = [c for c in ["run_id", *parameters(df), "error"] if errors[c].notna().any()]
     err_html = (

@@ -151,7 +151,9 @@ def run_one(run: Run) -> dict[str, Any]:
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
         L = run.landmarks()
+        t1 = time.perf_counter()
         res = learn(L, run.params["strategy"], **run.options())
+        took = time.perf_counter() - t1
         correct = bool(res.verification.matches_qhull)
         bound = path_lower_bound(L, res.triangles if correct else true_triangles(L))
     except Exception as e:  # the study goes on: a failed run is a row with its error
@@ -175,7 +177,7 @@ def run_one(run: Run) -> dict[str, Any]:
         f1=edges["f1"],
         precision=edges["precision"],
         recall=edges["recall"],
-        wall_time=res.wall_time,
+        wall_time=res.wall_time or took,  # a noisy run's result has no time of its own
         cpu_time=time.thread_time() - c0,
         peak_memory=_peak() - base,
     )

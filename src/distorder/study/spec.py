@@ -65,6 +65,7 @@ from ..world.world import World
 __all__ = [
     "COLUMN_TYPES",
     "LANDMARK_AXES",
+    "NOISY_ONLY",
     "Run",
     "Spec",
     "StudyError",
@@ -89,6 +90,8 @@ LANDMARK_AXES: dict[str, str] = {
 }
 #: The column type of each Python type an axis may hold.
 COLUMN_TYPES: dict[type, str] = {bool: "bool", int: "int64", float: "float64", str: "string"}
+#: learn's parameters that only a noisy sensor uses (null in an ideal sensor's row).
+NOISY_ONLY = ("votes",)
 _NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that are no axis
 _TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
 
@@ -361,12 +364,13 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
     ]
     defaults = {k: d for k, (_, d) in learn_axes().items()}
     for combo in combos:
+        named = dict(combo)
         model = combo.setdefault("sensor", models[0])
         if model != "exact":
             combo.setdefault("engine", "polling")  # a noisy sensor's own engine
-            combo = {**{k: d for k, (_, d) in sensor_axes()[model].items()}, **combo}
+        own = {k: d for k, (_, d) in sensor_axes()[model].items()}
         for strategy in grid["strategy"]:
-            _trial(where, strategy, {**defaults, **combo})
+            _trial(where, strategy, {**defaults, **own, **combo}, named)
     runs = []
     for (source, L, digest), strategy, opts in itertools.product(sources, grid["strategy"], combos):
         params = {
@@ -378,7 +382,9 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
             **opts,
         }
         model = params["sensor"]
-        if model != "exact":
+        if model == "exact":
+            params |= {k: opts.get(k) for k in NOISY_ONLY}
+        else:
             params |= {k: d for k, (_, d) in sensor_axes()[model].items() if k not in opts}
             if params["sensor_seed"] is None:
                 params["sensor_seed"] = source.get("seed", 0)
@@ -410,9 +416,9 @@ def _models(grid: dict[str, list[Any]], where: str) -> list[str]:
     return models
 
 
-def _trial(where: str, strategy: str, params: dict[str, Any]) -> None:
+def _trial(where: str, strategy: str, params: dict[str, Any], named: dict[str, Any]) -> None:
     """Learn three landmarks with these parameters (the sensor's seed aside): a value the
-    code refuses is a spec error naming the parameters that differ from the defaults."""
+    code refuses is a spec error naming the parameters the grid ``named``."""
     params = {**params, "start": None}  # a start names one of the run's own landmarks
     opts = Run("", {**dict.fromkeys(_sensor_columns()), **params, "sensor_seed": 0}).options
     try:
@@ -424,8 +430,5 @@ def _trial(where: str, strategy: str, params: dict[str, Any]) -> None:
             votes = options.pop("votes")
             Guard(World(_TINY, sensor=sensor).robot(**options), max_navigations=1, votes=votes)
     except (ValueError, LandmarkError) as e:
-        defaults = {k: d for k, (_, d) in learn_axes().items()}
-        shown = ", ".join(
-            f"{k} = {v!r}" for k, v in params.items() if v is not None and v != defaults.get(k)
-        )
+        shown = ", ".join(f"{k} = {v!r}" for k, v in named.items() if k != "start")
         raise StudyError(f"{where} {shown}: {e}") from None
