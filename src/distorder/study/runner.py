@@ -210,8 +210,9 @@ def _lost(run: Run, error: BaseException) -> dict[str, Any]:
 class Outcome:
     """What :func:`execute` did: runs done now, runs found done, errors, seconds, on how
     many workers (0: a plain loop in this process), each run's CPU seconds
-    (``cpu_time``), the seconds the workers spent on their batches and the load average
-    at the start and at the end."""
+    (``cpu_time``), the seconds the workers spent on their batches, the load average at
+    the start and at the end, and this process's CPU seconds (on a cluster: its
+    scheduler, client, nannies and commits)."""
 
     done: int
     skipped: int
@@ -221,6 +222,7 @@ class Outcome:
     times: tuple[float, ...] = ()
     busy: float = 0.0
     load: tuple[float, float] = (math.nan, math.nan)
+    own: float = 0.0
 
     @property
     def rate(self) -> float:
@@ -286,7 +288,8 @@ class Outcome:
                 f"the workers were busy {self.busy / (w * self.seconds):.0%} of the time "
                 f"(the rest: starting, waiting for the scheduler, idle at the end); their "
                 f"runs had a core {self.cpu / self.busy:.0%} of their time (the rest: "
-                "other processes, this one's scheduler and commits)"
+                f"other processes, and this one, which took {self.own:.1f} s of CPU for its "
+                "scheduler, client and commits)"
             )
         cores = os.cpu_count() or 1
         lines.append(
@@ -323,7 +326,7 @@ def execute(
     times: list[float] = []
     busy = 0.0
     load = _load()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
 
     def commit(rows: list[dict[str, Any]], seconds: float) -> None:
         nonlocal errors, busy
@@ -345,8 +348,8 @@ def execute(
     seconds = time.perf_counter() - t0
     w = 0 if client is None else workers
     done = len(todo)
-    load2 = (load, _load())
-    return Outcome(done, len(runs) - done, errors, seconds, w, tuple(times), busy, load2)
+    load2, own = (load, _load()), time.process_time() - c0
+    return Outcome(done, len(runs) - done, errors, seconds, w, tuple(times), busy, load2, own)
 
 
 def _on_cluster(
@@ -426,6 +429,7 @@ def local_cluster(workers: int) -> Any:
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
+            scheduler_kwargs={"dashboard_address": ":0"},  # its health page on any free port
             silence_logs=logging.ERROR,
         )
 
