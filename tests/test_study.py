@@ -407,3 +407,26 @@ def test_the_readme_study_gives_the_readmes_numbers():
             f"{row['path_length'] / row['path_bound']:.1f}",
         ]
         assert got == cells.split(" | ")[:8], (strategy, n)
+
+
+# -- what the study prints ------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("seconds", "met"),
+    [(2.2, ("met", "met")), (2.45, ("NOT met", "met")), (2.6, ("NOT met", "NOT met"))],
+)
+def test_the_printout_judges_the_targets_against_a_plain_loop(seconds, met):
+    """4 s of runs in ``seconds`` on 2 workers: ratio seconds / 4 (target <= 0.6) and
+    runs/s per worker 4 / (2 seconds) of the loop's (target >= 80%)."""
+    from distorder.study.runner import Outcome
+
+    out = Outcome(8, 0, 0, seconds, workers=2, times=(0.5,) * 8, busy=4.2, load=(0.5, 0.7))
+    text = "\n".join(out.report("on 2 Dask workers", 1.0))
+    assert f"{seconds / 4:.2f} of one process's time" in text
+    assert f"target <= 0.6 on 2 workers: {met[0]})" in text
+    assert f"per worker {4 / (2 * seconds):.0%} of a plain loop's runs/s" in text
+    assert f"(target >= 80%: {met[1]})" in text
+    assert f"{8 / seconds:.2f} runs/s, {4 / seconds:.2f} per worker" in text
+    assert "plain loop: 4.0 s (2.00 runs/s" in text and "less than 2.0 s" in text
+    assert "load average 0.50 at the start, 0.70 at the end" in text
+    long = Outcome(3, 0, 0, 130.0, workers=2, times=(63.0, 64.0, 65.0), busy=190.0)
+    assert long.best == 127.0  # the 2nd and 3rd longest share a worker: no split beats it

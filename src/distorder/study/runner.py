@@ -271,6 +271,11 @@ class Outcome:
                 f"one process's plain loop: {self.cpu:.1f} s ({loop:.2f} runs/s; the runs' "
                 "CPU time in their threads)"
             )
+        if not self.workers and self.own > 0:
+            lines.append(
+                f"this process took {self.own:.1f} s of CPU, {self.own - self.cpu:.1f} s of it "
+                "outside the runs (commits, progress)"
+            )
         if self.workers and self.cpu > 0:
             met = {True: "met", False: "NOT met"}
             lines.append(
