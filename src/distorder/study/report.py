@@ -265,6 +265,18 @@ def _png(fig: Figure) -> bytes:
     return buf.getvalue()
 
 
+def _number(v: float) -> str:
+    """A table cell: four significant digits, or whole with thousands separators from
+    10,000 up (never ``1.6e+05``).
+
+    Examples
+    --------
+    >>> _number(161700.0), _number(2.4567), _number(0.0123456)
+    ('161,700', '2.457', '0.01235')
+    """
+    return f"{v:,.0f}" if abs(v) >= 1e4 else f"{v:.4g}"
+
+
 def render(df: pd.DataFrame, title: str, images: dict[str, bytes]) -> str:
     """The report as one self-contained HTML page (images inline, no external URL); the
     parameters every run shares are said once, above the table, not in a column each."""
@@ -273,7 +285,7 @@ def render(df: pd.DataFrame, title: str, images: dict[str, bytes]) -> str:
     same = [c for c in same if agg[c].notna().all()]
     shared = ", ".join(f"{c} = {html.escape(str(agg[c].iloc[0]))}" for c in same)
     table = (f"<p>Every run: {shared}.</p>" if shared else "") + agg.drop(columns=same).to_html(
-        index=False, float_format=lambda v: f"{v:.4g}", na_rep=""
+        index=False, float_format=_number, na_rep=""
     )
     errors = df[df["error"].notna()]
     shown = [c for c in ["run_id", *parameters(df), "error"] if errors[c].notna().any()]
