@@ -137,7 +137,7 @@ def cmd_study(args: argparse.Namespace) -> int:
                     cores=args.cores,
                 ) as (client, workers):
                     start = time.perf_counter() - t0
-                    where = f"on {workers} Dask workers"
+                    where = f"on {workers} Dask worker" + ("s" if workers != 1 else "")
                     out = execute(
                         spec.runs,
                         store,

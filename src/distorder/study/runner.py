@@ -286,8 +286,8 @@ class Outcome:
                 f"{TARGET_EFFICIENCY:.0%}: {met[self.efficiency >= TARGET_EFFICIENCY]})"
             )
             lines.append(
-                f"no schedule of these runs on {w} workers takes less than {self.best:.1f} s "
-                f"({self.best / self.cpu:.2f} of one process's time)"
+                f"no schedule of these runs on {w} worker{'s' if w != 1 else ''} takes less "
+                f"than {self.best:.1f} s ({self.best / self.cpu:.2f} of one process's time)"
             )
             lines.append(
                 f"the workers were busy {self.busy / (w * self.seconds):.0%} of the time "
