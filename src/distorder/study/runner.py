@@ -36,13 +36,15 @@ import traceback
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..learning import learn
 from ..progress import progress
 from ..world.verify import path_lower_bound, true_triangles
-from .spec import Run
-from .store import RESULT_COLUMNS, Store
+from .spec import RESULT_COLUMNS, Run
+
+if TYPE_CHECKING:  # a worker needs no pyarrow: only this process commits
+    from .store import Store
 
 __all__ = [
     "WORKER_CONFIG",

@@ -66,6 +66,7 @@ __all__ = [
     "COLUMN_TYPES",
     "LANDMARK_AXES",
     "NOISY_ONLY",
+    "RESULT_COLUMNS",
     "Run",
     "Spec",
     "StudyError",
@@ -87,6 +88,27 @@ LANDMARK_AXES: dict[str, str] = {
     "n": "int64",
     "seed": "int64",
     "landmarks": "string",
+}
+#: What a run measured, after its parameters (types of the Parquet columns; here, not in
+#: the store, so that a worker imports no pyarrow).
+RESULT_COLUMNS: dict[str, str] = {
+    "triangles": "int64",
+    "navigations": "int64",
+    "per_triangle": "float64",
+    "primitives": "int64",
+    "sensor_events": "int64",
+    "slides": "int64",
+    "path_length": "float64",
+    "path_bound": "float64",
+    "correct": "bool",
+    "f1": "float64",
+    "precision": "float64",
+    "recall": "float64",
+    "wall_time": "float64",
+    "cpu_time": "float64",
+    "peak_memory": "int64",
+    "error": "string",
+    "traceback": "string",
 }
 #: The column type of each Python type an axis may hold.
 COLUMN_TYPES: dict[type, str] = {bool: "bool", int: "int64", float: "float64", str: "string"}

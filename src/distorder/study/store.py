@@ -34,30 +34,9 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from .spec import StudyError
+from .spec import RESULT_COLUMNS, StudyError
 
 __all__ = ["RESULT_COLUMNS", "Store", "schema"]
-
-#: What a run measured, after its parameters (types of the Parquet columns).
-RESULT_COLUMNS: dict[str, str] = {
-    "triangles": "int64",
-    "navigations": "int64",
-    "per_triangle": "float64",
-    "primitives": "int64",
-    "sensor_events": "int64",
-    "slides": "int64",
-    "path_length": "float64",
-    "path_bound": "float64",
-    "correct": "bool",
-    "f1": "float64",
-    "precision": "float64",
-    "recall": "float64",
-    "wall_time": "float64",
-    "cpu_time": "float64",
-    "peak_memory": "int64",
-    "error": "string",
-    "traceback": "string",
-}
 
 
 def schema(params: Mapping[str, str]) -> pa.Schema:
