@@ -8,8 +8,9 @@ shrinking from five seconds of work to a fifth of one as the study nears its end
 the scheduler handles tens of tasks, not thousands, and no worker idles long at the end. A run that
 raises is a row with its error and traceback; a worker that dies (killed, out of memory)
 costs its batch a retry, run by run, and the run that kills it gets an error row. The
-workers started here run without Dask's statistical profiler (:data:`WORKER_CONFIG`); a
-cluster of one's own does best with ``distributed.worker.profile.enabled: false`` too.
+cluster started here runs without Dask's statistical profiler and with its monitors
+ticking once a second (:data:`WORKER_CONFIG`; the SLURM job script exports the same); a
+cluster of one's own does best with those settings too.
 
 Examples
 --------
@@ -59,9 +60,16 @@ __all__ = [
     "slurm_cluster",
 ]
 
-#: Dask settings for the workers a study starts: no statistical profiler, whose thread
-#: samples the stack every 10 ms and takes the GIL from the runs (pure Python).
-WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
+#: Dask settings for the cluster a study starts: no statistical profiler, whose thread
+#: samples the stack every 10 ms and takes the GIL from the runs (pure Python), and the
+#: event loops' tick (default every 20 ms), system monitor (500 ms) and memory monitor
+#: (100 ms) once a second: an idle 2-worker cluster took 6% of a core, now 1.5%.
+WORKER_CONFIG: dict[str, Any] = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "1s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
 SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.04 s)
 POLLING_COST = 20.0  # the polling engine (a noisy sensor's) against the exact one, n = 20
 TARGET_RATIO = 0.6  # issue 16: 2 workers take at most 0.6 of one process's time
