@@ -34,26 +34,9 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from .spec import StudyError
+from .spec import RESULT_COLUMNS, StudyError
 
 __all__ = ["RESULT_COLUMNS", "Store", "schema"]
-
-#: What a run measured, after its parameters (types of the Parquet columns).
-RESULT_COLUMNS: dict[str, str] = {
-    "triangles": "int64",
-    "navigations": "int64",
-    "per_triangle": "float64",
-    "primitives": "int64",
-    "sensor_events": "int64",
-    "slides": "int64",
-    "path_length": "float64",
-    "path_bound": "float64",
-    "correct": "bool",
-    "wall_time": "float64",
-    "peak_memory": "int64",
-    "error": "string",
-    "traceback": "string",
-}
 
 
 def schema(params: Mapping[str, str]) -> pa.Schema:
@@ -86,6 +69,14 @@ class Store:
         files = sorted(self.directory.glob("part-*.parquet"))
         if not files:
             return set()
+        have = pq.read_schema(files[0])
+        if not have.equals(self.schema):
+            theirs, ours = set(have.names), set(self.schema.names)
+            diff = sorted(theirs ^ ours) or ["the column types"]
+            raise StudyError(
+                f"{self.directory}: its rows have other columns ({', '.join(diff)}): another "
+                "study or version of distorder wrote them; choose a new --out"
+            )
         table = ds.dataset([str(f) for f in files], format="parquet").to_table(columns=["run_id"])
         return set(table.column("run_id").to_pylist())
 
