@@ -166,7 +166,7 @@ def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str
     """
     rest = {v for t in triangles for v in t} - {gone}
     view = nav.restricted(rest)
-    plan = WalkState()
+    plan = WalkState(midpoints=False)  # filling a hole, candidates near its centers are best
     for t in triangles:
         if gone not in t:
             plan.add(t)

@@ -223,7 +223,11 @@ class WalkState:
     recent first; neighbouring hull edges have neighbouring such landmarks, so they are the
     first to try for the next one. ``hull`` and ``interior`` count the edges settled (or
     deferred) each way: where hull edges are common, a failed first candidate already
-    suggests one.
+    suggests one. ``objective`` is :data:`OBJECTIVES`'s choice; ``midpoints``: whether an
+    edge's midpoint is visited before it is crossed and the candidates ranked from there
+    (the whole walk), or ranked from the center of its known triangle (filling the hole a
+    removed landmark leaves, :func:`~distorder.robot.strategies.patrol.without`, where that
+    measured shorter and cheaper).
 
     Examples
     --------
@@ -234,12 +238,13 @@ class WalkState:
     (False, True)
     """
 
-    def __init__(self, objective: Objective = "path") -> None:
+    def __init__(self, objective: Objective = "path", midpoints: bool = True) -> None:
         if objective not in OBJECTIVES:
             raise ValueError(
                 f"unknown objective {objective!r}; choose one of {', '.join(OBJECTIVES)}"
             )
         self.objective = objective
+        self.midpoints = midpoints  # visit an edge's midpoint and rank candidates from it
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
@@ -536,7 +541,8 @@ def across(
     """
     plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
-    mid = nav.midpoint(A, B)  # remembered, or visited once (see the module docstring)
+    # the midpoint of AB, remembered or visited once (see the module docstring)
+    rank = nav.midpoint(A, B) if plan.midpoints else at_c
     eliminated, far = known_sides(nav, A, B, C)  # what is known costs nothing
     if far is not None:
         plan.interior += 1
@@ -548,7 +554,7 @@ def across(
     while True:
         ascent = tried >= nearest
         if not ascent:
-            found, others = nearest_candidate(nav, mid, A, B, eliminated, plan)  # Fact 9
+            found, others = nearest_candidate(nav, rank, A, B, eliminated, plan)  # Fact 9
             if not others:
                 plan.certified(A, B, last)
                 return None  # Fact 6: every landmark is on C's side
