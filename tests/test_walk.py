@@ -457,3 +457,33 @@ def test_walk_is_exact_on_arbitrary_sets_in_general_position(L):
     res = learn(World(L).robot(start=L.labels[-1], keep_trajectory=False), "walk")
     assert res.triangles == true_triangles(L)
     assert same_cycle(res.hull, true_hull(L))
+
+
+def test_patrol_by_walking_is_the_same_run_under_any_hash_seed():
+    # a set's iteration order follows PYTHONHASHSEED: a run must not depend on it
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "from distorder.robot.strategies import learn\n"
+        "from distorder.robot.strategies.patrol import patrol_walk\n"
+        "from distorder.world import World\n"
+        "from distorder.world.landmarks import generate\n"
+        "L = generate(60, seed=2)\n"
+        "robot = World(L).robot(keep_trajectory=False)\n"
+        "res = learn(robot, 'walk')\n"
+        "W, cycle = patrol_walk(robot, res, ['l1'])\n"
+        "print(robot.counters.as_dict(), W, cycle)\n"
+    )
+    outs = {
+        subprocess.run(
+            [sys.executable, "-c", code],
+            env={**os.environ, "PYTHONHASHSEED": seed},
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        for seed in ("1", "2", "3")
+    }
+    assert len(outs) == 1

@@ -167,8 +167,8 @@ def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str
     rest = {v for t in triangles for v in t} - {gone}
     view = nav.restricted(rest)
     plan = WalkState(midpoints=False)  # filling a hole, candidates near its centers are best
-    for t in triangles:
-        if gone not in t:
+    for t in sorted(triangles):  # a set's order changes with the hash seed: sorted, a run
+        if gone not in t:  # is the same in every process
             plan.add(t)
     facing = {edge(*(set(t) - {gone})) for t in triangles if gone in t}
     pending = [
