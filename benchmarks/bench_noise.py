@@ -2,20 +2,32 @@
 
 Prints, for uniform sets of ``--n`` landmarks (``--paper-n`` for ``paper``) and ``--seeds``
 seeds (the set's seed and the sensor's): edge F1 (mean and standard deviation), navigations
-and path length, against the RSSI noise ``sigma`` (dB) for polls K = 1, 9, 25; the same
-against ``p`` for the flip sensor; and, for static transmit offsets ``sigma_P`` (dB), F1
-against the Delaunay graph and against the multiplicatively weighted dual (a raster of
-600 x 600 pixels, :func:`distorder.world.scores.weighted_dual_edges`). Every run ends (the
-noisy runs' budgets); the same arguments print the same numbers.
+and path length, against the RSSI noise ``sigma`` (dB) for polls K = 1, 9, 25 (K polls at
+a point ordered by their median, and a moving window of K readings while moving: K = 1 is
+the unfiltered sensor); the same against ``p`` for the flip sensor; and, for static
+transmit offsets ``sigma_P`` (dB), F1 against the Delaunay graph and against the
+multiplicatively weighted dual (a raster of 600 x 600 pixels,
+:func:`distorder.world.scores.weighted_dual_edges`). Every run ends (the noisy runs'
+budgets); the same arguments print the same numbers.
 
-Usage: ``python benchmarks/bench_noise.py [--seeds 10] [--n 30] [--paper-n 12] [--quick]``
+``--only`` runs some sections (``walk``, ``paper``: the RSSI rows of one strategy; ``flip``;
+``offsets``), so that two processes can share the work; ``--json F`` writes the rows,
+``--plot PNG --merge A.json B.json ...`` draws F1 against sigma from such files (and from
+this run's rows) without running anything else.
+
+Usage: ``python benchmarks/bench_noise.py [--seeds 10] [--n 30] [--paper-n 12] [--quick]
+[--only walk,paper,flip,offsets] [--json rows.json] [--plot docs/img/noise-f1.png]``
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -23,8 +35,11 @@ from distorder import generate, learn
 from distorder.world.scores import edges_of_triangles, score, weighted_dual_edges
 from distorder.world.sensors import FlipSensor, RSSISensor, Sensor
 
+Run = tuple[float, int, float]
+SECTIONS = ("walk", "paper", "flip", "offsets")
 
-def _row(label: str, runs: list[tuple[float, int, float]]) -> str:
+
+def _row(label: str, runs: list[Run]) -> str:
     f1 = [r[0] for r in runs]
     sd = statistics.pstdev(f1) if len(f1) > 1 else 0.0
     nav = statistics.mean(r[1] for r in runs)
@@ -33,12 +48,10 @@ def _row(label: str, runs: list[tuple[float, int, float]]) -> str:
     return f"| {label} | {mean:.3f} ± {sd:.3f} | {min(f1):.3f} | {nav:.0f} | {path:.1f} |"
 
 
-def _runs(strategy: str, n: int, seeds: int, make: object) -> list[tuple[float, int, float]]:
+def _runs(strategy: str, n: int, seeds: int, make: Callable[[int], Sensor]) -> list[Run]:
     out = []
     for s in range(seeds):
-        L = generate(n, seed=s)
-        sensor: Sensor = make(s)  # type: ignore[operator]
-        res = learn(L, strategy, sensor=sensor)
+        res = learn(generate(n, seed=s), strategy, sensor=make(s))
         out.append(
             (res.extra["scores"]["edges"]["f1"], res.counters["navigations"], res.path_length)
         )
@@ -48,18 +61,77 @@ def _runs(strategy: str, n: int, seeds: int, make: object) -> list[tuple[float, 
 HEAD = "| run | edge F1 (mean ± sd) | min F1 | navigations | path length |\n|---|---|---|---|---|"
 
 
+def plot(rows: list[dict[str, Any]], path: str) -> None:
+    """Edge F1 (mean, with the spread as a band) against sigma, one line per strategy and
+    K, from the RSSI rows."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+    keys = sorted({(r["strategy"], r["n"], r["K"]) for r in rows if r["kind"] == "rssi"})
+    for strategy, n, K in keys:
+        pts = sorted(
+            (r["sigma"], r["f1"], r["sd"])
+            for r in rows
+            if r["kind"] == "rssi" and (r["strategy"], r["n"], r["K"]) == (strategy, n, K)
+        )
+        x = [p[0] for p in pts]
+        m = np.array([p[1] for p in pts])
+        sd = np.array([p[2] for p in pts])
+        style = "-" if strategy == "walk" else "--"
+        (line,) = ax.plot(x, m, style, marker="o", label=f"{strategy} n={n} K={K}")
+        ax.fill_between(x, m - sd, np.minimum(m + sd, 1.0), color=line.get_color(), alpha=0.12)
+    ax.plot([1, 4], [0.98, 0.90], "k*", markersize=10, label="targets (filtered walk)")
+    ax.set_xlabel("RSSI noise σ (dB) per poll")
+    ax.set_ylabel("edge F1 (mean ± sd over seeds)")
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    ax.set_title("What the robot learns with a noisy radio sensor (uniform sets)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--n", type=int, default=30)
     ap.add_argument("--paper-n", type=int, default=12)
     ap.add_argument("--quick", action="store_true", help="K = 9 only, fewer rows")
+    ap.add_argument("--only", default=",".join(SECTIONS), help="sections, comma-separated")
+    ap.add_argument("--json", help="write the rows to this JSON file")
+    ap.add_argument("--plot", help="draw F1 against sigma to this PNG")
+    ap.add_argument("--merge", nargs="*", default=[], help="JSON rows of other runs to plot")
     a = ap.parse_args()
+    only = set(a.only.split(",")) if a.only else set()
+    if not only <= set(SECTIONS):
+        ap.error(f"--only takes {', '.join(SECTIONS)}")
     t0 = time.process_time()
+    rows: list[dict[str, Any]] = []
+
+    def keep(kind: str, runs: list[Run], **what: Any) -> None:
+        f1 = [r[0] for r in runs]
+        rows.append(
+            {
+                "kind": kind,
+                **what,
+                "f1": statistics.mean(f1),
+                "sd": statistics.pstdev(f1),
+                "min": min(f1),
+                "navigations": statistics.mean(r[1] for r in runs),
+                "path": statistics.mean(r[2] for r in runs),
+            }
+        )
+
     sigmas = [0.0, 1.0, 2.0, 4.0, 8.0]
     Ks = [9] if a.quick else [1, 9, 25]
-    print(f"## RSSI sensor (gamma 2.5), uniform sets, {a.seeds} seeds\n\n{HEAD}")
-    for strategy, n in (("walk", a.n), ("paper", a.paper_n)):
+    strategies = [(s, n) for s, n in (("walk", a.n), ("paper", a.paper_n)) if s in only]
+    if strategies:
+        print(f"## RSSI sensor (gamma 2.5), uniform sets, {a.seeds} seeds\n\n{HEAD}")
+    for strategy, n in strategies:
         for K in Ks:
             for sg in sigmas:
                 runs = _runs(
@@ -68,30 +140,41 @@ def main() -> None:
                     a.seeds,
                     lambda s, sg=sg, K=K: RSSISensor(sigma=sg, polls=K, seed=s),
                 )
+                keep("rssi", runs, strategy=strategy, n=n, K=K, sigma=sg)
                 print(_row(f"{strategy} n={n} K={K} σ={sg:g} dB", runs), flush=True)
-    print(f"\n## flip sensor\n\n{HEAD}")
-    for strategy, n in (("walk", a.n), ("paper", a.paper_n)):
-        for p in [0.0, 0.05, 0.1, 0.3]:
-            runs = _runs(strategy, n, a.seeds, lambda s, p=p: FlipSensor(p=p, polls=9, seed=s))
-            print(_row(f"{strategy} n={n} K=9 p={p:g}", runs), flush=True)
-    print("\n## static offsets (no temporal noise), walk\n")
-    print("| σ_P dB | F1 vs Delaunay | F1 vs weighted dual (raster 600²) |\n|---|---|---|")
-    for sp in [0.0, 1.0, 3.0, 6.0]:
-        fd, fw = [], []
-        for s in range(a.seeds):
-            L = generate(a.n, seed=s)
-            sensor = RSSISensor(offset_sigma=sp, seed=s)
-            res = learn(L, "walk", sensor=sensor)
-            fd.append(res.extra["scores"]["edges"]["f1"])
-            P = np.random.default_rng(s).normal(0.0, sp, a.n) if sp > 0 else np.zeros(a.n)
-            dual = weighted_dual_edges(L, P.tolist(), 2.5, pixels=600)
-            fw.append(score(edges_of_triangles(res.triangles), dual).f1)
-        print(
-            f"| {sp:g} | {statistics.mean(fd):.3f} ± {statistics.pstdev(fd):.3f} "
-            f"| {statistics.mean(fw):.3f} ± {statistics.pstdev(fw):.3f} |",
-            flush=True,
-        )
-    print(f"\nCPU time {time.process_time() - t0:.0f} s")
+    if "flip" in only:
+        print(f"\n## flip sensor\n\n{HEAD}")
+        for strategy, n in (("walk", a.n), ("paper", a.paper_n)):
+            for p in [0.0, 0.05, 0.1, 0.3]:
+                runs = _runs(strategy, n, a.seeds, lambda s, p=p: FlipSensor(p=p, polls=9, seed=s))
+                keep("flip", runs, strategy=strategy, n=n, K=9, p=p)
+                print(_row(f"{strategy} n={n} K=9 p={p:g}", runs), flush=True)
+    if "offsets" in only:
+        print("\n## static offsets (no temporal noise), walk\n")
+        print("| σ_P dB | F1 vs Delaunay | F1 vs weighted dual (raster 600²) |\n|---|---|---|")
+        for sp in [0.0, 1.0, 3.0, 6.0]:
+            fd, fw = [], []
+            for s in range(a.seeds):
+                L = generate(a.n, seed=s)
+                res = learn(L, "walk", sensor=RSSISensor(offset_sigma=sp, seed=s))
+                fd.append(res.extra["scores"]["edges"]["f1"])
+                P = np.random.default_rng(s).normal(0.0, sp, a.n) if sp > 0 else np.zeros(a.n)
+                dual = weighted_dual_edges(L, P.tolist(), 2.5, pixels=600)
+                fw.append(score(edges_of_triangles(res.triangles), dual).f1)
+            rows.append({"kind": "offsets", "sigma_P": sp, "f1": fd, "f1_dual": fw})
+            print(
+                f"| {sp:g} | {statistics.mean(fd):.3f} ± {statistics.pstdev(fd):.3f} "
+                f"| {statistics.mean(fw):.3f} ± {statistics.pstdev(fw):.3f} |",
+                flush=True,
+            )
+    if only:
+        print(f"\nCPU time {time.process_time() - t0:.0f} s")
+    if a.json:
+        Path(a.json).write_text(json.dumps(rows, indent=1))
+    if a.plot:
+        merged = rows + [r for f in a.merge for r in json.loads(Path(f).read_text())]
+        plot(merged, a.plot)
+        print(f"wrote {a.plot}")
 
 
 if __name__ == "__main__":

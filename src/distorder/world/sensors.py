@@ -54,12 +54,16 @@ __all__ = [
     "BoundSensor",
     "ExactSensor",
     "FlipSensor",
+    "MovingMedian",
     "RSSISensor",
     "Sensor",
     "make_sensor",
 ]
 
 _FEATURES = 64  # random Fourier features per beacon for the shadowing field
+VERTEX = 0.7  # the spread, in margins, of labels equidistant at a vertex (moving)
+SLOW_DB = 3.0  # the spread in dB of a stop's labels within which the robot slows down
+FINE = 4  # how many times as often it polls there
 
 
 @dataclass(frozen=True)
@@ -116,9 +120,12 @@ class RSSISensor:
     hysteresis: float | None = None
     seed: int = 0
     d0: float = 1.0
+    window: int | None = None
     noisy: bool = field(default=True, init=False)
 
     def __post_init__(self) -> None:
+        if self.window is not None:
+            _check_polls(self.window)
         if not (math.isfinite(self.gamma) and self.gamma > 0):
             raise ValueError(f"gamma must be positive and finite, got {self.gamma!r}")
         _check_nonneg("sigma", self.sigma)
@@ -154,8 +161,14 @@ class RSSISensor:
             "tie_db": self.tie_db,
             "polls": self.polls,
             "hysteresis": self.margin,
+            "window": self.width,
             "seed": self.seed,
         }
+
+    @property
+    def width(self) -> int:
+        """The moving window while moving, in readings (given, or ``polls``)."""
+        return self.polls if self.window is None else self.window
 
     def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
         """This sensor for the landmarks at ``points``: the static offsets and shadowing
@@ -196,9 +209,12 @@ class FlipSensor:
     tie_db: float = 0.0
     hysteresis: float | None = None
     seed: int = 0
+    window: int | None = None
     noisy: bool = field(default=True, init=False)
 
     def __post_init__(self) -> None:
+        if self.window is not None:
+            _check_polls(self.window)
         if not (0 <= self.p <= 0.5):
             raise ValueError(f"p must be in [0, 0.5], got {self.p!r}")
         _check_polls(self.polls)
@@ -219,8 +235,14 @@ class FlipSensor:
             "polls": self.polls,
             "tie_db": self.tie_db,
             "hysteresis": self.margin,
+            "window": self.width,
             "seed": self.seed,
         }
+
+    @property
+    def width(self) -> int:
+        """The moving window while moving, in readings (given, or ``polls``)."""
+        return self.polls if self.window is None else self.window
 
     def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
         """This sensor for the landmarks at ``points``, with its seeded generator."""
@@ -256,6 +278,11 @@ class BoundSensor:
         self.model = model
         self.tie = model.tie_db
         self.margin = model.margin
+        self.width = model.width
+        # three or more labels are equidistant within this spread of filtered scores
+        self.vertex = VERTEX * model.margin
+        # where the stop's labels are within this spread, the robot polls FINE times as often
+        self.slow_within = SLOW_DB if isinstance(model, RSSISensor) else None
         self._pts = points
         self._P = offsets
         self._rng = rng
@@ -301,6 +328,47 @@ class BoundSensor:
         return -ranks / m.polls
 
 
+class MovingMedian:
+    """The filter of a noisy sensor while it moves: the median, per landmark, of its last
+    ``width`` readings (fewer at the start of a run). A reading's scores go in, the
+    filtered scores come out; ``reset`` starts a run. Medians of an even count are the
+    mean of the two middle values, as :func:`numpy.median`.
+
+    Examples
+    --------
+    >>> f = MovingMedian(3, 2)
+    >>> [f.push(np.array([v, -v])).tolist() for v in (1.0, 5.0, 2.0, 9.0)]
+    [[1.0, -1.0], [3.0, -3.0], [2.0, -2.0], [5.0, -5.0]]
+    """
+
+    def __init__(self, width: int, k: int) -> None:
+        _check_polls(width)
+        self.width = width
+        self._buf = np.zeros((width, k))
+        self._n = 0  # readings pushed since the reset
+        self._k = k
+
+    def reset(self, k: int) -> None:
+        """Forget the readings: a new run, tracking ``k`` landmarks."""
+        self._n = 0
+        if k != self._k:
+            self._buf = np.zeros((self.width, k))
+            self._k = k
+
+    def push(self, scores: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Add one reading's scores; the medians of the window."""
+        w = self.width
+        if w == 1:
+            return scores
+        self._buf[self._n % w] = scores
+        self._n += 1
+        m = min(self._n, w)
+        a = np.sort(self._buf[:m], axis=0)
+        if m % 2:
+            return a[m // 2]
+        return 0.5 * (a[m // 2 - 1] + a[m // 2])
+
+
 def make_sensor(model: str, **params: Any) -> Sensor:
     """A sensor by name (``exact``, ``rssi``, ``flip``) with its parameters; parameters the
     model does not take are refused.
@@ -308,7 +376,7 @@ def make_sensor(model: str, **params: Any) -> Sensor:
     Examples
     --------
     >>> make_sensor("flip", p=0.1, seed=3)
-    FlipSensor(p=0.1, polls=1, tie_db=0.0, hysteresis=None, seed=3, noisy=True)
+    FlipSensor(p=0.1, polls=1, tie_db=0.0, hysteresis=None, seed=3, window=None, noisy=True)
     >>> make_sensor("radar")
     Traceback (most recent call last):
     ...

@@ -44,13 +44,21 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import AbstractContextManager
 
 from .. import Robot
-from ..motion import BudgetError, MotionError, Policy, Stop
+from ..motion import BudgetError, Equidistant, MotionError, Policy, Stop
 from ..robot import Counters
 from ..sensor import Reading
-from .paper import triangle_is_delaunay
 from .result import LearnResult, Progress, Triangle, edge, triple
 
-__all__ = ["Guard", "GlobalBudgetError", "learn_noisy", "navigation_budget"]
+__all__ = [
+    "GlobalBudgetError",
+    "Guard",
+    "empty_by_middle",
+    "euler",
+    "filtered_at",
+    "learn_noisy",
+    "navigation_budget",
+    "planar",
+]
 
 Edge = tuple[str, str]
 
@@ -78,6 +86,61 @@ def _triple_of(name: str, labels: set[str]) -> Triangle | None:
     if len(parts) == 3 and len(set(parts)) == 3 and set(parts) <= labels:
         return triple(*parts)
     return None
+
+
+def empty_by_middle(r: Reading, t: Triangle) -> bool:
+    """Lemma 5's test made robust to where the robot stopped: no other landmark comes
+    before the middle one of ``t`` in ``r``. At the circumcenter itself the three are tied
+    and it is Lemma 5's test; a little off it, the middle of the three distances is the
+    radius to first order, where the first (or the last) is off by the whole error.
+
+    Examples
+    --------
+    >>> empty_by_middle(Reading(("a", "b", "d", "c", "e")), ("a", "b", "c"))
+    True
+    >>> empty_by_middle(Reading(("a", "d", "b", "c", "e")), ("a", "b", "c"))
+    False
+    """
+    mid = r.in_order(t)[1]
+    return all(x in t for x in r.head(r.position(mid)))
+
+
+def filtered_at(robot: Robot, t: Triangle, votes: int) -> tuple[Reading, float]:
+    """The filtered full reading at the circumcenter of ``t`` (where the robot is) and the
+    fraction of votes that say circle(t) is empty (:func:`empty_by_middle`).
+
+    ``votes`` fresh readings are taken; while the fraction is ambiguous (between 0.2 and
+    0.8) up to ``4 votes`` more (re-voting). The filtered reading orders the landmarks by
+    their mean rank over the readings, and puts the three of ``t`` tied where the middle of
+    them stands: at a circumcenter they are equidistant (Theorem 1), so the strategy reads
+    what it would at the exact point, the inside of the circle being those before them.
+
+    Examples
+    --------
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.robot.strategies.paper import circumcenter
+    >>> robot = World(default_landmarks()).robot()
+    >>> _ = circumcenter(robot, "A", "B", "K")  # D and E are inside circle(ABK)
+    >>> r, yes = filtered_at(robot, ("A", "B", "K"), 3)
+    >>> print(r.restrict("ABDEK"), yes)
+    D < E < A = B = K 0.0
+    """
+    reads = [robot.sense() for _ in range(votes)]
+    yes = sum(empty_by_middle(r, t) for r in reads)
+    while 0.2 < yes / len(reads) < 0.8 and len(reads) < 5 * votes:
+        r = robot.sense()
+        reads.append(r)
+        yes += empty_by_middle(r, t)
+    rank: dict[str, int] = {}
+    for r in reads:
+        for i, x in enumerate(r.order):
+            rank[x] = rank.get(x, 0) + i
+    order = sorted(rank, key=lambda x: (rank[x], x))
+    middle = sorted(rank[x] for x in t)[1]
+    rest = [x for x in order if x not in t]
+    j = sum(1 for x in rest if rank[x] < middle)
+    return Reading([*rest[:j], *t, *rest[j:]], {j + 1, j + 2}), yes / len(reads)
 
 
 class Guard:
@@ -117,6 +180,9 @@ class Guard:
         self.unsettled: dict[Triangle, str] = {}  # failed navigations, with the reason
         self.stray: list[str] = []  # failed runs outside any navigation
         self._failed: str | None = None
+        self._at: Triangle | None = None  # the triple whose circumcenter the robot is at
+        self._held: Reading | None = None  # the filtered reading there
+        self._held_conf: float | None = None
         self._open: AbstractContextManager[None] | None = None
         self._name = ""
 
@@ -129,6 +195,10 @@ class Guard:
         self.senses += 1
         if self.senses > self.max_senses:
             raise GlobalBudgetError(f"the noisy run met its budget of {self.max_senses} readings")
+        if track is None and self._at is not None:
+            if self._held is None:
+                self._held, self._held_conf = filtered_at(self.robot, self._at, self.votes)
+            return self._held
         return self.robot.sense(self._labels(track))
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
@@ -142,12 +212,18 @@ class Guard:
                 f"the noisy run met its budget of {self.max_events} sensor events"
             )
         labels = self._labels(track)
+        self._held = None
+        self._at = None
+        if isinstance(stop, Equidistant) and len(stop.labels) == 3:
+            a, b, c = stop.labels
+            self._at = triple(a, b, c)
         if self._failed is not None:
             return self.robot.sense(labels)  # the navigation is abandoned: no more moves
         try:
             return self.robot.run(policy, stop, track=labels)
         except MotionError as e:
             reason = f"{type(e).__name__}: {e}"
+            self._at = None  # the run did not end where it should have
             if self._open is not None:
                 self._failed = reason
             else:
@@ -177,8 +253,11 @@ class Guard:
             if self._failed is not None:
                 self.unsettled[t] = self._failed
             else:
-                yes = sum(triangle_is_delaunay(self.robot.sense(), t) for _ in range(self.votes))
-                self.confidence[t] = yes / self.votes
+                if self._at != t or self._held is None:
+                    self._at = t
+                    self._held, self._held_conf = filtered_at(self.robot, t, self.votes)
+                assert self._held_conf is not None
+                self.confidence[t] = self._held_conf
         self._failed = None
 
 
@@ -187,6 +266,59 @@ def _edges(t: Triangle) -> Iterator[Edge]:
     yield edge(a, b)
     yield edge(a, c)
     yield edge(b, c)
+
+
+def planar(
+    triangles: set[Triangle], confidence: dict[Triangle, float]
+) -> tuple[set[Triangle], set[Triangle]]:
+    """Fact 9 (planarity) as a final consistency pass: Delaunay triangles do not overlap,
+    so an edge lies in at most two. The triangles are taken most confident first (those
+    never voted on last), each kept unless one of its edges already has two kept
+    triangles. Returns the kept and the dropped.
+
+    Examples
+    --------
+    >>> tris = {("a", "b", "c"), ("a", "b", "d"), ("a", "b", "e")}
+    >>> kept, dropped = planar(tris, {("a", "b", "c"): 1.0, ("a", "b", "d"): 0.6})
+    >>> sorted(kept), sorted(dropped)
+    ([('a', 'b', 'c'), ('a', 'b', 'd')], [('a', 'b', 'e')])
+    """
+    count: dict[Edge, int] = {}
+    kept: set[Triangle] = set()
+    dropped: set[Triangle] = set()
+    for t in sorted(triangles, key=lambda t: (-confidence.get(t, 0.5), t)):
+        es = list(_edges(t))
+        if any(count.get(e, 0) >= 2 for e in es):
+            dropped.add(t)
+            continue
+        kept.add(t)
+        for e in es:
+            count[e] = count.get(e, 0) + 1
+    return kept, dropped
+
+
+def euler(triangles: set[Triangle], n: int) -> dict[str, int]:
+    """Euler's count for a triangulation of ``n`` points with ``h`` of them on the hull:
+    ``2 n - h - 2`` triangles and ``3 n - h - 3`` edges; ``h`` is read from the edges in
+    one triangle only. A shortfall says triangles are missing (a hole), an excess that
+    some overlap.
+
+    Examples
+    --------
+    >>> euler({("a", "b", "c"), ("b", "c", "d")}, 4)
+    {'triangles': 2, 'expected': 2, 'edges': 5, 'expected_edges': 5}
+    """
+    count: dict[Edge, int] = {}
+    for t in triangles:
+        for e in _edges(t):
+            count[e] = count.get(e, 0) + 1
+    h = len({v for e, k in count.items() if k == 1 for v in e})
+    return {
+        "triangles": len(triangles),
+        "expected": 2 * n - h - 2,
+        "edges": len(count),
+        "expected_edges": 3 * n - h - 3,
+    }
 
 
 def learn_noisy(
@@ -222,7 +354,8 @@ def learn_noisy(
     except ValueError as e:  # an exact strategy's invariant, contradicted by noisy readings
         stop_reason = f"inconsistent readings: {e}"
     conf = guard.confidence
-    learned = {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
+    voted = {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
+    learned, dropped = planar(voted, conf)
     best: dict[Edge, float | None] = {}
     for t in sorted(learned):
         c = conf.get(t)
@@ -232,6 +365,7 @@ def learn_noisy(
     doubtful: dict[Edge, str] = {}
     shaky = dict(guard.unsettled)
     shaky.update({t: f"votes {c:.2f}" for t, c in conf.items() if 1 / 3 <= c <= 2 / 3})
+    shaky.update({t: "planarity: its edge has two more confident triangles" for t in dropped})
     for t in sorted(shaky):
         for ed in _edges(t):
             c = best.get(ed, 0.0)
@@ -247,5 +381,6 @@ def learn_noisy(
         stop_reason=stop_reason,
         votes=votes,
         stray_failures=len(guard.stray),
+        euler=euler(learned, len(labels)),
     )
     return res

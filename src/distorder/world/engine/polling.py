@@ -56,7 +56,7 @@ from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
-from ..sensors import BoundSensor
+from ..sensors import FINE, BoundSensor, MovingMedian
 from .base import Budget, target_index
 
 __all__ = ["PollingEngine"]
@@ -108,6 +108,7 @@ class PollingEngine:
         self.pos = frame.to_frame(self._x, self._y)
         self._sensor = sensor  # a noisy sensor (distorder.world.sensors), or None: exact
         self._scores: dict[str, float] = {}  # the noisy sensor's last scores, by label
+        self._win: MovingMedian | None = None
 
     def _frame(self) -> Homogeneous:
         return self._f.to_frame(self._x, self._y)
@@ -148,6 +149,9 @@ class PollingEngine:
         sensor = self._sensor
         assert sensor is not None
         sc = sensor.scores(self._x, self._y, T)
+        win = self._win
+        if win is not None:
+            sc = win.push(sc)
         order = sorted(range(len(T)), key=lambda j: -sc[j])
         labels = self.labels
         out = tuple(labels[T[j]] for j in order)
@@ -165,6 +169,11 @@ class PollingEngine:
         if self._sensor is None:
             return True
         return abs(self._scores[a] - self._scores[b]) >= self._sensor.margin
+
+    def _spread(self, labels: Sequence[str]) -> float:
+        """The spread of the (filtered) scores of ``labels`` at the last reading."""
+        v = [self._scores[lab] for lab in labels]
+        return max(v) - min(v)
 
     def _reading_exact(self, T: Sequence[int]) -> Reading:
         order, ties = self._f.order_at(*self._frame(), T)
@@ -189,6 +198,7 @@ class PollingEngine:
 
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(track)
+        self._win = None
         return self._reading(T)
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
@@ -201,6 +211,8 @@ class PollingEngine:
         delta = self.delta
         history: deque[tuple[str, ...]] = deque(maxlen=self.WINDOW)
         eq_labels = stop.labels if isinstance(stop, Equidistant) else None
+        if self._sensor is not None:  # the moving window starts afresh with every run
+            self._win = MovingMedian(self._sensor.width, len(T))
         reading = self._reading(T)
         initial_pair = None
         if eq_labels is not None and len(eq_labels) == 2:
@@ -226,6 +238,8 @@ class PollingEngine:
                 done = True
             elif len(eq_labels) == 2:
                 done = reading.closer(*eq_labels) != initial_pair and self._switched(*eq_labels)
+            elif self._sensor is not None and self._sensor.vertex > 0:
+                done = self._spread(eq_labels) <= self._sensor.vertex
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
                 done = _near_vertex(set(history))
@@ -249,8 +263,12 @@ class PollingEngine:
             if changed or prim != last_prim:
                 rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
             last, last_prim = reading, prim
+            step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
+            near = None if self._sensor is None else self._sensor.slow_within
+            if eq_labels is not None and near is not None and self._spread(eq_labels) < near:
+                step = delta / FINE
             if prim.kind == "toward":
-                if dist <= delta:  # arrives within this step
+                if dist <= step:  # arrives within this step
                     path += dist
                     self._x, self._y = self._fx[g], self._fy[g]
                     reading = self._reading(T)
@@ -278,7 +296,7 @@ class PollingEngine:
                     )
             else:
                 raise MotionError(f"unknown primitive kind {prim.kind!r}")
-            x, y = self._x + delta * ux, self._y + delta * uy
+            x, y = self._x + step * ux, self._y + step * uy
             if x == self._x and y == self._y:
                 raise MotionError(
                     f"the polling step delta = {delta:g} does not move the robot at "
@@ -286,7 +304,7 @@ class PollingEngine:
                     f"{4e-16 * max(abs(self._x), abs(self._y)):.1g} or the exact engine"
                 )
             self._x, self._y = x, y
-            path += delta
+            path += step
             if path > max_path:
                 raise BudgetError(f"run exceeded its path budget of {max_path:g}")
             reading = self._reading(T)
