@@ -69,16 +69,17 @@ class GlobalBudgetError(BudgetError):
 
 def navigation_budget(strategy: str, n: int) -> int:
     """The global budget of navigations for ``strategy`` on ``n`` landmarks: ``C(n, 3)``
-    plus slack for ``paper``, ``10 n + 20`` (about three times the ideal walk's) otherwise.
+    plus slack for ``paper``, ``20 n + 20`` otherwise (about six times the ideal walk's: the
+    walk and up to :func:`learn_noisy`'s repairs, each a walk again).
 
     Examples
     --------
     >>> navigation_budget("paper", 12), navigation_budget("walk", 30)
-    (340, 320)
+    (340, 620)
     """
     if strategy == "paper":
         return math.comb(n, 3) + 10 * n
-    return 10 * n + 20
+    return 20 * n + 20
 
 
 def _triple_of(name: str, labels: set[str]) -> Triangle | None:
@@ -177,6 +178,7 @@ class Guard:
         self.runs = 0
         self.senses = 0
         self.confidence: dict[Triangle, float] = {}  # votes for "empty", by visited triple
+        self._visits: dict[Triangle, list[float]] = {}
         self.unsettled: dict[Triangle, str] = {}  # failed navigations, with the reason
         self.stray: list[str] = []  # failed runs outside any navigation
         self._failed: str | None = None
@@ -257,7 +259,9 @@ class Guard:
                     self._at = t
                     self._held, self._held_conf = filtered_at(self.robot, t, self.votes)
                 assert self._held_conf is not None
-                self.confidence[t] = self._held_conf
+                seen = self._visits.setdefault(t, [])
+                seen.append(self._held_conf)
+                self.confidence[t] = sum(seen) / len(seen)  # the mean over its visits
         self._failed = None
 
 
@@ -321,6 +325,36 @@ def euler(triangles: set[Triangle], n: int) -> dict[str, int]:
     }
 
 
+def _voted(conf: dict[Triangle, float], kept: set[Triangle]) -> set[Triangle]:
+    """The triangles the votes call empty, and those kept by the strategy without a vote."""
+    return {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
+
+
+def rewalk(robot: Robot, triangles: set[Triangle], progress: Progress | None) -> set[Triangle]:
+    """A second walk (Facts 3-11) from the triangles learned so far, across every edge that
+    has one of them only, with a fresh navigator: every circumcenter is reached and read
+    again, so a side test that noise got wrong the first time (and with it a whole region
+    wrongly eliminated as beyond the hull) is taken afresh. Returns what the walk holds.
+
+    Examples
+    --------
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> robot = World(default_landmarks()).robot()
+    >>> len(rewalk(robot, {("A", "B", "D")}, None))  # the walk completes from one triangle
+    15
+    """
+    from .navigate import Navigator
+    from .walk import WalkState, walk
+
+    nav = Navigator(robot, progress)
+    plan = WalkState()
+    pending: list[tuple[str, str, str]] = []
+    for t in sorted(triangles):
+        pending.extend(plan.add(t))
+    return set(walk(nav, plan, pending))
+
+
 def learn_noisy(
     robot: Robot,
     strategy: Callable[..., LearnResult],
@@ -329,6 +363,7 @@ def learn_noisy(
     votes: int = 5,
     max_navigations: int | None = None,
     progress: Progress | None = None,
+    repairs: int = 3,
 ) -> LearnResult:
     """Run ``strategy`` (registered as ``name``) behind a :class:`Guard` and decide its
     triangles by votes (module docstring).
@@ -347,15 +382,21 @@ def learn_noisy(
     inner = Robot(guard)
     stop_reason: str | None = None
     kept: set[Triangle] = set()
+    conf = guard.confidence
+    rounds = 0
     try:
         kept = set(strategy(inner, progress=progress).triangles)
+        while name == "walk" and rounds < repairs:
+            learned, _ = planar(_voted(conf, kept), conf)
+            if len({v for t in learned for v in t}) == len(labels):
+                break  # every landmark is in a triangle
+            rounds += 1
+            kept |= rewalk(inner, learned, progress)
     except GlobalBudgetError as e:
         stop_reason = str(e)
     except ValueError as e:  # an exact strategy's invariant, contradicted by noisy readings
         stop_reason = f"inconsistent readings: {e}"
-    conf = guard.confidence
-    voted = {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
-    learned, dropped = planar(voted, conf)
+    learned, dropped = planar(_voted(conf, kept), conf)
     best: dict[Edge, float | None] = {}
     for t in sorted(learned):
         c = conf.get(t)
@@ -382,5 +423,6 @@ def learn_noisy(
         votes=votes,
         stray_failures=len(guard.stray),
         euler=euler(learned, len(labels)),
+        repairs=rounds,
     )
     return res
