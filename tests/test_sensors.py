@@ -11,6 +11,7 @@ import pytest
 
 from distorder import generate, learn
 from distorder.robot import Equidistant
+from distorder.robot.strategies.noisy import navigation_budget
 from distorder.world import Landmarks, World
 from distorder.world.landmarks import default_landmarks
 from distorder.world.scores import (
@@ -49,6 +50,7 @@ def test_ideal_sensor_scores_exactly_one(seed):
     assert s["hull"].f1 == 1.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "sensor", [RSSISensor(sigma=3.0, polls=3, seed=5), FlipSensor(p=0.1, polls=3, seed=5)]
 )
@@ -150,7 +152,7 @@ def test_no_crash_no_hang_over_a_grid_of_noise(strategy, sensor):
     res = learn(L, strategy, sensor=sensor)
     s = res.extra["scores"]["edges"]
     assert 0.0 <= s["f1"] <= 1.0
-    assert res.counters["navigations"] <= 10 * 7 + 20 + math.comb(7, 3) + 1
+    assert res.counters["navigations"] <= navigation_budget(strategy, 7) + 1
     for a, b, why in res.extra["unsettled"]:
         assert a in L.labels and b in L.labels and why
     for key, c in res.extra["edge_confidence"].items():

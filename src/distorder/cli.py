@@ -841,7 +841,8 @@ def build_parser() -> argparse.ArgumentParser:
             "--polls",
             type=int,
             default=1,
-            help="polls per reading, ordered by the median (default: 1)",
+            help="polls per reading, ordered by the median; while moving, the median of the "
+            "last POLLS readings (default: 1, unfiltered)",
         )
         g.add_argument(
             "--seed", type=int, default=0, help="the seed of the sensor's noise (default: 0)"

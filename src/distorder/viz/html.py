@@ -22,6 +22,7 @@ from typing import Any
 from ..world import World
 from ..world.record import RunRecord
 from .preimages import view_box
+from .result import ERROR, wrong_edges
 from .trajectory import (
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
@@ -32,10 +33,27 @@ from .trajectory import (
     navigation_ends,
 )
 
-__all__ = ["MAX_FRAMES", "read_viewer_data", "viewer_data", "write_viewer"]
+__all__ = ["MAX_FRAMES", "read_viewer_data", "sensor_words", "viewer_data", "write_viewer"]
 
 MAX_FRAMES = 5000
 """The most frames a viewer embeds (long runs are subsampled, see ``frame_indices``)."""
+
+
+def sensor_words(params: dict[str, Any]) -> str:
+    """A sensor's model and parameters in a few words (its set parameters, 3 digits).
+
+    Examples
+    --------
+    >>> from distorder.world.sensors import RSSISensor
+    >>> sensor_words(RSSISensor(sigma=2.0, polls=9, seed=1).params())
+    'rssi: gamma 2.5, sigma 2, polls 9, hysteresis 0.833, window 9, seed 1'
+    """
+    words = [
+        f"{k.replace('_', ' ')} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
+        for k, v in params.items()
+        if k != "model" and v not in (None, 0, 0.0)
+    ]
+    return f"{params['model']}: {', '.join(words)}"
 
 
 def viewer_data(
@@ -61,11 +79,17 @@ def viewer_data(
     ends = navigation_ends(record)
     idx = frame_indices(len(record.trajectory), ends, budget)
     pts = world.trajectory_points(record)
+    noisy = world.sensor.noisy
     frames = []
     for i in idx:
         v = record.trajectory[i]
+        extra: dict[str, Any] = {}
+        if noisy:  # the true reading of the same landmarks, beside the sensor's
+            true = world.reading_at(world.vertex_point(v), v.at.order)
+            extra = {"true": str(true), "true_groups": [list(g) for g in true.groups()]}
         frames.append(
             {
+                **extra,
                 "vertex": i,
                 "x": float(pts[i, 0]),
                 "y": float(pts[i, 1]),
@@ -79,6 +103,12 @@ def viewer_data(
             }
         )
     edges: list[dict[str, Any]] = []
+    missing: list[dict[str, str]] = []
+    verification = getattr(result, "verification", None)
+    extra_edges: set[tuple[str, str]] = set()
+    if verification is not None and result is not None:
+        extra_edges, lost = wrong_edges(result.triangles, verification)
+        missing = [{"a": a, "b": b} for a, b in sorted(lost)]
     if result is not None and getattr(result, "triangles", None):
         tris = {tuple(sorted(t)) for t in result.triangles}
         seen: set[tuple[str, str]] = set()
@@ -89,7 +119,8 @@ def viewer_data(
                 for e in ((a, b), (a, c), (b, c)):
                     if e not in seen:
                         seen.add(e)
-                        edges.append({"a": e[0], "b": e[1], "vertex": end})
+                        wrong = e in extra_edges
+                        edges.append({"a": e[0], "b": e[1], "vertex": end, "wrong": wrong})
     shown = idx + ends
     xs = pts[shown, 0].tolist() + world.landmarks.xy[:, 0].tolist()
     ys = pts[shown, 1].tolist() + world.landmarks.xy[:, 1].tolist()
@@ -108,6 +139,9 @@ def viewer_data(
         "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR},
         "frames": frames,
         "edges": edges,
+        "missing": missing,
+        "sensor": world.sensor.params(),
+        "sensor_words": sensor_words(world.sensor.params()),
         "vertices": len(record.trajectory),
         "strategy": getattr(result, "strategy", None),
     }
@@ -132,7 +166,7 @@ def write_viewer(path: str | Path, world: World, record: RunRecord, result: Any 
     """
     data = viewer_data(world, record, result)
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    Path(path).write_text(_PAGE.replace("/*DATA*/null", payload))
+    Path(path).write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
     return len(data["frames"])
 
 
@@ -168,6 +202,8 @@ _PAGE = """<!doctype html>
  #reading .rank { flex: none; min-width: 3.2ch; text-align: right; color: #666;
                   font-variant-numeric: tabular-nums; }
  #reading li.tied { color: #b71c1c; }
+ #reading .true { color: #2e7d32; margin-left: auto; }
+ #reading li.differs .names { color: #e65100; font-weight: 600; }
  #reading-text { word-break: break-word; }
  .muted { color: #666; }
 </style></head>
@@ -190,7 +226,9 @@ _PAGE = """<!doctype html>
  <p id="caption"></p>
  <p><span id="frame-label"></span> <span class="muted" id="nav-label"></span></p>
  <p>the robot moves: <b id="motion"></b></p>
+ <p id="sensor-line" class="muted"></p>
  <p>reading: <code id="reading-text"></code></p>
+ <p id="true-line">true order: <code id="true-text"></code></p>
  <ol id="reading"></ol>
 </div>
 <script id="distorder-data" type="application/json">/*DATA*/null</script>
@@ -201,7 +239,13 @@ _PAGE = """<!doctype html>
   const canvas = document.getElementById("stage"), ctx = canvas.getContext("2d");
   const scrub = document.getElementById("scrub"), playBtn = document.getElementById("play");
   const fitBtn = document.getElementById("fit");
-  const frames = data.frames, n = frames.length, C = data.colours;
+  const frames = data.frames, n = frames.length, C = data.colours, ERROR = "/*ERROR*/";
+  const noisy = data.sensor.model !== "exact";
+  document.getElementById("true-line").style.display = noisy ? "" : "none";
+  document.getElementById("sensor-line").textContent = noisy
+    ? "noisy sensor (" + data.sensor_words + "): the reading the robot acts on, left, "
+      + "and the true order of the same landmarks, right; orange where they differ"
+    : "";
   scrub.max = String(n - 1);
   const M = 14;  // margin in canvas pixels
   let view = data.view, x0, y0, s, ox, oy;
@@ -259,12 +303,20 @@ _PAGE = """<!doctype html>
     if (s === undefined) return;
     const f = frames[current];
     ctx.clearRect(0, 0, canvas.width, canvas.height);
-    ctx.strokeStyle = "#555"; ctx.lineWidth = 1;
     data.edges.forEach(e => {
       if (e.vertex > f.vertex) return;
+      ctx.strokeStyle = e.wrong ? ERROR : "#555"; ctx.lineWidth = e.wrong ? 2 : 1;
       ctx.beginPath(); ctx.moveTo(X(pos[e.a].x), Y(pos[e.a].y));
       ctx.lineTo(X(pos[e.b].x), Y(pos[e.b].y)); ctx.stroke();
     });
+    if (current === n - 1) {  // at the end, the Delaunay edges the robot did not learn
+      ctx.strokeStyle = ERROR; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
+      data.missing.forEach(e => {
+        ctx.beginPath(); ctx.moveTo(X(pos[e.a].x), Y(pos[e.a].y));
+        ctx.lineTo(X(pos[e.b].x), Y(pos[e.b].y)); ctx.stroke();
+      });
+      ctx.setLineDash([]);
+    }
     // the path since the last circumcenter reached is bold, the earlier path faded
     let last = -1;
     data.centers.forEach(c => { if (c.vertex <= f.vertex) last = Math.max(last, c.vertex); });
@@ -304,17 +356,31 @@ _PAGE = """<!doctype html>
     document.getElementById("nav-label").textContent = f.navigations + " navigations done";
     document.getElementById("motion").textContent = f.doing;
     document.getElementById("reading-text").textContent = f.reading;
+    document.getElementById("true-text").textContent = noisy ? f.true : "";
     const ol = document.getElementById("reading");
     ol.innerHTML = "";
-    f.groups.forEach((g, k) => {
-      const li = document.createElement("li"), rank = document.createElement("span");
-      const names = document.createElement("span");
+    const rows = noisy ? Math.max(f.groups.length, f.true_groups.length) : f.groups.length;
+    if (noisy) {
+      const head = document.createElement("li");
+      head.className = "head muted";
+      head.innerHTML = '<span class="rank"></span><span>sensor</span><span class="true muted">true</span>';
+      ol.appendChild(head);
+    }
+    for (let k = 0; k < rows; k++) {
+      const g = f.groups[k] || [], li = document.createElement("li");
+      const rank = document.createElement("span"), names = document.createElement("span");
       rank.className = "rank"; rank.textContent = (k + 1) + ".";
       names.className = "names"; names.textContent = g.join(" = ");
       li.appendChild(rank); li.appendChild(names);
-      if (g.length > 1) li.className = "tied";
+      if (g.length > 1) li.classList.add("tied");
+      if (noisy) {  // the true group at the same rank, and whether the sensor has it there
+        const t = f.true_groups[k] || [], truth = document.createElement("span");
+        truth.className = "true"; truth.textContent = t.join(" = ");
+        li.appendChild(truth);
+        if (g.join() !== t.join()) li.classList.add("differs");
+      }
       ol.appendChild(li);
-    });
+    }
     scrub.value = String(current);
   }
   function legend() {
@@ -334,6 +400,11 @@ _PAGE = """<!doctype html>
     items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="#888" stroke-opacity="0.4"/>'),
                 "path before the last circumcenter"]);
     if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);
+    if (data.edges.some(e => e.wrong)) items.push([line(ERROR), "learned, not Delaunay"]);
+    if (data.missing.length) {
+      items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + ERROR
+        + '" stroke-width="2" stroke-dasharray="6 4"/>'), "Delaunay, not learned (at the end)"]);
+    }
     document.getElementById("legend").innerHTML =
       items.map(([icon, text]) => "<span>" + icon + text + "</span>").join("");
   }

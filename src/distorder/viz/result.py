@@ -1,4 +1,5 @@
-"""What the robot learned: the triangulation, the hull, a patrol set; errors in red.
+"""What the robot learned: the triangulation, the hull, a patrol set; errors in red (and,
+with a noisy sensor, the edges the robot could not settle in amber).
 
 The picture draws a verification, it does not make one: which edges are wrong comes from a
 :class:`~distorder.world.verify.Verification` (the one :func:`distorder.learn` attaches to
@@ -30,10 +31,29 @@ from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
-__all__ = ["ERROR", "plot_protected", "plot_result", "wrong_edges"]
+__all__ = ["ERROR", "UNSETTLED", "noisy_words", "plot_protected", "plot_result", "wrong_edges"]
 
 ERROR = "#d62728"
 """The colour of what the verification found wrong."""
+
+UNSETTLED = "#ff8f00"
+"""The colour of the edges a noisy run could not settle."""
+
+
+def noisy_words(sensor: dict[str, Any]) -> str:
+    """A noisy sensor in a few words, for a legend.
+
+    Examples
+    --------
+    >>> noisy_words({"model": "rssi", "sigma": 4.0, "polls": 9, "seed": 1})
+    'rssi sensor, σ 4 dB, K 9, seed 1'
+    >>> noisy_words({"model": "flip", "p": 0.05, "polls": 1, "seed": 0})
+    'flip sensor, p 0.05, K 1, seed 0'
+    """
+    model = sensor.get("model", "exact")
+    noise = f"σ {sensor.get('sigma', 0):g} dB" if model == "rssi" else f"p {sensor.get('p', 0):g}"
+    return f"{model} sensor, {noise}, K {sensor.get('polls', 1)}, seed {sensor.get('seed', 0)}"
+
 
 Edge = tuple[str, str]
 
@@ -118,7 +138,8 @@ def plot_result(
     verification
         What is wrong, drawn in red: extra edges solid, missing edges dashed, a hull that
         differs. By default ``result.verification``; with none, nothing is marked wrong
-        and the legend says the result is unverified.
+        and the legend says the result is unverified. A noisy run's result also has its
+        unsettled edges dotted in amber, and its sensor and edge F1 in the legend.
     patrol, protect
         A patrol set ``W`` (its hull filled) and the landmarks it protects.
     xlabel, ylabel
@@ -174,6 +195,37 @@ def plot_result(
                 )
             )
             handles.append(Line2D([], [], color=ERROR, lw=2, ls=style, label=text))
+    extra_info = result.extra if result is not None and triangles is None else {}
+    unsettled = sorted(
+        {(a, b) if a < b else (b, a) for a, b, *_ in extra_info.get("unsettled", [])}
+    )
+    if unsettled:  # a noisy run's edges that its votes could not settle
+        artists.append(
+            ax.add_collection(
+                LineCollection(
+                    _lines(landmarks, unsettled),
+                    colors=UNSETTLED,
+                    linewidths=1.6,
+                    linestyles=":",
+                    zorder=5,
+                )
+            )
+        )
+        handles.append(
+            Line2D([], [], color=UNSETTLED, lw=1.6, ls=":", label=f"unsettled ({len(unsettled)})")
+        )
+    scores = extra_info.get("scores")
+    if scores is not None and extra_info.get("sensor", {}).get("model", "exact") != "exact":
+        e = scores["edges"]
+        handles.append(
+            Line2D(
+                [],
+                [],
+                ls="",
+                label=f"{noisy_words(extra_info['sensor'])}\nedge F1 {e['f1']:.3f} "
+                f"(precision {e['precision']:.3f}, recall {e['recall']:.3f})",
+            )
+        )
     if cyc:
         ok = verification is None or verification.hull_matches
         colour = "#1565c0" if ok else ERROR

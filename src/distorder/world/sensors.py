@@ -22,6 +22,11 @@ landmarks, into a :class:`BoundSensor` holding the static draws and the one nump
 identical runs. Bound sensors live inside the world's polling engine, never on the robot's
 side: the robot sees only the :class:`~distorder.robot.sensor.Reading` built from them.
 
+While moving, the polling engine filters readings by a moving window: the median, per
+landmark, of the last ``window`` readings (default ``polls``: the unfiltered sensor, K = 1,
+has none), :class:`MovingMedian`. ``VERTEX``, ``SLOW_DB`` and ``FINE`` are the engine's
+constants for noisy stops (see :mod:`distorder.world.engine.polling`).
+
 Scores: a bound sensor returns one float per landmark, higher meaning "nearer" (RSS in dB
 for :class:`RSSISensor`, minus the mean rank for :class:`FlipSensor`). Two scores within
 ``tie_db`` are a tie; ``hysteresis`` (same units) is the margin past which a stop
@@ -363,10 +368,10 @@ class MovingMedian:
         self._buf[self._n % w] = scores
         self._n += 1
         m = min(self._n, w)
-        a = np.sort(self._buf[:m], axis=0)
+        a: NDArray[np.float64] = np.sort(self._buf[:m], axis=0)
         if m % 2:
-            return a[m // 2]
-        return 0.5 * (a[m // 2 - 1] + a[m // 2])
+            return np.asarray(a[m // 2], dtype=float)
+        return np.asarray(0.5 * (a[m // 2 - 1] + a[m // 2]), dtype=float)
 
 
 def make_sensor(model: str, **params: Any) -> Sensor:

@@ -10,18 +10,24 @@ robot-side body over the robot that
 - ends a run that fails (a :class:`~distorder.robot.motion.MotionError`: its budget, an
   escape, a stuck robot) where it is, and abandons the rest of that navigation, whose
   triple is recorded as *unsettled* with the reason;
-- after every navigation to the circumcenter of a triple takes ``votes`` fresh readings
-  there and records the fraction that pass Lemma 5's test (the triple first): the
-  triangle's confidence, in votes;
+- filters the full reading at a circumcenter (:func:`filtered_at`): ``votes`` fresh
+  readings there, more while they disagree (re-voting), ordered by mean rank with the
+  triple tied where the middle of them stands; the strategy reads that one, and the
+  fraction of the readings that pass Lemma 5's test made robust to where the robot
+  stopped (:func:`empty_by_middle`) is the triangle's confidence (the mean over visits);
 - caps the whole run: at most ``max_navigations`` navigations (scaled with ``n``), ``20``
   runs, ``50`` readings and ``2000`` sensor events per navigation, past which the strategy
   is stopped with a reason (:class:`GlobalBudgetError`).
 
 The learned triangles are those whose votes say "empty" by a majority, and, among those the
-strategy kept without visiting, the strategy's own. A triple is *unsettled* when its votes
-are between 1/3 and 2/3 or its navigation failed; its edges are listed as unsettled unless
-a confidently learned triangle holds them. Everything here is read from readings and
-counts: nothing crosses the wall.
+strategy kept without visiting, the strategy's own, less those a final consistency pass
+drops (:func:`planar`, Fact 9: an edge in at most two triangles, the most confident kept).
+While a landmark is in no learned triangle, the walk is repaired (:func:`rewalk`: a fresh
+walk across every edge with one triangle, up to ``repairs`` times). A triple is
+*unsettled* when its votes are between 1/3 and 2/3, its navigation failed or the pass
+dropped it; its edges are listed as unsettled unless a confidently learned triangle holds
+them; :func:`euler` counts what a triangulation of the hull would have. Everything here is
+read from readings and counts: nothing crosses the wall.
 
 Examples
 --------
@@ -40,6 +46,7 @@ Examples
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import AbstractContextManager
 
@@ -376,6 +383,7 @@ def learn_noisy(
         without a visit), ``unsettled`` (``[A, B, reason]`` for each edge it could not
         settle), ``stop_reason`` (why the strategy stopped early, or ``None``), ``votes``.
     """
+    t0 = time.perf_counter()
     labels = robot.labels
     budget = max_navigations or navigation_budget(name, len(labels))
     guard = Guard(robot, max_navigations=budget, votes=votes)
@@ -425,4 +433,5 @@ def learn_noisy(
         euler=euler(learned, len(labels)),
         repairs=rounds,
     )
+    res.wall_time = time.perf_counter() - t0
     return res

@@ -14,6 +14,18 @@ the orders seen within the last :attr:`WINDOW` polls are three or more, or two t
 one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
 them are equidistant (their circumcenter), where the robot cycles or chatters.
 
+With a noisy sensor (:mod:`distorder.world.sensors`) the reading is the sensor's, and
+every decision is taken exactly on filtered values: while the robot moves, each reading
+is the median, per landmark, of the sensor's last ``window`` readings in this run
+(:class:`~distorder.world.sensors.MovingMedian`); a stop "until A and B switch" counts the
+switch only once their filtered scores differ by the sensor's hysteresis margin the other
+way; a stop "until A, B, C are equidistant" holds once their filtered scores are within
+``VERTEX`` margins of each other (the order-pattern test above would fire on noise far from
+the vertex); and where the stop's labels are within ``SLOW_DB`` of each other the robot
+polls ``FINE`` times as often (a quarter of ``delta`` per poll), so the stop is placed
+finely where it matters, at little cost elsewhere. A reading taken standing (``sense``) is
+one fresh reading, unfiltered by the window.
+
 Magnitudes: readings are exact at every magnitude (float distances are computed in units
 of the largest landmark coordinate, so they neither overflow nor lose the order, and
 near-ties are decided on integers). The motion itself is in floats, so a run needs a step
