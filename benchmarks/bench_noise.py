@@ -13,7 +13,7 @@ budgets); the same arguments print the same numbers.
 ``--only`` runs some sections (``walk``, ``paper``: the RSSI rows of one strategy; ``flip``;
 ``offsets``), so that two processes can share the work; ``--json F`` writes the rows,
 ``--plot PNG --merge A.json B.json ...`` draws F1 against sigma from such files (and from
-this run's rows) without running anything else.
+this run's rows; of rows measured twice, the later) without running anything else.
 
 Usage: ``python benchmarks/bench_noise.py [--seeds 10] [--n 30] [--paper-n 12] [--quick]
 [--only walk,paper,flip,offsets] [--json rows.json] [--plot docs/img/noise-f1.png]``
@@ -63,14 +63,16 @@ HEAD = "| run | edge F1 (mean ± sd) | min F1 | navigations | path length |\n|--
 
 def plot(rows: list[dict[str, Any]], path: str) -> None:
     """Edge F1 (mean, with the spread as a band) against sigma, one line per strategy and
-    K, from the RSSI rows."""
+    K, from the RSSI rows (of rows measured twice, the later)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    last = {(r["strategy"], r["n"], r["K"], r["sigma"]): r for r in rows if r["kind"] == "rssi"}
+    rows = list(last.values())  # a row measured again (a later file, or this run) wins
     fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
-    keys = sorted({(r["strategy"], r["n"], r["K"]) for r in rows if r["kind"] == "rssi"})
+    keys = sorted({(r["strategy"], r["n"], r["K"]) for r in rows})
     for strategy, n, K in keys:
         pts = sorted(
             (r["sigma"], r["f1"], r["sd"])
@@ -81,7 +83,15 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
         m = np.array([p[1] for p in pts])
         sd = np.array([p[2] for p in pts])
         style = "-" if strategy == "walk" else "--"
-        (line,) = ax.plot(x, m, style, marker="o", label=f"{strategy} n={n} K={K}")
+        colour = {1: "0.45", 9: "#1565c0", 25: "#2e7d32"}.get(K)
+        (line,) = ax.plot(
+            x,
+            m,
+            style,
+            color=colour,
+            marker="o" if strategy == "walk" else "s",
+            label=f"{strategy} n={n} K={K}" + (" (unfiltered)" if K == 1 else ""),
+        )
         ax.fill_between(x, m - sd, np.minimum(m + sd, 1.0), color=line.get_color(), alpha=0.12)
     ax.plot([1, 4], [0.98, 0.90], "k*", markersize=10, label="targets (filtered walk)")
     ax.set_xlabel("RSSI noise σ (dB) per poll")
@@ -102,6 +112,7 @@ def main() -> None:
     ap.add_argument("--paper-n", type=int, default=12)
     ap.add_argument("--quick", action="store_true", help="K = 9 only, fewer rows")
     ap.add_argument("--only", default=",".join(SECTIONS), help="sections, comma-separated")
+    ap.add_argument("--sigmas", default="0,1,2,4,8", help="the RSSI sigmas, dB, comma-separated")
     ap.add_argument("--json", help="write the rows to this JSON file")
     ap.add_argument("--plot", help="draw F1 against sigma to this PNG")
     ap.add_argument("--merge", nargs="*", default=[], help="JSON rows of other runs to plot")
@@ -126,7 +137,7 @@ def main() -> None:
             }
         )
 
-    sigmas = [0.0, 1.0, 2.0, 4.0, 8.0]
+    sigmas = [float(x) for x in a.sigmas.split(",")]
     Ks = [9] if a.quick else [1, 9, 25]
     strategies = [(s, n) for s, n in (("walk", a.n), ("paper", a.paper_n)) if s in only]
     if strategies:
@@ -172,7 +183,7 @@ def main() -> None:
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=1))
     if a.plot:
-        merged = rows + [r for f in a.merge for r in json.loads(Path(f).read_text())]
+        merged = [r for f in a.merge for r in json.loads(Path(f).read_text())] + rows
         plot(merged, a.plot)
         print(f"wrote {a.plot}")
 

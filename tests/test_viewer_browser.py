@@ -191,3 +191,33 @@ def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, tmp_pat
     legend = browser.find_element("id", "legend").text
     for mark in ("landmark", "robot", "TOWARD", "AWAY", "bisector", "circumcenter"):
         assert mark in legend
+
+
+@pytest.mark.slow
+def test_a_noisy_run_shows_the_true_order_beside_the_reading(browser, tmp_path):
+    from distorder.viz import write_viewer
+    from distorder.world.landmarks import generate
+    from distorder.world.sensors import RSSISensor
+
+    world = World(generate(8, seed=4), sensor=RSSISensor(sigma=4.0, seed=2))
+    robot = world.robot()
+    for lab in ("l1", "l5", "l3"):
+        robot.toward(lab, track=("l1", "l3", "l5"))
+    page = tmp_path / "noisy.html"
+    write_viewer(page, world, world.record(robot))
+    data = read_viewer_data(page)
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    differ = [k for k, f in enumerate(data["frames"]) if f["true"] != f["reading"]]
+    assert differ
+    for k in (0, differ[0], len(data["frames"]) - 1):
+        _scrub(browser, k)
+        v = world.record(robot).trajectory[data["frames"][k]["vertex"]]
+        true = world.reading_at(world.vertex_point(v), v.at.order)  # exact, recomputed here
+        assert browser.find_element("id", "true-text").text == str(true)
+        shown = [li.text for li in browser.find_elements("css selector", "#reading .true")][1:]
+        assert shown == [" = ".join(g) for g in true.groups()]
+        rows = browser.find_elements("css selector", "#reading li.differs")
+        assert bool(rows) == (str(true) != str(v.at))
+    assert "noisy sensor (rssi" in browser.find_element("id", "sensor-line").text
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]

@@ -172,8 +172,11 @@ class RSSISensor:
 
     @property
     def width(self) -> int:
-        """The moving window while moving, in readings (given, or ``polls``)."""
-        return self.polls if self.window is None else self.window
+        """The moving window while moving, in readings: given, or ``polls`` when there is
+        temporal noise to filter (without it a window would only lag)."""
+        if self.window is not None:
+            return self.window
+        return self.polls if self.sigma > 0 else 1
 
     def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
         """This sensor for the landmarks at ``points``: the static offsets and shadowing

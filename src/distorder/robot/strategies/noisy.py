@@ -51,7 +51,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import AbstractContextManager
 
 from .. import Robot
-from ..motion import BudgetError, Equidistant, MotionError, Policy, Stop
+from ..motion import BudgetError, Constant, Equidistant, MotionError, Never, Policy, Stop
 from ..robot import Counters
 from ..sensor import Reading
 from .result import LearnResult, Progress, Triangle, edge, triple
@@ -113,6 +113,28 @@ def empty_by_middle(r: Reading, t: Triangle) -> bool:
     return all(x in t for x in r.head(r.position(mid)))
 
 
+def _mean_rank(reads: Sequence[Reading]) -> list[str]:
+    """The labels by their mean rank over ``reads`` (ties by label)."""
+    rank: dict[str, int] = {}
+    for r in reads:
+        for i, x in enumerate(r.order):
+            rank[x] = rank.get(x, 0) + i
+    return sorted(rank, key=lambda x: (rank[x], x))
+
+
+def _first(r: Reading | list[str], x: str) -> Reading:
+    """The reading ``r`` with ``x`` moved first, strictly nearest: where the robot stands on
+    landmark ``x`` (a noisy model such as the flip sensor may misplace even that one).
+
+    Examples
+    --------
+    >>> print(_first(Reading(("b", "a", "c")), "a"))
+    a < b < c
+    """
+    order = list(r.order) if isinstance(r, Reading) else r
+    return Reading([x, *(y for y in order if y != x)])
+
+
 def filtered_at(robot: Robot, t: Triangle, votes: int) -> tuple[Reading, float]:
     """The filtered full reading at the circumcenter of ``t`` (where the robot is) and the
     fraction of votes that say circle(t) is empty (:func:`empty_by_middle`).
@@ -140,14 +162,11 @@ def filtered_at(robot: Robot, t: Triangle, votes: int) -> tuple[Reading, float]:
         r = robot.sense()
         reads.append(r)
         yes += empty_by_middle(r, t)
-    rank: dict[str, int] = {}
-    for r in reads:
-        for i, x in enumerate(r.order):
-            rank[x] = rank.get(x, 0) + i
-    order = sorted(rank, key=lambda x: (rank[x], x))
-    middle = sorted(rank[x] for x in t)[1]
+    order = _mean_rank(reads)
+    where = {x: i for i, x in enumerate(order)}
+    middle = sorted(where[x] for x in t)[1]
     rest = [x for x in order if x not in t]
-    j = sum(1 for x in rest if rank[x] < middle)
+    j = sum(1 for x in rest if where[x] < middle)
     return Reading([*rest[:j], *t, *rest[j:]], {j + 1, j + 2}), yes / len(reads)
 
 
@@ -190,6 +209,7 @@ class Guard:
         self.stray: list[str] = []  # failed runs outside any navigation
         self._failed: str | None = None
         self._at: Triangle | None = None  # the triple whose circumcenter the robot is at
+        self._on: str | None = None  # the landmark the robot stands on
         self._held: Reading | None = None  # the filtered reading there
         self._held_conf: float | None = None
         self._open: AbstractContextManager[None] | None = None
@@ -208,6 +228,13 @@ class Guard:
             if self._held is None:
                 self._held, self._held_conf = filtered_at(self.robot, self._at, self.votes)
             return self._held
+        if self._on is not None:  # the robot stands on a landmark: it is the nearest
+            if track is None:
+                if self._held is None:
+                    reads = [self.robot.sense() for _ in range(self.votes)]
+                    self._held = _first(_mean_rank(reads), self._on)
+                return self._held
+            return _first(self.robot.sense(self._labels(track)), self._on)
         return self.robot.sense(self._labels(track))
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
@@ -223,13 +250,14 @@ class Guard:
         labels = self._labels(track)
         self._held = None
         self._at = None
+        self._on = None
         if isinstance(stop, Equidistant) and len(stop.labels) == 3:
             a, b, c = stop.labels
             self._at = triple(a, b, c)
         if self._failed is not None:
             return self.robot.sense(labels)  # the navigation is abandoned: no more moves
         try:
-            return self.robot.run(policy, stop, track=labels)
+            end = self.robot.run(policy, stop, track=labels)
         except MotionError as e:
             reason = f"{type(e).__name__}: {e}"
             self._at = None  # the run did not end where it should have
@@ -238,6 +266,11 @@ class Guard:
             else:
                 self.stray.append(reason)
             return self.robot.sense(labels)
+        prim = policy.primitive if isinstance(policy, Constant) else None
+        if isinstance(stop, Never) and prim is not None and prim.kind == "toward":
+            self._on = prim.label  # TOWARD alone ends on arrival only
+            return _first(end, self._on)
+        return end
 
     def begin_navigation(self) -> None:
         """A navigation begins (within the global budget)."""

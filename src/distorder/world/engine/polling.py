@@ -10,7 +10,8 @@ exactly at the sampled position, so motion is approximate but sensing never is.
 
 Stop conditions are decided from samples: :class:`~distorder.robot.motion.Equidistant` of
 two labels fires once their order has switched since the run began; of three or more, once
-the orders seen within the last :attr:`WINDOW` polls are three or more, or two that are not
+the orders seen within the last :attr:`WINDOW` polls (plus the lag of a noisy sensor's
+moving window, below) are three or more, or two that are not
 one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
 them are equidistant (their circumcenter), where the robot cycles or chatters.
 
@@ -221,7 +222,9 @@ class PollingEngine:
         cnt.runs += 1
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
         delta = self.delta
-        history: deque[tuple[str, ...]] = deque(maxlen=self.WINDOW)
+        # the orders seen near a vertex: over the filter's lag too, if readings are filtered
+        lag = 0 if self._sensor is None else self._sensor.width - 1
+        history: deque[tuple[str, ...]] = deque(maxlen=self.WINDOW + lag)
         eq_labels = stop.labels if isinstance(stop, Equidistant) else None
         if self._sensor is not None:  # the moving window starts afresh with every run
             self._win = MovingMedian(self._sensor.width, len(T))
