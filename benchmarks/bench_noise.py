@@ -13,7 +13,8 @@ budgets); the same arguments print the same numbers.
 ``--only`` runs some sections (``walk``, ``paper``: the RSSI rows of one strategy; ``flip``;
 ``offsets``), so that two processes can share the work; ``--json F`` writes the rows,
 ``--plot PNG --merge A.json B.json ...`` draws F1 against sigma from such files (and from
-this run's rows; of rows measured twice, the later) without running anything else.
+this run's rows; of rows measured twice, the later) and ``--table`` prints the README's
+tables from them; with ``--only ""`` nothing else runs.
 
 Usage: ``python benchmarks/bench_noise.py [--seeds 10] [--n 30] [--paper-n 12] [--quick]
 [--only walk,paper,flip,offsets] [--json rows.json] [--plot docs/img/noise-f1.png]``
@@ -105,6 +106,54 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
     plt.close(fig)
 
 
+def table(rows: list[dict[str, Any]]) -> str:
+    """The README's tables from rows: edge F1 (mean ± sd) against sigma per strategy and K,
+    navigations against sigma, F1 against p (flip), and the offsets (later rows win)."""
+    last: dict[tuple[Any, ...], dict[str, Any]] = {}
+    for r in rows:
+        key = tuple(r.get(k) for k in ("kind", "strategy", "n", "K", "sigma", "p", "sigma_P"))
+        last[key] = r
+    rs = list(last.values())
+    out = []
+    rssi = [r for r in rs if r["kind"] == "rssi"]
+    sig = sorted({r["sigma"] for r in rssi})
+    lines = sorted({(r["strategy"] != "walk", r["strategy"], r["n"], r["K"]) for r in rssi})
+    if rssi:
+        head = " | ".join(f"σ = {s:g} dB" if i == 0 else f"{s:g}" for i, s in enumerate(sig))
+        out += [
+            f"| edge F1 | {head} | navigations at σ = 0, 4 |",
+            "|---|" + "---:|" * (len(sig) + 1),
+        ]
+        for _, st, n, K in lines:
+            cell = {r["sigma"]: r for r in rssi if (r["strategy"], r["n"], r["K"]) == (st, n, K)}
+            f1 = " | ".join(
+                f"{cell[s]['f1']:.3f} ± {cell[s]['sd']:.3f}" if s in cell else "" for s in sig
+            )
+            nav = " / ".join(f"{cell[s]['navigations']:.0f}" for s in (0.0, 4.0) if s in cell)
+            name = f"{st}, n = {n}, K = {K}" + (" (unfiltered)" if K == 1 else "")
+            out.append(f"| {name} | {f1} | {nav} |")
+    flip = [r for r in rs if r["kind"] == "flip"]
+    if flip:
+        ps = sorted({r["p"] for r in flip})
+        out += ["", "| flip, K = 9 | " + " | ".join(f"p = {p:g}" for p in ps) + " |"]
+        out.append("|---|" + "---:|" * len(ps))
+        for st, n in sorted({(r["strategy"], r["n"]) for r in flip}, reverse=True):
+            cell = {r["p"]: r for r in flip if (r["strategy"], r["n"]) == (st, n)}
+            vals = " | ".join(f"{cell[p]['f1']:.3f} ± {cell[p]['sd']:.3f}" for p in ps)
+            out.append(f"| {st}, n = {n} | {vals} |")
+    off = sorted((r for r in rs if r["kind"] == "offsets"), key=lambda r: r["sigma_P"])
+    if off:
+        out += ["", "| static offsets σ_P (walk, n = 30) | F1 vs Delaunay | F1 vs weighted dual |"]
+        out.append("|---|---:|---:|")
+        for r in off:
+            d, w = r["f1"], r["f1_dual"]
+            out.append(
+                f"| {r['sigma_P']:g} dB | {statistics.mean(d):.3f} ± {statistics.pstdev(d):.3f} "
+                f"| {statistics.mean(w):.3f} ± {statistics.pstdev(w):.3f} |"
+            )
+    return "\n".join(out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=10)
@@ -116,6 +165,7 @@ def main() -> None:
     ap.add_argument("--json", help="write the rows to this JSON file")
     ap.add_argument("--plot", help="draw F1 against sigma to this PNG")
     ap.add_argument("--merge", nargs="*", default=[], help="JSON rows of other runs to plot")
+    ap.add_argument("--table", action="store_true", help="print the README's tables")
     a = ap.parse_args()
     only = set(a.only.split(",")) if a.only else set()
     if not only <= set(SECTIONS):
@@ -182,8 +232,10 @@ def main() -> None:
         print(f"\nCPU time {time.process_time() - t0:.0f} s")
     if a.json:
         Path(a.json).write_text(json.dumps(rows, indent=1))
+    merged = [r for f in a.merge for r in json.loads(Path(f).read_text())] + rows
+    if a.table:
+        print(table(merged))
     if a.plot:
-        merged = [r for f in a.merge for r in json.loads(Path(f).read_text())] + rows
         plot(merged, a.plot)
         print(f"wrote {a.plot}")
 
