@@ -172,7 +172,6 @@ def _doc(res):
     return json.dumps({**res.to_dict(), "extra": res.extra}, sort_keys=True, default=str)
 
 
-@pytest.mark.slow
 def test_a_seed_gives_one_filtered_run():
     L = generate(12, seed=5)
     s = RSSISensor(sigma=4.0, polls=9, seed=3)
@@ -182,7 +181,6 @@ def test_a_seed_gives_one_filtered_run():
     assert _doc(a) != _doc(c)
 
 
-@pytest.mark.slow
 def test_the_ideal_sensor_scores_exactly_one_and_the_filter_does_not_lose_edges():
     L = generate(30, seed=1)
     exact = learn(L, "walk").extra["scores"]["edges"]

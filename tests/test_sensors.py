@@ -50,7 +50,6 @@ def test_ideal_sensor_scores_exactly_one(seed):
     assert s["hull"].f1 == 1.0
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize(
     "sensor", [RSSISensor(sigma=3.0, polls=3, seed=5), FlipSensor(p=0.1, polls=3, seed=5)]
 )

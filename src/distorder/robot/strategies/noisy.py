@@ -128,10 +128,12 @@ def _first(r: Reading | list[str], x: str) -> Reading:
 
     Examples
     --------
-    >>> print(_first(Reading(("b", "a", "c")), "a"))
-    a < b < c
+    >>> print(_first(Reading(("b", "a", "c")), "a"), _first(Reading(("c", "b")), "a"))
+    a < b < c c < b
     """
     order = list(r.order) if isinstance(r, Reading) else r
+    if x not in order:  # a reading of other landmarks only: nothing to move
+        return r if isinstance(r, Reading) else Reading(order)
     return Reading([x, *(y for y in order if y != x)])
 
 
