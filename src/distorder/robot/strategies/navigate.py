@@ -132,6 +132,10 @@ class Navigator:
         Circumcenter readings already taken (a :class:`Memory`), to reuse.
     sees
         The landmarks this navigator sees (default: all); see :meth:`restricted`.
+    exact
+        Whether the readings are exact (the ideal sensor): only then are the last labels
+        of readings kept as hull vertices (:attr:`extreme`) and a midpoint not visited
+        again when the robot has not moved since it stopped there.
 
     Examples
     --------
@@ -153,8 +157,10 @@ class Navigator:
         progress: Progress | None = None,
         memory: Memory | None = None,
         sees: Iterable[str] | None = None,
+        exact: bool = True,
     ) -> None:
         self.robot = robot
+        self.exact = exact  # readings exact: Fact 12 and "it has not moved" may be used
         self._keep = None if sees is None else frozenset(sees)
         self.labels: tuple[str, ...] = tuple(
             lab for lab in robot.labels if self._keep is None or lab in self._keep
@@ -184,7 +190,7 @@ class Navigator:
         >>> nav.inside("A", "B", "E"), nav.restricted(["A", "B", "E", "K"]).inside("A", "B", "E")
         (['D'], [])
         """
-        view = Navigator(self.robot, sees=labels)
+        view = Navigator(self.robot, sees=labels, exact=self.exact)
         view.memory, view.midpoints, view.through = self.memory, self.midpoints, self.through
         return view
 
@@ -198,6 +204,8 @@ class Navigator:
         farthest from a point are vertices of their convex hull (a disk about the point
         holds them all, and a point on the boundary of a disk that holds a set is an
         extreme point of it), read for free."""
+        if not self.exact:  # a noisy reading's last label need not be a hull vertex
+            return r
         last = r.last
         self.extreme.add(last)
         if last in on and r.equidistant(*on):
@@ -218,7 +226,7 @@ class Navigator:
         reading says is closer, which shortens the path. Nothing, if the robot has not
         moved since it last arrived there (its own count of primitives says so)."""
         here = frozenset((X, Z))
-        if self._at == (here, self.robot.counters.primitives):
+        if self.exact and self._at == (here, self.robot.counters.primitives):
             return
         if self.robot.sense(track=(X, Z)).closer(Z, X):
             X, Z = Z, X

@@ -389,8 +389,8 @@ def rewalk(robot: Robot, triangles: set[Triangle], progress: Progress | None) ->
     from .navigate import Navigator
     from .walk import WalkState, walk
 
-    nav = Navigator(robot, progress)
-    plan = WalkState()
+    nav = Navigator(robot, progress, exact=False)
+    plan = WalkState("navigations", midpoints=False, resumed_tries=0)
     pending: list[tuple[str, str, str]] = []
     for t in sorted(triangles):
         pending.extend(plan.add(t))
@@ -428,7 +428,9 @@ def learn_noisy(
     conf = guard.confidence
     rounds = 0
     try:
-        kept = set(strategy(inner, progress=progress).triangles)
+        # the walk plans as for inexact readings (learn_walk's ``exact``)
+        options = {"exact": False} if name == "walk" else {}
+        kept = set(strategy(inner, progress=progress, **options).triangles)
         while name == "walk" and rounds < repairs:
             learned, _ = planar(_voted(conf, kept), conf)
             if len({v for t in learned for v in t}) == len(labels):

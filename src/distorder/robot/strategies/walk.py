@@ -227,7 +227,7 @@ class WalkState:
     edge's midpoint is visited before it is crossed and the candidates ranked from there
     (the whole walk), or ranked from the center of its known triangle (filling the hole a
     removed landmark leaves, :func:`~distorder.robot.strategies.patrol.without`, where that
-    measured shorter and cheaper).
+    measured shorter and cheaper); ``resumed_tries``: :data:`RESUMED_TRIES`.
 
     Examples
     --------
@@ -238,13 +238,19 @@ class WalkState:
     (False, True)
     """
 
-    def __init__(self, objective: Objective = "path", midpoints: bool = True) -> None:
+    def __init__(
+        self,
+        objective: Objective = "path",
+        midpoints: bool = True,
+        resumed_tries: int = RESUMED_TRIES,
+    ) -> None:
         if objective not in OBJECTIVES:
             raise ValueError(
                 f"unknown objective {objective!r}; choose one of {', '.join(OBJECTIVES)}"
             )
         self.objective = objective
         self.midpoints = midpoints  # visit an edge's midpoint and rank candidates from it
+        self.resumed_tries = resumed_tries  # nearest tries when a deferred edge is resumed
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
@@ -523,7 +529,7 @@ def across(
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
     center. ``resumed``: the nearest candidates were tried before; try the next
-    :data:`RESUMED_TRIES` before the ascent.
+    :attr:`WalkState.resumed_tries` before the ascent.
 
     Returns
     -------
@@ -547,7 +553,7 @@ def across(
     if far is not None:
         plan.interior += 1
         return descend(nav, A, B, far, at_c)  # Fact 5
-    nearest = RESUMED_TRIES if resumed else plan.nearest_tries()
+    nearest = plan.resumed_tries if resumed else plan.nearest_tries()
     r = at_c
     tried = 0
     last = None
@@ -745,7 +751,11 @@ def walk(
 
 
 def learn_walk(
-    robot: Robot, *, progress: Progress | None = None, objective: Objective = "path"
+    robot: Robot,
+    *,
+    progress: Progress | None = None,
+    objective: Objective = "path",
+    exact: bool = True,
 ) -> LearnResult:
     """Learn the Delaunay triangulation by walking across triangle edges.
 
@@ -753,7 +763,13 @@ def learn_walk(
     linear in ``n``: under two per Delaunay triangle on uniform sets and under three in
     convex position. See the module docstring for the facts this rests on (Facts 1-12) and
     for ``objective`` (``"path"`` or ``"navigations"``, :data:`OBJECTIVES`); the result's
-    ``extra["objective"]`` says which was used.
+    ``extra["objective"]`` says which was used. ``exact=False`` (the noisy sensor's guard,
+    :func:`~distorder.robot.strategies.noisy.learn_noisy`, passes it) plans as the walk did
+    before it planned for path length: no midpoint visit before a crossing, the ascent at
+    once for a resumed edge, the ``"navigations"`` objective, and neither Fact 12 nor the
+    robot's "not moved" (they rest on exact readings and exact stops). Measured with
+    ``benchmarks/bench_noise.py --quick --only walk --sigmas 1,4 --seeds 10``: edge F1
+    0.969 and 0.883 at 1 and 4 dB, against 0.962 and 0.785 with the path planning.
 
     Examples
     --------
@@ -766,7 +782,10 @@ def learn_walk(
     if len(robot.labels) < 3:
         raise ValueError("need at least 3 landmarks")
     plan = WalkState(objective)  # refuses an unknown objective before the robot moves
-    nav = Navigator(robot, progress)
+    if not exact:
+        objective = "navigations"
+        plan = WalkState(objective, midpoints=False, resumed_tries=0)
+    nav = Navigator(robot, progress, exact=exact)
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
     return LearnResult.build(
