@@ -71,7 +71,7 @@ def walk_row(layout: str, n: int, seed: int, objective: str) -> dict[str, float]
     path = world.path_length(robot)
     return {
         "mst": path / path_lower_bound(L, truth),
-        "own": path / walk_lower_bound(L),
+        "own": path / walk_lower_bound(L, triangles=truth),
         "per_triangle": res.counters["navigations"] / len(truth),
         "far": far_tenth_share(navigation_paths(world, robot)),
         "wall": wall,

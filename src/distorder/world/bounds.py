@@ -111,11 +111,16 @@ def wedge_distance(
     return np.where(inside1 & inside2, 0.0, best)
 
 
-def flat_vertex_excursion(landmarks: Landmarks, points: NDArray[np.float64]) -> float:
+def flat_vertex_excursion(
+    landmarks: Landmarks,
+    points: NDArray[np.float64],
+    triangles: Sequence[Sequence[str]] | None = None,
+) -> float:
     """The largest distance from ``points`` to a wedge the walk must enter (see
     :func:`walk_lower_bound`): over the hull vertices ``v`` whose hull neighbours ``u, w``
     do not form a Delaunay triangle with it, the distance from the nearest of ``points`` to
-    ``{p : |pv| >= |pu|, |pv| >= |pw|}``.
+    ``{p : |pv| >= |pu|, |pv| >= |pw|}``. ``triangles``: the Delaunay triangles, if the
+    caller has them (else computed).
 
     Examples
     --------
@@ -126,7 +131,7 @@ def flat_vertex_excursion(landmarks: Landmarks, points: NDArray[np.float64]) -> 
     hull = true_hull(landmarks)
     if len(hull) < 3:
         return 0.0
-    triangles = {tuple(sorted(t)) for t in true_triangles(landmarks)}
+    known = {tuple(sorted(t)) for t in (triangles or true_triangles(landmarks))}
     xy = {
         lab: np.asarray(p, dtype=np.float64)
         for lab, p in zip(landmarks.labels, landmarks.points(), strict=True)
@@ -134,14 +139,16 @@ def flat_vertex_excursion(landmarks: Landmarks, points: NDArray[np.float64]) -> 
     far = 0.0
     for i, v in enumerate(hull):
         u, w = hull[i - 1], hull[(i + 1) % len(hull)]
-        if tuple(sorted((u, v, w))) in triangles:
+        if tuple(sorted((u, v, w))) in known:
             continue  # the fan at v is one triangle: nothing to certify there
         d = float(wedge_distance(points, xy[v], xy[u], xy[w]).min())
         far = max(far, d)
     return far
 
 
-def walk_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
+def walk_lower_bound(
+    landmarks: Landmarks, start: Start = None, triangles: Sequence[Sequence[str]] | None = None
+) -> float:
     """A lower bound on the path of the ``walk`` strategy
     (:func:`~distorder.robot.strategies.walk.learn_walk`), from ``start``.
 
@@ -170,6 +177,8 @@ def walk_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
     ``D`` if it ends the path. The shortened sequence visits all of ``X``, so it is a
     spanning tree of ``X``: the path is at least ``m + min(D, 2 D - d)`` (and ``m``).
 
+    ``triangles``: the Delaunay triangles, if the caller has them (else computed).
+
     Examples
     --------
     >>> from distorder.world.landmarks import generate
@@ -178,7 +187,8 @@ def walk_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
     True
     """
     s = _start(landmarks, start)
-    pts = [s, circumcenters(landmarks, true_triangles(landmarks))]
+    truth = triangles or true_triangles(landmarks)
+    pts = [s, circumcenters(landmarks, truth)]
     xy = np.asarray(landmarks.points(), dtype=np.float64)
     d2 = ((xy - s) ** 2).sum(axis=1)
     order = np.argsort(d2)
@@ -186,7 +196,7 @@ def walk_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
         pts.append(xy[order[:1]])
     X = np.concatenate(pts)
     m = mst_length(X)
-    D = flat_vertex_excursion(landmarks, X)
+    D = flat_vertex_excursion(landmarks, X, truth)
     if not np.isfinite(D) or D <= 0:
         return m
     lo, hi = X.min(axis=0), X.max(axis=0)

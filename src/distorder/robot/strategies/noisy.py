@@ -390,7 +390,7 @@ def rewalk(robot: Robot, triangles: set[Triangle], progress: Progress | None) ->
     from .walk import WalkState, walk
 
     nav = Navigator(robot, progress, exact=False)
-    plan = WalkState("navigations", midpoints=False, resumed_tries=0)
+    plan = WalkState.inexact()
     pending: list[tuple[str, str, str]] = []
     for t in sorted(triangles):
         pending.extend(plan.add(t))

@@ -116,7 +116,7 @@ settle that the angle there is convex (a reading with ``v`` last, the test at th
 circle(uvw), or a circle through ``u, v`` or ``v, w`` holding the third) puts the robot in
 the region where ``v`` is at least as far as ``u`` and ``w``, a wedge whose apex is the
 center of circle(uvw), at the circle's radius from the landmarks
-(:func:`~distorder.world.verify.walk_lower_bound`).
+(:func:`~distorder.world.bounds.walk_lower_bound`).
 """
 
 from __future__ import annotations
@@ -260,6 +260,12 @@ class WalkState:
         self.hull = 0
         self.interior = 0
         self._unplaced: set[str] | None = None
+
+    @classmethod
+    def inexact(cls) -> WalkState:
+        """The planning for readings that are not exact (a noisy sensor): as before the walk
+        planned for path length (see :func:`learn_walk`'s ``exact``)."""
+        return cls("navigations", midpoints=False, resumed_tries=0)
 
     # -- knowledge ----------------------------------------------------------------------------
     def add(self, t: Triangle) -> list[tuple[str, str, str]]:
@@ -783,8 +789,8 @@ def learn_walk(
         raise ValueError("need at least 3 landmarks")
     plan = WalkState(objective)  # refuses an unknown objective before the robot moves
     if not exact:
-        objective = "navigations"
-        plan = WalkState(objective, midpoints=False, resumed_tries=0)
+        plan = WalkState.inexact()
+        objective = plan.objective
     nav = Navigator(robot, progress, exact=exact)
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
