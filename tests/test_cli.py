@@ -70,7 +70,7 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
 def test_learn_on_the_polling_engine(landmarks_file, capsys):
     _, p = landmarks_file
     assert main(["learn", str(p), "--engine", "polling", "--delta", "0.2", "--quiet"]) == 0
-    assert "matches Qhull" in capsys.readouterr().out
+    assert "matches the exact Delaunay triangulation" in capsys.readouterr().out
 
 
 def test_hull_and_patrol(landmarks_file, tmp_path, capsys):
@@ -106,7 +106,8 @@ def test_demo_runs_and_verifies(capsys, tmp_path, monkeypatch):
     assert main(["demo", "--quiet"]) == 0
     assert (tmp_path / "distorder-demo.png").stat().st_size > 10_000
     out = capsys.readouterr().out
-    assert "matches Qhull" in out and "patrol" in out and "TOWARD(E)" in out
+    assert "matches the exact Delaunay triangulation" in out
+    assert "patrol" in out and "TOWARD(E)" in out
 
 
 BAD = {
@@ -202,7 +203,8 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.1"]
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
-    assert "DIFFERS from Qhull" in out and "smaller one is more exact" in out
+    assert "DIFFERS from the exact Delaunay triangulation" in out
+    assert "smaller one is more exact" in out
 
 
 # -- what the registry offers, asked instead of named ----------------------------------------------

@@ -78,6 +78,7 @@ from .world.verify import (
     true_triangles,
     verify_patrol,
 )
+from .world.world import DEFAULT_STEP
 
 __all__ = ["EXIT_RUN_FAILED", "EXIT_USAGE", "UsageError", "build_parser", "main"]
 
@@ -164,7 +165,7 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
     extent = world.extent
     largest = float(abs(world.landmarks.xy).max())
     lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
-    delta = args.delta if args.delta is not None else 0.002 * extent  # the world's default
+    delta = args.delta if args.delta is not None else world.default_delta
     given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
     if delta < lo:
         why = (
@@ -301,6 +302,21 @@ COUNTS = {
 """What the summary's counts count, on each engine."""
 
 
+def _sensor_words(params: dict[str, Any]) -> str:
+    """A sensor's parameters in one line: numbers as short as they are exact to the eye,
+    parameters it does not use left out.
+
+    >>> _sensor_words({"model": "rssi", "sigma": 4.0, "hysteresis": 5 / 3, "offsets": None})
+    'model rssi, sigma 4, hysteresis 1.667'
+    """
+    words = []
+    for k, v in params.items():
+        if v is None:
+            continue
+        words.append(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}")
+    return ", ".join(words)
+
+
 def _summary(
     landmarks: Landmarks,
     result: LearnResult,
@@ -311,9 +327,12 @@ def _summary(
     c = result.counters
     ver: Verification = result.verification
     verdict = (
-        "matches Qhull"
+        "matches the exact Delaunay triangulation"
         if ver.matches_qhull
-        else (f"DIFFERS from Qhull: missing {ver.missing}, extra {ver.extra}")
+        else (
+            f"DIFFERS from the exact Delaunay triangulation: missing {ver.missing}, "
+            f"extra {ver.extra}"
+        )
     )
     notes = COUNTS.get(engine, {})
 
@@ -330,7 +349,7 @@ def _summary(
         (
             "hull",
             (" ".join(result.hull) or "(the triangles do not tile a disk)")
-            + ("" if ver.hull_matches else "  (DIFFERS from Qhull)"),
+            + ("" if ver.hull_matches else "  (DIFFERS from the true hull)"),
         ),
         count("navigations", "navigations"),
         count("primitives", "primitives"),
@@ -343,7 +362,7 @@ def _summary(
     scores = result.extra.get("scores")
     if scores is not None and result.extra.get("sensor", {}).get("model", "exact") != "exact":
         e = scores["edges"]
-        rows.append(("sensor", ", ".join(f"{k} {v}" for k, v in result.extra["sensor"].items())))
+        rows.append(("sensor", _sensor_words(result.extra["sensor"])))
         rows.append(
             ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
         )
@@ -402,9 +421,13 @@ def _plot_result(
 
     ax = new_axes()
     plot_result(L, result, ax, **options)
+    ver, scores = result.verification, result.extra.get("scores")
+    if ver is not None and not ver.matches_qhull and scores is not None:  # a noisy run's guess
+        learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
+    else:
+        learned = f"{len(result.triangles)} Delaunay triangles"
     ax.set_title(
-        f"{result.strategy}: {len(result.triangles)} Delaunay triangles, "
-        f"{result.counters['navigations']} navigations",
+        f"{result.strategy}: {learned}, {result.counters['navigations']} navigations",
         fontsize=10,
     )
     _save(ax, path, dpi)
@@ -424,8 +447,8 @@ def _patrol(
     from it would be wrong too."""
     if not (ver.matches_qhull and ver.hull_matches):
         print(
-            f"the learned triangulation DIFFERS from Qhull (missing {ver.missing}, extra "
-            f"{ver.extra}): no patrol set computed"
+            f"the learned triangulation DIFFERS from the exact one (missing {ver.missing}, "
+            f"extra {ver.extra}): no patrol set computed"
         )
         return None
     assert strategy.patrol is not None  # checked by _strategy(patrols=True)
@@ -585,8 +608,8 @@ def cmd_route(args: argparse.Namespace) -> int:
     ver = result.verification
     if not ver.matches_qhull:
         print(
-            f"the learned triangulation DIFFERS from Qhull (missing {ver.missing}, extra "
-            f"{ver.extra}): no route planned"
+            f"the learned triangulation DIFFERS from the exact one (missing {ver.missing}, "
+            f"extra {ver.extra}): no route planned"
         )
         return 1
     before = robot.counters.navigations
@@ -649,7 +672,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
     print(" ".join(result.hull))
     print(
         f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
-        + ("matches Qhull" if ver.hull_matches else "DIFFERS from Qhull"),
+        + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
         file=sys.stdout,
     )
     if args.json:
@@ -826,7 +849,7 @@ def build_parser() -> argparse.ArgumentParser:
             default=None,
             help="the polling engine's travel between readings; refused without --engine "
             f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent "
-            "(default: 0.002 of the extent)",
+            f"(default: {DEFAULT_STEP:g} of the extent)",
         )
         sp.add_argument(
             "--quiet",
@@ -1031,6 +1054,7 @@ def build_parser() -> argparse.ArgumentParser:
         "(in convex position) (default: uniform)",
     )
     sp.add_argument(
+        "-o",
         "--out",
         metavar="OUT",
         help="the file to write: .csv or .json (default: CSV on stdout)",
@@ -1042,6 +1066,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("demo", help="the robot at work on the built-in landmarks")
     engine_opts(sp)
     sp.add_argument(
+        "-o",
         "--out",
         metavar="OUT",
         default="distorder-demo.png",

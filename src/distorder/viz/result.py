@@ -158,8 +158,8 @@ def plot_result(
     >>> L = generate(8, seed=1)
     >>> wrong = [("l1", "l2", "l3")]
     >>> legend = plot_result(L, triangles=wrong, verification=verify_triangulation(L, wrong))[-1]
-    >>> [t.get_text().split(":")[0] for t in legend.get_texts() if "Qhull" in t.get_text()]
-    ['extra', 'missing']
+    >>> [t.get_text() for t in legend.get_texts() if ":" in t.get_text()]
+    ['extra: learned, not Delaunay (1)', 'missing: Delaunay, not learned (13)']
     """
     ax = ax or new_axes()
     tris = [
@@ -177,10 +177,11 @@ def plot_result(
     lc = LineCollection(_lines(landmarks, good), colors="0.25", linewidths=0.9, zorder=2)
     ax.add_collection(lc)
     artists.append(lc)
-    handles.append(Line2D([], [], color="0.25", lw=1, label=f"Delaunay edges ({len(learned)})"))
+    name = "learned edges" if extra or missing else "Delaunay edges"  # a wrong guess is no DT
+    handles.append(Line2D([], [], color="0.25", lw=1, label=f"{name} ({len(learned)})"))
     for edges, style, text in (
-        (extra, "-", f"extra: learned, not in Qhull ({len(extra)})"),
-        (missing, "--", f"missing: in Qhull, not learned ({len(missing)})"),
+        (extra, "-", f"extra: learned, not Delaunay ({len(extra)})"),
+        (missing, "--", f"missing: Delaunay, not learned ({len(missing)})"),
     ):
         if edges:
             artists.append(
@@ -239,7 +240,7 @@ def plot_result(
                 [],
                 color=colour,
                 lw=2.4,
-                label="convex hull" + ("" if ok else " (differs from Qhull)"),
+                label="convex hull" + ("" if ok else " (differs from the true hull)"),
             )
         )
     if patrol:

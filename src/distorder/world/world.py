@@ -28,6 +28,8 @@ from .sensors import ExactSensor, FlipSensor, RSSISensor, Sensor
 
 __all__ = ["World"]
 
+DEFAULT_STEP = 0.002  # the polling step, as a fraction of the landmarks' extent
+
 
 class World:
     """Landmarks in the plane, in an exact integer frame.
@@ -71,6 +73,8 @@ class World:
         xy = landmarks.xy
         span = float(np.ptp(xy[:, 0]) + np.ptp(xy[:, 1])) or 1.0
         self.extent: float = span
+        #: the polling engine's step when none is given: 0.002 of the extent
+        self.default_delta: float = DEFAULT_STEP * span
         self.default_start: tuple[float, float] = (
             float(xy[:, 0].min()) - 0.13 * span,
             float(xy[:, 1].min()) - 0.07 * span,
@@ -133,7 +137,7 @@ class World:
         if engine == "exact":
             eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)
         elif engine == "polling":
-            d = delta if delta is not None else 0.002 * self.extent
+            d = delta if delta is not None else self.default_delta
             if not (d > 0 and math.isfinite(d)):
                 raise ValueError(f"polling step delta must be positive and finite, got {d!r}")
             sensor = self.sensor
