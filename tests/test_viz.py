@@ -318,6 +318,33 @@ def test_html_viewer_data_round_trips(walk_run, tmp_path):
     assert "http" not in text.replace("http-equiv", "")  # no network
 
 
+def test_html_viewer_lists_the_nearest_of_all_landmarks_exactly(walk_run):
+    """Every frame's list of all landmarks, nearest first, against the exact rational
+    distances at the frame's vertex (a brute force independent of the lazy reading)."""
+    from fractions import Fraction
+
+    from distorder.viz.html import NEAREST_SHOWN
+
+    world, robot, res = walk_run
+    record = world.record(robot)
+    data = viewer_data(world, record, res)
+    pts = {
+        x: (Fraction(a), Fraction(b))
+        for x, (a, b) in zip(world.landmarks.labels, world.landmarks.points(), strict=True)
+    }
+    for f in data["frames"][::11]:
+        x, y = world.vertex_point(record.trajectory[f["vertex"]])
+        d = {lab: (px - x) ** 2 + (py - y) ** 2 for lab, (px, py) in pts.items()}
+        ranked = sorted(d, key=lambda lab: (d[lab], lab))[:NEAREST_SHOWN]
+        groups: list[list[str]] = []
+        for lab in ranked:
+            if groups and d[groups[-1][0]] == d[lab]:
+                groups[-1].append(lab)
+            else:
+                groups.append([lab])
+        assert [sorted(g) for g in f["nearest"]] == groups
+
+
 def test_jupyter_display(walk_run):
     world, robot, res = walk_run
     for view in (RunView(world, world.record(robot)), ResultView(world.landmarks, res)):

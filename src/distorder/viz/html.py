@@ -1,7 +1,8 @@
 """A self-contained HTML viewer of a run: one file, no server, no network, data embedded.
 
 Play, pause, step and scrub through the run; the panel shows the current reading as the
-sensor's ranked list (ties grouped), the primitive in force and the navigation in words;
+sensor's ranked list (ties grouped), the primitive in force, the navigation in words and
+the nearest of all landmarks (the world's view: the robot reads only those it tracks);
 the canvas shows the landmarks, the path so far coloured by primitive, the robot, the
 circumcenters reached and the Delaunay edges as they are found, with a legend beneath. The
 view fits the whole path or the landmarks, and a button toggles between them; it starts on
@@ -33,10 +34,41 @@ from .trajectory import (
     navigation_ends,
 )
 
-__all__ = ["MAX_FRAMES", "read_viewer_data", "sensor_words", "viewer_data", "write_viewer"]
+__all__ = [
+    "MAX_FRAMES",
+    "NEAREST_SHOWN",
+    "nearest_groups",
+    "read_viewer_data",
+    "sensor_words",
+    "viewer_data",
+    "write_viewer",
+]
 
 MAX_FRAMES = 5000
 """The most frames a viewer embeds (long runs are subsampled, see ``frame_indices``)."""
+
+NEAREST_SHOWN = 12
+"""How many of all landmarks, nearest first, the panel lists at every frame."""
+
+
+def nearest_groups(world: World, v: Any, k: int = NEAREST_SHOWN) -> list[list[str]]:
+    """The first ``k`` labels of the exact order of *all* landmarks at trajectory vertex
+    ``v``, grouped by equal distance (the world's view: the robot read only the landmarks
+    it tracked there). A tie with the first label left out is not shown.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (2, 2), (9, 9)]), check=False)
+    >>> robot = world.robot("l1")
+    >>> _ = robot.toward("l2", track=("l1", "l2"))
+    >>> v = world.record(robot).trajectory[1]  # the midpoint of l1 l2, 2 from l3 too
+    >>> nearest_groups(world, v), nearest_groups(world, v, 2)
+    ([['l1', 'l2', 'l3'], ['l4']], [['l1', 'l2']])
+    """
+    p = world.vertex_point(v)
+    head = world.reading_at(p).head(k)
+    return [list(g) for g in world.reading_at(p, head).groups()]
 
 
 def sensor_words(params: dict[str, Any]) -> str:
@@ -95,6 +127,7 @@ def viewer_data(
                 "y": float(pts[i, 1]),
                 "reading": str(v.at),
                 "groups": [list(g) for g in v.at.groups()],
+                "nearest": nearest_groups(world, v),
                 "motion": "" if v.motion is None else str(v.motion),
                 "kind": motion_kind(v.motion) or "",
                 "doing": motion_words(v.motion),
@@ -205,6 +238,11 @@ _PAGE = """<!doctype html>
  #reading .true { color: #2e7d32; margin-left: auto; }
  #reading li.differs .names { color: #e65100; font-weight: 600; }
  #reading-text { word-break: break-word; }
+ #nearest { list-style: none; padding-left: 0; margin: 0; font-size: 13px; color: #555; }
+ #nearest li { display: flex; gap: 0.5em; }
+ #nearest .rank { flex: none; min-width: 3.2ch; text-align: right; color: #888;
+                  font-variant-numeric: tabular-nums; }
+ #nearest b { color: #000; }
  .muted { color: #666; }
 </style></head>
 <body>
@@ -230,6 +268,8 @@ _PAGE = """<!doctype html>
  <p>reading: <code id="reading-text"></code></p>
  <p id="true-line">true order: <code id="true-text"></code></p>
  <ol id="reading"></ol>
+ <p id="nearest-line" class="muted"></p>
+ <ol id="nearest"></ol>
 </div>
 <script id="distorder-data" type="application/json">/*DATA*/null</script>
 <script>
@@ -381,6 +421,23 @@ _PAGE = """<!doctype html>
       }
       ol.appendChild(li);
     }
+    const near = document.getElementById("nearest"), tracked = new Set(f.groups.flat());
+    near.innerHTML = "";
+    const listed = f.nearest.reduce((m, g) => m + g.length, 0);
+    document.getElementById("nearest-line").textContent = "all landmarks here, nearest first"
+      + (listed < data.landmarks.length ? " (the first " + listed + " of " + data.landmarks.length + ")" : "")
+      + (noisy ? ", exact" : "") + "; in bold those the robot tracks";
+    f.nearest.forEach((g, k) => {
+      const li = document.createElement("li"), rank = document.createElement("span");
+      rank.className = "rank"; rank.textContent = (k + 1) + ".";
+      const names = document.createElement("span");
+      g.forEach((x, j) => {
+        if (j) names.appendChild(document.createTextNode(" = "));
+        const el = document.createElement(tracked.has(x) ? "b" : "span");
+        el.textContent = x; names.appendChild(el);
+      });
+      li.appendChild(rank); li.appendChild(names); near.appendChild(li);
+    });
     scrub.value = String(current);
   }
   function legend() {
