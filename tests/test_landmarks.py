@@ -451,11 +451,11 @@ def test_generate_redraws_the_culprit_the_validator_names(monkeypatch):
     real = layouts.violation
     calls: list[Landmarks] = []
 
-    def first_call_collinear(L):
+    def first_call_collinear(L, quiet=True):
         calls.append(L)
         if len(calls) == 1:
             return Violation("collinear", (0, 3, 5), "planted")
-        return real(L)
+        return real(L, quiet=quiet)
 
     monkeypatch.setattr(layouts, "violation", first_call_collinear)
     L = generate(8, seed=2)
@@ -506,3 +506,72 @@ def test_two_thousand_near_degenerate_sets_against_fractions():
         run()
     print(f"near-degenerate sets against Fractions, 0 wrong: {dict(counts)}")
     assert counts["valid"] and sum(counts.values()) - counts["valid"]
+
+
+class _Count:
+    """A progress bar that counts what it is told."""
+
+    def __init__(self) -> None:
+        self.done = 0
+        self.closed = False
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+
+    def close(self) -> None:
+        self.closed = True
+
+
+def test_the_quadratic_checks_report_every_row_to_their_progress_bar():
+    from distorder.world import position
+
+    L = generate(700, seed=3)
+    bar = _Count()
+    assert position.find_collinear(L, bar) is None
+    assert bar.done == len(L) - 2
+    assert position.find_equidistant(L, bar) is None
+    assert bar.done == 2 * len(L) - 2
+
+
+def test_a_large_check_shows_its_bar_unless_quiet(monkeypatch):
+    """validate(quiet=False) opens the bar of 2n - 2 rows and closes it; quiet opens none;
+    a violation found in the first check closes it too."""
+    from distorder.world import position
+
+    opened: list[tuple[int, _Count]] = []
+
+    def fake(total: int, what: str) -> _Count:
+        opened.append((total, _Count()))
+        return opened[-1][1]
+
+    monkeypatch.setattr(position, "progress", fake)
+    monkeypatch.setattr(position, "_SHOWN", 10)
+    L = generate(50, seed=1)
+    validate(L)
+    assert opened == []
+    validate(L, quiet=False)
+    ((total, bar),) = opened
+    assert total == bar.done == 98 and bar.closed
+    bad = Landmarks.from_points([(i, 2 * i + 1) for i in range(12)])
+    with pytest.raises(LandmarkError, match="collinear"):
+        validate(bad, quiet=False)
+    assert opened[-1][1].closed
+
+
+def test_the_bar_is_drawn_on_a_terminal(monkeypatch):
+    import io
+    import sys
+
+    from distorder.world import position
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    out = Terminal()
+    monkeypatch.setattr(sys, "stderr", out)
+    monkeypatch.setattr(position, "_SHOWN", 10)
+    real = position.progress
+    monkeypatch.setattr(position, "progress", lambda t, w: real(t, w, delay=0))
+    validate(generate(60, seed=2), quiet=False)
+    assert "checking general position" in out.getvalue()

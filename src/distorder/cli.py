@@ -476,7 +476,7 @@ def _protect(text: str, L: Landmarks) -> list[str]:
 
 # -- commands -----------------------------------------------------------------------------------
 def cmd_learn(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     world = World(L, check=False, sensor=args.sensor_model)
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
@@ -598,7 +598,7 @@ def _plot_patrol(
 
 
 def cmd_route(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     for option, lab in (("--from", args.source), ("--to", args.target)):
         if lab not in L.labels:
             raise UsageError(f"{option} {lab!r}: no such landmark")
@@ -648,7 +648,7 @@ def cmd_route(args: argparse.Namespace) -> int:
 
 
 def cmd_preimages(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     if len(L) > 25:
         raise UsageError(
             f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
@@ -665,7 +665,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
 
 
 def cmd_hull(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     world = World(L, check=False)
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
@@ -688,7 +688,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
 
 
 def cmd_patrol(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     protect = _protect(args.protect, L)
     world = World(L, check=False)
     strategy = _strategy(world, args, patrols=True)
@@ -751,7 +751,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
 def cmd_random(args: argparse.Namespace) -> int:
     if args.n < 3:
         raise UsageError(f"need at least 3 landmarks, got {args.n}")
-    L = generate(args.n, seed=args.seed, layout=args.layout)
+    L = generate(args.n, seed=args.seed, layout=args.layout, quiet=False)
     if args.out:
         try:
             L.save(args.out)
@@ -764,7 +764,7 @@ def cmd_random(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    L = load(args.landmarks)
+    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
     print(f"{args.landmarks}: {len(L)} landmarks in general position")
     return 0
 

@@ -256,8 +256,9 @@ def read_text(path: str | Path) -> str:
         raise LandmarkError(f"{p}: not UTF-8 text (byte {e.start})") from None
 
 
-def load(path: str | Path, *, check: bool = True) -> Landmarks:
-    """Load landmarks from a CSV or JSON file and (by default) validate them.
+def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmarks:
+    """Load landmarks from a CSV or JSON file and (by default) validate them (unless
+    ``quiet``, a large set shows the check's progress bar on a terminal).
 
     ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead. A file is
     read as JSON when its name ends in ``.json`` or its text starts with ``{``.
@@ -281,7 +282,7 @@ def load(path: str | Path, *, check: bool = True) -> Landmarks:
     else:
         L = parse_csv(text, str(p))
     if check:
-        validate(L, source=str(p))
+        validate(L, source=str(p), quiet=quiet)
     return L
 
 

@@ -26,7 +26,12 @@ _REDRAW = ("position", "collinear", "equidistant", "cocircular")
 
 
 def generate(
-    n: int, *, seed: int | None = None, layout: str = "uniform", size: float = 100.0
+    n: int,
+    *,
+    seed: int | None = None,
+    layout: str = "uniform",
+    size: float = 100.0,
+    quiet: bool = True,
 ) -> Landmarks:
     """Random landmarks in general position (guaranteed by rejection).
 
@@ -47,6 +52,9 @@ def generate(
         convex position with circumcenters spread over its inside.
     size
         The side of the square the layout is drawn in.
+    quiet
+        If false, the first check of general position shows its progress bar on a terminal
+        (from 20,000 landmarks on; :func:`~distorder.world.position.violation`).
 
     Raises
     ------
@@ -93,9 +101,9 @@ def generate(
 
     pts = draw(n)
     labels = tuple(default_labels(n))
-    for _ in range(1000):
+    for attempt in range(1000):
         L = Landmarks(labels, pts)
-        found = violation(L)
+        found = violation(L, quiet=quiet or attempt > 0)
         if found is None:
             return L
         if found.kind not in _REDRAW:  # out of range: the size asked for is too large

@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import QhullError
 
+from ..progress import Bar, progress
 from .delaunay import exact_delaunay
 from .landmark_set import LandmarkError, Landmarks
 from .predicates import ExactPoint, incircle_exact
@@ -68,6 +69,7 @@ BRUTE_FORCE_LIMIT = 40
 _TOL = 1e-13
 _TINY = 2.0**-960  # below this a float square has lost relative precision to underflow
 _BLOCK = 2**16  # numpy elements per block of rows
+_SHOWN = 20_000  # from this many landmarks on, the check can show a progress bar
 
 
 class Violation(NamedTuple):
@@ -204,7 +206,7 @@ def _near_squares(srt: NDArray[np.float64]) -> NDArray[np.bool_]:
     return srt[..., 1:] <= srt[..., :-1] * (1.0 + _TOL)
 
 
-def find_collinear(L: Landmarks) -> tuple[int, int, int] | None:
+def find_collinear(L: Landmarks, tick: Bar | None = None) -> tuple[int, int, int] | None:
     """Three collinear landmarks (exactly), sorted, or None. ``O(n^2 log n)``.
 
     Three landmarks on a horizontal or vertical line have exactly equal coordinates.
@@ -214,7 +216,8 @@ def find_collinear(L: Landmarks) -> tuple[int, int, int] | None:
     when it is subnormal), so a key is within a few ulps of its exact value and two
     equal directions lie in one run of near-equal sorted keys. Runs are decided by
     grouping the exact primitive integer directions; a row whose differences overflowed
-    (coordinates near the largest float) is decided in integers alone.
+    (coordinates near the largest float) is decided in integers alone. ``tick`` (a
+    progress bar) is told of every ``n - 2`` rows as they are done.
 
     Examples
     --------
@@ -258,17 +261,20 @@ def find_collinear(L: Landmarks) -> tuple[int, int, int] | None:
             tie = _first_tie((j, _direction(X[j] - X[i], Y[j] - Y[i])) for j in cand)
             if tie is not None:
                 return i, tie[0], tie[1]
+        if tick is not None:
+            tick.update(hi - lo)
     return None
 
 
-def find_equidistant(L: Landmarks) -> tuple[int, int, int] | None:
+def find_equidistant(L: Landmarks, tick: Bar | None = None) -> tuple[int, int, int] | None:
     """``(a, b, c)`` with landmark ``a`` exactly equidistant from ``b < c``, or None.
 
     For each landmark ``a`` the squared distances to all others are computed in floats
     (from coordinates scaled by a power of two, so nothing overflows) with a relative
     error of a few ulps, sorted, and runs of values equal up to that bound are decided
     by grouping the exact integer squared distances. A row where a square could have
-    underflowed or overflowed is decided in integers alone.
+    underflowed or overflowed is decided in integers alone. ``tick`` (a progress bar) is
+    told of every ``n`` rows as they are done.
 
     Examples
     --------
@@ -312,6 +318,8 @@ def find_equidistant(L: Landmarks) -> tuple[int, int, int] | None:
             tie = _first_tie((j, (X[j] - X[a]) ** 2 + (Y[j] - Y[a]) ** 2) for j in cand)
             if tie is not None:
                 return a, tie[0], tie[1]
+        if tick is not None:
+            tick.update(hi - lo)
     return None
 
 
@@ -378,13 +386,15 @@ def _names(L: Landmarks, idx: Iterable[int]) -> str:
     return ", ".join(L.labels[i] for i in idx)
 
 
-def violation(L: Landmarks) -> Violation | None:
+def violation(L: Landmarks, *, quiet: bool = True) -> Violation | None:
     """The first violation of the paper's input assumptions, or None.
 
     Checks, in order: at least 3 landmarks, labels non-empty and unique, finite
     coordinates, distinct positions, no three collinear, no landmark equidistant from two
     others, no four cocircular on an empty circle (all exact), and last coordinates within
-    :data:`MAX_COORDINATE` in magnitude.
+    :data:`MAX_COORDINATE` in magnitude. The two ``O(n^2 log n)`` checks take about two
+    minutes of CPU at ``n = 100,000``; unless ``quiet``, from 20,000 landmarks on they show
+    a progress bar on a terminal (:func:`distorder.progress.progress`).
 
     Examples
     --------
@@ -414,12 +424,17 @@ def violation(L: Landmarks) -> Violation | None:
         return Violation(
             "position", pair, f"landmarks {_names(L, pair)} share position ({x!r}, {y!r})"
         )
-    trio = find_collinear(L)
-    if trio is not None:
-        return Violation(
-            "collinear", trio, f"landmarks {_names(L, trio)} are collinear (general position)"
-        )
-    trio = find_equidistant(L)
+    bar = None if quiet or n < _SHOWN else progress(2 * n - 2, "checking general position")
+    try:
+        trio = find_collinear(L, bar)
+        if trio is not None:
+            return Violation(
+                "collinear", trio, f"landmarks {_names(L, trio)} are collinear (general position)"
+            )
+        trio = find_equidistant(L, bar)
+    finally:
+        if bar is not None:
+            bar.close()
     if trio is not None:
         a, b, c = trio
         return Violation(
@@ -447,8 +462,9 @@ def violation(L: Landmarks) -> Violation | None:
     return None
 
 
-def validate(L: Landmarks, *, source: str = "landmarks") -> Landmarks:
-    """Check the input assumptions of the paper exactly; return ``L`` or raise.
+def validate(L: Landmarks, *, source: str = "landmarks", quiet: bool = True) -> Landmarks:
+    """Check the input assumptions of the paper exactly (:func:`violation`, with its
+    progress bar unless ``quiet``); return ``L`` or raise.
 
     Raises
     ------
@@ -462,7 +478,7 @@ def validate(L: Landmarks, *, source: str = "landmarks") -> Landmarks:
     ...
     distorder.world.landmark_set.LandmarkError: box: landmarks l1, l2, l3, l4 are cocircular ...
     """
-    found = violation(L)
+    found = violation(L, quiet=quiet)
     if found is not None:
         raise LandmarkError(f"{source}: {found.message}")
     return L
