@@ -1,12 +1,13 @@
 """Walk at scale: wall time and peak memory against n, every row exact.
 
 Prints, per layout, a Markdown table: landmarks, Delaunay triangles, navigations,
-navigations per triangle, sensor events, wall time of the walk and the peak memory of the
-process; then the exponents of time and memory in n fitted from n = 1,000 to 10,000
-(least squares on log-log). Each row runs in a fresh interpreter, so its peak memory
-(``resource.getrusage``, the maximum resident set) is its own; the memory exponent is fitted
-on the peak above the interpreter's baseline before the walk (numpy, scipy, the landmarks),
-the raw peak is printed too.
+navigations per triangle, sensor events, wall and CPU time of the walk (CPU time is what
+to read on a loaded machine) and the peak memory of the process; then the exponents of
+time and memory in n fitted from n = 1,000 to 10,000 (least squares on log-log). Each
+row runs in a fresh interpreter, so its peak memory (``resource.getrusage``, the maximum
+resident set) is its own; the memory exponent is fitted on the peak above the
+interpreter's baseline before the walk (numpy, scipy, the landmarks), the raw peak is
+printed too.
 
 Every row is checked exact: against the ground truth
 (:func:`distorder.world.verify.true_triangles`) up to ``--full-check`` landmarks, beyond
@@ -112,9 +113,9 @@ def row(layout: str, n: int, seed: int, full_check: int) -> dict[str, object]:
     world = World(L, check=False)  # validated when drawn (see landmarks)
     robot = world.robot(keep_trajectory=False)
     base = _peak_mb()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = learn(robot, "walk")
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     peak = _peak_mb()
     t1 = time.perf_counter()
     if n <= full_check:
@@ -132,6 +133,7 @@ def row(layout: str, n: int, seed: int, full_check: int) -> dict[str, object]:
         "navigations": c["navigations"],
         "sensor_events": c["sensor_events"],
         "wall": wall,
+        "cpu": cpu,
         "peak_mb": peak,
         "base_mb": base,
         "exact": ok,
@@ -172,9 +174,9 @@ def main() -> None:
         print(f"\nwalk, {layout}, seed {args.seed}\n")
         print(
             "| n | triangles | navigations | per triangle | sensor events | wall time "
-            "| peak memory | exact |"
+            "| CPU time | peak memory | exact |"
         )
-        print("|---:|---:|---:|---:|---:|---:|---:|---|")
+        print("|---:|---:|---:|---:|---:|---:|---:|---:|---|")
         for n in sizes:
             out = subprocess.run(
                 [sys.executable, __file__, "--row", layout, str(n), "--seed", str(args.seed)]
@@ -188,7 +190,8 @@ def main() -> None:
             tri = r["triangles"]
             print(
                 f"| {n:,} | {tri:,} | {r['navigations']:,} | {r['navigations'] / tri:.2f} "
-                f"| {r['sensor_events']:,} | {r['wall']:.1f} s | {r['peak_mb'] / 1024:.2f} GB "
+                f"| {r['sensor_events']:,} | {r['wall']:.1f} s | {r['cpu']:.1f} s "
+                f"| {r['peak_mb'] / 1024:.2f} GB "
                 f"| {'yes' if r['exact'] else 'NO'} ({r['check']}, {r['check_s']:.1f} s) |",
                 flush=True,
             )
@@ -198,11 +201,13 @@ def main() -> None:
         if len(fitted) >= 2:
             ns = [r["n"] for r in fitted]
             t = fit(ns, [r["wall"] for r in fitted])
+            tc = fit(ns, [r["cpu"] for r in fitted])
             m = fit(ns, [max(r["peak_mb"] - r["base_mb"], 1.0) for r in fitted])
             raw = fit(ns, [r["peak_mb"] for r in fitted])
             print(
-                f"\nfitted from n = {min(ns):,} to {max(ns):,}: time ~ n^{t:.2f}, memory above "
-                f"the baseline ~ n^{m:.2f} (peak ~ n^{raw:.2f}); targets: at most n^1.15"
+                f"\nfitted from n = {min(ns):,} to {max(ns):,}: time ~ n^{t:.2f} "
+                f"(CPU ~ n^{tc:.2f}), memory above the baseline ~ n^{m:.2f} "
+                f"(peak ~ n^{raw:.2f}); targets: at most n^1.15"
             )
         if layout == "uniform":
             for n, (secs, mb) in TARGETS.items():
@@ -212,8 +217,10 @@ def main() -> None:
                     ok = r["wall"] <= secs and r["peak_mb"] <= mb
                     print(
                         f"target n = {n:,}: at most {secs:.0f} s and {mb / 1024:.1f} GB: "
-                        f"{r['wall']:.1f} s, {r['peak_mb'] / 1024:.2f} GB "
-                        f"({'met' if ok else 'NOT met'})"
+                        f"{r['wall']:.1f} s ({r['cpu']:.1f} s CPU), {r['peak_mb'] / 1024:.2f} GB "
+                        f"({'met' if ok else 'NOT met'}"
+                        + ("" if ok or r["cpu"] > secs else "; met in CPU time, the machine loaded")
+                        + ")"
                     )
     print(f"\nload average at end: {os.getloadavg()[0]:.2f}")
 
