@@ -80,6 +80,9 @@ class NearestIndex:
             dtype=np.float64,
         ).reshape(-1, 2)
         self.span: float = float(np.abs(self.xy).sum(axis=1).max()) if len(self.xy) else 0.0
+        self.x: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 0])
+        self.y: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 1])
+        self.label_array: NDArray[np.object_] = np.array(self.labels, dtype=object)
         self._tree: cKDTree | None = None
         self._grid: tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]] | None = None
 
@@ -246,33 +249,43 @@ class PointSource:
         idx, dist = idx[o], dist[o]
         out: list[int] = idx.tolist()
         ends = np.ones(len(out), dtype=bool)
+        close = np.flatnonzero(dist[1:] - dist[:-1] <= 2 * eps)
+        ends[close] = False
+        return out, self._runs(out, close.tolist()), ends
+
+    def _runs(self, out: list[int], close: list[int]) -> set[int]:
+        """Sort exactly the runs of ``out`` whose neighbours are close in floats (``p`` in
+        ``close``: positions ``p`` and ``p + 1``); their tied positions (1-based)."""
         ties: set[int] = set()
-        close = np.flatnonzero(np.diff(dist) <= 2 * eps)
-        if len(close):
-            ends[close] = False
-            k, m = 0, len(close)
-            while k < m:
-                lo = hi = int(close[k])
-                while k + 1 < m and close[k + 1] == hi + 1:
-                    k += 1
-                    hi += 1
+        k, m = 0, len(close)
+        while k < m:
+            lo = hi = close[k]
+            while k + 1 < m and close[k + 1] == hi + 1:
                 k += 1
-                # positions lo .. hi + 1 form a run: sort it exactly
-                run, tied = self._exact_sort(out[lo : hi + 2])
-                out[lo : hi + 2] = run
-                ties.update(lo + p for p in tied)
-        return out, ties, ends
+                hi += 1
+            k += 1
+            # positions lo .. hi + 1 form a run: sort it exactly
+            run, tied = self._exact_sort(out[lo : hi + 2])
+            out[lo : hi + 2] = run
+            ties.update(lo + p for p in tied)
+        return ties
 
     def _full(self) -> tuple[tuple[str, ...], frozenset[int]]:
         """The whole reading."""
         q = self._point()
         if q is None:
-            order, ties = rank([self._g(i) for i in range(len(self._at))])
-            return self._labelled(order, ties)
-        xy = self._at.xy
-        dist = np.hypot(xy[:, 0] - q[0], xy[:, 1] - q[1])
-        out, ties, _ = self._arrange(np.arange(len(xy)), dist, q[2])
-        return self._labelled(out, ties)
+            return self._labelled(*rank([self._g(i) for i in range(len(self._at))]))
+        at = self._at
+        dist = np.hypot(at.x - q[0], at.y - q[1])
+        o = np.argsort(dist, kind="stable")
+        dist = dist[o]
+        close = np.flatnonzero(dist[1:] - dist[:-1] <= 2 * q[2])
+        ties: set[int] = set()
+        if len(close):  # runs of neighbours close in floats: sorted exactly
+            out: list[int] = o.tolist()
+            ties = self._runs(out, close.tolist())
+            o = np.array(out, dtype=np.intp)
+        return tuple(at.label_array[o].tolist()), frozenset(ties) if ties else _NO_TIES
 
     # -- floats, to filter -------------------------------------------------------------------
     def _point(self) -> tuple[float, float, float] | None:

@@ -187,18 +187,18 @@ class Memory:
         """The indices of the landmarks before the last of ``t`` in ``reading``, other
         than ``t``, sorted (None if more than ``cap``)."""
         idx = self._idx
-        m = 8
-        while True:  # read the head as far as the last of t, doubling (never past cap)
-            head = reading.head(m)
-            seen = [p for p, lab in enumerate(head) if lab in t]
-            if len(seen) == 3:
-                out = [idx[lab] for lab in head[: seen[2]] if lab not in t]
-                return array(self._code, sorted(out)) if len(out) <= cap else None
-            if len(head) - len(seen) > cap:
+        out: list[int] = []
+        found = 0
+        for lab in reading:  # the head, read once as far as the last of t (never past cap)
+            if lab in t:
+                found += 1
+                if found == 3:
+                    return array(self._code, sorted(out))
+            elif len(out) >= cap:
                 return None
-            if len(head) >= len(reading):
-                raise KeyError(f"{t} is not in the reading")
-            m = 2 * len(head)
+            else:
+                out.append(idx[lab])
+        raise KeyError(f"{t} is not in the reading")
 
     def _inside_of(self, t: Triangle) -> array[int]:
         inside = self._inside[t]

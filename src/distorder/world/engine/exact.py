@@ -390,7 +390,7 @@ class _SmallOrder:
         self._last = (0, 1)
         self._G: list[int] | None = None
         self._start = at_order, at_ties
-        self._pending = _crossings(G0, G1, toward=False)
+        self._pending = _crossings(G0, G1)
 
     def next_event(self) -> tuple[int, int] | None:
         """The exact time ``(num, den)`` of the next swap, or None when none comes."""
@@ -726,12 +726,66 @@ class ExactEngine:
             prim = policy.primitive
         elif not ties:
             prim = choices(order, _EMPTY)
+        elif len(ties) == 1:
+            return self._one_pair(X, Y, W, tr, choices, order, ties)
         else:
             return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
         d = self._direction(prim, X, Y, W)
         if d is None:
             return None
         return _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+
+    def _one_pair(
+        self,
+        X: int,
+        Y: int,
+        W: int,
+        tr: _Tracked,
+        choices: _Choices,
+        order: list[int],
+        ties: set[int],
+    ) -> _Move | None:
+        """Proposition 1 where only two tracked landmarks are tied, as on every bisector
+        Algorithms 3 and 4 meet: :meth:`_Proposition1.pair`'s options, counted without its
+        objects. The one option is returned; where there is none or several,
+        :class:`_Proposition1` says why (it finds the same options)."""
+        (p,) = ties
+        x, y = order[p - 1], order[p]  # in index order
+        o2 = list(order)
+        o2[p - 1], o2[p] = y, x
+        p1 = choices(order, _EMPTY)
+        d1 = self._direction(p1, X, Y, W)
+        p2 = choices(o2, _EMPTY)
+        d2 = d1 if p2 == p1 else self._direction(p2, X, Y, W)
+        lx, ly = tr.lx, tr.ly
+        ux, uy, vx, vy = X - lx[x] * W, Y - ly[x] * W, X - lx[y] * W, Y - ly[y] * W
+        found: list[object] = []  # the options' keys, as in Proposition 1's dictionary
+        move: _Move | None = None
+        # consistent: the choice on the side where x is closer leads to where x is closer
+        for prim, d, x_first in ((p1, d1, True), (p2, d2, False)):
+            if d is not None:
+                rx, ry = d[0] * ux + d[1] * uy, d[0] * vx + d[1] * vy  # the rates of x and y
+                if not (rx < ry if x_first else ry < rx):
+                    continue
+            if prim not in found:
+                found.append(prim)
+            move = (
+                None
+                if d is None
+                else _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+            )
+        if d1 is not None and d2 is not None:
+            nx, ny = lx[y] - lx[x], ly[y] - ly[x]
+            if nx * d1[0] + ny * d1[1] > 0 and nx * d2[0] + ny * d2[1] < 0:  # both point out
+                # the projection is linear in the slide's direction: one sign for both senses
+                ps = _proj_sign(-ny, nx, d1, d2)
+                if ps:  # (where it vanishes the robot would rest: no option)
+                    found.append(ps)
+                    sl = Slide(tr.labs[x], tr.labs[y], p1, p2)
+                    move = _Move("slide", -ny * ps, nx * ps, False, sl, (x, y))
+        if len(found) == 1:
+            return move
+        return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
 
     def _check_slide(
         self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, until: tuple[int, int] | None
@@ -777,8 +831,14 @@ class ExactEngine:
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
         X, Y, W = self.pos
-        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        if eq is not None and all(G0[b] == G0[eq[0]] for b in eq[1:]):
+        if W == 1:  # at a landmark or a midpoint of two
+            U = [X - ax for ax in lx]
+            V = [Y - ay for ay in ly]
+        else:
+            U = [X - ax * W for ax in lx]
+            V = [Y - ay * W for ay in ly]
+        G0 = [u * u + v * v for u, v in zip(U, V, strict=True)]
+        if eq is not None and _tied(G0, eq):
             return _reading(labs, *rank(G0))  # the stop holds where the run starts
         g = target_index(self._index, prim)
         DX, DY = self._ix[g] * W - X, self._iy[g] * W - Y
@@ -793,35 +853,129 @@ class ExactEngine:
         else:
             raise MotionError(f"unknown primitive kind {kind!r}")
         cnt.primitives += 1
-        G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
+        G1 = [DX * u + DY * v for u, v in zip(U, V, strict=True)]
         toward = kind == "toward"
-        times = _crossings(G0, G1, toward)
         end = None if eq is None else _stop_time(G0, G1, eq, toward)
         if end is None:
-            cnt.sensor_events += _distinct(times)
             if not toward:
+                cnt.sensor_events += _events_before(G0, G1, None)
                 raise EscapeError(
                     f"{prim} meets no further bisector: the robot would move away forever"
                 )
+            cnt.sensor_events += _events_before(G0, G1, (1, 1))
             # arrival at the target landmark at s = 1: its reading is that of the landmark
             self.record.path_length += _length(DX, DY, W * self._scale)
             self.pos = (self._ix[g], self._iy[g], 1)
-            at = tr.at_landmark.get(g)
-            if at is None:
-                gx, gy = self.pos[0], self.pos[1]
-                at = tr.at_landmark[g] = _reading(
-                    labs,
-                    *rank([(gx - ax) ** 2 + (gy - ay) ** 2 for ax, ay in zip(lx, ly, strict=True)]),
-                )
-            return at
+            return self._at_landmark(tr, g)
         num, den = end
-        cnt.sensor_events += _distinct([t for t in times if t[0] * den <= num * t[1]])
+        cnt.sensor_events += _events_before(G0, G1, end)
         ws = W * self._scale
         self.record.path_length += _travel(_length(DX, DY, ws), DX, DY, ws, num, den)
         self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
         return _reading(
             labs, *rank([g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)])
         )
+
+    def _lean_policy(self, tr: _Tracked, policy: Policy, eq: list[int] | None) -> Reading:
+        """A lean run of a feedback policy among ``k <= 4`` tracked landmarks (Algorithm 3's
+        TOWARD(LAST), Algorithm 4's policy): no trajectory kept, no path budget, and a stop
+        condition that reads no reading (``eq`` as in :meth:`_lean_constant`). The same run
+        as :meth:`run`'s loop, step for step and with the same exact integers (its segments'
+        times, event points, counters and path length), without its objects: a segment is
+        the list of its pairs' crossing times, an event the exact minimum of them, and the
+        orders at and after an event are sorted from its exact distances only where the
+        policy or Proposition 1 reads them."""
+        cnt = self.counters
+        cnt.runs += 1
+        labs, lx, ly = tr.labs, tr.lx, tr.ly
+        X, Y, W = self.pos
+        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
+        at_order, at_ties = rank(G0)
+        if eq is not None:
+            e0 = G0[eq[0]]
+            if all(G0[b] == e0 for b in eq[1:]):
+                return _reading(labs, at_order, at_ties)
+        choices = _Choices(policy, labs)
+        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+        if move is None:  # a TOWARD done where it starts
+            return _reading(labs, at_order, at_ties)
+        max_events = self.budget.events(len(labs))
+        scale, index, ix, iy = self._scale, self._index, self._ix, self._iy
+        previous: Primitive | Slide | None = None
+        events = 0
+        path = 0.0
+        try:
+            while True:
+                kind, DX, DY, to_target, motion, _ = move
+                if motion != previous:  # a slide that goes on past a crossing is one slide
+                    _count(cnt, kind)
+                previous = motion
+                G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
+                pending = _crossings(G0, G1)
+                ws = W * scale
+                step = _length(DX, DY, ws)  # world units per unit of s
+                while True:
+                    if pending:  # the next event: the exact minimum of the crossing times
+                        num, den = pending[0]
+                        for n2, d2 in pending:
+                            if n2 * den < num * d2:
+                                num, den = n2, d2
+                    if to_target and (not pending or num > den):
+                        # arrival at the target landmark at s = 1: its reading is that of
+                        # the landmark (a tie there is a crossing at s = 1 or a pair tied
+                        # all along the segment; without one the last order holds there)
+                        g = index[motion[1]]  # exactly the landmark: no gcd needed
+                        self.pos = (ix[g], iy[g], 1)
+                        self.record.path_length += path + step
+                        return self._at_landmark(tr, g)
+                    if kind == "slide":
+                        assert isinstance(motion, Slide)
+                        self._check_slide(motion, X, Y, W, DX, DY, (num, den) if pending else None)
+                    if not pending:
+                        raise EscapeError(
+                            f"{motion} meets no further bisector: the robot would move away forever"
+                        )
+                    pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
+                    events += 1
+                    travelled = path + _travel(step, DX, DY, ws, num, den)
+                    if events > max_events:
+                        raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
+                    G = [g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)]
+                    if eq is not None:
+                        e0 = G[eq[0]]
+                        done = all(G[b] == e0 for b in eq[1:])
+                    else:
+                        done = False
+                    if not done and kind != "slide" and choices(*_order_after(G, G1)) == motion:
+                        continue  # the motion goes on, and nothing reads the event point
+                    at_order, at_ties = rank(G)
+                    path = travelled
+                    X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                    if done:
+                        self.pos = (X, Y, W)
+                        self.record.path_length += path
+                        return _reading(labs, at_order, at_ties)
+                    # the policy changes its choice here: Proposition 1 decides what follows
+                    G0 = [
+                        (X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)
+                    ]
+                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+                    if move is None:  # a TOWARD done where the policy changed: read it here
+                        self.pos = (X, Y, W)
+                        self.record.path_length += path
+                        return _reading(labs, at_order, at_ties)
+                    break
+        finally:
+            cnt.sensor_events += events
+
+    def _at_landmark(self, tr: _Tracked, g: int) -> Reading:
+        """The reading of the tracked landmarks at landmark ``g`` (kept as computed)."""
+        at = tr.at_landmark.get(g)
+        if at is None:
+            gx, gy = self._ix[g], self._iy[g]
+            G = [(gx - ax) ** 2 + (gy - ay) ** 2 for ax, ay in zip(tr.lx, tr.ly, strict=True)]
+            at = tr.at_landmark[g] = _reading(tr.labs, *rank(G))
+        return at
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """Execute ``policy`` until ``stop`` holds or a TOWARD terminates: the run loop.
@@ -838,19 +992,14 @@ class ExactEngine:
         labs = tr.labs
         rec = self.record
         keep = rec.keep_trajectory
-        if (
-            not keep
-            and isinstance(policy, Constant)
-            and len(labs) <= self.SMALL
-            and self.budget.max_path is None
-            and self.budget.events(len(labs)) >= _PAIRS
-        ):
-            if isinstance(stop, Never):
-                return self._lean_constant(tr, policy.primitive, None)
-            if isinstance(stop, Equidistant):
-                return self._lean_constant(
-                    tr, policy.primitive, [labs.index(x) for x in stop.labels]
-                )
+        if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:
+            # a lean run: a stop condition that reads no reading
+            eq = [labs.index(x) for x in stop.labels] if isinstance(stop, Equidistant) else None
+            if eq is not None or type(stop) is Never:
+                if type(policy) is not Constant:
+                    return self._lean_policy(tr, policy, eq)
+                if self.budget.events(len(labs)) >= _PAIRS:
+                    return self._lean_constant(tr, policy.primitive, eq)
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
@@ -885,10 +1034,7 @@ class ExactEngine:
             while move is not None:
                 kind, DX, DY, to_target, motion, _ = move
                 if motion != previous:  # a slide that goes on past a crossing is one slide
-                    if kind == "slide":
-                        cnt.slides += 1
-                    else:
-                        cnt.primitives += 1
+                    _count(cnt, kind)
                 previous = motion
                 seg = Order(G0, _rates(tr, X, Y, W, DX, DY), at_order, at_ties)
                 if keep:
@@ -987,9 +1133,17 @@ _PAIRS = ExactEngine.SMALL * (ExactEngine.SMALL - 1) // 2
 """The most crossings one straight motion among ``SMALL`` landmarks meets."""
 
 
-def _crossings(G0: list[int], G1: list[int], toward: bool) -> list[tuple[int, int]]:
-    """The exact times ``(num, den)`` at which two of the landmarks swap on the segment
-    (for a TOWARD, up to its arrival at ``s = 1``), one for each pair that swaps."""
+def _count(cnt: Counters, kind: str) -> None:
+    """Count a new motion of a run: a slide or a primitive."""
+    if kind == "slide":
+        cnt.slides += 1
+    else:
+        cnt.primitives += 1
+
+
+def _crossings(G0: list[int], G1: list[int]) -> list[tuple[int, int]]:
+    """The exact times ``(num, den)``, ``s > 0``, at which two of the landmarks swap on the
+    segment, one for each pair that swaps."""
     out = []
     k = len(G0)
     for i in range(k):
@@ -997,23 +1151,34 @@ def _crossings(G0: list[int], G1: list[int], toward: bool) -> list[tuple[int, in
         for j in range(i + 1, k):
             f0, f1 = G0[j] - g0, G1[j] - g1
             if f0 > 0 > f1:
-                num, den = f0, -2 * f1
+                out.append((f0, -2 * f1))
             elif f0 < 0 < f1:
-                num, den = -f0, 2 * f1
-            else:
-                continue
-            if not toward or num <= den:
-                out.append((num, den))
+                out.append((-f0, 2 * f1))
     return out
 
 
-def _distinct(times: list[tuple[int, int]]) -> int:
-    """How many different rationals ``times`` holds (the sensor events they are)."""
+def _events_before(G0: list[int], G1: list[int], end: tuple[int, int] | None) -> int:
+    """The sensor events of a segment up to ``s = end`` (None: all of it): how many
+    different times at most ``end`` two of the landmarks swap at."""
     seen: list[tuple[int, int]] = []
-    for n1, d1 in times:
-        if not any(n1 * d2 == n2 * d1 for n2, d2 in seen):
-            seen.append((n1, d1))
+    for num, den in _crossings(G0, G1):
+        if end is not None and num * end[1] > end[0] * den:
+            continue
+        for n2, d2 in seen:
+            if num * d2 == n2 * den:
+                break
+        else:
+            seen.append((num, den))
     return len(seen)
+
+
+def _tied(G: list[int], members: list[int]) -> bool:
+    """True when the squared distances ``G`` of landmarks ``members`` are all equal."""
+    a = G[members[0]]
+    for b in members[1:]:  # noqa: SIM110 - a loop, not a generator: the engine's hot path
+        if G[b] != a:
+            return False
+    return True
 
 
 def _stop_time(G0: list[int], G1: list[int], eq: list[int], toward: bool) -> tuple[int, int] | None:
