@@ -831,21 +831,16 @@ class ExactEngine:
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
         X, Y, W = self.pos
-        if W == 1:  # at a landmark or a midpoint of two
-            U = [X - ax for ax in lx]
-            V = [Y - ay for ay in ly]
-        else:
-            U = [X - ax * W for ax in lx]
-            V = [Y - ay * W for ay in ly]
-        G0 = [u * u + v * v for u, v in zip(U, V, strict=True)]
+        U, V = _offsets(lx, ly, X, Y, W)
+        G0 = _norms(U, V)
         if eq is not None and _tied(G0, eq):
-            return _reading(labs, *rank(G0))  # the stop holds where the run starts
+            return _reading(labs, *_rank(G0))  # the stop holds where the run starts
         g = target_index(self._index, prim)
         DX, DY = self._ix[g] * W - X, self._iy[g] * W - Y
         kind = prim.kind
         if kind == "toward":
             if DX == 0 and DY == 0:  # TOWARD(l) at l: done before it starts
-                return _reading(labs, *rank(G0))
+                return _reading(labs, *_rank(G0))
         elif kind == "away":
             if DX == 0 and DY == 0:
                 raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
@@ -853,7 +848,7 @@ class ExactEngine:
         else:
             raise MotionError(f"unknown primitive kind {kind!r}")
         cnt.primitives += 1
-        G1 = [DX * u + DY * v for u, v in zip(U, V, strict=True)]
+        G1 = _dots(U, V, DX, DY)
         toward = kind == "toward"
         end = None if eq is None else _stop_time(G0, G1, eq, toward)
         if end is None:
@@ -872,9 +867,7 @@ class ExactEngine:
         ws = W * self._scale
         self.record.path_length += _travel(_length(DX, DY, ws), DX, DY, ws, num, den)
         self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-        return _reading(
-            labs, *rank([g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)])
-        )
+        return _reading(labs, *_rank(_at_time(G0, G1, num, den)))
 
     def _lean_policy(self, tr: _Tracked, policy: Policy, eq: list[int] | None) -> Reading:
         """A lean run of a feedback policy among ``k <= 4`` tracked landmarks (Algorithm 3's
@@ -889,12 +882,11 @@ class ExactEngine:
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
         X, Y, W = self.pos
-        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        at_order, at_ties = rank(G0)
-        if eq is not None:
-            e0 = G0[eq[0]]
-            if all(G0[b] == e0 for b in eq[1:]):
-                return _reading(labs, at_order, at_ties)
+        U, V = _offsets(lx, ly, X, Y, W)
+        G0 = _norms(U, V)
+        at_order, at_ties = _rank(G0)
+        if eq is not None and _tied(G0, eq):
+            return _reading(labs, at_order, at_ties)
         choices = _Choices(policy, labs)
         move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
         if move is None:  # a TOWARD done where it starts
@@ -910,7 +902,7 @@ class ExactEngine:
                 if motion != previous:  # a slide that goes on past a crossing is one slide
                     _count(cnt, kind)
                 previous = motion
-                G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
+                G1 = _dots(U, V, DX, DY)
                 pending = _crossings(G0, G1)
                 ws = W * scale
                 step = _length(DX, DY, ws)  # world units per unit of s
@@ -940,15 +932,11 @@ class ExactEngine:
                     travelled = path + _travel(step, DX, DY, ws, num, den)
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
-                    G = [g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)]
-                    if eq is not None:
-                        e0 = G[eq[0]]
-                        done = all(G[b] == e0 for b in eq[1:])
-                    else:
-                        done = False
+                    G = _at_time(G0, G1, num, den)
+                    done = eq is not None and _tied(G, eq)
                     if not done and kind != "slide" and choices(*_order_after(G, G1)) == motion:
                         continue  # the motion goes on, and nothing reads the event point
-                    at_order, at_ties = rank(G)
+                    at_order, at_ties = _rank(G)
                     path = travelled
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                     if done:
@@ -956,9 +944,8 @@ class ExactEngine:
                         self.record.path_length += path
                         return _reading(labs, at_order, at_ties)
                     # the policy changes its choice here: Proposition 1 decides what follows
-                    G0 = [
-                        (X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)
-                    ]
+                    U, V = _offsets(lx, ly, X, Y, W)
+                    G0 = _norms(U, V)
                     move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
                     if move is None:  # a TOWARD done where the policy changed: read it here
                         self.pos = (X, Y, W)
@@ -1133,6 +1120,39 @@ _PAIRS = ExactEngine.SMALL * (ExactEngine.SMALL - 1) // 2
 """The most crossings one straight motion among ``SMALL`` landmarks meets."""
 
 
+def _rank(G: list[int]) -> tuple[list[int], set[int]]:
+    """:func:`~distorder.world.frame.rank`, unrolled for three landmarks (what Algorithms
+    1-5 track): the indices in ascending ``G`` (ties in index order), the tied positions.
+
+    Examples
+    --------
+    >>> _rank([5, 2, 5]), _rank([1, 2, 3, 0])
+    (([1, 0, 2], {2}), ([3, 0, 1, 2], set()))
+    """
+    if len(G) != 3:
+        return rank(G)
+    a, b, c = G
+    if a <= b:
+        if b <= c:
+            return [0, 1, 2], _ties3(a == b, b == c)
+        if a <= c:
+            return [0, 2, 1], _ties3(a == c, False)
+        return [2, 0, 1], _ties3(False, a == b)
+    if a <= c:
+        return [1, 0, 2], _ties3(False, a == c)
+    if b <= c:
+        return [1, 2, 0], _ties3(b == c, False)
+    return [2, 1, 0], set()
+
+
+def _ties3(first: bool, second: bool) -> set[int]:
+    """The tied positions of three landmarks in order: 1 if the first two are tied, 2 if
+    the last two."""
+    if first:
+        return {1, 2} if second else {1}
+    return {2} if second else set()
+
+
 def _count(cnt: Counters, kind: str) -> None:
     """Count a new motion of a run: a slide or a primitive."""
     if kind == "slide":
@@ -1146,15 +1166,17 @@ def _crossings(G0: list[int], G1: list[int]) -> list[tuple[int, int]]:
     segment, one for each pair that swaps."""
     out = []
     k = len(G0)
-    for i in range(k):
-        g0, g1 = G0[i], G1[i]
-        for j in range(i + 1, k):
-            f0, f1 = G0[j] - g0, G1[j] - g1
-            if f0 > 0 > f1:
-                out.append((f0, -2 * f1))
-            elif f0 < 0 < f1:
-                out.append((-f0, 2 * f1))
+    pairs = _PAIRS3 if k == 3 else [(i, j) for i in range(k) for j in range(i + 1, k)]
+    for i, j in pairs:
+        f0, f1 = G0[j] - G0[i], G1[j] - G1[i]
+        if f0 > 0 > f1:
+            out.append((f0, -2 * f1))
+        elif f0 < 0 < f1:
+            out.append((-f0, 2 * f1))
     return out
+
+
+_PAIRS3 = ((0, 1), (0, 2), (1, 2))
 
 
 def _events_before(G0: list[int], G1: list[int], end: tuple[int, int] | None) -> int:
@@ -1172,6 +1194,45 @@ def _events_before(G0: list[int], G1: list[int], end: tuple[int, int] | None) ->
     return len(seen)
 
 
+def _offsets(
+    lx: tuple[int, ...], ly: tuple[int, ...], X: int, Y: int, W: int
+) -> tuple[list[int], list[int]]:
+    """``u = X - a_x W`` and ``v = Y - a_y W`` for the landmarks ``a`` at ``(lx, ly)``
+    (unrolled for three)."""
+    if len(lx) == 3:
+        (ax, bx, cx), (ay, by, cy) = lx, ly
+        if W == 1:  # at a landmark
+            return [X - ax, X - bx, X - cx], [Y - ay, Y - by, Y - cy]
+        return [X - ax * W, X - bx * W, X - cx * W], [Y - ay * W, Y - by * W, Y - cy * W]
+    return [X - ax * W for ax in lx], [Y - ay * W for ay in ly]
+
+
+def _norms(U: list[int], V: list[int]) -> list[int]:
+    """``G0 = u^2 + v^2``: ``W^2`` times the squared distances (unrolled for three)."""
+    if len(U) == 3:
+        (ua, ub, uc), (va, vb, vc) = U, V
+        return [ua * ua + va * va, ub * ub + vb * vb, uc * uc + vc * vc]
+    return [u * u + v * v for u, v in zip(U, V, strict=True)]
+
+
+def _dots(U: list[int], V: list[int], DX: int, DY: int) -> list[int]:
+    """``G1 = DX u + DY v``: half the rates of change of ``G0`` along ``D`` (unrolled for
+    three)."""
+    if len(U) == 3:
+        (ua, ub, uc), (va, vb, vc) = U, V
+        return [DX * ua + DY * va, DX * ub + DY * vb, DX * uc + DY * vc]
+    return [DX * u + DY * v for u, v in zip(U, V, strict=True)]
+
+
+def _at_time(G0: list[int], G1: list[int], num: int, den: int) -> list[int]:
+    """``den`` times the squared distances at ``s = num / den`` (unrolled for three)."""
+    n2 = 2 * num
+    if len(G0) == 3:
+        (a, b, c), (ra, rb, rc) = G0, G1
+        return [a * den + n2 * ra, b * den + n2 * rb, c * den + n2 * rc]
+    return [g0 * den + n2 * g1 for g0, g1 in zip(G0, G1, strict=True)]
+
+
 def _tied(G: list[int], members: list[int]) -> bool:
     """True when the squared distances ``G`` of landmarks ``members`` are all equal."""
     a = G[members[0]]
@@ -1186,13 +1247,15 @@ def _stop_time(G0: list[int], G1: list[int], eq: list[int], toward: bool) -> tup
     never, or after a TOWARD arrives), given that they are not at its start: that is the
     crossing of any two of them apart at the start, if all are tied there."""
     a = eq[0]
-    b = next(b for b in eq[1:] if G0[b] != G0[a])
+    b = eq[1] if len(eq) == 2 else next(b for b in eq[1:] if G0[b] != G0[a])
     f0, f1 = G0[b] - G0[a], G1[b] - G1[a]
     if not (f0 > 0 > f1 or f0 < 0 < f1):
         return None
     num, den = abs(f0), 2 * abs(f1)
     if toward and num > den:
         return None
+    if len(eq) == 2:  # a and b are tied where they cross
+        return num, den
     ref = G0[a] * den + 2 * num * G1[a]
     if all(G0[c] * den + 2 * num * G1[c] == ref for c in eq[1:]):
         return num, den
