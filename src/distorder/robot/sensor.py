@@ -252,12 +252,17 @@ class Reading:
 
     def __iter__(self) -> Iterator[str]:
         """The labels nearest first, computed as far as the iteration goes."""
+        if self._order is not None:
+            return iter(self._order)
+        return self._iter_on_demand()
+
+    def _iter_on_demand(self) -> Iterator[str]:
         i = 0
         while True:
             h = self._head
-            while i < len(h):
-                yield h[i]
-                i += 1
+            if i < len(h):
+                yield from h[i:]
+                i = len(h)
             if i >= self._n:
                 return
             self._extend(i + 1)
