@@ -23,9 +23,10 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Iterable, Sequence
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
+from types import TracebackType
 from typing import Protocol
 
 from .motion import AWAY, TOWARD, Constant, Equidistant, MotionError, Never, Policy, Stop, When
@@ -206,8 +207,7 @@ class Robot:
             policy = self._const[kind, label] = Constant(prim)
         return policy
 
-    @contextmanager
-    def navigation(self, name: str | Callable[[], str]) -> Iterator[None]:
+    def navigation(self, name: str | Callable[[], str]) -> _Navigation:
         """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter).
         ``name`` may be a function, asked at the end (for a motion whose goal the reading
         tells only on arrival).
@@ -221,8 +221,28 @@ class Robot:
         >>> robot.counters.navigations
         1
         """
-        body = self._body
-        body.counters.navigations += 1
-        body.begin_navigation()
-        yield
-        body.end_navigation(name if isinstance(name, str) else name())
+        return _Navigation(self._body, name)
+
+
+class _Navigation(AbstractContextManager[None]):
+    """One navigation of a robot, as a context: counted and begun on entry, ended (and
+    named) on a normal exit; a navigation an error interrupts is left open."""
+
+    __slots__ = ("_body", "_name")
+
+    def __init__(self, body: Body, name: str | Callable[[], str]) -> None:
+        self._body, self._name = body, name
+
+    def __enter__(self) -> None:
+        self._body.counters.navigations += 1
+        self._body.begin_navigation()
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        if exc_type is None:
+            name = self._name
+            self._body.end_navigation(name if isinstance(name, str) else name())

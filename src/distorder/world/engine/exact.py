@@ -217,6 +217,16 @@ def _start_order(
 def _order_after(G: list[int], G1: list[int]) -> tuple[list[int], set[int]]:
     """The order on the segment just after a point with squared distances ``G``: ties
     broken by the rates ``G1``, then by index; tied positions (1-based) where both agree."""
+    if len(G) == 3:  # where at most two are tied, their rates decide
+        order, ties = _rank(G)
+        if len(ties) <= 1:
+            for p in ties:
+                a, b = order[p - 1], order[p]
+                if G1[b] < G1[a]:
+                    order[p - 1], order[p] = b, a
+                elif G1[b] == G1[a]:
+                    return order, ties
+            return order, set()
     order = sorted(range(len(G)), key=lambda j: (G[j], G1[j]))  # stable: then by index
     ptie = set()
     for p in range(len(order) - 1):
