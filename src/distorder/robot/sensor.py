@@ -212,7 +212,8 @@ class Reading:
         if src is not None:
             return src.compare(a, b)
         if self._n <= _FEW:  # a few labels: positions, moved back to their group's first
-            order, ties = self._full(), self._ties
+            order, ties = self._order, self._ties  # known: there is no source
+            assert order is not None
             try:
                 pa, pb = order.index(a), order.index(b)
             except ValueError:
@@ -251,7 +252,10 @@ class Reading:
         return label in self._groups_index()
 
     def __iter__(self) -> Iterator[str]:
-        """The labels nearest first, computed as far as the iteration goes."""
+        """The labels nearest first, computed as far as the iteration goes (the first
+        ones when it starts: a source may answer with all of them)."""
+        if self._order is None and not self._head:
+            self._extend(1)
         if self._order is not None:
             return iter(self._order)
         return self._iter_on_demand()

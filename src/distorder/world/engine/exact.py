@@ -1192,10 +1192,14 @@ _PAIRS3 = ((0, 1), (0, 2), (1, 2))
 def _events_before(G0: list[int], G1: list[int], end: tuple[int, int] | None) -> int:
     """The sensor events of a segment up to ``s = end`` (None: all of it): how many
     different times at most ``end`` two of the landmarks swap at."""
+    times = _crossings(G0, G1)
+    if end is not None:
+        en, ed = end
+        times = [t for t in times if t[0] * ed <= en * t[1]]
+    if len(times) < 2:
+        return len(times)
     seen: list[tuple[int, int]] = []
-    for num, den in _crossings(G0, G1):
-        if end is not None and num * end[1] > end[0] * den:
-            continue
+    for num, den in times:
         for n2, d2 in seen:
             if num * d2 == n2 * den:
                 break
