@@ -173,8 +173,8 @@ class Robot:
         >>> world.position(robot)  # exactly the circumcenter
         (Fraction(2, 1), Fraction(1, 1))
         """
-        stop = _as_stop(until)
-        if track is not None and not isinstance(track, tuple | list):
+        stop = _NEVER if until is None else _as_stop(until)
+        if track is not None and type(track) is not tuple and not isinstance(track, list):
             track = tuple(track)
         if isinstance(stop, Equidistant):
             seen = self._index if track is None else track
@@ -183,7 +183,7 @@ class Robot:
                 raise MotionError(
                     f"stop condition names untracked or unknown labels: {', '.join(missing)}"
                 )
-        return self._body.run(policy, stop, self._track(track))
+        return self._body.run(policy, stop, None if track is None else self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None

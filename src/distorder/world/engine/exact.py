@@ -99,12 +99,21 @@ class _Move(NamedTuple):
 
 class _Tracked(NamedTuple):
     """The tracked landmarks of a run (sorted global indices), their coordinates and labels,
-    and the readings of them at each of them (where a TOWARD arrives), kept as computed."""
+    the readings of them at each of them (where a TOWARD arrives) and the local indices of
+    the labels Equidistant stops name, kept as computed."""
 
     lx: tuple[int, ...]
     ly: tuple[int, ...]
     labs: tuple[str, ...]
     at_landmark: dict[int, Reading]
+    named: dict[tuple[str, ...], list[int]]
+
+    def members(self, labels: tuple[str, ...]) -> list[int]:
+        """The local indices of ``labels`` (an Equidistant stop's), kept as computed."""
+        got = self.named.get(labels)
+        if got is None:
+            got = self.named[labels] = [self.labs.index(lab) for lab in labels]
+        return got
 
 
 # -- exact arithmetic helpers ---------------------------------------------------------------
@@ -677,6 +686,7 @@ class ExactEngine:
                 tuple(self._iy[g] for g in T),
                 tuple(self.labels[g] for g in T),
                 {},
+                {},
             )
             if len(self._tracked) > 4096:
                 self._tracked.clear()
@@ -845,35 +855,29 @@ class ExactEngine:
         G0 = _norms(U, V)
         if eq is not None and _tied(G0, eq):
             return _reading(labs, *_rank(G0))  # the stop holds where the run starts
-        g = target_index(self._index, prim)
-        DX, DY = self._ix[g] * W - X, self._iy[g] * W - Y
-        kind = prim.kind
-        if kind == "toward":
-            if DX == 0 and DY == 0:  # TOWARD(l) at l: done before it starts
-                return _reading(labs, *_rank(G0))
-        elif kind == "away":
-            if DX == 0 and DY == 0:
-                raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
-            DX, DY = -DX, -DY
-        else:
-            raise MotionError(f"unknown primitive kind {kind!r}")
+        d = self._direction(prim, X, Y, W)
+        if d is None:  # TOWARD(l) at l: done before it starts
+            return _reading(labs, *_rank(G0))
         cnt.primitives += 1
+        DX, DY = d
         G1 = _dots(U, V, DX, DY)
-        toward = kind == "toward"
+        toward = prim.kind == "toward"
         end = None if eq is None else _stop_time(G0, G1, eq, toward)
+        times = _crossings(G0, G1)
         if end is None:
             if not toward:
-                cnt.sensor_events += _events_before(G0, G1, None)
+                cnt.sensor_events += _distinct(times)
                 raise EscapeError(
                     f"{prim} meets no further bisector: the robot would move away forever"
                 )
-            cnt.sensor_events += _events_before(G0, G1, (1, 1))
+            cnt.sensor_events += _distinct([t for t in times if t[0] <= t[1]])
             # arrival at the target landmark at s = 1: its reading is that of the landmark
             self.record.path_length += _length(DX, DY, W * self._scale)
+            g = self._index[prim.label]
             self.pos = (self._ix[g], self._iy[g], 1)
             return self._at_landmark(tr, g)
         num, den = end
-        cnt.sensor_events += _events_before(G0, G1, end)
+        cnt.sensor_events += _distinct([t for t in times if t[0] * den <= num * t[1]])
         ws = W * self._scale
         self.record.path_length += _travel(_length(DX, DY, ws), DX, DY, ws, num, den)
         self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
@@ -991,11 +995,12 @@ class ExactEngine:
         keep = rec.keep_trajectory
         if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:
             # a lean run: a stop condition that reads no reading
-            eq = [labs.index(x) for x in stop.labels] if isinstance(stop, Equidistant) else None
+            eq = tr.members(stop.labels) if isinstance(stop, Equidistant) else None
             if eq is not None or type(stop) is Never:
                 if type(policy) is not Constant:
                     return self._lean_policy(tr, policy, eq)
-                if self.budget.events(len(labs)) >= _PAIRS:
+                max_events = self.budget.max_events
+                if max_events is None or max_events >= _PAIRS:
                     return self._lean_constant(tr, policy.primitive, eq)
         cnt = self.counters
         run_id = cnt.runs
@@ -1189,13 +1194,8 @@ def _crossings(G0: list[int], G1: list[int]) -> list[tuple[int, int]]:
 _PAIRS3 = ((0, 1), (0, 2), (1, 2))
 
 
-def _events_before(G0: list[int], G1: list[int], end: tuple[int, int] | None) -> int:
-    """The sensor events of a segment up to ``s = end`` (None: all of it): how many
-    different times at most ``end`` two of the landmarks swap at."""
-    times = _crossings(G0, G1)
-    if end is not None:
-        en, ed = end
-        times = [t for t in times if t[0] * ed <= en * t[1]]
+def _distinct(times: list[tuple[int, int]]) -> int:
+    """How many different rationals ``times`` holds (the sensor events they are)."""
     if len(times) < 2:
         return len(times)
     seen: list[tuple[int, int]] = []
