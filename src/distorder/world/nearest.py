@@ -280,12 +280,17 @@ class PointSource:
         o = np.argsort(dist, kind="stable")
         dist = dist[o]
         close = np.flatnonzero(dist[1:] - dist[:-1] <= 2 * q[2])
-        ties: set[int] = set()
-        if len(close):  # runs of neighbours close in floats: sorted exactly
-            out: list[int] = o.tolist()
-            ties = self._runs(out, close.tolist())
-            o = np.array(out, dtype=np.intp)
-        return tuple(at.label_array[o].tolist()), frozenset(ties) if ties else _NO_TIES
+        names: list[str] = at.label_array[o].tolist()
+        if not len(close):
+            return tuple(names), _NO_TIES
+        # runs of neighbours close in floats: sorted exactly
+        out: list[int] = o.tolist()
+        near = close.tolist()
+        ties = self._runs(out, near)
+        labels = at.labels
+        for p in near:
+            names[p], names[p + 1] = labels[out[p]], labels[out[p + 1]]
+        return tuple(names), frozenset(ties) if ties else _NO_TIES
 
     # -- floats, to filter -------------------------------------------------------------------
     def _point(self) -> tuple[float, float, float] | None:

@@ -208,7 +208,11 @@ def _reading(
     labs: tuple[str, ...], order: Sequence[int], ties: set[int] | frozenset[int]
 ) -> Reading:
     """The reading of the tracked labels in ``order`` with 1-based tied positions ``ties``."""
-    return _trusted(tuple([labs[j] for j in order]), frozenset(ties) if ties else _EMPTY)
+    t = frozenset(ties) if ties else _EMPTY
+    if len(order) == 3:
+        a, b, c = order
+        return _trusted((labs[a], labs[b], labs[c]), t)
+    return _trusted(tuple([labs[j] for j in order]), t)
 
 
 def _start_order(
@@ -262,7 +266,7 @@ class _Choices:
         key = (tuple(order), frozenset(ties) if ties else _EMPTY)
         prim = self._seen.get(key)
         if prim is None:
-            prim = self._seen[key] = self.policy(_reading(self.labs, order, ties))
+            prim = self._seen[key] = self.policy(_reading(self.labs, key[0], key[1]))
         return prim
 
 
