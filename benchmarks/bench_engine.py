@@ -2,7 +2,8 @@
 navigations per second, the paper's Algorithm 7 at n = 20, 50, 100 (uniform, seed 1), and
 the exact engine against the polling engine on the same work. Prints numbers and the
 targets of issue 11; asserts nothing. Times are CPU times of this process
-(``time.process_time``), so other jobs on the machine disturb them less.
+(``time.process_time``), so other jobs on the machine disturb them less; the load average
+is printed at the start and the end, to say how loaded the machine was.
 
 Exact against polling: a strategy learns small uniform sets (seeds 1-3) on both engines.
 The polling step ``delta`` halves from 1 until polling learns the exact triangulation of
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import itertools
+import os
 import random
 import time
 
@@ -116,6 +118,7 @@ def main() -> None:
         help="strategy:n pairs for exact against polling ('' for none)",
     )
     args = ap.parse_args()
+    print(f"load average {_load()}")
     print("exact engine, TOWARD from tracked landmark to another, chosen at random (uniform set)")
     print(f"{'k':>6} {'events/s':>12} {'events':>10}")
     for k in (3, 10, 100, 1000):
@@ -147,6 +150,13 @@ def main() -> None:
             f"{polling:.2f} s: {ratio:,.0f} times faster   (target: at least 100 times: "
             f"{'met' if ratio >= 100 else 'NOT met'})"
         )
+
+    print(f"load average {_load()}")
+
+
+def _load() -> str:
+    """The machine's load average over 1, 5 and 15 minutes."""
+    return ", ".join(f"{v:.2f}" for v in os.getloadavg())
 
 
 if __name__ == "__main__":
