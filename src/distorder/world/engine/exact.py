@@ -945,17 +945,17 @@ class ExactEngine:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
                         )
-                    pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
                     events += 1
-                    travelled = path + _travel(step, DX, DY, ws, num, den)
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
                     G = _at_time(G0, G1, num, den)
                     done = eq is not None and _tied(G, eq)
                     if not done and kind != "slide" and choices(*_order_after(G, G1)) == motion:
-                        continue  # the motion goes on, and nothing reads the event point
+                        # the motion goes on, and nothing reads the event point
+                        pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
+                        continue
                     at_order, at_ties = _rank(G)
-                    path = travelled
+                    path += _travel(step, DX, DY, ws, num, den)  # no path budget: only here
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                     if done:
                         self.pos = (X, Y, W)
