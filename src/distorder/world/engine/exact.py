@@ -20,9 +20,13 @@ rests on). The engine is built from three named parts, read top to bottom:
 * the **Proposition 1 resolver** (:class:`_Proposition1`), which decides the motion that
   leaves a point where the reading has ties;
 * the **run loop** (:meth:`ExactEngine.run`), which follows segments event to event, asking
-  the policy once in each preimage it meets (:class:`_Choices`), with a **lean path** for a
-  lone TOWARD or AWAY among ``k <= 4`` tracked landmarks and no trajectory kept
-  (:meth:`ExactEngine._lean_constant`: the run computed at once, one reading built).
+  the policy once in each preimage it meets (:class:`_Choices`), with **lean paths** for
+  runs among ``k <= 4`` tracked landmarks, no trajectory kept and a stop condition that
+  reads no reading (what Algorithms 1-5 run): a lone TOWARD or AWAY computed at once, one
+  reading built (:meth:`ExactEngine._lean_constant`), and a feedback policy followed in
+  plain integers, step for step as the run loop does (:meth:`ExactEngine._lean_policy`;
+  Proposition 1 at one tied pair by :meth:`ExactEngine._one_pair`; the arithmetic of three
+  landmarks unrolled).
 
 At every event the stop condition sees the reading at the event point (ties included) and
 on the segment that follows; the policy sees strict readings only. Where the reading has
@@ -663,7 +667,7 @@ class ExactEngine:
     """
 
     #: runs tracking at most this many landmarks use :class:`_SmallOrder` (and the lean
-    #: path of :meth:`_lean_constant`; 0 turns both off)
+    #: paths of :meth:`_lean_constant` and :meth:`_lean_policy`; 0 turns all off)
     SMALL = 4
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
