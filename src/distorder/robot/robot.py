@@ -173,8 +173,12 @@ class Robot:
         >>> world.position(robot)  # exactly the circumcenter
         (Fraction(2, 1), Fraction(1, 1))
         """
+        return self._run(policy, until, track)
+
+    def _run(self, policy: Policy, until: StopLike, track: Iterable[str] | None) -> Reading:
+        """:meth:`run`, the one path of every run (a strategy runs many: few layers)."""
         stop = _NEVER if until is None else _as_stop(until)
-        if track is not None and type(track) is not tuple and not isinstance(track, list):
+        if track is not None and type(track) is not tuple:
             track = tuple(track)
         if isinstance(stop, Equidistant):
             seen = self._index if track is None else track
@@ -183,19 +187,23 @@ class Robot:
                 raise MotionError(
                     f"stop condition names untracked or unknown labels: {', '.join(missing)}"
                 )
-        return self._body.run(policy, stop, None if track is None else self._track(track))
+        if track is None:
+            return self._body.run(policy, stop, None)
+        return self._body.run(policy, stop, self._tracks.get(track) or self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """TOWARD(label), until ``until`` holds or the robot arrives at the landmark."""
-        return self.run(self._constant("toward", label), until, track=track)
+        policy = self._const.get(("toward", label)) or self._constant("toward", label)
+        return self._run(policy, until, track)
 
     def away(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """AWAY(label), until ``until`` holds (an error if the reading stops changing)."""
-        return self.run(self._constant("away", label), until, track=track)
+        policy = self._const.get(("away", label)) or self._constant("away", label)
+        return self._run(policy, until, track)
 
     def _constant(self, kind: str, label: str) -> Constant:
         """The policy of TOWARD(label) or AWAY(label) alone (one for each, kept)."""

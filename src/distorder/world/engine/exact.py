@@ -997,13 +997,17 @@ class ExactEngine:
         constant policy, no trajectory kept, no stop or an Equidistant one) only the
         reading where the run ends.
         """
-        tr = self._tracked_set(track)
+        tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
         labs = tr.labs
         rec = self.record
         keep = rec.keep_trajectory
         if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:
             # a lean run: a stop condition that reads no reading
-            eq = tr.members(stop.labels) if isinstance(stop, Equidistant) else None
+            eq = (
+                (tr.named.get(stop.labels) or tr.members(stop.labels))
+                if isinstance(stop, Equidistant)
+                else None
+            )
             if eq is not None or type(stop) is Never:
                 if type(policy) is not Constant:
                     return self._lean_policy(tr, policy, eq)
