@@ -230,7 +230,8 @@ class PointSource:
     def _exact_sort(self, idx: list[int]) -> tuple[list[int], set[int]]:
         """Landmarks ``idx`` in exact reading order (ties in index order) and the 1-based
         tied positions among them: exact integers throughout."""
-        keyed = sorted((self._g(i), i) for i in idx)
+        ix, iy, X, Y, W = self._at.ix, self._at.iy, self._X, self._Y, self._W
+        keyed = sorted([((X - ix[i] * W) ** 2 + (Y - iy[i] * W) ** 2, i) for i in idx])
         return [i for _, i in keyed], {
             p for p in range(1, len(keyed)) if keyed[p - 1][0] == keyed[p][0]
         }
