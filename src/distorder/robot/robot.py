@@ -23,9 +23,10 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Iterable, Sequence
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
+from types import TracebackType
 from typing import Protocol
 
 from .motion import AWAY, TOWARD, Constant, Equidistant, MotionError, Never, Policy, Stop, When
@@ -172,8 +173,12 @@ class Robot:
         >>> world.position(robot)  # exactly the circumcenter
         (Fraction(2, 1), Fraction(1, 1))
         """
-        stop = _as_stop(until)
-        if track is not None and not isinstance(track, tuple | list):
+        return self._run(policy, until, track)
+
+    def _run(self, policy: Policy, until: StopLike, track: Iterable[str] | None) -> Reading:
+        """:meth:`run`, the one path of every run (a strategy runs many: few layers)."""
+        stop = _NEVER if until is None else _as_stop(until)
+        if track is not None and type(track) is not tuple:
             track = tuple(track)
         if isinstance(stop, Equidistant):
             seen = self._index if track is None else track
@@ -182,19 +187,23 @@ class Robot:
                 raise MotionError(
                     f"stop condition names untracked or unknown labels: {', '.join(missing)}"
                 )
-        return self._body.run(policy, stop, self._track(track))
+        if track is None:
+            return self._body.run(policy, stop, None)
+        return self._body.run(policy, stop, self._tracks.get(track) or self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """TOWARD(label), until ``until`` holds or the robot arrives at the landmark."""
-        return self.run(self._constant("toward", label), until, track=track)
+        policy = self._const.get(("toward", label)) or self._constant("toward", label)
+        return self._run(policy, until, track)
 
     def away(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None
     ) -> Reading:
         """AWAY(label), until ``until`` holds (an error if the reading stops changing)."""
-        return self.run(self._constant("away", label), until, track=track)
+        policy = self._const.get(("away", label)) or self._constant("away", label)
+        return self._run(policy, until, track)
 
     def _constant(self, kind: str, label: str) -> Constant:
         """The policy of TOWARD(label) or AWAY(label) alone (one for each, kept)."""
@@ -206,8 +215,7 @@ class Robot:
             policy = self._const[kind, label] = Constant(prim)
         return policy
 
-    @contextmanager
-    def navigation(self, name: str | Callable[[], str]) -> Iterator[None]:
+    def navigation(self, name: str | Callable[[], str]) -> _Navigation:
         """Mark a navigation (a strategy's unit of cost, e.g. reaching one circumcenter).
         ``name`` may be a function, asked at the end (for a motion whose goal the reading
         tells only on arrival).
@@ -221,8 +229,28 @@ class Robot:
         >>> robot.counters.navigations
         1
         """
-        body = self._body
-        body.counters.navigations += 1
-        body.begin_navigation()
-        yield
-        body.end_navigation(name if isinstance(name, str) else name())
+        return _Navigation(self._body, name)
+
+
+class _Navigation(AbstractContextManager[None]):
+    """One navigation of a robot, as a context: counted and begun on entry, ended (and
+    named) on a normal exit; a navigation an error interrupts is left open."""
+
+    __slots__ = ("_body", "_name")
+
+    def __init__(self, body: Body, name: str | Callable[[], str]) -> None:
+        self._body, self._name = body, name
+
+    def __enter__(self) -> None:
+        self._body.counters.navigations += 1
+        self._body.begin_navigation()
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        if exc_type is None:
+            name = self._name
+            self._body.end_navigation(name if isinstance(name, str) else name())

@@ -80,6 +80,9 @@ class NearestIndex:
             dtype=np.float64,
         ).reshape(-1, 2)
         self.span: float = float(np.abs(self.xy).sum(axis=1).max()) if len(self.xy) else 0.0
+        self.x: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 0])
+        self.y: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 1])
+        self.label_array: NDArray[np.object_] = np.array(self.labels, dtype=object)
         self._tree: cKDTree | None = None
         self._grid: tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]] | None = None
 
@@ -227,7 +230,8 @@ class PointSource:
     def _exact_sort(self, idx: list[int]) -> tuple[list[int], set[int]]:
         """Landmarks ``idx`` in exact reading order (ties in index order) and the 1-based
         tied positions among them: exact integers throughout."""
-        keyed = sorted((self._g(i), i) for i in idx)
+        ix, iy, X, Y, W = self._at.ix, self._at.iy, self._X, self._Y, self._W
+        keyed = sorted([((X - ix[i] * W) ** 2 + (Y - iy[i] * W) ** 2, i) for i in idx])
         return [i for _, i in keyed], {
             p for p in range(1, len(keyed)) if keyed[p - 1][0] == keyed[p][0]
         }
@@ -246,33 +250,48 @@ class PointSource:
         idx, dist = idx[o], dist[o]
         out: list[int] = idx.tolist()
         ends = np.ones(len(out), dtype=bool)
+        close = np.flatnonzero(dist[1:] - dist[:-1] <= 2 * eps)
+        ends[close] = False
+        return out, self._runs(out, close.tolist()), ends
+
+    def _runs(self, out: list[int], close: list[int]) -> set[int]:
+        """Sort exactly the runs of ``out`` whose neighbours are close in floats (``p`` in
+        ``close``: positions ``p`` and ``p + 1``); their tied positions (1-based)."""
         ties: set[int] = set()
-        close = np.flatnonzero(np.diff(dist) <= 2 * eps)
-        if len(close):
-            ends[close] = False
-            k, m = 0, len(close)
-            while k < m:
-                lo = hi = int(close[k])
-                while k + 1 < m and close[k + 1] == hi + 1:
-                    k += 1
-                    hi += 1
+        k, m = 0, len(close)
+        while k < m:
+            lo = hi = close[k]
+            while k + 1 < m and close[k + 1] == hi + 1:
                 k += 1
-                # positions lo .. hi + 1 form a run: sort it exactly
-                run, tied = self._exact_sort(out[lo : hi + 2])
-                out[lo : hi + 2] = run
-                ties.update(lo + p for p in tied)
-        return out, ties, ends
+                hi += 1
+            k += 1
+            # positions lo .. hi + 1 form a run: sort it exactly
+            run, tied = self._exact_sort(out[lo : hi + 2])
+            out[lo : hi + 2] = run
+            ties.update(lo + p for p in tied)
+        return ties
 
     def _full(self) -> tuple[tuple[str, ...], frozenset[int]]:
         """The whole reading."""
         q = self._point()
         if q is None:
-            order, ties = rank([self._g(i) for i in range(len(self._at))])
-            return self._labelled(order, ties)
-        xy = self._at.xy
-        dist = np.hypot(xy[:, 0] - q[0], xy[:, 1] - q[1])
-        out, ties, _ = self._arrange(np.arange(len(xy)), dist, q[2])
-        return self._labelled(out, ties)
+            return self._labelled(*rank([self._g(i) for i in range(len(self._at))]))
+        at = self._at
+        dist = np.hypot(at.x - q[0], at.y - q[1])
+        o = np.argsort(dist, kind="stable")
+        dist = dist[o]
+        close = np.flatnonzero(dist[1:] - dist[:-1] <= 2 * q[2])
+        names: list[str] = at.label_array[o].tolist()
+        if not len(close):
+            return tuple(names), _NO_TIES
+        # runs of neighbours close in floats: sorted exactly
+        out: list[int] = o.tolist()
+        near = close.tolist()
+        ties = self._runs(out, near)
+        labels = at.labels
+        for p in near:
+            names[p], names[p + 1] = labels[out[p]], labels[out[p + 1]]
+        return tuple(names), frozenset(ties) if ties else _NO_TIES
 
     # -- floats, to filter -------------------------------------------------------------------
     def _point(self) -> tuple[float, float, float] | None:

@@ -20,9 +20,13 @@ rests on). The engine is built from three named parts, read top to bottom:
 * the **Proposition 1 resolver** (:class:`_Proposition1`), which decides the motion that
   leaves a point where the reading has ties;
 * the **run loop** (:meth:`ExactEngine.run`), which follows segments event to event, asking
-  the policy once in each preimage it meets (:class:`_Choices`), with a **lean path** for a
-  lone TOWARD or AWAY among ``k <= 4`` tracked landmarks and no trajectory kept
-  (:meth:`ExactEngine._lean_constant`: the run computed at once, one reading built).
+  the policy once in each preimage it meets (:class:`_Choices`), with **lean paths** for
+  runs among ``k <= 4`` tracked landmarks, no trajectory kept and a stop condition that
+  reads no reading (what Algorithms 1-5 run): a lone TOWARD or AWAY computed at once, one
+  reading built (:meth:`ExactEngine._lean_constant`), and a feedback policy followed in
+  plain integers, step for step as the run loop does (:meth:`ExactEngine._lean_policy`;
+  Proposition 1 at one tied pair by :meth:`ExactEngine._one_pair`; the arithmetic of three
+  landmarks unrolled).
 
 At every event the stop condition sees the reading at the event point (ties included) and
 on the segment that follows; the policy sees strict readings only. Where the reading has
@@ -99,12 +103,21 @@ class _Move(NamedTuple):
 
 class _Tracked(NamedTuple):
     """The tracked landmarks of a run (sorted global indices), their coordinates and labels,
-    and the readings of them at each of them (where a TOWARD arrives), kept as computed."""
+    the readings of them at each of them (where a TOWARD arrives) and the local indices of
+    the labels Equidistant stops name, kept as computed."""
 
     lx: tuple[int, ...]
     ly: tuple[int, ...]
     labs: tuple[str, ...]
     at_landmark: dict[int, Reading]
+    named: dict[tuple[str, ...], list[int]]
+
+    def members(self, labels: tuple[str, ...]) -> list[int]:
+        """The local indices of ``labels`` (an Equidistant stop's), kept as computed."""
+        got = self.named.get(labels)
+        if got is None:
+            got = self.named[labels] = [self.labs.index(lab) for lab in labels]
+        return got
 
 
 # -- exact arithmetic helpers ---------------------------------------------------------------
@@ -199,7 +212,11 @@ def _reading(
     labs: tuple[str, ...], order: Sequence[int], ties: set[int] | frozenset[int]
 ) -> Reading:
     """The reading of the tracked labels in ``order`` with 1-based tied positions ``ties``."""
-    return _trusted(tuple([labs[j] for j in order]), frozenset(ties) if ties else _EMPTY)
+    t = frozenset(ties) if ties else _EMPTY
+    if len(order) == 3:
+        a, b, c = order
+        return _trusted((labs[a], labs[b], labs[c]), t)
+    return _trusted(tuple([labs[j] for j in order]), t)
 
 
 def _start_order(
@@ -217,6 +234,16 @@ def _start_order(
 def _order_after(G: list[int], G1: list[int]) -> tuple[list[int], set[int]]:
     """The order on the segment just after a point with squared distances ``G``: ties
     broken by the rates ``G1``, then by index; tied positions (1-based) where both agree."""
+    if len(G) == 3:  # where at most two are tied, their rates decide
+        order, ties = _rank(G)
+        if len(ties) <= 1:
+            for p in ties:
+                a, b = order[p - 1], order[p]
+                if G1[b] < G1[a]:
+                    order[p - 1], order[p] = b, a
+                elif G1[b] == G1[a]:
+                    return order, ties
+            return order, set()
     order = sorted(range(len(G)), key=lambda j: (G[j], G1[j]))  # stable: then by index
     ptie = set()
     for p in range(len(order) - 1):
@@ -243,7 +270,7 @@ class _Choices:
         key = (tuple(order), frozenset(ties) if ties else _EMPTY)
         prim = self._seen.get(key)
         if prim is None:
-            prim = self._seen[key] = self.policy(_reading(self.labs, order, ties))
+            prim = self._seen[key] = self.policy(_reading(self.labs, key[0], key[1]))
         return prim
 
 
@@ -390,7 +417,7 @@ class _SmallOrder:
         self._last = (0, 1)
         self._G: list[int] | None = None
         self._start = at_order, at_ties
-        self._pending = _crossings(G0, G1, toward=False)
+        self._pending = _crossings(G0, G1)
 
     def next_event(self) -> tuple[int, int] | None:
         """The exact time ``(num, den)`` of the next swap, or None when none comes."""
@@ -640,7 +667,7 @@ class ExactEngine:
     """
 
     #: runs tracking at most this many landmarks use :class:`_SmallOrder` (and the lean
-    #: path of :meth:`_lean_constant`; 0 turns both off)
+    #: paths of :meth:`_lean_constant` and :meth:`_lean_policy`; 0 turns all off)
     SMALL = 4
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
@@ -666,6 +693,7 @@ class ExactEngine:
                 tuple(self._ix[g] for g in T),
                 tuple(self._iy[g] for g in T),
                 tuple(self.labels[g] for g in T),
+                {},
                 {},
             )
             if len(self._tracked) > 4096:
@@ -726,12 +754,66 @@ class ExactEngine:
             prim = policy.primitive
         elif not ties:
             prim = choices(order, _EMPTY)
+        elif len(ties) == 1:
+            return self._one_pair(X, Y, W, tr, choices, order, ties)
         else:
             return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
         d = self._direction(prim, X, Y, W)
         if d is None:
             return None
         return _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+
+    def _one_pair(
+        self,
+        X: int,
+        Y: int,
+        W: int,
+        tr: _Tracked,
+        choices: _Choices,
+        order: list[int],
+        ties: set[int],
+    ) -> _Move | None:
+        """Proposition 1 where only two tracked landmarks are tied, as on every bisector
+        Algorithms 3 and 4 meet: :meth:`_Proposition1.pair`'s options, counted without its
+        objects. The one option is returned; where there is none or several,
+        :class:`_Proposition1` says why (it finds the same options)."""
+        (p,) = ties
+        x, y = order[p - 1], order[p]  # in index order
+        o2 = list(order)
+        o2[p - 1], o2[p] = y, x
+        p1 = choices(order, _EMPTY)
+        d1 = self._direction(p1, X, Y, W)
+        p2 = choices(o2, _EMPTY)
+        d2 = d1 if p2 == p1 else self._direction(p2, X, Y, W)
+        lx, ly = tr.lx, tr.ly
+        ux, uy, vx, vy = X - lx[x] * W, Y - ly[x] * W, X - lx[y] * W, Y - ly[y] * W
+        found: list[object] = []  # the options' keys, as in Proposition 1's dictionary
+        move: _Move | None = None
+        # consistent: the choice on the side where x is closer leads to where x is closer
+        for prim, d, x_first in ((p1, d1, True), (p2, d2, False)):
+            if d is not None:
+                rx, ry = d[0] * ux + d[1] * uy, d[0] * vx + d[1] * vy  # the rates of x and y
+                if not (rx < ry if x_first else ry < rx):
+                    continue
+            if prim not in found:
+                found.append(prim)
+            move = (
+                None
+                if d is None
+                else _Move(prim.kind, d[0], d[1], prim.kind == "toward", prim, None)
+            )
+        if d1 is not None and d2 is not None:
+            nx, ny = lx[y] - lx[x], ly[y] - ly[x]
+            if nx * d1[0] + ny * d1[1] > 0 and nx * d2[0] + ny * d2[1] < 0:  # both point out
+                # the projection is linear in the slide's direction: one sign for both senses
+                ps = _proj_sign(-ny, nx, d1, d2)
+                if ps:  # (where it vanishes the robot would rest: no option)
+                    found.append(ps)
+                    sl = Slide(tr.labs[x], tr.labs[y], p1, p2)
+                    move = _Move("slide", -ny * ps, nx * ps, False, sl, (x, y))
+        if len(found) == 1:
+            return move
+        return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
 
     def _check_slide(
         self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, until: tuple[int, int] | None
@@ -777,51 +859,132 @@ class ExactEngine:
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
         X, Y, W = self.pos
-        G0 = [(X - ax * W) ** 2 + (Y - ay * W) ** 2 for ax, ay in zip(lx, ly, strict=True)]
-        if eq is not None and all(G0[b] == G0[eq[0]] for b in eq[1:]):
-            return _reading(labs, *rank(G0))  # the stop holds where the run starts
-        g = target_index(self._index, prim)
-        DX, DY = self._ix[g] * W - X, self._iy[g] * W - Y
-        kind = prim.kind
-        if kind == "toward":
-            if DX == 0 and DY == 0:  # TOWARD(l) at l: done before it starts
-                return _reading(labs, *rank(G0))
-        elif kind == "away":
-            if DX == 0 and DY == 0:
-                raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
-            DX, DY = -DX, -DY
-        else:
-            raise MotionError(f"unknown primitive kind {kind!r}")
+        U, V = _offsets(lx, ly, X, Y, W)
+        G0 = _norms(U, V)
+        if eq is not None and _tied(G0, eq):
+            return _reading(labs, *_rank(G0))  # the stop holds where the run starts
+        d = self._direction(prim, X, Y, W)
+        if d is None:  # TOWARD(l) at l: done before it starts
+            return _reading(labs, *_rank(G0))
         cnt.primitives += 1
-        G1 = [DX * (X - ax * W) + DY * (Y - ay * W) for ax, ay in zip(lx, ly, strict=True)]
-        toward = kind == "toward"
-        times = _crossings(G0, G1, toward)
+        DX, DY = d
+        G1 = _dots(U, V, DX, DY)
+        toward = prim.kind == "toward"
         end = None if eq is None else _stop_time(G0, G1, eq, toward)
+        times = _crossings(G0, G1)
         if end is None:
-            cnt.sensor_events += _distinct(times)
             if not toward:
+                cnt.sensor_events += _distinct(times)
                 raise EscapeError(
                     f"{prim} meets no further bisector: the robot would move away forever"
                 )
+            cnt.sensor_events += _distinct([t for t in times if t[0] <= t[1]])
             # arrival at the target landmark at s = 1: its reading is that of the landmark
             self.record.path_length += _length(DX, DY, W * self._scale)
+            g = self._index[prim.label]
             self.pos = (self._ix[g], self._iy[g], 1)
-            at = tr.at_landmark.get(g)
-            if at is None:
-                gx, gy = self.pos[0], self.pos[1]
-                at = tr.at_landmark[g] = _reading(
-                    labs,
-                    *rank([(gx - ax) ** 2 + (gy - ay) ** 2 for ax, ay in zip(lx, ly, strict=True)]),
-                )
-            return at
+            return self._at_landmark(tr, g)
         num, den = end
         cnt.sensor_events += _distinct([t for t in times if t[0] * den <= num * t[1]])
         ws = W * self._scale
         self.record.path_length += _travel(_length(DX, DY, ws), DX, DY, ws, num, den)
         self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-        return _reading(
-            labs, *rank([g0 * den + 2 * num * g1 for g0, g1 in zip(G0, G1, strict=True)])
-        )
+        return _reading(labs, *_rank(_at_time(G0, G1, num, den)))
+
+    def _lean_policy(self, tr: _Tracked, policy: Policy, eq: list[int] | None) -> Reading:
+        """A lean run of a feedback policy among ``k <= 4`` tracked landmarks (Algorithm 3's
+        TOWARD(LAST), Algorithm 4's policy): no trajectory kept, no path budget, and a stop
+        condition that reads no reading (``eq`` as in :meth:`_lean_constant`). The same run
+        as :meth:`run`'s loop, step for step and with the same exact integers (its segments'
+        times, event points, counters and path length), without its objects: a segment is
+        the list of its pairs' crossing times, an event the exact minimum of them, and the
+        orders at and after an event are sorted from its exact distances only where the
+        policy or Proposition 1 reads them."""
+        cnt = self.counters
+        cnt.runs += 1
+        labs, lx, ly = tr.labs, tr.lx, tr.ly
+        X, Y, W = self.pos
+        U, V = _offsets(lx, ly, X, Y, W)
+        G0 = _norms(U, V)
+        at_order, at_ties = _rank(G0)
+        if eq is not None and _tied(G0, eq):
+            return _reading(labs, at_order, at_ties)
+        choices = _Choices(policy, labs)
+        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+        if move is None:  # a TOWARD done where it starts
+            return _reading(labs, at_order, at_ties)
+        max_events = self.budget.events(len(labs))
+        scale, index, ix, iy = self._scale, self._index, self._ix, self._iy
+        previous: Primitive | Slide | None = None
+        events = 0
+        path = 0.0
+        try:
+            while True:
+                kind, DX, DY, to_target, motion, _ = move
+                if motion != previous:  # a slide that goes on past a crossing is one slide
+                    _count(cnt, kind)
+                previous = motion
+                G1 = _dots(U, V, DX, DY)
+                pending = _crossings(G0, G1)
+                ws = W * scale
+                step = _length(DX, DY, ws)  # world units per unit of s
+                while True:
+                    if pending:  # the next event: the exact minimum of the crossing times
+                        num, den = pending[0]
+                        for n2, d2 in pending:
+                            if n2 * den < num * d2:
+                                num, den = n2, d2
+                    if to_target and (not pending or num > den):
+                        # arrival at the target landmark at s = 1: its reading is that of
+                        # the landmark (a tie there is a crossing at s = 1 or a pair tied
+                        # all along the segment; without one the last order holds there)
+                        g = index[motion[1]]  # exactly the landmark: no gcd needed
+                        self.pos = (ix[g], iy[g], 1)
+                        self.record.path_length += path + step
+                        return self._at_landmark(tr, g)
+                    if kind == "slide":
+                        assert isinstance(motion, Slide)
+                        self._check_slide(motion, X, Y, W, DX, DY, (num, den) if pending else None)
+                    if not pending:
+                        raise EscapeError(
+                            f"{motion} meets no further bisector: the robot would move away forever"
+                        )
+                    events += 1
+                    if events > max_events:
+                        raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
+                    G = _at_time(G0, G1, num, den)
+                    done = eq is not None and _tied(G, eq)
+                    if not done and kind != "slide" and choices(*_order_after(G, G1)) == motion:
+                        # the motion goes on, and nothing reads the event point
+                        pending = [(n2, d2) for n2, d2 in pending if n2 * den != num * d2]
+                        continue
+                    at_order, at_ties = _rank(G)
+                    path += _travel(step, DX, DY, ws, num, den)  # no path budget: only here
+                    X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                    if done:
+                        self.pos = (X, Y, W)
+                        self.record.path_length += path
+                        return _reading(labs, at_order, at_ties)
+                    # the policy changes its choice here: Proposition 1 decides what follows
+                    U, V = _offsets(lx, ly, X, Y, W)
+                    G0 = _norms(U, V)
+                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+                    if move is None:  # a TOWARD done where the policy changed: read it here
+                        self.pos = (X, Y, W)
+                        self.record.path_length += path
+                        return _reading(labs, at_order, at_ties)
+                    break
+        finally:
+            cnt.sensor_events += events
+
+    def _at_landmark(self, tr: _Tracked, g: int) -> Reading:
+        """The reading of the tracked landmarks at landmark ``g`` (kept as computed)."""
+        at = tr.at_landmark.get(g)
+        if at is None:
+            gx, gy = self._ix[g], self._iy[g]
+            G = [(gx - ax) ** 2 + (gy - ay) ** 2 for ax, ay in zip(tr.lx, tr.ly, strict=True)]
+            at = tr.at_landmark[g] = _reading(tr.labs, *rank(G))
+        return at
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """Execute ``policy`` until ``stop`` holds or a TOWARD terminates: the run loop.
@@ -834,23 +997,23 @@ class ExactEngine:
         constant policy, no trajectory kept, no stop or an Equidistant one) only the
         reading where the run ends.
         """
-        tr = self._tracked_set(track)
+        tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
         labs = tr.labs
         rec = self.record
         keep = rec.keep_trajectory
-        if (
-            not keep
-            and isinstance(policy, Constant)
-            and len(labs) <= self.SMALL
-            and self.budget.max_path is None
-            and self.budget.events(len(labs)) >= _PAIRS
-        ):
-            if isinstance(stop, Never):
-                return self._lean_constant(tr, policy.primitive, None)
-            if isinstance(stop, Equidistant):
-                return self._lean_constant(
-                    tr, policy.primitive, [labs.index(x) for x in stop.labels]
-                )
+        if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:
+            # a lean run: a stop condition that reads no reading
+            eq = (
+                (tr.named.get(stop.labels) or tr.members(stop.labels))
+                if isinstance(stop, Equidistant)
+                else None
+            )
+            if eq is not None or type(stop) is Never:
+                if type(policy) is not Constant:
+                    return self._lean_policy(tr, policy, eq)
+                max_events = self.budget.max_events
+                if max_events is None or max_events >= _PAIRS:
+                    return self._lean_constant(tr, policy.primitive, eq)
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
@@ -885,10 +1048,7 @@ class ExactEngine:
             while move is not None:
                 kind, DX, DY, to_target, motion, _ = move
                 if motion != previous:  # a slide that goes on past a crossing is one slide
-                    if kind == "slide":
-                        cnt.slides += 1
-                    else:
-                        cnt.primitives += 1
+                    _count(cnt, kind)
                 previous = motion
                 seg = Order(G0, _rates(tr, X, Y, W, DX, DY), at_order, at_ties)
                 if keep:
@@ -987,33 +1147,125 @@ _PAIRS = ExactEngine.SMALL * (ExactEngine.SMALL - 1) // 2
 """The most crossings one straight motion among ``SMALL`` landmarks meets."""
 
 
-def _crossings(G0: list[int], G1: list[int], toward: bool) -> list[tuple[int, int]]:
-    """The exact times ``(num, den)`` at which two of the landmarks swap on the segment
-    (for a TOWARD, up to its arrival at ``s = 1``), one for each pair that swaps."""
+def _rank(G: list[int]) -> tuple[list[int], set[int]]:
+    """:func:`~distorder.world.frame.rank`, unrolled for three landmarks (what Algorithms
+    1-5 track): the indices in ascending ``G`` (ties in index order), the tied positions.
+
+    Examples
+    --------
+    >>> _rank([5, 2, 5]), _rank([1, 2, 3, 0])
+    (([1, 0, 2], {2}), ([3, 0, 1, 2], set()))
+    """
+    if len(G) != 3:
+        return rank(G)
+    a, b, c = G
+    if a <= b:
+        if b <= c:
+            return [0, 1, 2], _ties3(a == b, b == c)
+        if a <= c:
+            return [0, 2, 1], _ties3(a == c, False)
+        return [2, 0, 1], _ties3(False, a == b)
+    if a <= c:
+        return [1, 0, 2], _ties3(False, a == c)
+    if b <= c:
+        return [1, 2, 0], _ties3(b == c, False)
+    return [2, 1, 0], set()
+
+
+def _ties3(first: bool, second: bool) -> set[int]:
+    """The tied positions of three landmarks in order: 1 if the first two are tied, 2 if
+    the last two."""
+    if first:
+        return {1, 2} if second else {1}
+    return {2} if second else set()
+
+
+def _count(cnt: Counters, kind: str) -> None:
+    """Count a new motion of a run: a slide or a primitive."""
+    if kind == "slide":
+        cnt.slides += 1
+    else:
+        cnt.primitives += 1
+
+
+def _crossings(G0: list[int], G1: list[int]) -> list[tuple[int, int]]:
+    """The exact times ``(num, den)``, ``s > 0``, at which two of the landmarks swap on the
+    segment, one for each pair that swaps."""
     out = []
     k = len(G0)
-    for i in range(k):
-        g0, g1 = G0[i], G1[i]
-        for j in range(i + 1, k):
-            f0, f1 = G0[j] - g0, G1[j] - g1
-            if f0 > 0 > f1:
-                num, den = f0, -2 * f1
-            elif f0 < 0 < f1:
-                num, den = -f0, 2 * f1
-            else:
-                continue
-            if not toward or num <= den:
-                out.append((num, den))
+    pairs = _PAIRS3 if k == 3 else [(i, j) for i in range(k) for j in range(i + 1, k)]
+    for i, j in pairs:
+        f0, f1 = G0[j] - G0[i], G1[j] - G1[i]
+        if f0 > 0 > f1:
+            out.append((f0, -2 * f1))
+        elif f0 < 0 < f1:
+            out.append((-f0, 2 * f1))
     return out
+
+
+_PAIRS3 = ((0, 1), (0, 2), (1, 2))
 
 
 def _distinct(times: list[tuple[int, int]]) -> int:
     """How many different rationals ``times`` holds (the sensor events they are)."""
+    if len(times) < 2:
+        return len(times)
     seen: list[tuple[int, int]] = []
-    for n1, d1 in times:
-        if not any(n1 * d2 == n2 * d1 for n2, d2 in seen):
-            seen.append((n1, d1))
+    for num, den in times:
+        for n2, d2 in seen:
+            if num * d2 == n2 * den:
+                break
+        else:
+            seen.append((num, den))
     return len(seen)
+
+
+def _offsets(
+    lx: tuple[int, ...], ly: tuple[int, ...], X: int, Y: int, W: int
+) -> tuple[list[int], list[int]]:
+    """``u = X - a_x W`` and ``v = Y - a_y W`` for the landmarks ``a`` at ``(lx, ly)``
+    (unrolled for three)."""
+    if len(lx) == 3:
+        (ax, bx, cx), (ay, by, cy) = lx, ly
+        if W == 1:  # at a landmark
+            return [X - ax, X - bx, X - cx], [Y - ay, Y - by, Y - cy]
+        return [X - ax * W, X - bx * W, X - cx * W], [Y - ay * W, Y - by * W, Y - cy * W]
+    return [X - ax * W for ax in lx], [Y - ay * W for ay in ly]
+
+
+def _norms(U: list[int], V: list[int]) -> list[int]:
+    """``G0 = u^2 + v^2``: ``W^2`` times the squared distances (unrolled for three)."""
+    if len(U) == 3:
+        (ua, ub, uc), (va, vb, vc) = U, V
+        return [ua * ua + va * va, ub * ub + vb * vb, uc * uc + vc * vc]
+    return [u * u + v * v for u, v in zip(U, V, strict=True)]
+
+
+def _dots(U: list[int], V: list[int], DX: int, DY: int) -> list[int]:
+    """``G1 = DX u + DY v``: half the rates of change of ``G0`` along ``D`` (unrolled for
+    three)."""
+    if len(U) == 3:
+        (ua, ub, uc), (va, vb, vc) = U, V
+        return [DX * ua + DY * va, DX * ub + DY * vb, DX * uc + DY * vc]
+    return [DX * u + DY * v for u, v in zip(U, V, strict=True)]
+
+
+def _at_time(G0: list[int], G1: list[int], num: int, den: int) -> list[int]:
+    """``den`` times the squared distances at ``s = num / den`` (unrolled for three)."""
+    n2 = 2 * num
+    if len(G0) == 3:
+        (a, b, c), (ra, rb, rc) = G0, G1
+        return [a * den + n2 * ra, b * den + n2 * rb, c * den + n2 * rc]
+    return [g0 * den + n2 * g1 for g0, g1 in zip(G0, G1, strict=True)]
+
+
+def _tied(G: list[int], members: list[int]) -> bool:
+    """True when the squared distances ``G`` of landmarks ``members`` are all equal."""
+    a = G[members[0]]
+    for b in members[1:]:  # noqa: SIM110 - a loop, not a generator: the engine's hot path
+        if G[b] != a:
+            return False
+    return True
 
 
 def _stop_time(G0: list[int], G1: list[int], eq: list[int], toward: bool) -> tuple[int, int] | None:
@@ -1021,13 +1273,15 @@ def _stop_time(G0: list[int], G1: list[int], eq: list[int], toward: bool) -> tup
     never, or after a TOWARD arrives), given that they are not at its start: that is the
     crossing of any two of them apart at the start, if all are tied there."""
     a = eq[0]
-    b = next(b for b in eq[1:] if G0[b] != G0[a])
+    b = eq[1] if len(eq) == 2 else next(b for b in eq[1:] if G0[b] != G0[a])
     f0, f1 = G0[b] - G0[a], G1[b] - G1[a]
     if not (f0 > 0 > f1 or f0 < 0 < f1):
         return None
     num, den = abs(f0), 2 * abs(f1)
     if toward and num > den:
         return None
+    if len(eq) == 2:  # a and b are tied where they cross
+        return num, den
     ref = G0[a] * den + 2 * num * G1[a]
     if all(G0[c] * den + 2 * num * G1[c] == ref for c in eq[1:]):
         return num, den
