@@ -15,13 +15,20 @@ from distorder.robot.strategies.navigate import Navigator
 from distorder.robot.strategies.walk import OBJECTIVES, WalkState, first_triangle, walk
 from distorder.world import World
 from distorder.world.bounds import (
+    flat_vertex_excursion,
     paper_lower_bound,
     strategy_lower_bound,
     walk_lower_bound,
     wedge_distance,
 )
-from distorder.world.landmarks import default_landmarks, generate
-from distorder.world.verify import path_lower_bound, true_hull, true_triangles
+from distorder.world.landmarks import Landmarks, default_landmarks, generate
+from distorder.world.verify import (
+    circumcenters,
+    mst_length,
+    path_lower_bound,
+    true_hull,
+    true_triangles,
+)
 
 from .conftest import grid, landmark_sets
 
@@ -61,9 +68,11 @@ def test_an_unknown_objective_is_refused_before_the_robot_moves():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("layout", ["uniform", "clustered"])
-def test_the_path_objective_shortens_the_path_the_other_saves_navigations(layout):
-    # the conflict --objective resolves, on two sets of 400 of each layout (below a few
-    # hundred landmarks the two are about even: benchmarks/bench_paths.py)
+def test_the_path_objective_shortens_the_path_at_about_the_same_navigations(layout):
+    # the conflict --objective resolves, on two sets of 400 of each layout: the ascents of
+    # the "navigations" objective go out to ever larger circles; since the side tests by a
+    # slide (Navigator.cross) certify the deferred hull edges without a new circumcenter,
+    # they no longer save navigations either (within a few percent: benchmarks/bench_paths.py)
     path = {o: 0.0 for o in OBJECTIVES}
     navs = {o: 0 for o in OBJECTIVES}
     for seed in (1, 2):
@@ -74,7 +83,7 @@ def test_the_path_objective_shortens_the_path_the_other_saves_navigations(layout
             path[o] += res.path_length
             navs[o] += res.counters["navigations"]
     assert path["path"] <= path["navigations"]
-    assert navs["navigations"] <= navs["path"]
+    assert navs["path"] <= 1.05 * navs["navigations"]
 
 
 def test_no_second_trip_to_the_midpoint_the_robot_stands_at():
@@ -156,11 +165,26 @@ def test_wedge_distance_against_shapely(pts):
         assert got == pytest.approx(wedge.distance(Point(*x)), abs=1e-6)
 
 
-def test_the_flat_hull_vertex_is_what_the_bound_adds():
-    # on a set whose hull has a nearly straight corner, the walk's bound exceeds the common
-    # yardstick by about the radius of the circle through that corner and its neighbours
-    L = generate(300, seed=1)
-    assert walk_lower_bound(L) > 2 * path_lower_bound(L, true_triangles(L))
+def test_a_flat_hull_vertex_is_certified_from_a_midpoint_not_its_far_wedge():
+    # l1 = (0, 0) is a hull vertex between l3 = (0, -1) and l4 = (1, 10), nearly straight:
+    # its wedge (the region where l1 is the farthest of the three) is 54 units away from
+    # every circumcenter. The bound without the slides' certificate (the wedge only) is
+    # more than the walk travels: a slide from the midpoint of a hull edge at l1 proved the
+    # third landmark on the inner side (Navigator.cross) without going out to the wedge.
+    L = Landmarks.from_points([(0, 0), (3, 0), (0, -1), (1, 10)])
+    truth = true_triangles(L)
+    res = learn(L, "walk")
+    assert res.triangles == truth
+    start = [float(c) for c in World(L).default_start]
+    nearest = min(L.points(), key=lambda p: (p[0] - start[0]) ** 2 + (p[1] - start[1]) ** 2)
+    X = np.concatenate([circumcenters(L, truth), [start, [float(c) for c in nearest]]])
+    wedge = flat_vertex_excursion(L, X, truth)
+    assert wedge > 50
+    diameter = float(np.hypot(*np.ptp(X, axis=0)))
+    old_bound = mst_length(X) + min(wedge, 2 * wedge - diameter)  # (3) with the wedge only
+    assert res.path_length < old_bound
+    assert flat_vertex_excursion(L, X, truth, midpoints=True) < 5
+    assert res.path_length >= walk_lower_bound(L)
 
 
 def test_the_command_line_takes_an_objective(tmp_path, capsys):

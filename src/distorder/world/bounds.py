@@ -9,8 +9,8 @@ Which points a strategy must visit depends on the strategy:
   common yardstick of the benchmarks (the walk and the paper's Algorithm 7 both do);
 * the paper's Algorithm 7 reaches the circumcenter of *every* triple and visits landmarks:
   :func:`paper_lower_bound`;
-* the walk also certifies the hull, and at a flat hull vertex every certificate it can
-  use lies far away: :func:`walk_lower_bound`.
+* the walk also certifies the hull, at a flat hull vertex in a far wedge or from the
+  midpoint of a hull edge there: :func:`walk_lower_bound`.
 
 These are float yardsticks for benchmarks, not decisions: nothing here is read by a robot.
 
@@ -115,18 +115,25 @@ def flat_vertex_excursion(
     landmarks: Landmarks,
     points: NDArray[np.float64],
     triangles: Sequence[Sequence[str]] | None = None,
+    midpoints: bool = False,
 ) -> float:
     """The largest distance from ``points`` to a wedge the walk must enter (see
     :func:`walk_lower_bound`): over the hull vertices ``v`` whose hull neighbours ``u, w``
     do not form a Delaunay triangle with it, the distance from the nearest of ``points`` to
-    ``{p : |pv| >= |pu|, |pv| >= |pw|}``. ``triangles``: the Delaunay triangles, if the
-    caller has them (else computed).
+    ``{p : |pv| >= |pu|, |pv| >= |pw|}``, or (``midpoints``) to that wedge or the midpoint
+    of ``uv`` or of ``vw``, whichever is nearest. ``triangles``: the Delaunay triangles, if
+    the caller has them (else computed).
 
     Examples
     --------
     >>> L = Landmarks.from_points([(0, 0), (10, 0), (10, 10), (0, 10), (4, 5)])
     >>> flat_vertex_excursion(L, np.array([[5.0, 5.0]]))  # every hull corner's fan has 2
     0.0
+    >>> L = Landmarks.from_points([(0, 0), (10, -1), (20, 0), (10, 9)])  # (10, -1) is flat
+    >>> far = flat_vertex_excursion(L, np.array([[10.0, 5.0]]))
+    >>> near = flat_vertex_excursion(L, np.array([[10.0, 5.0]]), midpoints=True)
+    >>> round(far, 1), round(near, 2)  # the wedge's apex (10, 49.5), the midpoint (5, -0.5)
+    (44.5, 7.43)
     """
     hull = true_hull(landmarks)
     if len(hull) < 3:
@@ -142,6 +149,9 @@ def flat_vertex_excursion(
         if tuple(sorted((u, v, w))) in known:
             continue  # the fan at v is one triangle: nothing to certify there
         d = float(wedge_distance(points, xy[v], xy[u], xy[w]).min())
+        if midpoints:
+            for q in ((xy[u] + xy[v]) / 2, (xy[v] + xy[w]) / 2):
+                d = min(d, float(np.hypot(*(points - q).T).min()))
         far = max(far, d)
     return far
 
@@ -153,27 +163,36 @@ def walk_lower_bound(
     (:func:`~distorder.robot.strategies.walk.learn_walk`), from ``start``.
 
     **What the walk must visit.** (1) Every Delaunay circumcenter: each triangle it returns
-    was read at the center of its empty circle (a descent ends there, Facts 2 and 5).
-    (2) The landmark nearest the start, if it is strictly nearest (its first motion,
-    :func:`~distorder.robot.strategies.walk.first_triangle`). (3) For every hull vertex
-    ``v`` whose hull neighbours ``u, w`` do not make a Delaunay triangle with it, a point of
-    the wedge ``W_v = {p : |pv| >= |pu|, |pv| >= |pw|}``. *Proof of (3):* the walk ends
-    either when Fact 10 certifies the hull, or when every boundary edge was settled by
+    was read at the center of its empty circle (a descent or a slide ends there, Facts 2,
+    5 and 7). (2) The landmark nearest the start, if it is strictly nearest (its first
+    motion, :func:`~distorder.robot.strategies.walk.first_triangle`). (3) For every hull
+    vertex ``v`` whose hull neighbours ``u, w`` do not make a Delaunay triangle with it, a
+    point of the wedge ``W_v = {p : |pv| >= |pu|, |pv| >= |pw|}`` or the midpoint of ``uv``
+    or of ``vw``. *Proof of (3):* the walk ends either when Fact 10 certifies the hull, or
+    when every boundary edge was settled by
     :func:`~distorder.robot.strategies.walk.across`. In the first case, at ``v`` (whose fan
     has more than one triangle) Fact 10 either read a reading with ``v`` last or tied last
-    (Fact 12: ``v`` is then at least as far as every landmark from that point) or reached
-    the center of circle(uvw), where the three are tied. In the second, the hull edge ``uv``
-    was settled with ``w`` eliminated: ``w`` was tried (the center of circle(uvw) reached),
-    or lay inside a circle through ``u`` and ``v`` whose center was reached (Facts 4 and 11:
-    there ``|pw| < |pu| = |pv|``), ``w`` being the third vertex of the triangle on ``uv``
-    being ruled out by the premise. Every such point is in ``W_v``.
+    (Fact 12: ``v`` is then at least as far as every landmark from that point), or reached
+    the center of circle(uvw), where the three are tied, or proved ``w`` on the inner side
+    of ``uv`` by a slide (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`),
+    which starts with the robot at the midpoint of ``uv``. In the second, the hull edge
+    ``uv`` was settled with ``w`` eliminated (or ``vw`` with ``u``): ``w`` was tried (the
+    center of circle(uvw) reached), or lay inside a circle through ``u`` and ``v`` about a
+    point the robot reached (Facts 4 and 11, and the circles where a slide stops: there
+    ``|pw| < |pu| = |pv|``), or a slide from the midpoint of ``uv`` proved it on the inner
+    side (:meth:`~distorder.robot.strategies.navigate.Navigator.same_side` keeps it), ``w``
+    being the third vertex of the triangle on ``uv`` being ruled out by the premise. Each
+    such point is in ``W_v`` or is the midpoint. (Before the slides, the wedge alone; at a
+    flat vertex the wedge's apex, the center of circle(uvw), is far away, the midpoints are
+    not, so the bound is now little more than the circumcenter MST.)
 
     **The bound.** Let ``X`` be the points of (1) and (2) with the start, ``m`` the length
-    of their minimum spanning tree, ``D`` the largest distance from ``X`` to a wedge of (3)
-    and ``d`` the diameter of ``X``. The path, as a sequence of the points it visits, costs
+    of their minimum spanning tree, ``D`` the largest, over the vertices of (3), distance from
+    ``X`` to the nearest of their certificate points (wedge or midpoints) and ``d`` the
+    diameter of ``X``. The path, as a sequence of the points it visits, costs
     at least as much as the same sequence with the visits outside ``X`` left out (triangle
-    inequality) plus what leaving out the run of them that reaches the farthest wedge
-    saves: at least ``2 D - d`` if ``X``-points come before and after that run, at least
+    inequality) plus what leaving out the run of them that reaches the farthest of those
+    sets saves: at least ``2 D - d`` if ``X``-points come before and after that run, at least
     ``D`` if it ends the path. The shortened sequence visits all of ``X``, so it is a
     spanning tree of ``X``: the path is at least ``m + min(D, 2 D - d)`` (and ``m``).
 
@@ -196,7 +215,7 @@ def walk_lower_bound(
         pts.append(xy[order[:1]])
     X = np.concatenate(pts)
     m = mst_length(X)
-    D = flat_vertex_excursion(landmarks, X, truth)
+    D = flat_vertex_excursion(landmarks, X, truth, midpoints=True)
     if not np.isfinite(D) or D <= 0:
         return m
     lo, hi = X.min(axis=0), X.max(axis=0)

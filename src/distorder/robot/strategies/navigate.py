@@ -158,15 +158,19 @@ class Navigator:
         memory: Memory | None = None,
         sees: Iterable[str] | None = None,
         exact: bool = True,
+        farthest_start: bool = False,
     ) -> None:
         self.robot = robot
         self.exact = exact  # readings exact: Fact 12 and "it has not moved" may be used
+        self.farthest_start = farthest_start and exact  # Lemma 3' (see _from_here)
         self._keep = None if sees is None else frozenset(sees)
         self.labels: tuple[str, ...] = tuple(
             lab for lab in robot.labels if self._keep is None or lab in self._keep
         )
         self.memory = memory if memory is not None else Memory(sorted(robot.labels))
         self.midpoints: dict[frozenset[str], Reading] = {}
+        # (edge AB, C) -> landmarks a slide (cross) proved on C's side of line AB
+        self.sides: dict[tuple[frozenset[str], str], set[str]] = {}
         self.through: dict[frozenset[str], list[str]] = {}  # edge -> third vertices visited
         for a, b, c in self.memory.triples():
             for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
@@ -190,7 +194,9 @@ class Navigator:
         >>> nav.inside("A", "B", "E"), nav.restricted(["A", "B", "E", "K"]).inside("A", "B", "E")
         (['D'], [])
         """
-        view = Navigator(self.robot, sees=labels, exact=self.exact)
+        view = Navigator(
+            self.robot, sees=labels, exact=self.exact, farthest_start=self.farthest_start
+        )
         view.memory, view.midpoints, view.through = self.memory, self.midpoints, self.through
         return view
 
@@ -247,9 +253,81 @@ class Navigator:
         m = self.midpoint_reading(X, Z)
         return m if m is not None else self._seen(self._midpoint(X, Z, (X, Z)))
 
+    def _apex(self, abc: tuple[str, str, str]) -> str | None:
+        """The vertex of ``abc`` whose angle may be the triangle's non-acute one, when the
+        angles at the other two are known to be acute: a vertex with a known obtuse or
+        right angle (a triangle has at most one), or the one vertex of unknown type whose
+        two others are known acute. None if no angle is known non-acute and two or more
+        are unknown, or all three are known acute (Algorithm 3 runs from anywhere then)."""
+        kind = {abc[j]: self.angle_type(abc[i], abc[j], abc[k]) for i, j, k in _ORDERS}
+        for v in abc:
+            if kind[v] in (OBTUSE, RIGHT):
+                return v
+        unknown = [v for v in abc if kind[v] is None]
+        return unknown[0] if len(unknown) == 1 else None
+
+    def _from_here(self, abc: tuple[str, str, str]) -> bool:
+        """Lemma 3' (the circumcenter from where the robot stands): reach the circumcenter
+        ``O`` of ``abc`` without Algorithm 1's trip to a landmark, when the angles at two of
+        its vertices are known to be acute (:meth:`_apex` names the third, ``Y``) and the
+        reading here allows it; returns whether it did (if not, the robot may have moved
+        toward a landmark of ``abc``, and Algorithm 5 goes on from there). With ``F`` the
+        vertices farthest from the robot (tied):
+
+        (a) ``F = {X, Y}``, the third ``Z`` closer: ``TOWARD(LAST)`` (Algorithm 3's policy,
+        :func:`~distorder.robot.strategies.paper.circumcenter_acute`). *Proof:* the robot
+        stands on the bisector of ``XY``, and ``Z`` is inside the circle about it through
+        ``X`` and ``Y``: on the half-line of the bisector beyond ``O`` on ``Z``'s side of
+        line ``XY``. The two sides of the bisector say ``TOWARD(Y)`` and ``TOWARD(X)`` (the
+        farther of the tied pair), both pointing out of their sides; the sum of the two
+        unit vectors points to the midpoint of ``XY``, so (Proposition 1, case 1) the robot
+        slides along the bisector toward that midpoint. The angle at ``Z`` is acute, so
+        ``O`` lies strictly on ``Z``'s side of line ``XY``, between the robot and the
+        midpoint; before ``O`` no tracked pair changes order (``X = Y``, ``Z`` closer),
+        and at ``O`` the three are tied and the run stops.
+
+        (b) ``F = {Y}``: the same policy. *Proof:* ``TOWARD(Y)`` holds on both sides of
+        the bisector of ``XZ`` where ``Y`` is the farthest, so the robot moves on a
+        straight segment toward ``Y``; ``Y`` is the closest at ``Y``, so the segment first
+        meets the bisector of ``XY`` or of ``YZ``, where ``Y`` is tied with one and the
+        third is at least as close: ``O`` (the run stops), or (a) with the angle at the
+        third acute. The robot never stands where ``Y`` is the closest, where Algorithm 4
+        would say ``AWAY(Y)``: for an obtuse angle at ``Y`` this is Algorithm 4 from a
+        start other than the midpoint of ``XZ`` (the region where ``Y`` is the farthest
+        is the wedge of :func:`~distorder.world.bounds.walk_lower_bound`, apex ``O``).
+
+        (c) ``F = {L}``, ``L`` not ``Y``, and ``Y`` strictly between the other two:
+        ``TOWARD(L)`` until ``Y`` and ``L`` are tied, then (a) if the third is closer.
+        *Proof:* along a straight segment to ``L``, ``|pL| - |pY|`` never increases (``L``
+        is approached at full speed) and is negative at ``L``: the stop comes, at a point
+        on the bisector of ``YL``; if the third is strictly closer there, (a) applies (its
+        angle is acute, it is not ``Y``); if all three are tied the robot is at ``O``.
+        """
+        Y = self._apex(abc)
+        if Y is None:
+            return False
+        here = self.robot.sense(track=abc)
+        far = [x for x in abc if not any(here.closer(x, y) for y in abc)]
+        if len(far) == 3 or (len(far) == 2 and Y not in far):
+            return False  # at O already (the general case stops at once), or Y closest
+        if Y not in far:  # (c)
+            (L,) = far
+            (F,) = set(abc) - {L, Y}
+            if not here.closer(F, Y):
+                return False  # Y is not strictly between the other two
+            r = self.robot.toward(L, until=Equidistant(Y, L), track=abc)
+            if r.equidistant(*abc):
+                return True
+            if not (r.closer(F, Y) and r.equidistant(Y, L)):
+                return False
+        circumcenter_acute(self.robot, *abc)
+        return True
+
     def _reach(self, A: str, B: str, C: str) -> None:
         abc = (A, B, C)
         plan = [(abc[i], abc[j], abc[k]) for i, j, k in _ORDERS]
+        if self.farthest_start and self._from_here(abc):
+            return
         for X, Y, Z in plan:  # an obtuse or right angle already known: go straight there
             kind = self.angle_type(X, Y, Z)
             if kind in (OBTUSE, RIGHT):
@@ -348,6 +426,15 @@ class Navigator:
                 if x in inside:
                     return None
             away = False
+        return self._slide(A, B, inside, near, away, track)
+
+    def _slide(
+        self, A: str, B: str, inside: Inside, near: Reading | None, away: bool, track: int
+    ) -> Triangle:
+        """Slide along the bisector of ``A`` and ``B`` (AWAY from the nearer if ``away``,
+        else TOWARD the farther) until the last of (at most ``track`` of) ``inside`` that
+        is tracked leaves the circle about the robot through ``A`` and ``B``; record the
+        reading there (one navigation). The caller has proved that the slide ends."""
         # the slide costs an event at every swap among the tracked landmarks: track only the
         # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
         # if another is still inside where they have left, the descent goes on from there
@@ -373,6 +460,141 @@ class Navigator:
             end.append(triple(A, B, N))
         self._record(end[0], r)
         return end[0]
+
+    def cross(
+        self, A: str, B: str, C: str, D: str, near: Reading, more: Iterable[str] = ()
+    ) -> tuple[bool, Triangle | Inside | None] | None:
+        """:meth:`_cross`, remembering (Fact 8) the landmarks it proves on ``C``'s side of
+        ``AB``: :meth:`same_side` gives them back, and none is tried again."""
+        got = self._cross(A, B, C, D, near, more)
+        if got is not None and not got[0]:
+            self.sides.setdefault((frozenset((A, B)), C), set()).add(D)
+        return got
+
+    def same_side(self, A: str, B: str, C: str) -> set[str]:
+        """The landmarks a slide proved on ``C``'s side of line ``AB`` (see :meth:`cross`)."""
+        return self.sides.get((frozenset((A, B)), C), set())
+
+    def _cross(
+        self, A: str, B: str, C: str, D: str, near: Reading, more: Iterable[str] = ()
+    ) -> tuple[bool, Triangle | Inside | None] | None:
+        """The side test of Fact 3 for ``D`` across edge ``AB`` of Delaunay triangle
+        ``ABC``, and on the far side the crossing, by sliding along the bisector of ``A``
+        and ``B`` from the midpoint of ``AB`` (Fact 7's shortcut): no landmark is visited
+        and, on ``C``'s side, no new circumcenter is reached.
+
+        Premise: the remembered reading at the midpoint ``M`` of ``AB`` has ``A`` and ``B``
+        first (the circle on diameter ``AB`` is empty: every angle it subtends at a
+        landmark, ``C``'s and ``D``'s included, is acute), and the robot can stand exactly
+        at ``M`` (exact ties: not on the polling engine, where it returns None after the
+        visit). ``near``: the reading at the center of ``ABC`` (to choose what to track);
+        ``more``: other candidates to track on the way.
+
+        Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
+        ``inside`` (an :class:`Inside`, or None); ``(True, t)``: ``D`` is on the far side and
+        the robot stands at the center of circle ``t = ABX`` (reached, remembered), ``X`` on
+        the far side: the descent of Fact 5 goes on from there.
+
+        *Motion and proof.* Circles through ``A`` and ``B`` form a pencil: with ``t`` the
+        signed position of the center on the bisector (positive on ``C``'s side, 0 at
+        ``M``), a landmark ``Y`` on ``C``'s side is inside iff ``t > t_Y``, one on the far
+        side iff ``t < t_Y`` (``t_Y``: the center of circle(ABY)). circle(ABC) is empty and
+        the angles at ``C`` and at every landmark are acute, so ``0 < t_C < t_Y`` for every
+        ``Y`` on ``C``'s side but ``C``, and ``t_X < 0`` on the far side.
+        (1) TOWARD(``D``) from ``M`` until ``D`` is as near as ``A`` or ``B`` (it comes:
+        at ``D``, ``D`` is the nearest), at a point ``q`` of the open segment ``MD``: ``q``
+        lies strictly on ``D``'s side of line ``AB`` (no three landmarks are collinear).
+        (2) TOWARD the farther of ``A``, ``B`` until they are tied: the segment from ``q``
+        to that landmark meets the bisector (at the landmark it is the nearer) at a point
+        ``e`` strictly on ``D``'s side, off ``M``. (3) At ``e`` (the full reading): if ``C``
+        is inside, ``t_e > t_C > 0``: ``D`` is on ``C``'s side, and so is everything inside
+        (the far cap of that circle lies in the empty circle on diameter ``AB``). If some
+        landmark but not ``C`` is inside, ``t_e < 0`` (for ``0 < t_e < t_C`` the circle
+        lies in the union of circle(ABC) and the circle on diameter ``AB``): ``D`` and all
+        of them are on the far side, and TOWARD the farther of ``A``, ``B`` slides toward
+        ``M`` (Proposition 1: the farther on each side points across the bisector, their sum
+        toward ``M``), the far cap shrinking; the tracked ones leave at their ``t_X < 0``,
+        before ``M``, and the slide stops where the last of them does. If nothing is inside,
+        AWAY from the nearer slides away from ``M`` (Proposition 1) on ``e``'s side, tracking
+        ``C``, ``D`` and ``more``, until one of them is tied with ``A`` and ``B``: on
+        ``C``'s side the first to join is ``C`` at ``t_C`` (the robot is back at the center
+        of ``ABC``: ``D`` is on ``C``'s side); on the far side ``D`` joins at ``t_D`` at the
+        latest, and whichever tracked ``X`` joins first is on the far side. Every motion
+        ends where the proof says, so none is started whose end is not certain (Fact 7).
+        """
+        m = self.midpoint_reading(A, B)
+        if m is None or m.equidistant(A, C):
+            return None  # a right angle at C: the centre of ABC is M itself
+        diametral = Inside(m, (A, B))
+        obtuse = m.closer(C, A)
+        if D in diametral or (diametral and not obtuse):
+            return None  # D's side is known already (Fact 11)
+        self._goto_midpoint(A, B, (A, B))
+        if not self.robot.sense(track=(A, B)).equidistant(A, B):
+            return None  # not exactly at M (the polling engine): the premise fails
+
+        def level(r: Reading) -> bool:  # D as near as A or as B
+            return r.equidistant(A, D) or r.equidistant(B, D)
+
+        self.robot.toward(D, until=When(level), track=(A, B, D))
+        r = self.robot.sense(track=(A, B))
+        if not r.equidistant(A, B):
+            far = B if r.closer(A, B) else A
+            self.robot.toward(far, until=Equidistant(A, B), track=(A, B))
+        full = self.robot.sense()
+        here = self._note(self._seen(full))
+        watch = [x for x in dict.fromkeys((D, *more)) if x != C]
+        if not obtuse:
+            if not here.closer(A, C):  # C inside or on the circle: t_e >= t_C
+                return False, Inside(here, (A, B))
+            if here.closer(here.first, A):  # some landmark inside, not C: t_e < 0
+                return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
+            X, full = self._outward(A, B, [C, *watch], full)
+            return (False, None) if X == C else (True, self._arrive(triple(A, B, X), full))
+        if not here.closer(C, A):  # C outside or on: t_e <= t_C < 0, the far side
+            if here.closer(here.first, A):  # the far cap holds some: shrink it toward M
+                return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
+            X, full = self._outward(A, B, watch, full)
+            return True, self._arrive(triple(A, B, X), full)
+        inside = Inside(here, (A, B))
+        if any(x not in diametral for x in inside):  # t_e > 0: C's side
+            return False, inside
+        X, full = self._outward(A, B, [C, *watch], full)
+        if X != C:  # it joined on C's side, where C stays inside
+            t = self._arrive(triple(A, B, X), full)
+            return False, Inside(self._seen(full), t)
+        X, full = self._outward(A, B, watch, full)  # past the centre of ABC: the far side
+        return True, self._arrive(triple(A, B, X), full)
+
+    def _outward(self, A: str, B: str, watch: list[str], full: Reading) -> tuple[str, Reading]:
+        """From a point of the bisector of ``A`` and ``B`` (``full``: the reading there),
+        AWAY from the nearer of the two (a slide away from their midpoint, Proposition 1)
+        until one of ``watch`` is tied with them (the caller has proved one will be); that
+        one, and the full reading where the robot stops."""
+        on = [x for x in watch if full.equidistant(x, A)]
+        if not on:
+
+            def joined(r: Reading) -> bool:
+                return r.equidistant(A, B) and any(r.equidistant(x, A) for x in watch)
+
+            def policy(r: Reading) -> Primitive:
+                return AWAY(A) if r.closer(A, B) else AWAY(B)
+
+            self.robot.run(policy, When(joined), track=(A, B, *watch))
+            full = self.robot.sense()
+            self._note(self._seen(full))
+            on = [x for x in watch if full.equidistant(x, A)]
+        (X,) = on
+        return X, full
+
+    def _arrive(self, t: Triangle, full: Reading) -> Triangle:
+        """The robot stands at the circumcenter of ``t`` (``full``: the reading there): one
+        navigation and the reading remembered, if it is reached for the first time."""
+        if t not in self.memory:
+            with self.robot.navigation(",".join(t)):
+                pass  # reached, for the first time, by the motion that just ended
+            self._record(t, full)
+        return t
 
     def inside(self, A: str, B: str, C: str) -> list[str]:
         """Fact 2: the landmarks inside circle(ABC), nearest to its center first (read at

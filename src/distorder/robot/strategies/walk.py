@@ -159,6 +159,18 @@ RESUMED_TRIES = 3
 tried before are eliminated): an interior edge deferred on a clustered set is then most
 often crossed near where it is, not by an ascent through circles far away."""
 
+CONVEX_SETTLED = 10
+"""Edges settled (or deferred) before :meth:`WalkState.convex_mode` may say that hull edges
+are common (with fewer, the two edges of the first triangle deferred on a uniform set were
+enough to switch to the convex planning for good)."""
+
+SLIDE_TRIES = 6
+"""Candidates tried across an edge by a slide from its midpoint
+(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) before the nearest tries by
+navigation: a slide that finds a candidate on the known side costs a short trip and no
+navigation, but tells less (Fact 4 eliminates only what is inside the circle where it
+stopped), so it does not count toward :meth:`WalkState.nearest_tries`."""
+
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
 
@@ -243,6 +255,7 @@ class WalkState:
         objective: Objective = "path",
         midpoints: bool = True,
         resumed_tries: int = RESUMED_TRIES,
+        slides: bool = False,
     ) -> None:
         if objective not in OBJECTIVES:
             raise ValueError(
@@ -251,6 +264,7 @@ class WalkState:
         self.objective = objective
         self.midpoints = midpoints  # visit an edge's midpoint and rank candidates from it
         self.resumed_tries = resumed_tries  # nearest tries when a deferred edge is resumed
+        self.slides = slides  # side tests by a slide from the midpoint (Navigator.cross)
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
@@ -259,6 +273,7 @@ class WalkState:
         self.far_at: dict[str, list[str]] = {}
         self.hull = 0
         self.interior = 0
+        self.unseen = 0  # of the hull count: edges deferred by behind(), untried
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -333,9 +348,26 @@ class WalkState:
         return self.tier(A, B, D) > 0 or min(self.fan[A], self.fan[B]) >= 2
 
     def convex_mode(self) -> bool:
-        """Hull edges are common: more than a quarter of at least ten settled edges."""
-        settled = self.hull + self.interior
-        return settled >= 10 and self.hull > 0.25 * settled
+        """Hull edges are common: more than a quarter of at least :data:`CONVEX_SETTLED`
+        settled edges."""
+        hull = self.hull - (self.unseen if self.slides else 0)
+        settled = hull + self.interior
+        return settled >= CONVEX_SETTLED and hull > 0.25 * settled
+
+    def watch(
+        self, nav: Navigator, rank: Reading, A: str, B: str, D: str, eliminated: Eliminated
+    ) -> list[str]:
+        """The candidates after ``D`` (at most two, nearest in ``rank`` first, not
+        eliminated, allowed by Fact 9) to track in :meth:`Navigator.cross`: the first of
+        them to join a circle through ``A`` and ``B`` stops the slide, often at the
+        neighbour itself."""
+        got: list[str] = []
+        for x in islice(rank, 24):
+            if x != D and x not in eliminated and self.possible(A, B, x):
+                got.append(x)
+                if len(got) == 2:
+                    break
+        return got
 
     def nearest_tries(self) -> int:
         """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
@@ -381,6 +413,7 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
     """
     at_c = nav.circumcenter(A, B, C)
     eliminated = Eliminated((A, B, C))
+    eliminated.update(nav.same_side(A, B, C))  # proved by slides (Navigator.cross)
     far: list[str] = []
     for Z in nav.circles_through(A, B):
         if Z in eliminated:
@@ -561,7 +594,7 @@ def across(
         return descend(nav, A, B, far, at_c)  # Fact 5
     nearest = plan.resumed_tries if resumed else plan.nearest_tries()
     r = at_c
-    tried = 0
+    tried = slid = 0
     last = None
     while True:
         ascent = tried >= nearest
@@ -575,6 +608,7 @@ def across(
                 continue
             D = found
             if defer and plan.behind(A, B, D):
+                plan.unseen += 1  # deferred untried: no evidence for convex_mode
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
         else:
             known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
@@ -586,8 +620,26 @@ def across(
             if defer and (plan.objective == "path" or (nearest == 1 and plan.convex_mode())):
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             D = known[0]
-        tried += 1
         last = D
+        if plan.slides and not ascent and slid < SLIDE_TRIES:
+            got = nav.cross(A, B, C, D, at_c, more=plan.watch(nav, rank, A, B, D, eliminated))
+            if got is not None:  # the side test by a slide from the midpoint of AB
+                far_side, what = got
+                if far_side:
+                    assert isinstance(what, tuple)
+                    plan.interior += 1
+                    (X,) = set(what) - {A, B}
+                    return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
+                if rank.closer(A, C) and not plan.convex_mode():  # C acute: a short trip
+                    slid += 1  # (it does not count toward the nearest tries)
+                else:  # C obtuse: the slide went out as far as a try would; in convex
+                    tried += 1  # position a far candidate is a long trip toward it
+                eliminated.add(D)  # on C's side, with all inside that circle (Fact 4)
+                if what is not None:
+                    assert isinstance(what, Inside)
+                    eliminated.update(what)
+                continue
+        tried += 1
         r = nav.circumcenter(A, B, D)
         if not r.closer(C, A):
             plan.interior += 1
@@ -616,7 +668,10 @@ def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[st
 
 
 def certify_hull(
-    nav: Navigator, triangles: set[Triangle], corners: frozenset[Triangle] = frozenset()
+    nav: Navigator,
+    triangles: set[Triangle],
+    corners: frozenset[Triangle] = frozenset(),
+    slides: bool = False,
 ) -> Literal[True] | Triangle | None:
     """Fact 10: True if the triangles are provably all the Delaunay triangles (of the
     landmarks ``nav`` sees); a new Delaunay triangle if a boundary vertex has an angle of
@@ -647,9 +702,24 @@ def certify_hull(
         if v in nav.extreme:
             continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
         (X,) = third[edge(u, v)]
+        if w in nav.same_side(u, v, X):
+            continue  # a slide proved w on X's side of uv before (Navigator.cross)
+        at_x = nav.circumcenter(u, v, X)
+        m = nav.midpoint_reading(u, v) if slides else None
+        if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
+            diametral = Inside(m, (u, v))
+            more = [x for x in islice(m, 8) if x not in (u, v, w, X) and x not in diametral]
+            got = nav.cross(u, v, X, w, at_x, more[:3])
+            if got is not None:
+                far_side, what = got
+                if not far_side:
+                    continue  # w on X's side of uv: the angle at v is less than 180 degrees
+                assert isinstance(what, tuple)
+                (Y,) = set(what) - {u, v}
+                return descend(nav, u, v, Y, at_x)  # across uv: Fact 5 from circle(uvY)
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
-        return descend(nav, u, v, w, nav.circumcenter(u, v, X))  # w across uv: Fact 5
+        return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
 
 
@@ -738,7 +808,9 @@ def walk(
         if not plan.deferred:
             return plan.triangles
         missing = len(plan.fan) < len(nav.labels)  # Fact 10's premise fails: probe instead
-        settled = None if missing else certify_hull(nav, plan.triangles, corners)  # Fact 10
+        settled = (
+            None if missing else certify_hull(nav, plan.triangles, corners, plan.slides)
+        )  # Fact 10
         if settled is True:
             return plan.triangles
         if settled is not None:
@@ -787,11 +859,11 @@ def learn_walk(
     """
     if len(robot.labels) < 3:
         raise ValueError("need at least 3 landmarks")
-    plan = WalkState(objective)  # refuses an unknown objective before the robot moves
+    plan = WalkState(objective, slides=True)  # refuses an unknown objective before moving
     if not exact:
         plan = WalkState.inexact()
         objective = plan.objective
-    nav = Navigator(robot, progress, exact=exact)
+    nav = Navigator(robot, progress, exact=exact, farthest_start=exact)
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
     return LearnResult.build(
