@@ -708,7 +708,7 @@ def certify_hull(
         m = nav.midpoint_reading(u, v) if slides else None
         if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
             diametral = Inside(m, (u, v))
-            more = [x for x in islice(m, 8) if x not in (u, v, w, X) and x not in diametral]
+            more = [x for x in islice(m, 16) if x not in (u, v, w, X) and x not in diametral]
             got = nav.cross(u, v, X, w, at_x, more[:3])
             if got is not None:
                 far_side, what = got

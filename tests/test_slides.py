@@ -1,0 +1,155 @@
+"""The walk's motions that save path: the side test by a slide along an edge's bisector
+(Navigator.cross) and the circumcenter from where the robot stands (Lemma 3',
+Navigator._from_here), each checked against exact rational geometry (orientations and
+circumcenters in fractions), not the code under test."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from distorder import learn
+from distorder.robot.strategies.navigate import Inside, Navigator
+from distorder.robot.strategies.result import Triangle
+from distorder.robot.strategies.walk import WalkState, first_triangle, walk
+from distorder.world import World
+from distorder.world.bounds import walk_lower_bound
+from distorder.world.landmarks import Landmarks, generate
+from distorder.world.verify import true_triangles
+
+from .conftest import grid, landmark_sets
+
+Point = tuple[Fraction, Fraction]
+
+
+def _points(L: Landmarks) -> dict[str, Point]:
+    pts = zip(L.labels, L.points(), strict=True)
+    return {lab: (Fraction(p[0]), Fraction(p[1])) for lab, p in pts}
+
+
+def _orient(p: Point, q: Point, r: Point) -> Fraction:
+    return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+
+def _center(a: Point, b: Point, c: Point) -> Point:
+    d = 2 * _orient(a, b, c)
+    sa, sb, sc = (p[0] ** 2 + p[1] ** 2 for p in (a, b, c))
+    x = (sa * (b[1] - c[1]) + sb * (c[1] - a[1]) + sc * (a[1] - b[1])) / d
+    y = (sa * (c[0] - b[0]) + sb * (a[0] - c[0]) + sc * (b[0] - a[0])) / d
+    return x, y
+
+
+class _Checked(Navigator):
+    """A navigator that checks every verdict of :meth:`Navigator.cross` as it is given."""
+
+    def __init__(self, world: World) -> None:
+        super().__init__(world.robot(keep_trajectory=False), farthest_start=True)
+        self.world = world
+        self.P = _points(world.landmarks)
+        self.verdicts = 0
+
+    def cross(self, A, B, C, D, near, more=()):  # type: ignore[no-untyped-def]
+        got = super().cross(A, B, C, D, near, more)
+        if got is None:
+            return got
+        P = self.P
+        side_c = _orient(P[A], P[B], P[C]) > 0
+        far_side, what = got
+        assert far_side == ((_orient(P[A], P[B], P[D]) > 0) != side_c), (A, B, C, D)
+        if far_side:  # the robot stands at the center of a circle through A, B and X
+            assert isinstance(what, tuple)
+            (X,) = set(what) - {A, B}
+            assert (_orient(P[A], P[B], P[X]) > 0) != side_c
+            assert self.world.position(self.robot) == _center(P[A], P[B], P[X])
+        elif isinstance(what, Inside):  # all inside the circle where it stopped: C's side
+            for x in what:
+                assert (_orient(P[A], P[B], P[x]) > 0) == side_c, x
+        self.verdicts += 1
+        return got
+
+
+def _checked_walk(L: Landmarks) -> tuple[set[Triangle], _Checked]:
+    nav = _Checked(World(L))
+    plan = WalkState(slides=True)
+    return walk(nav, plan, plan.add(first_triangle(nav))), nav
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.one_of(landmark_sets(min_n=4, max_n=16), landmark_sets(min_n=4, max_n=16, values=grid)))
+def test_every_side_test_by_a_slide_matches_the_exact_orientation(L):
+    # arbitrary sets and near-degenerate small-integer grids (general position only)
+    triangles, _ = _checked_walk(L)
+    assert triangles == set(true_triangles(L))
+
+
+def test_slides_decide_sides_on_larger_sets():
+    for layout, n in (("uniform", 150), ("clustered", 150)):
+        L = generate(n, seed=3, layout=layout)
+        triangles, nav = _checked_walk(L)
+        assert triangles == set(true_triangles(L))
+        assert nav.verdicts > n  # most crossings are side tests by a slide
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    landmark_sets(min_n=3, max_n=3, values=grid),
+    st.tuples(grid, grid),
+    st.lists(st.sampled_from([(0, 1), (0, 2), (1, 2)]), max_size=3, unique=True),
+)
+def test_lemma3_prime_ends_exactly_at_the_circumcenter(L, start, known):
+    # the angle types of some sides are known (midpoints visited by another robot); from
+    # any start, whenever Lemma 3' applies the robot stops exactly at the circumcenter
+    world = World(L)
+    a, b, c = L.labels
+    teacher = Navigator(world.robot())
+    for i, j in known:
+        teacher.midpoint(L.labels[i], L.labels[j])
+    P = _points(L)
+    if start in [(float(p[0]), float(p[1])) for p in P.values()]:
+        start = (start[0] + 0.5, start[1])
+    nav = Navigator(world.robot(start=start), farthest_start=True)
+    nav.midpoints = teacher.midpoints
+    if nav._from_here((a, b, c)):
+        assert world.position(nav.robot) == _center(P[a], P[b], P[c])
+    nav.circumcenter(a, b, c)  # whatever it did, Algorithm 5 goes on from there
+    assert world.position(nav.robot) == _center(P[a], P[b], P[c])
+
+
+def test_lemma3_prime_from_the_wedge_of_an_obtuse_apex():
+    # obtuse at l3 = (2, 1) (known from the midpoint of l1 l2); far beyond the circumcenter
+    # (3, -3.5), where l3 is the farthest of the three: no trip to a landmark
+    L = Landmarks.from_points([(0, 0), (6, 0), (2, 1)])
+    world = World(L)
+    teacher = Navigator(world.robot())
+    teacher.midpoint("l1", "l2")
+    robot = world.robot(start=(3, -40))
+    nav = Navigator(robot, farthest_start=True)
+    nav.midpoints = teacher.midpoints
+    assert nav._from_here(("l1", "l2", "l3"))
+    assert world.position(robot) == (3, Fraction(-7, 2))
+    assert world.path_length(robot) < 40  # straight in, not to a landmark and back
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    st.one_of(landmark_sets(min_n=3, max_n=14), landmark_sets(min_n=3, max_n=14, values=grid)),
+    st.tuples(st.floats(-120, 120), st.floats(-120, 120)),
+)
+def test_the_walks_path_is_at_least_its_bound_from_any_start(L, start):
+    res = learn(L, "walk", start=start)
+    assert res.triangles == true_triangles(L)
+    assert res.path_length >= walk_lower_bound(L, start) * (1 - 1e-9)
+
+
+@pytest.mark.slow
+def test_navigations_per_triangle_stay_under_the_target():
+    # issue 13: at most 2.2 per Delaunay triangle on uniform sets (a failed side test by a
+    # slide reaches no new circumcenter: it is no navigation)
+    for seed in (1, 2):
+        L = generate(300, seed=seed)
+        res = learn(L, "walk")
+        assert res.triangles == true_triangles(L)
+        assert res.counters["navigations"] / len(res.triangles) <= 2.2
