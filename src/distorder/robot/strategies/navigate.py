@@ -12,6 +12,13 @@ A :class:`Navigator` wraps a robot. It reaches the circumcenter of a triple with
 
 A *navigation* is one circumcenter reached for the first time (what
 :attr:`~distorder.robot.Counters.navigations` counts here).
+
+Two motions save path over Algorithm 5 as written: Lemma 3' (:meth:`Navigator._from_here`)
+reaches a circumcenter from where the robot stands, without Algorithm 1's trip to a
+landmark, when two of its angles are known to be acute and the reading there allows it;
+:meth:`Navigator.cross` does the walk's side test across an edge by a slide along the
+edge's bisector from its midpoint (Fact 13 of :mod:`~distorder.robot.strategies.walk`).
+Each is proved in its docstring.
 """
 
 from __future__ import annotations
@@ -136,6 +143,9 @@ class Navigator:
         Whether the readings are exact (the ideal sensor): only then are the last labels
         of readings kept as hull vertices (:attr:`extreme`) and a midpoint not visited
         again when the robot has not moved since it stopped there.
+    farthest_start
+        Whether a circumcenter is reached from where the robot stands when Lemma 3'
+        allows it (:meth:`_from_here`; only with exact readings): the walk's choice.
 
     Examples
     --------

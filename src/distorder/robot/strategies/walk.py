@@ -88,6 +88,22 @@ whose center the robot stands at, too), and Fact 10's angle test is skipped at a
 vertex ``v`` so named: ``R`` lies in the hull, so its angle at a hull vertex is at most the
 hull's, less than 180 degrees. Free, like Facts 4 and 11.
 
+Fact 13 (side test by a slide). Fact 3's side test needs no navigation to circle(ABD) when
+the robot can stand exactly at the midpoint ``M`` of ``AB`` and the right angle at ``C`` is
+excluded: it moves toward ``D`` until ``D`` is as near as ``A`` or ``B``, then toward the
+farther of the two until they are tied, which puts it on the bisector of ``AB`` strictly on
+``D``'s side of the line, and reads the circle about that point through ``A`` and ``B``,
+then slides along the bisector (Proposition 1) to the first circle through ``A`` and ``B``
+that a tracked landmark joins or leaves. Which of ``C`` and ``D``'s neighbours does so, or
+what lies inside on the way, says on which side ``D`` lies; on the far side the slide ends
+at a circle through ``A`` and ``B`` on that side, where the descent (Fact 5) goes on, most
+often at the neighbour itself; on ``C``'s side, with the angle at ``C`` acute, it ends
+back at the center of ``ABC``: a short trip and no new circumcenter. The proof is that of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8 keeps its verdicts
+(:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact 10's angle test
+is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
+the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw).
+
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
 which keeps the robot near where it just was. Before crossing edge ``AB`` the robot visits
 its midpoint once (Algorithm 1's motion; Fact 8 keeps the reading): Fact 11 then decides the
@@ -96,27 +112,32 @@ distance from the midpoint, not from the center of ``ABC`` (the neighbour across
 just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
 center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
 are large: a failed try there is a long trip out and back). What memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11); then candidates nearest to the midpoint are tried
-(:func:`across`, ranked by :meth:`WalkState.tier`). An edge whose nearest candidates fail,
+(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates nearest to the midpoint are
+tried (:func:`across`, ranked by :meth:`WalkState.tier`), by a slide (Fact 13; up to
+:data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap, do
+not count as tries) or, where Fact 13 does not apply, by a navigation to circle(ABD).
+Navigations reach circumcenters from where the robot stands whenever Lemma 3' of
+:meth:`~distorder.robot.strategies.navigate.Navigator._from_here` allows it, not from a
+landmark. An edge whose nearest candidates fail,
 or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
 deferred as a suspected hull edge; when nothing else is pending, Fact 10 certifies the
 deferred edges at once, or, while landmarks are still missing, a deferred edge is tried with
 a missing landmark (:func:`probe`); an ascent (Fact 6) is the last resort.
 
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
-Fact 10, whose tests are circles through three boundary vertices, usually near the walk;
-``"navigations"`` defers them only in convex position and otherwise certifies each by the
-ascent of Fact 6 at once: 2-5% fewer navigations, but from a few hundred landmarks on its
-ever larger circles through the edge make the path a third to a half longer (below that
-the two are about even; ``benchmarks/bench_paths.py``).
+Fact 10, whose tests are slides near the hull (Fact 13); ``"navigations"`` defers them only
+in convex position and otherwise certifies each by the ascent of Fact 6 at once, whose ever
+larger circles through the edge make the path longer, now without saving navigations
+(Fact 13's verdicts on the known side reach no new circumcenter:
+``benchmarks/bench_paths.py``).
 
-The path's cost that remains is the certificate of flat hull vertices: at a hull vertex
-``v`` whose hull neighbours ``u, w`` are nearly collinear with it, every way the walk can
-settle that the angle there is convex (a reading with ``v`` last, the test at the center of
-circle(uvw), or a circle through ``u, v`` or ``v, w`` holding the third) puts the robot in
-the region where ``v`` is at least as far as ``u`` and ``w``, a wedge whose apex is the
-center of circle(uvw), at the circle's radius from the landmarks
-(:func:`~distorder.world.bounds.walk_lower_bound`).
+What the path still costs, beyond the circumcenters: the visits to edge midpoints (from a
+circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion), the
+side tests where Fact 13 does not apply (a right angle, a candidate inside the diametral
+circle, the ascents), and the slides on ``C``'s side when the angle at ``C`` is obtuse
+(they go out until a tracked landmark joins). A flat hull vertex no longer needs its far
+wedge (:func:`~distorder.world.bounds.walk_lower_bound`): the slide from the midpoint of a
+hull edge at it certifies it.
 """
 
 from __future__ import annotations
@@ -777,7 +798,7 @@ def walk(
     in ``plan`` and the edges ``pending`` (``(A, B, C)``: edge ``AB`` of known triangle
     ``ABC``, still to cross); edges with one known triangle that are not pending are known
     hull edges. Returns all the triangles. See the module docstring for the order of work;
-    it rests on Facts 3-11.
+    it rests on Facts 3-11 and 13.
 
     Examples
     --------
@@ -839,7 +860,7 @@ def learn_walk(
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
     linear in ``n``: under two per Delaunay triangle on uniform sets and under three in
-    convex position. See the module docstring for the facts this rests on (Facts 1-12) and
+    convex position. See the module docstring for the facts this rests on (Facts 1-13) and
     for ``objective`` (``"path"`` or ``"navigations"``, :data:`OBJECTIVES`); the result's
     ``extra["objective"]`` says which was used. ``exact=False`` (the noisy sensor's guard,
     :func:`~distorder.robot.strategies.noisy.learn_noisy`, passes it) plans as the walk did
