@@ -153,3 +153,14 @@ def test_navigations_per_triangle_stay_under_the_target():
         res = learn(L, "walk")
         assert res.triangles == true_triangles(L)
         assert res.counters["navigations"] / len(res.triangles) <= 2.2
+
+
+def test_a_pair_mirrored_across_the_bisector_is_tracked_once():
+    # l4 (-1, 1) and l5 (-1, 6) are mirror images across the bisector of l1 l2 (y = 3.5 in
+    # both sets): tied all along it, and they join a circle through l1, l2 together;
+    # tracking both would leave no defined slide (found by hypothesis)
+    for y1, y2 in ((-6, 13), (-3, 10)):
+        L = Landmarks.from_points([(0, y1), (0, y2), (1, 0), (-1, 1), (-1, 6)])
+        for objective in ("path", "navigations"):
+            res = learn(L, "walk", objective=objective, start=L.labels[-1])
+            assert res.triangles == true_triangles(L)

@@ -449,6 +449,10 @@ class Navigator:
         # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
         # if another is still inside where they have left, the descent goes on from there
         tracked = inside.nearest(near, track) if near is not None else inside.head(track)
+        here = self.robot.sense(track=tracked)
+        tracked = [
+            x for i, x in enumerate(tracked) if not any(here.equidistant(x, y) for y in tracked[:i])
+        ]
         leaving = set(tracked)
 
         def policy(r: Reading) -> Primitive:
@@ -466,7 +470,7 @@ class Navigator:
         with self.robot.navigation(lambda: ",".join(end[0])):
             self.robot.run(policy, When(emptied), track=(A, B, *tracked))
             r = self.robot.sense()
-            (N,) = [x for x in tracked if r.equidistant(x, A, B)]
+            N = next(x for x in tracked if r.equidistant(x, A, B))
             end.append(triple(A, B, N))
         self._record(end[0], r)
         return end[0]
@@ -559,7 +563,7 @@ class Navigator:
                 return False, Inside(here, (A, B))
             if here.closer(here.first, A):  # some landmark inside, not C: t_e < 0
                 return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
-            X, full = self._outward(A, B, [C, *watch], full)
+            X, full = self._outward(A, B, [C, *watch], full, keep=2)
             return (False, None) if X == C else (True, self._arrive(triple(A, B, X), full))
         if not here.closer(C, A):  # C outside or on: t_e <= t_C < 0, the far side
             if here.closer(here.first, A):  # the far cap holds some: shrink it toward M
@@ -569,18 +573,29 @@ class Navigator:
         inside = Inside(here, (A, B))
         if any(x not in diametral for x in inside):  # t_e > 0: C's side
             return False, inside
-        X, full = self._outward(A, B, [C, *watch], full)
+        X, full = self._outward(A, B, [C, *watch], full, keep=2)
         if X != C:  # it joined on C's side, where C stays inside
             t = self._arrive(triple(A, B, X), full)
             return False, Inside(self._seen(full), t)
         X, full = self._outward(A, B, watch, full)  # past the centre of ABC: the far side
         return True, self._arrive(triple(A, B, X), full)
 
-    def _outward(self, A: str, B: str, watch: list[str], full: Reading) -> tuple[str, Reading]:
+    def _outward(
+        self, A: str, B: str, watch: list[str], full: Reading, keep: int = 1
+    ) -> tuple[str, Reading]:
         """From a point of the bisector of ``A`` and ``B`` (``full``: the reading there),
         AWAY from the nearer of the two (a slide away from their midpoint, Proposition 1)
         until one of ``watch`` is tied with them (the caller has proved one will be); that
         one, and the full reading where the robot stops."""
+        # two landmarks mirrored across the bisector are tied all along it (and join the
+        # circle together): track one of those tied here, beside the first ``keep`` (C and
+        # D, never mirrored: circle(ABC) is empty, and four cocircular landmarks on an empty
+        # circle are not in general position)
+        kept = watch[:keep]
+        for x in watch[keep:]:
+            if not any(full.equidistant(x, y) for y in kept):
+                kept.append(x)
+        watch = kept
         on = [x for x in watch if full.equidistant(x, A)]
         if not on:
 
@@ -594,15 +609,14 @@ class Navigator:
             full = self.robot.sense()
             self._note(self._seen(full))
             on = [x for x in watch if full.equidistant(x, A)]
-        (X,) = on
-        return X, full
+        return on[0], full  # (two at once only on a circle that holds others: either does)
 
     def _arrive(self, t: Triangle, full: Reading) -> Triangle:
         """The robot stands at the circumcenter of ``t`` (``full``: the reading there): one
         navigation and the reading remembered, if it is reached for the first time."""
         if t not in self.memory:
-            with self.robot.navigation(",".join(t)):
-                pass  # reached, for the first time, by the motion that just ended
+            with self.robot.navigation(",".join(t)):  # reached by the motion that just ended:
+                self.robot.run(lambda r: TOWARD(t[0]), Equidistant(*t), track=t)  # stops at once
             self._record(t, full)
         return t
 
