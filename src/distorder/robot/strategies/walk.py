@@ -260,7 +260,11 @@ class WalkState:
     edge's midpoint is visited before it is crossed and the candidates ranked from there
     (the whole walk), or ranked from the center of its known triangle (filling the hole a
     removed landmark leaves, :func:`~distorder.robot.strategies.patrol.without`, where that
-    measured shorter and cheaper); ``resumed_tries``: :data:`RESUMED_TRIES`.
+    measured shorter and cheaper); ``resumed_tries``: :data:`RESUMED_TRIES`; ``slides``:
+    whether side tests are slides where Fact 13 applies (the whole walk, with exact
+    readings), and then edges deferred untried (:meth:`behind`) are no evidence for
+    :meth:`convex_mode` (on a uniform set, the first triangle's deferred edges would
+    switch it to the convex planning for good).
 
     Examples
     --------
@@ -420,8 +424,8 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
 
     Returns the landmarks known to be on ``C``'s side (with ``A, B, C``), and a landmark
     known to be on the far side, nearest to the center of ``ABC``, or None. Uses every
-    remembered circle through ``A`` and ``B`` (Facts 3-4) and the reading at the midpoint
-    of ``AB`` if it was visited (Fact 11).
+    remembered circle through ``A`` and ``B`` (Facts 3-4), the reading at the midpoint
+    of ``AB`` if it was visited (Fact 11) and the verdicts of slides (Fact 13).
 
     Examples
     --------
@@ -582,7 +586,8 @@ def across(
     None when ``AB`` is a hull edge (Facts 3-6, 9).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then a few candidates nearest to the center of ``ABC``, skipping those Fact 9 rules out
+    then a few candidates nearest to the center of ``ABC`` (by a slide, Fact 13, where it
+    applies and ``plan.slides``), skipping those Fact 9 rules out
     and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
     often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
     hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
