@@ -497,12 +497,13 @@ class Navigator:
         and ``B`` from the midpoint of ``AB`` (Fact 7's shortcut): no landmark is visited
         and, on ``C``'s side, no new circumcenter is reached.
 
-        Premise: the remembered reading at the midpoint ``M`` of ``AB`` has ``A`` and ``B``
-        first (the circle on diameter ``AB`` is empty: every angle it subtends at a
-        landmark, ``C``'s and ``D``'s included, is acute), and the robot can stand exactly
-        at ``M`` (exact ties: not on the polling engine, where it returns None after the
-        visit). ``near``: the reading at the center of ``ABC`` (to choose what to track);
-        ``more``: other candidates to track on the way.
+        Premise: the reading at the midpoint ``M`` of ``AB`` is remembered, the angle at
+        ``C`` is not right, ``D`` is outside the circle on diameter ``AB`` (its angle is
+        acute; inside, Fact 11 tells its side already), and either the angle at ``C`` is
+        obtuse or that circle is empty; and the robot can stand exactly at ``M`` (exact
+        ties: not on the polling engine, where it returns None after the visit). Otherwise
+        it returns None. ``near``: the reading at the center of ``ABC`` (to choose what to
+        track); ``more``: other candidates to track, none inside that circle.
 
         Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
         ``inside`` (an :class:`Inside`, or None); ``(True, t)``: ``D`` is on the far side and
@@ -512,29 +513,51 @@ class Navigator:
         *Motion and proof.* Circles through ``A`` and ``B`` form a pencil: with ``t`` the
         signed position of the center on the bisector (positive on ``C``'s side, 0 at
         ``M``), a landmark ``Y`` on ``C``'s side is inside iff ``t > t_Y``, one on the far
-        side iff ``t < t_Y`` (``t_Y``: the center of circle(ABY)). circle(ABC) is empty and
-        the angles at ``C`` and at every landmark are acute, so ``0 < t_C < t_Y`` for every
-        ``Y`` on ``C``'s side but ``C``, and ``t_X < 0`` on the far side.
-        (1) TOWARD(``D``) from ``M`` until ``D`` is as near as ``A`` or ``B`` (it comes:
-        at ``D``, ``D`` is the nearest), at a point ``q`` of the open segment ``MD``: ``q``
-        lies strictly on ``D``'s side of line ``AB`` (no three landmarks are collinear).
-        (2) TOWARD the farther of ``A``, ``B`` until they are tied: the segment from ``q``
-        to that landmark meets the bisector (at the landmark it is the nearer) at a point
-        ``e`` strictly on ``D``'s side, off ``M``. (3) At ``e`` (the full reading): if ``C``
-        is inside, ``t_e > t_C > 0``: ``D`` is on ``C``'s side, and so is everything inside
-        (the far cap of that circle lies in the empty circle on diameter ``AB``). If some
-        landmark but not ``C`` is inside, ``t_e < 0`` (for ``0 < t_e < t_C`` the circle
-        lies in the union of circle(ABC) and the circle on diameter ``AB``): ``D`` and all
-        of them are on the far side, and TOWARD the farther of ``A``, ``B`` slides toward
-        ``M`` (Proposition 1: the farther on each side points across the bisector, their sum
-        toward ``M``), the far cap shrinking; the tracked ones leave at their ``t_X < 0``,
-        before ``M``, and the slide stops where the last of them does. If nothing is inside,
-        AWAY from the nearer slides away from ``M`` (Proposition 1) on ``e``'s side, tracking
-        ``C``, ``D`` and ``more``, until one of them is tied with ``A`` and ``B``: on
-        ``C``'s side the first to join is ``C`` at ``t_C`` (the robot is back at the center
-        of ``ABC``: ``D`` is on ``C``'s side); on the far side ``D`` joins at ``t_D`` at the
-        latest, and whichever tracked ``X`` joins first is on the far side. Every motion
-        ends where the proof says, so none is started whose end is not certain (Fact 7).
+        side iff ``t < t_Y`` (``t_Y``: the center of circle(ABY); inside the circle on
+        diameter ``AB`` iff ``t_Y < 0`` on ``C``'s side, ``t_Y > 0`` on the far side).
+        circle(ABC) is empty: ``t_Y > t_C`` on ``C``'s side (``Y`` not ``C``), ``t_X < t_C``
+        on the far side. (1) TOWARD(``D``) from ``M`` until ``D`` is as near as ``A`` or
+        ``B`` (it comes: at ``D``, ``D`` is the nearest), at a point ``q`` of the open
+        segment ``MD``: ``q`` lies strictly on ``D``'s side of line ``AB`` (no three
+        landmarks are collinear). (2) TOWARD the farther of ``A``, ``B`` until they are
+        tied: the segment from ``q`` to that landmark meets the bisector (at the landmark it
+        is the nearer) at a point ``e`` strictly on ``D``'s side, off ``M``. Sliding from a
+        point of the bisector, AWAY from the nearer of ``A``, ``B`` moves away from ``M``
+        and TOWARD the farther toward it (Proposition 1: both sides point across the
+        bisector, the sum of their unit vectors along it), and a slide's events are the
+        tracked landmarks joining or leaving the circle, at their ``t_Y``.
+
+        (3a) The angle at ``C`` acute and the circle on diameter ``AB`` empty: ``t_C > 0``,
+        ``t_Y > t_C`` on ``C``'s side, ``t_X < 0`` on the far side. At ``e``: if ``C`` is
+        inside or on the circle, ``t_e >= t_C > 0``: ``D`` is on ``C``'s side, and so is
+        everything inside (the far cap lies in the empty circle on diameter ``AB``). If some
+        landmark but not ``C`` is inside, ``t_e < 0`` (for ``0 < t_e < t_C`` the circle lies
+        in the union of circle(ABC) and the circle on diameter ``AB``): ``D`` and all of them
+        are on the far side; the slide toward ``M`` shrinks the far cap, the tracked ones
+        leave at their ``t_X < 0``, before ``M``, and it stops where the last of them does.
+        If nothing is inside, the slide away from ``M`` on ``e``'s side, tracking ``C``,
+        ``D`` and ``more``, stops where one of them joins: on ``C``'s side ``C`` first, at
+        ``t_C`` (the robot is back at the center of ``ABC``); on the far side ``D`` at
+        ``t_D`` at the latest, and whichever joins first is on the far side.
+
+        (3b) The angle at ``C`` obtuse: ``t_C < 0``; every landmark inside the circle on
+        diameter ``AB`` is on ``C``'s side (Fact 11), so ``t_X < t_C`` on the far side. At
+        ``e``: if ``C`` is not strictly inside, ``t_e <= t_C``, the far side: if some
+        landmark is inside (the near cap lies in circle(ABC): all on the far side) the slide
+        toward ``M`` stops where the last tracked one leaves, at some ``t_X < t_C``; else
+        the slide away from ``M`` stops where the first tracked one joins, ``D`` at the
+        latest. If ``C`` is inside and so is a landmark outside the circle on diameter
+        ``AB``, ``t_e > 0`` (for ``t_C < t_e < 0`` the circle holds only landmarks inside
+        that one): ``D`` is on ``C``'s side, and so is everything inside (its far cap lies
+        in the circle on diameter ``AB``, which holds none of the far side). Else the slide
+        away from ``M`` tracking ``C``, ``D`` and ``more``: on ``C``'s side ``C`` stays
+        inside and the first event is a tracked landmark joining (``D``, outside, at
+        ``t_D`` at the latest): ``D`` is on ``C``'s side, and so is all inside that circle
+        (as before); on the far side the first event is ``C`` leaving at ``t_C`` (the far
+        side's tracked landmarks join only beyond it, those of ``C``'s side never), and the
+        slide goes on from the center of ``ABC`` to the first tracked one to join, ``D`` at
+        the latest. Every motion ends where the proof says, so none is started whose end is
+        not certain (Fact 7).
         """
         m = self.midpoint_reading(A, B)
         if m is None or m.equidistant(A, C):
