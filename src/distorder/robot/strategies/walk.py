@@ -88,6 +88,22 @@ whose center the robot stands at, too), and Fact 10's angle test is skipped at a
 vertex ``v`` so named: ``R`` lies in the hull, so its angle at a hull vertex is at most the
 hull's, less than 180 degrees. Free, like Facts 4 and 11.
 
+Fact 13 (side test by a slide). Fact 3's side test needs no navigation to circle(ABD) when
+the robot can stand exactly at the midpoint ``M`` of ``AB`` and the right angle at ``C`` is
+excluded: it moves toward ``D`` until ``D`` is as near as ``A`` or ``B``, then toward the
+farther of the two until they are tied, which puts it on the bisector of ``AB`` strictly on
+``D``'s side of the line, and reads the circle about that point through ``A`` and ``B``,
+then slides along the bisector (Proposition 1) to the first circle through ``A`` and ``B``
+that a tracked landmark joins or leaves. Which of ``C`` and ``D``'s neighbours does so, or
+what lies inside on the way, says on which side ``D`` lies; on the far side the slide ends
+at a circle through ``A`` and ``B`` on that side, where the descent (Fact 5) goes on, most
+often at the neighbour itself; on ``C``'s side, with the angle at ``C`` acute, it ends
+back at the center of ``ABC``: a short trip and no new circumcenter. The proof is that of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8 keeps its verdicts
+(:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact 10's angle test
+is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
+the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw).
+
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
 which keeps the robot near where it just was. Before crossing edge ``AB`` the robot visits
 its midpoint once (Algorithm 1's motion; Fact 8 keeps the reading): Fact 11 then decides the
@@ -96,27 +112,32 @@ distance from the midpoint, not from the center of ``ABC`` (the neighbour across
 just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
 center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
 are large: a failed try there is a long trip out and back). What memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11); then candidates nearest to the midpoint are tried
-(:func:`across`, ranked by :meth:`WalkState.tier`). An edge whose nearest candidates fail,
+(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates nearest to the midpoint are
+tried (:func:`across`, ranked by :meth:`WalkState.tier`), by a slide (Fact 13; up to
+:data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap, do
+not count as tries) or, where Fact 13 does not apply, by a navigation to circle(ABD).
+Navigations reach circumcenters from where the robot stands whenever Lemma 3' of
+:meth:`~distorder.robot.strategies.navigate.Navigator._from_here` allows it, not from a
+landmark. An edge whose nearest candidates fail,
 or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
 deferred as a suspected hull edge; when nothing else is pending, Fact 10 certifies the
 deferred edges at once, or, while landmarks are still missing, a deferred edge is tried with
 a missing landmark (:func:`probe`); an ascent (Fact 6) is the last resort.
 
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
-Fact 10, whose tests are circles through three boundary vertices, usually near the walk;
-``"navigations"`` defers them only in convex position and otherwise certifies each by the
-ascent of Fact 6 at once: 2-5% fewer navigations, but from a few hundred landmarks on its
-ever larger circles through the edge make the path a third to a half longer (below that
-the two are about even; ``benchmarks/bench_paths.py``).
+Fact 10, whose tests are slides near the hull (Fact 13); ``"navigations"`` defers them only
+in convex position and otherwise certifies each by the ascent of Fact 6 at once, whose ever
+larger circles through the edge make the path longer, now without saving navigations
+(Fact 13's verdicts on the known side reach no new circumcenter:
+``benchmarks/bench_paths.py``).
 
-The path's cost that remains is the certificate of flat hull vertices: at a hull vertex
-``v`` whose hull neighbours ``u, w`` are nearly collinear with it, every way the walk can
-settle that the angle there is convex (a reading with ``v`` last, the test at the center of
-circle(uvw), or a circle through ``u, v`` or ``v, w`` holding the third) puts the robot in
-the region where ``v`` is at least as far as ``u`` and ``w``, a wedge whose apex is the
-center of circle(uvw), at the circle's radius from the landmarks
-(:func:`~distorder.world.bounds.walk_lower_bound`).
+What the path still costs, beyond the circumcenters: the visits to edge midpoints (from a
+circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion), the
+side tests where Fact 13 does not apply (a right angle, a candidate inside the diametral
+circle, the ascents), and the slides on ``C``'s side when the angle at ``C`` is obtuse
+(they go out until a tracked landmark joins). A flat hull vertex no longer needs its far
+wedge (:func:`~distorder.world.bounds.walk_lower_bound`): the slide from the midpoint of a
+hull edge at it certifies it.
 """
 
 from __future__ import annotations
@@ -158,6 +179,18 @@ RESUMED_TRIES = 3
 """Nearest candidates tried again when a deferred edge is taken back for its ascent (those
 tried before are eliminated): an interior edge deferred on a clustered set is then most
 often crossed near where it is, not by an ascent through circles far away."""
+
+CONVEX_SETTLED = 10
+"""Edges settled (or deferred) before :meth:`WalkState.convex_mode` may say that hull edges
+are common (with fewer, the two edges of the first triangle deferred on a uniform set were
+enough to switch to the convex planning for good)."""
+
+SLIDE_TRIES = 6
+"""Candidates tried across an edge by a slide from its midpoint
+(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) before the nearest tries by
+navigation: a slide that finds a candidate on the known side costs a short trip and no
+navigation, but tells less (Fact 4 eliminates only what is inside the circle where it
+stopped), so it does not count toward :meth:`WalkState.nearest_tries`."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -227,7 +260,11 @@ class WalkState:
     edge's midpoint is visited before it is crossed and the candidates ranked from there
     (the whole walk), or ranked from the center of its known triangle (filling the hole a
     removed landmark leaves, :func:`~distorder.robot.strategies.patrol.without`, where that
-    measured shorter and cheaper); ``resumed_tries``: :data:`RESUMED_TRIES`.
+    measured shorter and cheaper); ``resumed_tries``: :data:`RESUMED_TRIES`; ``slides``:
+    whether side tests are slides where Fact 13 applies (the whole walk, with exact
+    readings), and then edges deferred untried (:meth:`behind`) are no evidence for
+    :meth:`convex_mode` (on a uniform set, the first triangle's deferred edges would
+    switch it to the convex planning for good).
 
     Examples
     --------
@@ -243,6 +280,7 @@ class WalkState:
         objective: Objective = "path",
         midpoints: bool = True,
         resumed_tries: int = RESUMED_TRIES,
+        slides: bool = False,
     ) -> None:
         if objective not in OBJECTIVES:
             raise ValueError(
@@ -251,6 +289,7 @@ class WalkState:
         self.objective = objective
         self.midpoints = midpoints  # visit an edge's midpoint and rank candidates from it
         self.resumed_tries = resumed_tries  # nearest tries when a deferred edge is resumed
+        self.slides = slides  # side tests by a slide from the midpoint (Navigator.cross)
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
         self.fan: Counter[str] = Counter()
@@ -259,6 +298,7 @@ class WalkState:
         self.far_at: dict[str, list[str]] = {}
         self.hull = 0
         self.interior = 0
+        self.unseen = 0  # of the hull count: edges deferred by behind(), untried
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -333,9 +373,26 @@ class WalkState:
         return self.tier(A, B, D) > 0 or min(self.fan[A], self.fan[B]) >= 2
 
     def convex_mode(self) -> bool:
-        """Hull edges are common: more than a quarter of at least ten settled edges."""
-        settled = self.hull + self.interior
-        return settled >= 10 and self.hull > 0.25 * settled
+        """Hull edges are common: more than a quarter of at least :data:`CONVEX_SETTLED`
+        settled edges."""
+        hull = self.hull - (self.unseen if self.slides else 0)
+        settled = hull + self.interior
+        return settled >= CONVEX_SETTLED and hull > 0.25 * settled
+
+    def watch(
+        self, nav: Navigator, rank: Reading, A: str, B: str, D: str, eliminated: Eliminated
+    ) -> list[str]:
+        """The candidates after ``D`` (at most two, nearest in ``rank`` first, not
+        eliminated, allowed by Fact 9) to track in :meth:`Navigator.cross`: the first of
+        them to join a circle through ``A`` and ``B`` stops the slide, often at the
+        neighbour itself."""
+        got: list[str] = []
+        for x in islice(rank, 24):
+            if x != D and x not in eliminated and self.possible(A, B, x):
+                got.append(x)
+                if len(got) == 2:
+                    break
+        return got
 
     def nearest_tries(self) -> int:
         """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
@@ -367,8 +424,8 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
 
     Returns the landmarks known to be on ``C``'s side (with ``A, B, C``), and a landmark
     known to be on the far side, nearest to the center of ``ABC``, or None. Uses every
-    remembered circle through ``A`` and ``B`` (Facts 3-4) and the reading at the midpoint
-    of ``AB`` if it was visited (Fact 11).
+    remembered circle through ``A`` and ``B`` (Facts 3-4), the reading at the midpoint
+    of ``AB`` if it was visited (Fact 11) and the verdicts of slides (Fact 13).
 
     Examples
     --------
@@ -381,6 +438,7 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
     """
     at_c = nav.circumcenter(A, B, C)
     eliminated = Eliminated((A, B, C))
+    eliminated.update(nav.same_side(A, B, C))  # proved by slides (Navigator.cross)
     far: list[str] = []
     for Z in nav.circles_through(A, B):
         if Z in eliminated:
@@ -528,7 +586,8 @@ def across(
     None when ``AB`` is a hull edge (Facts 3-6, 9).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then a few candidates nearest to the center of ``ABC``, skipping those Fact 9 rules out
+    then a few candidates nearest to the center of ``ABC`` (by a slide, Fact 13, where it
+    applies and ``plan.slides``), skipping those Fact 9 rules out
     and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
     often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
     hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
@@ -561,7 +620,7 @@ def across(
         return descend(nav, A, B, far, at_c)  # Fact 5
     nearest = plan.resumed_tries if resumed else plan.nearest_tries()
     r = at_c
-    tried = 0
+    tried = slid = 0
     last = None
     while True:
         ascent = tried >= nearest
@@ -575,6 +634,7 @@ def across(
                 continue
             D = found
             if defer and plan.behind(A, B, D):
+                plan.unseen += 1  # deferred untried: no evidence for convex_mode
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
         else:
             known = [x for v in (A, B) for x in plan.far_at.get(v, [])[:2] if x not in eliminated]
@@ -586,8 +646,26 @@ def across(
             if defer and (plan.objective == "path" or (nearest == 1 and plan.convex_mode())):
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             D = known[0]
-        tried += 1
         last = D
+        if plan.slides and not ascent and slid < SLIDE_TRIES:
+            got = nav.cross(A, B, C, D, at_c, more=plan.watch(nav, rank, A, B, D, eliminated))
+            if got is not None:  # the side test by a slide from the midpoint of AB
+                far_side, what = got
+                if far_side:
+                    assert isinstance(what, tuple)
+                    plan.interior += 1
+                    (X,) = set(what) - {A, B}
+                    return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
+                if rank.closer(A, C) and not plan.convex_mode():  # C acute: a short trip
+                    slid += 1  # (it does not count toward the nearest tries)
+                else:  # C obtuse: the slide went out as far as a try would; in convex
+                    tried += 1  # position a far candidate is a long trip toward it
+                eliminated.add(D)  # on C's side, with all inside that circle (Fact 4)
+                if what is not None:
+                    assert isinstance(what, Inside)
+                    eliminated.update(what)
+                continue
+        tried += 1
         r = nav.circumcenter(A, B, D)
         if not r.closer(C, A):
             plan.interior += 1
@@ -616,7 +694,10 @@ def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[st
 
 
 def certify_hull(
-    nav: Navigator, triangles: set[Triangle], corners: frozenset[Triangle] = frozenset()
+    nav: Navigator,
+    triangles: set[Triangle],
+    corners: frozenset[Triangle] = frozenset(),
+    slides: bool = False,
 ) -> Literal[True] | Triangle | None:
     """Fact 10: True if the triangles are provably all the Delaunay triangles (of the
     landmarks ``nav`` sees); a new Delaunay triangle if a boundary vertex has an angle of
@@ -647,9 +728,24 @@ def certify_hull(
         if v in nav.extreme:
             continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
         (X,) = third[edge(u, v)]
+        if w in nav.same_side(u, v, X):
+            continue  # a slide proved w on X's side of uv before (Navigator.cross)
+        at_x = nav.circumcenter(u, v, X)
+        m = nav.midpoint_reading(u, v) if slides else None
+        if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
+            diametral = Inside(m, (u, v))
+            more = [x for x in islice(m, 16) if x not in (u, v, w, X) and x not in diametral]
+            got = nav.cross(u, v, X, w, at_x, more[:3])
+            if got is not None:
+                far_side, what = got
+                if not far_side:
+                    continue  # w on X's side of uv: the angle at v is less than 180 degrees
+                assert isinstance(what, tuple)
+                (Y,) = set(what) - {u, v}
+                return descend(nav, u, v, Y, at_x)  # across uv: Fact 5 from circle(uvY)
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
-        return descend(nav, u, v, w, nav.circumcenter(u, v, X))  # w across uv: Fact 5
+        return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
 
 
@@ -707,7 +803,7 @@ def walk(
     in ``plan`` and the edges ``pending`` (``(A, B, C)``: edge ``AB`` of known triangle
     ``ABC``, still to cross); edges with one known triangle that are not pending are known
     hull edges. Returns all the triangles. See the module docstring for the order of work;
-    it rests on Facts 3-11.
+    it rests on Facts 3-11 and 13.
 
     Examples
     --------
@@ -738,7 +834,9 @@ def walk(
         if not plan.deferred:
             return plan.triangles
         missing = len(plan.fan) < len(nav.labels)  # Fact 10's premise fails: probe instead
-        settled = None if missing else certify_hull(nav, plan.triangles, corners)  # Fact 10
+        settled = (
+            None if missing else certify_hull(nav, plan.triangles, corners, plan.slides)
+        )  # Fact 10
         if settled is True:
             return plan.triangles
         if settled is not None:
@@ -767,7 +865,7 @@ def learn_walk(
 
     A navigation is one circumcenter reached for the first time (Algorithm 5); the count is
     linear in ``n``: under two per Delaunay triangle on uniform sets and under three in
-    convex position. See the module docstring for the facts this rests on (Facts 1-12) and
+    convex position. See the module docstring for the facts this rests on (Facts 1-13) and
     for ``objective`` (``"path"`` or ``"navigations"``, :data:`OBJECTIVES`); the result's
     ``extra["objective"]`` says which was used. ``exact=False`` (the noisy sensor's guard,
     :func:`~distorder.robot.strategies.noisy.learn_noisy`, passes it) plans as the walk did
@@ -787,11 +885,11 @@ def learn_walk(
     """
     if len(robot.labels) < 3:
         raise ValueError("need at least 3 landmarks")
-    plan = WalkState(objective)  # refuses an unknown objective before the robot moves
+    plan = WalkState(objective, slides=True)  # refuses an unknown objective before moving
     if not exact:
         plan = WalkState.inexact()
         objective = plan.objective
-    nav = Navigator(robot, progress, exact=exact)
+    nav = Navigator(robot, progress, exact=exact, farthest_start=exact)
     triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     # the readings at the midpoints it visited serve later tasks (the Gabriel graph)
     return LearnResult.build(
