@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from distorder import generate, learn
@@ -22,11 +22,14 @@ from distorder.robot.strategies.noisy import (
     empty_by_middle,
     euler,
     filtered_at,
+    filtered_midpoint,
     navigation_budget,
     planar,
 )
-from distorder.robot.strategies.paper import circumcenter
+from distorder.robot.strategies.paper import circumcenter, circumcenter_acute
 from distorder.world import Landmarks, World
+from distorder.world.engine.base import Budget
+from distorder.world.landmark_set import LandmarkError
 from distorder.world.landmarks import default_landmarks
 from distorder.world.scores import score_learned
 from distorder.world.sensors import VERTEX, FlipSensor, MovingMedian, RSSISensor
@@ -93,16 +96,29 @@ def test_hysteresis_and_the_window_while_moving(h, width):
     assert x - hi <= (width // 2 + 1) * delta + 1e-9
 
 
-def test_the_vertex_stop_is_within_its_spread_of_the_circumcenter():
-    """Algorithm 3 with the window and a margin, without noise: it stops where the three
-    filtered RSS are within VERTEX margins, so the true spread there is small."""
-    L = Landmarks.from_points([(0, 0), (10, 0), (3, 8)])
-    world = World(L, sensor=RSSISensor(hysteresis=1.0, window=3))
-    robot = world.robot((5.0, -3.0), delta=0.01)
-    circumcenter(robot, "l1", "l2", "l3")
+@settings(max_examples=25, deadline=None)
+@given(
+    st.lists(st.tuples(st.integers(0, 20), st.integers(0, 20)), min_size=3, max_size=3),
+    st.sampled_from([3, 9, 25]),
+)
+def test_the_vertex_stop_is_confirmed_standing(pts, width):
+    """Algorithm 3 (an acute triangle) with a lagging window and a margin, without noise:
+    the stop is confirmed by a standing reading, which has no lag, so the true spread of
+    the three RSS where it stopped is within VERTEX margins (brute force from the true
+    position), however far the window lags."""
+    for i in range(3):  # every angle acute: Algorithm 3 reaches the circumcenter
+        (px, py), (qx, qy), (rx, ry) = pts[i], pts[i - 1], pts[i - 2]
+        assume((qx - px) * (rx - px) + (qy - py) * (ry - py) > 0)
+    try:
+        L = Landmarks.from_points(pts)
+        world = World(L, sensor=RSSISensor(hysteresis=1.0, window=width))
+    except LandmarkError:  # not in general position (an isosceles triangle)
+        assume(False)
+    robot = world.robot((-3.0, -2.0), delta=0.05, budget=Budget(max_path=1e4))
+    r = circumcenter_acute(robot, "l1", "l2", "l3")
     p = tuple(float(c) for c in world.position(robot))
     rss = [-25 * math.log10(math.dist(p, q)) for q in L.points()]
-    assert max(rss) - min(rss) <= VERTEX * 1.0 + 0.2  # the window lags a poll or two
+    assert max(rss) - min(rss) <= VERTEX * 1.0 + 1e-9, r
 
 
 # -- the robot side ----------------------------------------------------------------------------
@@ -128,6 +144,40 @@ def test_at_an_exact_circumcenter_the_filtered_reading_is_the_exact_one():
         r, yes = filtered_at(robot, t, 3)
         assert r == exact  # the three tied where they are: Theorem 1's reading
         assert yes == (1.0 if tuple(sorted(t)) in set(true_triangles(world.landmarks)) else 0.0)
+
+
+class _Scripted:
+    """A robot that reads the given readings in turn (for the robot-side filters)."""
+
+    def __init__(self, reads):
+        self._reads = iter(reads)
+
+    def sense(self):
+        return next(self._reads)
+
+
+@given(st.lists(st.permutations(labels6), min_size=1, max_size=7), st.data())
+def test_the_filtered_midpoint_against_brute_force(orders, data):
+    """The pair tied, every other landmark before it iff its mean rank is below the pair's
+    mean (brute force over the votes), in mean-rank order; none between the two."""
+    x, z = data.draw(st.permutations(labels6))[:2]
+    r = filtered_midpoint(_Scripted([Reading(o) for o in orders]), x, z, len(orders))
+    assert r.equidistant(x, z) and len(r.ties) == 1
+    total = {w: sum(o.index(w) for o in orders) for w in labels6}  # the mean, times votes
+    for w in labels6:
+        if w not in (x, z):
+            assert r.closer(w, x) == (2 * total[w] < total[x] + total[z])
+    rest = [w for w in r.order if w not in (x, z)]
+    assert [total[w] for w in rest] == sorted(total[w] for w in rest)
+
+
+def test_at_an_exact_midpoint_the_filtered_reading_is_the_exact_one():
+    """Lemma 1's reading: at the exact midpoint the filter changes nothing."""
+    for x, z in [("A", "K"), ("A", "D"), ("B", "K")]:
+        robot = World(default_landmarks()).robot()
+        robot.toward(x)
+        exact = robot.toward(z, until=Equidistant(x, z))
+        assert filtered_midpoint(robot, x, z, 3) == exact
 
 
 triangles = st.sets(

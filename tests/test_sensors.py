@@ -95,6 +95,21 @@ def test_flip_with_p_zero_is_the_exact_order():
         assert tuple(order) == w.reading_at((x, y)).order
 
 
+def test_the_flip_sensor_without_flips_does_not_lag():
+    """With nothing to filter (p = 0) there is no moving window: "until l1 and l2 switch"
+    stops where the exact reading on the polling engine does, at the first poll past the
+    bisector, not ``polls // 2`` polls later (as it would with ``p > 0``)."""
+    L = Landmarks.from_points([(0, 0), (10, 0), (3, 20)])
+    stops = []
+    for sensor in (None, FlipSensor(p=0.0, polls=9), FlipSensor(p=0.0, polls=9, window=9)):
+        world = World(L, sensor=sensor)
+        robot = world.robot("l1", engine="polling", delta=0.01)
+        robot.toward("l2", until=Equidistant("l1", "l2"))
+        stops.append(world.position(robot)[0])
+    assert stops[0] == stops[1] < stops[2]  # the window of 9 lags
+    assert FlipSensor(p=0.1, polls=9).width == 9
+
+
 @pytest.mark.parametrize("h", [0.0, 3.0])
 def test_hysteresis_delays_a_switch_by_its_margin(h):
     """TOWARD(l2) from l1 until l1 and l2 switch: without noise, the switch counts where

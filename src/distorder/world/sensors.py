@@ -24,8 +24,9 @@ side: the robot sees only the :class:`~distorder.robot.sensor.Reading` built fro
 
 While moving, the polling engine filters readings by a moving window: the median, per
 landmark, of the last ``window`` readings (default ``polls``: the unfiltered sensor, K = 1,
-has none), :class:`MovingMedian`. ``VERTEX``, ``SLOW_DB`` and ``FINE`` are the engine's
-constants for noisy stops (see :mod:`distorder.world.engine.polling`).
+has none, nor has a sensor without noise), :class:`MovingMedian`. ``VERTEX``, ``SLOW_DB``,
+``FINE`` and ``CONFIRM`` are the engine's constants for noisy stops (see
+:mod:`distorder.world.engine.polling`).
 
 Scores: a bound sensor returns one float per landmark, higher meaning "nearer" (RSS in dB
 for :class:`RSSISensor`, minus the mean rank for :class:`FlipSensor`). Two scores within
@@ -69,6 +70,7 @@ _FEATURES = 64  # random Fourier features per beacon for the shadowing field
 VERTEX = 0.7  # the spread, in margins, of labels equidistant at a vertex (moving)
 SLOW_DB = 3.0  # the spread in dB of a stop's labels within which the robot slows down
 FINE = 4  # how many times as often it polls there
+CONFIRM = 9  # a stop at a vertex is confirmed standing, on CONFIRM times the polls
 
 
 @dataclass(frozen=True)
@@ -249,8 +251,17 @@ class FlipSensor:
 
     @property
     def width(self) -> int:
-        """The moving window while moving, in readings (given, or ``polls``)."""
-        return self.polls if self.window is None else self.window
+        """The moving window while moving, in readings: given, or ``polls`` when there are
+        flips to filter (with ``p = 0`` a window would only lag).
+
+        Examples
+        --------
+        >>> FlipSensor(p=0.0, polls=9).width, FlipSensor(p=0.1, polls=9).width
+        (1, 9)
+        """
+        if self.window is not None:
+            return self.window
+        return self.polls if self.p > 0 else 1
 
     def bind(self, points: Sequence[tuple[float, float]]) -> BoundSensor:
         """This sensor for the landmarks at ``points``, with its seeded generator."""
@@ -287,6 +298,7 @@ class BoundSensor:
         self.tie = model.tie_db
         self.margin = model.margin
         self.width = model.width
+        self.polls = model.polls
         # three or more labels are equidistant within this spread of filtered scores
         self.vertex = VERTEX * model.margin
         # where the stop's labels are within this spread, the robot polls FINE times as often
@@ -303,10 +315,13 @@ class BoundSensor:
         d2 = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
         return np.maximum(d2, self._tiny)
 
-    def scores(self, x: float, y: float, T: Sequence[int]) -> NDArray[np.float64]:
+    def scores(
+        self, x: float, y: float, T: Sequence[int], polls: int | None = None
+    ) -> NDArray[np.float64]:
         """One (filtered) reading's scores of the landmarks ``T`` at ``(x, y)``: higher is
-        nearer. Draws ``polls`` fresh samples from the generator."""
+        nearer. Draws ``polls`` (default the sensor's) fresh samples from the generator."""
         m = self.model
+        k = m.polls if polls is None else polls
         if isinstance(m, RSSISensor):
             idx = list(T)
             assert self._P is not None
@@ -317,23 +332,22 @@ class BoundSensor:
                 base = base + s * math.sqrt(2.0 / _FEATURES) * np.cos(phase).sum(axis=1)
             if m.sigma == 0:
                 return base
-            eps = self._rng.normal(0.0, m.sigma, (m.polls, len(idx)))
-            if m.polls == 1:
+            eps = self._rng.normal(0.0, m.sigma, (k, len(idx)))
+            if k == 1:
                 return np.asarray(base + eps[0], dtype=float)
             eps.sort(axis=0)
-            k = m.polls
             med = eps[k // 2] if k % 2 else 0.5 * (eps[k // 2 - 1] + eps[k // 2])
             return np.asarray(base + med, dtype=float)
         true = np.argsort(self._d2(x, y, T), kind="stable")
-        k = len(true)
-        ranks = np.zeros(k)
-        for _ in range(m.polls):
+        n = len(true)
+        ranks = np.zeros(n)
+        for _ in range(k):
             order = true.copy()
-            flips = self._rng.random(max(k - 1, 0)) < m.p
+            flips = self._rng.random(max(n - 1, 0)) < m.p
             for i in np.flatnonzero(flips):
                 order[i], order[i + 1] = order[i + 1], order[i]
-            ranks[order] += np.arange(k)
-        return -ranks / m.polls
+            ranks[order] += np.arange(n)
+        return -ranks / k
 
 
 class MovingMedian:

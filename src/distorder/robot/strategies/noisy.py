@@ -15,6 +15,9 @@ robot-side body over the robot that
   triple tied where the middle of them stands; the strategy reads that one, and the
   fraction of the readings that pass Lemma 5's test made robust to where the robot
   stopped (:func:`empty_by_middle`) is the triangle's confidence (the mean over visits);
+- filters the full reading at a midpoint likewise (:func:`filtered_midpoint`, Lemma 1): the
+  two tied where the mean of their ranks stands, so the angle read there is acute or
+  obtuse by the votes, never "right" because the robot stopped a little past the midpoint;
 - caps the whole run: at most ``max_navigations`` navigations (scaled with ``n``), ``20``
   runs, ``50`` readings and ``2000`` sensor events per navigation, past which the strategy
   is stopped with a reason (:class:`GlobalBudgetError`).
@@ -62,6 +65,7 @@ __all__ = [
     "empty_by_middle",
     "euler",
     "filtered_at",
+    "filtered_midpoint",
     "learn_noisy",
     "navigation_budget",
     "planar",
@@ -113,12 +117,18 @@ def empty_by_middle(r: Reading, t: Triangle) -> bool:
     return all(x in t for x in r.head(r.position(mid)))
 
 
-def _mean_rank(reads: Sequence[Reading]) -> list[str]:
-    """The labels by their mean rank over ``reads`` (ties by label)."""
+def _rank_sums(reads: Sequence[Reading]) -> dict[str, int]:
+    """Each label's rank summed over ``reads`` (its mean rank, times their number)."""
     rank: dict[str, int] = {}
     for r in reads:
         for i, x in enumerate(r.order):
             rank[x] = rank.get(x, 0) + i
+    return rank
+
+
+def _mean_rank(reads: Sequence[Reading]) -> list[str]:
+    """The labels by their mean rank over ``reads`` (ties by label)."""
+    rank = _rank_sums(reads)
     return sorted(rank, key=lambda x: (rank[x], x))
 
 
@@ -172,6 +182,35 @@ def filtered_at(robot: Robot, t: Triangle, votes: int) -> tuple[Reading, float]:
     return Reading([*rest[:j], *t, *rest[j:]], {j + 1, j + 2}), yes / len(reads)
 
 
+def filtered_midpoint(robot: Robot, x: str, z: str, votes: int) -> Reading:
+    """The filtered full reading at the midpoint of ``xz`` (where a run "until ``x`` and
+    ``z`` are equidistant" stopped): ``votes`` fresh readings ordered by mean rank, with
+    ``x`` and ``z`` tied where the mean of their ranks stands. At the midpoint they are
+    equidistant (Lemma 1), and a little off it the mean of their distances is the radius
+    to first order, so a landmark comes before them iff it is inside the circle on
+    diameter ``xz`` as far as the votes can tell: never between them, which Lemma 1 would
+    read as a right angle (a measure-zero case that an overshoot past the midpoint, by the
+    hysteresis margin, would otherwise make common).
+
+    Examples
+    --------
+    >>> from distorder.world import World
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> robot = World(default_landmarks()).robot()
+    >>> _ = robot.toward("A")
+    >>> _ = robot.toward("K", until=Equidistant("A", "K"))  # D and E: obtuse angles on AK
+    >>> print(filtered_midpoint(robot, "A", "K", 3).restrict("ABDEK"))
+    D < E < A = K < B
+    """
+    reads = [robot.sense() for _ in range(votes)]
+    order = _mean_rank(reads)
+    rank = _rank_sums(reads)
+    pair = rank[x] + rank[z]  # twice the mean rank of the two, summed over the votes
+    rest = [w for w in order if w not in (x, z)]
+    j = sum(1 for w in rest if 2 * rank[w] < pair)
+    return Reading([*rest[:j], x, z, *rest[j:]], {j + 1})
+
+
 class Guard:
     """A robot-side :class:`~distorder.robot.robot.Body` over a robot: bounded runs,
     abandoned failed navigations, votes at circumcenters (see the module docstring).
@@ -211,6 +250,7 @@ class Guard:
         self.stray: list[str] = []  # failed runs outside any navigation
         self._failed: str | None = None
         self._at: Triangle | None = None  # the triple whose circumcenter the robot is at
+        self._mid: tuple[str, str] | None = None  # the pair whose midpoint the robot is at
         self._on: str | None = None  # the landmark the robot stands on
         self._held: Reading | None = None  # the filtered reading there
         self._held_conf: float | None = None
@@ -229,6 +269,10 @@ class Guard:
         if track is None and self._at is not None:
             if self._held is None:
                 self._held, self._held_conf = filtered_at(self.robot, self._at, self.votes)
+            return self._held
+        if track is None and self._mid is not None:
+            if self._held is None:
+                self._held = filtered_midpoint(self.robot, *self._mid, self.votes)
             return self._held
         if self._on is not None:  # the robot stands on a landmark: it is the nearest
             if track is None:
@@ -252,17 +296,21 @@ class Guard:
         labels = self._labels(track)
         self._held = None
         self._at = None
+        self._mid = None
         self._on = None
         if isinstance(stop, Equidistant) and len(stop.labels) == 3:
             a, b, c = stop.labels
             self._at = triple(a, b, c)
+        if isinstance(stop, Equidistant) and len(stop.labels) == 2:
+            x, z = stop.labels
+            self._mid = (x, z)
         if self._failed is not None:
             return self.robot.sense(labels)  # the navigation is abandoned: no more moves
         try:
             end = self.robot.run(policy, stop, track=labels)
         except MotionError as e:
             reason = f"{type(e).__name__}: {e}"
-            self._at = None  # the run did not end where it should have
+            self._at = self._mid = None  # the run did not end where it should have
             if self._open is not None:
                 self._failed = reason
             else:

@@ -22,10 +22,15 @@ is the median, per landmark, of the sensor's last ``window`` readings in this ru
 switch only once their filtered scores differ by the sensor's hysteresis margin the other
 way; a stop "until A, B, C are equidistant" holds once their filtered scores are within
 ``VERTEX`` margins of each other (the order-pattern test above would fire on noise far from
-the vertex); and where the stop's labels are within ``SLOW_DB`` of each other the robot
-polls ``FINE`` times as often (a quarter of ``delta`` per poll), so the stop is placed
-finely where it matters, at little cost elsewhere. A reading taken standing (``sense``) is
-one fresh reading, unfiltered by the window.
+the vertex), confirmed standing: the robot stands and reads on ``CONFIRM`` times the polls,
+and stops only if that reading, which has no lag and less noise, agrees (a window that lags
+or a chance run of noise no longer ends the motion early; the standing reading restarts the
+window); and where the stop's labels are within ``SLOW_DB`` of each other the robot polls
+``FINE`` times as often (a quarter of ``delta`` per poll), so the stop is placed finely
+where it matters, at little cost elsewhere; after :attr:`PollingEngine.REJECTED` stops that
+the standing reading did not confirm, every reading there is taken standing (stop and go:
+no lag, so the run ends even where the window keeps misleading it). A reading taken
+standing (``sense``) is one fresh reading, unfiltered by the window.
 
 Magnitudes: readings are exact at every magnitude (float distances are computed in units
 of the largest landmark coordinate, so they neither overflow nor lose the order, and
@@ -69,7 +74,7 @@ from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
-from ..sensors import FINE, BoundSensor, MovingMedian
+from ..sensors import CONFIRM, FINE, BoundSensor, MovingMedian
 from .base import Budget, target_index
 
 __all__ = ["PollingEngine"]
@@ -92,6 +97,7 @@ class PollingEngine:
     """Fixed-step simulation of a sensor with bounded polling rate (see module docstring)."""
 
     WINDOW = 3
+    REJECTED = 8  # after so many unconfirmed stops, the robot stops and goes near the stop
 
     def __init__(
         self,
@@ -158,11 +164,13 @@ class PollingEngine:
         labels = self.labels
         return Reading._trusted(tuple(labels[T[j]] for j in order), frozenset())
 
-    def _noisy_reading(self, T: Sequence[int]) -> Reading:
+    def _noisy_reading(self, T: Sequence[int], polls: int | None = None) -> Reading:
         sensor = self._sensor
         assert sensor is not None
-        sc = sensor.scores(self._x, self._y, T)
+        sc = sensor.scores(self._x, self._y, T, polls)
         win = self._win
+        if polls is not None and win is not None:  # a standing reading restarts the window
+            win.reset(len(T))
         if win is not None:
             sc = win.push(sc)
         order = sorted(range(len(T)), key=lambda j: -sc[j])
@@ -237,6 +245,7 @@ class PollingEngine:
         events = 0
         path = 0.0
         quiet_polls = 0  # polls since the reading last changed
+        rejected = 0  # stops the window saw that a standing reading did not confirm
         while True:
             changed = reading != last
             quiet_polls = 0 if changed else quiet_polls + 1
@@ -255,6 +264,11 @@ class PollingEngine:
                 done = reading.closer(*eq_labels) != initial_pair and self._switched(*eq_labels)
             elif self._sensor is not None and self._sensor.vertex > 0:
                 done = self._spread(eq_labels) <= self._sensor.vertex
+                if done:  # confirmed standing, on CONFIRM times the polls, without lag
+                    reading = self._noisy_reading(T, CONFIRM * self._sensor.polls)
+                    cnt.sensor_events += 1
+                    done = self._spread(eq_labels) <= self._sensor.vertex
+                    rejected += not done
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
                 done = _near_vertex(set(history))
@@ -280,7 +294,8 @@ class PollingEngine:
             last, last_prim = reading, prim
             step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
             near = None if self._sensor is None else self._sensor.slow_within
-            if eq_labels is not None and near is not None and self._spread(eq_labels) < near:
+            slow = eq_labels is not None and near is not None and self._spread(eq_labels) < near
+            if slow:
                 step = delta / FINE
             if prim.kind == "toward":
                 if dist <= step:  # arrives within this step
@@ -322,4 +337,7 @@ class PollingEngine:
             path += step
             if path > max_path:
                 raise BudgetError(f"run exceeded its path budget of {max_path:g}")
-            reading = self._reading(T)
+            if slow and rejected >= self.REJECTED and self._sensor is not None:  # stop and go
+                reading = self._noisy_reading(T, self._sensor.polls)
+            else:
+                reading = self._reading(T)
