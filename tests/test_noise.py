@@ -17,7 +17,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from distorder import generate, learn
-from distorder.robot import Equidistant, Reading
+from distorder.robot import AWAY, Equidistant, Reading, When
 from distorder.robot.strategies.noisy import (
     empty_by_middle,
     euler,
@@ -119,6 +119,29 @@ def test_the_vertex_stop_is_confirmed_standing(pts, width):
     p = tuple(float(c) for c in world.position(robot))
     rss = [-25 * math.log10(math.dist(p, q)) for q in L.points()]
     assert max(rss) - min(rss) <= VERTEX * 1.0 + 1e-9, r
+
+
+def test_on_a_bisector_the_noisy_polling_robot_slides():
+    """Proposition 1: between AWAY(l1) and AWAY(l2), nearly opposite just above their
+    midpoint, the robot slides up their bisector to where l3 is as near as l1 (the
+    circumcenter, at height 5): its path is within 1.6 times that straight distance (it
+    slides at every other poll, where the primitive changed). The ideal
+    sensor's polling robot zig-zags there as in Fig. 3(c), and travels several times as
+    far (brute force: the straight distance, from the true positions)."""
+    L = Landmarks.from_points([(0, 0), (10, 0), (5.3, 5 + math.sqrt(49.91))])
+
+    def policy(r):
+        return AWAY("l1") if r.closer("l1", "l2") else AWAY("l2")
+
+    paths = []
+    for sensor in (RSSISensor(), None):
+        world = World(L, sensor=sensor)
+        robot = world.robot((5.001, 0.2), engine="polling", delta=0.02)
+        robot.run(policy, When(lambda r: not r.closer("l1", "l3")))
+        x, y = (float(c) for c in world.position(robot))
+        assert abs(x - 5) < 0.05 and abs(y - 5) < 0.05
+        paths.append(float(world.path_length(robot)))
+    assert paths[0] <= 1.6 * 4.8 < 3 * 4.8 < paths[1]
 
 
 # -- the robot side ----------------------------------------------------------------------------

@@ -27,7 +27,12 @@ and stops only if that reading, which has no lag and less noise, agrees (a windo
 or a chance run of noise no longer ends the motion early; the standing reading restarts the
 window); and where the stop's labels are within ``SLOW_DB`` of each other the robot polls
 ``FINE`` times as often (a quarter of ``delta`` per poll), so the stop is placed finely
-where it matters, at little cost elsewhere; after :attr:`PollingEngine.REJECTED` stops that
+where it matters, at little cost elsewhere; where the primitive changes from one poll to
+the next (on a bisector, Proposition 1) the robot steps along the sum of the two headings,
+the motion's sliding direction, instead of zig-zagging across the bisector (a zig-zag
+between nearly opposite headings, as near a sliver triangle's far circumcenter, advances
+a small fraction of its path and met the run's path budget); after
+:attr:`PollingEngine.REJECTED` stops that
 the standing reading did not confirm, every reading there is taken standing (stop and go:
 no lag, so the run ends even where the window keeps misleading it). A reading taken
 standing (``sense``) is one fresh reading, unfiltered by the window.
@@ -246,6 +251,7 @@ class PollingEngine:
         path = 0.0
         quiet_polls = 0  # polls since the reading last changed
         rejected = 0  # stops the window saw that a standing reading did not confirm
+        prev = (0.0, 0.0)  # the heading of the last step
         while True:
             changed = reading != last
             quiet_polls = 0 if changed else quiet_polls + 1
@@ -291,6 +297,7 @@ class PollingEngine:
                 cnt.primitives += 1
             if changed or prim != last_prim:
                 rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
+            turned = last_prim is not None and prim != last_prim
             last, last_prim = reading, prim
             step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
             near = None if self._sensor is None else self._sensor.slow_within
@@ -326,6 +333,13 @@ class PollingEngine:
                     )
             else:
                 raise MotionError(f"unknown primitive kind {prim.kind!r}")
+            heading = (ux, uy)
+            if turned and self._sensor is not None:  # it turned: slide on (Proposition 1)
+                sx, sy = ux + prev[0], uy + prev[1]
+                norm = math.hypot(sx, sy)
+                if norm > 1e-9:
+                    ux, uy = sx / norm, sy / norm
+            prev = heading
             x, y = self._x + step * ux, self._y + step * uy
             if x == self._x and y == self._y:
                 raise MotionError(
