@@ -32,7 +32,7 @@ from distorder.world.engine.base import Budget
 from distorder.world.landmark_set import LandmarkError
 from distorder.world.landmarks import default_landmarks
 from distorder.world.scores import score_learned
-from distorder.world.sensors import VERTEX, FlipSensor, MovingMedian, RSSISensor
+from distorder.world.sensors import STANDING, FlipSensor, MovingMedian, RSSISensor
 from distorder.world.verify import true_triangles
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -104,7 +104,7 @@ def test_hysteresis_and_the_window_while_moving(h, width):
 def test_the_vertex_stop_is_confirmed_standing(pts, width):
     """Algorithm 3 (an acute triangle) with a lagging window and a margin, without noise:
     the stop is confirmed by a standing reading, which has no lag, so the true spread of
-    the three RSS where it stopped is within VERTEX margins (brute force from the true
+    the three RSS where it stopped is within STANDING margins (brute force from the true
     position), however far the window lags."""
     for i in range(3):  # every angle acute: Algorithm 3 reaches the circumcenter
         (px, py), (qx, qy), (rx, ry) = pts[i], pts[i - 1], pts[i - 2]
@@ -118,7 +118,7 @@ def test_the_vertex_stop_is_confirmed_standing(pts, width):
     r = circumcenter_acute(robot, "l1", "l2", "l3")
     p = tuple(float(c) for c in world.position(robot))
     rss = [-25 * math.log10(math.dist(p, q)) for q in L.points()]
-    assert max(rss) - min(rss) <= VERTEX * 1.0 + 1e-9, r
+    assert max(rss) - min(rss) <= STANDING * 1.0 + 1e-9, r
 
 
 def test_on_a_bisector_the_noisy_polling_robot_slides():

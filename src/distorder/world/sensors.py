@@ -25,7 +25,7 @@ side: the robot sees only the :class:`~distorder.robot.sensor.Reading` built fro
 While moving, the polling engine filters readings by a moving window: the median, per
 landmark, of the last ``window`` readings (default ``polls``: the unfiltered sensor, K = 1,
 has none, nor has a sensor without noise), :class:`MovingMedian`. ``VERTEX``, ``SLOW_DB``,
-``FINE`` and ``CONFIRM`` are the engine's constants for noisy stops (see
+``FINE``, ``CONFIRM`` and ``STANDING`` are the engine's constants for noisy stops (see
 :mod:`distorder.world.engine.polling`).
 
 Scores: a bound sensor returns one float per landmark, higher meaning "nearer" (RSS in dB
@@ -70,7 +70,8 @@ _FEATURES = 64  # random Fourier features per beacon for the shadowing field
 VERTEX = 0.7  # the spread, in margins, of labels equidistant at a vertex (moving)
 SLOW_DB = 3.0  # the spread in dB of a stop's labels within which the robot slows down
 FINE = 4  # how many times as often it polls there
-CONFIRM = 9  # a stop at a vertex is confirmed standing, on CONFIRM times the polls
+CONFIRM = 25  # a stop at a vertex is confirmed standing, on CONFIRM times the polls,
+STANDING = 0.5  # where the labels' spread must be within STANDING margins
 
 
 @dataclass(frozen=True)
@@ -301,6 +302,7 @@ class BoundSensor:
         self.polls = model.polls
         # three or more labels are equidistant within this spread of filtered scores
         self.vertex = VERTEX * model.margin
+        self.standing_vertex = STANDING * model.margin  # read standing, on CONFIRM x polls
         # where the stop's labels are within this spread, the robot polls FINE times as often
         self.slow_within = SLOW_DB if isinstance(model, RSSISensor) else None
         self._pts = points

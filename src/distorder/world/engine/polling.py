@@ -23,7 +23,8 @@ switch only once their filtered scores differ by the sensor's hysteresis margin 
 way; a stop "until A, B, C are equidistant" holds once their filtered scores are within
 ``VERTEX`` margins of each other (the order-pattern test above would fire on noise far from
 the vertex), confirmed standing: the robot stands and reads on ``CONFIRM`` times the polls,
-and stops only if that reading, which has no lag and less noise, agrees (a window that lags
+and stops only if that reading, which has no lag and a fifth of the noise, puts them within
+``STANDING`` margins (a window that lags
 or a chance run of noise no longer ends the motion early; the standing reading restarts the
 window); and where the stop's labels are within ``SLOW_DB`` of each other the robot polls
 ``FINE`` times as often (a quarter of ``delta`` per poll), so the stop is placed finely
@@ -273,7 +274,7 @@ class PollingEngine:
                 if done:  # confirmed standing, on CONFIRM times the polls, without lag
                     reading = self._noisy_reading(T, CONFIRM * self._sensor.polls)
                     cnt.sensor_events += 1
-                    done = self._spread(eq_labels) <= self._sensor.vertex
+                    done = self._spread(eq_labels) <= self._sensor.standing_vertex
                     rejected += not done
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
