@@ -40,10 +40,8 @@ Examples
 >>> from distorder.robot.strategies.walk import learn_walk
 >>> robot = World(default_landmarks(), sensor=FlipSensor(p=0.0)).robot()
 >>> res = learn_noisy(robot, learn_walk, "walk")
->>> len(res.triangles), res.extra["stop_reason"]  # every run ended, a few by their budget
-(15, None)
->>> sorted({why.split(":")[1].strip() for _, _, why in res.extra["unsettled"]})
-['BudgetError']
+>>> len(res.triangles), res.extra["stop_reason"], res.extra["unsettled"]  # every run ended
+(15, None, [])
 """
 
 from __future__ import annotations
