@@ -11,6 +11,7 @@ from pathlib import Path
 from distorder import learn
 from distorder.viz import figure_obtuse, new_axes, plot_preimages, plot_result, save
 from distorder.world.landmarks import default_landmarks, generate
+from distorder.world.sensors import RSSISensor
 
 OUT = Path(__file__).parent / "img"
 
@@ -38,6 +39,17 @@ def main() -> None:
     plot_result(L, res, ax, patrol=["E", "H", "I", "K"], protect=["K"])
     ax.set_title("the paper's strategy, and a patrol set protecting K", fontsize=10)
     save(ax.figure, OUT / "demo-result.png")
+    L = generate(30, seed=3)
+    res = learn(L, "walk", sensor=RSSISensor(sigma=4.0, polls=9, seed=7))
+    ax = new_axes()
+    plot_result(L, res, ax)
+    f1 = res.extra["scores"]["edges"]["f1"]
+    ax.set_title(
+        f"walk with a radio sensor (σ 4 dB, K 9): {len(res.triangles)} triangles learned, "
+        f"edge F1 {f1:.3f}",
+        fontsize=10,
+    )
+    save(ax.figure, OUT / "noisy-walk-result.png")
 
 
 if __name__ == "__main__":
