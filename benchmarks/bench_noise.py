@@ -72,7 +72,7 @@ def plot(rows: list[dict[str, Any]], path: str) -> None:
 
     last = {(r["strategy"], r["n"], r["K"], r["sigma"]): r for r in rows if r["kind"] == "rssi"}
     rows = list(last.values())  # a row measured again (a later file, or this run) wins
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+    fig, ax = plt.subplots(figsize=(8.0, 5.0), dpi=120)  # 960 x 600 pixels
     keys = sorted({(r["strategy"], r["n"], r["K"]) for r in rows})
     for strategy, n, K in keys:
         pts = sorted(
