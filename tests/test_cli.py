@@ -597,3 +597,46 @@ def test_networkx_and_tqdm_are_dependencies():
     doc = tomllib.loads((Path(__file__).resolve().parents[1] / "pyproject.toml").read_text())
     names = {d.split(">")[0].split("=")[0].strip() for d in doc["project"]["dependencies"]}
     assert {"networkx", "tqdm"} <= names
+
+
+def test_the_frames_help_names_the_viewers_own_limit():
+    import argparse
+
+    from distorder.cli import build_parser
+    from distorder.viz.html import MAX_FRAMES
+
+    (sub,) = [a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    text = " ".join(sub.choices["learn"].format_help().split())
+    assert f"viewer keeps up to {MAX_FRAMES:,}" in text
+
+
+def test_sensor_options_that_do_not_apply_are_refused(tmp_path, capsys):
+    p = tmp_path / "l.csv"
+    p.write_text("x,y\n0,0\n5,1\n2,4\n7,6\n")
+    for args, culprit in (
+        (["--sigma", "4"], "--sigma applies to --sensor rssi only, not --sensor exact"),
+        (["--sensor", "flip", "--gamma", "3"], "--gamma applies to --sensor rssi only"),
+        (["--sensor", "rssi", "--p", "0.1"], "--p applies to --sensor flip only"),
+        (["--sensor", "rssi", "--offset-sigma", "-1"], "--offset-sigma must be finite"),
+        (["--sensor", "flip", "--seed", "-2"], "invalid seed -2"),
+    ):
+        try:
+            code = main(["learn", str(p), *args])
+        except SystemExit as e:  # argparse's own refusals
+            code = e.code
+        assert code == 2
+        assert culprit in capsys.readouterr().err
+
+
+def test_a_patrol_misled_by_polling_is_a_run_failure_not_a_traceback(tmp_path, capsys):
+    """Patrol by walking on the polling engine learns holes from inexact readings; where
+    their triangles do not tile a disk the run fails in one line (exit 3)."""
+    from distorder.world.landmarks import generate
+
+    p = tmp_path / "l.csv"
+    L = generate(15, seed=2)
+    p.write_text("x,y\n" + "\n".join(f"{x!r},{y!r}" for x, y in L.points()) + "\n")
+    code = main(["patrol", str(p), "--protect", "l7", "--engine", "polling", "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 3  # this set misleads it (a traceback before)
+    assert "do not tile a disk" in err and "\n" not in err.strip()

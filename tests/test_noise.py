@@ -96,19 +96,27 @@ def test_hysteresis_and_the_window_while_moving(h, width):
     assert x - hi <= (width // 2 + 1) * delta + 1e-9
 
 
+@st.composite
+def _acute(draw: st.DrawFn) -> list[tuple[float, float]]:
+    """Three points on a circle about (10, 10), every arc between them less than pi: an
+    acute triangle (inscribed angles are half the arcs), drawn so, not filtered."""
+    a = draw(st.floats(0.0, 2 * math.pi))
+    g1 = draw(st.floats(0.5, math.pi - 0.2))
+    g2 = draw(st.floats(max(0.4, math.pi + 0.2 - g1), math.pi - 0.2))
+    r = draw(st.floats(4.0, 10.0))
+    return [(10 + r * math.cos(t), 10 + r * math.sin(t)) for t in (a, a + g1, a + g1 + g2)]
+
+
 @settings(max_examples=25, deadline=None)
-@given(
-    st.lists(st.tuples(st.integers(0, 20), st.integers(0, 20)), min_size=3, max_size=3),
-    st.sampled_from([3, 9, 25]),
-)
+@given(_acute(), st.sampled_from([3, 9, 25]))
 def test_the_vertex_stop_is_confirmed_standing(pts, width):
     """Algorithm 3 (an acute triangle) with a lagging window and a margin, without noise:
     the stop is confirmed by a standing reading, which has no lag, so the true spread of
     the three RSS where it stopped is within STANDING margins (brute force from the true
     position), however far the window lags."""
-    for i in range(3):  # every angle acute: Algorithm 3 reaches the circumcenter
+    for i in range(3):  # every angle acute (as drawn): Algorithm 3 reaches the circumcenter
         (px, py), (qx, qy), (rx, ry) = pts[i], pts[i - 1], pts[i - 2]
-        assume((qx - px) * (rx - px) + (qy - py) * (ry - py) > 0)
+        assert (qx - px) * (rx - px) + (qy - py) * (ry - py) > 0
     try:
         L = Landmarks.from_points(pts)
         world = World(L, sensor=RSSISensor(hysteresis=1.0, window=width))

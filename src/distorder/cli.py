@@ -6,8 +6,9 @@ writes, ffmpeg is there for ``.mp4``), ``--delta`` against the landmarks' extent
 strategy's size limit. The command line names no strategy: it asks the registry
 (:mod:`distorder.robot.strategies`) what each one offers.
 
-Exit status: 0 when the run ends and its result matches the exact ground truth; 1 when it
-ends but the result differs from the truth (or a patrol check fails); 2 for bad input or
+Exit status: 0 when the run ends and its result matches the exact ground truth (with a
+noisy sensor: when it ends, its result a guess scored by F1); 1 when it ends but the result
+differs from the truth (or a patrol check fails); 2 for bad input or
 usage, with one line on stderr naming the problem, before any work; 3 when the run cannot
 finish (its budget of sensor events is spent, or the polling engine's robot, misled by
 stale readings, gets stuck or would move away forever), one line; 130 when interrupted.
@@ -368,7 +369,7 @@ def _summary(
         )
         rows.append(("hull F1", f"{scores['hull']['f1']:.3f}"))
         unsettled = result.extra.get("unsettled", [])
-        rows.append(("unsettled", " ".join(f"{a}{b}" for a, b, _ in unsettled) or "none"))
+        rows.append(("unsettled", " ".join(f"{a}-{b}" for a, b, _ in unsettled) or "none"))
         if result.extra.get("stop_reason"):
             rows.append(("stopped", str(result.extra["stop_reason"])))
     elif not ver.matches_qhull and engine == "polling":
@@ -818,10 +819,10 @@ def build_parser() -> argparse.ArgumentParser:
         prog="distorder",
         description="A robot that senses only the order of distances "
         "to landmarks learns their Delaunay triangulation (Katsev & LaValle, IROS 2011).",
-        epilog="exit status: 0 done and verified; 1 done, but the result differs from the "
-        "exact truth; 2 bad input or usage (one line, before any work); 3 the run could not "
-        "finish (budget spent, or the polling robot stuck). Run 'distorder COMMAND --help' "
-        "for a command's options.",
+        epilog="exit status: 0 done and verified (with a noisy --sensor: done, scored by "
+        "F1); 1 done, but the result differs from the exact truth; 2 bad input or usage "
+        "(one line, before any work); 3 the run could not finish (budget spent, or the "
+        "polling robot stuck). Run 'distorder COMMAND --help' for a command's options.",
     )
     p.add_argument("--version", action="version", version=f"distorder {__version__}")
     sub = p.add_subparsers(
@@ -889,7 +890,7 @@ def build_parser() -> argparse.ArgumentParser:
         engine_opts(sp)
 
     def sensor_opts(sp: argparse.ArgumentParser) -> None:
-        g = sp.add_argument_group("sensor (issue 15: a radio robot's noisy sensor)")
+        g = sp.add_argument_group("sensor (the ideal order, or a radio robot's noisy one)")
         g.add_argument(
             "--sensor",
             choices=("exact", "rssi", "flip"),
@@ -900,33 +901,33 @@ def build_parser() -> argparse.ArgumentParser:
         g.add_argument(
             "--sigma",
             type=float,
-            default=0.0,
+            default=None,
             help="rssi noise sigma, dB, at every poll (default: 0)",
         )
         g.add_argument(
-            "--gamma", type=float, default=2.5, help="rssi path-loss exponent gamma (default: 2.5)"
+            "--gamma", type=float, default=None, help="rssi path-loss exponent gamma (default: 2.5)"
         )
         g.add_argument(
             "--offset-sigma",
             type=float,
-            default=0.0,
+            default=None,
             help="rssi static transmit offsets sigma_P, dB (default: 0)",
         )
         g.add_argument(
             "--p",
             type=float,
-            default=0.05,
+            default=None,
             help="flip sensor: probability of each adjacent swap (default: 0.05)",
         )
         g.add_argument(
             "--polls",
             type=int,
-            default=1,
-            help="polls per reading, ordered by the median; while moving, the median of the "
-            "last POLLS readings (default: 1, unfiltered)",
+            default=None,
+            help="polls per reading, ordered by their median (rssi) or mean rank (flip); while "
+            "moving, the same over the last POLLS readings (default: 1, unfiltered)",
         )
         g.add_argument(
-            "--seed", type=int, default=0, help="the seed of the sensor's noise (default: 0)"
+            "--seed", type=_seed, default=None, help="the seed of the sensor's noise (default: 0)"
         )
 
     pictures = _kinds(PICTURES[:4])
@@ -957,7 +958,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames",
         type=int,
         default=200,
-        help="at most this many frames of --animate (default: 200)",
+        help="at most this many frames of a .gif or .mp4 --animate (default: 200; the .html "
+        "viewer keeps up to 5,000)",
     )
     sp.add_argument(
         "--graphs",
@@ -1041,7 +1043,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
     sp.add_argument(
         "--seed",
-        type=int,
+        type=_seed,
         default=None,
         help="seed of the random generator: the same seed, the same set "
         "(default: a new set each time)",
@@ -1050,8 +1052,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--layout",
         choices=LAYOUTS,
         default="uniform",
-        help="uniform in a 100 x 100 square, clustered around a few centres, or near a circle "
-        "(in convex position) (default: uniform)",
+        help="uniform in a 100 x 100 square, clustered around a few centres, near a circle, "
+        "or on a convex curve far from a circle (the last two in convex position) "
+        "(default: uniform)",
     )
     sp.add_argument(
         "-o",
@@ -1116,30 +1119,82 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 
 
+SENSOR_OPTIONS = {
+    "--sigma": "sigma",
+    "--gamma": "gamma",
+    "--offset-sigma": "offset_sigma",
+    "--p": "p",
+    "--polls": "polls",
+    "--seed": "seed",
+}
+"""The sensor's options and the parameters they set."""
+
+SENSOR_OPTIONS_OF = {
+    "--sigma": ("rssi",),
+    "--gamma": ("rssi",),
+    "--offset-sigma": ("rssi",),
+    "--p": ("flip",),
+    "--polls": ("rssi", "flip"),
+    "--seed": ("rssi", "flip"),
+}
+"""The sensors each option applies to (the ideal one takes none)."""
+
+
+def _seed(text: str) -> int:
+    """A seed: a non-negative integer (numpy's generators take no other)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid seed {text!r}: give an integer") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"invalid seed {v}: seeds are at least 0")
+    return v
+
+
+def _option_words(message: str) -> str:
+    """A sensor's message in the command line's words: ``offset_sigma`` is ``--offset-sigma``.
+
+    >>> _option_words("offset_sigma must be finite and at least 0, got -1.0")
+    '--offset-sigma must be finite and at least 0, got -1.0'
+    """
+    for option, dest in SENSOR_OPTIONS.items():
+        if message.startswith(dest + " "):
+            return option + message[len(dest) :]
+    return message
+
+
 def _check_sensor(args: argparse.Namespace) -> None:
     """The sensor from --sensor and its parameters (refused in one line), and the engine."""
-    model = getattr(args, "sensor", "exact")
+    if not hasattr(args, "sensor"):  # a command without a sensor (random's --seed is its own)
+        args.sensor_model = None
+        if getattr(args, "engine", "exact") is None:
+            args.engine = "exact"
+        return
+    model = args.sensor
+    given = {
+        option: getattr(args, dest, None)
+        for option, dest in SENSOR_OPTIONS.items()
+        if getattr(args, dest, None) is not None
+    }
+    for option in given:
+        if model not in SENSOR_OPTIONS_OF[option]:
+            needs = " or ".join(f"--sensor {m}" for m in SENSOR_OPTIONS_OF[option])
+            raise UsageError(f"{option} applies to {needs} only, not --sensor {model}")
     if model == "exact":
         args.sensor_model = None
     else:
         if args.engine == "exact":
             raise UsageError(f"--sensor {model} is noisy: it runs on --engine polling only")
-        if model == "rssi":
-            params: dict[str, Any] = {
-                "sigma": args.sigma,
-                "gamma": args.gamma,
-                "offset_sigma": args.offset_sigma,
-                "polls": args.polls,
-                "seed": args.seed,
-            }
-        else:
-            params = {"p": args.p, "polls": args.polls, "seed": args.seed}
-        if args.polls < 1:
-            raise UsageError(f"--polls must be at least 1, got {args.polls}")
+        polls = 1 if args.polls is None else args.polls
+        if polls < 1:
+            raise UsageError(f"--polls must be at least 1, got {polls}")
+        params: dict[str, Any] = {
+            SENSOR_OPTIONS[option]: value for option, value in given.items()
+        } | {"polls": polls}
         try:
             args.sensor_model = make_sensor(model, **params)
         except ValueError as e:
-            raise UsageError(f"--sensor {model}: {e}") from None
+            raise UsageError(f"--sensor {model}: {_option_words(str(e))}") from None
     if getattr(args, "engine", "exact") is None:
         args.engine = "exact" if model == "exact" else "polling"
 

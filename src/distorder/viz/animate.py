@@ -389,7 +389,9 @@ def animate(
         ``.gif`` (Pillow), ``.mp4`` (ffmpeg) or ``.html``
         (:func:`~distorder.viz.html.write_viewer`).
     budget
-        At most this many frames (see :func:`~distorder.viz.trajectory.frame_indices`).
+        At most this many frames of a GIF or MP4 (see
+        :func:`~distorder.viz.trajectory.frame_indices`); the HTML viewer keeps up to
+        :data:`~distorder.viz.html.MAX_FRAMES`.
     fps
         Frames per second.
     size, dpi

@@ -177,7 +177,7 @@ def patrol_from_memory(
 
 register(
     "walk",
-    "walk from Delaunay triangle to triangle, about 2 navigations per triangle; "
+    "walk from Delaunay triangle to triangle, about 1.2-1.7 navigations per triangle; "
     "patrols by walking into holes",
     cost="about 2 per Delaunay triangle",
     patrol=patrol_walk,

@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from typing import TypeVar
 
-from .. import Robot
+from .. import MotionError, Robot
 from .navigate import Navigator
 from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
 from .walk import WalkState, first_triangle, walk
@@ -202,6 +202,9 @@ def patrol_walk(
     ------
     ValueError
         If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    MotionError
+        If the triangles learned around a hole do not tile a disk, which only inexact
+        readings (the polling engine's) can make happen.
     """
     M = protected(protect, result.labels, result.hull)
     nav = Navigator(robot, memory=result.memory)
@@ -212,7 +215,13 @@ def patrol_walk(
         if len({v for t in triangles for v in t}) <= 3:  # two would remain
             return None
         rest = without(nav, triangles, hull, lab)
-        h = hull_from_triangles(rest)
+        try:
+            h = hull_from_triangles(rest)
+        except ValueError:  # exact readings always tile a disk: inexact ones misled the robot
+            raise MotionError(
+                f"the triangles learned without {lab} do not tile a disk (inexact readings, "
+                "as the polling engine's, misled the robot)"
+            ) from None
         return (rest, h), h
 
     hull = remove_greedily(M, (set(result.triangles), list(result.hull)), result.hull, shrink)
