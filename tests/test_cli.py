@@ -640,3 +640,22 @@ def test_a_patrol_misled_by_polling_is_a_run_failure_not_a_traceback(tmp_path, c
     err = capsys.readouterr().err
     assert code == 3  # this set misleads it (a traceback before)
     assert "do not tile a disk" in err and "\n" not in err.strip()
+
+
+def test_no_float_bound_at_extreme_magnitudes_and_no_warnings(tmp_path, capsys):
+    """At coordinates near 1e300 (or 1e-300) the float yardsticks cannot be computed: the
+    summary says so, with no numpy warning and no garbage number."""
+    import random
+    import warnings
+
+    rng = random.Random(1)
+    for scale in (1e299, 1e-299):
+        p = tmp_path / "l.csv"
+        rows = [f"{rng.uniform(0, 9) * scale!r},{rng.uniform(0, 9) * scale!r}" for _ in range(12)]
+        p.write_text("x,y\n" + "\n".join(rows) + "\n")
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            assert main(["learn", str(p), "--quiet"]) == 0
+        out = capsys.readouterr()
+        assert "no lower bound: floats cannot square coordinates" in out.out
+        assert out.err == ""

@@ -389,17 +389,23 @@ def _bound(
     the truth), the common yardstick, and the bound proved for the strategy
     (:mod:`distorder.world.bounds`) where it has one and it is cheap (over as many points
     as the navigations, when they are known in advance: up to 20,000 of them)."""
+    import numpy as np
+
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
-    lb = path_lower_bound(landmarks, truth)
     path = float(result.path_length or 0.0)
-    if lb <= 0:
-        return ""
-    out = f"  (lower bound {lb:.6g}, ratio {path / lb:.1f}"
     own = BOUNDS.get(result.strategy)
     info = STRATEGIES.get(result.strategy)
     known = None if info is None or info.navigations is None else info.navigations(len(landmarks))
-    if own is not None and (known is None or known <= 20_000):  # its points grow as they do
-        b = own(landmarks, start)
+    try:  # float yardsticks: where squares of coordinates overflow, there is none to give
+        with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+            lb = path_lower_bound(landmarks, truth)
+            b = own(landmarks, start) if own is not None and (known or 0) <= 20_000 else None
+    except FloatingPointError:
+        return "  (no lower bound: floats cannot square coordinates this large or small)"
+    if lb <= 0:
+        return ""
+    out = f"  (lower bound {lb:.6g}, ratio {path / lb:.1f}"
+    if b is not None:  # its points grow as the navigations do: up to 20,000 of them
         out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {path / b:.1f}"
     return out + ")"
 
