@@ -251,6 +251,40 @@ def test_gif_has_the_budgeted_frames_streamed(walk_run, tmp_path):
     assert np.abs(last - first).sum() > 0  # the path grows
 
 
+def test_a_gif_frame_is_the_changed_rectangle_drawn_over_the_last(tmp_path):
+    """After the first frame only the rectangle that changed is stored, at its offset: the
+    frames a decoder composes are the source frames mapped onto the palette, pixel for
+    pixel (unchanged frames and changes at the edges included)."""
+    from distorder.viz.animate import GifStream
+
+    rng = np.random.default_rng(1)
+    img = rng.integers(0, 255, (60, 80, 3)).astype(np.uint8)
+    frames = []
+    for k in range(8):
+        img = img.copy()
+        if k % 3 != 2:  # every third frame unchanged
+            y, x = (0, 0) if k == 1 else (int(rng.integers(0, 53)), int(rng.integers(0, 71)))
+            img[y : y + 7, x : x + 9] = rng.integers(0, 255, 3)
+        frames.append(Image.fromarray(img))
+    palette = frames[-1].quantize(colors=64)
+    out = tmp_path / "t.gif"
+    gif = GifStream(out, palette, fps=5)
+    for f in frames:
+        gif.add(f)
+    gif.close()
+    im = Image.open(out)
+    assert im.n_frames == len(frames)
+    for k, f in enumerate(frames):
+        im.seek(k)
+        want = f.quantize(palette=palette, dither=Image.Dither.NONE).convert("RGB")
+        assert np.array_equal(np.asarray(im.convert("RGB")), np.asarray(want)), k
+    one = tmp_path / "one.gif"  # the first frame alone: the others add only their changes
+    gif = GifStream(one, palette, fps=5)
+    gif.add(frames[0])
+    gif.close()
+    assert out.stat().st_size < 2 * one.stat().st_size
+
+
 def test_animation_says_in_words_where_the_run_is(europe):
     world, robot, _ = europe
     rec = world.record(robot)

@@ -57,7 +57,10 @@ class GifStream:
     """A GIF written one frame at a time, every frame mapped onto one palette.
 
     Pillow encodes each frame (LZW in C) as a one-frame GIF; its image block is appended to
-    the file after a graphic-control extension carrying the frame delay.
+    the file after a graphic-control extension carrying the frame delay. After the first,
+    a frame is only the rectangle where it differs from the one before, placed at its
+    offset and drawn over it (disposal "do not dispose"): a run's frames differ in the
+    path's new segment, the robot and the caption, so the file is a fraction of the size.
 
     Examples
     --------
@@ -77,12 +80,26 @@ class GifStream:
         self._palette = palette
         self._delay = max(1, round(100 / fps))
         self._started = False
+        self._prev: NDArray[np.uint8] | None = None
         self.frames = 0
 
     def add(self, frame: Image.Image) -> None:
         q = frame.convert("RGB").quantize(palette=self._palette, dither=Image.Dither.NONE)
+        now = np.asarray(q)
+        left = top = 0
+        if self._prev is not None and self._prev.shape == now.shape:
+            rows, cols = np.nonzero(now != self._prev)
+            if len(rows):
+                top, left = int(rows.min()), int(cols.min())
+                box = (left, top, int(cols.max()) + 1, int(rows.max()) + 1)
+            else:  # the same picture: one pixel, drawn again
+                box = (0, 0, 1, 1)
+            part = q.crop(box)
+        else:
+            part = q
+        self._prev = now
         buf = io.BytesIO()
-        q.save(buf, format="GIF", optimize=False)
+        part.save(buf, format="GIF", optimize=False)
         data = buf.getvalue()
         packed = data[10]
         gct = 3 * (2 ** ((packed & 7) + 1)) if packed & 0x80 else 0
@@ -99,8 +116,9 @@ class GifStream:
             i += 1
         if body[i] != 0x2C or body[-1] != 0x3B:
             raise ValueError("unexpected GIF layout from Pillow")
-        self._f.write(b"\x21\xf9\x04\x00" + struct.pack("<H", self._delay) + b"\x00\x00")
-        self._f.write(body[i:-1])
+        # graphic control: disposal 1 (keep the frame for the next to draw over), the delay
+        self._f.write(b"\x21\xf9\x04\x04" + struct.pack("<H", self._delay) + b"\x00\x00")
+        self._f.write(b"\x2c" + struct.pack("<HH", left, top) + body[i + 5 : -1])
         self.frames += 1
 
     def close(self) -> None:
