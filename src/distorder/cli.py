@@ -24,11 +24,13 @@ sample:european-capitals: 49 landmarks in general position
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import functools
 import json
 import math
 import os
 import sys
+import typing
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn, TextIO
@@ -71,7 +73,7 @@ from .world.landmarks import (
     generate,
     load,
 )
-from .world.sensors import make_sensor
+from .world.sensors import Sensor, make_sensor, sensor_words
 from .world.verify import (
     Verification,
     path_lower_bound,
@@ -223,15 +225,17 @@ def _strategy(world: World, args: argparse.Namespace, *, patrols: bool = False) 
     return strategy
 
 
+def _load(args: argparse.Namespace) -> Landmarks:
+    """The command's landmark file, validated (its progress shown unless ``--quiet``)."""
+    return load(args.landmarks, quiet=getattr(args, "quiet", False))
+
+
 def _start_point(args: argparse.Namespace, world: World) -> tuple[float, float]:
     """Where the robot started, as a point (for the path's lower bound)."""
     start = _start(getattr(args, "start", None), world)
     if start is None:
         return world.default_start
-    if isinstance(start, str):
-        x, y = world.landmarks.points()[world.landmarks.index(start)]
-        return float(x), float(y)
-    return start
+    return world.landmarks[start] if isinstance(start, str) else start
 
 
 def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
@@ -303,21 +307,6 @@ COUNTS = {
 """What the summary's counts count, on each engine."""
 
 
-def _sensor_words(params: dict[str, Any]) -> str:
-    """A sensor's parameters in one line: numbers as short as they are exact to the eye,
-    parameters it does not use left out.
-
-    >>> _sensor_words({"model": "rssi", "sigma": 4.0, "hysteresis": 5 / 3, "offsets": None})
-    'model rssi, sigma 4, hysteresis 1.667'
-    """
-    words = []
-    for k, v in params.items():
-        if v is None:
-            continue
-        words.append(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}")
-    return ", ".join(words)
-
-
 def _summary(
     landmarks: Landmarks,
     result: LearnResult,
@@ -363,7 +352,7 @@ def _summary(
     scores = result.extra.get("scores")
     if scores is not None and result.extra.get("sensor", {}).get("model", "exact") != "exact":
         e = scores["edges"]
-        rows.append(("sensor", _sensor_words(result.extra["sensor"])))
+        rows.append(("sensor", sensor_words(result.extra["sensor"])))
         rows.append(
             ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
         )
@@ -483,7 +472,7 @@ def _protect(text: str, L: Landmarks) -> list[str]:
 
 # -- commands -----------------------------------------------------------------------------------
 def cmd_learn(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     world = World(L, check=False, sensor=args.sensor_model)
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
@@ -605,7 +594,7 @@ def _plot_patrol(
 
 
 def cmd_route(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     for option, lab in (("--from", args.source), ("--to", args.target)):
         if lab not in L.labels:
             raise UsageError(f"{option} {lab!r}: no such landmark")
@@ -655,7 +644,7 @@ def cmd_route(args: argparse.Namespace) -> int:
 
 
 def cmd_preimages(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     if len(L) > 25:
         raise UsageError(
             f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
@@ -672,7 +661,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
 
 
 def cmd_hull(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     world = World(L, check=False)
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
@@ -695,7 +684,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
 
 
 def cmd_patrol(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     protect = _protect(args.protect, L)
     world = World(L, check=False)
     strategy = _strategy(world, args, patrols=True)
@@ -771,7 +760,7 @@ def cmd_random(args: argparse.Namespace) -> int:
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
-    L = load(args.landmarks, quiet=getattr(args, "quiet", False))
+    L = _load(args)
     print(f"{args.landmarks}: {len(L)} landmarks in general position")
     return 0
 
@@ -1125,25 +1114,25 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 
 
-SENSOR_OPTIONS = {
-    "--sigma": "sigma",
-    "--gamma": "gamma",
-    "--offset-sigma": "offset_sigma",
-    "--p": "p",
-    "--polls": "polls",
-    "--seed": "seed",
-}
-"""The sensor's options and the parameters they set."""
+SENSOR_OPTIONS = ("--sigma", "--gamma", "--offset-sigma", "--p", "--polls", "--seed")
+"""The sensor's options; each sets the parameter of its name (``--offset-sigma``:
+``offset_sigma``)."""
 
-SENSOR_OPTIONS_OF = {
-    "--sigma": ("rssi",),
-    "--gamma": ("rssi",),
-    "--offset-sigma": ("rssi",),
-    "--p": ("flip",),
-    "--polls": ("rssi", "flip"),
-    "--seed": ("rssi", "flip"),
-}
-"""The sensors each option applies to (the ideal one takes none)."""
+
+def _parameter(option: str) -> str:
+    """The sensor parameter (and argparse destination) an option sets."""
+    return option[2:].replace("-", "_")
+
+
+@functools.cache
+def _models_taking(parameter: str) -> tuple[str, ...]:
+    """The sensor models with a parameter of this name (read from their fields, as a
+    study's axes are: :func:`distorder.study.spec.sensor_axes`)."""
+    return tuple(
+        str(cls().params()["model"])
+        for cls in typing.get_args(Sensor)
+        if parameter in {f.name for f in dataclasses.fields(cls) if f.init}
+    )
 
 
 def _seed(text: str) -> int:
@@ -1163,40 +1152,34 @@ def _option_words(message: str) -> str:
     >>> _option_words("offset_sigma must be finite and at least 0, got -1.0")
     '--offset-sigma must be finite and at least 0, got -1.0'
     """
-    for option, dest in SENSOR_OPTIONS.items():
-        if message.startswith(dest + " "):
-            return option + message[len(dest) :]
+    for option in SENSOR_OPTIONS:
+        if message.startswith(_parameter(option) + " "):
+            return option + message[len(_parameter(option)) :]
     return message
 
 
 def _check_sensor(args: argparse.Namespace) -> None:
     """The sensor from --sensor and its parameters (refused in one line), and the engine."""
-    if not hasattr(args, "sensor"):  # a command without a sensor (random's --seed is its own)
-        args.sensor_model = None
-        if getattr(args, "engine", "exact") is None:
-            args.engine = "exact"
-        return
-    model = args.sensor
-    given = {
-        option: getattr(args, dest, None)
-        for option, dest in SENSOR_OPTIONS.items()
-        if getattr(args, dest, None) is not None
+    model = getattr(args, "sensor", "exact")
+    given = {  # none on a command without a sensor (random's --seed is its own)
+        option: getattr(args, _parameter(option))
+        for option in SENSOR_OPTIONS
+        if hasattr(args, "sensor") and getattr(args, _parameter(option), None) is not None
     }
     for option in given:
-        if model not in SENSOR_OPTIONS_OF[option]:
-            needs = " or ".join(f"--sensor {m}" for m in SENSOR_OPTIONS_OF[option])
+        takes = _models_taking(_parameter(option))
+        if model not in takes:
+            needs = " or ".join(f"--sensor {m}" for m in takes)
             raise UsageError(f"{option} applies to {needs} only, not --sensor {model}")
     if model == "exact":
         args.sensor_model = None
     else:
         if args.engine == "exact":
             raise UsageError(f"--sensor {model} is noisy: it runs on --engine polling only")
-        polls = 1 if args.polls is None else args.polls
-        if polls < 1:
-            raise UsageError(f"--polls must be at least 1, got {polls}")
-        params: dict[str, Any] = {
-            SENSOR_OPTIONS[option]: value for option, value in given.items()
-        } | {"polls": polls}
+        if given.get("--polls", 1) < 1:
+            raise UsageError(f"--polls must be at least 1, got {given['--polls']}")
+        # what is not given: the model's own defaults
+        params: dict[str, Any] = {_parameter(o): v for o, v in given.items()}
         try:
             args.sensor_model = make_sensor(model, **params)
         except ValueError as e:

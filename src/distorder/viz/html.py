@@ -22,6 +22,7 @@ from typing import Any
 
 from ..world import World
 from ..world.record import RunRecord
+from ..world.sensors import sensor_words
 from .preimages import view_box
 from .result import ERROR, wrong_edges
 from .trajectory import (
@@ -39,7 +40,6 @@ __all__ = [
     "NEAREST_SHOWN",
     "nearest_groups",
     "read_viewer_data",
-    "sensor_words",
     "viewer_data",
     "write_viewer",
 ]
@@ -66,26 +66,14 @@ def nearest_groups(world: World, v: Any, k: int = NEAREST_SHOWN) -> list[list[st
     >>> nearest_groups(world, v), nearest_groups(world, v, 2)
     ([['l1', 'l2', 'l3'], ['l4']], [['l1', 'l2']])
     """
-    p = world.vertex_point(v)
-    head = world.reading_at(p).head(k)
-    return [list(g) for g in world.reading_at(p, head).groups()]
-
-
-def sensor_words(params: dict[str, Any]) -> str:
-    """A sensor's model and parameters in a few words (its set parameters, 3 digits).
-
-    Examples
-    --------
-    >>> from distorder.world.sensors import RSSISensor
-    >>> sensor_words(RSSISensor(sigma=2.0, polls=9, seed=1).params())
-    'rssi: gamma 2.5, sigma 2, polls 9, hysteresis 0.833, window 9, seed 1'
-    """
-    words = [
-        f"{k.replace('_', ' ')} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
-        for k, v in params.items()
-        if k != "model" and v not in (None, 0, 0.0)
-    ]
-    return f"{params['model']}: {', '.join(words)}"
+    r = world.reading_at(world.vertex_point(v))
+    groups: list[list[str]] = []
+    for x in r.head(k):  # ties are the reading's own, read as far as the head goes
+        if groups and r.equidistant(groups[-1][-1], x):
+            groups[-1].append(x)
+        else:
+            groups.append([x])
+    return groups
 
 
 def viewer_data(

@@ -64,6 +64,7 @@ __all__ = [
     "RSSISensor",
     "Sensor",
     "make_sensor",
+    "sensor_words",
 ]
 
 _FEATURES = 64  # random Fourier features per beacon for the shadowing field
@@ -415,3 +416,19 @@ def make_sensor(model: str, **params: Any) -> Sensor:
     if model == "flip":
         return FlipSensor(**params)
     raise ValueError(f"unknown sensor {model!r}; choose exact, rssi or flip")
+
+
+def sensor_words(params: dict[str, Any]) -> str:
+    """A sensor's model and parameters in a few words (its set parameters, 3 digits).
+
+    Examples
+    --------
+    >>> sensor_words(RSSISensor(sigma=2.0, polls=9, seed=1).params())
+    'rssi: gamma 2.5, sigma 2, polls 9, hysteresis 0.833, window 9, seed 1'
+    """
+    words = [
+        f"{k.replace('_', ' ')} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
+        for k, v in params.items()
+        if k != "model" and v not in (None, 0, 0.0)
+    ]
+    return f"{params['model']}: {', '.join(words)}"
