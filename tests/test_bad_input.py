@@ -104,6 +104,8 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "header without y": (_text("x,z\n1,2\n3,4\n5,6\n"), "header"),
     "pipe delimiter": (_text("x|y\n1|2\n3|4\n5|6\n"), "semicolons or tabs"),
     "too few fields": (_text("x,y\n0,0\n1\n0,1\n"), "expected 2 fields"),
+    "an extra field": (_text("x,y,label\n0,0,a\n3,1,b,c\n1,2,d\n"), "expected 3 fields, got 4"),
+    "decimal commas in a comma CSV": (_text("x,y\n1,5,2,5\n1,0\n0,1\n"), "decimal point"),
     "underscore in a number": (_points(("1_0", "0"), ("1", "0"), ("0", "1")), "'1_0'"),
     "hexadecimal": (_points(("0x10", "0"), ("1", "0"), ("0", "1")), "'0x10'"),
     "non-ASCII digits": (_points(("\u0661\u0662", "0"), ("1", "0"), ("0", "1")), "not a number"),

@@ -358,6 +358,9 @@ MISTAKES = [
     # output paths, checked before the landmarks are even read
     (["learn", "{L}", "--json", "/nonexistent/dir/out.json"], "/nonexistent/dir does not exist"),
     (["learn", "{L}", "--json", "{DIR}"], "is a folder"),
+    # a folder its permission bits call writable but whose file system refuses (Linux's
+    # /proc for root; permission denied, or no such folder, elsewhere): refused before work
+    (["learn", "{L}", "--json", "/proc/out.json"], "--json /proc/out.json: "),
     (["learn", "{L}", "--json", "{DIR}/out.txt"], "name a .json file"),
     (["learn", "{L}", "--plot", "{DIR}/out.gif"], "name a .png, .svg, .pdf, .jpg or .jpeg"),
     (["learn", "{L}", "--plot", "/nonexistent/p.png"], "does not exist"),

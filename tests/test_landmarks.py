@@ -167,6 +167,9 @@ def test_round_trip_csv_and_json(tmp_path):
         assert load(p) == L
     assert parse_csv("name,y,x\np,1,2\nq,3,1\nr,0,0\n").labels == ("p", "q", "r")
     assert parse_csv("y,x\n1,2\n3,1\n0,0\n")["l1"] == (2.0, 1.0)
+    # a spreadsheet's export: empty fields after the last column are no data
+    sheet = parse_csv("label,x,y,,\na,0,0,,\nb,1,0,\nc,0,1\n")
+    assert sheet.labels == ("a", "b", "c") and sheet["b"] == (1.0, 0.0)
     doc = json.loads(L.to_json())
     assert parse_json(json.dumps(doc)) == L
 

@@ -30,6 +30,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 import typing
 from collections.abc import Sequence
 from pathlib import Path
@@ -151,6 +152,11 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
         raise UsageError(f"{option} {path}: {folder} {why}, or write elsewhere")
     if not os.access(folder, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
         raise UsageError(f"{option} {path}: permission denied; write elsewhere")
+    try:  # os.access trusts permission bits; a file system may still refuse (read-only, /proc)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as e:
+        raise UsageError(f"{option} {path}: cannot write in {folder}: {e.strerror}") from None
     if p.suffix.lower() == ".mp4":
         from .viz.animate import ffmpeg_executable
 

@@ -128,8 +128,9 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     Raises
     ------
     LandmarkError
-        Naming the file and line: no header, a missing field, a bad number or label, or
-        a line longer than :data:`MAX_LINE`.
+        Naming the file and line: no header, a missing or an extra field (empty fields
+        after the last column, as spreadsheets write, are allowed), a bad number or label,
+        or a line longer than :data:`MAX_LINE`.
 
     Examples
     --------
@@ -161,10 +162,14 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     il = next((header.index(h) for h in ("label", "name") if h in header), None)
     pts: list[tuple[float, float]] = []
     labs: list[str] = []
+    width = max(i for i, h in enumerate(header) if h) + 1  # empty names after the last: none
     for k, row in body:
         where = f"{source}:{k}"
-        if len(row) < len(header):
-            raise LandmarkError(f"{where}: expected {len(header)} fields, got {len(row)}")
+        if len(row) < width or any(c.strip() for c in row[width:]):
+            # more fields than the header names: a decimal comma splits a number in two
+            whole = sum(bool(re.fullmatch(r"[+-]?\d+", c.strip())) for c in row)
+            hint = " (use a decimal point)" if delim == "," and whole > 2 else ""
+            raise LandmarkError(f"{where}: expected {width} fields, got {len(row)}{hint}")
         pts.append((_number(row[ix], where), _number(row[iy], where)))
         if il is not None:
             labs.append(_label(row[il], where))
