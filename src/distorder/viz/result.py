@@ -139,7 +139,7 @@ def plot_result(
         What is wrong, drawn in red: extra edges solid, missing edges dashed, a hull that
         differs. By default ``result.verification``; with none, nothing is marked wrong
         and the legend says the result is unverified. A noisy run's result also has its
-        unsettled edges dotted in amber, and its sensor and edge F1 in the legend.
+        unsettled edges on an amber band beneath, and its sensor and edge F1 in the legend.
     patrol, protect
         A patrol set ``W`` (its hull filled) and the landmarks it protects.
     xlabel, ylabel
@@ -200,20 +200,31 @@ def plot_result(
     unsettled = sorted(
         {(a, b) if a < b else (b, a) for a, b, *_ in extra_info.get("unsettled", [])}
     )
-    if unsettled:  # a noisy run's edges that its votes could not settle
+    if unsettled:  # a noisy run's edges that its votes could not settle: a band beneath,
+        # so that an unsettled edge that is also extra or missing still shows its red line
+        alpha = 0.45
         artists.append(
             ax.add_collection(
                 LineCollection(
                     _lines(landmarks, unsettled),
                     colors=UNSETTLED,
-                    linewidths=1.6,
-                    linestyles=":",
-                    zorder=5,
+                    linewidths=6.0,
+                    alpha=alpha,
+                    capstyle="round",
+                    zorder=1.5,
                 )
             )
         )
         handles.append(
-            Line2D([], [], color=UNSETTLED, lw=1.6, ls=":", label=f"unsettled ({len(unsettled)})")
+            Line2D(
+                [],
+                [],
+                color=UNSETTLED,
+                lw=6.0,
+                alpha=alpha,
+                solid_capstyle="round",
+                label=f"unsettled ({len(unsettled)})",
+            )
         )
     scores = extra_info.get("scores")
     if scores is not None and extra_info.get("sensor", {}).get("model", "exact") != "exact":
