@@ -159,3 +159,18 @@ def test_the_emst_is_not_decided_by_comparisons_with_a_common_endpoint():
         assert w1.reading_at(first[lab]) == w2.reading_at(second[lab])
     assert brute_rng(first) == brute_rng(second)
     assert brute_emst(first) != brute_emst(second)
+
+
+@settings(max_examples=10, deadline=None)
+@given(n=st.integers(5, 12), seed=st.integers(0, 10_000))
+def test_a_polling_robot_learns_the_gabriel_graph_too(n, seed):
+    """A polling robot stops just past a midpoint, where the pair is not tied: the Gabriel
+    test must not need the tie (it once found no edge at all there). With the step far
+    below every gap of the readings involved, the polled answer is the exact one."""
+    L = generate(n, seed=seed)
+    world = World(L)
+    edges = learn(world.robot(keep_trajectory=False), "walk").edges
+    robot = world.robot(engine="polling", delta=1e-4 * world.extent, keep_trajectory=False)
+    gg, spent = gabriel_graph(robot, edges)
+    assert spent == len(edges)
+    assert gg == brute_gabriel(L)

@@ -146,9 +146,33 @@ def gabriel_graph(
                 robot.toward(b, until=Equidistant(a, b), track=(a, b))
                 r = robot.sense()
             spent += 1
-        if set(r.groups()[0]) == {a, b}:
+        if _diametral_empty(r, a, b):
             out.append(edge(a, b))
     return sorted(out), spent
+
+
+def _diametral_empty(r: Reading, a: str, b: str) -> bool:
+    """The Gabriel test at the midpoint of ``ab``: ``a`` and ``b`` come first and no third
+    landmark is tied with the second (none in the closed circle on diameter ``ab``).
+
+    At the exact midpoint ``a`` and ``b`` are tied; a polling robot stops just past it,
+    where they are not, and the same test holds up to its step (a landmark within the step
+    of that circle may be misjudged, as every test of a polled reading may).
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> _diametral_empty(Reading(("b", "a", "c"), {1}), "a", "b")  # exactly at the midpoint
+    True
+    >>> _diametral_empty(Reading(("a", "b", "c"), set()), "a", "b")  # just past it
+    True
+    >>> _diametral_empty(Reading(("a", "b", "c"), {1, 2}), "a", "b")  # c on the circle
+    False
+    >>> _diametral_empty(Reading(("a", "c", "b"), set()), "a", "b")  # c inside
+    False
+    """
+    first = r.head(3)
+    return set(first[:2]) == {a, b} and (len(first) < 3 or not r.equidistant(first[1], first[2]))
 
 
 def relative_neighbourhood_graph(
