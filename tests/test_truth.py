@@ -356,6 +356,14 @@ def test_mst_of_collinear_and_coincident_points():
     assert mst_length(np.array([(1.0, 2.0), (1.0, 2.0)])) == 0.0
 
 
+def test_mst_of_many_points_and_one_far_beyond_the_others():
+    """Qhull leaves points out of a set spanning 300 orders of magnitude, and the
+    near-neighbour graph taken instead reports a neighbour at an infinite float distance
+    as the index past the end (it crashed the summary after a whole run once)."""
+    xy = np.vstack([np.random.default_rng(1).uniform(0, 100, (2100, 2)), [(1e300, 1e300)]])
+    assert mst_length(xy) == pytest.approx(prim(xy), rel=1e-9)
+
+
 def test_path_lower_bound_is_the_mst_of_the_circumcenters():
     rng = np.random.default_rng(4)
     L = Landmarks.from_points(rng.uniform(0, 100, (40, 2)).tolist())

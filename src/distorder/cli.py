@@ -399,10 +399,21 @@ def _bound(
         return "  (no lower bound: floats cannot square coordinates this large or small)"
     if lb <= 0:
         return ""
-    out = f"  (lower bound {lb:.6g}, ratio {path / lb:.1f}"
+    out = f"  (lower bound {lb:.6g}, ratio {_times(path / lb)}"
     if b is not None:  # its points grow as the navigations do: up to 20,000 of them
-        out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {path / b:.1f}"
+        out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {_times(path / b)}"
     return out + ")"
+
+
+def _times(ratio: float) -> str:
+    """A ratio for the summary: one decimal, or three digits where it is huge.
+
+    Examples
+    --------
+    >>> _times(9.44), _times(93816.64), _times(3.8e297)
+    ('9.4', '93816.6', '3.8e+297')
+    """
+    return f"{ratio:.1f}" if ratio < 1e6 else f"{ratio:.3g}"
 
 
 def _save(ax: Any, path: str, dpi: float | None) -> None:

@@ -213,8 +213,9 @@ def _mst_candidates(pts: NDArray[np.float64]) -> tuple[NDArray[np.intp], NDArray
     _, nn = cKDTree(pts).query(pts, k=min(17, m))
     i = np.repeat(np.arange(m), nn.shape[1] - 1)
     j = nn[:, 1:].reshape(-1)
+    found = j < m  # a neighbour beyond the float range is reported as index m: none
     chain = np.arange(m - 1)
-    return np.concatenate([i, chain]), np.concatenate([j, chain + 1])
+    return np.concatenate([i[found], chain]), np.concatenate([j[found], chain + 1])
 
 
 def on_hull_boundary(landmarks: Landmarks, subset: Iterable[str]) -> set[str]:
