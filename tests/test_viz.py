@@ -33,7 +33,7 @@ from distorder.viz import (
 )
 from distorder.viz.animate import _Renderer
 from distorder.viz.labels import Labels
-from distorder.viz.preimages import face_colour
+from distorder.viz.preimages import drawable, face_colour
 from distorder.viz.result import wrong_edges
 from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
 from distorder.world import World
@@ -450,3 +450,27 @@ def test_preimages_have_a_colour_key():
 def test_landmarks_from_points_plot_small_sets():
     L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.5), (1.0, 3.0)], labels="abc")
     assert len(preimage_faces(L)) == arrangement_face_count(L) == 6
+
+
+@pytest.mark.parametrize("scale, shift", [(1e-200, 5e-199), (1e250, 0.0), (1.0, 1e12)])
+def test_a_preimage_map_far_from_unit_coordinates_is_drawn_from_a_similar_copy(scale, shift):
+    """The distance ordering is invariant under translation and scaling: the map of a set
+    at 1e-200 (where the float geometry breaks down), at 1e250 or 1e12 from the origin is
+    that of the same set near the origin, and the picture says it is scaled."""
+    L = generate(6, seed=3)
+    far = Landmarks(L.labels, L.xy * scale + shift)
+    copy, note = drawable(far)
+    assert note is not None and note.startswith("coordinates scaled")
+    assert len(preimage_faces(copy)) == len(preimage_faces(L))
+    assert drawable(L) == (L, None)
+
+
+def test_a_preimage_map_of_distances_spanning_too_much_is_refused(tmp_path, capsys):
+    L = Landmarks.from_points([(0, 0), (1e-9, 1e-10), (50, 3), (20, 40)])
+    with pytest.raises(ValueError, match="distances span"):
+        drawable(L)
+    L.save(tmp_path / "l.csv")
+    assert main(["preimages", str(tmp_path / "l.csv"), "--plot", str(tmp_path / "p.png")]) == 2
+    err = capsys.readouterr().err
+    assert "distances span" in err and err.count("\n") == 1
+    assert not (tmp_path / "p.png").exists()

@@ -668,10 +668,16 @@ def cmd_preimages(args: argparse.Namespace) -> int:
             "the preimage map is drawn for at most 25"
         )
     from .viz import new_axes, plot_preimages, preimage_faces
+    from .viz.preimages import drawable
 
+    try:
+        L, note = drawable(L)
+    except ValueError as e:
+        raise UsageError(f"{args.landmarks}: {e}") from None
     ax = new_axes()
     plot_preimages(L, ax)
-    ax.set_title(f"preimages of the distance-ordering sensor ({len(L)} landmarks)", fontsize=10)
+    title = f"preimages of the distance-ordering sensor ({len(L)} landmarks)"
+    ax.set_title(title if note is None else f"{title}\n{note}", fontsize=10)
     _save(ax, args.plot, args.dpi)
     print(f"{len(preimage_faces(L))} preimage faces in view; wrote {args.plot}")
     return 0

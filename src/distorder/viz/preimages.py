@@ -18,6 +18,7 @@ True
 from __future__ import annotations
 
 import colorsys
+import math
 from collections.abc import Sequence
 from fractions import Fraction
 from functools import lru_cache
@@ -45,6 +46,7 @@ __all__ = [
     "arrangement_face_count",
     "axis_names",
     "bisectors",
+    "drawable",
     "face_colour",
     "label_axes",
     "landmark_handle",
@@ -79,6 +81,54 @@ def view_box(landmarks: Landmarks, margin: float = 0.25) -> Box:
         float(xs.max()) + margin * w,
         float(ys.max()) + margin * h,
     )
+
+
+SPREAD = 1e8
+"""The largest ratio of the landmarks' extent to their nearest pair's distance a preimage
+map is drawn for: beyond it, no picture shows the faces near both."""
+
+
+def drawable(landmarks: Landmarks) -> tuple[Landmarks, str | None]:
+    """The landmarks as the preimage map is drawn: themselves where floats draw them well,
+    else a similar copy (centred, scaled to an extent of 100), with a note saying so. The
+    preimages of a similar copy are the images of the originals (the distance ordering is
+    invariant under translation and scaling), so the picture is the same map.
+
+    Raises
+    ------
+    ValueError
+        Where the nearest two landmarks are more than :data:`SPREAD` times closer than
+        the extent: the faces near one pair and the map as a whole fit in no picture.
+
+    Examples
+    --------
+    >>> tiny = Landmarks.from_points([(0, 0), (4e-200, 0), (1e-200, 3e-200)])
+    >>> copy, note = drawable(tiny)
+    >>> round(float(copy.xy.max() - copy.xy.min()), 9), note
+    (100.0, 'coordinates scaled: (x - 2e-200) * 2.5e+201, (y - 1.5e-200) * 2.5e+201')
+    >>> drawable(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))[1] is None
+    True
+    """
+    xy = landmarks.xy
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    centre = (lo + hi) / 2
+    with np.errstate(over="ignore"):
+        span = float(np.max(hi - lo))
+        d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
+    nearest = float(np.min(d[np.triu_indices(len(xy), 1)]))
+    if not math.isfinite(span) or nearest == 0.0 or span / nearest > SPREAD:
+        raise ValueError(
+            f"the landmarks' distances span from {nearest:.3g} to {span:.3g}: no picture "
+            f"shows the preimages of both (it is drawn for a ratio of at most {SPREAD:.0e})"
+        )
+    if 1e-3 <= span <= 1e9 and float(np.max(np.abs(centre))) <= 1e6 * span:
+        return landmarks, None
+    scale = 100.0 / span
+    note = (
+        f"coordinates scaled: (x - {centre[0]:.3g}) * {scale:.3g}, "
+        f"(y - {centre[1]:.3g}) * {scale:.3g}"
+    )
+    return Landmarks(landmarks.labels, (xy - centre) * scale), note
 
 
 @lru_cache(maxsize=len(SAMPLE_AXES))
