@@ -180,6 +180,15 @@ def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     assert walked["stats"]["patrol_navigations"] > 0 == paper["stats"]["patrol_navigations"]
 
 
+def test_a_start_below_and_left_is_given_as_the_help_shows_it(landmarks_file, tmp_path):
+    """``--start -5,-5``: argparse alone takes a value with a leading dash for an option."""
+    L, p = landmarks_file
+    out = tmp_path / "s.json"
+    assert main(["learn", str(p), "--start", "-5,-5.5", "--json", str(out), "--quiet"]) == 0
+    assert json.loads(out.read_text())["verification"]["matches_qhull"] is True
+    assert main(["learn", str(p), "--start=-5,-5.5", "--quiet"]) == 0
+
+
 def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
     out = tmp_path / "capitals.json"
     args = ["learn", "sample:european-capitals", "--strategy", "walk", "--json", str(out)]
@@ -397,6 +406,7 @@ MISTAKES = [
     (["random", "2"], "at least 3"),
     (["preimages", "{L26}", "--plot", "{DIR}/p.png"], "at most 25"),
     (["learn", "{FAR}", "--engine", "polling"], "what a float position can step"),
+    (["learn", "{L}", "--engine", "polling", "--start", "1e300,1e300"], "cannot simulate"),
     # what argparse refuses
     (["learn"], "required"),
     (["learn", "{L}", "--strategy", "nope"], "invalid choice"),

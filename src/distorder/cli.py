@@ -29,6 +29,7 @@ import functools
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 import typing
@@ -173,7 +174,15 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
         return
     extent = world.extent
     largest = float(abs(world.landmarks.xy).max())
+    start = _start_point(args, world)
+    largest = max(largest, abs(start[0]), abs(start[1]))  # where the robot steps from too
     lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
+    if lo > hi:  # no step is both fine enough to say something and coarse enough for floats
+        raise UsageError(
+            f"the polling engine cannot simulate this run: at coordinates near {largest:.3g} "
+            f"a float position steps no finer than {lo:.3g}, more than {DELTA_MAX:g} times the "
+            f"landmarks' extent {extent:.6g}; use the exact engine"
+        )
     delta = args.delta if args.delta is not None else world.default_delta
     given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
     if delta < lo:
@@ -1222,13 +1231,36 @@ def _run_failed(e: MotionError, engine: str | None) -> str:
     return msg
 
 
+_POINT = re.compile(r"-[0-9.][0-9.eE+-]*,[+-]?[0-9.][0-9.eE+-]*")
+
+
+def _negative_points(argv: Sequence[str]) -> list[str]:
+    """``--start -5,-5`` as ``--start=-5,-5``: argparse takes a value that begins with a
+    dash for an option, and a start below and left of the landmarks is a natural one.
+
+    Examples
+    --------
+    >>> _negative_points(["learn", "f.csv", "--start", "-5,-5.5", "--quiet"])
+    ['learn', 'f.csv', '--start=-5,-5.5', '--quiet']
+    >>> _negative_points(["learn", "f.csv", "--start", "-q"])
+    ['learn', 'f.csv', '--start', '-q']
+    """
+    out: list[str] = []
+    for arg in argv:
+        if out and out[-1] == "--start" and _POINT.fullmatch(arg):
+            out[-1] = f"--start={arg}"
+        else:
+            out.append(arg)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``distorder`` console script; returns the exit code (see the
     module docstring)."""
     args: argparse.Namespace | None = None
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args = parser.parse_args(_negative_points(sys.argv[1:] if argv is None else argv))
         if args.command is None:
             parser.print_help(sys.stderr)
             return EXIT_USAGE
