@@ -396,6 +396,11 @@ MISTAKES = [
     (["learn", "{L}", "--engine", "polling", "--delta", "inf"], "positive and finite"),
     # the rest of what a run is asked
     (["learn", "{L}", "--frames", "1"], "--frames"),
+    (["learn", "{L}", "--frames", "50"], "add --animate"),
+    (["learn", "{L}", "--dpi", "50", "--json", "{DIR}/x.json"], "add --plot or --animate"),
+    (["patrol", "{L}", "--protect", "{INNER}", "--laps", "100000"], "--laps must be at most"),
+    (["learn", "{L}", "--sensor", "rssi", "--polls", "1000000"], "from 1 to 1,000"),
+    (["random", "1000000000"], "at most 1,000,000 landmarks"),
     (["learn", "{L}", "--start", "1,nan"], "finite"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),
     (["learn", "{L}", "--start", "nowhere"], "no such landmark"),

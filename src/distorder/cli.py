@@ -71,6 +71,7 @@ from .world.landmarks import (
     SAMPLES,
     LandmarkError,
     Landmarks,
+    check_count,
     default_landmarks,
     generate,
     load,
@@ -95,6 +96,12 @@ PICTURES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
 ANIMATIONS = (".gif", ".mp4", ".html", ".htm")
 LANDMARK_FILES = (".csv", ".json")
 JSON_FILES = (".json",)
+
+FRAMES = 200
+"""The most frames of a GIF or MP4 animation, unless ``--frames`` says otherwise."""
+
+MAX_LAPS = 1000
+"""The most laps of a patrol driven (each is a navigation per edge of its cycle)."""
 
 DELTA_MIN, DELTA_MAX = 1e-5, 0.1
 """``--delta`` is refused outside these fractions of the landmarks' extent: finer, a run
@@ -540,7 +547,7 @@ def _pictures(
             world,
             world.record(robot),
             args.animate,
-            budget=args.frames,
+            budget=args.frames or FRAMES,
             quiet=args.quiet,
             result=result,
             dpi=int(args.dpi or 100),
@@ -777,8 +784,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
 
 
 def cmd_random(args: argparse.Namespace) -> int:
-    if args.n < 3:
-        raise UsageError(f"need at least 3 landmarks, got {args.n}")
+    check_count(args.n)  # before any work
     L = generate(args.n, seed=args.seed, layout=args.layout, quiet=False)
     if args.out:
         try:
@@ -965,7 +971,7 @@ def build_parser() -> argparse.ArgumentParser:
             type=float,
             default=None,
             help="pixels per inch of the pictures written, 10 to 1200 "
-            "(default: enough for 800 px on the long side)",
+            "(default: at least 800 px on the long side)",
         )
 
     sp = sub.add_parser("learn", help="learn the Delaunay triangulation (and check it)")
@@ -984,9 +990,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--frames",
         type=int,
-        default=200,
-        help="at most this many frames of a .gif or .mp4 --animate (default: 200; the .html "
-        "viewer keeps up to 5,000)",
+        default=None,
+        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES}; the "
+        ".html viewer keeps up to 5,000)",
     )
     sp.add_argument(
         "--graphs",
@@ -1041,7 +1047,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="animate the run and the laps: .gif, .mp4 or .html (default: none)",
     )
     sp.add_argument(
-        "--frames", type=int, default=200, help="at most this many frames (default: 200)"
+        "--frames",
+        type=int,
+        default=None,
+        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES})",
     )
     dpi_opt(sp)
     sp.set_defaults(
@@ -1137,8 +1146,19 @@ def _check_args(args: argparse.Namespace) -> None:
                 "--delta is the polling engine's step: add --engine polling (the exact engine "
                 "moves from event to event and takes no step)"
             )
-    if getattr(args, "frames", None) is not None and args.frames < 2:
-        raise UsageError(f"--frames must be at least 2, got {args.frames}")
+    if getattr(args, "frames", None) is not None:
+        if args.frames < 2:
+            raise UsageError(f"--frames must be at least 2, got {args.frames}")
+        if not args.animate:
+            raise UsageError("--frames is the number of frames of --animate: add --animate OUT")
+    if getattr(args, "laps", 0) > MAX_LAPS:
+        raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps:,}")
+    outputs = getattr(args, "outputs", {})
+    if getattr(args, "dpi", None) is not None and not any(
+        getattr(args, o.lstrip("-")) for o in outputs if o != "--json"
+    ):
+        drawn = " or ".join(o for o in outputs if o != "--json")
+        raise UsageError(f"--dpi is the resolution of a picture: add {drawn} OUT")
     for option, allowed in getattr(args, "outputs", {}).items():
         _check_output(getattr(args, option.lstrip("-")), allowed, option)
     dpi = getattr(args, "dpi", None)

@@ -29,7 +29,7 @@ from .landmark_files import (
     sample,
 )
 from .landmark_set import FORMATS, LandmarkError, Landmarks, default_labels
-from .layouts import LAYOUTS, default_landmarks, generate
+from .layouts import LAYOUTS, MAX_GENERATED, check_count, default_landmarks, generate
 from .position import (
     BRUTE_FORCE_LIMIT,
     MAX_COORDINATE,
@@ -51,11 +51,13 @@ __all__ = [
     "MAX_COORDINATE",
     "MAX_FIELD",
     "MAX_FILE_BYTES",
+    "MAX_GENERATED",
     "MAX_LINE",
     "SAMPLES",
     "LandmarkError",
     "Landmarks",
     "Violation",
+    "check_count",
     "default_labels",
     "default_landmarks",
     "find_collinear",

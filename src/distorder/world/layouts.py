@@ -17,12 +17,33 @@ from numpy.typing import NDArray
 from .landmark_set import LandmarkError, Landmarks, default_labels
 from .position import violation
 
-__all__ = ["LAYOUTS", "default_landmarks", "generate"]
+__all__ = ["LAYOUTS", "MAX_GENERATED", "check_count", "default_landmarks", "generate"]
 
 LAYOUTS = ("uniform", "clustered", "circle", "convex")
 """The layouts :func:`generate` draws from."""
 
+MAX_GENERATED = 1_000_000
+"""The most landmarks :func:`generate` draws: about what a landmark file holds (64 MiB), and
+more than the exact check of general position does in an hour (``O(n^2 log n)``;
+``benchmarks/bench_validation.py``: 146 s of CPU at 100,000)."""
+
 _REDRAW = ("position", "collinear", "equidistant", "cocircular")
+
+
+def check_count(n: int) -> None:
+    """Refuse (:class:`LandmarkError`) a number of landmarks :func:`generate` does not draw.
+
+    Examples
+    --------
+    >>> check_count(2)
+    Traceback (most recent call last):
+    ...
+    distorder.world.landmark_set.LandmarkError: need at least 3 landmarks, got 2
+    """
+    if n < 3:
+        raise LandmarkError(f"need at least 3 landmarks, got {n}")
+    if n > MAX_GENERATED:
+        raise LandmarkError(f"at most {MAX_GENERATED:,} landmarks are generated, got {n:,}")
 
 
 def generate(
@@ -41,7 +62,7 @@ def generate(
     Parameters
     ----------
     n
-        Number of landmarks (at least 3).
+        Number of landmarks (at least 3, at most :data:`MAX_GENERATED`).
     seed
         Seed of numpy's default generator; the same seed gives the same set.
     layout
@@ -59,7 +80,7 @@ def generate(
     Raises
     ------
     LandmarkError
-        For fewer than 3 landmarks or an unknown layout.
+        For fewer than 3 landmarks, more than :data:`MAX_GENERATED`, or an unknown layout.
 
     Examples
     --------
@@ -69,8 +90,7 @@ def generate(
     >>> generate(10, seed=1) == L
     True
     """
-    if n < 3:
-        raise LandmarkError(f"need at least 3 landmarks, got {n}")
+    check_count(n)
     if layout not in LAYOUTS:
         raise LandmarkError(f"unknown layout {layout!r}; choose one of {', '.join(LAYOUTS)}")
     rng = np.random.default_rng(seed)

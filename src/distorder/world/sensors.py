@@ -60,6 +60,7 @@ __all__ = [
     "BoundSensor",
     "ExactSensor",
     "FlipSensor",
+    "MAX_POLLS",
     "MovingMedian",
     "RSSISensor",
     "Sensor",
@@ -92,9 +93,15 @@ class ExactSensor:
         return {"model": "exact"}
 
 
+MAX_POLLS = 1000
+"""The most polls a filtered reading takes: each costs a draw of the noise per landmark, and
+past a thousand the filtered noise is below 4% of one poll's (the median's spread falls as
+``1 / sqrt(K)``) while a run slows a thousandfold."""
+
+
 def _check_polls(polls: int) -> None:
-    if not (isinstance(polls, int) and polls >= 1):
-        raise ValueError(f"polls must be an integer of at least 1, got {polls!r}")
+    if not (isinstance(polls, int) and 1 <= polls <= MAX_POLLS):
+        raise ValueError(f"polls must be an integer from 1 to {MAX_POLLS:,}, got {polls!r}")
 
 
 def _check_nonneg(name: str, v: float) -> None:
