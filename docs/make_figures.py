@@ -45,7 +45,7 @@ def main() -> None:
     plot_result(L, res, ax)
     f1 = res.extra["scores"]["edges"]["f1"]
     ax.set_title(
-        f"walk with a radio sensor (σ 4 dB, K 9): {len(res.triangles)} triangles learned, "
+        f"walk with a radio sensor (σ 4 dB, 9 polls): {len(res.triangles)} triangles learned, "
         f"edge F1 {f1:.3f}",
         fontsize=10,
     )

@@ -397,6 +397,7 @@ MISTAKES = [
     # the rest of what a run is asked
     (["learn", "{L}", "--frames", "1"], "--frames"),
     (["learn", "{L}", "--frames", "50"], "add --animate"),
+    (["learn", ""], "the landmark file's name is empty"),
     (["learn", "{L}", "--dpi", "50", "--json", "{DIR}/x.json"], "add --plot or --animate"),
     (["patrol", "{L}", "--protect", "{INNER}", "--laps", "100000"], "--laps must be at most"),
     (["learn", "{L}", "--sensor", "rssi", "--polls", "1000000"], "from 1 to 1,000"),

@@ -318,7 +318,7 @@ def test_the_result_picture_marks_unsettled_edges_and_the_score():
     L = generate(12, seed=3)
     res = learn(L, "walk", sensor=RSSISensor(sigma=4.0, polls=9, seed=1))
     texts = [t.get_text() for t in plot_result(L, res)[-1].get_texts()]
-    assert any("edge F1" in t and "rssi sensor, σ 4 dB, K 9" in t for t in texts)
+    assert any("edge F1" in t and "rssi sensor, σ 4 dB, 9 polls" in t for t in texts)
     if res.extra["unsettled"]:
         assert any(t.startswith("unsettled (") for t in texts)
     exact = [t.get_text() for t in plot_result(L, learn(L, "walk"))[-1].get_texts()]

@@ -156,8 +156,12 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
         raise UsageError(f"{option} {path}: cannot write {got}; name a {_kinds(allowed)} file")
     folder = p.parent
     if not folder.is_dir():
-        why = "is a file, not a folder" if folder.exists() else "does not exist: create it"
-        raise UsageError(f"{option} {path}: {folder} {why}, or write elsewhere")
+        why = (
+            "is a file, not a folder; write"
+            if folder.exists()
+            else "does not exist: create it, or write"
+        )
+        raise UsageError(f"{option} {path}: {folder} {why} elsewhere")
     if not os.access(folder, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
         raise UsageError(f"{option} {path}: permission denied; write elsewhere")
     try:  # os.access trusts permission bits; a file system may still refuse (read-only, /proc)
@@ -487,7 +491,7 @@ def _patrol(
 
 def _protect(text: str, L: Landmarks) -> list[str]:
     """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
-    protect = [p.strip() for p in text.split(",") if p.strip()]
+    protect = list(dict.fromkeys(p.strip() for p in text.split(",") if p.strip()))
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
         raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
@@ -761,7 +765,8 @@ def cmd_patrol(args: argparse.Namespace) -> int:
             if laps.inside
             else f"LOOP CHECK FAILED: {'; '.join(laps.failures)}"
         )
-        print(f"drove {laps.laps} laps of {laps.lap_length:.6g}: {verdict}")
+        plural = "lap" if laps.laps == 1 else "laps"
+        print(f"drove {laps.laps} {plural} of {laps.lap_length:.6g}: {verdict}")
         doc.update(laps=laps.laps, lap_length=laps.lap_length, laps_check=laps.as_dict())
     stats = {
         "navigations": learned,
@@ -791,7 +796,8 @@ def cmd_random(args: argparse.Namespace) -> int:
             L.save(args.out)
         except OSError as e:
             raise UsageError(f"cannot write {args.out}: {e.strerror}") from None
-        print(f"wrote {len(L)} landmarks ({args.layout}, seed {args.seed}) to {args.out}")
+        seed = "no seed" if args.seed is None else f"seed {args.seed}"
+        print(f"wrote {len(L)} landmarks ({args.layout}, {seed}) to {args.out}")
     else:
         sys.stdout.write(L.to_csv())
     return 0
@@ -868,14 +874,14 @@ def build_parser() -> argparse.ArgumentParser:
         if s.force_above is not None
     )
 
-    def engine_opts(sp: argparse.ArgumentParser) -> None:
+    def engine_opts(sp: argparse.ArgumentParser, noisy: bool = False) -> None:
         sp.add_argument(
             "--engine",
             choices=("exact", "polling"),
             default=None,
             help="how motion is simulated: exact (event to event, in rational arithmetic) or "
             "polling (the sensor read every --delta of travel, Section II-B) "
-            "(default: exact; polling for a noisy --sensor)",
+            + ("(default: exact; polling for a noisy --sensor)" if noisy else "(default: exact)"),
         )
         sp.add_argument(
             "--delta",
@@ -910,7 +916,7 @@ def build_parser() -> argparse.ArgumentParser:
             help=f"run even where a strategy refuses a large set ({forced or 'none does'})",
         )
 
-    def learn_opts(sp: argparse.ArgumentParser) -> None:
+    def learn_opts(sp: argparse.ArgumentParser, noisy: bool = False) -> None:
         sp.add_argument("landmarks", help=LANDMARKS_HELP)
         sp.add_argument(
             "--start",
@@ -920,7 +926,7 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument(
             "--json", metavar="OUT.json", help="also write the result as JSON (default: none)"
         )
-        engine_opts(sp)
+        engine_opts(sp, noisy)
 
     def sensor_opts(sp: argparse.ArgumentParser) -> None:
         g = sp.add_argument_group("sensor (the ideal order, or a radio robot's noisy one)")
@@ -975,7 +981,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
 
     sp = sub.add_parser("learn", help="learn the Delaunay triangulation (and check it)")
-    learn_opts(sp)
+    learn_opts(sp, noisy=True)
     sensor_opts(sp)
     sp.add_argument(
         "--plot",

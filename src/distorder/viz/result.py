@@ -46,13 +46,15 @@ def noisy_words(sensor: dict[str, Any]) -> str:
     Examples
     --------
     >>> noisy_words({"model": "rssi", "sigma": 4.0, "polls": 9, "seed": 1})
-    'rssi sensor, σ 4 dB, K 9, seed 1'
+    'rssi sensor, σ 4 dB, 9 polls, seed 1'
     >>> noisy_words({"model": "flip", "p": 0.05, "polls": 1, "seed": 0})
-    'flip sensor, p 0.05, K 1, seed 0'
+    'flip sensor, p 0.05, 1 poll, seed 0'
     """
     model = sensor.get("model", "exact")
     noise = f"σ {sensor.get('sigma', 0):g} dB" if model == "rssi" else f"p {sensor.get('p', 0):g}"
-    return f"{model} sensor, {noise}, K {sensor.get('polls', 1)}, seed {sensor.get('seed', 0)}"
+    k = sensor.get("polls", 1)
+    polls = f"{k} poll" + ("" if k == 1 else "s")
+    return f"{model} sensor, {noise}, {polls}, seed {sensor.get('seed', 0)}"
 
 
 Edge = tuple[str, str]
@@ -93,7 +95,7 @@ def plot_protected(
     --------
     >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
     >>> plot_protected(L, ["l3"], new_axes())[1].get_label()
-    'protected M'
+    'protected (M)'
     """
     P = landmarks.subset(protect)
     ring = ax.scatter(
@@ -105,7 +107,7 @@ def plot_protected(
         linewidths=2,
         zorder=6,
     )
-    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label="protected M")
+    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label="protected (M)")
     return ring, handle
 
 

@@ -73,8 +73,8 @@ _CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")  # what could break a 
 
 def _number(value: Any, where: str) -> float:
     """A coordinate from a decimal string (or a JSON number's text), strictly."""
-    if isinstance(value, bool) or not isinstance(value, str):
-        raise LandmarkError(f"{where}: {value!r} is not a number")
+    if isinstance(value, bool) or not isinstance(value, str):  # as JSON spells it
+        raise LandmarkError(f"{where}: {json.dumps(value)} is not a number")
     text = value.strip()
     if len(text) > MAX_FIELD:
         raise LandmarkError(f"{where}: a number of {len(text)} characters is too long")
@@ -280,6 +280,8 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
     """
     if isinstance(path, str) and path.startswith("sample:") and not Path(path).exists():
         return sample(path.removeprefix("sample:"))
+    if isinstance(path, str) and not path.strip():
+        raise LandmarkError("the landmark file's name is empty")  # Path("") is "."
     p = Path(path)
     text = read_text(p)
     if p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{"):

@@ -179,7 +179,7 @@ register(
     "walk",
     "walk from Delaunay triangle to triangle, about 1.2-1.7 navigations per triangle; "
     "patrols by walking into holes",
-    cost="about 2 per Delaunay triangle",
+    cost="about 1.2-1.7 per Delaunay triangle",
     patrol=patrol_walk,
     objectives=OBJECTIVES,
 )(learn_walk)
