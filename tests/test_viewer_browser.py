@@ -80,6 +80,10 @@ def test_viewer_loads_plays_and_shows_the_recorded_reading(browser, tmp_path):
         assert shown == str(world.record(robot).trajectory[vertex].at)
         items = [li.text for li in browser.find_elements("css selector", "#reading .names")]
         assert items == [" = ".join(g) for g in world.record(robot).trajectory[vertex].at.groups()]
+        # counted from 1, as the command line counts frames and the record counts steps
+        label = browser.find_element("id", "frame-label").text
+        n, steps = len(data["frames"]), len(world.record(robot).trajectory)
+        assert label == f"frame {k + 1} of {n} (step {vertex + 1} of {steps})"
     # step buttons move one frame
     browser.find_element("id", "next").click()
     assert (

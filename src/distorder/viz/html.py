@@ -380,7 +380,7 @@ _PAGE = """<!doctype html>
     ctx.fill(); ctx.stroke();
     document.getElementById("caption").textContent = f.caption;
     document.getElementById("frame-label").textContent =
-      "frame " + current + " of " + (n - 1) + " (step " + f.vertex + " of " + (data.vertices - 1) + ")";
+      "frame " + (current + 1) + " of " + n + " (step " + (f.vertex + 1) + " of " + data.vertices + ")";
     document.getElementById("nav-label").textContent = f.navigations + " navigations done";
     document.getElementById("motion").textContent = f.doing;
     document.getElementById("reading-text").textContent = f.reading;
