@@ -205,8 +205,8 @@ _PAGE = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8">
 <title>distorder: a robot learning the Delaunay triangulation</title>
 <style>
- body { font: 14px system-ui, sans-serif; margin: 0; display: flex; align-items: flex-start;
-        gap: 14px; padding: 12px; }
+ body { font: 14px system-ui, sans-serif; margin: 0; display: flex; flex-wrap: wrap;
+        align-items: flex-start; gap: 14px; padding: 12px; }
  #left { flex: none; }
  #stage { border: 1px solid #ccc; background: #fff; display: block; }
  #legend { font-size: 12px; margin-top: 6px; display: flex; flex-wrap: wrap; gap: 4px 14px;
