@@ -16,6 +16,7 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
+from matplotlib import patheffects
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
@@ -124,14 +125,18 @@ def plot_patrol(
     if greedy is not None:
         sets.insert(0, (greedy[0], greedy[1], GREEDY, "greedy W (Algorithm 9)"))
     for members, cyc, colour, name in sets:
+        # over the greedy set the smallest is hatched, not filled: two fills would blend
+        # into a colour neither swatch of the legend shows
+        hatched = greedy is not None and colour == SMALLEST
+        fill = {"fill": False, "hatch": "////"} if hatched else {"facecolor": colour}
         patch = MplPolygon(
             [landmarks[x] for x in cyc],
             closed=True,
-            facecolor=colour,
             edgecolor=colour,
-            alpha=0.18,
-            lw=2.2,
+            alpha=0.35 if hatched else 0.18,
+            lw=0.0 if hatched else 2.2,
             zorder=2,
+            **fill,
         )
         edge = MplPolygon(
             [landmarks[x] for x in cyc],
@@ -147,16 +152,21 @@ def plot_patrol(
         handles.append(
             MplPolygon(
                 [(0, 0)],
-                facecolor=colour,
                 edgecolor=colour,
-                alpha=0.5,
+                alpha=0.6 if hatched else 0.5,
                 label=f"{name}: {len(members)} landmarks",
+                **fill,
             )
         )
-    if laps is not None and len(laps):
-        (lap,) = ax.plot(laps[:, 0], laps[:, 1], color=LAPS, lw=1.2, ls="--", zorder=4)
+    if laps is not None and len(laps):  # on W's own cycle: a white halo lifts it off W's edge
+        halo = [patheffects.withStroke(linewidth=4.0, foreground="white")]
+        (lap,) = ax.plot(
+            laps[:, 0], laps[:, 1], color=LAPS, lw=1.8, ls="--", zorder=4, path_effects=halo
+        )
         artists.append(lap)
-        handles.append(Line2D([], [], color=LAPS, lw=1.2, ls="--", label="laps driven"))
+        handles.append(
+            Line2D([], [], color=LAPS, lw=1.8, ls="--", label="laps driven", path_effects=halo)
+        )
     ring, handle = plot_protected(landmarks, protect, ax, colour="#c62828")
     artists.append(ring)
     handles.append(handle)
