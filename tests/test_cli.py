@@ -420,6 +420,7 @@ MISTAKES = [
     (["random", "ten"], "invalid int"),
     (["learn", "{L}", "--delta", "-1"], "--delta"),
     (["frobnicate"], "invalid choice"),
+    (["learn", "{L}", "--frobnicate"], "--frobnicate (see 'distorder learn --help')"),
 ]
 
 

@@ -1286,7 +1286,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args: argparse.Namespace | None = None
     parser = build_parser()
     try:
-        args = parser.parse_args(_negative_points(sys.argv[1:] if argv is None else argv))
+        args, extra = parser.parse_known_args(
+            _negative_points(sys.argv[1:] if argv is None else argv)
+        )
+        if extra:  # named with the command whose options they are not
+            where = f"distorder {args.command}" if args.command else "distorder"
+            raise UsageError(f"unrecognized arguments: {' '.join(extra)} (see '{where} --help')")
         if args.command is None:
             parser.print_help(sys.stderr)
             return EXIT_USAGE
