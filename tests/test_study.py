@@ -27,7 +27,7 @@ pd = pytest.importorskip("pandas")
 import distorder  # noqa: E402
 from distorder.cli import main  # noqa: E402
 from distorder.study.runner import batches, cost, run_one  # noqa: E402
-from distorder.study.spec import StudyError, load_spec, parse_spec  # noqa: E402
+from distorder.study.spec import Run, StudyError, load_spec, parse_spec  # noqa: E402
 from distorder.study.store import RESULT_COLUMNS, Store  # noqa: E402
 from distorder.world.landmarks import generate, load, sample  # noqa: E402
 from distorder.world.verify import path_lower_bound, true_triangles  # noqa: E402
@@ -46,11 +46,11 @@ seeds = [1, 2]
 strategy = "walk"
 landmarks = ["sample:european-capitals", "square.csv"]
 
-[[grid]]                # l10 is no landmark of 8: that run is a row with its error
+[[grid]]                # a start that is a label of every set (l1 to l8 and l1 to l12)
 strategy = "walk"
 n = [8, 12]
 seeds = 3
-start = "l10"
+start = "l8"
 """
 SQUARE = "x,y,label\n0,0,a\n10,1,b\n9,13,c\n-3,10,d\n4,7,e\n"
 TIMINGS = ["wall_time", "cpu_time", "peak_memory", "traceback"]
@@ -74,7 +74,7 @@ def reference(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The small study as a plain loop in this process."""
     folder = tmp_path_factory.mktemp("reference")
     out = folder / "runs"
-    assert main(["study", str(write_spec(folder)), "--out", str(out), "--workers", "0"]) == 1
+    assert main(["study", str(write_spec(folder)), "--out", str(out), "--workers", "0"]) == 0
     return out
 
 
@@ -210,8 +210,8 @@ def test_a_row_holds_what_the_run_measured():
 
 
 def test_a_run_that_raises_is_a_row_with_its_error():
-    (run,) = parse_spec("[grid]\nstrategy = 'walk'\nn = 8\nseeds = 1\nstart = 'l10'").runs
-    row = run_one(run)
+    (run,) = parse_spec("[grid]\nstrategy = 'walk'\nn = 8\nseeds = 1").runs
+    row = run_one(Run(run.run_id, {**run.params, "start": "l10"}))  # the spec refuses it
     assert row["error"].startswith("KeyError") and "l10" in row["error"]
     assert "Traceback" in row["traceback"]
     assert row["triangles"] is None and row["correct"] is None and row["n"] == 8
@@ -258,8 +258,7 @@ def test_a_study_is_one_row_per_run_and_resumes(reference, tmp_path, capsys):
     spec = load_spec(reference.parent / "small.toml")
     df = pd.read_parquet(reference)
     assert sorted(df["run_id"]) == sorted(r.run_id for r in spec.runs)
-    assert df["error"].notna().sum() == 1 and df.loc[df["error"].notna(), "n"].tolist() == [8]
-    assert df.loc[df["error"].isna(), "correct"].all()
+    assert df["error"].isna().all() and df["correct"].all()
     for name in ("strategy", "layout", "n", "seed", "landmarks", "engine", "start"):
         assert name in df.columns
     # run again: nothing to do, nothing written; a lost file: only its runs run again
@@ -271,7 +270,7 @@ def test_a_study_is_one_row_per_run_and_resumes(reference, tmp_path, capsys):
     capsys.readouterr()
     assert (
         main(["study", str(reference.parent / "small.toml"), "--out", str(out), "--workers", "0"])
-        == 1
+        == 0
     )
     assert "0 to do" in capsys.readouterr().out
     assert sorted(out.glob("part-*.parquet")) == [out / f.name for f in files]
@@ -279,7 +278,7 @@ def test_a_study_is_one_row_per_run_and_resumes(reference, tmp_path, capsys):
     (out / files[0].name).unlink()
     assert (
         main(["study", str(reference.parent / "small.toml"), "--out", str(out), "--workers", "0"])
-        == 1
+        == 0
     )
     assert f"{len(lost)} to do" in capsys.readouterr().out
     assert rows(out).equals(rows(reference))
@@ -293,7 +292,7 @@ def test_a_study_on_a_local_cluster_of_two_workers(reference, tmp_path, capsys):
         out = tmp_path / "runs"
         spec = str(reference.parent / "small.toml")
         args = ["study", spec, "--out", str(out), "--scheduler", cluster.scheduler_address]
-        assert main([*args, "--batch-size", "3"]) == 1
+        assert main([*args, "--batch-size", "3"]) == 0
         assert "on 2 Dask workers" in capsys.readouterr().out
         with Client(cluster) as client:
             ran = client.run(lambda: len(sys.modules))  # both workers are up and alive
@@ -371,7 +370,7 @@ def test_the_report_is_one_self_contained_html_file(reference, tmp_path, capsys)
     walk = df[(df["strategy"] == "walk") & (df["layout"] == "circle") & (df["n"] == 12)]
     assert len(walk) == 2
     assert f"{walk['navigations'].sum() / walk['triangles'].sum():.4g}" in page
-    assert "KeyError" in page  # the failed run is listed
+    assert "<h1>distorder study: small</h1>" in page  # the [study] name
 
 
 def test_a_report_of_nothing_is_a_usage_error(tmp_path, capsys):

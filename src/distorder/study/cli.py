@@ -6,6 +6,14 @@ with ``--cluster slurm``, or in this process with ``--workers 0``) and prints ho
 took. ``distorder report DIR --out report.html`` draws what ``DIR`` holds. Dask, pyarrow
 and pandas (``pip install 'distorder[study]'``) are imported only when a command runs.
 
+Every option is checked before any work, one line naming the culprit, exit 2: the SLURM
+options without ``--cluster slurm``, ``--memory`` without a unit or below
+:data:`MIN_WORKER_MEMORY` a worker, ``--walltime`` not ``HH:MM:SS``, more ``--workers`` than
+:data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
+that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
+exit 2 too: the address names nothing, as a missing file would), a report that is no
+``.html`` or ``.htm`` file.
+
 Examples
 --------
 >>> import argparse
@@ -14,19 +22,56 @@ Examples
 >>> args = p.parse_args(["study", "s.toml", "--out", "runs", "--workers", "0"])
 >>> args.spec, args.out, args.workers, args.cluster
 ('s.toml', 'runs', 0, 'local')
+>>> _memory("16")
+Traceback (most recent call last):
+...
+distorder.study.spec.StudyError: --memory 16: give a unit, as in 16GB
+>>> _memory("16GB"), _memory("1.5 GiB")
+(16000000000, 1610612736)
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
+from ..robot.strategies import STRATEGIES
+from .runner import SCHEDULER_TIMEOUT
 from .spec import StudyError, load_spec
 
-__all__ = ["add_study_commands", "cmd_report", "cmd_study"]
+__all__ = [
+    "MIN_WORKER_MEMORY",
+    "REPORTS",
+    "SLURM_DEFAULTS",
+    "WORKERS_PER_CORE",
+    "add_study_commands",
+    "cmd_report",
+    "cmd_study",
+]
+
+#: The options that configure SLURM jobs (``--cluster slurm`` only), with their defaults.
+SLURM_DEFAULTS: dict[str, Any] = {
+    "cores": 4,
+    "memory": "8GB",
+    "walltime": "01:00:00",
+    "jobs": 1,
+    "queue": None,
+    "account": None,
+}
+#: The least ``--memory`` per worker process: one takes about 94 MB before its first run
+#: (measured, distorder imported) and Dask pauses a worker at 80% of its share.
+MIN_WORKER_MEMORY = 256 * 2**20
+#: At most this many local ``--workers`` per core: more processes only compete for the
+#: cores (and each takes its ~94 MB).
+WORKERS_PER_CORE = 4
+#: What ``distorder report --out`` writes.
+REPORTS = (".html", ".htm")
+_UNITS = {"k": 10**3, "m": 10**6, "g": 10**9, "t": 10**12}
 
 
 def add_study_commands(sub: Any) -> None:
@@ -43,7 +88,8 @@ def add_study_commands(sub: Any) -> None:
     sp.add_argument(
         "--scheduler",
         metavar="ADDRESS",
-        help="send the runs to an existing Dask scheduler (default: none, a local cluster)",
+        help="send the runs to an existing Dask scheduler, tcp://HOST:PORT (default: none, a "
+        f"local cluster); it must answer within {SCHEDULER_TIMEOUT} s",
     )
     sp.add_argument(
         "--cluster",
@@ -51,17 +97,26 @@ def add_study_commands(sub: Any) -> None:
         default="local",
         help="an embedded LocalCluster, or SLURM jobs through dask-jobqueue (default: local)",
     )
-    sp.add_argument(
-        "--cores", type=int, default=4, help="slurm: worker processes per job (default: 4)"
-    )
-    sp.add_argument("--memory", default="8GB", help="slurm: memory per job (default: 8GB)")
-    sp.add_argument(
-        "--walltime", default="01:00:00", help="slurm: time per job, HH:MM:SS (default: 01:00:00)"
-    )
-    sp.add_argument("--jobs", type=int, default=1, help="slurm: jobs to submit (default: 1)")
-    sp.add_argument("--queue", help="slurm: the partition (default: the site's)")
-    sp.add_argument("--account", help="slurm: the account to charge (default: yours)")
+    slurm = {
+        "cores": (int, "worker processes per job"),
+        "memory": (str, "memory per job, with a unit"),
+        "walltime": (str, "time per job, HH:MM:SS"),
+        "jobs": (int, "jobs to submit"),
+        "queue": (str, "the partition"),
+        "account": (str, "the account to charge"),
+    }
+    for name, (kind, words) in slurm.items():
+        default = SLURM_DEFAULTS[name]
+        shown = {"queue": "the site's", "account": "yours"}.get(name, default)
+        sp.add_argument(f"--{name}", type=kind, help=f"slurm: {words} (default: {shown})")
     sp.add_argument("--batch-size", type=int, help="runs per task (default: by their cost)")
+    limits = [f"{s.name} above {s.force_above:,}" for s in STRATEGIES.values() if s.force_above]
+    sp.add_argument(
+        "--force",
+        action="store_true",
+        help="run a strategy on more landmarks than it allows "
+        f"({', '.join(limits) or 'none limits them'})",
+    )
     sp.add_argument(
         "--dry-run",
         action="store_true",
@@ -75,18 +130,82 @@ def add_study_commands(sub: Any) -> None:
     rp.add_argument(
         "--png", metavar="FOLDER", help="also write each plot as a PNG there (default: none)"
     )
-    rp.set_defaults(func=cmd_report)
+    # the command line checks --out as it checks every output (suffix, folder, writable)
+    rp.set_defaults(func=cmd_report, outputs={"--out": REPORTS})
+
+
+def _memory(text: str) -> int:
+    """``--memory``: a number and a unit (``16GB``, ``1.5 GiB``, ``500M``), in bytes, as
+    Dask reads it."""
+    m = re.fullmatch(r"\s*(\d+(?:\.\d*)?|\.\d+)\s*([kmgt])?(i?)b?\s*", text, re.IGNORECASE)
+    if m is None:
+        raise StudyError(f"--memory {text}: expected a size such as 16GB or 1.5GiB")
+    number, unit, binary = m.groups()
+    if unit is None:
+        raise StudyError(f"--memory {text}: give a unit, as in {number}GB")
+    power = "kmgt".index(unit.lower()) + 1
+    return int(float(number) * (1024**power if binary else _UNITS[unit.lower()]))
+
+
+def _walltime(text: str) -> None:
+    """``--walltime``: ``HH:MM:SS`` (hours may exceed 24), more than none."""
+    m = re.fullmatch(r"(\d+):([0-5]\d):([0-5]\d)", text)
+    if m is None:
+        raise StudyError(
+            f"--walltime {text}: expected HH:MM:SS (minutes and seconds 00 to 59), as in 02:30:00"
+        )
+    if not any(int(g) for g in m.groups()):
+        raise StudyError(f"--walltime {text}: a job needs some time")
+
+
+def _scheduler(address: str) -> None:
+    """``--scheduler``: ``tcp://HOST:PORT`` (or ``HOST:PORT``), the address ``dask
+    scheduler`` prints."""
+    m = re.fullmatch(r"(?:(\w+)://)?(\[[0-9A-Fa-f:.]+\]|[^\s:/\[\]]+):(\d+)", address)
+    if m is None:
+        raise StudyError(
+            f"--scheduler {address}: expected tcp://HOST:PORT (the address 'dask scheduler' prints)"
+        )
+    if m.group(1) not in (None, "tcp"):
+        raise StudyError(f"--scheduler {address}: only tcp:// addresses are supported")
+    if not 1 <= int(m.group(3)) <= 65535:
+        raise StudyError(f"--scheduler {address}: port {m.group(3)} is not 1 to 65535")
 
 
 def _check(args: argparse.Namespace) -> None:
+    """Refuse what cannot run as asked (one line each), and fill in the SLURM defaults."""
     for name in ("workers", "batch_size", "cores", "jobs"):
         v = getattr(args, name)
-        if v is not None and v < (0 if name == "workers" else 1):
-            raise StudyError(f"--{name.replace('_', '-')} must be positive, got {v}")
+        least = 0 if name == "workers" else 1
+        if v is not None and v < least:
+            need = "0 or more" if least == 0 else "at least 1"
+            raise StudyError(f"--{name.replace('_', '-')} must be {need}, got {v}")
     if args.scheduler and (args.workers is not None or args.cluster != "local"):
         raise StudyError("--scheduler names a running cluster: drop --workers and --cluster")
     if args.cluster == "slurm" and args.workers is not None:
         raise StudyError("--cluster slurm: the workers are --jobs x --cores, drop --workers")
+    given = [name for name in SLURM_DEFAULTS if getattr(args, name) is not None]
+    if given and args.cluster != "slurm":
+        raise StudyError(f"--{given[0]} applies to --cluster slurm only")
+    for name, default in SLURM_DEFAULTS.items():
+        if getattr(args, name) is None:
+            setattr(args, name, default)
+    if args.cluster == "slurm":
+        share = _memory(args.memory) / args.cores
+        if share < MIN_WORKER_MEMORY:
+            raise StudyError(
+                f"--memory {args.memory} is {share / 2**20:.3g} MiB for each of --cores "
+                f"{args.cores} workers: give at least {MIN_WORKER_MEMORY // 2**20} MiB each"
+            )
+        _walltime(args.walltime)
+    most = WORKERS_PER_CORE * (os.cpu_count() or 1)
+    if args.workers is not None and args.workers > most:
+        raise StudyError(
+            f"--workers {args.workers}: at most {most} ({WORKERS_PER_CORE} per core on this "
+            f"machine's {os.cpu_count() or 1}); more processes only compete for the cores"
+        )
+    if args.scheduler:
+        _scheduler(args.scheduler)
 
 
 def _require() -> None:
@@ -101,12 +220,12 @@ def _require() -> None:
 def cmd_study(args: argparse.Namespace) -> int:
     """Run the spec's missing runs into ``--out``; exit code 1 if any run has an error."""
     _check(args)
-    spec = load_spec(args.spec)
+    spec = load_spec(args.spec, force=args.force)
     _require()
     from .runner import connect, execute, slurm_cluster
     from .store import Store
 
-    with Store(args.out, spec.columns) as store:
+    with Store(args.out, spec.columns, name=spec.name, description=spec.description) as store:
         have = store.ids()
         todo = sum(r.run_id not in have for r in spec.runs)
         print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
@@ -155,11 +274,11 @@ def cmd_study(args: argparse.Namespace) -> int:
 
 def _exit(directory: str, spec: Any) -> int:
     """1 if a run of the spec has an error row in ``directory`` (said on stderr), else 0."""
-    import pandas as pd
+    from .store import read_results
 
-    if not any(n.startswith("part-") for n in os.listdir(directory)):
+    df = read_results(directory, ["error"]).to_pandas()
+    if df.empty:
         return 0
-    df = pd.read_parquet(directory, columns=["run_id", "error"])
     ids = {r.run_id for r in spec.runs}
     bad = df[df["run_id"].isin(ids) & df["error"].notna()]
     if len(bad):
@@ -168,10 +287,14 @@ def _exit(directory: str, spec: Any) -> int:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    """Write the HTML report of ``DIR`` (and the PNGs)."""
+    """Write the HTML report of ``DIR`` (and the PNGs); say why a plot is absent."""
+    if args.png is not None and Path(args.png).exists() and not Path(args.png).is_dir():
+        raise StudyError(f"--png {args.png}: is a file; name a folder for the plots")
     _require()
     from .report import write_report
 
-    n = write_report(args.directory, args.out, png=args.png)
-    print(f"{n} runs from {args.directory}: wrote {args.out}")
+    written = write_report(args.directory, args.out, png=args.png)
+    for note in written.notes:
+        print(f"distorder: {note}", file=sys.stderr)
+    print(f"{written.runs} runs from {args.directory}: wrote {args.out}")
     return 0

@@ -4,11 +4,14 @@ The plots answer a study's usual questions: navigations per Delaunay triangle ag
 ``n`` (by strategy, layout and every other parameter that varies; the band is the spread
 over seeds), the path length over its lower bound, the wall time against ``n`` on log-log
 axes with fitted slopes and the share of correct results against ``n`` (when ``n``
-varies), and the F1 score of the learned edges against each numeric parameter with three
-values or more (sensor noise ``sigma`` or ``p``, the polling step), with how many runs
-failed in each curve's label. Images are embedded as
-base64 PNG: the file needs nothing else. The table groups the runs that differ only by
-seed; its ``per triangle`` is total navigations over total triangles.
+varies), and the F1 score of the learned edges against each real-valued parameter with two
+values or more (sensor noise ``sigma`` or ``p``, the polling step ``delta``) and each
+integer one with three or more, with how many runs failed in each curve's label; a report
+without plots says why (:func:`absent`). Images are embedded as base64 PNG: the file needs
+nothing else. The table groups the runs that differ only by seed; its ``per triangle`` is
+total navigations over total triangles. The rows are those the study counts
+(:func:`~distorder.study.store.read_results`: each run once); the title and description
+are the ``[study]`` table's.
 
 Examples
 --------
@@ -25,18 +28,20 @@ import base64
 import html
 import io
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter
 
-from .spec import StudyError
-from .store import RESULT_COLUMNS
+from .spec import StudyError, parameter_columns
+from .store import RESULT_COLUMNS, read_results, studies
 
 __all__ = [
     "REPLICATES",
+    "Written",
+    "absent",
     "aggregate",
     "figures",
     "load_results",
@@ -48,11 +53,12 @@ __all__ = [
 
 
 def load_results(directory: str | Path) -> pd.DataFrame:
-    """The rows of the study in ``directory`` (``pandas.read_parquet`` of it)."""
+    """The rows of the study in ``directory``, each run once, as the study counts them
+    (:func:`~distorder.study.store.read_results`)."""
     d = Path(directory)
     if not d.is_dir() or not any(d.glob("part-*.parquet")):
         raise StudyError(f"{directory}: no study results there")
-    return pd.read_parquet(d)
+    return read_results(d).to_pandas()
 
 
 def parameters(df: pd.DataFrame) -> list[str]:
@@ -73,22 +79,45 @@ def _series(df: pd.DataFrame, *, besides: tuple[str, ...] = ("n",)) -> list[str]
 
 
 def noise_axes(df: pd.DataFrame) -> list[str]:
-    """The numeric parameters (other than ``n`` and the seeds) with three values or more:
-    each the x axis of an F1 plot (sensor noise ``sigma`` or ``p``, a polling step).
+    """The numeric parameters (other than ``n`` and the seeds) that are the x axis of an
+    F1 plot: a real-valued one (a study's ``float64`` column: sensor noise ``sigma`` or
+    ``p``, a polling step) with two values or more, an integer one (``polls``) with three
+    or more (with two it is a curve each).
 
     Examples
     --------
     >>> noise_axes(pd.DataFrame({"run_id": list("abc"), "n": [20] * 3, "seed": [1, 2, 3],
-    ...     "sigma": [0.0, 1.0, 2.0], "polls": [1, 9, 9], "error": [None] * 3}))
+    ...     "sigma": [0.0, 4.0, 4.0], "polls": [1, 9, 9], "error": [None] * 3}))
     ['sigma']
     """
+    kinds = parameter_columns()
     return [
         c
         for c in parameters(df)
         if c not in ("n", *REPLICATES)
         and pd.api.types.is_numeric_dtype(df[c])
-        and df[c].nunique() >= 3
+        and df[c].nunique() >= (2 if kinds.get(c) == "float64" else 3)
     ]
+
+
+def absent(df: pd.DataFrame) -> str | None:
+    """Why the report of these rows has no plot (``None`` if it has one).
+
+    Examples
+    --------
+    >>> print(absent(pd.DataFrame({"run_id": ["a"], "n": [20], "seed": [1], "sigma": [1.0],
+    ...     "error": [None]})))
+    no plots: n takes one value (20), and no noise parameter (sigma, p, delta, ...) takes two ...
+    """
+    ok = df[df["error"].isna()]
+    if ok.empty:
+        return "no plots: no run succeeded (see the errors)"
+    if ok["n"].nunique() >= 2 or noise_axes(df):
+        return None
+    return (
+        f"no plots: n takes one value ({ok['n'].iloc[0]}), and no noise parameter "
+        "(sigma, p, delta, ...) takes two or more"
+    )
 
 
 def _label(keys: list[str], values: Any) -> str:
@@ -277,9 +306,17 @@ def _number(v: float) -> str:
     return f"{v:,.0f}" if abs(v) >= 1e4 else f"{v:.4g}"
 
 
-def render(df: pd.DataFrame, title: str, images: dict[str, bytes]) -> str:
-    """The report as one self-contained HTML page (images inline, no external URL); the
-    parameters every run shares are said once, above the table, not in a column each."""
+def render(
+    df: pd.DataFrame,
+    title: str,
+    images: dict[str, bytes],
+    *,
+    description: str | None = None,
+    notes: tuple[str, ...] = (),
+) -> str:
+    """The report as one self-contained HTML page (images inline, no external URL): the
+    ``title``, the study's ``description`` and ``notes`` (why a plot is absent) under it;
+    the parameters every run shares are said once, above the table, not in a column each."""
     agg = aggregate(df)
     same = [c for c in parameters(df) if c in agg and len(agg) > 1 and agg[c].nunique() == 1]
     same = [c for c in same if agg[c].notna().all()]
@@ -301,6 +338,7 @@ def render(df: pd.DataFrame, title: str, images: dict[str, bytes]) -> str:
         for name, png in images.items()
     )
     ok = int(df["error"].isna().sum())
+    said = "".join(f"<p>{html.escape(t)}</p>\n" for t in (description, *notes) if t)
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>
 <style>
@@ -310,7 +348,7 @@ table {{ border-collapse: collapse; font-size: 0.85em; }}
 td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}
 </style></head><body>
 <h1>{html.escape(title)}</h1>
-<p>{len(df)} runs, {ok} without error. Load them with
+{said}<p>{len(df)} runs, {ok} without error. Load them with
 <code>pandas.read_parquet(DIR)</code>: one row per run.</p>
 {imgs}
 <h2>Aggregated over seeds</h2>
@@ -320,17 +358,33 @@ td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}
 """
 
 
-def write_report(directory: str | Path, out: str | Path, *, png: str | Path | None = None) -> int:
-    """Write the report of ``directory`` to ``out`` (and each plot to ``png``/NAME.png);
-    returns the number of runs."""
+class Written(NamedTuple):
+    """What :func:`write_report` wrote: the number of runs, and what the report says
+    about plots it lacks (for the command to say too)."""
+
+    runs: int
+    notes: tuple[str, ...]
+
+
+def write_report(
+    directory: str | Path, out: str | Path, *, png: str | Path | None = None
+) -> Written:
+    """Write the report of ``directory`` to ``out`` (and each plot to ``png``/NAME.png),
+    titled by the ``[study]`` name(s) its files record (the folder's name if none)."""
     df = load_results(directory)
     images = {name: _png(fig) for name, fig in figures(df).items()}
+    why = None if images else absent(df)
+    notes = (why,) if why else ()
+    found = studies(directory)
+    name = " + ".join(s["name"] for s in found if "name" in s) or Path(directory).name
+    description = " ".join(s["description"] for s in found if "description" in s) or None
+    page = render(df, f"distorder study: {name}", images, description=description, notes=notes)
     try:
         if png is not None:
             Path(png).mkdir(parents=True, exist_ok=True)
-            for name, data in images.items():
-                (Path(png) / f"{name}.png").write_bytes(data)
-        Path(out).write_text(render(df, f"distorder study: {Path(directory).name}", images))
+            for file, data in images.items():
+                (Path(png) / f"{file}.png").write_bytes(data)
+        Path(out).write_text(page)
     except OSError as e:
         raise StudyError(f"cannot write the report: {e.strerror} ({e.filename})") from None
-    return len(df)
+    return Written(len(df), notes)

@@ -42,12 +42,13 @@ from typing import TYPE_CHECKING, Any
 from ..learning import learn
 from ..progress import progress
 from ..world.verify import path_lower_bound, true_triangles
-from .spec import RESULT_COLUMNS, Run
+from .spec import RESULT_COLUMNS, Run, StudyError
 
 if TYPE_CHECKING:  # a worker needs no pyarrow: only this process commits
     from .store import Store
 
 __all__ = [
+    "SCHEDULER_TIMEOUT",
     "WORKER_CONFIG",
     "Outcome",
     "batches",
@@ -70,6 +71,9 @@ WORKER_CONFIG: dict[str, Any] = {
     "distributed.admin.system-monitor.interval": "1s",
     "distributed.worker.memory.monitor-interval": "1s",
 }
+#: How long to wait for a running scheduler (``--scheduler``) to answer, in seconds: it
+#: answers in milliseconds if it is there; Dask's own default is 30 s.
+SCHEDULER_TIMEOUT = 10
 SECONDS_PER_COST = 3e-4  # a rough calibration of :func:`cost` (walk, n = 20: ~0.04 s)
 POLLING_COST = 20.0  # the polling engine (a noisy sensor's) against the exact one, n = 20
 TARGET_RATIO = 0.6  # issue 16: 2 workers take at most 0.6 of one process's time
@@ -406,14 +410,20 @@ def connect(
 ) -> Iterator[tuple[Any, int]]:
     """A Dask client and the number of workers to plan batches for: of the running cluster
     at ``scheduler``, of the SLURM cluster ``slurm`` scaled to ``jobs`` jobs of ``cores``
-    workers, or of an
-    embedded LocalCluster of ``workers`` processes (default: one per core). Closes what it
-    started."""
+    workers, or of an embedded LocalCluster of ``workers`` processes (default: one per
+    core). Closes what it started. A scheduler that does not answer within
+    :data:`SCHEDULER_TIMEOUT` seconds is a :class:`StudyError` naming it."""
     from distributed import Client
 
     cluster = None
     if scheduler is not None:
-        client = Client(scheduler)  # type: ignore[no-untyped-call]
+        try:
+            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)  # type: ignore[no-untyped-call]
+        except OSError:  # distributed's timeout: nothing answered there
+            raise StudyError(
+                f"--scheduler {scheduler}: no Dask scheduler answered within "
+                f"{SCHEDULER_TIMEOUT} s; is it running, at that host and port?"
+            ) from None
         count = len(client.scheduler_info()["workers"])
     elif slurm is not None:
         slurm.scale(jobs=jobs)

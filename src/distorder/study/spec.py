@@ -12,7 +12,12 @@ keyword parameter of :func:`distorder.learn` that takes one value (``engine``, `
 ``polls``, ``p``, ...; its ``seed`` is ``sensor_seed``, by default the run's ``seed``, so
 a row is ``distorder learn F --sensor rssi --sigma S --polls K --seed SEED``); a noisy
 sensor runs on the polling engine unless the grid names another. Any other name, or a
-parameter that a grid's sensor does not have, is an error, found before any run starts.
+parameter that a grid's sensor does not have, is an error, found before any run starts;
+so is what the command line refuses: ``delta`` on the exact engine, ``votes`` with the ideal
+sensor, a ``start`` that is no label of a run's set (generated sets are labelled ``l1`` to
+``ln``), more than :data:`MAX_LANDMARKS` landmarks, a strategy above its size limit
+(:attr:`~distorder.robot.strategies.StrategyInfo.force_above`) unless forced, and a spec of
+more than :data:`MAX_RUNS` runs (counted before they are listed).
 
 Examples
 --------
@@ -49,15 +54,16 @@ import math
 import tomllib
 import types
 import typing
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 from typing import Any
 
 from ..learning import learn
-from ..robot.strategies import STRATEGIES
+from ..robot.strategies import DEFAULT, STRATEGIES, info
 from ..robot.strategies.noisy import Guard
+from ..world.landmark_set import default_labels
 from ..world.landmarks import LAYOUTS, LandmarkError, Landmarks, generate, load
 from ..world.sensors import Sensor, make_sensor
 from ..world.world import World
@@ -65,6 +71,8 @@ from ..world.world import World
 __all__ = [
     "COLUMN_TYPES",
     "LANDMARK_AXES",
+    "MAX_LANDMARKS",
+    "MAX_RUNS",
     "NOISY_ONLY",
     "RESULT_COLUMNS",
     "Run",
@@ -72,6 +80,7 @@ __all__ = [
     "StudyError",
     "learn_axes",
     "load_spec",
+    "parameter_columns",
     "parse_spec",
     "sensor_axes",
 ]
@@ -114,6 +123,13 @@ RESULT_COLUMNS: dict[str, str] = {
 COLUMN_TYPES: dict[type, str] = {bool: "bool", int: "int64", float: "float64", str: "string"}
 #: learn's parameters that only a noisy sensor uses (null in an ideal sensor's row).
 NOISY_ONLY = ("votes",)
+#: The most runs a spec may have, counted before they are listed: 10^6 runs take about
+#: 18 s and 1 GB to list (200,000 took 3.6 s and 0.2 GB) before the first one starts.
+MAX_RUNS = 1_000_000
+#: The most landmarks a generated set may have: n = 100,000 is the largest the project
+#: measures (README: walk in 529 s, 0.78 GB); validating general position is O(n^2 log n),
+#: 146 s at 100,000, hours at a million.
+MAX_LANDMARKS = 100_000
 _NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that are no axis
 _TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
 
@@ -224,18 +240,33 @@ def _sensor(params: Mapping[str, Any]) -> Sensor | None:
     return make_sensor(model, **kw)
 
 
+def parameter_columns() -> dict[str, str]:
+    """Every parameter column of a study's rows -> its type (``string``, ``int64``,
+    ``float64``, ``bool``).
+
+    Examples
+    --------
+    >>> cols = parameter_columns()
+    >>> cols["n"], cols["delta"], cols["sigma"], cols["polls"]
+    ('int64', 'float64', 'float64', 'int64')
+    """
+    learned = {k: t for k, (t, _) in learn_axes().items()}
+    return {**LANDMARK_AXES, **learned, **_sensor_columns()}
+
+
 @dataclass(frozen=True)
 class Spec:
-    """A parsed study: its name and its runs, each once, in the order the grids give them."""
+    """A parsed study: its name, its description (``None`` if it has none) and its runs,
+    each once, in the order the grids give them."""
 
     name: str
     runs: tuple[Run, ...]
+    description: str | None = None
 
     @property
     def columns(self) -> dict[str, str]:
-        """Parameter column -> column type (``string``, ``int64``, ``float64``, ``bool``)."""
-        learned = {k: t for k, (t, _) in learn_axes().items()}
-        return {**LANDMARK_AXES, **learned, **_sensor_columns()}
+        """Parameter column -> column type (:func:`parameter_columns`)."""
+        return parameter_columns()
 
 
 def run_id(params: Mapping[str, Any], digest: str | None = None) -> str:
@@ -257,8 +288,9 @@ def run_id(params: Mapping[str, Any], digest: str | None = None) -> str:
     return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def load_spec(path: str | Path) -> Spec:
-    """Read and parse the spec file ``path`` (landmark files relative to its folder)."""
+def load_spec(path: str | Path, *, force: bool = False) -> Spec:
+    """Read and parse the spec file ``path`` (landmark files relative to its folder;
+    ``force``: as :func:`parse_spec`'s)."""
     p = Path(path)
     try:
         text = p.read_text()
@@ -266,14 +298,30 @@ def load_spec(path: str | Path) -> Spec:
         raise StudyError(f"{p}: no such file") from None
     except (OSError, UnicodeDecodeError) as e:
         raise StudyError(f"{p}: cannot read ({e.__class__.__name__})") from None
-    return parse_spec(text, source=str(p), base=p.parent, default_name=p.stem)
+    return parse_spec(text, source=str(p), base=p.parent, default_name=p.stem, force=force)
 
 
 def parse_spec(
-    text: str, *, source: str = "<spec>", base: Path = Path("."), default_name: str = "study"
+    text: str,
+    *,
+    source: str = "<spec>",
+    base: Path = Path("."),
+    default_name: str = "study",
+    force: bool = False,
 ) -> Spec:
     """Parse a study spec (see the module docstring); every problem is a :class:`StudyError`
-    naming the spec, the grid and the axis, raised before any run starts."""
+    naming the spec, the grid and the axis, raised before any run starts. ``force`` runs a
+    strategy above its size limit (the command line's ``--force``).
+
+    Examples
+    --------
+    >>> parse_spec('[grid]\\nstrategy = "paper"\\nn = 2500\\nseeds = 1')
+    Traceback (most recent call last):
+    ...
+    distorder.study.spec.StudyError: <spec>: [grid] strategy = 'paper', n = 2,500: C(2500, 3) ...
+    >>> len(parse_spec('[grid]\\nstrategy = "paper"\\nn = 2500\\nseeds = 1', force=True).runs)
+    1
+    """
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -284,6 +332,9 @@ def parse_spec(
     study = doc.get("study", {})
     if not isinstance(study, dict) or set(study) - {"name", "description"}:
         raise StudyError(f"{source}: [study] takes name and description")
+    for key, value in study.items():
+        if not isinstance(value, str):
+            raise StudyError(f"{source}: [study] {key} = {value!r}: expected a string")
     grids = doc.get("grid")
     if isinstance(grids, dict):
         grids = [grids]
@@ -292,13 +343,18 @@ def parse_spec(
     runs: dict[str, Run] = {}
     for i, grid in enumerate(grids):
         where = f"{source}: [grid]" if len(grids) == 1 else f"{source}: [[grid]] {i + 1}"
-        for run in _expand(grid, where, base):
+        for run in _expand(grid, where, base, force=force, before=len(runs)):
             runs.setdefault(run.run_id, run)
-    return Spec(name=str(study.get("name", default_name)), runs=tuple(runs.values()))
+    return Spec(
+        name=study.get("name", default_name),
+        runs=tuple(runs.values()),
+        description=study.get("description"),
+    )
 
 
-def _values(where: str, axis: str, raw: Any, kind: str) -> list[Any]:
-    """The values of one axis, each checked against the axis's column type."""
+def _values(where: str, axis: str, raw: Any, kind: str) -> Sequence[Any]:
+    """The values of one axis, each checked against the axis's column type (a range of
+    seeds is a :class:`range`, not listed)."""
     if axis == "seeds" and isinstance(raw, dict):
         lo, hi = raw.get("from"), raw.get("to")
         if set(raw) != {"from", "to"} or not all(type(v) is int for v in (lo, hi)):
@@ -306,7 +362,9 @@ def _values(where: str, axis: str, raw: Any, kind: str) -> list[Any]:
         assert isinstance(lo, int) and isinstance(hi, int)
         if lo > hi:
             raise StudyError(f"{where} seeds: empty range from {lo} to {hi}")
-        return list(range(lo, hi + 1))
+        if lo < 0:
+            raise StudyError(f"{where} seeds: {lo} is negative")
+        return range(lo, hi + 1)
     values = raw if isinstance(raw, list) else [raw]
     if not values:
         raise StudyError(f"{where} {axis}: an empty list (no runs)")
@@ -324,7 +382,7 @@ def _values(where: str, axis: str, raw: Any, kind: str) -> list[Any]:
 
 
 def _sources(
-    grid: dict[str, list[Any]], where: str, base: Path
+    grid: dict[str, Sequence[Any]], where: str, base: Path
 ) -> list[tuple[dict[str, Any], Landmarks | None, str | None]]:
     """The landmark sets of a grid: (their parameters, the set if read, its digest)."""
     out: list[tuple[dict[str, Any], Landmarks | None, str | None]] = []
@@ -350,9 +408,15 @@ def _sources(
     for n in grid["n"]:
         if n < 3:
             raise StudyError(f"{where} n = {n}: need at least 3 landmarks")
-    for seed in grid["seeds"]:
-        if seed < 0:
-            raise StudyError(f"{where} seeds: {seed} is negative")
+        if n > MAX_LANDMARKS:
+            raise StudyError(
+                f"{where} n = {n:,}: at most {MAX_LANDMARKS:,} landmarks (validating general "
+                "position takes O(n^2 log n): 146 s at 100,000)"
+            )
+    if not isinstance(grid["seeds"], range):  # a range's first seed is checked
+        for seed in grid["seeds"]:
+            if seed < 0:
+                raise StudyError(f"{where} seeds: {seed} is negative")
     for layout, n, seed in itertools.product(
         grid.get("layout", ["uniform"]), grid["n"], grid["seeds"]
     ):
@@ -360,8 +424,61 @@ def _sources(
     return out
 
 
-def _expand(raw: Any, where: str, base: Path) -> list[Run]:
-    """Every combination of one grid's axes as a run, after checking each axis."""
+def _count(grid: Mapping[str, Sequence[Any]], where: str, before: int) -> None:
+    """Refuse a grid whose runs, with the ``before`` of the grids above it, are more than
+    :data:`MAX_RUNS`, counted from the lengths of its axes (none listed)."""
+    total = math.prod(len(values) for values in grid.values())
+    if before + total > MAX_RUNS:
+        also = f" (with the {before:,} of the grids above)" if before else ""
+        raise StudyError(
+            f"{where}: {total:,} runs{also}, more than the {MAX_RUNS:,} a study may have; "
+            "split it into several studies"
+        )
+
+
+def _size(where: str, strategy: str, n: int, force: bool) -> None:
+    """Refuse (unless ``force``) a strategy on more landmarks than its registry entry allows
+    (:attr:`~distorder.robot.strategies.StrategyInfo.force_above`), as the command line does."""
+    s = info(strategy)
+    if s.force_above is None or n <= s.force_above or force:
+        return
+    navs = f"{s.cost.format(n=n)} = " if s.cost else ""
+    navs += f"{s.navigations(n):,} navigations" if s.navigations else "navigations"
+    seconds = s.expected_seconds(n)
+    took = f", about {seconds / 3600:,.0f} hours of a core" if seconds else ""
+    other = f"use strategy = {DEFAULT!r}, or " if strategy != DEFAULT else ""
+    raise StudyError(
+        f"{where} strategy = {strategy!r}, n = {n:,}: {navs}{took}, above its limit of "
+        f"{s.force_above:,} landmarks; {other}add --force to run it anyway"
+    )
+
+
+def _starts(
+    grid: Mapping[str, Sequence[Any]],
+    where: str,
+    sources: list[tuple[dict[str, Any], Landmarks | None, str | None]],
+) -> None:
+    """Refuse a ``start`` that is no label of some run's landmark set: a read set's own
+    labels, a generated one's ``l1`` to ``ln``."""
+    starts = grid.get("start", ())
+    generated = [s["n"] for s, L, _ in sources if L is None]
+    sets: list[tuple[str, Sequence[str]]] = [
+        (s["landmarks"], L.labels) for s, L, _ in sources if L is not None
+    ]
+    if generated:  # l1 to ln: the labels of the smallest set are in every other
+        n = min(generated)
+        sets.append((f"n = {n} (labels l1 to l{n})", default_labels(n)))
+    for start in starts:
+        for name, labels in sets:
+            if start not in labels:
+                raise StudyError(
+                    f"{where} start = {start!r}: no landmark labelled {start!r} in {name}"
+                )
+
+
+def _expand(raw: Any, where: str, base: Path, *, force: bool, before: int) -> list[Run]:
+    """Every combination of one grid's axes as a run, after checking each axis (``before``:
+    how many runs the grids above it have; ``force``: as :func:`parse_spec`'s)."""
     if not isinstance(raw, dict):
         raise StudyError(f"{where}: a grid is a table of axes")
     axes = {"strategy": "string", "layout": "string", "n": "int64", "seeds": "int64"}
@@ -378,8 +495,13 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
             raise StudyError(
                 f"{where} strategy = {s!r}: choose from {', '.join(sorted(STRATEGIES))}"
             )
+    _count(grid, where, before)
     models = _models(grid, where)
     sources = _sources(grid, where, base)
+    for strategy in grid["strategy"]:
+        for n in sorted({source["n"] for source, _, _ in sources}):
+            _size(where, strategy, n, force)
+    _starts(grid, where, sources)
     names = [k for k in [*learn_axes(), *_sensor_columns()] if k in grid]
     combos = [
         dict(zip(names, vs, strict=True)) for vs in itertools.product(*(grid[k] for k in names))
@@ -390,6 +512,7 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
         model = combo.setdefault("sensor", models[0])
         if model != "exact":
             combo.setdefault("engine", "polling")  # a noisy sensor's own engine
+        _applies(where, {**defaults, **combo}, named, models)
         own = {k: d for k, (_, d) in sensor_axes()[model].items()}
         for strategy in grid["strategy"]:
             _trial(where, strategy, {**defaults, **own, **combo}, named)
@@ -405,7 +528,7 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
         }
         model = params["sensor"]
         if model == "exact":
-            params |= {k: opts.get(k) for k in NOISY_ONLY}
+            params |= dict.fromkeys(NOISY_ONLY)  # the ideal sensor takes none (_applies)
         else:
             params |= {k: d for k, (_, d) in sensor_axes()[model].items() if k not in opts}
             if params["sensor_seed"] is None:
@@ -414,10 +537,34 @@ def _expand(raw: Any, where: str, base: Path) -> list[Run]:
     return runs
 
 
-def _models(grid: dict[str, list[Any]], where: str) -> list[str]:
+def _applies(
+    where: str, params: Mapping[str, Any], named: Mapping[str, Any], models: Sequence[str]
+) -> None:
+    """Refuse what a combination names but its run would not use, as the command line
+    refuses ``--delta`` without ``--engine polling``: ``delta`` on another engine,
+    :data:`NOISY_ONLY` parameters with the ideal sensor."""
+    shown = ", ".join(f"{k} = {v!r}" for k, v in named.items())
+    if params.get("delta") is not None and params["engine"] != "polling":
+        raise StudyError(
+            f"{where} {shown}: delta is the polling engine's step, not the {params['engine']} "
+            'engine\'s (which moves from event to event): add engine = "polling" (runs on '
+            "both engines: a [[grid]] for each)"
+        )
+    if params["sensor"] == "exact":
+        for k in NOISY_ONLY:
+            if named.get(k) is not None:
+                noisy = ", ".join(m for m, axes in sensor_axes().items() if axes)
+                both = " (runs with both: a [[grid]] for each)" if len(models) > 1 else ""
+                raise StudyError(
+                    f"{where} {shown}: {k} applies to a noisy sensor only, not the exact one: "
+                    f"name sensor = one of {noisy}{both}"
+                )
+
+
+def _models(grid: Mapping[str, Sequence[Any]], where: str) -> list[str]:
     """The grid's sensor models (``exact`` if it names none), each of which must have
     every sensor parameter the grid names."""
-    models = grid.get("sensor", ["exact"])
+    models = list(grid.get("sensor", ["exact"]))
     own = sensor_axes()
     for m in models:
         if m not in own:

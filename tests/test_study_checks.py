@@ -1,0 +1,334 @@
+"""Studies fail clearly, early: bad input or a bad option is one line naming the culprit,
+exit 2, before any run; what the spec accepts is what the command line accepts; the report
+counts what the study counts.
+
+Every study here is tiny and runs in this process (``--workers 0``).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("distributed")
+pd = pytest.importorskip("pandas")
+
+from distorder.cli import main  # noqa: E402
+from distorder.robot.strategies import info  # noqa: E402
+from distorder.study import cli as study_cli  # noqa: E402
+from distorder.study import runner, spec  # noqa: E402
+from distorder.study.report import figures, load_results, noise_axes  # noqa: E402
+from distorder.study.spec import StudyError, parse_spec  # noqa: E402
+from distorder.study.store import Store  # noqa: E402
+from distorder.world.landmark_set import default_labels  # noqa: E402
+from distorder.world.landmarks import generate  # noqa: E402
+
+TINY = "[study]\nname = 'tiny'\n[grid]\nstrategy = 'walk'\nn = [6, 7]\nseeds = 1\n"
+
+
+def one_line_error(capsys: pytest.CaptureFixture[str], *words: str) -> str:
+    """The command's stderr: one line, ``distorder: error: ...``, with every word in it."""
+    err = capsys.readouterr().err
+    assert err.startswith("distorder: error: ") and err.count("\n") == 1, err
+    for w in words:
+        assert w in err, (w, err)
+    return err
+
+
+def study(tmp_path: Path, text: str = TINY, *args: str) -> tuple[int, Path]:
+    """Run the spec ``text`` into ``tmp_path/runs`` (a plain loop); its exit code, folder."""
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    out = tmp_path / "runs"
+    return main(["study", str(path), "--out", str(out), "--workers", "0", "--quiet", *args]), out
+
+
+# -- the spec accepts what the command line accepts ----------------------------------------------
+GRID = "[grid]\nstrategy = 'walk'\nn = 8\nseeds = 1\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        # --delta without --engine polling: the exact engine takes no step
+        (GRID + "delta = [0.01]", ["delta = 0.01", "polling engine's step", 'engine = "polling"']),
+        (GRID + "engine = ['exact', 'polling']\ndelta = 0.5", ["engine = 'exact'", "delta"]),
+        # votes are a noisy sensor's
+        (GRID + "votes = 3", ["votes = 3", "noisy sensor only", "rssi"]),
+        # a start that is no landmark of a generated set (l1 to ln)
+        (GRID + "start = 'zz'", ["start = 'zz'", "no landmark labelled 'zz'", "l1 to l8"]),
+        (
+            "[grid]\nstrategy = 'walk'\nn = [8, 12]\nseeds = 1\nstart = 'l10'",
+            ["start = 'l10'", "n = 8"],
+        ),
+        # ... or of a landmark file
+        (
+            "[grid]\nstrategy = 'walk'\nlandmarks = 'sample:european-capitals'\nstart = 'l1'",
+            ["start = 'l1'", "sample:european-capitals"],
+        ),
+        # more landmarks than a set may have
+        (
+            f"[grid]\nstrategy = 'walk'\nn = {spec.MAX_LANDMARKS + 1}\nseeds = 1",
+            [f"n = {spec.MAX_LANDMARKS + 1:,}", f"at most {spec.MAX_LANDMARKS:,}"],
+        ),
+        # a range of seeds far beyond the most runs a study may have, refused before listed
+        (
+            "[grid]\nstrategy = 'walk'\nn = 8\nseeds = {from = 1, to = 100000000000}",
+            ["100,000,000,000 runs", f"{spec.MAX_RUNS:,}"],
+        ),
+        ("[grid]\nstrategy = 'walk'\nn = 8\nseeds = {from = -3, to = 2}", ["-3 is negative"]),
+        ("[study]\nname = 3\n" + GRID, ["[study] name = 3", "expected a string"]),
+    ],
+)
+def test_what_the_command_line_refuses_the_spec_refuses(tmp_path, capsys, text, words):
+    code, out = study(tmp_path, text)
+    assert code == 2
+    one_line_error(capsys, "s.toml", *words)
+    assert not out.exists()  # before any work
+
+
+def test_a_strategy_above_its_size_limit_needs_force_as_on_the_command_line(tmp_path, capsys):
+    """The limit is the registry's (``force_above``), as ``distorder learn`` applies it."""
+    paper = info("paper")
+    assert paper.force_above is not None and paper.navigations is not None
+    n = paper.force_above + 1
+    text = f"[grid]\nstrategy = 'paper'\nn = [{paper.force_above}, {n}]\nseeds = 1"
+    code, out = study(tmp_path, text, "--dry-run")
+    assert code == 2
+    one_line_error(capsys, f"n = {n:,}", f"{paper.navigations(n):,} navigations", "--force")
+    assert not out.exists()
+    assert len(parse_spec(text, force=True).runs) == 2
+    assert study(tmp_path, text, "--dry-run", "--force")[0] == 0
+    assert "2 runs, 2 to do" in capsys.readouterr().out
+    # the command line refuses the same set
+    landmarks = tmp_path / "big.csv"
+    assert main(["random", str(n), "--seed", "1", "--out", str(landmarks)]) == 0
+    capsys.readouterr()
+    assert main(["learn", str(landmarks), "--strategy", "paper"]) == 2
+    assert "--force" in capsys.readouterr().err
+
+
+def test_a_start_that_every_set_has_is_accepted():
+    runs = parse_spec("[grid]\nstrategy = 'walk'\nn = [8, 12]\nseeds = 1\nstart = 'l8'").runs
+    assert [r.params["start"] for r in runs] == ["l8", "l8"]
+    (capitals,) = parse_spec(
+        "[grid]\nstrategy = 'walk'\nlandmarks = 'sample:european-capitals'\nstart = 'Paris'"
+    ).runs
+    assert "Paris" in capitals.landmarks().labels
+
+
+@pytest.mark.parametrize("n", [3, 8, 40])
+def test_a_generated_set_is_labelled_l1_to_ln(n):
+    """What the start check assumes of ``distorder random``'s sets."""
+    assert list(generate(n, seed=n).labels) == default_labels(n) == [f"l{i + 1}" for i in range(n)]
+
+
+def test_the_runs_are_counted_before_they_are_listed(monkeypatch):
+    monkeypatch.setattr(spec, "MAX_RUNS", 12)
+    grid = "[[grid]]\nstrategy = ['walk', 'paper']\nn = [8, 9]\nseeds = {from = 1, to = 3}\n"
+    assert len(parse_spec(grid).runs) == 12
+    with pytest.raises(StudyError, match=r"\[\[grid\]\] 2: 12 runs \(with the 12 of the grids"):
+        parse_spec(grid + grid.replace("from = 1, to = 3", "from = 4, to = 6"))
+    with pytest.raises(StudyError, match=r"\[grid\]: 13 runs, more than the 12"):
+        parse_spec("[grid]\nstrategy = 'walk'\nn = 8\nseeds = {from = 0, to = 12}")
+
+
+def test_delta_on_the_polling_engine_and_votes_with_a_noisy_sensor_are_kept():
+    (poll,) = parse_spec(GRID + "engine = 'polling'\ndelta = 0.5").runs
+    assert poll.params["delta"] == 0.5 and poll.options()["delta"] == 0.5
+    (noisy,) = parse_spec(GRID + "sensor = 'flip'\nvotes = 3").runs
+    assert noisy.params["votes"] == 3 and noisy.options()["votes"] == 3
+    (exact,) = parse_spec(GRID).runs
+    assert exact.params["delta"] is None and exact.params["votes"] is None
+
+
+# -- options --------------------------------------------------------------------------------------
+MOST = study_cli.WORKERS_PER_CORE * (os.cpu_count() or 1)
+SLURM = ["--cluster", "slurm"]
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        ([*SLURM, "--memory", "16"], ["--memory 16", "give a unit", "16GB"]),
+        ([*SLURM, "--memory", "abc"], ["--memory abc"]),
+        ([*SLURM, "--memory=-1GB"], ["--memory -1GB"]),
+        ([*SLURM, "--memory", "1GB", "--cores", "8"], ["--memory 1GB", "--cores 8", "256 MiB"]),
+        ([*SLURM, "--walltime", "25"], ["--walltime 25", "HH:MM:SS"]),
+        ([*SLURM, "--walltime", "99:99:99"], ["--walltime 99:99:99", "00 to 59"]),
+        ([*SLURM, "--walltime", "00:00:00"], ["--walltime 00:00:00"]),
+        (["--memory", "16GB"], ["--memory applies to --cluster slurm only"]),
+        (["--walltime", "02:00:00"], ["--walltime applies to --cluster slurm only"]),
+        (["--jobs", "2"], ["--jobs applies to --cluster slurm only"]),
+        (["--queue", "long"], ["--queue applies"]),
+        (["--account", "me"], ["--account applies"]),
+        (["--cores", "2"], ["--cores applies"]),
+        (["--workers", "-1"], ["--workers must be 0 or more, got -1"]),
+        (["--workers", str(MOST + 1)], [f"--workers {MOST + 1}", f"at most {MOST}"]),
+        (["--batch-size", "0"], ["--batch-size must be at least 1, got 0"]),
+        (["--scheduler", "nonsense"], ["--scheduler nonsense", "tcp://HOST:PORT"]),
+        (["--scheduler", "tcp://host"], ["--scheduler tcp://host"]),
+        (["--scheduler", "tcp://host:99999"], ["port 99999"]),
+        (["--scheduler", "tls://host:8786"], ["only tcp://"]),
+    ],
+)
+def test_a_bad_option_is_one_line_naming_it_before_any_work(tmp_path, capsys, args, words):
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    out = tmp_path / "runs"
+    assert main(["study", str(path), "--out", str(out), "--dry-run", *args]) == 2
+    one_line_error(capsys, *words)
+    assert not out.exists()
+
+
+def test_good_slurm_options_make_the_job_script(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    args = [*SLURM, "--memory", "16 GiB", "--walltime", "36:00:00", "--jobs", "2"]
+    assert main(["study", str(path), "--out", str(tmp_path / "runs"), "--dry-run", *args]) == 0
+    script = capsys.readouterr().out
+    assert "#SBATCH -t 36:00:00" in script and "#SBATCH --mem=16G" in script
+
+
+def test_as_many_workers_as_allowed_are_allowed(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    argv = ["study", str(path), "--out", str(tmp_path / "r"), "--dry-run", "--workers", str(MOST)]
+    assert main(argv) == 0
+
+
+def test_a_scheduler_that_does_not_answer_is_one_line_after_a_bounded_wait(
+    tmp_path, capsys, monkeypatch
+):
+    monkeypatch.setattr(runner, "SCHEDULER_TIMEOUT", 1)
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    t0 = time.monotonic()
+    code = main(
+        ["study", str(path), "--out", str(tmp_path / "runs"), "--scheduler", "tcp://127.0.0.1:1"]
+    )
+    assert code == 2 and time.monotonic() - t0 < 20
+    one_line_error(capsys, "tcp://127.0.0.1:1", "within 1 s")
+    assert not list((tmp_path / "runs").glob("part-*"))
+
+
+# -- the results: what a study wrote, counted once ------------------------------------------------
+def test_a_file_that_is_no_parquet_is_one_line_naming_it(tmp_path, capsys):
+    code, out = study(tmp_path)
+    assert code == 0
+    (out / "part-bad.parquet").write_text("x,y\n1,2\n")
+    capsys.readouterr()
+    assert study(tmp_path)[0] == 2
+    one_line_error(capsys, "part-bad.parquet", "not a Parquet file")
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 2
+    one_line_error(capsys, "part-bad.parquet", "not a Parquet file")
+    assert not (tmp_path / "r.html").exists()
+
+
+def test_a_file_of_other_columns_is_one_line_naming_it(tmp_path, capsys):
+    code, out = study(tmp_path)
+    with Store(tmp_path / "other", {"strategy": "string"}) as other:
+        stray = other.commit([{"run_id": "x", "strategy": "walk"}])
+    assert stray is not None
+    shutil.copy(stray, out / "part-zz.parquet")
+    capsys.readouterr()
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 2
+    one_line_error(capsys, "part-zz.parquet", "columns differ")
+
+
+def test_a_copied_file_counts_once_in_the_report_as_in_the_study(tmp_path, capsys):
+    code, out = study(tmp_path, TINY.replace("n = [6, 7]", "n = [6, 7, 8, 9]"), "--batch-size", "2")
+    assert code == 0
+    first = sorted(out.glob("part-*.parquet"))[0]
+    shutil.copy(first, out / "part-zzcopy.parquet")
+    assert len(pd.read_parquet(out)) == 6  # what pandas sees: the copy's rows twice
+    capsys.readouterr()
+    assert study(tmp_path)[0] == 0
+    assert "2 runs, 0 to do" in capsys.readouterr().out  # of TINY's two, both there
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
+    assert capsys.readouterr().out.startswith("4 runs from")
+    assert "<p>4 runs, 4 without error." in (tmp_path / "r.html").read_text()
+    assert load_results(out)["run_id"].is_unique
+
+
+def test_a_failed_run_is_counted_once_and_listed(tmp_path, capsys, monkeypatch):
+    def learn(landmarks, strategy, **options):
+        raise ZeroDivisionError("a bug in a strategy")  # a row, not the study's end
+
+    monkeypatch.setattr(runner, "learn", learn)
+    code, out = study(tmp_path, TINY.replace("n = [6, 7]", "n = 6"))
+    assert code == 1
+    shutil.copy(next(out.glob("part-*.parquet")), out / "part-zzcopy.parquet")
+    capsys.readouterr()
+    assert study(tmp_path, TINY.replace("n = [6, 7]", "n = 6"))[0] == 1
+    assert "1 runs failed, first: ZeroDivisionError: a bug in a strategy" in capsys.readouterr().err
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
+    page = (tmp_path / "r.html").read_text()
+    assert "Errors (1 runs)" in page and "ZeroDivisionError" in page
+
+
+# -- the report -----------------------------------------------------------------------------------
+def test_the_report_is_titled_and_described_by_the_study(tmp_path, capsys):
+    text = TINY.replace("name = 'tiny'", "name = 'tiny'\ndescription = 'walk on 6 and 7 <sets>'")
+    assert study(tmp_path, text)[0] == 0
+    assert main(["report", str(tmp_path / "runs"), "--out", str(tmp_path / "r.htm")]) == 0
+    page = (tmp_path / "r.htm").read_text()
+    assert "<title>distorder study: tiny</title>" in page
+    assert "<h1>distorder study: tiny</h1>" in page
+    assert "<p>walk on 6 and 7 &lt;sets&gt;</p>" in page
+
+
+def test_a_folder_without_the_study_name_is_titled_by_its_name(tmp_path, capsys):
+    columns = spec.parameter_columns()
+    with Store(tmp_path / "old", columns) as store:  # as written before the name was kept
+        store.commit([{"run_id": "a", "strategy": "walk", "n": 6, "seed": 1, "error": None}])
+    assert main(["report", str(tmp_path / "old"), "--out", str(tmp_path / "r.html")]) == 0
+    assert "<h1>distorder study: old</h1>" in (tmp_path / "r.html").read_text()
+
+
+@pytest.mark.parametrize("name", ["r.txt", "r", "r.png"])
+def test_the_report_is_an_html_file(tmp_path, capsys, name):
+    assert study(tmp_path)[0] == 0
+    capsys.readouterr()
+    assert main(["report", str(tmp_path / "runs"), "--out", str(tmp_path / name)]) == 2
+    one_line_error(capsys, f"--out {tmp_path / name}", ".html or .htm")
+    assert not (tmp_path / name).exists()
+
+
+def test_the_plots_go_to_a_folder(tmp_path, capsys):
+    assert study(tmp_path)[0] == 0
+    (tmp_path / "afile").write_text("")
+    capsys.readouterr()
+    args = ["report", str(tmp_path / "runs"), "--out", str(tmp_path / "r.html")]
+    assert main([*args, "--png", str(tmp_path / "afile")]) == 2
+    one_line_error(capsys, "--png", "afile", "is a file")
+
+
+def test_two_values_of_a_noise_parameter_are_plotted():
+    rows = [
+        {"run_id": f"r{s}{k}{i}", "strategy": "walk", "n": 20, "seed": i, "sensor": "rssi"}
+        | {"sigma": s, "polls": k, "f1": 1 - s / 10, "error": None}
+        for s in (0.0, 4.0)
+        for k in (1, 9)
+        for i in (1, 2)
+    ]
+    df = pd.DataFrame(rows)
+    assert noise_axes(df) == ["sigma"]  # polls, a count of two values: a curve each
+    (ax,) = figures(df)["f1_sigma"].axes
+    assert [list(line.get_xdata()) for line in ax.get_lines()] == [[0.0, 4.0]] * 2
+
+
+def test_a_report_without_plots_says_why(tmp_path, capsys):
+    assert study(tmp_path, TINY.replace("n = [6, 7]", "n = 6"))[0] == 0
+    capsys.readouterr()
+    html, png = tmp_path / "r.html", tmp_path / "png"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(html), "--png", str(png)]) == 0
+    err = capsys.readouterr().err
+    assert re.fullmatch(r"distorder: no plots: n takes one value \(6\), .*\n", err)
+    assert "no plots: n takes one value (6)" in html.read_text()
+    assert list(png.iterdir()) == []
