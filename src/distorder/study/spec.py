@@ -64,7 +64,15 @@ from ..learning import learn
 from ..robot.strategies import DEFAULT, STRATEGIES, info
 from ..robot.strategies.noisy import Guard
 from ..world.landmark_set import default_labels
-from ..world.landmarks import LAYOUTS, LandmarkError, Landmarks, generate, load
+from ..world.landmarks import (
+    LAYOUTS,
+    MAX_GENERATED,
+    LandmarkError,
+    Landmarks,
+    check_count,
+    generate,
+    load,
+)
 from ..world.sensors import Sensor, make_sensor
 from ..world.world import World
 
@@ -126,10 +134,9 @@ NOISY_ONLY = ("votes",)
 #: The most runs a spec may have, counted before they are listed: 10^6 runs take about
 #: 18 s and 1 GB to list (200,000 took 3.6 s and 0.2 GB) before the first one starts.
 MAX_RUNS = 1_000_000
-#: The most landmarks a generated set may have: n = 100,000 is the largest the project
-#: measures (README: walk in 529 s, 0.78 GB); validating general position is O(n^2 log n),
-#: 146 s at 100,000, hours at a million.
-MAX_LANDMARKS = 100_000
+#: The most landmarks a generated set may have: those :func:`generate` draws (one limit
+#: for studies and ``distorder random``).
+MAX_LANDMARKS = MAX_GENERATED
 _NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that are no axis
 _TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
 
@@ -406,13 +413,10 @@ def _sources(
         if layout not in LAYOUTS:
             raise StudyError(f"{where} layout = {layout!r}: choose one of {', '.join(LAYOUTS)}")
     for n in grid["n"]:
-        if n < 3:
-            raise StudyError(f"{where} n = {n}: need at least 3 landmarks")
-        if n > MAX_LANDMARKS:
-            raise StudyError(
-                f"{where} n = {n:,}: at most {MAX_LANDMARKS:,} landmarks (validating general "
-                "position takes O(n^2 log n): 146 s at 100,000)"
-            )
+        try:
+            check_count(n)
+        except LandmarkError as e:
+            raise StudyError(f"{where} n = {n:,}: {e}") from None
     if not isinstance(grid["seeds"], range):  # a range's first seed is checked
         for seed in grid["seeds"]:
             if seed < 0:
