@@ -33,7 +33,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter
+from matplotlib.ticker import FuncFormatter, NullLocator
 
 from .spec import StudyError, parameter_columns
 from .store import RESULT_COLUMNS, read_results, studies
@@ -192,6 +192,11 @@ def _log(ax: Any, *axes: str) -> None:
         axis = getattr(ax, f"{name}axis")
         axis.set_major_formatter(plain)
         axis.set_minor_formatter(some)
+    if "x" in axes:  # a few sizes measured: a tick at each (8 and 12 had none, only 10)
+        xs = sorted({float(v) for line in ax.get_lines() for v in line.get_xdata()})
+        if 2 <= len(xs) <= 12:
+            ax.set_xticks(xs)
+            ax.xaxis.set_minor_locator(NullLocator())
 
 
 def _band(
