@@ -51,24 +51,29 @@ class _Checked(Navigator):
         self.P = _points(world.landmarks)
         self.verdicts = 0
 
-    def cross(self, A, B, C, D, near, more=()):  # type: ignore[no-untyped-def]
-        got = super().cross(A, B, C, D, near, more)
-        if got is None:
-            return got
-        P = self.P
-        side_c = _orient(P[A], P[B], P[C]) > 0
-        far_side, what = got
-        assert far_side == ((_orient(P[A], P[B], P[D]) > 0) != side_c), (A, B, C, D)
-        if far_side:  # the robot stands at the center of a circle through A, B and X
-            assert isinstance(what, tuple)
-            (X,) = set(what) - {A, B}
-            assert (_orient(P[A], P[B], P[X]) > 0) != side_c
-            assert self.world.position(self.robot) == _center(P[A], P[B], P[X])
-        elif isinstance(what, Inside):  # all inside the circle where it stopped: C's side
-            for x in what:
-                assert (_orient(P[A], P[B], P[x]) > 0) == side_c, x
-        self.verdicts += 1
+    def cross(self, A, B, C, D, near, more=(), known=()):  # type: ignore[no-untyped-def]
+        got = super().cross(A, B, C, D, near, more, known)
+        if got is not None:
+            _check_verdict(self.world, self.P, self.robot, (A, B, C, D), got)
+            self.verdicts += 1
         return got
+
+
+def _check_verdict(world, P, robot, abcd, got) -> None:  # type: ignore[no-untyped-def]
+    """A verdict of :meth:`Navigator.cross` against the exact orientations."""
+    A, B, C, D = abcd
+    side_c = _orient(P[A], P[B], P[C]) > 0
+    far_side, what = got
+    assert far_side == ((_orient(P[A], P[B], P[D]) > 0) != side_c), (A, B, C, D)
+    if far_side:  # the robot stands at the center of a circle through A, B and X
+        assert isinstance(what, tuple)
+        (X,) = set(what) - {A, B}
+        assert (_orient(P[A], P[B], P[X]) > 0) != side_c
+        assert world.position(robot) == _center(P[A], P[B], P[X])
+    elif isinstance(what, Inside):  # all inside the circle where it stopped: C's side,
+        for x in [*what, *what.abc]:  # and so is the landmark that joined, if one did
+            if x not in (A, B):
+                assert (_orient(P[A], P[B], P[x]) > 0) == side_c, x
 
 
 def _checked_walk(L: Landmarks) -> tuple[set[Triangle], _Checked]:
@@ -83,6 +88,30 @@ def test_every_side_test_by_a_slide_matches_the_exact_orientation(L):
     # arbitrary sets and near-degenerate small-integer grids (general position only)
     triangles, _ = _checked_walk(L)
     assert triangles == set(true_triangles(L))
+
+
+@settings(max_examples=60, deadline=None)
+@given(landmark_sets(min_n=5, max_n=14), st.data())
+def test_a_slide_may_track_any_landmarks(L, data):
+    # proof (4) of Navigator._cross: whichever landmarks are tracked beside C and D, and
+    # whatever true subset of C's side is named known, the verdict is the exact side
+    P = _points(L)
+    t = data.draw(st.sampled_from(sorted(true_triangles(L))))
+    A, B, C = data.draw(st.permutations(t))
+    others = [x for x in L.labels if x not in t]
+    D = data.draw(st.sampled_from(others))
+    more = data.draw(st.lists(st.sampled_from(others), max_size=6, unique=True))
+    side_c = _orient(P[A], P[B], P[C]) > 0
+    c_side = [x for x in others if (_orient(P[A], P[B], P[x]) > 0) == side_c]
+    known = data.draw(st.lists(st.sampled_from(c_side), unique=True)) if c_side else []
+    world = World(L)
+    nav = Navigator(world.robot(keep_trajectory=False))
+    nav.midpoint(A, B)
+    near = nav.circumcenter(A, B, C)
+    got = nav.cross(A, B, C, D, near, [x for x in more if x != D], set(known))
+    if got is not None:  # None: the premise of Fact 13 fails (decided another way)
+        _check_verdict(world, P, nav.robot, (A, B, C, D), got)
+        assert (D in nav.same_side(A, B, C)) == (not got[0])
 
 
 def test_slides_decide_sides_on_larger_sets():

@@ -173,16 +173,18 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
         return end
 
     monkeypatch.setattr(Navigator, "slide_out", counted)
-    L = generate(120, seed=8)
-    world = World(L)
-    robot = world.robot(keep_trajectory=False)
-    res = learn(robot, "walk")
-    assert res.triangles == true_triangles(L)
-    made = [e for e in ends if e is not None]
-    assert len(made) > 10
-    truth = set(true_triangles(L))
-    for t in made:  # where the slide stopped: the circle's reading says whether it is empty
-        assert (t in truth) == (not res.memory.inside(t))
+    for seed in (8, 9):  # (Fact 13's slides end at the neighbour itself most often now)
+        ends.clear()
+        L = generate(120, seed=seed)
+        world = World(L)
+        robot = world.robot(keep_trajectory=False)
+        res = learn(robot, "walk")
+        assert res.triangles == true_triangles(L)
+        made = [e for e in ends if e is not None]
+        assert len(made) >= 4
+        truth = set(true_triangles(L))
+        for t in made:  # where the slide stopped: the circle's reading says if it is empty
+            assert (t in truth) == (not res.memory.inside(t))
     names = [name for name, _, _ in world.record(robot).navigations]
     assert len(names) == len(set(names)) == res.counters["navigations"]
 

@@ -126,6 +126,34 @@ class Inside:
             budget *= 2
 
 
+TRACKED = 8
+"""Landmarks tracked by a slide of :meth:`Navigator.cross` beside the candidate and its
+caller's, from the first outside the circle where it starts (proof (4) there): on uniform
+300-landmark sets, seeds 1-10, the median path over the circumcenter MST went from 6.9 to
+6.3 and the largest from 15.2 to 9.3 (``benchmarks/bench_paths.py``); 4 did less."""
+_SCANNED = 64  # labels of a reading scanned for them
+
+
+def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k: int) -> list[str]:
+    """The first ``k`` labels of ``r`` strictly farther than ``on``, not in ``skip`` nor
+    ``known``, among its first :data:`_SCANNED` labels.
+
+    Examples
+    --------
+    >>> r = Reading(("d", "a", "b", "e", "f", "g"), {2})
+    >>> _outside(r, "a", skip=("f",), known=("e",), k=2)
+    ['g']
+    """
+    got: list[str] = []
+    for x in islice(r, _SCANNED):
+        if x in skip or x in known or not r.closer(on, x):
+            continue
+        got.append(x)
+        if len(got) == k:
+            break
+    return got
+
+
 class Navigator:
     """Algorithm 5 with memory of circumcenter and midpoint readings (see module docstring).
 
@@ -476,13 +504,24 @@ class Navigator:
         return end[0]
 
     def cross(
-        self, A: str, B: str, C: str, D: str, near: Reading, more: Iterable[str] = ()
+        self,
+        A: str,
+        B: str,
+        C: str,
+        D: str,
+        near: Reading,
+        more: Iterable[str] = (),
+        known: Container[str] = (),
     ) -> tuple[bool, Triangle | Inside | None] | None:
         """:meth:`_cross`, remembering (Fact 8) the landmarks it proves on ``C``'s side of
-        ``AB``: :meth:`same_side` gives them back, and none is tried again."""
-        got = self._cross(A, B, C, D, near, more)
+        ``AB`` (``D``, and the landmark that joined on ``C``'s side, if one did): :meth:`same_side`
+        gives them back, and none is tried again."""
+        got = self._cross((A, B, C, D), near, more, known)
         if got is not None and not got[0]:
-            self.sides.setdefault((frozenset((A, B)), C), set()).add(D)
+            on = self.sides.setdefault((frozenset((A, B)), C), set())
+            on.add(D)
+            if isinstance(got[1], Inside):
+                on.update(x for x in got[1].abc if x not in (A, B))
         return got
 
     def same_side(self, A: str, B: str, C: str) -> set[str]:
@@ -490,7 +529,11 @@ class Navigator:
         return self.sides.get((frozenset((A, B)), C), set())
 
     def _cross(
-        self, A: str, B: str, C: str, D: str, near: Reading, more: Iterable[str] = ()
+        self,
+        abcd: tuple[str, str, str, str],
+        near: Reading,
+        more: Iterable[str],
+        known: Container[str],
     ) -> tuple[bool, Triangle | Inside | None] | None:
         """The side test of Fact 3 for ``D`` across edge ``AB`` of Delaunay triangle
         ``ABC``, and on the far side the crossing, by sliding along the bisector of ``A``
@@ -503,7 +546,8 @@ class Navigator:
         obtuse or that circle is empty; and the robot can stand exactly at ``M`` (exact
         ties: not on the polling engine, where it returns None after the visit). Otherwise
         it returns None. ``near``: the reading at the center of ``ABC`` (to choose what to
-        track); ``more``: other candidates to track, none inside that circle.
+        track); ``more``: other candidates to track, none inside that circle; ``known``:
+        landmarks known to be on ``C``'s side (not tracked where they cannot join, (4)).
 
         Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
         ``inside`` (an :class:`Inside`, or None); ``(True, t)``: ``D`` is on the far side and
@@ -558,7 +602,25 @@ class Navigator:
         slide goes on from the center of ``ABC`` to the first tracked one to join, ``D`` at
         the latest. Every motion ends where the proof says, so none is started whose end is
         not certain (Fact 7).
+
+        (4) What else is tracked. Along a slide away from ``M`` the cap on the robot's side
+        of line ``AB`` grows and the other shrinks: landmarks join only on the robot's side,
+        and leave only on the other. Every verdict above holds whichever tracked landmark
+        is the first to join, so any landmarks may be tracked beside ``C`` and ``D``: in
+        (3a) on ``C``'s side none but ``C`` joins before ``t_C`` (``t_Y > t_C``), and on the
+        far side only the far side's join; in (3b) before ``C`` leaves only ``C``'s side
+        joins (the far side's ``t_X < t_C``), after it only the far side. The slides track
+        the first landmarks strictly outside the circle where they start (the growing cap
+        reaches them first): on the far side, skipping ``known`` (landmarks the caller knows
+        on ``C``'s side, which never join there), and beyond the center of ``ABC`` also the
+        first landmarks outside circle(ABC) (the first far-side landmark to join there is
+        the neighbour across ``AB``); in (3b) before ``C`` leaves, any of them (one joining
+        proves ``C``'s side: a nearly collinear ``D`` joins only far out, and a landmark near
+        the circle, often one known on ``C``'s side, ends the slide long before). The
+        landmark ``X`` that joined on ``C``'s side is on ``C``'s side too: the returned
+        :class:`Inside` names it among its circle's landmarks (``abc``).
         """
+        A, B, C, D = abcd
         m = self.midpoint_reading(A, B)
         if m is None or m.equidistant(A, C):
             return None  # a right angle at C: the centre of ABC is M itself
@@ -580,7 +642,9 @@ class Navigator:
             self.robot.toward(far, until=Equidistant(A, B), track=(A, B))
         full = self.robot.sense()
         here = self._note(self._seen(full))
-        watch = [x for x in dict.fromkeys((D, *more)) if x != C]
+        # (4): the first landmarks outside the circle here (on the far side, not known)
+        watch = [*dict.fromkeys((D, *more, *_outside(here, A, (C, D), known, TRACKED)))]
+        watch = [x for x in watch if x != C]
         if not obtuse:
             if not here.closer(A, C):  # C inside or on the circle: t_e >= t_C
                 return False, Inside(here, (A, B))
@@ -596,11 +660,13 @@ class Navigator:
         inside = Inside(here, (A, B))
         if any(x not in diametral for x in inside):  # t_e > 0: C's side
             return False, inside
-        X, full = self._outward(A, B, [C, *watch], full, keep=2)
+        joins = _outside(here, A, (C, D), (), TRACKED)  # (4): on C's side, any may join
+        X, full = self._outward(A, B, [C, *dict.fromkeys((*watch, *joins))], full, keep=2)
         if X != C:  # it joined on C's side, where C stays inside
             t = self._arrive(triple(A, B, X), full)
             return False, Inside(self._seen(full), t)
-        X, full = self._outward(A, B, watch, full)  # past the centre of ABC: the far side
+        beyond = _outside(near, C, watch, known, TRACKED)  # (4): outside circle(ABC)
+        X, full = self._outward(A, B, [*watch, *beyond], full)  # past the centre: far side
         return True, self._arrive(triple(A, B, X), full)
 
     def _outward(

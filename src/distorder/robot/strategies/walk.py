@@ -648,7 +648,9 @@ def across(
             D = known[0]
         last = D
         if plan.slides and not ascent and slid < SLIDE_TRIES:
-            got = nav.cross(A, B, C, D, at_c, more=plan.watch(nav, rank, A, B, D, eliminated))
+            got = nav.cross(
+                A, B, C, D, at_c, plan.watch(nav, rank, A, B, D, eliminated), eliminated
+            )
             if got is not None:  # the side test by a slide from the midpoint of AB
                 far_side, what = got
                 if far_side:
@@ -664,6 +666,7 @@ def across(
                 if what is not None:
                     assert isinstance(what, Inside)
                     eliminated.update(what)
+                    eliminated.update(what.abc)  # with the landmark that joined, if one did
                 continue
         tried += 1
         r = nav.circumcenter(A, B, D)
