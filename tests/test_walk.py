@@ -16,8 +16,10 @@ from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
 from distorder.robot.strategies import learn, patrol
+from distorder.robot.strategies import walk as walk_module
 from distorder.robot.strategies.navigate import Navigator
 from distorder.robot.strategies.patrol import patrol_walk, without
+from distorder.robot.strategies.result import triple as triple_of
 from distorder.robot.strategies.walk import (
     WalkState,
     across,
@@ -173,15 +175,15 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
         return end
 
     monkeypatch.setattr(Navigator, "slide_out", counted)
-    for seed in (8, 9):  # (Fact 13's slides end at the neighbour itself most often now)
+    for seed in (3, 8):  # (Fact 13's slides end at the neighbour itself most often now)
         ends.clear()
-        L = generate(120, seed=seed)
+        L = generate(200, seed=seed)
         world = World(L)
         robot = world.robot(keep_trajectory=False)
         res = learn(robot, "walk")
         assert res.triangles == true_triangles(L)
         made = [e for e in ends if e is not None]
-        assert len(made) >= 4
+        assert len(made) >= 5
         truth = set(true_triangles(L))
         for t in made:  # where the slide stopped: the circle's reading says if it is empty
             assert (t in truth) == (not res.memory.inside(t))
@@ -489,3 +491,45 @@ def test_patrol_by_walking_is_the_same_run_under_any_hash_seed():
         for seed in ("1", "2", "3")
     }
     assert len(outs) == 1
+
+
+@settings(max_examples=60, deadline=None)
+@given(landmark_sets(min_n=4, max_n=9, values=grid), st.data())
+def test_likely_far_rests_on_the_bisector_of_the_midpoint_and_the_center(L, data):
+    # WalkState.likely_far's premise, in exact rationals: M (the midpoint of AB) and O (the
+    # center of ABC) lie on the bisector of AB, so a landmark on the far side of AB from O
+    # is strictly nearer to M than to O, and one on O's side beyond the parallel halfway
+    # to O strictly nearer to O
+    A, B, C = data.draw(st.sampled_from(sorted(true_triangles(L))))
+    (ax, ay), (bx, by) = L[A], L[B]
+    mx, my = (F(ax) + F(bx)) / 2, (F(ay) + F(by)) / 2
+    ox, oy = exact_circumcenter(L, A, B, C)
+    assume((ox, oy) != (mx, my))  # a right angle at C: M is O
+    o_side = (F(bx) - F(ax)) * (oy - F(ay)) - (F(by) - F(ay)) * (ox - F(ax))
+    for x in L.labels:
+        px, py = (F(v) for v in L[x])
+        s = (F(bx) - F(ax)) * (py - F(ay)) - (F(by) - F(ay)) * (px - F(ax))
+        to_m = (px - mx) ** 2 + (py - my) ** 2
+        to_o = (px - ox) ** 2 + (py - oy) ** 2
+        if s * o_side < 0:
+            assert to_m < to_o
+        if s * o_side > 0 and to_m < to_o:  # O's side, and still nearer to M: the strip
+            assert 0 < s / o_side < F(1, 2)
+
+
+@settings(max_examples=40, deadline=None)
+@given(landmark_sets(min_n=5, max_n=14), st.data())
+def test_likely_far_takes_an_allowed_candidate_of_the_pool(L, data):
+    A, B, C = data.draw(st.permutations(data.draw(st.sampled_from(sorted(true_triangles(L))))))
+    nav = Navigator(World(L).robot(keep_trajectory=False))
+    rank, at_c = nav.midpoint(A, B), nav.circumcenter(A, B, C)
+    plan = WalkState(slides=True)
+    plan.add(triple_of(A, B, C))
+    eliminated, _ = known_sides(nav, A, B, C)
+    allowed = [x for x in rank if x not in eliminated and plan.possible(A, B, x)]
+    assume(allowed)
+    D = allowed[0]
+    got = plan.likely_far(rank, at_c, A, B, C, D, eliminated)
+    assert got in allowed[: walk_module.POOL * 5]
+    assert plan.tier(A, B, got) <= plan.tier(A, B, D)
+    assert rank.position(got) >= rank.position(D)

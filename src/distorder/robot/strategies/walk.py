@@ -112,10 +112,14 @@ distance from the midpoint, not from the center of ``ABC`` (the neighbour across
 just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
 center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
 are large: a failed try there is a long trip out and back). What memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates nearest to the midpoint are
-tried (:func:`across`, ranked by :meth:`WalkState.tier`), by a slide (Fact 13; up to
-:data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap, do
-not count as tries) or, where Fact 13 does not apply, by a navigation to circle(ABD).
+(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates near the midpoint are tried
+(:func:`across`, ranked by :meth:`WalkState.tier`, and of the nearest few the one
+:meth:`WalkState.likely_far` puts on the far side), by a slide wherever Fact 13 applies (up
+to :data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap,
+do not count as tries; a slide out to a nearly collinear candidate's far circle is what a
+navigation to it would cost, and most often ends far sooner, proof (4) of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
+circle(ABD).
 Navigations reach circumcenters from where the robot stands whenever Lemma 3' of
 :meth:`~distorder.robot.strategies.navigate.Navigator._from_here` allows it, not from a
 landmark. An edge whose nearest candidates fail,
@@ -186,11 +190,18 @@ are common (with fewer, the two edges of the first triangle deferred on a unifor
 enough to switch to the convex planning for good)."""
 
 SLIDE_TRIES = 6
-"""Candidates tried across an edge by a slide from its midpoint
-(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) before the nearest tries by
-navigation: a slide that finds a candidate on the known side costs a short trip and no
+"""Candidates found on ``C``'s side across an edge by a slide from its midpoint with the
+angle at ``C`` acute (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) that do
+not count toward :meth:`WalkState.nearest_tries`: such a slide costs a short trip and no
 navigation, but tells less (Fact 4 eliminates only what is inside the circle where it
-stopped), so it does not count toward :meth:`WalkState.nearest_tries`."""
+stopped). The nearest tries after them are slides too, where Fact 13 applies (a navigation
+to circle(ABD) for a nearly collinear ``D`` went out to its far center: uniform and
+clustered sets of 50 to 300 landmarks, seeds 1-10, the largest path over the circumcenter
+MST fell from 43.5 to 10.6 and every median with it, ``benchmarks/bench_paths.py``)."""
+
+POOL = 12
+"""Candidates nearest to an edge's midpoint among which :meth:`WalkState.likely_far` takes
+the one most likely on the far side."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -394,6 +405,45 @@ class WalkState:
                     break
         return got
 
+    def likely_far(
+        self, rank: Reading, at_c: Reading, A: str, B: str, C: str, D: str, eliminated: Eliminated
+    ) -> str:
+        """Of ``D`` and the next candidates in ``rank`` (the reading at the midpoint ``M``
+        of ``AB``; at most :data:`POOL` in all, not eliminated, allowed by Fact 9, of no
+        worse :meth:`tier`), the one most likely on the far side of ``AB`` from ``C``: a
+        planning rule, which decides nothing.
+
+        ``M`` and the center ``O`` of ``ABC`` both lie on the bisector of ``AB``, so the
+        bisector of ``MO`` is parallel to ``AB``, halfway to ``O``: with the angle at ``C``
+        acute (``O`` on ``C``'s side), every landmark on the far side is nearer to ``M``
+        than to ``O``, and with it obtuse (``O`` on the far side) every landmark on ``C``'s
+        side is. The readings compare no distances from two points, but ranks: the one
+        taken is the candidate ranked earliest at ``M`` relative to its rank at ``O``
+        (acute), or at ``O`` relative to ``M`` (obtuse), the nearest to ``M`` on a tie.
+        Measured on 300-landmark sets, seeds 1-5: 73% of the slides of :func:`across` find
+        their candidate on the far side (uniform; 72% clustered), against 65% (58%) trying
+        the nearest to ``M`` first, and the path is shorter (``benchmarks/bench_paths.py``).
+        """
+        if rank is at_c or self.convex_mode():
+            return D
+        worst = self.tier(A, B, D)
+        pool = [D]
+        for x in islice(rank, rank.position(D) + 1, rank.position(D) + 1 + 4 * POOL):
+            if x in eliminated or not self.possible(A, B, x) or self.tier(A, B, x) > worst:
+                continue
+            pool.append(x)
+            if len(pool) == POOL:
+                break
+        if len(pool) == 1:
+            return D
+        sign = 1 if rank.closer(A, C) else -1  # the angle at C acute: M is the far one
+
+        def key(x: str) -> tuple[int, int]:
+            at_m = rank.position(x)
+            return sign * (at_m - at_c.position(x)), at_m
+
+        return min(pool, key=key)
+
     def nearest_tries(self) -> int:
         """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
         return 1 if self.convex_mode() else 3
@@ -586,10 +636,11 @@ def across(
     None when ``AB`` is a hull edge (Facts 3-6, 9).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then a few candidates nearest to the center of ``ABC`` (by a slide, Fact 13, where it
-    applies and ``plan.slides``), skipping those Fact 9 rules out
-    and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
-    often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
+    then a few candidates nearest to the midpoint of ``AB`` (by a slide, Fact 13, where it
+    applies and ``plan.slides``), skipping those Fact 9 rules out, taking the best
+    :meth:`WalkState.tier` first and of the nearest few the one
+    :meth:`WalkState.likely_far` prefers (on the far side, the nearest is most often the
+    neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
     hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
@@ -632,7 +683,7 @@ def across(
             if found is None:
                 tried = nearest
                 continue
-            D = found
+            D = plan.likely_far(rank, at_c, A, B, C, found, eliminated)
             if defer and plan.behind(A, B, D):
                 plan.unseen += 1  # deferred untried: no evidence for convex_mode
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
@@ -647,7 +698,7 @@ def across(
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             D = known[0]
         last = D
-        if plan.slides and not ascent and slid < SLIDE_TRIES:
+        if plan.slides and not ascent:
             got = nav.cross(
                 A, B, C, D, at_c, plan.watch(nav, rank, A, B, D, eliminated), eliminated
             )
@@ -658,7 +709,7 @@ def across(
                     plan.interior += 1
                     (X,) = set(what) - {A, B}
                     return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
-                if rank.closer(A, C) and not plan.convex_mode():  # C acute: a short trip
+                if slid < SLIDE_TRIES and rank.closer(A, C) and not plan.convex_mode():
                     slid += 1  # (it does not count toward the nearest tries)
                 else:  # C obtuse: the slide went out as far as a try would; in convex
                     tried += 1  # position a far candidate is a long trip toward it
@@ -816,7 +867,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 25)
+    (15, 27)
     """
 
     def found(t: Triangle | None) -> None:
