@@ -199,7 +199,7 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     # at delta = 0.1 the readings near one circumcenter of this set mislead the robot: the
     # learned triangles then do not tile a disk; verification says so (exit 1) with a hint
     p = tmp_path / "u15.csv"
-    generate(15, seed=0).save(p)
+    generate(15, seed=1).save(p)
     args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.1"]
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
@@ -534,7 +534,7 @@ def test_demo_draws_a_jpeg_too(tmp_path, capsys):
 def test_a_patrol_is_not_computed_from_a_wrong_triangulation(tmp_path, capsys):
     # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.1 misleads the robot
     p = tmp_path / "u15.csv"
-    L = generate(15, seed=0)
+    L = generate(15, seed=1)
     L.save(p)
     inner = next(lab for lab in L.labels if lab not in true_hull(L))
     args = ["patrol", str(p), "--engine", "polling", "--delta", "0.1", "--protect", inner]

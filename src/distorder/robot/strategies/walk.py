@@ -116,7 +116,8 @@ are large: a failed try there is a long trip out and back). What memory says is 
 (:func:`across`, ranked by :meth:`WalkState.tier`, and of the nearest few the one
 :meth:`WalkState.likely_far` puts on the far side), by a slide wherever Fact 13 applies (up
 to :data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap,
-do not count as tries; a slide out to a nearly collinear candidate's far circle is what a
+do not count as tries for the ``"navigations"`` objective, :data:`PATH_TRIES` in all for
+``"path"``; a slide out to a nearly collinear candidate's far circle is what a
 navigation to it would cost, and most often ends far sooner, proof (4) of
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
 circle(ABD).
@@ -190,14 +191,22 @@ are common (with fewer, the two edges of the first triangle deferred on a unifor
 enough to switch to the convex planning for good)."""
 
 SLIDE_TRIES = 6
-"""Candidates found on ``C``'s side across an edge by a slide from its midpoint with the
-angle at ``C`` acute (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) that do
-not count toward :meth:`WalkState.nearest_tries`: such a slide costs a short trip and no
-navigation, but tells less (Fact 4 eliminates only what is inside the circle where it
-stopped). The nearest tries after them are slides too, where Fact 13 applies (a navigation
-to circle(ABD) for a nearly collinear ``D`` went out to its far center: uniform and
-clustered sets of 50 to 300 landmarks, seeds 1-10, the largest path over the circumcenter
-MST fell from 43.5 to 10.6 and every median with it, ``benchmarks/bench_paths.py``)."""
+"""For the ``"navigations"`` objective, candidates found on ``C``'s side across an edge by a
+slide from its midpoint with the angle at ``C`` acute
+(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) that do not count toward
+:meth:`WalkState.nearest_tries`: such a slide costs a short trip and no navigation, but
+tells less (Fact 4 eliminates only what is inside the circle where it stopped). The nearest
+tries after them are slides too, where Fact 13 applies (a navigation to circle(ABD) for a
+nearly collinear ``D`` went out to its far center: uniform and clustered sets of 50 to 300
+landmarks, seeds 1-10, the largest path over the circumcenter MST fell from 43.5 to 10.6
+and every median with it, ``benchmarks/bench_paths.py``). For ``"path"`` every slide counts
+(:meth:`WalkState.free_slides`): with 6 free, then 3 tries, the medians over those sets
+were 5.0 to 8.1; with none, then :data:`PATH_TRIES`, 4.8 to 6.5."""
+
+PATH_TRIES = 2
+"""Nearest tries across an edge for the ``"path"`` objective before it is deferred as a
+suspected hull edge (3 for ``"navigations"``; 1 made one run of 50 landmarks 77 times the
+circumcenter MST, a deferred interior edge found late and far away)."""
 
 POOL = 12
 """Candidates nearest to an edge's midpoint among which :meth:`WalkState.likely_far` takes
@@ -445,8 +454,18 @@ class WalkState:
         return min(pool, key=key)
 
     def nearest_tries(self) -> int:
-        """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
-        return 1 if self.convex_mode() else 3
+        """Candidates tried nearest-first before an edge is treated as a likely hull edge:
+        fewer for the ``"path"`` objective, whose suspected hull edges wait for Fact 10 (a
+        try that fails is a trip to the midpoint and back; interior edges so deferred are
+        most often crossed from the other side, or by :func:`probe`)."""
+        if self.convex_mode():
+            return 1
+        return PATH_TRIES if self.objective == "path" else 3
+
+    def free_slides(self) -> int:
+        """:data:`SLIDE_TRIES` for the ``"navigations"`` objective; none for ``"path"``,
+        where every slide counts as a try."""
+        return 0 if self.objective == "path" else SLIDE_TRIES
 
     def certified(self, A: str, B: str, far: str | None) -> None:
         """Note the hull edge ``AB`` certified by an ascent whose last circle was ``ABfar``."""
@@ -709,7 +728,7 @@ def across(
                     plan.interior += 1
                     (X,) = set(what) - {A, B}
                     return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
-                if slid < SLIDE_TRIES and rank.closer(A, C) and not plan.convex_mode():
+                if slid < plan.free_slides() and rank.closer(A, C) and not plan.convex_mode():
                     slid += 1  # (it does not count toward the nearest tries)
                 else:  # C obtuse: the slide went out as far as a try would; in convex
                     tried += 1  # position a far candidate is a long trip toward it
@@ -867,7 +886,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 27)
+    (15, 29)
     """
 
     def found(t: Triangle | None) -> None:
