@@ -193,3 +193,19 @@ def test_a_pair_mirrored_across_the_bisector_is_tracked_once():
         for objective in ("path", "navigations"):
             res = learn(L, "walk", objective=objective, start=L.labels[-1])
             assert res.triangles == true_triangles(L)
+
+
+def test_a_tracked_landmark_inside_where_the_slide_starts_is_not_taken_for_a_join():
+    # A, B = (-10, 0), (10, 0); C = (1, 2), obtuse, circle(ABC) centred at (0, -23.75); Y =
+    # (7, 5) inside the circle on diameter AB, on C's side; D = (30, -5) on the far side.
+    # The slide starts at (0, -1.107...), where Y and C are inside; going away from M, Y
+    # leaves (at y = -2.6) long before C does (y = -23.75): Y leaving must not read as a join
+    L = Landmarks.from_points([(-10, 0), (10, 0), (1, 2), (7, 5), (30, -5)])
+    A, B, C, Y, D = L.labels
+    world = World(L)
+    nav = Navigator(world.robot(keep_trajectory=False))
+    nav.midpoint(A, B)
+    got = nav.cross(A, B, C, D, nav.circumcenter(A, B, C), [Y])
+    assert got is not None
+    _check_verdict(world, _points(L), nav.robot, (A, B, C, D), got)
+    assert got[0]  # D is on the far side

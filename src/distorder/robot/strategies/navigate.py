@@ -136,7 +136,7 @@ _SCANNED = 64  # labels of a reading scanned for them
 
 def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k: int) -> list[str]:
     """The first ``k`` labels of ``r`` strictly farther than ``on``, not in ``skip`` nor
-    ``known``, among its first :data:`_SCANNED` labels.
+    ``known``, among the :data:`_SCANNED` labels after ``on``.
 
     Examples
     --------
@@ -145,7 +145,8 @@ def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k
     ['g']
     """
     got: list[str] = []
-    for x in islice(r, _SCANNED):
+    start = r.position(on)  # (those before it are inside the circle: a circle may hold many)
+    for x in islice(r, start, start + _SCANNED):
         if x in skip or x in known or not r.closer(on, x):
             continue
         got.append(x)
@@ -546,7 +547,8 @@ class Navigator:
         obtuse or that circle is empty; and the robot can stand exactly at ``M`` (exact
         ties: not on the polling engine, where it returns None after the visit). Otherwise
         it returns None. ``near``: the reading at the center of ``ABC`` (to choose what to
-        track); ``more``: other candidates to track, none inside that circle; ``known``:
+        track); ``more``: other landmarks to track (those inside the circle where a slide
+        starts are not, see (4)); ``known``:
         landmarks known to be on ``C``'s side (not tracked where they cannot join, (4)).
 
         Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
@@ -606,7 +608,9 @@ class Navigator:
         (4) What else is tracked. Along a slide away from ``M`` the cap on the robot's side
         of line ``AB`` grows and the other shrinks: landmarks join only on the robot's side,
         and leave only on the other. Every verdict above holds whichever tracked landmark
-        is the first to join, so any landmarks may be tracked beside ``C`` and ``D``: in
+        is the first to join, so any landmarks strictly outside the circle where the slide
+        starts may be tracked beside ``C`` and ``D`` (one inside could leave first, tied
+        with ``A`` and ``B`` there as one that joins is: :meth:`_outward` drops them): in
         (3a) on ``C``'s side none but ``C`` joins before ``t_C`` (``t_Y > t_C``), and on the
         far side only the far side's join; in (3b) before ``C`` leaves only ``C``'s side
         joins (the far side's ``t_X < t_C``), after it only the far side. The slides track
@@ -679,10 +683,12 @@ class Navigator:
         # two landmarks mirrored across the bisector are tied all along it (and join the
         # circle together): track one of those tied here, beside the first ``keep`` (C and
         # D, never mirrored: circle(ABC) is empty, and four cocircular landmarks on an empty
-        # circle are not in general position)
+        # circle are not in general position); and of the others only those strictly
+        # outside the circle here, which can only join it (one inside could leave, and be
+        # tied with A and B there as one that joins is: proof (4) of _cross)
         kept = watch[:keep]
         for x in watch[keep:]:
-            if not any(full.equidistant(x, y) for y in kept):
+            if full.closer(A, x) and not any(full.equidistant(x, y) for y in kept):
                 kept.append(x)
         watch = kept
         on = [x for x in watch if full.equidistant(x, A)]

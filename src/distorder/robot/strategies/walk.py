@@ -137,10 +137,15 @@ larger circles through the edge make the path longer, now without saving navigat
 ``benchmarks/bench_paths.py``).
 
 What the path still costs, beyond the circumcenters: the visits to edge midpoints (from a
-circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion), the
+circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion: on
+uniform and clustered sets of 100 and 300 landmarks about 2.3 times the circumcenter MST
+for the first visits and 1 more for the returns between slides, half of the path), the
 side tests where Fact 13 does not apply (a right angle, a candidate inside the diametral
 circle, the ascents), and the slides on ``C``'s side when the angle at ``C`` is obtuse
-(they go out until a tracked landmark joins). A flat hull vertex no longer needs its far
+(they go out until a tracked landmark joins: most often one near the circle where they
+start, proof (4) of :meth:`~distorder.robot.strategies.navigate.Navigator.cross`). In
+convex position the midpoint visits are nearly all of it (about 80 of 170 times the MST at
+n = 100, Algorithm 5's own visits most of the rest). A flat hull vertex no longer needs its far
 wedge (:func:`~distorder.world.bounds.walk_lower_bound`): the slide from the midpoint of a
 hull edge at it certifies it.
 """
@@ -790,6 +795,12 @@ def certify_hull(
     cycle = boundary_cycle(triangles, nav.labels)
     if cycle is None:
         return None
+    # the tests in any order prove the same; start from the untested vertex nearest to the
+    # robot (it reads that for free), not from where the cycle happens to begin
+    todo = [v for v in cycle if v not in nav.extreme]
+    if todo:
+        k = cycle.index(nav.sense().first_of(todo))
+        cycle = cycle[k:] + cycle[:k]
     third: dict[Edge, list[str]] = {}
     for a, b, c in triangles:
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
@@ -807,8 +818,10 @@ def certify_hull(
         m = nav.midpoint_reading(u, v) if slides else None
         if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
             diametral = Inside(m, (u, v))
-            more = [x for x in islice(m, 16) if x not in (u, v, w, X) and x not in diametral]
-            got = nav.cross(u, v, X, w, at_x, more[:3])
+            near_v = [cycle[(i + j) % len(cycle)] for j in (2, -2, 3, -3)]  # along R's boundary
+            more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
+            more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
+            got = nav.cross(u, v, X, w, at_x, more)
             if got is not None:
                 far_side, what = got
                 if not far_side:
@@ -886,7 +899,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 29)
+    (15, 28)
     """
 
     def found(t: Triangle | None) -> None:
