@@ -112,10 +112,15 @@ distance from the midpoint, not from the center of ``ABC`` (the neighbour across
 just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
 center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
 are large: a failed try there is a long trip out and back). What memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates nearest to the midpoint are
-tried (:func:`across`, ranked by :meth:`WalkState.tier`), by a slide (Fact 13; up to
-:data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap, do
-not count as tries) or, where Fact 13 does not apply, by a navigation to circle(ABD).
+(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates near the midpoint are tried
+(:func:`across`, ranked by :meth:`WalkState.tier`, and of the nearest few the one
+:meth:`WalkState.likely_far` puts on the far side), by a slide wherever Fact 13 applies (up
+to :data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap,
+do not count as tries for the ``"navigations"`` objective, :data:`PATH_TRIES` in all for
+``"path"``; a slide out to a nearly collinear candidate's far circle is what a
+navigation to it would cost, and most often ends far sooner, proof (4) of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
+circle(ABD).
 Navigations reach circumcenters from where the robot stands whenever Lemma 3' of
 :meth:`~distorder.robot.strategies.navigate.Navigator._from_here` allows it, not from a
 landmark. An edge whose nearest candidates fail,
@@ -132,10 +137,15 @@ larger circles through the edge make the path longer, now without saving navigat
 ``benchmarks/bench_paths.py``).
 
 What the path still costs, beyond the circumcenters: the visits to edge midpoints (from a
-circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion), the
+circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion: on
+uniform and clustered sets of 100 and 300 landmarks about 2.3 times the circumcenter MST
+for the first visits and 1 more for the returns between slides, half of the path), the
 side tests where Fact 13 does not apply (a right angle, a candidate inside the diametral
 circle, the ascents), and the slides on ``C``'s side when the angle at ``C`` is obtuse
-(they go out until a tracked landmark joins). A flat hull vertex no longer needs its far
+(they go out until a tracked landmark joins: most often one near the circle where they
+start, proof (4) of :meth:`~distorder.robot.strategies.navigate.Navigator.cross`). In
+convex position the midpoint visits are nearly all of it (about 80 of 170 times the MST at
+n = 100, Algorithm 5's own visits most of the rest). A flat hull vertex no longer needs its far
 wedge (:func:`~distorder.world.bounds.walk_lower_bound`): the slide from the midpoint of a
 hull edge at it certifies it.
 """
@@ -186,11 +196,26 @@ are common (with fewer, the two edges of the first triangle deferred on a unifor
 enough to switch to the convex planning for good)."""
 
 SLIDE_TRIES = 6
-"""Candidates tried across an edge by a slide from its midpoint
-(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) before the nearest tries by
-navigation: a slide that finds a candidate on the known side costs a short trip and no
-navigation, but tells less (Fact 4 eliminates only what is inside the circle where it
-stopped), so it does not count toward :meth:`WalkState.nearest_tries`."""
+"""For the ``"navigations"`` objective, candidates found on ``C``'s side across an edge by a
+slide from its midpoint with the angle at ``C`` acute
+(:meth:`~distorder.robot.strategies.navigate.Navigator.cross`) that do not count toward
+:meth:`WalkState.nearest_tries`: such a slide costs a short trip and no navigation, but
+tells less (Fact 4 eliminates only what is inside the circle where it stopped). The nearest
+tries after them are slides too, where Fact 13 applies (a navigation to circle(ABD) for a
+nearly collinear ``D`` went out to its far center: uniform and clustered sets of 50 to 300
+landmarks, seeds 1-10, the largest path over the circumcenter MST fell from 43.5 to 10.6
+and every median with it, ``benchmarks/bench_paths.py``). For ``"path"`` every slide counts
+(:meth:`WalkState.free_slides`): with 6 free, then 3 tries, the medians over those sets
+were 5.0 to 8.1; with none, then :data:`PATH_TRIES`, 4.8 to 6.5."""
+
+PATH_TRIES = 2
+"""Nearest tries across an edge for the ``"path"`` objective before it is deferred as a
+suspected hull edge (3 for ``"navigations"``; 1 made one run of 50 landmarks 77 times the
+circumcenter MST, a deferred interior edge found late and far away)."""
+
+POOL = 12
+"""Candidates nearest to an edge's midpoint among which :meth:`WalkState.likely_far` takes
+the one most likely on the far side."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -394,9 +419,58 @@ class WalkState:
                     break
         return got
 
+    def likely_far(
+        self, rank: Reading, at_c: Reading, A: str, B: str, C: str, D: str, eliminated: Eliminated
+    ) -> str:
+        """Of ``D`` and the next candidates in ``rank`` (the reading at the midpoint ``M``
+        of ``AB``; at most :data:`POOL` in all, not eliminated, allowed by Fact 9, of no
+        worse :meth:`tier`), the one most likely on the far side of ``AB`` from ``C``: a
+        planning rule, which decides nothing.
+
+        ``M`` and the center ``O`` of ``ABC`` both lie on the bisector of ``AB``, so the
+        bisector of ``MO`` is parallel to ``AB``, halfway to ``O``: with the angle at ``C``
+        acute (``O`` on ``C``'s side), every landmark on the far side is nearer to ``M``
+        than to ``O``, and with it obtuse (``O`` on the far side) every landmark on ``C``'s
+        side is. The readings compare no distances from two points, but ranks: the one
+        taken is the candidate ranked earliest at ``M`` relative to its rank at ``O``
+        (acute), or at ``O`` relative to ``M`` (obtuse), the nearest to ``M`` on a tie.
+        Measured on 300-landmark sets, seeds 1-5: 73% of the slides of :func:`across` find
+        their candidate on the far side (uniform; 72% clustered), against 65% (58%) trying
+        the nearest to ``M`` first, and the path is shorter (``benchmarks/bench_paths.py``).
+        """
+        if rank is at_c or self.convex_mode():
+            return D
+        worst = self.tier(A, B, D)
+        pool = [D]
+        for x in islice(rank, rank.position(D) + 1, rank.position(D) + 1 + 4 * POOL):
+            if x in eliminated or not self.possible(A, B, x) or self.tier(A, B, x) > worst:
+                continue
+            pool.append(x)
+            if len(pool) == POOL:
+                break
+        if len(pool) == 1:
+            return D
+        sign = 1 if rank.closer(A, C) else -1  # the angle at C acute: M is the far one
+
+        def key(x: str) -> tuple[int, int]:
+            at_m = rank.position(x)
+            return sign * (at_m - at_c.position(x)), at_m
+
+        return min(pool, key=key)
+
     def nearest_tries(self) -> int:
-        """Candidates tried nearest-first before an edge is treated as a likely hull edge."""
-        return 1 if self.convex_mode() else 3
+        """Candidates tried nearest-first before an edge is treated as a likely hull edge:
+        fewer for the ``"path"`` objective, whose suspected hull edges wait for Fact 10 (a
+        try that fails is a trip to the midpoint and back; interior edges so deferred are
+        most often crossed from the other side, or by :func:`probe`)."""
+        if self.convex_mode():
+            return 1
+        return PATH_TRIES if self.objective == "path" else 3
+
+    def free_slides(self) -> int:
+        """:data:`SLIDE_TRIES` for the ``"navigations"`` objective; none for ``"path"``,
+        where every slide counts as a try."""
+        return 0 if self.objective == "path" else SLIDE_TRIES
 
     def certified(self, A: str, B: str, far: str | None) -> None:
         """Note the hull edge ``AB`` certified by an ascent whose last circle was ``ABfar``."""
@@ -586,10 +660,11 @@ def across(
     None when ``AB`` is a hull edge (Facts 3-6, 9).
 
     Order of work: first, every remembered circle through ``A`` and ``B`` (free side tests);
-    then a few candidates nearest to the center of ``ABC`` (by a slide, Fact 13, where it
-    applies and ``plan.slides``), skipping those Fact 9 rules out
-    and taking the best :meth:`WalkState.tier` first (on the far side, the nearest is most
-    often the neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
+    then a few candidates nearest to the midpoint of ``AB`` (by a slide, Fact 13, where it
+    applies and ``plan.slides``), skipping those Fact 9 rules out, taking the best
+    :meth:`WalkState.tier` first and of the nearest few the one
+    :meth:`WalkState.likely_far` prefers (on the far side, the nearest is most often the
+    neighbour itself; see :meth:`WalkState.nearest_tries`); then, suspecting a
     hull edge, either :data:`DEFERRED` (``defer`` and convex mode: Fact 10 will settle it) or
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
@@ -632,7 +707,7 @@ def across(
             if found is None:
                 tried = nearest
                 continue
-            D = found
+            D = plan.likely_far(rank, at_c, A, B, C, found, eliminated)
             if defer and plan.behind(A, B, D):
                 plan.unseen += 1  # deferred untried: no evidence for convex_mode
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
@@ -647,8 +722,10 @@ def across(
                 return DEFERRED  # Fact 10 settles suspected hull edges together, and cheaper
             D = known[0]
         last = D
-        if plan.slides and not ascent and slid < SLIDE_TRIES:
-            got = nav.cross(A, B, C, D, at_c, more=plan.watch(nav, rank, A, B, D, eliminated))
+        if plan.slides and not ascent:
+            got = nav.cross(
+                A, B, C, D, at_c, plan.watch(nav, rank, A, B, D, eliminated), eliminated
+            )
             if got is not None:  # the side test by a slide from the midpoint of AB
                 far_side, what = got
                 if far_side:
@@ -656,7 +733,7 @@ def across(
                     plan.interior += 1
                     (X,) = set(what) - {A, B}
                     return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
-                if rank.closer(A, C) and not plan.convex_mode():  # C acute: a short trip
+                if slid < plan.free_slides() and rank.closer(A, C) and not plan.convex_mode():
                     slid += 1  # (it does not count toward the nearest tries)
                 else:  # C obtuse: the slide went out as far as a try would; in convex
                     tried += 1  # position a far candidate is a long trip toward it
@@ -664,6 +741,7 @@ def across(
                 if what is not None:
                     assert isinstance(what, Inside)
                     eliminated.update(what)
+                    eliminated.update(what.abc)  # with the landmark that joined, if one did
                 continue
         tried += 1
         r = nav.circumcenter(A, B, D)
@@ -717,6 +795,12 @@ def certify_hull(
     cycle = boundary_cycle(triangles, nav.labels)
     if cycle is None:
         return None
+    # the tests in any order prove the same; start from the untested vertex nearest to the
+    # robot (it reads that for free), not from where the cycle happens to begin
+    todo = [v for v in cycle if v not in nav.extreme]
+    if todo:
+        k = cycle.index(nav.sense().first_of(todo))
+        cycle = cycle[k:] + cycle[:k]
     third: dict[Edge, list[str]] = {}
     for a, b, c in triangles:
         for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
@@ -734,8 +818,10 @@ def certify_hull(
         m = nav.midpoint_reading(u, v) if slides else None
         if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
             diametral = Inside(m, (u, v))
-            more = [x for x in islice(m, 16) if x not in (u, v, w, X) and x not in diametral]
-            got = nav.cross(u, v, X, w, at_x, more[:3])
+            near_v = [cycle[(i + j) % len(cycle)] for j in (2, -2, 3, -3)]  # along R's boundary
+            more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
+            more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
+            got = nav.cross(u, v, X, w, at_x, more)
             if got is not None:
                 far_side, what = got
                 if not far_side:
@@ -813,7 +899,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 25)
+    (15, 28)
     """
 
     def found(t: Triangle | None) -> None:
