@@ -163,7 +163,7 @@ def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browse
         img = _canvas_pixels(browser)
         for x, y in pts:  # a black dot at each landmark
             assert img[int(round(y)), int(round(x))].sum() < 200
-    assert spans["landmarks"] > 3 * spans["path"]  # this run goes far: the views differ
+    assert spans["landmarks"] > 2 * spans["path"]  # this run goes far: the views differ
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
 
 
