@@ -177,9 +177,9 @@ def patrol_from_memory(
 
 register(
     "walk",
-    "walk from Delaunay triangle to triangle, about 1.2-1.7 navigations per triangle; "
+    "walk from Delaunay triangle to triangle, about 1.0-1.2 navigations per triangle; "
     "patrols by walking into holes",
-    cost="about 1.2-1.7 per Delaunay triangle",
+    cost="about 1.0-1.2 per Delaunay triangle",
     patrol=patrol_walk,
     objectives=OBJECTIVES,
 )(learn_walk)
