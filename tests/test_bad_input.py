@@ -96,6 +96,14 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "1 MB label": (_text("label,x,y\n" + "a" * 2**20 + ",0,0\nb,1,0\nc,0,1\n"), "longer"),
     "long label": (_text("label,x,y\n" + "a" * 1500 + ",0,0\nb,1,0\nc,0,1\n"), "too long"),
     "empty file": (_text(""), "empty file"),
+    "a JSON key twice": (
+        _text(
+            '{"landmarks": [{"x": 0, "y": 0}, {"x": 4, "y": 0}, {"x": 1, "y": 3}],'
+            ' "landmarks": []}',
+            "l.json",
+        ),
+        "key 'landmarks' given twice",
+    ),
     "blank lines only": (_text("\n  \n\n"), "empty file"),
     "not UTF-8": (_text(b"x,y\n\xff\xfe,1\n"), "not UTF-8"),
     "binary": (_text(bytes(range(256)) * 4), "not UTF-8"),

@@ -184,6 +184,19 @@ def _constant(name: str) -> Any:
     return _Number(name)
 
 
+class _DuplicateKey(Exception):
+    """A JSON object names a key twice (``json`` would keep the last silently)."""
+
+
+def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _DuplicateKey(key)
+        out[key] = value
+    return out
+
+
 def parse_json(text: str, source: str = "<json>") -> Landmarks:
     """Parse ``{"landmarks": [{"label": ..., "x": ..., "y": ...}, ...]}`` (label optional).
 
@@ -202,7 +215,15 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
     if not text.strip():
         raise LandmarkError(f"{source}: empty file")
     try:
-        doc = json.loads(text, parse_float=_Number, parse_int=_Number, parse_constant=_constant)
+        doc = json.loads(
+            text,
+            parse_float=_Number,
+            parse_int=_Number,
+            parse_constant=_constant,
+            object_pairs_hook=_unique_keys,
+        )
+    except _DuplicateKey as e:
+        raise LandmarkError(f"{source}: key {e.args[0]!r} given twice in one object") from None
     except json.JSONDecodeError as e:
         raise LandmarkError(f"{source}: malformed JSON ({e.msg} at line {e.lineno})") from None
     except RecursionError:
