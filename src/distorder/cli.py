@@ -907,8 +907,9 @@ def build_parser() -> argparse.ArgumentParser:
             "--objective",
             choices=sorted({o for s in STRATEGIES.values() for o in s.objectives}),
             default=None,
-            help="what the strategy's planning favours where path length and navigations "
-            "conflict: path or navigations (default: the strategy's own, path for walk)",
+            help="what the strategy's planning favours: path or navigations (default: the "
+            "strategy's own, path for walk; walk's navigations settles suspected hull edges "
+            "at once, the way before its hull certificate, and no longer saves navigations)",
         )
         sp.add_argument(
             "--force",
