@@ -71,7 +71,7 @@ def test_a_noisy_grid_is_every_combination_on_the_polling_engine():
         ("sensor = 'sonar'", "sensor = 'sonar': choose one of exact, rssi, flip"),
         ("sensor = 'flip'\np = 0.7", "p = 0.7: p must be in [0, 0.5], got 0.7"),
         ("sensor = 'rssi'\nsigma = -1", "sigma must be finite and at least 0"),
-        ("sensor = 'rssi'\npolls = 0", "polls must be an integer of at least 1"),
+        ("sensor = 'rssi'\npolls = 0", "polls must be an integer from 1 to"),
         ("sensor = 'rssi'\npolls = 1.5", "polls = 1.5: expected an integer"),
         ("sensor = 'rssi'\nengine = 'exact'", "runs on the polling engine, not the exact one"),
         ("sensor = 'rssi'\nvotes = 0", "votes must be at least 1"),
