@@ -533,3 +533,18 @@ def test_likely_far_takes_an_allowed_candidate_of_the_pool(L, data):
     assert got in allowed[: walk_module.POOL * 5]
     assert plan.tier(A, B, got) <= plan.tier(A, B, D)
     assert rank.position(got) >= rank.position(D)
+
+
+@settings(max_examples=30, deadline=None)
+@given(n=st.integers(4, 40), seed=st.integers(0, 10_000), order=st.randoms(use_true_random=False))
+def test_the_boundary_kept_as_triangles_are_added_is_the_one_computed_from_all(n, seed, order):
+    """Fact 10's premise, read from the walk's state as triangles arrive in any order (it is
+    asked after every triangle it finds), is the cycle computed afresh from all of them:
+    the same vertices in the same order, or None alike while it is no simple cycle."""
+    L = generate(n, seed=seed)
+    tris = true_triangles(L)
+    order.shuffle(tris)
+    plan = WalkState()
+    for k, t in enumerate(tris, start=1):
+        plan.add(t)
+        assert plan.boundary_cycle(L.labels) == boundary_cycle(set(tris[:k]), L.labels)

@@ -317,6 +317,7 @@ class WalkState:
         self.slides = slides  # side tests by a slide from the midpoint (Navigator.cross)
         self.triangles: set[Triangle] = set()
         self.third: dict[Edge, list[str]] = {}
+        self.rim: dict[str, set[str]] = {}  # the edges in one known triangle, as neighbours
         self.fan: Counter[str] = Counter()
         self.deferred: dict[Edge, Triangle] = {}
         self.sides: dict[Edge, tuple[tuple[int, bool], Eliminated]] = {}  # for probe()
@@ -349,9 +350,43 @@ class WalkState:
             on.append(z)
             if len(on) == 1:
                 new.append((x, y, z))
+                self.rim.setdefault(x, set()).add(y)
+                self.rim.setdefault(y, set()).add(x)
             else:
                 self.deferred.pop((x, y), None)
+                for u, v in ((x, y), (y, x)):
+                    self.rim[u].discard(v)
+                    if not self.rim[u]:
+                        del self.rim[u]
         return new
+
+    def boundary_cycle(self, labels: tuple[str, ...]) -> list[str] | None:
+        """:func:`boundary_cycle` of the known triangles, from the edges in one of them kept
+        as triangles are added: the same cycle, in time linear in its length, not in the
+        number of triangles (Fact 10 is asked again after every triangle it finds).
+
+        Examples
+        --------
+        >>> plan = WalkState()
+        >>> _ = plan.add(("A", "B", "D")), plan.add(("B", "D", "E"))
+        >>> plan.boundary_cycle(("A", "B", "D", "E"))
+        ['A', 'B', 'E', 'D']
+        >>> plan.boundary_cycle(("A", "B", "D", "E", "F")) is None  # F is missing
+        True
+        """
+        rim = self.rim
+        if len(self.fan) != len(labels) or not rim:
+            return None
+        if any(len(nbrs) != 2 for nbrs in rim.values()):
+            return None
+        start = min(rim)  # as hull_from_triangles: from the smallest, to its smaller neighbour
+        prev, cur = start, min(rim[start])
+        cycle = [start]
+        while cur != start:
+            cycle.append(cur)
+            a, b = rim[cur]
+            prev, cur = cur, (b if a == prev else a)
+        return cycle if len(cycle) == len(rim) else None
 
     def unplaced(self, labels: Iterable[str]) -> set[str]:
         """The landmarks of ``labels`` in no known triangle, kept up to date as triangles
@@ -776,12 +811,15 @@ def certify_hull(
     triangles: set[Triangle],
     corners: frozenset[Triangle] = frozenset(),
     slides: bool = False,
+    plan: WalkState | None = None,
 ) -> Literal[True] | Triangle | None:
     """Fact 10: True if the triangles are provably all the Delaunay triangles (of the
     landmarks ``nav`` sees); a new Delaunay triangle if a boundary vertex has an angle of
     more than 180 degrees (found across it); None if the premise fails (a landmark missing,
     or the boundary not one simple cycle). ``corners``: boundary corners ``(u, v, w)``
-    (sorted) already known to be convex, which need no test.
+    (sorted) already known to be convex, which need no test. ``plan``: the walk's state, whose
+    triangles these are: its boundary and third vertices, kept as they were found, are read
+    instead of recomputed from all the triangles.
 
     Examples
     --------
@@ -792,7 +830,9 @@ def certify_hull(
     >>> certify_hull(Navigator(World(L).robot()), set(true_triangles(L)))
     True
     """
-    cycle = boundary_cycle(triangles, nav.labels)
+    cycle = (
+        boundary_cycle(triangles, nav.labels) if plan is None else plan.boundary_cycle(nav.labels)
+    )
     if cycle is None:
         return None
     # the tests in any order prove the same; start from the untested vertex nearest to the
@@ -801,10 +841,11 @@ def certify_hull(
     if todo:
         k = cycle.index(nav.sense().first_of(todo))
         cycle = cycle[k:] + cycle[:k]
-    third: dict[Edge, list[str]] = {}
-    for a, b, c in triangles:
-        for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
-            third.setdefault((x, y), []).append(z)
+    third: dict[Edge, list[str]] = {} if plan is None else plan.third
+    if plan is None:
+        for a, b, c in triangles:
+            for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
+                third.setdefault((x, y), []).append(z)
     for i, v in enumerate(cycle):
         u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
         if triple(u, v, w) in triangles or triple(u, v, w) in corners:
@@ -921,7 +962,7 @@ def walk(
             return plan.triangles
         missing = len(plan.fan) < len(nav.labels)  # Fact 10's premise fails: probe instead
         settled = (
-            None if missing else certify_hull(nav, plan.triangles, corners, plan.slides)
+            None if missing else certify_hull(nav, plan.triangles, corners, plan.slides, plan)
         )  # Fact 10
         if settled is True:
             return plan.triangles
