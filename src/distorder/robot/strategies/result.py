@@ -10,7 +10,7 @@ import functools
 import math
 import time
 from array import array
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -22,6 +22,7 @@ __all__ = [
     "Memory",
     "Progress",
     "Triangle",
+    "chain_cycle",
     "edge",
     "edges_of",
     "hull_from_triangles",
@@ -113,6 +114,23 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
         if m == 1:
             nbrs.setdefault(u, []).append(v)
             nbrs.setdefault(v, []).append(u)
+    return chain_cycle(nbrs)
+
+
+def chain_cycle(nbrs: Mapping[str, Collection[str]]) -> list[str]:
+    """The cycle through the boundary edges given as each vertex's neighbours, from the
+    smallest label to the smaller of its two (:func:`hull_from_triangles`' convention).
+
+    Raises
+    ------
+    ValueError
+        If some vertex has other than two neighbours, or the edges form several cycles.
+
+    Examples
+    --------
+    >>> chain_cycle({"a": {"b", "c"}, "b": {"a", "c"}, "c": {"a", "b"}})
+    ['a', 'b', 'c']
+    """
     if not nbrs:
         return []
     if any(len(v) != 2 for v in nbrs.values()):

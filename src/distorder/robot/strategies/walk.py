@@ -161,7 +161,15 @@ from typing import Literal
 from .. import Robot
 from ..sensor import Reading
 from .navigate import Inside, Navigator
-from .result import LearnResult, Progress, Triangle, edge, hull_from_triangles, triple
+from .result import (
+    LearnResult,
+    Progress,
+    Triangle,
+    chain_cycle,
+    edge,
+    hull_from_triangles,
+    triple,
+)
 
 __all__ = [
     "DEFERRED",
@@ -374,19 +382,12 @@ class WalkState:
         >>> plan.boundary_cycle(("A", "B", "D", "E", "F")) is None  # F is missing
         True
         """
-        rim = self.rim
-        if len(self.fan) != len(labels) or not rim:
+        if len(self.fan) != len(labels) or not self.rim:
             return None
-        if any(len(nbrs) != 2 for nbrs in rim.values()):
+        try:
+            return chain_cycle(self.rim)
+        except ValueError:
             return None
-        start = min(rim)  # as hull_from_triangles: from the smallest, to its smaller neighbour
-        prev, cur = start, min(rim[start])
-        cycle = [start]
-        while cur != start:
-            cycle.append(cur)
-            a, b = rim[cur]
-            prev, cur = cur, (b if a == prev else a)
-        return cycle if len(cycle) == len(rim) else None
 
     def unplaced(self, labels: Iterable[str]) -> set[str]:
         """The landmarks of ``labels`` in no known triangle, kept up to date as triangles
