@@ -548,3 +548,9 @@ def test_the_boundary_kept_as_triangles_are_added_is_the_one_computed_from_all(n
     for k, t in enumerate(tris, start=1):
         plan.add(t)
         assert plan.boundary_cycle(L.labels) == boundary_cycle(set(tris[:k]), L.labels)
+    # a noisy memory may put an edge in a third triangle: it stays off the rim
+    a, b, c = tris[0]
+    extra = triple_of(a, b, next(x for x in L.labels if x not in tris[0]))
+    assume(extra not in tris)
+    plan.add(extra)
+    assert plan.boundary_cycle(L.labels) == boundary_cycle({*tris, extra}, L.labels)

@@ -362,6 +362,7 @@ class WalkState:
                 self.rim.setdefault(y, set()).add(x)
             else:
                 self.deferred.pop((x, y), None)
+            if len(on) == 2:  # no longer on the rim (a noisy memory may add a third)
                 for u, v in ((x, y), (y, x)):
                     self.rim[u].discard(v)
                     if not self.rim[u]:
@@ -382,7 +383,7 @@ class WalkState:
         >>> plan.boundary_cycle(("A", "B", "D", "E", "F")) is None  # F is missing
         True
         """
-        if len(self.fan) != len(labels) or not self.rim:
+        if len(self.fan) != len(labels):
             return None
         try:
             return chain_cycle(self.rim)
