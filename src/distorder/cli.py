@@ -1161,14 +1161,12 @@ def _check_args(args: argparse.Namespace) -> None:
     if getattr(args, "laps", 0) > MAX_LAPS:
         raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps:,}")
     outputs = getattr(args, "outputs", {})
-    if getattr(args, "dpi", None) is not None and not any(
-        getattr(args, o.lstrip("-")) for o in outputs if o != "--json"
-    ):
-        drawn = " or ".join(o for o in outputs if o != "--json")
-        raise UsageError(f"--dpi is the resolution of a picture: add {drawn} OUT")
-    for option, allowed in getattr(args, "outputs", {}).items():
-        _check_output(getattr(args, option.lstrip("-")), allowed, option)
     dpi = getattr(args, "dpi", None)
+    drawn = [o for o in outputs if o != "--json"]
+    if dpi is not None and not any(getattr(args, o.lstrip("-")) for o in drawn):
+        raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
+    for option, allowed in outputs.items():
+        _check_output(getattr(args, option.lstrip("-")), allowed, option)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 

@@ -821,7 +821,7 @@ def certify_hull(
     or the boundary not one simple cycle). ``corners``: boundary corners ``(u, v, w)``
     (sorted) already known to be convex, which need no test. ``plan``: the walk's state, whose
     triangles these are: its boundary and third vertices, kept as they were found, are read
-    instead of recomputed from all the triangles.
+    instead of recomputed from all the triangles (without it, a state is built from them).
 
     Examples
     --------
@@ -832,9 +832,11 @@ def certify_hull(
     >>> certify_hull(Navigator(World(L).robot()), set(true_triangles(L)))
     True
     """
-    cycle = (
-        boundary_cycle(triangles, nav.labels) if plan is None else plan.boundary_cycle(nav.labels)
-    )
+    if plan is None:  # triangles from elsewhere: the walk's state of them, built once
+        plan = WalkState()
+        for t in triangles:
+            plan.add(t)
+    cycle = plan.boundary_cycle(nav.labels)
     if cycle is None:
         return None
     # the tests in any order prove the same; start from the untested vertex nearest to the
@@ -843,11 +845,7 @@ def certify_hull(
     if todo:
         k = cycle.index(nav.sense().first_of(todo))
         cycle = cycle[k:] + cycle[:k]
-    third: dict[Edge, list[str]] = {} if plan is None else plan.third
-    if plan is None:
-        for a, b, c in triangles:
-            for x, y, z in ((a, b, c), (a, c, b), (b, c, a)):
-                third.setdefault((x, y), []).append(z)
+    third = plan.third
     for i, v in enumerate(cycle):
         u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
         if triple(u, v, w) in triangles or triple(u, v, w) in corners:
