@@ -205,11 +205,11 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
-    # at delta = 0.1 the readings near one circumcenter of this set mislead the robot: the
+    # at delta = 0.3 the readings near one circumcenter of this set mislead the robot: the
     # learned triangles then do not tile a disk; verification says so (exit 1) with a hint
     p = tmp_path / "u15.csv"
-    generate(15, seed=1).save(p)
-    args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.1"]
+    generate(15, seed=2).save(p)
+    args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.3"]
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "DIFFERS from the exact Delaunay triangulation" in out
@@ -552,12 +552,12 @@ def test_demo_draws_a_jpeg_too(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_a_patrol_is_not_computed_from_a_wrong_triangulation(tmp_path, capsys):
-    # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.1 misleads the robot
+    # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.3 misleads the robot
     p = tmp_path / "u15.csv"
-    L = generate(15, seed=1)
+    L = generate(15, seed=2)
     L.save(p)
     inner = next(lab for lab in L.labels if lab not in true_hull(L))
-    args = ["patrol", str(p), "--engine", "polling", "--delta", "0.1", "--protect", inner]
+    args = ["patrol", str(p), "--engine", "polling", "--delta", "0.3", "--protect", inner]
     assert main([*args, "--quiet"]) == 1
     assert "no patrol set computed" in capsys.readouterr().out
 

@@ -320,7 +320,7 @@ def _orientation(p, q, r) -> F:
 @st.composite
 def far_apart_triangles(draw):
     """Three points at magnitudes from 1e-200 to 1e200, each point at its own magnitude
-    or all at one (e.g. 1e-115 and 1e63 in one set), checked non-collinear exactly."""
+    or all at one (e.g. 1e-115 and 1e63 in one set), checked in general position exactly."""
     exps = draw(st.lists(st.integers(-200, 200), min_size=1, max_size=3))
     pts = []
     for k in range(3):
@@ -329,6 +329,10 @@ def far_apart_triangles(draw):
         pts.append((m[0] * 10.0**e, m[1] * 10.0**e))
     P = [tuple(map(F, p)) for p in pts]
     assume(len(set(P)) == 3 and _orientation(*P) != 0)
+    # nor one equidistant from the other two (on their bisector: general position, which
+    # Algorithm 4 needs; found by hypothesis: (1, 102) and (0, 0), (0, 204))
+    d2 = [[(p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 for q in P] for p in P]
+    assume(all(d2[i][j] != d2[i][k] for i, j, k in ((0, 1, 2), (1, 0, 2), (2, 0, 1))))
     return Landmarks.from_points(pts, labels="abc")
 
 
@@ -462,3 +466,44 @@ def test_keeping_the_trajectory_changes_nothing_the_robot_sees(L, start, picks):
         return seen, robot.counters.as_dict(), world.position(robot), world.path_length(robot)
 
     assert drive(True) == drive(False)
+
+
+@given(landmark_sets(min_n=2, max_n=6), points, st.data())
+def test_a_slide_toward_a_pair_comes_to_rest_exactly_at_its_midpoint(L, p, data):
+    # Rest: TOWARD the farther of a, b slides along their bisector to the midpoint, where
+    # the two directions cancel; the run ends there (lean and full loops alike, tracking
+    # any others), and without Rest it is a StuckError, as before
+    from distorder.robot import Rest
+
+    a, b = data.draw(st.permutations(L.labels))[:2]
+    others = [x for x in L.labels if x not in (a, b)]
+    more = data.draw(st.lists(st.sampled_from(others), unique=True)) if others else []
+    (ax, ay), (bx, by) = (tuple(map(F, L[x])) for x in (a, b))
+    mid = ((ax + bx) / 2, (ay + by) / 2)
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD(b) if r.closer(a, b) else TOWARD(a)
+
+    world = World(L)
+    for keep in (False, True):
+        robot = world.robot(start=p, keep_trajectory=keep)
+        robot.run(farther, Rest(), track=(a, b, *more))
+        assert world.position(robot) == mid
+        assert robot.sense(track=(a, b)).equidistant(a, b)
+    assume(tuple(map(F, p)) != mid)
+    with pytest.raises(StuckError, match="rest"):
+        world.robot(start=p).run(farther, None, track=(a, b, *more))
+
+
+def test_the_polling_robot_feels_rest_near_the_midpoint():
+    from distorder.robot import Rest
+
+    world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3), (7, 9)]))
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+
+    robot = world.robot("l4", engine="polling", delta=0.01)
+    robot.run(farther, Rest(), track=("l1", "l2", "l3"))
+    x, y = world.position(robot)
+    assert abs(x - 2) < 0.05 and 0 <= y < 0.25  # 2 units down the bisector, then at rest

@@ -123,13 +123,14 @@ def test_one_tied_pair_resolves_as_proposition1(L, data):
     assume(len(ties) == 1)  # x and y tied, nothing else
     policy = _Choices(lambda r: table[r.order], tr.labs)
 
-    def outcome(fast: bool) -> object:
+    def outcome(fast: bool, rest: bool) -> object:
         try:
             if fast:
-                return engine._one_pair(X, Y, W, tr, policy, order, ties)
-            return _Proposition1(engine, (X, Y, W), tr, policy, order, ties).resolve()
+                return engine._one_pair(X, Y, W, tr, policy, order, ties, rest)
+            return _Proposition1(engine, (X, Y, W), tr, policy, order, ties).resolve(rest)
         except MotionError as e:
             return str(e)
 
-    assert outcome(True) == outcome(False)
+    for rest in (False, True):  # (with rest, a rest here is no error: None, as a TOWARD done)
+        assert outcome(True, rest) == outcome(False, rest)
     assert true_reading(L, (mx, my), [tr.labs[j] for j in order]).ties == frozenset(ties)

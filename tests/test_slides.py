@@ -1,7 +1,9 @@
 """The walk's motions that save path: the side test by a slide along an edge's bisector
-(Navigator.cross) and the circumcenter from where the robot stands (Lemma 3',
-Navigator._from_here), each checked against exact rational geometry (orientations and
-circumcenters in fractions), not the code under test."""
+(Navigator.cross), the circumcenter from where the robot stands (Lemma 3',
+Navigator._from_here), the midpoint by a slide that comes to rest (Lemma 1') and the
+crossing from the center (Fact 14, Navigator.from_center), each checked against exact
+rational geometry (orientations, circumcenters and midpoints in fractions), not the code
+under test."""
 
 from __future__ import annotations
 
@@ -122,44 +124,106 @@ def test_slides_decide_sides_on_larger_sets():
         assert nav.verdicts > n  # most crossings are side tests by a slide
 
 
-@settings(max_examples=80, deadline=None)
-@given(
-    landmark_sets(min_n=3, max_n=3, values=grid),
-    st.tuples(grid, grid),
-    st.lists(st.sampled_from([(0, 1), (0, 2), (1, 2)]), max_size=3, unique=True),
-)
-def test_lemma3_prime_ends_exactly_at_the_circumcenter(L, start, known):
-    # the angle types of some sides are known (midpoints visited by another robot); from
-    # any start, whenever Lemma 3' applies the robot stops exactly at the circumcenter
+def _dist2(p: Point, q: Point) -> Fraction:
+    return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2
+
+
+def _mid(p: Point, q: Point) -> Point:
+    return (p[0] + q[0]) / 2, (p[1] + q[1]) / 2
+
+
+def _obtuse_at(P: dict[str, Point], x: str, y: str, z: str) -> bool:
+    """Whether the angle at ``y`` of ``xyz`` is obtuse: a negative dot product."""
+    (ax, ay), (bx, by), (cx, cy) = P[x], P[y], P[z]
+    return (ax - bx) * (cx - bx) + (ay - by) * (cy - by) < 0
+
+
+def _start_off_landmarks(P: dict[str, Point], start: tuple[float, float]) -> tuple[float, float]:
+    if any(start == (float(p[0]), float(p[1])) for p in P.values()):
+        return start[0] + 0.5, start[1]
+    return start
+
+
+@settings(max_examples=100, deadline=None)
+@given(landmark_sets(min_n=3, max_n=3, values=grid), st.tuples(grid, grid))
+def test_algorithm3_from_anywhere_ends_at_the_smallest_enclosing_circle(L, start):
+    # Lemma 3': TOWARD(LAST) until the three are tied or the robot rests ends exactly at the
+    # circumcenter, or at rest exactly at the midpoint of the side opposite an obtuse angle
+    # (the centre of the smallest disk holding the three), after at most one straight
+    # segment and one slide; then Algorithm 4 reaches the circumcenter
+    from distorder.robot import TOWARD, Equidistant
+
     world = World(L)
-    a, b, c = L.labels
-    teacher = Navigator(world.robot())
-    for i, j in known:
-        teacher.midpoint(L.labels[i], L.labels[j])
     P = _points(L)
-    if start in [(float(p[0]), float(p[1])) for p in P.values()]:
-        start = (start[0] + 0.5, start[1])
-    nav = Navigator(world.robot(start=start), farthest_start=True)
-    nav.midpoints = teacher.midpoints
-    if nav._from_here((a, b, c)):
-        assert world.position(nav.robot) == _center(P[a], P[b], P[c])
-    nav.circumcenter(a, b, c)  # whatever it did, Algorithm 5 goes on from there
-    assert world.position(nav.robot) == _center(P[a], P[b], P[c])
+    abc = L.labels
+    robot = world.robot(start=_start_off_landmarks(P, start), keep_trajectory=False)
+    r = robot.run(lambda r: TOWARD(r.last_of(abc)), Equidistant(*abc, rest=True), track=abc)
+    center = _center(*(P[x] for x in abc))
+    where = world.position(robot)
+    if r.equidistant(*abc):
+        assert where == center
+    else:
+        y = r.first
+        x, z = (v for v in abc if v != y)
+        assert where == _mid(P[x], P[z]) and _obtuse_at(P, x, y, z)
+    assert robot.counters.primitives <= 1 and robot.counters.slides <= 1
+    nav = Navigator(world.robot(start=_start_off_landmarks(P, start)), farthest_start=True)
+    nav.circumcenter(*abc)
+    assert world.position(nav.robot) == center
 
 
-def test_lemma3_prime_from_the_wedge_of_an_obtuse_apex():
-    # obtuse at l3 = (2, 1) (known from the midpoint of l1 l2); far beyond the circumcenter
-    # (3, -3.5), where l3 is the farthest of the three: no trip to a landmark
-    L = Landmarks.from_points([(0, 0), (6, 0), (2, 1)])
+@settings(max_examples=100, deadline=None)
+@given(landmark_sets(min_n=2, max_n=5, values=grid), st.tuples(grid, grid), st.data())
+def test_lemma1_prime_rests_at_the_midpoint_within_the_farther_ones_distance(L, start, data):
+    # from anywhere (a landmark too), the slide to rest ends exactly at the midpoint of XZ,
+    # and its path is at most the distance to the farther of X and Z
+    P = _points(L)
+    X, Z = data.draw(st.permutations(L.labels))[:2]
     world = World(L)
-    teacher = Navigator(world.robot())
-    teacher.midpoint("l1", "l2")
-    robot = world.robot(start=(3, -40))
+    robot = world.robot(start=start, keep_trajectory=False)
     nav = Navigator(robot, farthest_start=True)
-    nav.midpoints = teacher.midpoints
-    assert nav._from_here(("l1", "l2", "l3"))
-    assert world.position(robot) == (3, Fraction(-7, 2))
-    assert world.path_length(robot) < 40  # straight in, not to a landmark and back
+    p = world.position(robot)
+    nav._goto_midpoint(X, Z, (X, Z))
+    assert world.position(robot) == _mid(P[X], P[Z])
+    far = max(_dist2(p, P[X]), _dist2(p, P[Z]))
+    assert world.path_length(robot) <= float(far) ** 0.5 * (1 + 1e-9) + 1e-9
+
+
+@settings(max_examples=60, deadline=None)
+@given(landmark_sets(min_n=4, max_n=14), st.data())
+def test_the_crossing_from_the_center_ends_at_the_neighbour_or_the_midpoint(L, data):
+    # Fact 14: from the center of a Delaunay triangle ABC, tracking any landmarks, the
+    # slide toward the midpoint of AB ends at the center of the Delaunay triangle across
+    # AB (after the slides back), or the robot stands at the midpoint of AB; never wrong
+    P = _points(L)
+    truth = set(true_triangles(L))
+    t = data.draw(st.sampled_from(sorted(truth)))
+    A, B, C = data.draw(st.permutations(t))
+    others = [x for x in L.labels if x not in t]
+    watch = data.draw(st.lists(st.sampled_from(others), max_size=8, unique=True))
+    world = World(L)
+    robot = world.robot(start=_center(P[A], P[B], P[C]), keep_trajectory=False)
+    nav = Navigator(robot, farthest_start=True)
+    near = nav.sense()
+    got = nav.from_center(A, B, C, near, watch)
+    if got is None:
+        assert world.position(robot) == _mid(P[A], P[B])
+        assert nav.midpoint_reading(A, B) is not None
+    else:
+        (X,) = set(got) - {A, B}
+        assert (_orient(P[A], P[B], P[X]) > 0) != (_orient(P[A], P[B], P[C]) > 0)
+        assert world.position(robot) == _center(P[A], P[B], P[X])
+        if not nav.circle(*got):  # an empty circle: the neighbour across AB
+            assert got in truth
+
+
+def test_the_crossing_from_the_center_needs_the_center_and_exact_readings():
+    L = Landmarks.from_points([(0, 0), (6, 0), (2, 5), (2, -4)])
+    world = World(L)
+    robot = world.robot(start=(1, 1))
+    nav = Navigator(robot, farthest_start=True)
+    assert nav.from_center("l1", "l2", "l3", nav.sense(), ["l4"]) is None
+    assert robot.counters.primitives + robot.counters.slides == 0  # it did not move
 
 
 @settings(max_examples=25, deadline=None)

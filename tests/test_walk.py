@@ -175,7 +175,7 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
         return end
 
     monkeypatch.setattr(Navigator, "slide_out", counted)
-    for seed in (3, 8):  # (Fact 13's slides end at the neighbour itself most often now)
+    for seed in (1, 2):  # (the crossing from the center does most descents by its slides)
         ends.clear()
         L = generate(200, seed=seed)
         world = World(L)

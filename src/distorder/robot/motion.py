@@ -35,6 +35,7 @@ __all__ = [
     "Never",
     "Policy",
     "Primitive",
+    "Rest",
     "Slide",
     "Stop",
     "StuckError",
@@ -127,7 +128,11 @@ class Stop:
 
     Called with the reading (restricted to the tracked labels) at every event point and on
     every segment. Subclasses tell the polling engine how to decide them from samples.
+    ``rest``: the run also ends, without error, where the robot comes to rest (see
+    :class:`Rest`); otherwise coming to rest is a :class:`StuckError`.
     """
+
+    rest: bool = False
 
     def __call__(self, reading: Reading) -> bool:
         raise NotImplementedError
@@ -141,24 +146,62 @@ class Equidistant(Stop):
     only be seen together near their circumcenter (the robot cycles or chatters around it,
     within O(δ))."""
 
-    def __init__(self, *labels: str) -> None:
+    def __init__(self, *labels: str, rest: bool = False) -> None:
         if len(labels) < 2:
             raise ValueError("Equidistant needs at least two labels")
         self.labels: tuple[str, ...] = tuple(labels)
+        self.rest = rest
 
     def __call__(self, reading: Reading) -> bool:
         return reading.equidistant(*self.labels)
 
     def __repr__(self) -> str:
-        return f"Equidistant({', '.join(self.labels)})"
+        return f"Equidistant({', '.join(self.labels)}{', rest=True' if self.rest else ''})"
+
+
+class Rest(Stop):
+    """Stop where the robot comes to rest: a slide along the bisector of ``a`` and ``b``
+    whose two directions, ``TOWARD(a)`` and ``TOWARD(b)``, cancel at their midpoint
+    (Proposition 1, case 1, the projection of their sum vanishing).
+
+    The robot feels that it has stopped moving, as the paper's Algorithm 3 stops "when the
+    robot fails to move any significant distance over an extended period of time"; it
+    learns no distance. Exact engine: the run ends exactly at the midpoint (a rational
+    point), and a rest anywhere else stays a :class:`StuckError`. Polling engine: once the
+    robot's net displacement over its last :attr:`~distorder.world.engine.polling.
+    PollingEngine.REST` polls is at most two steps (it zig-zags in place).
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    >>> robot = world.robot("l3")
+    >>> def farther(r):  # TOWARD the farther of l1 and l2: slides to their midpoint
+    ...     return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+    >>> print(robot.run(farther, Rest(), track=("l1", "l2", "l3")))
+    l1 = l2 < l3
+    >>> world.position(robot)
+    (Fraction(2, 1), Fraction(0, 1))
+    """
+
+    rest = True
+
+    def __call__(self, reading: Reading) -> bool:
+        return False
+
+    def __repr__(self) -> str:
+        return "Rest()"
 
 
 class When(Stop):
-    """Stop when ``predicate(reading)`` is true."""
+    """Stop when ``predicate(reading)`` is true (or, with ``rest``, at rest: :class:`Rest`)."""
 
-    def __init__(self, predicate: Callable[[Reading], bool], name: str = "") -> None:
+    def __init__(
+        self, predicate: Callable[[Reading], bool], name: str = "", rest: bool = False
+    ) -> None:
         self.predicate = predicate
         self.name = name or getattr(predicate, "__name__", "predicate")
+        self.rest = rest
 
     def __call__(self, reading: Reading) -> bool:
         return bool(self.predicate(reading))

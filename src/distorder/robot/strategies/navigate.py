@@ -13,12 +13,15 @@ A :class:`Navigator` wraps a robot. It reaches the circumcenter of a triple with
 A *navigation* is one circumcenter reached for the first time (what
 :attr:`~distorder.robot.Counters.navigations` counts here).
 
-Two motions save path over Algorithm 5 as written: Lemma 3' (:meth:`Navigator._from_here`)
-reaches a circumcenter from where the robot stands, without Algorithm 1's trip to a
-landmark, when two of its angles are known to be acute and the reading there allows it;
-:meth:`Navigator.cross` does the walk's side test across an edge by a slide along the
-edge's bisector from its midpoint (Fact 13 of :mod:`~distorder.robot.strategies.walk`).
-Each is proved in its docstring.
+Three motions save path over Algorithm 5 as written, with exact readings and a robot that
+feels itself come to rest (:class:`~distorder.robot.motion.Rest`; the walk's choice,
+``farthest_start``): Lemma 3' (:meth:`Navigator._from_here`) reaches a circumcenter from
+where the robot stands, Algorithm 3 run until the three are tied or the robot rests at a
+midpoint, then Algorithm 4, with no angle type known and no landmark visited; Lemma 1'
+(:meth:`Navigator._goto_midpoint`) reaches a midpoint from anywhere by a slide that comes to
+rest there; :meth:`Navigator.cross` does the walk's side test across an edge by a slide
+along the edge's bisector from its midpoint (Fact 13 of
+:mod:`~distorder.robot.strategies.walk`). Each is proved in its docstring.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from collections import OrderedDict
 from collections.abc import Container, Iterable, Iterator
 from itertools import islice
 
-from .. import AWAY, TOWARD, Equidistant, Primitive, Robot, When
+from .. import AWAY, TOWARD, Equidistant, Primitive, Rest, Robot, When
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -132,6 +135,13 @@ caller's, from the first outside the circle where it starts (proof (4) there): o
 300-landmark sets, seeds 1-10, the median path over the circumcenter MST went from 6.9 to
 6.3 and the largest from 15.2 to 9.3 (``benchmarks/bench_paths.py``); 4 did less."""
 _SCANNED = 64  # labels of a reading scanned for them
+EARLY = 12
+"""Landmarks nearest the midpoint tracked on the first leg of a side test by a slide
+(:meth:`Navigator.cross`, step (1)): the leg ends at the first change of their reading
+once the robot has left the midpoint, so the slide starts near it. On uniform and
+clustered sets of 100 and 300 landmarks the path over the circumcenter MST fell by about
+a fifth against stopping only where the candidate is as near as an endpoint (diagnostic
+runs of five sets: 4.91 to 3.19, 3.71 to 3.04, 4.74 to 3.32); 3 did a little less."""
 
 
 def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k: int) -> list[str]:
@@ -173,8 +183,9 @@ class Navigator:
         of readings kept as hull vertices (:attr:`extreme`) and a midpoint not visited
         again when the robot has not moved since it stopped there.
     farthest_start
-        Whether a circumcenter is reached from where the robot stands when Lemma 3'
-        allows it (:meth:`_from_here`; only with exact readings): the walk's choice.
+        Whether circumcenters and midpoints are reached from where the robot stands, by
+        motions that may end at rest (:meth:`_from_here`, Lemma 3', and
+        :meth:`_goto_midpoint`, Lemma 1'; only with exact readings): the walk's choice.
 
     Examples
     --------
@@ -217,7 +228,7 @@ class Navigator:
         self._tick = None if progress is None else progress.update
         self._recent: OrderedDict[Triangle, Reading] = OrderedDict()
         self.extreme: set[str] = set()  # hull vertices: the last label of a reading taken
-        # the midpoint the robot last arrived at, with its count of primitives then
+        # the midpoint the robot last arrived at, with its count of motions then
         self._at: tuple[frozenset[str], int] | None = None
 
     def restricted(self, labels: Iterable[str]) -> Navigator:
@@ -265,19 +276,45 @@ class Navigator:
         m = self.midpoints.get(frozenset((X, Z)))
         return None if m is None else type_at_midpoint(m.lean(), X, Y, Z)
 
+    def _moves(self) -> int:
+        """The robot's count of motions begun (primitives and slides): the same count, the
+        same place."""
+        c = self.robot.counters
+        return c.primitives + c.slides
+
     def _goto_midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> None:
-        """Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until they are
-        equidistant. Either order ends at the midpoint; the robot starts with whichever its
-        reading says is closer, which shortens the path. Nothing, if the robot has not
-        moved since it last arrived there (its own count of primitives says so)."""
+        """Reach the midpoint of ``XZ``. Nothing, if the robot has not moved since it last
+        arrived there (its own count of motions says so).
+
+        With :attr:`farthest_start`, Lemma 1' (ours): TOWARD the farther of ``X`` and ``Z``
+        until the robot comes to rest (:class:`~distorder.robot.motion.Rest`), from
+        anywhere. *Proof:* a straight segment toward the farther one meets their bisector
+        (at that landmark it is the nearer); on the bisector both sides point out of their
+        preimages, and the sum of the two unit vectors, mirror images across it, points
+        along it to the midpoint ``M`` and vanishes only there (Proposition 1, case 1): the
+        robot slides to ``M`` and rests. The path is at most ``|pe| + |eX| = |pZ|`` (``e``
+        the point of the bisector met, ``Z`` the farther; ``|eM| <= |eX|``), with no
+        landmark visited.
+
+        Otherwise Algorithm 1's motion: TOWARD one endpoint, then TOWARD the other until
+        they are equidistant. Either order ends at the midpoint; the robot starts with
+        whichever its reading says is closer, which shortens the path."""
         here = frozenset((X, Z))
-        if self.exact and self._at == (here, self.robot.counters.primitives):
+        if self.exact and self._at == (here, self._moves()):
             return
+        if self.farthest_start:
+
+            def farther(r: Reading) -> Primitive:
+                return TOWARD(Z) if r.closer(X, Z) else TOWARD(X)
+
+            if self.robot.run(farther, Rest(), track=(X, Z)).equidistant(X, Z):
+                self._at = (here, self._moves())
+                return  # (the polling engine feels rest near the midpoint: on from there)
         if self.robot.sense(track=(X, Z)).closer(Z, X):
             X, Z = Z, X
         self.robot.toward(X, track=track)
         self.robot.toward(Z, until=Equidistant(X, Z), track=track)
-        self._at = (here, self.robot.counters.primitives)
+        self._at = (here, self._moves())
 
     def _midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> Reading:
         """Visit the midpoint of ``XZ`` and remember the full reading there."""
@@ -292,74 +329,49 @@ class Navigator:
         m = self.midpoint_reading(X, Z)
         return m if m is not None else self._seen(self._midpoint(X, Z, (X, Z)))
 
-    def _apex(self, abc: tuple[str, str, str]) -> str | None:
-        """The vertex of ``abc`` whose angle may be the triangle's non-acute one, when the
-        angles at the other two are known to be acute: a vertex with a known obtuse or
-        right angle (a triangle has at most one), or the one vertex of unknown type whose
-        two others are known acute. None if no angle is known non-acute and two or more
-        are unknown, or all three are known acute (Algorithm 3 runs from anywhere then)."""
-        kind = {abc[j]: self.angle_type(abc[i], abc[j], abc[k]) for i, j, k in _ORDERS}
-        for v in abc:
-            if kind[v] in (OBTUSE, RIGHT):
-                return v
-        unknown = [v for v in abc if kind[v] is None]
-        return unknown[0] if len(unknown) == 1 else None
-
     def _from_here(self, abc: tuple[str, str, str]) -> bool:
-        """Lemma 3' (the circumcenter from where the robot stands): reach the circumcenter
-        ``O`` of ``abc`` without Algorithm 1's trip to a landmark, when the angles at two of
-        its vertices are known to be acute (:meth:`_apex` names the third, ``Y``) and the
-        reading here allows it; returns whether it did (if not, the robot may have moved
-        toward a landmark of ``abc``, and Algorithm 5 goes on from there). With ``F`` the
-        vertices farthest from the robot (tied):
+        """Lemma 3' (Algorithm 3 from anywhere; ours): reach the circumcenter ``O`` of
+        ``abc`` from where the robot stands, with no angle type known and no trip to a
+        landmark. The robot runs Algorithm 3's policy, ``TOWARD(LAST_abc)``, until the three
+        are equidistant or it comes to rest (:class:`~distorder.robot.motion.Rest`); at rest
+        it stands at the midpoint of the two farthest, ``X`` and ``Z``, the third ``Y``
+        strictly closer, so ``∠XYZ`` is obtuse, and Algorithm 4 goes on from there (the
+        midpoint is where Lemma 4 starts it; its reading is kept, as Algorithm 1's is).
 
-        (a) ``F = {X, Y}``, the third ``Z`` closer: ``TOWARD(LAST)`` (Algorithm 3's policy,
-        :func:`~distorder.robot.strategies.paper.circumcenter_acute`). *Proof:* the robot
-        stands on the bisector of ``XY``, and ``Z`` is inside the circle about it through
-        ``X`` and ``Y``: on the half-line of the bisector beyond ``O`` on ``Z``'s side of
-        line ``XY``. The two sides of the bisector say ``TOWARD(Y)`` and ``TOWARD(X)`` (the
-        farther of the tied pair), both pointing out of their sides; the sum of the two
-        unit vectors points to the midpoint of ``XY``, so (Proposition 1, case 1) the robot
-        slides along the bisector toward that midpoint. The angle at ``Z`` is acute, so
-        ``O`` lies strictly on ``Z``'s side of line ``XY``, between the robot and the
-        midpoint; before ``O`` no tracked pair changes order (``X = Y``, ``Z`` closer),
-        and at ``O`` the three are tied and the run stops.
+        *Proof.* (i) With one farthest ``L`` the robot moves straight toward it; ``|pL|``
+        shrinks at unit rate, faster than any other distance, and at ``L`` it is the
+        nearest, so another becomes tied with ``L`` first: the robot reaches a point where
+        ``L`` and some ``K`` are tied farthest (or all three are: ``O``, and the run stops).
+        (ii) With two tied farthest ``X``, ``Z`` and the third closer: on each side of their
+        bisector the policy says TOWARD the farther, which points out of that side (moving
+        toward it shrinks its distance faster than the other's); the two unit vectors are
+        mirror images across the bisector, so their sum lies along it, points to the
+        midpoint ``M`` of ``XZ`` and vanishes only at ``M``: the robot slides toward ``M``
+        (Proposition 1, case 1). The third becomes tied with ``X`` and ``Z`` on the bisector
+        only at ``O``, where the run stops; otherwise the robot comes to rest at ``M`` with
+        ``|MY| < |MX|``: ``Y`` is strictly inside the circle on diameter ``XZ``, ``∠XYZ`` is
+        obtuse (a right angle puts ``Y`` on that circle: ``M = O``, the stop). So the run is
+        at most one straight segment and one slide, and ends at ``O`` or at ``M``: the
+        center of the smallest disk holding the three. Lemma 3 is the acute case.
 
-        (b) ``F = {Y}``: the same policy. *Proof:* ``TOWARD(Y)`` holds on both sides of
-        the bisector of ``XZ`` where ``Y`` is the farthest, so the robot moves on a
-        straight segment toward ``Y``; ``Y`` is the closest at ``Y``, so the segment first
-        meets the bisector of ``XY`` or of ``YZ``, where ``Y`` is tied with one and the
-        third is at least as close: ``O`` (the run stops), or (a) with the angle at the
-        third acute. The robot never stands where ``Y`` is the closest, where Algorithm 4
-        would say ``AWAY(Y)``: for an obtuse angle at ``Y`` this is Algorithm 4 from a
-        start other than the midpoint of ``XZ`` (the region where ``Y`` is the farthest
-        is the wedge of :func:`~distorder.world.bounds.walk_lower_bound`, apex ``O``).
-
-        (c) ``F = {L}``, ``L`` not ``Y``, and ``Y`` strictly between the other two:
-        ``TOWARD(L)`` until ``Y`` and ``L`` are tied, then (a) if the third is closer.
-        *Proof:* along a straight segment to ``L``, ``|pL| - |pY|`` never increases (``L``
-        is approached at full speed) and is negative at ``L``: the stop comes, at a point
-        on the bisector of ``YL``; if the third is strictly closer there, (a) applies (its
-        angle is acute, it is not ``Y``); if all three are tied the robot is at ``O``.
+        Returns whether the robot stands at ``O``: False only where a stop is not exact (the
+        polling engine feels rest near ``M``, not at it), and Algorithm 5 goes on from there.
         """
-        Y = self._apex(abc)
-        if Y is None:
-            return False
-        here = self.robot.sense(track=abc)
-        far = [x for x in abc if not any(here.closer(x, y) for y in abc)]
-        if len(far) == 3 or (len(far) == 2 and Y not in far):
-            return False  # at O already (the general case stops at once), or Y closest
-        if Y not in far:  # (c)
-            (L,) = far
-            (F,) = set(abc) - {L, Y}
-            if not here.closer(F, Y):
-                return False  # Y is not strictly between the other two
-            r = self.robot.toward(L, until=Equidistant(Y, L), track=abc)
-            if r.equidistant(*abc):
-                return True
-            if not (r.closer(F, Y) and r.equidistant(Y, L)):
-                return False
-        circumcenter_acute(self.robot, *abc)
+        X, Y, Z = abc
+
+        def policy(r: Reading) -> Primitive:
+            return TOWARD(r.last_of(abc))
+
+        r = self.robot.run(policy, Equidistant(X, Y, Z, rest=True), track=abc)
+        if r.equidistant(X, Y, Z):
+            return True
+        Y = r.first  # at rest: the two farthest are tied, the third strictly closer
+        X, Z = (v for v in abc if v != Y)
+        if not r.equidistant(X, Z):
+            return False  # not exactly at the midpoint (the polling engine)
+        self._at = (frozenset((X, Z)), self._moves())
+        self._midpoint(X, Z, abc)  # where the robot stands: the reading is free
+        obtuse_from_midpoint(self.robot, X, Y, Z)
         return True
 
     def _reach(self, A: str, B: str, C: str) -> None:
@@ -525,6 +537,75 @@ class Navigator:
                 on.update(x for x in got[1].abc if x not in (A, B))
         return got
 
+    def from_center(
+        self, A: str, B: str, C: str, near: Reading, watch: Iterable[str]
+    ) -> Triangle | None:
+        """Fact 14 (the crossing from the center; ours): from the center ``O`` of the
+        Delaunay triangle ``ABC``, slide along the bisector of ``A`` and ``B`` toward their
+        midpoint ``M`` (TOWARD the farther of the two), tracking ``watch``, until one of them
+        joins the circle through ``A`` and ``B`` about the robot or the robot comes to rest
+        at ``M`` (:class:`~distorder.robot.motion.Rest`). If one joined and ``C`` is outside
+        that circle, it is on the far side of ``AB`` and the robot stands at the center of
+        circle(ABX) (reached, remembered), most often the neighbour across ``AB`` itself;
+        if the circle holds others, they joined before ``X``, and slides back (AWAY from
+        the nearer of ``A`` and ``B``, tracking them, :meth:`_slide`) end where the last of
+        them leaves: the descent of Fact 5, and the midpoint is never visited. Returns the
+        triangle where it ends (its circle empty, but for a right angle at ``X``, where the
+        robot rests at ``M`` and the descent is the caller's). ``near``: the reading at
+        the center of ``ABC``. Otherwise the robot goes on to ``M`` (Lemma 1'), whose
+        reading is kept, and returns None: the crossing goes on from ``M`` as before. None
+        at once, without moving, if the robot is not at ``O`` or cannot rest (inexact
+        readings).
+
+        *Proof.* With ``t`` the signed position of the center on the bisector (positive on
+        ``C``'s side, 0 at ``M``; proof of :meth:`_cross`), a landmark ``Y`` on ``C``'s side
+        is inside iff ``t > t_Y``, one on the far side iff ``t < t_Y``, and circle(ABC) is
+        empty: ``t_Y > t_C`` on ``C``'s side (``Y`` not ``C``), ``t_Y < t_C`` on the far side.
+        The slide moves ``t`` monotonically from ``t_C`` toward 0. ``C`` is outside where it
+        stops iff ``t < t_C`` there, so then ``t`` decreased all along, and no landmark of
+        ``C``'s side was ever tied with ``A`` and ``B`` (that needs ``t = t_Y >= t_C``): the
+        one that joined is on the far side, and everything inside that circle is too (Fact
+        5's premise): each ``Y`` of them has ``t < t_Y < t_C``, and the neighbour across
+        ``AB`` is the one of largest ``t_Y``. Sliding back increases ``t`` from ``t > 0``
+        (away from ``M``): landmarks of the far side only leave, at their ``t_Y``, those of
+        ``C``'s side join only beyond ``t_C``; so the slide back ends before ``t_C``, where
+        the last tracked one leaves, and the inside strictly shrinks. The motion ends: at
+        ``M`` at the latest, where the two directions cancel (Lemma 1').
+        """
+        if not self.farthest_start or not self.robot.sense(track=(A, B, C)).equidistant(A, B, C):
+            return None
+        watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
+        # two mirrored across the bisector are tied all along it and join together: one
+        here = self.robot.sense(track=watch)
+        watch = [
+            x for i, x in enumerate(watch) if not any(here.equidistant(x, y) for y in watch[:i])
+        ]
+        hit: list[bool] = []  # the stop held at an event (not at rest)
+
+        def joined(r: Reading) -> bool:  # (A and B stay tied all along the slide)
+            if any(r.equidistant(x, A) for x in watch):
+                hit.append(True)
+            return bool(hit)
+
+        def farther(r: Reading) -> Primitive:
+            return TOWARD(B) if r.closer(A, B) else TOWARD(A)
+
+        self.robot.run(farther, When(joined, rest=True), track=(A, B, *watch))
+        full = self.robot.sense()
+        seen = self._note(self._seen(full))
+        on = [x for x in watch if seen.equidistant(x, A)]
+        if on and seen.closer(A, C):  # C outside: t < t_C, the far side
+            t = self._arrive(triple(A, B, on[0]), full)
+            inside = self.circle(*t)
+            while inside and hit:  # back toward the center of ABC: Fact 5 in slides
+                t = self._slide(A, B, inside, near, away=True, track=4)
+                inside = self.circle(*t)
+            return t
+        if not on:  # at rest: at M
+            self._at = (frozenset((A, B)), self._moves())
+        self._midpoint(A, B, (A, B))
+        return None
+
     def same_side(self, A: str, B: str, C: str) -> set[str]:
         """The landmarks a slide proved on ``C``'s side of line ``AB`` (see :meth:`cross`)."""
         return self.sides.get((frozenset((A, B)), C), set())
@@ -562,10 +643,12 @@ class Navigator:
         side iff ``t < t_Y`` (``t_Y``: the center of circle(ABY); inside the circle on
         diameter ``AB`` iff ``t_Y < 0`` on ``C``'s side, ``t_Y > 0`` on the far side).
         circle(ABC) is empty: ``t_Y > t_C`` on ``C``'s side (``Y`` not ``C``), ``t_X < t_C``
-        on the far side. (1) TOWARD(``D``) from ``M`` until ``D`` is as near as ``A`` or
-        ``B`` (it comes: at ``D``, ``D`` is the nearest), at a point ``q`` of the open
-        segment ``MD``: ``q`` lies strictly on ``D``'s side of line ``AB`` (no three
-        landmarks are collinear). (2) TOWARD the farther of ``A``, ``B`` until they are
+        on the far side. (1) TOWARD(``D``) from ``M``, tracking ``A``, ``B``, ``D`` and the
+        :data:`EARLY` landmarks nearest ``M``, until the first change of their reading off
+        ``M`` (``A`` and ``B`` no longer tied): at the latest where ``D`` is as near as
+        ``A`` or ``B`` (it comes: at ``D``, ``D`` is the nearest), so at a point ``q`` of the
+        open segment ``MD``: ``q`` lies strictly on ``D``'s side of line ``AB`` (no three
+        landmarks are collinear). Nothing below needs more of ``q``. (2) TOWARD the farther of ``A``, ``B`` until they are
         tied: the segment from ``q`` to that landmark meets the bisector (at the landmark it
         is the nearer) at a point ``e`` strictly on ``D``'s side, off ``M``. Sliding from a
         point of the bisector, AWAY from the nearer of ``A``, ``B`` moves away from ``M``
@@ -636,10 +719,11 @@ class Navigator:
         if not self.robot.sense(track=(A, B)).equidistant(A, B):
             return None  # not exactly at M (the polling engine): the premise fails
 
-        def level(r: Reading) -> bool:  # D as near as A or as B
-            return r.equidistant(A, D) or r.equidistant(B, D)
+        def off(r: Reading) -> bool:  # the first event off M (D as near as A or B at last)
+            return not r.equidistant(A, B)
 
-        self.robot.toward(D, until=When(level), track=(A, B, D))
+        near_m = [x for x in islice(m, 10) if x not in (A, B, D)][:EARLY]
+        self.robot.toward(D, until=When(off), track=(A, B, D, *near_m))
         r = self.robot.sense(track=(A, B))
         if not r.equidistant(A, B):
             far = B if r.closer(A, B) else A

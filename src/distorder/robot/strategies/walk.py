@@ -104,9 +104,29 @@ back at the center of ``ABC``: a short trip and no new circumcenter. The proof i
 is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
 the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw).
 
+Fact 14 (crossing from the center). From the center of the Delaunay triangle ``ABC``,
+sliding along the bisector of ``AB`` toward its midpoint (TOWARD the farther of the two),
+only landmarks on the far side of ``AB`` can join the circle through ``A`` and ``B`` about
+the robot, as long as ``C`` stays outside it; the first to join is the neighbour across
+``AB`` if it is tracked, and the slide ends at the midpoint, at rest, if none joins
+(:meth:`~distorder.robot.strategies.navigate.Navigator.from_center`, proved there). One
+motion, along the Voronoi edge between the two circumcenters, replaces the visit to the
+midpoint and the side tests from it whenever the neighbour's circumcenter lies between the
+center of ``ABC`` and the midpoint (the angle at the neighbour obtuse); otherwise the robot
+is at the midpoint, on its way.
+
+Motions that end at rest (:class:`~distorder.robot.motion.Rest`: the robot feels that it
+has stopped, as the paper's Algorithm 3 stops when the robot "fails to move"; it learns no
+distance): the midpoint of an edge is reached by a slide along its bisector from anywhere
+(Lemma 1'), and a circumcenter by Algorithm 3 from wherever the robot stands, run until the
+three are tied or the robot rests at the midpoint of the side opposite an obtuse angle,
+then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first, and needs no
+angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
+
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
-which keeps the robot near where it just was. Before crossing edge ``AB`` the robot visits
-its midpoint once (Algorithm 1's motion; Fact 8 keeps the reading): Fact 11 then decides the
+which keeps the robot near where it just was. What memory says is used first; then, from
+the center of ``ABC``, the crossing of Fact 14; if it ends at the midpoint of ``AB`` (or the
+robot was elsewhere, and goes there by Lemma 1'; Fact 8 keeps the reading), Fact 11 decides the
 side of every landmark inside the diametral circle, and the candidates are ranked by their
 distance from the midpoint, not from the center of ``ABC`` (the neighbour across ``AB`` lies
 just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
@@ -120,14 +140,15 @@ do not count as tries for the ``"navigations"`` objective, :data:`PATH_TRIES` in
 ``"path"``; a slide out to a nearly collinear candidate's far circle is what a
 navigation to it would cost, and most often ends far sooner, proof (4) of
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
-circle(ABD).
-Navigations reach circumcenters from where the robot stands whenever Lemma 3' of
-:meth:`~distorder.robot.strategies.navigate.Navigator._from_here` allows it, not from a
-landmark. An edge whose nearest candidates fail,
+circle(ABD). The crossing from the center tracks the first :data:`CENTER_WATCH` landmarks
+outside circle(ABC). An edge whose nearest candidates fail,
 or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
-deferred as a suspected hull edge; when nothing else is pending, Fact 10 certifies the
-deferred edges at once, or, while landmarks are still missing, a deferred edge is tried with
-a missing landmark (:func:`probe`); an ascent (Fact 6) is the last resort.
+deferred as a suspected hull edge (in convex mode before any motion); when nothing else is
+pending, Fact 10 certifies the deferred edges at once, visiting the midpoints of the
+boundary's edges in its order, or, while landmarks are still missing, a deferred edge is
+tried with a missing landmark (:func:`probe`); when every landmark is placed but the
+boundary is several cycles, an edge of a hole is crossed among the hole's vertices
+(:func:`hole_vertices`); an ascent (Fact 6) is the last resort.
 
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
 Fact 10, whose tests are slides near the hull (Fact 13); ``"navigations"`` defers them only
@@ -153,14 +174,14 @@ hull edge at it certifies it.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterable, Iterator
+from collections.abc import Collection, Container, Iterable, Iterator, Mapping
 from enum import Enum
 from itertools import islice
 from typing import Literal
 
 from .. import Robot
 from ..sensor import Reading
-from .navigate import Inside, Navigator
+from .navigate import Inside, Navigator, _outside
 from .result import (
     LearnResult,
     Progress,
@@ -224,6 +245,12 @@ circumcenter MST, a deferred interior edge found late and far away)."""
 POOL = 12
 """Candidates nearest to an edge's midpoint among which :meth:`WalkState.likely_far` takes
 the one most likely on the far side."""
+
+CENTER_WATCH = 12
+"""Landmarks tracked by the crossing from the center (Fact 14,
+:meth:`~distorder.robot.strategies.navigate.Navigator.from_center`): the first outside
+circle(ABC) at its center, not known on ``C``'s side and allowed by Fact 9 (the neighbour
+across ``AB`` lies just outside circle(ABC))."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -517,10 +544,13 @@ class WalkState:
                 self.far_at.setdefault(v, []).insert(0, far)
                 del self.far_at[v][4:]
 
-    def resume(self) -> tuple[str, str, str]:
-        """Take back a deferred edge for its ascent: the last deferred next to a hull edge
-        certified by an ascent (its far landmark is the first to try), else the last."""
-        keys = list(self.deferred)
+    def resume(self, within: Container[str] = ()) -> tuple[str, str, str]:
+        """Take back a deferred edge for its ascent: the last deferred with both ends
+        ``within`` (if one is), else the last next to a hull edge certified by an ascent
+        (its far landmark is the first to try), else the last."""
+        keys = [e for e in self.deferred if e[0] in within and e[1] in within] or list(
+            self.deferred
+        )
         e = next((k for k in reversed(keys) if self.far_at.keys() & set(k)), keys[-1])
         return self.deferred.pop(e)
 
@@ -692,6 +722,7 @@ def across(
     plan: WalkState | None = None,
     defer: bool = False,
     resumed: bool = False,
+    among: Container[str] | None = None,
 ) -> Triangle | Literal[Deferred.EDGE] | None:
     """The Delaunay triangle on the far side of edge ``AB`` of Delaunay triangle ``ABC``, or
     None when ``AB`` is a hull edge (Facts 3-6, 9).
@@ -706,7 +737,8 @@ def across(
     an ascent through ever larger circles through ``A`` and ``B``: the far landmark of a hull
     edge already certified at ``A`` or ``B``, else the landmark farthest from the last
     center. ``resumed``: the nearest candidates were tried before; try the next
-    :attr:`WalkState.resumed_tries` before the ascent.
+    :attr:`WalkState.resumed_tries` before the ascent. ``among``: the only landmarks that
+    can be the neighbour (the others are eliminated; see :func:`walk`).
 
     Returns
     -------
@@ -724,12 +756,31 @@ def across(
     """
     plan = plan if plan is not None else WalkState()
     at_c = nav.circumcenter(A, B, C)
+    if plan.midpoints and nav.midpoint_reading(A, B) is None and among is None:
+        eliminated, far = known_sides(nav, A, B, C)  # what is known costs nothing
+        if far is not None:
+            plan.interior += 1
+            return descend(nav, A, B, far, at_c)  # Fact 5
+        if defer and plan.convex_mode():  # a suspected hull edge waits, unvisited
+            found, others = nearest_candidate(nav, at_c, A, B, eliminated, plan)
+            if found is not None and plan.behind(A, B, found):
+                plan.unseen += 1
+                return DEFERRED
+        # Fact 14: from the center of ABC, on the way to the midpoint
+        watch = [x for x in _outside(at_c, C, (A, B), eliminated, CENTER_WATCH)]
+        reached = nav.from_center(A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)])
+        if reached is not None:
+            plan.interior += 1
+            (D,) = set(reached) - {A, B}
+            return descend(nav, A, B, D, at_c)  # Fact 5 from circle(ABD)
     # the midpoint of AB, remembered or visited once (see the module docstring)
     rank = nav.midpoint(A, B) if plan.midpoints else at_c
     eliminated, far = known_sides(nav, A, B, C)  # what is known costs nothing
     if far is not None:
         plan.interior += 1
         return descend(nav, A, B, far, at_c)  # Fact 5
+    if among is not None:
+        eliminated.update(x for x in nav.labels if x not in among)
     nearest = plan.resumed_tries if resumed else plan.nearest_tries()
     r = at_c
     tried = slid = 0
@@ -787,6 +838,45 @@ def across(
             return descend(nav, A, B, D, at_c)  # Fact 3: D on the far side; Fact 5
         eliminated.add(D)  # Fact 3: C inside circle(ABD), D is on C's side
         eliminated.update(nav.circle(A, B, D))  # Fact 4
+
+
+def hole_vertices(rim: Mapping[str, Collection[str]], extreme: Container[str]) -> set[str]:
+    """The vertices of the components of the known boundary (``rim``: each vertex's
+    neighbours along the edges in one known triangle) that hold no known hull vertex
+    (Fact 12): the boundaries of holes in the known triangles, and of what lies inside them.
+
+    *Proof.* Every hull vertex lies on the outer boundary of the union of the known
+    triangles, which lies in the hull, so the component holding a known hull vertex is
+    the outer one. A missing Delaunay triangle inside a hole has its vertices on the
+    boundaries of the region of missing triangles it lies in (each vertex has a known
+    triangle, since every landmark is placed, and a missing one, so an edge between them
+    is in one known triangle), and none on the outer component, which that region does
+    not meet.
+
+    Examples
+    --------
+    >>> rim = {"a": {"b", "c"}, "b": {"a", "c"}, "c": {"a", "b"},
+    ...        "d": {"e", "f"}, "e": {"d", "f"}, "f": {"d", "e"}}
+    >>> sorted(hole_vertices(rim, extreme={"a"}))
+    ['d', 'e', 'f']
+    """
+    seen: set[str] = set()
+    holes: set[str] = set()
+    for v in rim:
+        if v in seen:
+            continue
+        seen.add(v)
+        part, stack = [], [v]
+        while stack:
+            x = stack.pop()
+            part.append(x)
+            for y in rim[x]:
+                if y not in seen:
+                    seen.add(y)
+                    stack.append(y)
+        if not any(x in extreme for x in part):
+            holes.update(part)
+    return holes
 
 
 def boundary_cycle(triangles: set[Triangle], labels: tuple[str, ...]) -> list[str] | None:
@@ -856,7 +946,11 @@ def certify_hull(
         if w in nav.same_side(u, v, X):
             continue  # a slide proved w on X's side of uv before (Navigator.cross)
         at_x = nav.circumcenter(u, v, X)
-        m = nav.midpoint_reading(u, v) if slides else None
+        # the midpoint of uv: remembered, or visited now (Lemma 1', from the last one:
+        # along the boundary, the next is near) where the robot can rest there
+        m = None
+        if slides:
+            m = nav.midpoint(u, v) if nav.farthest_start else nav.midpoint_reading(u, v)
         if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
             diametral = Inside(m, (u, v))
             near_v = [cycle[(i + j) % len(cycle)] for j in (2, -2, 3, -3)]  # along R's boundary
@@ -976,7 +1070,11 @@ def walk(
                 plan.interior += 1
                 found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
             continue
-        t = across(nav, *plan.resume(), plan, resumed=True)  # the ascent of Fact 6
+        # every landmark placed, the boundary several cycles (Fact 10's premise fails):
+        # the missing triangles inside a hole have their vertices on it (or on what lies
+        # inside it): an edge of a hole is crossed among those
+        holes = set() if missing or not nav.extreme else hole_vertices(plan.rim, nav.extreme)
+        t = across(nav, *plan.resume(holes), plan, resumed=True, among=holes or None)
         assert t is not DEFERRED  # only defer=True defers
         found(t)
 

@@ -64,6 +64,7 @@ from itertools import combinations, permutations, product
 from typing import NamedTuple
 
 from ...robot.motion import (
+    TOWARD,
     BudgetError,
     Constant,
     Equidistant,
@@ -72,6 +73,7 @@ from ...robot.motion import (
     Never,
     Policy,
     Primitive,
+    Rest,
     Slide,
     Stop,
     StuckError,
@@ -622,8 +624,10 @@ class _Proposition1:
                 elif ps == 0:
                     self.cancel.append(f"{p1} / {p2}")
 
-    def resolve(self) -> _Move | None:
-        """The one option, or a :class:`StuckError` naming the tied landmarks and the case."""
+    def resolve(self, rest: bool = False) -> _Move | None:
+        """The one option, or a :class:`StuckError` naming the tied landmarks and the case.
+        None: a TOWARD is done here, or (``rest``: the stop condition accepts it) the robot
+        comes to rest here, its two directions cancelling along the bisector."""
         groups = self.groups
         if len(groups) == 1 and len(groups[0][1]) == 2:
             start, (x, y) = groups[0]
@@ -636,6 +640,8 @@ class _Proposition1:
             return next(iter(options.values()))
         tied = "; ".join("=".join(self.tr.labs[j] for j in m) for _, m in self.groups)
         if not options and self.cancel:
+            if rest:
+                return None
             raise StuckError(
                 f"the robot comes to rest where {tied}: the directions {self.cancel[0]} of the two "
                 "sides point out of them and cancel along the bisector (Proposition 1, case 1)"
@@ -741,9 +747,11 @@ class ExactEngine:
         choices: _Choices,
         order: list[int],
         ties: set[int],
+        rest: bool = False,
     ) -> _Move | None:
         """The motion that leaves the point ``(X, Y, W)``, given the reading order of the
-        tracked landmarks there and its tied positions (None: a TOWARD is done).
+        tracked landmarks there and its tied positions (None: a TOWARD is done, or with
+        ``rest`` the robot comes to rest here).
 
         The one fast path for a :class:`~distorder.robot.motion.Constant` policy: the same
         primitive on every side is the only consistent option and no slide exists (a slide
@@ -755,9 +763,9 @@ class ExactEngine:
         elif not ties:
             prim = choices(order, _EMPTY)
         elif len(ties) == 1:
-            return self._one_pair(X, Y, W, tr, choices, order, ties)
+            return self._one_pair(X, Y, W, tr, choices, order, ties, rest)
         else:
-            return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
+            return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve(rest)
         d = self._direction(prim, X, Y, W)
         if d is None:
             return None
@@ -772,6 +780,7 @@ class ExactEngine:
         choices: _Choices,
         order: list[int],
         ties: set[int],
+        rest: bool = False,
     ) -> _Move | None:
         """Proposition 1 where only two tracked landmarks are tied, as on every bisector
         Algorithms 3 and 4 meet: :meth:`_Proposition1.pair`'s options, counted without its
@@ -813,11 +822,19 @@ class ExactEngine:
                     move = _Move("slide", -ny * ps, nx * ps, False, sl, (x, y))
         if len(found) == 1:
             return move
-        return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve()
+        return _Proposition1(self, (X, Y, W), tr, choices, order, ties).resolve(rest)
 
     def _check_slide(
-        self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, until: tuple[int, int] | None
-    ) -> None:
+        self,
+        sl: Slide,
+        X: int,
+        Y: int,
+        W: int,
+        DX: int,
+        DY: int,
+        until: tuple[int, int] | None,
+        rest: bool = False,
+    ) -> tuple[int, int] | None:
         """A slide goes on only while the projection of ``d1 + d2`` points along it.
 
         TOWARD terms of the projection decrease monotonically along a line and AWAY terms
@@ -826,6 +843,13 @@ class ExactEngine:
         and its reading does not change: it is stuck there. (For a TOWARD/AWAY pair the
         projection could, in principle, vanish twice between two events; only the sign at
         the events is checked.)
+
+        With ``rest`` (the stop condition accepts it, :class:`~distorder.robot.motion.Rest`)
+        and a slide ``TOWARD(a) / TOWARD(b)`` on the bisector of ``a`` and ``b``, the robot
+        comes to rest at their midpoint ``M`` (the two unit vectors are mirror images across
+        the bisector, so their sum lies along it, toward ``M``, and vanishes only where they
+        are opposite: on segment ``ab``): returns the time ``(num, den)`` of ``M`` on the
+        segment, exact. Otherwise None, or a :class:`StuckError`.
         """
         # with no event ahead, look 2**64 world units down the bisector
         num, den = until if until is not None else (W * self._scale << 64, 1)
@@ -836,6 +860,15 @@ class ExactEngine:
         # no event ahead, a projection that is not positive far away means it rests first
         bad = -1 if until is not None else 0
         if d1 is None or d2 is None or _proj_sign(DX, DY, d1, d2) <= bad:
+            if rest and {sl.first, sl.second} == {TOWARD(sl.a), TOWARD(sl.b)}:
+                ga, gb = self._index[sl.a], self._index[sl.b]
+                # q(s) = (X + s DX, Y + s DY) / W meets M = (a + b) / 2 where the
+                # projection of W M - (X, Y) on (DX, DY) is s |D|^2 (q(0) is on the bisector)
+                mx, my = self._ix[ga] + self._ix[gb], self._iy[ga] + self._iy[gb]
+                num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
+                den = 2 * (DX * DX + DY * DY)
+                if until is None or num * until[1] <= until[0] * den:
+                    return num, den
             where = (
                 "before its next change of reading"
                 if until is not None
@@ -845,6 +878,7 @@ class ExactEngine:
                 f"{sl} ({sl.first} / {sl.second}) comes to rest where the two directions cancel, "
                 f"{where}: the robot is stuck on the bisector of {sl.a} and {sl.b}"
             )
+        return None
 
     # -- running -------------------------------------------------------------------------------
     def _lean_constant(self, tr: _Tracked, prim: Primitive, eq: list[int] | None) -> Reading:
@@ -891,7 +925,9 @@ class ExactEngine:
         self.pos = normalise(X * den + num * DX, Y * den + num * DY, W * den)
         return _reading(labs, *_rank(_at_time(G0, G1, num, den)))
 
-    def _lean_policy(self, tr: _Tracked, policy: Policy, eq: list[int] | None) -> Reading:
+    def _lean_policy(
+        self, tr: _Tracked, policy: Policy, eq: list[int] | None, rest: bool = False
+    ) -> Reading:
         """A lean run of a feedback policy among ``k <= 4`` tracked landmarks (Algorithm 3's
         TOWARD(LAST), Algorithm 4's policy): no trajectory kept, no path budget, and a stop
         condition that reads no reading (``eq`` as in :meth:`_lean_constant`). The same run
@@ -899,7 +935,8 @@ class ExactEngine:
         times, event points, counters and path length), without its objects: a segment is
         the list of its pairs' crossing times, an event the exact minimum of them, and the
         orders at and after an event are sorted from its exact distances only where the
-        policy or Proposition 1 reads them."""
+        policy or Proposition 1 reads them. ``rest``: the run also ends where the robot
+        comes to rest (:class:`~distorder.robot.motion.Rest`)."""
         cnt = self.counters
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
@@ -910,8 +947,8 @@ class ExactEngine:
         if eq is not None and _tied(G0, eq):
             return _reading(labs, at_order, at_ties)
         choices = _Choices(policy, labs)
-        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
-        if move is None:  # a TOWARD done where it starts
+        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
+        if move is None:  # a TOWARD done where it starts (or at rest there)
             return _reading(labs, at_order, at_ties)
         max_events = self.budget.events(len(labs))
         scale, index, ix, iy = self._scale, self._index, self._ix, self._iy
@@ -944,7 +981,15 @@ class ExactEngine:
                         return self._at_landmark(tr, g)
                     if kind == "slide":
                         assert isinstance(motion, Slide)
-                        self._check_slide(motion, X, Y, W, DX, DY, (num, den) if pending else None)
+                        ahead = (num, den) if pending else None
+                        at_rest = self._check_slide(motion, X, Y, W, DX, DY, ahead, rest)
+                        if at_rest is not None:  # at rest at the midpoint, before any event
+                            num, den = at_rest
+                            path += _travel(step, DX, DY, ws, num, den)
+                            X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                            self.pos = (X, Y, W)
+                            self.record.path_length += path
+                            return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
                     if not pending:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
@@ -968,8 +1013,8 @@ class ExactEngine:
                     # the policy changes its choice here: Proposition 1 decides what follows
                     U, V = _offsets(lx, ly, X, Y, W)
                     G0 = _norms(U, V)
-                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
-                    if move is None:  # a TOWARD done where the policy changed: read it here
+                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
+                    if move is None:  # a TOWARD done where the policy changed (or at rest)
                         self.pos = (X, Y, W)
                         self.record.path_length += path
                         return _reading(labs, at_order, at_ties)
@@ -1008,9 +1053,9 @@ class ExactEngine:
                 if isinstance(stop, Equidistant)
                 else None
             )
-            if eq is not None or type(stop) is Never:
+            if eq is not None or type(stop) is Never or type(stop) is Rest:
                 if type(policy) is not Constant:
-                    return self._lean_policy(tr, policy, eq)
+                    return self._lean_policy(tr, policy, eq, stop.rest)
                 max_events = self.budget.max_events
                 if max_events is None or max_events >= _PAIRS:
                     return self._lean_constant(tr, policy.primitive, eq)
@@ -1019,7 +1064,8 @@ class ExactEngine:
         cnt.runs += 1
         max_events = self.budget.events(len(labs))
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
-        never = isinstance(stop, Never)
+        never = isinstance(stop, (Never, Rest))
+        rest = stop.rest
         constant = isinstance(policy, Constant)
         # an Equidistant stop is decided on the exact distances at each event (its labels
         # are equidistant on the segment after an event only if they are at the event)
@@ -1040,7 +1086,7 @@ class ExactEngine:
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
         choices = _Choices(policy, labs)
-        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
+        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
         previous: Primitive | Slide | None = None
         events = 0
         path = 0.0
@@ -1073,7 +1119,14 @@ class ExactEngine:
                         break
                     if kind == "slide":
                         assert isinstance(motion, Slide)
-                        self._check_slide(motion, X, Y, W, DX, DY, ev)
+                        at_rest = self._check_slide(motion, X, Y, W, DX, DY, ev, rest)
+                        if at_rest is not None:  # at rest at the midpoint, before any event
+                            num, den = at_rest
+                            path += _travel(step, DX, DY, ws, num, den)
+                            X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                            at = _reading(labs, *rank(_squared(tr, X, Y, W)))
+                            move = None
+                            break
                     if ev is None:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
@@ -1129,11 +1182,11 @@ class ExactEngine:
                     path = travelled
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                     G0 = _squared(tr, X, Y, W)
-                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties)
-                    if move is None:  # a TOWARD done where the policy changed: read it here
+                    move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
+                    if move is None:  # a TOWARD done where the policy changed (or at rest)
                         at = _reading(labs, at_order, at_ties)
                     break
-            # a TOWARD(l) arrived at l (or started there): the primitive terminated
+            # a TOWARD(l) arrived at l (or started there): the primitive terminated; or at rest
             if keep:
                 rec.add(Vertex(X, Y, W, at, None, None, run_id))
             self.pos = (X, Y, W)

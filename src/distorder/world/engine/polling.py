@@ -104,6 +104,10 @@ class PollingEngine:
 
     WINDOW = 3
     REJECTED = 8  # after so many unconfirmed stops, the robot stops and goes near the stop
+    #: a stop that accepts rest (:class:`~distorder.robot.motion.Rest`) holds once the net
+    #: displacement over the last ``REST`` polls is at most two steps: the robot zig-zags
+    #: in place, as it does about the midpoint its slide comes to rest at
+    REST = 32
 
     def __init__(
         self,
@@ -253,6 +257,7 @@ class PollingEngine:
         quiet_polls = 0  # polls since the reading last changed
         rejected = 0  # stops the window saw that a standing reading did not confirm
         prev = (0.0, 0.0)  # the heading of the last step
+        trail: deque[tuple[float, float]] | None = deque(maxlen=self.REST) if stop.rest else None
         while True:
             changed = reading != last
             quiet_polls = 0 if changed else quiet_polls + 1
@@ -279,6 +284,11 @@ class PollingEngine:
             else:
                 history.append(tuple(lab for lab in reading.order if lab in eq_labels))
                 done = _near_vertex(set(history))
+            if trail is not None and not done:  # at rest: it has not moved on for REST polls
+                trail.append((self._x, self._y))
+                x0, y0 = trail[0]
+                moved = math.hypot(self._x - x0, self._y - y0)
+                done = len(trail) == self.REST and moved <= 2 * delta
             if done:
                 rec.add(Vertex(*self._frame(), reading, None, None, run_id))
                 rec.path_length += path
