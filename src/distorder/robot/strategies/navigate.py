@@ -649,8 +649,9 @@ class Navigator:
         ``A`` or ``B`` (it comes: at ``D``, ``D`` is the nearest), so at a point ``q`` of the
         open segment ``MD``: ``q`` lies strictly on ``D``'s side of line ``AB`` (no three
         landmarks are collinear). Nothing below needs more of ``q``. (2) TOWARD the farther
-        of ``A``, ``B`` until they are tied: the segment from ``q`` to that landmark meets the bisector (at the landmark it
-        is the nearer) at a point ``e`` strictly on ``D``'s side, off ``M``. Sliding from a
+        of ``A``, ``B`` until they are tied: the segment from ``q`` to that landmark meets
+        the bisector (at the landmark it is the nearer) at a point ``e`` strictly on ``D``'s
+        side, off ``M``. Sliding from a
         point of the bisector, AWAY from the nearer of ``A``, ``B`` moves away from ``M``
         and TOWARD the farther toward it (Proposition 1: both sides point across the
         bisector, the sum of their unit vectors along it), and a slide's events are the
