@@ -507,3 +507,58 @@ def test_the_polling_robot_feels_rest_near_the_midpoint():
     robot.run(farther, Rest(), track=("l1", "l2", "l3"))
     x, y = world.position(robot)
     assert abs(x - 2) < 0.05 and 0 <= y < 0.25  # 2 units down the bisector, then at rest
+
+
+@given(landmark_sets(min_n=3, max_n=8), points, st.data())
+def test_a_watched_landmark_ends_the_run_where_it_ties_with_its_anchor(L, p, data):
+    # Joins: the run along the policy ends at the first point where a watched landmark is
+    # tied with a, the same point as a run that tracks them all and stops on that tie (the
+    # general loop, every swap an event), in the lean and the full loop alike; the tie is
+    # exact (brute force over rationals), and joined names that landmark
+    from distorder.robot import Joins, When
+
+    a, b, *others = data.draw(st.permutations(L.labels))
+    watch = data.draw(st.lists(st.sampled_from(others), min_size=1, unique=True))
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD(b) if r.closer(a, b) else TOWARD(a)
+
+    def tied(r):  # type: ignore[no-untyped-def]
+        return any(r.equidistant(x, a) for x in watch)
+
+    world = World(L)
+    reference = world.robot(start=p)
+    try:
+        reference.run(farther, When(tied, rest=True), track=(a, b, *watch))
+    except StuckError:
+        assume(False)  # two watched mirrored across the bisector: no slide with both tracked
+    want = world.position(reference)
+    counts = []
+    for keep in (False, True):
+        robot = world.robot(start=p, keep_trajectory=keep)
+        stop = Joins(a, *watch, rest=True)
+        robot.run(farther, stop, track=(a, b))
+        assert world.position(robot) == want
+        r = true_reading(L, want)
+        if stop.joined is not None:
+            assert stop.joined in watch and r.equidistant(stop.joined, a)
+        else:  # at rest at the midpoint of a and b, no watched tied before it
+            assert want == tuple((F(u) + F(v)) / 2 for u, v in zip(L[a], L[b], strict=True))
+        assert robot.counters.sensor_events <= reference.counters.sensor_events
+        counts.append((robot.counters, world.path_length(robot), stop.joined))
+    assert counts[0] == counts[1]  # the lean loop and the general one: the same run
+
+
+def test_a_watched_landmark_ends_a_polling_run_where_it_crosses():
+    from distorder.robot import Joins
+
+    world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 5), (1, -1)]))
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+
+    robot = world.robot("l3", engine="polling", delta=0.01)
+    stop = Joins("l1", "l4", rest=True)
+    robot.run(farther, stop, track=("l1", "l2"))
+    x, y = world.position(robot)  # the exact engine stops at (2, 1)
+    assert stop.joined == "l4" and abs(x - 2) < 0.05 and abs(y - 1) < 0.1

@@ -175,20 +175,25 @@ def test_fact7_slides_happen_and_keep_the_result_exact(monkeypatch):
         return end
 
     monkeypatch.setattr(Navigator, "slide_out", counted)
-    for seed in (1, 2):  # (the crossing from the center does most descents by its slides)
+    # a robot that does not feel rest (Navigator's default): no crossing from the center
+    # (Fact 14), whose slides back do most descents where the robot can rest
+    made = []
+    for seed in (1, 2):
         ends.clear()
         L = generate(200, seed=seed)
         world = World(L)
         robot = world.robot(keep_trajectory=False)
-        res = learn(robot, "walk")
-        assert res.triangles == true_triangles(L)
-        made = [e for e in ends if e is not None]
-        assert len(made) >= 5
+        nav = Navigator(robot)
+        plan = WalkState(slides=True)
+        triangles = walk_module.walk(nav, plan, plan.add(first_triangle(nav)))
         truth = set(true_triangles(L))
-        for t in made:  # where the slide stopped: the circle's reading says if it is empty
-            assert (t in truth) == (not res.memory.inside(t))
+        assert triangles == truth
+        for t in [e for e in ends if e is not None]:  # where the slide stopped: the circle's
+            assert (t in truth) == (not nav.memory.inside(t))  # reading says if it is empty
+            made.append(t)
+    assert len(made) >= 5
     names = [name for name, _, _ in world.record(robot).navigations]
-    assert len(names) == len(set(names)) == res.counters["navigations"]
+    assert len(names) == len(set(names)) == robot.counters.navigations
 
 
 def _grown(tris, k, rng):

@@ -30,6 +30,7 @@ __all__ = [
     "Constant",
     "Equidistant",
     "EscapeError",
+    "Joins",
     "Motion",
     "MotionError",
     "Never",
@@ -157,6 +158,43 @@ class Equidistant(Stop):
 
     def __repr__(self) -> str:
         return f"Equidistant({', '.join(self.labels)}{', rest=True' if self.rest else ''})"
+
+
+class Joins(Stop):
+    """Stop where one of ``labels`` becomes as near as ``a``: it joins (or leaves) the circle
+    about the robot through ``a``. The labels are *watched*, not tracked: the policy never
+    sees them, and each costs the run only its ties with ``a`` (one comparison a segment,
+    not an event at every swap among them), so a slide along a bisector can watch a dozen
+    candidates at the cost of two tracked landmarks. After the run, :attr:`joined` names
+    the one tied with ``a`` where it stopped (None if it ended otherwise: at rest, also
+    where a tie comes at the point of rest, or a TOWARD arrived). The polling engine tracks
+    them (its policies see them too) and stops once one has crossed ``a``.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 5), (1, -1)]))
+    >>> robot = world.robot("l3")
+    >>> def farther(r):  # TOWARD the farther of l1 and l2, then down their bisector
+    ...     return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+    >>> stop = Joins("l1", "l4", rest=True)
+    >>> print(robot.run(farther, stop, track=("l1", "l2")), stop.joined)
+    l1 = l2 l4
+    >>> world.position(robot)  # the centre of circle(l1 l2 l4), above their midpoint
+    (Fraction(2, 1), Fraction(1, 1))
+    """
+
+    def __init__(self, a: str, *labels: str, rest: bool = False) -> None:
+        self.a = a
+        self.labels: tuple[str, ...] = tuple(x for x in dict.fromkeys(labels) if x != a)
+        self.rest = rest
+        self.joined: str | None = None
+
+    def __call__(self, reading: Reading) -> bool:
+        return any(x in reading and reading.equidistant(x, self.a) for x in self.labels)
+
+    def __repr__(self) -> str:
+        return f"Joins({self.a}; {', '.join(self.labels)}{'; rest' if self.rest else ''})"
 
 
 class Rest(Stop):

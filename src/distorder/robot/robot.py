@@ -29,7 +29,18 @@ from dataclasses import dataclass
 from types import TracebackType
 from typing import Protocol
 
-from .motion import AWAY, TOWARD, Constant, Equidistant, MotionError, Never, Policy, Stop, When
+from .motion import (
+    AWAY,
+    TOWARD,
+    Constant,
+    Equidistant,
+    Joins,
+    MotionError,
+    Never,
+    Policy,
+    Stop,
+    When,
+)
 from .sensor import Reading
 
 __all__ = ["Body", "Counters", "Robot"]
@@ -180,9 +191,12 @@ class Robot:
         stop = _NEVER if until is None else _as_stop(until)
         if track is not None and type(track) is not tuple:
             track = tuple(track)
-        if isinstance(stop, Equidistant):
+        if isinstance(stop, Equidistant | Joins):
             seen = self._index if track is None else track
-            missing = [lab for lab in stop.labels if lab not in seen]
+            named = stop.labels if isinstance(stop, Equidistant) else (stop.a,)
+            missing = [lab for lab in named if lab not in seen]
+            if isinstance(stop, Joins):
+                missing += [lab for lab in stop.labels if lab not in self._index]
             if missing:
                 raise MotionError(
                     f"stop condition names untracked or unknown labels: {', '.join(missing)}"

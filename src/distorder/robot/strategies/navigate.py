@@ -30,7 +30,7 @@ from collections import OrderedDict
 from collections.abc import Container, Iterable, Iterator
 from itertools import islice
 
-from .. import AWAY, TOWARD, Equidistant, Primitive, Rest, Robot, When
+from .. import AWAY, TOWARD, Equidistant, Joins, Primitive, Rest, Robot, When
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -129,11 +129,14 @@ class Inside:
             budget *= 2
 
 
-TRACKED = 8
+TRACKED = 16
 """Landmarks tracked by a slide of :meth:`Navigator.cross` beside the candidate and its
 caller's, from the first outside the circle where it starts (proof (4) there): on uniform
 300-landmark sets, seeds 1-10, the median path over the circumcenter MST went from 6.9 to
-6.3 and the largest from 15.2 to 9.3 (``benchmarks/bench_paths.py``); 4 did less."""
+6.3 and the largest from 15.2 to 9.3 with 8 (``benchmarks/bench_paths.py``); 4 did less.
+Since the side test's first leg ends near the midpoint (:data:`EARLY`), 16 did a little
+better than 8 (diagnostic runs, uniform and clustered n = 100, seeds 1-10: medians 2.84 and
+3.13 to 2.81 and 3.04, largest 3.35 and 3.81 to 3.11 and 3.70)."""
 _SCANNED = 64  # labels of a reading scanned for them
 EARLY = 12
 """Landmarks nearest the midpoint tracked on the first leg of a side test by a slide
@@ -575,29 +578,21 @@ class Navigator:
         if not self.farthest_start or not self.robot.sense(track=(A, B, C)).equidistant(A, B, C):
             return None
         watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
-        # two mirrored across the bisector are tied all along it and join together: one
-        here = self.robot.sense(track=watch)
-        watch = [
-            x for i, x in enumerate(watch) if not any(here.equidistant(x, y) for y in watch[:i])
-        ]
-        hit: list[bool] = []  # the stop held at an event (not at rest)
-
-        def joined(r: Reading) -> bool:  # (A and B stay tied all along the slide)
-            if any(r.equidistant(x, A) for x in watch):
-                hit.append(True)
-            return bool(hit)
 
         def farther(r: Reading) -> Primitive:
             return TOWARD(B) if r.closer(A, B) else TOWARD(A)
 
-        self.robot.run(farther, When(joined, rest=True), track=(A, B, *watch))
+        # the slide keeps A and B tied: the watched are compared with A only (Joins)
+        stop = Joins(A, *watch, rest=True)
+        self.robot.run(farther, stop, track=(A, B))
         full = self.robot.sense()
         seen = self._note(self._seen(full))
         on = [x for x in watch if seen.equidistant(x, A)]
         if on and seen.closer(A, C):  # C outside: t < t_C, the far side
             t = self._arrive(triple(A, B, on[0]), full)
             inside = self.circle(*t)
-            while inside and hit:  # back toward the center of ABC: Fact 5 in slides
+            while inside and stop.joined is not None:  # (not at rest at M): back toward
+                # the center of ABC, Fact 5 in slides
                 t = self._slide(A, B, inside, near, away=True, track=4)
                 inside = self.circle(*t)
             return t
@@ -720,17 +715,7 @@ class Navigator:
         if not self.robot.sense(track=(A, B)).equidistant(A, B):
             return None  # not exactly at M (the polling engine): the premise fails
 
-        def off(r: Reading) -> bool:  # the first event off M (D as near as A or B at last)
-            return not r.equidistant(A, B)
-
-        near_m = [x for x in islice(m, 10) if x not in (A, B, D)][:EARLY]
-        self.robot.toward(D, until=When(off), track=(A, B, D, *near_m))
-        r = self.robot.sense(track=(A, B))
-        if not r.equidistant(A, B):
-            far = B if r.closer(A, B) else A
-            self.robot.toward(far, until=Equidistant(A, B), track=(A, B))
-        full = self.robot.sense()
-        here = self._note(self._seen(full))
+        full, here = self._off_midpoint(A, B, D, m)
         # (4): the first landmarks outside the circle here (on the far side, not known)
         watch = [*dict.fromkeys((D, *more, *_outside(here, A, (C, D), known, TRACKED)))]
         watch = [x for x in watch if x != C]
@@ -758,6 +743,62 @@ class Navigator:
         X, full = self._outward(A, B, [*watch, *beyond], full)  # past the centre: far side
         return True, self._arrive(triple(A, B, X), full)
 
+    def _off_midpoint(self, A: str, B: str, D: str, m: Reading) -> tuple[Reading, Reading]:
+        """Steps (1) and (2) of :meth:`_cross`, from the midpoint ``M`` of ``AB`` (``m``: the
+        reading there): TOWARD(``D``) until the first change of the reading of ``A``, ``B``,
+        ``D`` and the :data:`EARLY` landmarks nearest ``M`` off ``M``, then TOWARD the farther
+        of ``A`` and ``B`` until they are tied, at a point of their bisector strictly on
+        ``D``'s side of line ``AB`` (the proof is there). The full reading there, and it as
+        this navigator sees it."""
+
+        def off(r: Reading) -> bool:  # the first event off M (D as near as A or B at last)
+            return not r.equidistant(A, B)
+
+        near_m = [x for x in islice(m, EARLY + 3) if x not in (A, B, D)][:EARLY]
+        self.robot.toward(D, until=When(off), track=(A, B, D, *near_m))
+        r = self.robot.sense(track=(A, B))
+        if not r.equidistant(A, B):
+            far = B if r.closer(A, B) else A
+            self.robot.toward(far, until=Equidistant(A, B), track=(A, B))
+        full = self.robot.sense()
+        return full, self._note(self._seen(full))
+
+    def open_side(self, A: str, B: str, D: str) -> Triangle | None:
+        """From the midpoint ``M`` of ``AB``, whose circle on diameter ``AB`` is empty (Fact 1),
+        the first circle through ``A`` and ``B`` on ``D``'s side that a landmark joins:
+        the robot goes off ``M`` toward ``D`` and back to the bisector, as :meth:`_cross`'s
+        steps (1) and (2) do, and slides away from ``M`` (or, if the circle there holds
+        some, toward it) until a tracked landmark joins (or the last tracked one leaves).
+        Returns the triangle whose center the robot stands at (reached, remembered): on
+        ``D``'s side, most often the Delaunay triangle itself; its circle may hold others,
+        on ``D``'s side too (the descent of Fact 5 goes on from there). None, without
+        moving, if the robot cannot rest exactly at ``M`` (inexact readings).
+
+        *Proof.* With ``t`` the signed position on the bisector, positive on ``D``'s side,
+        a landmark ``Y`` on ``D``'s side is inside iff ``t > t_Y``, one on the other side iff
+        ``t < t_Y``; the circle at ``t = 0`` is empty, so ``t_Y >= 0`` on ``D``'s side and
+        ``t_Y <= 0`` on the other. The point ``e`` reached is strictly on ``D``'s side:
+        ``t_e > 0``. Inside the circle at ``e`` are only landmarks of ``D``'s side with
+        ``t_Y < t_e``; sliding toward ``M`` they leave, at their ``t_Y``, and nothing joins
+        (the other side's join only at ``t <= t_Y <= 0``), so the slide ends where the last
+        tracked one leaves, before ``M``. With the circle at ``e`` empty, sliding away from
+        ``M`` only landmarks of ``D``'s side join, ``D`` at ``t_D`` at the latest. Either
+        way the circle where it ends passes through a landmark of ``D``'s side and holds
+        only landmarks of ``D``'s side.
+        """
+        if not self.farthest_start:
+            return None
+        m = self.midpoint(A, B)
+        if not m.equidistant(A, B) or not self.robot.sense(track=(A, B)).equidistant(A, B):
+            return None
+
+        full, here = self._off_midpoint(A, B, D, m)
+        if here.closer(here.first, A):  # some inside: toward M until the last tracked leaves
+            return self._slide(A, B, Inside(here, (A, B)), None, away=False, track=4)
+        watch = [D, *_outside(here, A, (D,), (), TRACKED)]
+        X, full = self._outward(A, B, watch, full)
+        return self._arrive(triple(A, B, X), full)
+
     def _outward(
         self, A: str, B: str, watch: list[str], full: Reading, keep: int = 1
     ) -> tuple[str, Reading]:
@@ -779,13 +820,11 @@ class Navigator:
         on = [x for x in watch if full.equidistant(x, A)]
         if not on:
 
-            def joined(r: Reading) -> bool:
-                return r.equidistant(A, B) and any(r.equidistant(x, A) for x in watch)
-
             def policy(r: Reading) -> Primitive:
                 return AWAY(A) if r.closer(A, B) else AWAY(B)
 
-            self.robot.run(policy, When(joined), track=(A, B, *watch))
+            # the slide keeps A and B tied: the watched are compared with A only (Joins)
+            self.robot.run(policy, Joins(A, *watch), track=(A, B))
             full = self.robot.sense()
             self._note(self._seen(full))
             on = [x for x in watch if full.equidistant(x, A)]

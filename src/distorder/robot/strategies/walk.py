@@ -943,8 +943,16 @@ def certify_hull(
         if v in nav.extreme:
             continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
         (X,) = third[edge(u, v)]
-        if w in nav.same_side(u, v, X):
-            continue  # a slide proved w on X's side of uv before (Navigator.cross)
+        (Z,) = third[edge(v, w)]
+        if w in nav.same_side(u, v, X) or u in nav.same_side(w, v, Z):
+            # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
+            # of vw: the same turn of the boundary at v, seen from its other edge
+            continue
+        known = _diametral_side(nav, u, v, X, w)
+        if known is None:
+            known = _diametral_side(nav, w, v, Z, u)
+        if known is True:
+            continue  # Fact 11 at a remembered midpoint: the angle at v is less than 180
         at_x = nav.circumcenter(u, v, X)
         # the midpoint of uv: remembered, or visited now (Lemma 1', from the last one:
         # along the boundary, the next is near) where the robot can rest there
@@ -968,6 +976,20 @@ def certify_hull(
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
+
+
+def _diametral_side(nav: Navigator, A: str, B: str, C: str, D: str) -> bool | None:
+    """Fact 11 from the remembered reading at the midpoint of ``AB`` (``ABC`` a Delaunay
+    triangle): True if ``D`` is inside the circle on diameter ``AB`` and on ``C``'s side,
+    False if inside and on the far side, None if that reading is not remembered or ``D`` is
+    not inside it."""
+    m = nav.midpoint_reading(A, B)
+    if m is None:
+        return None
+    diametral = Inside(m, (A, B))
+    if D not in diametral:
+        return None
+    return C in diametral
 
 
 def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
@@ -998,7 +1020,10 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
 
 def first_triangle(nav: Navigator) -> Triangle:
     """Facts 1 and 5: go to the landmark nearest the robot, take its nearest neighbour, and
-    descend from the empty circle on their diameter.
+    descend from the empty circle on their diameter: with a robot that can rest at the
+    midpoint, by a slide from there to the first circle a landmark joins on the side of the
+    third nearest (:meth:`~distorder.robot.strategies.navigate.Navigator.open_side`), else
+    from the circle through the third nearest.
 
     Examples
     --------
@@ -1011,6 +1036,9 @@ def first_triangle(nav: Navigator) -> Triangle:
     A = nav.sense().first
     nav.robot.toward(A, track=(A,))  # the others need not be watched on the way
     _, B, D = nav.sense().head(3)  # Fact 1: AB is a Delaunay edge
+    opened = nav.open_side(A, B, D)  # from its midpoint, by a slide (if it can rest there)
+    if opened is not None:
+        (D,) = set(opened) - {A, B}
     return descend(nav, A, B, D)
 
 

@@ -69,6 +69,7 @@ from ...robot.motion import (
     Constant,
     Equidistant,
     EscapeError,
+    Joins,
     MotionError,
     Never,
     Policy,
@@ -880,6 +881,39 @@ class ExactEngine:
             )
         return None
 
+    # -- watched landmarks (a Joins stop) ------------------------------------------------------
+    def _join_time(
+        self, X: int, Y: int, W: int, DX: int, DY: int, watch: tuple[int, list[int]]
+    ) -> tuple[int, int] | None:
+        """The first time ``s > 0`` on the segment ``(X + s DX, Y + s DY) / W`` where a
+        watched landmark is tied with landmark ``a`` (``watch = (a, watched)``, indices):
+        the gap ``W^2 (|q - x|^2 - |q - a|^2) = d0 + 2 s d1`` is linear in ``s`` (the fact
+        every event rests on), so each watched landmark costs one root, not events."""
+        ga, watched = watch
+        ix, iy = self._ix, self._iy
+        ua, va = X - ix[ga] * W, Y - iy[ga] * W
+        g0, g1 = ua * ua + va * va, DX * ua + DY * va
+        best: tuple[int, int] | None = None
+        for g in watched:
+            u, v = X - ix[g] * W, Y - iy[g] * W
+            d0, d1 = u * u + v * v - g0, DX * u + DY * v - g1
+            if d0 == 0 or (d0 > 0) == (d1 > 0) or d1 == 0:
+                continue  # tied where it starts (decided there), or never tied ahead
+            num, den = (d0, -2 * d1) if d1 < 0 else (-d0, 2 * d1)
+            if best is None or num * best[1] < best[0] * den:
+                best = (num, den)
+        return best
+
+    def _tied_with(self, X: int, Y: int, W: int, watch: tuple[int, list[int]]) -> int | None:
+        """A watched landmark tied with ``a`` at the point, or None."""
+        ga, watched = watch
+        ix, iy = self._ix, self._iy
+        ga2 = (X - ix[ga] * W) ** 2 + (Y - iy[ga] * W) ** 2
+        for g in watched:
+            if (X - ix[g] * W) ** 2 + (Y - iy[g] * W) ** 2 == ga2:
+                return g
+        return None
+
     # -- running -------------------------------------------------------------------------------
     def _lean_constant(self, tr: _Tracked, prim: Primitive, eq: list[int] | None) -> Reading:
         """A lean run of one primitive among ``k <= 4`` tracked landmarks: no trajectory
@@ -926,7 +960,12 @@ class ExactEngine:
         return _reading(labs, *_rank(_at_time(G0, G1, num, den)))
 
     def _lean_policy(
-        self, tr: _Tracked, policy: Policy, eq: list[int] | None, rest: bool = False
+        self,
+        tr: _Tracked,
+        policy: Policy,
+        eq: list[int] | None,
+        rest: bool = False,
+        joins: Joins | None = None,
     ) -> Reading:
         """A lean run of a feedback policy among ``k <= 4`` tracked landmarks (Algorithm 3's
         TOWARD(LAST), Algorithm 4's policy): no trajectory kept, no path budget, and a stop
@@ -936,7 +975,9 @@ class ExactEngine:
         the list of its pairs' crossing times, an event the exact minimum of them, and the
         orders at and after an event are sorted from its exact distances only where the
         policy or Proposition 1 reads them. ``rest``: the run also ends where the robot
-        comes to rest (:class:`~distorder.robot.motion.Rest`)."""
+        comes to rest (:class:`~distorder.robot.motion.Rest`); ``joins``: where a watched
+        landmark is tied with its ``a`` (:class:`~distorder.robot.motion.Joins`, one root
+        a watched landmark a segment, :meth:`_join_time`)."""
         cnt = self.counters
         cnt.runs += 1
         labs, lx, ly = tr.labs, tr.lx, tr.ly
@@ -946,6 +987,14 @@ class ExactEngine:
         at_order, at_ties = _rank(G0)
         if eq is not None and _tied(G0, eq):
             return _reading(labs, at_order, at_ties)
+        watch = None
+        if joins is not None:
+            joins.joined = None
+            watch = (self._index[joins.a], [self._index[x] for x in joins.labels])
+            g = self._tied_with(X, Y, W, watch)
+            if g is not None:
+                joins.joined = self.labels[g]
+                return _reading(labs, at_order, at_ties)
         choices = _Choices(policy, labs)
         move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
         if move is None:  # a TOWARD done where it starts (or at rest there)
@@ -965,12 +1014,42 @@ class ExactEngine:
                 pending = _crossings(G0, G1)
                 ws = W * scale
                 step = _length(DX, DY, ws)  # world units per unit of s
+                jt = None if watch is None else self._join_time(X, Y, W, DX, DY, watch)
                 while True:
                     if pending:  # the next event: the exact minimum of the crossing times
                         num, den = pending[0]
                         for n2, d2 in pending:
                             if n2 * den < num * d2:
                                 num, den = n2, d2
+                    # a watched landmark tied with a first (at an event too; not past s = 1)
+                    join = jt is not None and (not pending or jt[0] * den <= num * jt[1])
+                    join = join and not (to_target and jt is not None and jt[0] > jt[1])
+                    if join:
+                        assert jt is not None
+                        if kind == "slide":
+                            assert isinstance(motion, Slide)
+                            at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is not None and at_rest[0] * jt[1] <= jt[0] * at_rest[1]:
+                                num, den = at_rest  # at rest at the midpoint first
+                                path += _travel(step, DX, DY, ws, num, den)
+                                X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                                self.pos = (X, Y, W)
+                                self.record.path_length += path
+                                return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
+                        num, den = jt
+                        events += 1
+                        if events > max_events:
+                            raise BudgetError(
+                                f"run exceeded its budget of {max_events} sensor events"
+                            )
+                        path += _travel(step, DX, DY, ws, num, den)
+                        X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                        assert joins is not None and watch is not None
+                        g = self._tied_with(X, Y, W, watch)
+                        joins.joined = None if g is None else self.labels[g]
+                        self.pos = (X, Y, W)
+                        self.record.path_length += path
+                        return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
                     if to_target and (not pending or num > den):
                         # arrival at the target landmark at s = 1: its reading is that of
                         # the landmark (a tie there is a crossing at s = 1 or a pair tied
@@ -1053,19 +1132,25 @@ class ExactEngine:
                 if isinstance(stop, Equidistant)
                 else None
             )
-            if eq is not None or type(stop) is Never or type(stop) is Rest:
+            joins = stop if type(stop) is Joins else None
+            if eq is not None or joins is not None or type(stop) is Never or type(stop) is Rest:
                 if type(policy) is not Constant:
-                    return self._lean_policy(tr, policy, eq, stop.rest)
+                    return self._lean_policy(tr, policy, eq, stop.rest, joins)
                 max_events = self.budget.max_events
-                if max_events is None or max_events >= _PAIRS:
+                if joins is None and (max_events is None or max_events >= _PAIRS):
                     return self._lean_constant(tr, policy.primitive, eq)
         cnt = self.counters
         run_id = cnt.runs
         cnt.runs += 1
         max_events = self.budget.events(len(labs))
         max_path = self.budget.max_path if self.budget.max_path is not None else math.inf
-        never = isinstance(stop, (Never, Rest))
+        never = isinstance(stop, (Never, Rest, Joins))
         rest = stop.rest
+        joins = stop if isinstance(stop, Joins) else None
+        watch = None
+        if joins is not None:
+            joins.joined = None
+            watch = (self._index[joins.a], [self._index[x] for x in joins.labels])
         constant = isinstance(policy, Constant)
         # an Equidistant stop is decided on the exact distances at each event (its labels
         # are equidistant on the segment after an event only if they are at the event)
@@ -1082,6 +1167,11 @@ class ExactEngine:
             stopped = all(G0[b] == G0[eq[0]] for b in eq[1:])
         else:
             stopped = not never and stop(at)
+        if watch is not None and joins is not None:
+            g = self._tied_with(X, Y, W, watch)
+            if g is not None:
+                joins.joined = self.labels[g]
+                stopped = True
         if stopped:
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
@@ -1104,8 +1194,39 @@ class ExactEngine:
                 ws = W * self._scale
                 step = _length(DX, DY, ws)  # world units per unit of s
                 at_one = False
+                jt = None if watch is None else self._join_time(X, Y, W, DX, DY, watch)
                 while True:
                     ev = seg.next_event()
+                    # a watched landmark tied with a first (at an event too; not past s = 1)
+                    if (
+                        jt is not None
+                        and (ev is None or jt[0] * ev[1] <= ev[0] * jt[1])
+                        and not (to_target and jt[0] > jt[1])
+                    ):
+                        assert joins is not None and watch is not None
+                        num, den = jt
+                        if kind == "slide":
+                            assert isinstance(motion, Slide)
+                            at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is not None and at_rest[0] * den <= num * at_rest[1]:
+                                num, den = at_rest  # at rest at the midpoint first
+                                jt = None
+                        if jt is not None:
+                            events += 1
+                            if events > max_events:
+                                raise BudgetError(
+                                    f"run exceeded its budget of {max_events} sensor events"
+                                )
+                        path += _travel(step, DX, DY, ws, num, den)
+                        if path > max_path:
+                            raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                        X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                        at = _reading(labs, *rank(_squared(tr, X, Y, W)))
+                        if jt is not None:
+                            g = self._tied_with(X, Y, W, watch)
+                            joins.joined = None if g is None else self.labels[g]
+                        move = None
+                        break
                     if to_target and (ev is None or ev[0] > ev[1]):
                         # arrival at the target landmark at s = 1
                         path += step

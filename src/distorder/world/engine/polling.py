@@ -71,6 +71,7 @@ from ...robot.motion import (
     BudgetError,
     Equidistant,
     EscapeError,
+    Joins,
     MotionError,
     Policy,
     Primitive,
@@ -234,6 +235,10 @@ class PollingEngine:
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
+        joins = stop if isinstance(stop, Joins) else None
+        if joins is not None:  # watched landmarks are tracked here (the policy sees them)
+            joins.joined = None
+            T = sorted(set(T) | {self._index[x] for x in joins.labels})
         rec = self.record
         cnt = self.counters
         run_id = cnt.runs
@@ -258,6 +263,7 @@ class PollingEngine:
         rejected = 0  # stops the window saw that a standing reading did not confirm
         prev = (0.0, 0.0)  # the heading of the last step
         trail: deque[tuple[float, float]] | None = deque(maxlen=self.REST) if stop.rest else None
+        side: dict[str, bool] | None = None  # a Joins stop: watched farther than its a?
         while True:
             changed = reading != last
             quiet_polls = 0 if changed else quiet_polls + 1
@@ -268,7 +274,15 @@ class PollingEngine:
                     raise BudgetError(
                         f"run exceeded its budget of {self.budget.events(len(T))} sensor events"
                     )
-            if eq_labels is None:
+            if joins is not None:  # a watched one has crossed a (or is tied with it)
+                if side is None:
+                    side = {x: reading.closer(joins.a, x) for x in joins.labels}
+                flipped = [x for x in joins.labels if reading.closer(joins.a, x) != side[x]]
+                tied = [x for x in joins.labels if reading.equidistant(x, joins.a)]
+                if tied or flipped:
+                    joins.joined = (tied or flipped)[0]
+                done = bool(tied or flipped)
+            elif eq_labels is None:
                 done = stop(reading)
             elif reading.equidistant(*eq_labels):
                 done = True
