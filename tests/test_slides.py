@@ -273,3 +273,39 @@ def test_a_tracked_landmark_inside_where_the_slide_starts_is_not_taken_for_a_joi
     assert got is not None
     _check_verdict(world, _points(L), nav.robot, (A, B, C, D), got)
     assert got[0]  # D is on the far side
+
+
+@settings(max_examples=60, deadline=None)
+@given(landmark_sets(min_n=4, max_n=14), st.data())
+def test_the_first_circle_on_a_side_of_an_empty_diametral_circle(L, data):
+    # open_side: from the midpoint of AB whose circle on diameter AB is empty (a Gabriel
+    # edge, as Fact 1's nearest pair is), the robot ends at the center of a circle through
+    # A, B and a landmark on D's side, holding only landmarks of D's side: if it is empty,
+    # it is the Delaunay triangle on AB on that side
+    P = _points(L)
+    labels = list(L.labels)
+    gabriel = [
+        (a, b)
+        for i, a in enumerate(labels)
+        for b in labels[i + 1 :]
+        if all(
+            _dist2(P[x], _mid(P[a], P[b])) > _dist2(P[a], _mid(P[a], P[b]))
+            for x in labels
+            if x not in (a, b)
+        )
+    ]
+    A, B = data.draw(st.permutations(data.draw(st.sampled_from(gabriel))))
+    D = data.draw(st.sampled_from([x for x in labels if x not in (A, B)]))
+    world = World(L)
+    robot = world.robot(start=A, keep_trajectory=False)
+    nav = Navigator(robot, farthest_start=True)
+    got = nav.open_side(A, B, D)
+    assert got is not None
+    (X,) = set(got) - {A, B}
+    side = _orient(P[A], P[B], P[D]) > 0
+    assert (_orient(P[A], P[B], P[X]) > 0) == side
+    assert world.position(robot) == _center(P[A], P[B], P[X])
+    inside = nav.inside(*got)
+    assert all((_orient(P[A], P[B], P[y]) > 0) == side for y in inside)
+    if not inside:
+        assert got in set(true_triangles(L))
