@@ -157,18 +157,15 @@ larger circles through the edge make the path longer, now without saving navigat
 (Fact 13's verdicts on the known side reach no new circumcenter:
 ``benchmarks/bench_paths.py``).
 
-What the path still costs, beyond the circumcenters: the visits to edge midpoints (from a
-circumcenter, a trip to a landmark and back along the edge, Algorithm 1's motion: on
-uniform and clustered sets of 100 and 300 landmarks about 2.3 times the circumcenter MST
-for the first visits and 1 more for the returns between slides, half of the path), the
-side tests where Fact 13 does not apply (a right angle, a candidate inside the diametral
-circle, the ascents), and the slides on ``C``'s side when the angle at ``C`` is obtuse
-(they go out until a tracked landmark joins: most often one near the circle where they
-start, proof (4) of :meth:`~distorder.robot.strategies.navigate.Navigator.cross`). In
-convex position the midpoint visits are nearly all of it (about 80 of 170 times the MST at
-n = 100, Algorithm 5's own visits most of the rest). A flat hull vertex no longer needs its far
-wedge (:func:`~distorder.world.bounds.walk_lower_bound`): the slide from the midpoint of a
-hull edge at it certifies it.
+What the path still costs, beyond the circumcenters (``benchmarks/bench_paths.py``): the
+slides along the Voronoi edges between circumcenters and the motions of the side tests
+(Fact 13's first legs end near the midpoint,
+:data:`~distorder.robot.strategies.navigate.EARLY`); the tries that find the candidate on ``C``'s side, whose verdict needs the slide
+back to the center of ``ABC``; and Fact 10's corner tests, each from a hull edge's midpoint
+back to the center of its triangle (the verdict on the inner side comes no sooner: every
+circle through the edge that holds a landmark of the inner side holds its third vertex's).
+In convex position those corner tests and the crossings of hull edges, trips from the
+medial axis out to the hull and back, are most of the path.
 """
 
 from __future__ import annotations
