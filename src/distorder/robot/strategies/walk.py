@@ -158,14 +158,14 @@ larger circles through the edge make the path longer, now without saving navigat
 ``benchmarks/bench_paths.py``).
 
 What the path still costs, beyond the circumcenters (``benchmarks/bench_paths.py``): the
-slides along the Voronoi edges between circumcenters and the motions of the side tests
-(Fact 13's first legs end near the midpoint,
-:data:`~distorder.robot.strategies.navigate.EARLY`); the tries that find the candidate on ``C``'s side, whose verdict needs the slide
-back to the center of ``ABC``; and Fact 10's corner tests, each from a hull edge's midpoint
-back to the center of its triangle (the verdict on the inner side comes no sooner: every
-circle through the edge that holds a landmark of the inner side holds its third vertex's).
-In convex position those corner tests and the crossings of hull edges, trips from the
-medial axis out to the hull and back, are most of the path.
+slides along the Voronoi edges between circumcenters and the legs of the side tests (Fact
+13's first leg ends near the midpoint,
+:data:`~distorder.robot.strategies.navigate.EARLY`); the tries that find the candidate on
+``C``'s side, whose verdict needs the slide back to the center of ``ABC``; and Fact 10's
+corner tests, each from a hull edge's midpoint back to the center of its triangle (on the
+inner side no landmark joins a circle through the edge before its third vertex does, since
+that triangle's circle is empty). In convex position those corner tests and the crossings
+of hull edges, trips from the medial axis out to the hull and back, are most of the path.
 """
 
 from __future__ import annotations
