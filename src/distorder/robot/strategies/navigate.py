@@ -138,6 +138,16 @@ Since the side test's first leg ends near the midpoint (:data:`EARLY`), 16 did a
 better than 8 (diagnostic runs, uniform and clustered n = 100, seeds 1-10: medians 2.84 and
 3.13 to 2.81 and 3.04, largest 3.35 and 3.81 to 3.11 and 3.70)."""
 _SCANNED = 64  # labels of a reading scanned for them
+BEYOND = 160
+"""Landmarks outside circle(ABC) watched by the slide of :meth:`Navigator.cross` that goes on
+past the center of ``ABC`` to the far side (the angle at ``C`` obtuse): the neighbour across
+``AB`` is the first of the far side to join, and it may rank far down the reading at the
+center (landmarks join in the order of their power over their distance from line ``AB``);
+a slide that misses it goes out to the next watched one and the descent comes back. Watched
+landmarks cost one comparison each per segment (:class:`~distorder.robot.motion.Joins`).
+On clustered n = 1,000, seed 1 (a diagnostic run), the neighbour ranked 110th there: with 16
+watched one such slide went 0.98 times the circumcenter MST out and 0.82 back, and the path
+fell from 4.45 to 2.81 times the MST with 160 (n = 2,000 uniform: 7.2 s of CPU, from 6.5)."""
 EARLY = 12
 """Landmarks nearest the midpoint tracked on the first leg of a side test by a slide
 (:meth:`Navigator.cross`, step (1)): the leg ends at the first change of their reading
@@ -147,9 +157,11 @@ a fifth against stopping only where the candidate is as near as an endpoint (dia
 runs of five sets: 4.91 to 3.19, 3.71 to 3.04, 4.74 to 3.32); 3 did a little less."""
 
 
-def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k: int) -> list[str]:
+def _outside(
+    r: Reading, on: str, skip: Container[str], known: Container[str], k: int, scan: int = 0
+) -> list[str]:
     """The first ``k`` labels of ``r`` strictly farther than ``on``, not in ``skip`` nor
-    ``known``, among the :data:`_SCANNED` labels after ``on``.
+    ``known``, among the ``scan`` (default :data:`_SCANNED`) labels after ``on``.
 
     Examples
     --------
@@ -159,7 +171,7 @@ def _outside(r: Reading, on: str, skip: Container[str], known: Container[str], k
     """
     got: list[str] = []
     start = r.position(on)  # (those before it are inside the circle: a circle may hold many)
-    for x in islice(r, start, start + _SCANNED):
+    for x in islice(r, start, start + (scan or _SCANNED)):
         if x in skip or x in known or not r.closer(on, x):
             continue
         got.append(x)
@@ -739,7 +751,7 @@ class Navigator:
         if X != C:  # it joined on C's side, where C stays inside
             t = self._arrive(triple(A, B, X), full)
             return False, Inside(self._seen(full), t)
-        beyond = _outside(near, C, watch, known, TRACKED)  # (4): outside circle(ABC)
+        beyond = _outside(near, C, watch, known, BEYOND, 2 * BEYOND)  # (4): outside circle(ABC)
         X, full = self._outward(A, B, [*watch, *beyond], full)  # past the centre: far side
         return True, self._arrive(triple(A, B, X), full)
 
@@ -806,17 +818,11 @@ class Navigator:
         AWAY from the nearer of the two (a slide away from their midpoint, Proposition 1)
         until one of ``watch`` is tied with them (the caller has proved one will be); that
         one, and the full reading where the robot stops."""
-        # two landmarks mirrored across the bisector are tied all along it (and join the
-        # circle together): track one of those tied here, beside the first ``keep`` (C and
-        # D, never mirrored: circle(ABC) is empty, and four cocircular landmarks on an empty
-        # circle are not in general position); and of the others only those strictly
-        # outside the circle here, which can only join it (one inside could leave, and be
-        # tied with A and B there as one that joins is: proof (4) of _cross)
-        kept = watch[:keep]
-        for x in watch[keep:]:
-            if full.closer(A, x) and not any(full.equidistant(x, y) for y in kept):
-                kept.append(x)
-        watch = kept
+        # beside the first ``keep`` (C and D), only those strictly outside the circle here,
+        # which can only join it (one inside could leave, and be tied with A and B there as
+        # one that joins is: proof (4) of _cross); watched, not tracked (Joins), two
+        # mirrored across the bisector, tied all along it, join together, either naming it
+        watch = [x for i, x in enumerate(watch) if i < keep or full.closer(A, x)]
         on = [x for x in watch if full.equidistant(x, A)]
         if not on:
 
