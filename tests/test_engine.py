@@ -21,7 +21,7 @@ from distorder.robot import (
 from distorder.world import Budget, World
 from distorder.world.landmarks import Landmarks, generate
 
-from .conftest import exact_circumcenter, landmark_sets, points, true_reading
+from .conftest import exact_circumcenter, general_position, landmark_sets, points, true_reading
 
 
 @given(landmark_sets(max_n=9), points)
@@ -493,6 +493,37 @@ def test_a_slide_toward_a_pair_comes_to_rest_exactly_at_its_midpoint(L, p, data)
     assume(tuple(map(F, p)) != mid)
     with pytest.raises(StuckError, match="rest"):
         world.robot(start=p).run(farther, None, track=(a, b, *more))
+
+
+@given(
+    st.integers(-6, 6),
+    st.integers(1, 6),
+    st.integers(-6, 6),
+    st.tuples(st.integers(1, 5), st.integers(-5, 5)),
+    st.tuples(st.integers(1, 4), st.integers(1, 4)),
+)
+def test_a_rest_anywhere_but_the_midpoint_stays_stuck(cx, h, t, u, k):
+    # Rest accepts only the midpoint of x and y: two other directions TOWARD(c) / TOWARD(d)
+    # that cancel on their bisector, at a point that is not the midpoint (exact rationals),
+    # leave the robot stuck there (as a slide that meets such a point mid-segment is)
+    from distorder.robot import Rest
+
+    (ux, uy), (k1, k2) = u, k
+    assume(k1 != k2 and t != 0)
+    # x, y on either side of the vertical bisector X = cx; P on it, above the midpoint
+    x, y, P = (cx - h, 0), (cx + h, 0), (F(cx), F(t))
+    c = (P[0] + k1 * ux, P[1] + k1 * uy)  # TOWARD(c) from x's side points to y's: out
+    d = (P[0] - k2 * ux, P[1] - k2 * uy)  # TOWARD(d), the opposite unit vector: they cancel
+    L = general_position([x, y, c, d])
+    assume(L is not None)
+    assert L is not None and t != 0  # P is not the midpoint (cx, 0)
+
+    def pull(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l3") if r.closer("l1", "l2") else TOWARD("l4")
+
+    for keep in (False, True):
+        with pytest.raises(StuckError, match="rest"):
+            World(L).robot(start=P, keep_trajectory=keep).run(pull, Rest(), track=L.labels)
 
 
 def test_the_polling_robot_feels_rest_near_the_midpoint():

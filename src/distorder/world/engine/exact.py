@@ -495,6 +495,9 @@ class _Proposition1:
         self.groups = self._tie_groups(order, ties)
         self.options: dict[object, _Move | None] = {}
         self.cancel: list[str] = []
+        # a cancelling pair TOWARD(x) / TOWARD(y) on the bisector of x and y: the point is
+        # their midpoint, the one place a Rest stop accepts (elsewhere it stays stuck)
+        self.at_midpoint = False
         self._choices: dict[tuple[int, ...], tuple[Primitive, tuple[int, int] | None]] = {}
 
     @staticmethod
@@ -590,6 +593,7 @@ class _Proposition1:
                             self.options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
                         elif ps == 0:
                             self.cancel.append(f"{p1} / {p2}")
+                            self._note_midpoint(x, y, p1, p2)
 
     def pair(self, start: int, x: int, y: int) -> None:
         """:meth:`consistent` and :meth:`slides` where only ``x`` and ``y`` (in index
@@ -624,6 +628,14 @@ class _Proposition1:
                     options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
                 elif ps == 0:
                     self.cancel.append(f"{p1} / {p2}")
+                    self._note_midpoint(x, y, p1, p2)
+
+    def _note_midpoint(self, x: int, y: int, p1: Primitive, p2: Primitive) -> None:
+        """Note a cancelling pair ``TOWARD(x) / TOWARD(y)``: the robot is at their midpoint
+        (:meth:`ExactEngine._check_slide`: their sum vanishes only there)."""
+        labs = self.tr.labs
+        if {p1, p2} == {TOWARD(labs[x]), TOWARD(labs[y])}:
+            self.at_midpoint = True
 
     def resolve(self, rest: bool = False) -> _Move | None:
         """The one option, or a :class:`StuckError` naming the tied landmarks and the case.
@@ -641,7 +653,7 @@ class _Proposition1:
             return next(iter(options.values()))
         tied = "; ".join("=".join(self.tr.labs[j] for j in m) for _, m in self.groups)
         if not options and self.cancel:
-            if rest:
+            if rest and self.at_midpoint:
                 return None
             raise StuckError(
                 f"the robot comes to rest where {tied}: the directions {self.cancel[0]} of the two "
