@@ -580,6 +580,45 @@ def test_a_watched_landmark_ends_the_run_where_it_ties_with_its_anchor(L, p, dat
     assert counts[0] == counts[1]  # the lean loop and the general one: the same run
 
 
+@given(
+    st.tuples(st.integers(-9, 9), st.integers(-9, 9)),
+    st.tuples(st.integers(1, 9), st.integers(-9, 9)),
+    st.sampled_from([(1, 1), (-1, -1), (1, -1), (-1, 1)]),
+    points,
+)
+def test_a_watched_landmark_tied_at_the_point_of_rest_leaves_the_run_at_rest(m, uv, sg, p):
+    # Joins: a tie that comes exactly at the midpoint M of a and b, where the slide comes
+    # to rest (x on the circle on diameter ab: a right angle at x), ends the run at rest,
+    # joined None, as the docstring says; lean and full loops alike (exact rationals)
+    from distorder.robot import Joins
+
+    (mx, my), (u, v), (su, sv) = m, uv, sg
+    a, b, x = (mx + u, my + v), (mx - u, my - v), (mx + su * v, my + sv * u)
+    L = general_position([a, b, x])
+    assume(L is not None)
+    assert L is not None
+    M = (F(mx), F(my))
+    assert true_reading(L, M).equidistant("l1", "l2", "l3")  # x is tied with a at M
+    # off line ab, the robot reaches M only by the slide (on it, TOWARD a or b passes M
+    # and the tie ends the run before the slide: joined x, as where it starts at M)
+    px, py = map(F, p)
+    assume((px - a[0]) * (b[1] - a[1]) != (py - a[1]) * (b[0] - a[0]))
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+
+    world = World(L)
+    for keep in (False, True):
+        robot = world.robot(start=p, keep_trajectory=keep)
+        stop = Joins("l1", "l3", rest=True)
+        robot.run(farther, stop, track=("l1", "l2"))
+        if world.position(robot) == M:
+            assert stop.joined is None
+        else:  # x tied with a before M: the run ended there
+            assert stop.joined == "l3"
+            assert true_reading(L, world.position(robot)).equidistant("l1", "l3")
+
+
 def test_a_watched_landmark_ends_a_polling_run_where_it_crosses():
     from distorder.robot import Joins
 

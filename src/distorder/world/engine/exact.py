@@ -873,13 +873,9 @@ class ExactEngine:
         # no event ahead, a projection that is not positive far away means it rests first
         bad = -1 if until is not None else 0
         if d1 is None or d2 is None or _proj_sign(DX, DY, d1, d2) <= bad:
-            if rest and {sl.first, sl.second} == {TOWARD(sl.a), TOWARD(sl.b)}:
-                ga, gb = self._index[sl.a], self._index[sl.b]
-                # q(s) = (X + s DX, Y + s DY) / W meets M = (a + b) / 2 where the
-                # projection of W M - (X, Y) on (DX, DY) is s |D|^2 (q(0) is on the bisector)
-                mx, my = self._ix[ga] + self._ix[gb], self._iy[ga] + self._iy[gb]
-                num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
-                den = 2 * (DX * DX + DY * DY)
+            at_rest = self._rest_time(sl, X, Y, W, DX, DY, rest)
+            if at_rest is not None:
+                num, den = at_rest
                 if until is None or num * until[1] <= until[0] * den:
                     return num, den
             where = (
@@ -892,6 +888,21 @@ class ExactEngine:
                 f"{where}: the robot is stuck on the bisector of {sl.a} and {sl.b}"
             )
         return None
+
+    def _rest_time(
+        self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, rest: bool
+    ) -> tuple[int, int] | None:
+        """With ``rest`` and a slide ``TOWARD(a) / TOWARD(b)``, the time ``(num, den)`` of
+        their midpoint ``M`` on the segment, where it comes to rest (:meth:`_check_slide`);
+        otherwise None."""
+        if not rest or {sl.first, sl.second} != {TOWARD(sl.a), TOWARD(sl.b)}:
+            return None
+        ga, gb = self._index[sl.a], self._index[sl.b]
+        # q(s) = (X + s DX, Y + s DY) / W meets M = (a + b) / 2 where the
+        # projection of W M - (X, Y) on (DX, DY) is s |D|^2 (q(0) is on the bisector)
+        mx, my = self._ix[ga] + self._ix[gb], self._iy[ga] + self._iy[gb]
+        num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
+        return num, 2 * (DX * DX + DY * DY)
 
     # -- watched landmarks (a Joins stop) ------------------------------------------------------
     def _join_time(
@@ -1041,6 +1052,8 @@ class ExactEngine:
                         if kind == "slide":
                             assert isinstance(motion, Slide)
                             at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is None:  # a tie at the point of rest: at rest first
+                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
                             if at_rest is not None and at_rest[0] * jt[1] <= jt[0] * at_rest[1]:
                                 num, den = at_rest  # at rest at the midpoint first
                                 path += _travel(step, DX, DY, ws, num, den)
@@ -1220,6 +1233,8 @@ class ExactEngine:
                         if kind == "slide":
                             assert isinstance(motion, Slide)
                             at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is None:  # a tie at the point of rest: at rest first
+                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
                             if at_rest is not None and at_rest[0] * den <= num * at_rest[1]:
                                 num, den = at_rest  # at rest at the midpoint first
                                 jt = None
