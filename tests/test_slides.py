@@ -309,3 +309,21 @@ def test_the_first_circle_on_a_side_of_an_empty_diametral_circle(L, data):
     assert all((_orient(P[A], P[B], P[y]) > 0) == side for y in inside)
     if not inside:
         assert got in set(true_triangles(L))
+
+
+def test_fact14_a_right_angle_across_where_the_slide_rests_ends_at_the_midpoint():
+    # Fact 14 from the center of ABC: X = l4 sees AB at a right angle (on the circle on
+    # diameter AB, its tie with A comes exactly at the midpoint M, where the slide rests)
+    # and Y = l5, unwatched, is inside that circle on the far side: the robot rests at M,
+    # the center of circle(ABX) (exact rationals), and the descent is the caller's; no
+    # slide back from M, where AWAY from A and B would cancel
+    L = Landmarks.from_points([(0, 0), (20, 0), (9, 30), (16, -8), (11, -5)])
+    pts = _points(L)
+    M = ((pts["l1"][0] + pts["l2"][0]) / 2, (pts["l1"][1] + pts["l2"][1]) / 2)
+    r2 = [(pts[x][0] - M[0]) ** 2 + (pts[x][1] - M[1]) ** 2 for x in ("l1", "l4", "l5")]
+    assert r2[0] == r2[1] > r2[2]  # X on the circle on diameter AB, Y inside it
+    world = World(L)
+    nav = Navigator(world.robot("l3"), farthest_start=True)
+    near = nav.circumcenter("l1", "l2", "l3")
+    assert nav.from_center("l1", "l2", "l3", near, ["l4"]) == ("l1", "l2", "l4")
+    assert world.position(nav.robot) == M
