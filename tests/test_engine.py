@@ -21,7 +21,7 @@ from distorder.robot import (
 from distorder.world import Budget, World
 from distorder.world.landmarks import Landmarks, generate
 
-from .conftest import exact_circumcenter, landmark_sets, points, true_reading
+from .conftest import exact_circumcenter, general_position, landmark_sets, points, true_reading
 
 
 @given(landmark_sets(max_n=9), points)
@@ -495,6 +495,37 @@ def test_a_slide_toward_a_pair_comes_to_rest_exactly_at_its_midpoint(L, p, data)
         world.robot(start=p).run(farther, None, track=(a, b, *more))
 
 
+@given(
+    st.integers(-6, 6),
+    st.integers(1, 6),
+    st.integers(-6, 6),
+    st.tuples(st.integers(1, 5), st.integers(-5, 5)),
+    st.tuples(st.integers(1, 4), st.integers(1, 4)),
+)
+def test_a_rest_anywhere_but_the_midpoint_stays_stuck(cx, h, t, u, k):
+    # Rest accepts only the midpoint of x and y: two other directions TOWARD(c) / TOWARD(d)
+    # that cancel on their bisector, at a point that is not the midpoint (exact rationals),
+    # leave the robot stuck there (as a slide that meets such a point mid-segment is)
+    from distorder.robot import Rest
+
+    (ux, uy), (k1, k2) = u, k
+    assume(k1 != k2 and t != 0)
+    # x, y on either side of the vertical bisector X = cx; P on it, above the midpoint
+    x, y, P = (cx - h, 0), (cx + h, 0), (F(cx), F(t))
+    c = (P[0] + k1 * ux, P[1] + k1 * uy)  # TOWARD(c) from x's side points to y's: out
+    d = (P[0] - k2 * ux, P[1] - k2 * uy)  # TOWARD(d), the opposite unit vector: they cancel
+    L = general_position([x, y, c, d])
+    assume(L is not None)
+    assert L is not None and t != 0  # P is not the midpoint (cx, 0)
+
+    def pull(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l3") if r.closer("l1", "l2") else TOWARD("l4")
+
+    for keep in (False, True):
+        with pytest.raises(StuckError, match="rest"):
+            World(L).robot(start=P, keep_trajectory=keep).run(pull, Rest(), track=L.labels)
+
+
 def test_the_polling_robot_feels_rest_near_the_midpoint():
     from distorder.robot import Rest
 
@@ -547,6 +578,45 @@ def test_a_watched_landmark_ends_the_run_where_it_ties_with_its_anchor(L, p, dat
         assert robot.counters.sensor_events <= reference.counters.sensor_events
         counts.append((robot.counters, world.path_length(robot), stop.joined))
     assert counts[0] == counts[1]  # the lean loop and the general one: the same run
+
+
+@given(
+    st.tuples(st.integers(-9, 9), st.integers(-9, 9)),
+    st.tuples(st.integers(1, 9), st.integers(-9, 9)),
+    st.sampled_from([(1, 1), (-1, -1), (1, -1), (-1, 1)]),
+    points,
+)
+def test_a_watched_landmark_tied_at_the_point_of_rest_leaves_the_run_at_rest(m, uv, sg, p):
+    # Joins: a tie that comes exactly at the midpoint M of a and b, where the slide comes
+    # to rest (x on the circle on diameter ab: a right angle at x), ends the run at rest,
+    # joined None, as the docstring says; lean and full loops alike (exact rationals)
+    from distorder.robot import Joins
+
+    (mx, my), (u, v), (su, sv) = m, uv, sg
+    a, b, x = (mx + u, my + v), (mx - u, my - v), (mx + su * v, my + sv * u)
+    L = general_position([a, b, x])
+    assume(L is not None)
+    assert L is not None
+    M = (F(mx), F(my))
+    assert true_reading(L, M).equidistant("l1", "l2", "l3")  # x is tied with a at M
+    # off line ab, the robot reaches M only by the slide (on it, TOWARD a or b passes M
+    # and the tie ends the run before the slide: joined x, as where it starts at M)
+    px, py = map(F, p)
+    assume((px - a[0]) * (b[1] - a[1]) != (py - a[1]) * (b[0] - a[0]))
+
+    def farther(r):  # type: ignore[no-untyped-def]
+        return TOWARD("l2") if r.closer("l1", "l2") else TOWARD("l1")
+
+    world = World(L)
+    for keep in (False, True):
+        robot = world.robot(start=p, keep_trajectory=keep)
+        stop = Joins("l1", "l3", rest=True)
+        robot.run(farther, stop, track=("l1", "l2"))
+        if world.position(robot) == M:
+            assert stop.joined is None
+        else:  # x tied with a before M: the run ended there
+            assert stop.joined == "l3"
+            assert true_reading(L, world.position(robot)).equidistant("l1", "l3")
 
 
 def test_a_watched_landmark_ends_a_polling_run_where_it_crosses():

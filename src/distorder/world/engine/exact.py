@@ -495,6 +495,9 @@ class _Proposition1:
         self.groups = self._tie_groups(order, ties)
         self.options: dict[object, _Move | None] = {}
         self.cancel: list[str] = []
+        # a cancelling pair TOWARD(x) / TOWARD(y) on the bisector of x and y: the point is
+        # their midpoint, the one place a Rest stop accepts (elsewhere it stays stuck)
+        self.at_midpoint = False
         self._choices: dict[tuple[int, ...], tuple[Primitive, tuple[int, int] | None]] = {}
 
     @staticmethod
@@ -590,6 +593,7 @@ class _Proposition1:
                             self.options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
                         elif ps == 0:
                             self.cancel.append(f"{p1} / {p2}")
+                            self._note_midpoint(x, y, p1, p2)
 
     def pair(self, start: int, x: int, y: int) -> None:
         """:meth:`consistent` and :meth:`slides` where only ``x`` and ``y`` (in index
@@ -624,6 +628,14 @@ class _Proposition1:
                     options[(x, y, sigma)] = _Move("slide", Dx, Dy, False, sl, (x, y))
                 elif ps == 0:
                     self.cancel.append(f"{p1} / {p2}")
+                    self._note_midpoint(x, y, p1, p2)
+
+    def _note_midpoint(self, x: int, y: int, p1: Primitive, p2: Primitive) -> None:
+        """Note a cancelling pair ``TOWARD(x) / TOWARD(y)``: the robot is at their midpoint
+        (:meth:`ExactEngine._check_slide`: their sum vanishes only there)."""
+        labs = self.tr.labs
+        if {p1, p2} == {TOWARD(labs[x]), TOWARD(labs[y])}:
+            self.at_midpoint = True
 
     def resolve(self, rest: bool = False) -> _Move | None:
         """The one option, or a :class:`StuckError` naming the tied landmarks and the case.
@@ -641,7 +653,7 @@ class _Proposition1:
             return next(iter(options.values()))
         tied = "; ".join("=".join(self.tr.labs[j] for j in m) for _, m in self.groups)
         if not options and self.cancel:
-            if rest:
+            if rest and self.at_midpoint:
                 return None
             raise StuckError(
                 f"the robot comes to rest where {tied}: the directions {self.cancel[0]} of the two "
@@ -861,13 +873,9 @@ class ExactEngine:
         # no event ahead, a projection that is not positive far away means it rests first
         bad = -1 if until is not None else 0
         if d1 is None or d2 is None or _proj_sign(DX, DY, d1, d2) <= bad:
-            if rest and {sl.first, sl.second} == {TOWARD(sl.a), TOWARD(sl.b)}:
-                ga, gb = self._index[sl.a], self._index[sl.b]
-                # q(s) = (X + s DX, Y + s DY) / W meets M = (a + b) / 2 where the
-                # projection of W M - (X, Y) on (DX, DY) is s |D|^2 (q(0) is on the bisector)
-                mx, my = self._ix[ga] + self._ix[gb], self._iy[ga] + self._iy[gb]
-                num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
-                den = 2 * (DX * DX + DY * DY)
+            at_rest = self._rest_time(sl, X, Y, W, DX, DY, rest)
+            if at_rest is not None:
+                num, den = at_rest
                 if until is None or num * until[1] <= until[0] * den:
                     return num, den
             where = (
@@ -880,6 +888,21 @@ class ExactEngine:
                 f"{where}: the robot is stuck on the bisector of {sl.a} and {sl.b}"
             )
         return None
+
+    def _rest_time(
+        self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, rest: bool
+    ) -> tuple[int, int] | None:
+        """With ``rest`` and a slide ``TOWARD(a) / TOWARD(b)``, the time ``(num, den)`` of
+        their midpoint ``M`` on the segment, where it comes to rest (:meth:`_check_slide`);
+        otherwise None."""
+        if not rest or {sl.first, sl.second} != {TOWARD(sl.a), TOWARD(sl.b)}:
+            return None
+        ga, gb = self._index[sl.a], self._index[sl.b]
+        # q(s) = (X + s DX, Y + s DY) / W meets M = (a + b) / 2 where the
+        # projection of W M - (X, Y) on (DX, DY) is s |D|^2 (q(0) is on the bisector)
+        mx, my = self._ix[ga] + self._ix[gb], self._iy[ga] + self._iy[gb]
+        num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
+        return num, 2 * (DX * DX + DY * DY)
 
     # -- watched landmarks (a Joins stop) ------------------------------------------------------
     def _join_time(
@@ -1029,6 +1052,8 @@ class ExactEngine:
                         if kind == "slide":
                             assert isinstance(motion, Slide)
                             at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is None:  # a tie at the point of rest: at rest first
+                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
                             if at_rest is not None and at_rest[0] * jt[1] <= jt[0] * at_rest[1]:
                                 num, den = at_rest  # at rest at the midpoint first
                                 path += _travel(step, DX, DY, ws, num, den)
@@ -1208,6 +1233,8 @@ class ExactEngine:
                         if kind == "slide":
                             assert isinstance(motion, Slide)
                             at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
+                            if at_rest is None:  # a tie at the point of rest: at rest first
+                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
                             if at_rest is not None and at_rest[0] * den <= num * at_rest[1]:
                                 num, den = at_rest  # at rest at the midpoint first
                                 jt = None
