@@ -904,6 +904,49 @@ class ExactEngine:
         num = (mx * W - 2 * X) * DX + (my * W - 2 * Y) * DY
         return num, 2 * (DX * DX + DY * DY)
 
+    def _rest_before(
+        self,
+        motion: Primitive | Slide,
+        X: int,
+        Y: int,
+        W: int,
+        DX: int,
+        DY: int,
+        until: tuple[int, int],
+        rest: bool,
+    ) -> tuple[int, int] | None:
+        """Where a slide comes to rest at or before time ``until`` (a watched landmark's
+        tie): the midpoint's time (:meth:`_rest_time`), or None (no slide, or one that rests
+        later). At the very time of the tie the rest comes first: the run ends at rest, not
+        on the tie. A slide stuck before ``until`` is a :class:`StuckError`
+        (:meth:`_check_slide`)."""
+        if not isinstance(motion, Slide):
+            return None
+        self._check_slide(motion, X, Y, W, DX, DY, until, rest)
+        at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
+        if at_rest is not None and at_rest[0] * until[1] <= until[0] * at_rest[1]:
+            return at_rest
+        return None
+
+    def _lean_end(
+        self,
+        tr: _Tracked,
+        X: int,
+        Y: int,
+        W: int,
+        DX: int,
+        DY: int,
+        num: int,
+        den: int,
+        path: float,
+    ) -> Reading:
+        """A lean run ends at time ``num / den`` of its segment from ``(X, Y, W)`` along
+        ``(DX, DY)``, having travelled ``path``: the robot stands there; its reading."""
+        X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+        self.pos = (X, Y, W)
+        self.record.path_length += path
+        return _reading(tr.labs, *_rank(_norms(*_offsets(tr.lx, tr.ly, X, Y, W))))
+
     # -- watched landmarks (a Joins stop) ------------------------------------------------------
     def _join_time(
         self, X: int, Y: int, W: int, DX: int, DY: int, watch: tuple[int, list[int]]
@@ -1048,33 +1091,23 @@ class ExactEngine:
                     join = jt is not None and (not pending or jt[0] * den <= num * jt[1])
                     join = join and not (to_target and jt is not None and jt[0] > jt[1])
                     if join:
-                        assert jt is not None
-                        if kind == "slide":
-                            assert isinstance(motion, Slide)
-                            at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
-                            if at_rest is None:  # a tie at the point of rest: at rest first
-                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
-                            if at_rest is not None and at_rest[0] * jt[1] <= jt[0] * at_rest[1]:
-                                num, den = at_rest  # at rest at the midpoint first
-                                path += _travel(step, DX, DY, ws, num, den)
-                                X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-                                self.pos = (X, Y, W)
-                                self.record.path_length += path
-                                return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
+                        assert jt is not None and joins is not None and watch is not None
                         num, den = jt
-                        events += 1
-                        if events > max_events:
-                            raise BudgetError(
-                                f"run exceeded its budget of {max_events} sensor events"
-                            )
-                        path += _travel(step, DX, DY, ws, num, den)
-                        X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-                        assert joins is not None and watch is not None
-                        g = self._tied_with(X, Y, W, watch)
-                        joins.joined = None if g is None else self.labels[g]
-                        self.pos = (X, Y, W)
-                        self.record.path_length += path
-                        return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
+                        at_rest = self._rest_before(motion, X, Y, W, DX, DY, jt, rest)
+                        if at_rest is not None:
+                            num, den = at_rest  # at rest at the midpoint first
+                        else:
+                            events += 1
+                            if events > max_events:
+                                raise BudgetError(
+                                    f"run exceeded its budget of {max_events} sensor events"
+                                )
+                        travelled = path + _travel(step, DX, DY, ws, num, den)
+                        end = self._lean_end(tr, X, Y, W, DX, DY, num, den, travelled)
+                        if at_rest is None:
+                            g = self._tied_with(*self.pos, watch)
+                            joins.joined = None if g is None else self.labels[g]
+                        return end
                     if to_target and (not pending or num > den):
                         # arrival at the target landmark at s = 1: its reading is that of
                         # the landmark (a tie there is a crossing at s = 1 or a pair tied
@@ -1089,11 +1122,8 @@ class ExactEngine:
                         at_rest = self._check_slide(motion, X, Y, W, DX, DY, ahead, rest)
                         if at_rest is not None:  # at rest at the midpoint, before any event
                             num, den = at_rest
-                            path += _travel(step, DX, DY, ws, num, den)
-                            X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
-                            self.pos = (X, Y, W)
-                            self.record.path_length += path
-                            return _reading(labs, *_rank(_norms(*_offsets(lx, ly, X, Y, W))))
+                            travelled = path + _travel(step, DX, DY, ws, num, den)
+                            return self._lean_end(tr, X, Y, W, DX, DY, num, den, travelled)
                     if not pending:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
@@ -1230,14 +1260,10 @@ class ExactEngine:
                     ):
                         assert joins is not None and watch is not None
                         num, den = jt
-                        if kind == "slide":
-                            assert isinstance(motion, Slide)
-                            at_rest = self._check_slide(motion, X, Y, W, DX, DY, jt, rest)
-                            if at_rest is None:  # a tie at the point of rest: at rest first
-                                at_rest = self._rest_time(motion, X, Y, W, DX, DY, rest)
-                            if at_rest is not None and at_rest[0] * den <= num * at_rest[1]:
-                                num, den = at_rest  # at rest at the midpoint first
-                                jt = None
+                        at_rest = self._rest_before(motion, X, Y, W, DX, DY, jt, rest)
+                        if at_rest is not None:
+                            num, den = at_rest  # at rest at the midpoint first
+                            jt = None
                         if jt is not None:
                             events += 1
                             if events > max_events:
