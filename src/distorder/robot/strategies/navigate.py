@@ -331,6 +331,12 @@ class Navigator:
         self.robot.toward(Z, until=Equidistant(X, Z), track=track)
         self._at = (here, self._moves())
 
+    def _rested(self, X: str, Z: str, track: tuple[str, ...]) -> Reading:
+        """The robot has come to rest at the midpoint of ``XZ`` by a motion of its own:
+        note that it stands there and remember the reading (:meth:`_midpoint`, no motion)."""
+        self._at = (frozenset((X, Z)), self._moves())
+        return self._midpoint(X, Z, track)
+
     def _midpoint(self, X: str, Z: str, track: tuple[str, ...]) -> Reading:
         """Visit the midpoint of ``XZ`` and remember the full reading there."""
         self._goto_midpoint(X, Z, track)
@@ -384,8 +390,7 @@ class Navigator:
         X, Z = (v for v in abc if v != Y)
         if not r.equidistant(X, Z):
             return False  # not exactly at the midpoint (the polling engine)
-        self._at = (frozenset((X, Z)), self._moves())
-        self._midpoint(X, Z, abc)  # where the robot stands: the reading is free
+        self._rested(X, Z, abc)  # where the robot stands: the reading is free
         obtuse_from_midpoint(self.robot, X, Y, Z)
         return True
 
@@ -609,8 +614,9 @@ class Navigator:
                 inside = self.circle(*t)
             return t
         if not on:  # at rest: at M
-            self._at = (frozenset((A, B)), self._moves())
-        self._midpoint(A, B, (A, B))
+            self._rested(A, B, (A, B))
+        else:  # C inside: on C's side, short of M: on to it (Lemma 1')
+            self._midpoint(A, B, (A, B))
         return None
 
     def same_side(self, A: str, B: str, C: str) -> set[str]:
@@ -800,9 +806,9 @@ class Navigator:
         """
         if not self.farthest_start:
             return None
-        m = self.midpoint(A, B)
-        if not m.equidistant(A, B) or not self.robot.sense(track=(A, B)).equidistant(A, B):
-            return None
+        m = self._seen(self._midpoint(A, B, (A, B)))  # (nothing, if it stands there)
+        if not self.robot.sense(track=(A, B)).equidistant(A, B):
+            return None  # not exactly at M (the polling engine)
 
         full, here = self._off_midpoint(A, B, D, m)
         if here.closer(here.first, A):  # some inside: toward M until the last tracked leaves

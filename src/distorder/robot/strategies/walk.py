@@ -764,7 +764,7 @@ def across(
                 plan.unseen += 1
                 return DEFERRED
         # Fact 14: from the center of ABC, on the way to the midpoint
-        watch = [x for x in _outside(at_c, C, (A, B), eliminated, CENTER_WATCH)]
+        watch = _outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
         reached = nav.from_center(A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)])
         if reached is not None:
             plan.interior += 1
