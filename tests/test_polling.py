@@ -177,3 +177,27 @@ def test_polling_step_below_float_resolution_is_a_clear_error():
     robot = World(L).robot(start="a", engine="polling", delta=1.0)  # ulp(1e20) = 16384
     with pytest.raises(MotionError, match="does not move the robot"):
         robot.toward("b")
+
+
+def test_a_correct_slide_at_a_fine_delta_is_within_the_default_budget(monkeypatch):
+    """A slide along a bisector meets about one event per step (the polled order of the two
+    flips at nearly every poll), so the default event budget covers the same travel at
+    every delta: a slide that fits it at the default delta fits it at a tenth of it."""
+    from distorder.robot import BudgetError, Rest
+    from distorder.world.engine.base import Budget
+
+    monkeypatch.setattr(Budget, "BASE", 3000)
+    w = World(Landmarks.from_points([(0, 0), (4, 0), (2.7, 9)], labels="abc"))
+
+    def farther(r):
+        return TOWARD("b") if r.closer("a", "b") else TOWARD("a")
+
+    events = []
+    for step in (w.default_delta, w.default_delta / 10):
+        robot = w.robot(start=(2.3, -30), engine="polling", delta=step)
+        robot.run(farther, Rest(), track=("a", "b"))
+        events.append(robot.counters.sensor_events)
+    assert events[0] < Budget.BASE < events[1]  # the fine slide met more than the base
+    robot = w.robot(start=(2.3, -30), engine="polling", delta=w.default_delta / 10, budget=Budget())
+    with pytest.raises(BudgetError):  # an unscaled budget ends the same correct slide
+        robot.run(farther, Rest(), track=("a", "b"))

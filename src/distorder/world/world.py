@@ -106,7 +106,8 @@ class World:
         ``delta`` is the polling engine's travel between sensor refreshes (default: 0.2% of
         the landmarks' extent). A noisy sensor's robot without a ``budget`` gets one that
         ends every run after ``2`` extents of travel (noise can keep a stop condition from
-        ever holding).
+        ever holding); a polling robot's default budget of events grows as ``delta``
+        shrinks below its default (:class:`~distorder.world.engine.base.Budget`'s ``scale``).
 
         Examples
         --------
@@ -131,15 +132,20 @@ class World:
             pos: Homogeneous = (self.ix[i], self.iy[i], 1)
         else:
             pos = self.to_frame(self.default_start if start is None else start)
-        if budget is None:
-            budget = Budget(max_path=2 * self.extent) if noisy else Budget()
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
+            if budget is None:
+                budget = Budget()
             eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)
         elif engine == "polling":
             d = delta if delta is not None else self.default_delta
             if not (d > 0 and math.isfinite(d)):
                 raise ValueError(f"polling step delta must be positive and finite, got {d!r}")
+            if budget is None:  # the same travel at every delta (Budget's scale)
+                scale = self.default_delta / d
+                budget = (
+                    Budget(max_path=2 * self.extent, scale=scale) if noisy else Budget(scale=scale)
+                )
             sensor = self.sensor
             bound = (
                 sensor.bind(self.landmarks.points())

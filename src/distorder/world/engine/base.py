@@ -16,16 +16,25 @@ class Budget:
     in world units (``max_path=None``: unlimited; the circumcenter of a nearly collinear
     triple is legitimately far away, and a run that would never end is caught exactly as
     an :class:`~distorder.robot.EscapeError` or by the event budget). ``max_events=None``
-    (the default) scales the event budget with what the run tracks (:meth:`events`).
+    (the default) scales the event budget with what the run tracks (:meth:`events`), and
+    with ``scale``: the polling engine's steps per step of its default ``delta``
+    (:meth:`~distorder.world.World.robot` sets it for a finer ``delta``), so the budget
+    covers the same travel at every ``delta``. Sliding along a bisector, the polled order of
+    the two landmarks flips at nearly every step: a correct slide meets about one event
+    per ``delta`` of travel, and at a hundredth of the default ``delta`` a correct slide to a
+    far circumcenter met the budget of the default.
 
     Examples
     --------
     >>> Budget(max_events=10).events(1000), Budget().events(3), Budget().events(10_000)
     (10, 1000006, 100990000)
+    >>> Budget(scale=100).events(3)
+    100000006
     """
 
     max_events: int | None = None
     max_path: float | None = None
+    scale: float = 1.0
 
     BASE: ClassVar[int] = 1_000_000
 
@@ -35,7 +44,9 @@ class Budget:
         meet (the squared distances of two landmarks differ by a linear function along a
         line, so their order changes at most once). A correct motion through a large set is
         not cut short; a run that has gone wrong, turning without end, still is."""
-        return self.max_events if self.max_events is not None else self.BASE + k * (k - 1)
+        if self.max_events is not None:
+            return self.max_events
+        return int(self.BASE * max(1.0, self.scale)) + k * (k - 1)
 
 
 def target_index(index: dict[str, int], prim: Primitive) -> int:
