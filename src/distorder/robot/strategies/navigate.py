@@ -42,7 +42,7 @@ from .paper import (
 )
 from .result import Memory, Progress, Triangle, triple
 
-__all__ = ["Inside", "Navigator"]
+__all__ = ["Inside", "Navigator", "outside"]
 
 # the vertex orders of Fig. 6: (X, Y, Z) tests the angle at Y by visiting the midpoint of XZ
 _ORDERS = ((1, 0, 2), (0, 1, 2), (0, 2, 1))
@@ -157,7 +157,7 @@ a fifth against stopping only where the candidate is as near as an endpoint (dia
 runs of five sets: 4.91 to 3.19, 3.71 to 3.04, 4.74 to 3.32); 3 did a little less."""
 
 
-def _outside(
+def outside(
     r: Reading, on: str, skip: Container[str], known: Container[str], k: int, scan: int = 0
 ) -> list[str]:
     """The first ``k`` labels of ``r`` strictly farther than ``on``, not in ``skip`` nor
@@ -166,7 +166,7 @@ def _outside(
     Examples
     --------
     >>> r = Reading(("d", "a", "b", "e", "f", "g"), {2})
-    >>> _outside(r, "a", skip=("f",), known=("e",), k=2)
+    >>> outside(r, "a", skip=("f",), known=("e",), k=2)
     ['g']
     """
     got: list[str] = []
@@ -735,7 +735,7 @@ class Navigator:
 
         full, here = self._off_midpoint(A, B, D, m)
         # (4): the first landmarks outside the circle here (on the far side, not known)
-        watch = [*dict.fromkeys((D, *more, *_outside(here, A, (C, D), known, TRACKED)))]
+        watch = [*dict.fromkeys((D, *more, *outside(here, A, (C, D), known, TRACKED)))]
         watch = [x for x in watch if x != C]
         if not obtuse:
             if not here.closer(A, C):  # C inside or on the circle: t_e >= t_C
@@ -752,12 +752,12 @@ class Navigator:
         inside = Inside(here, (A, B))
         if any(x not in diametral for x in inside):  # t_e > 0: C's side
             return False, inside
-        joins = _outside(here, A, (C, D), (), TRACKED)  # (4): on C's side, any may join
+        joins = outside(here, A, (C, D), (), TRACKED)  # (4): on C's side, any may join
         X, full = self._outward(A, B, [C, *dict.fromkeys((*watch, *joins))], full, keep=2)
         if X != C:  # it joined on C's side, where C stays inside
             t = self._arrive(triple(A, B, X), full)
             return False, Inside(self._seen(full), t)
-        beyond = _outside(near, C, watch, known, BEYOND, 2 * BEYOND)  # (4): outside circle(ABC)
+        beyond = outside(near, C, watch, known, BEYOND, 2 * BEYOND)  # (4): outside circle(ABC)
         X, full = self._outward(A, B, [*watch, *beyond], full)  # past the centre: far side
         return True, self._arrive(triple(A, B, X), full)
 
@@ -813,7 +813,7 @@ class Navigator:
         full, here = self._off_midpoint(A, B, D, m)
         if here.closer(here.first, A):  # some inside: toward M until the last tracked leaves
             return self._slide(A, B, Inside(here, (A, B)), None, away=False, track=4)
-        watch = [D, *_outside(here, A, (D,), (), TRACKED)]
+        watch = [D, *outside(here, A, (D,), (), TRACKED)]
         X, full = self._outward(A, B, watch, full)
         return self._arrive(triple(A, B, X), full)
 

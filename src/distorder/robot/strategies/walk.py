@@ -178,7 +178,7 @@ from typing import Literal
 
 from .. import Robot
 from ..sensor import Reading
-from .navigate import Inside, Navigator, _outside
+from .navigate import Inside, Navigator, outside
 from .result import (
     LearnResult,
     Progress,
@@ -764,7 +764,7 @@ def across(
                 plan.unseen += 1
                 return DEFERRED
         # Fact 14: from the center of ABC, on the way to the midpoint
-        watch = _outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
+        watch = outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
         reached = nav.from_center(A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)])
         if reached is not None:
             plan.interior += 1
@@ -941,6 +941,8 @@ def certify_hull(
             continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
         (X,) = third[edge(u, v)]
         (Z,) = third[edge(v, w)]
+        if _acute(nav, u, v, X) and not _acute(nav, w, v, Z):
+            u, w, X, Z = w, u, Z, X  # test from the edge whose angle opposite is obtuse
         if w in nav.same_side(u, v, X) or u in nav.same_side(w, v, Z):
             # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
             # of vw: the same turn of the boundary at v, seen from its other edge
@@ -973,6 +975,17 @@ def certify_hull(
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
+
+
+def _acute(nav: Navigator, A: str, B: str, C: str) -> bool:
+    """Whether the angle at ``C`` of the Delaunay triangle ``ABC`` is known to be acute or
+    right, or is not known (the midpoint of ``AB`` not visited): a planning rule for
+    :func:`certify_hull`, which decides nothing. With it obtuse, the center of ``ABC`` lies
+    beyond ``AB`` and the side test from the midpoint (case (3b) of
+    :meth:`~distorder.robot.strategies.navigate.Navigator.cross`) ends where the first of the
+    landmarks near it joins, not back at the center of ``ABC``."""
+    m = nav.midpoint_reading(A, B)
+    return m is None or not m.closer(C, A)
 
 
 def _diametral_side(nav: Navigator, A: str, B: str, C: str, D: str) -> bool | None:
