@@ -947,6 +947,8 @@ def certify_hull(
             # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
             # of vw: the same turn of the boundary at v, seen from its other edge
             continue
+        if w in known_sides(nav, u, v, X)[0] or u in known_sides(nav, w, v, Z)[0]:
+            continue  # remembered circles through the edge (Facts 3, 4, 11) say the same
         known = _diametral_side(nav, u, v, X, w)
         if known is None:
             known = _diametral_side(nav, w, v, Z, u)
