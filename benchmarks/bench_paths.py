@@ -7,7 +7,9 @@ over the Delaunay circumcenters, :func:`~distorder.world.verify.path_lower_bound
 largest over the median (the lottery), the path over the bound proved for the walk
 (:func:`~distorder.world.bounds.walk_lower_bound`), navigations per Delaunay triangle and
 the share of the path spent on the farthest tenth of the navigations; then the paper's
-Algorithm 7 over both of its bounds. Every run is checked against the exact ground truth.
+Algorithm 7 over both of its bounds, and where the path goes: inside the landmarks' convex
+hull and outside it, where the circumcenters of sliver triangles on the hull lie, each over
+its part of the MST. Every run is checked against the exact ground truth.
 The issue's targets are printed last, each with whether it is met.
 
     python benchmarks/bench_paths.py                 # about 15 minutes on one core
@@ -28,7 +30,7 @@ from distorder.robot.strategies.walk import OBJECTIVES
 from distorder.world import World
 from distorder.world.bounds import paper_lower_bound, walk_lower_bound
 from distorder.world.landmarks import generate
-from distorder.world.verify import path_lower_bound, true_triangles
+from distorder.world.verify import circumcenters, mst_length, path_lower_bound, true_triangles
 
 TARGETS = {"uniform": 3.0, "clustered": 3.0, "convex": 5.0, "circle": 5.0}
 """Largest path over the circumcenter MST the issue asks for, by layout (n up to 1,000)."""
@@ -58,6 +60,36 @@ def far_tenth_share(paths: list[float]) -> float:
     return sum(top) / sum(paths)
 
 
+def inside_outside(world: World, robot: Any, L: Any, truth: Any) -> dict[str, float]:
+    """Where the path goes (a float diagnostic, not a bound): the share of the circumcenter
+    MST that lies outside the landmarks' convex hull (the MST less the MST of the centers
+    inside it; the circumcenters of sliver triangles on the hull can be many extents away),
+    the path inside the hull over the MST of the centers inside, and the path outside over
+    the MST's part outside (a far center that is a leaf of the MST costs any tour there and
+    back, twice its edge)."""
+    from shapely.geometry import LineString, MultiPoint, Point
+
+    hull = MultiPoint([tuple(p) for p in np.asarray(L.points(), dtype=np.float64)]).convex_hull
+    centers = circumcenters(L, truth)
+    inner = np.array([hull.covers(Point(*c)) for c in centers], dtype=bool)
+    mst, mst_in = mst_length(centers), mst_length(centers[inner])
+    line = LineString(world.trajectory_points(world.record(robot)))
+    path_in = line.intersection(hull).length
+    scale = world.path_length(robot) / line.length if line.length > 0 else 1.0
+    path_in *= scale
+    out = mst - mst_in
+    return {
+        "mst_out": out / mst if mst > 0 else 0.0,
+        "in": path_in / mst_in if mst_in > 0 else float("inf"),
+        "out": (world.path_length(robot) - path_in) / out if out > 0 else float("inf"),
+    }
+
+
+def _ratio(x: float) -> str:
+    """A ratio's cell; "-" where its MST part is empty (no circumcenter there)."""
+    return "-" if x == float("inf") else f"{x:.1f}"
+
+
 def walk_row(layout: str, n: int, seed: int, objective: str) -> dict[str, float]:
     L = generate(n, seed=seed, layout=layout)
     world = World(L)
@@ -75,6 +107,7 @@ def walk_row(layout: str, n: int, seed: int, objective: str) -> dict[str, float]
         "per_triangle": res.counters["navigations"] / len(truth),
         "far": far_tenth_share(navigation_paths(world, robot)),
         "wall": wall,
+        **(inside_outside(world, robot, L, truth) if n <= 1000 else {}),
     }
 
 
@@ -97,6 +130,7 @@ def main() -> None:
     )
     print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     worst: dict[tuple[str, str], dict[str, float]] = {}
+    where: list[str] = []  # the second table's rows
     cells = [(lay, n, args.seeds) for lay in layouts for n in sizes]
     if args.big:
         cells += [(lay, 10_000, 1) for lay in layouts]
@@ -114,11 +148,28 @@ def main() -> None:
                 f"{statistics.mean(r['wall'] for r in rows):.2f} s |",
                 flush=True,
             )
+            if n <= 1000 and objective == "path":
+                worst_run = max(rows, key=lambda r: r["mst"])
+                where.append(
+                    f"| {layout} | {n:,} | {statistics.median(r['mst_out'] for r in rows):.0%} | "
+                    f"{_ratio(statistics.median(r['in'] for r in rows))} | "
+                    f"{_ratio(statistics.median(r['out'] for r in rows))} | "
+                    f"{_ratio(worst_run['out'])} |"
+                )
             if n <= 1000:
                 w = worst.setdefault((layout, objective), {"top": 0, "lottery": 0, "per": 0})
                 w["top"] = max(w["top"], top)
                 w["lottery"] = max(w["lottery"], top / med)
                 w["per"] = max(w["per"], max(per))
+    if where:
+        print()
+        print(
+            "| where the path goes (path objective) | n | MST outside the hull, median "
+            "| path inside / MST inside, median | path outside / MST outside, median "
+            "| the same, at the largest path / MST |"
+        )
+        print("|---|---:|---:|---:|---:|---:|")
+        print("\n".join(where), flush=True)
     paper_sizes = [int(x) for x in args.paper.split(",") if x]
     if paper_sizes:
         print()
