@@ -67,16 +67,20 @@ def inside_outside(world: World, robot: Any, L: Any, truth: Any) -> dict[str, fl
     the path inside the hull over the MST of the centers inside, and the path outside over
     the MST's part outside (a far center that is a leaf of the MST costs any tour there and
     back, twice its edge)."""
-    from shapely.geometry import LineString, MultiPoint, Point
+    import shapely
 
-    hull = MultiPoint([tuple(p) for p in np.asarray(L.points(), dtype=np.float64)]).convex_hull
+    hull = shapely.MultiPoint(np.asarray(L.points(), dtype=np.float64)).convex_hull
     centers = circumcenters(L, truth)
-    inner = np.array([hull.covers(Point(*c)) for c in centers], dtype=bool)
+    inner = shapely.covers(hull, shapely.points(centers))
     mst, mst_in = mst_length(centers), mst_length(centers[inner])
-    line = LineString(world.trajectory_points(world.record(robot)))
-    path_in = line.intersection(hull).length
-    scale = world.path_length(robot) / line.length if line.length > 0 else 1.0
-    path_in *= scale
+    # segment by segment: the path goes out and back along the same lines, and one line's
+    # intersection with the hull would count a stretch travelled twice once
+    pts = world.trajectory_points(world.record(robot))
+    segments = shapely.linestrings(np.stack([pts[:-1], pts[1:]], axis=1))
+    lengths = shapely.length(segments)
+    inside = shapely.length(shapely.intersection(segments, hull))
+    total = float(lengths.sum())
+    path_in = float(inside.sum()) * (world.path_length(robot) / total if total > 0 else 1.0)
     out = mst - mst_in
     return {
         "mst_out": out / mst if mst > 0 else 0.0,
