@@ -145,10 +145,10 @@ outside circle(ABC). An edge whose nearest candidates fail,
 or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
 deferred as a suspected hull edge (in convex mode before any motion); when nothing else is
 pending, Fact 10 certifies the deferred edges at once, visiting the midpoints of the
-boundary's edges in its order, or, while landmarks are still missing, a deferred edge is
-tried with a missing landmark (:func:`probe`); when every landmark is placed but the
-boundary is several cycles, an edge of a hole is crossed among the hole's vertices
-(:func:`hole_vertices`); an ascent (Fact 6) is the last resort.
+boundary's edges, the corner nearest to the robot first, or, while landmarks are still
+missing, a deferred edge is tried with a missing landmark (:func:`probe`); when every
+landmark is placed but the boundary is several cycles, an edge of a hole is crossed among
+the hole's vertices (:func:`hole_vertices`); an ascent (Fact 6) is the last resort.
 
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
 Fact 10, whose tests are slides near the hull (Fact 13); ``"navigations"`` defers them only
@@ -926,34 +926,48 @@ def certify_hull(
     cycle = plan.boundary_cycle(nav.labels)
     if cycle is None:
         return None
-    # the tests in any order prove the same; start from the untested vertex nearest to the
-    # robot (it reads that for free), not from where the cycle happens to begin
-    todo = [v for v in cycle if v not in nav.extreme]
-    if todo:
-        k = cycle.index(nav.sense().first_of(todo))
-        cycle = cycle[k:] + cycle[:k]
-    third = plan.third
-    for i, v in enumerate(cycle):
-        u, w = cycle[i - 1], cycle[(i + 1) % len(cycle)]
+    # the tests in any order prove the same: each next at the untested corner nearest to
+    # the robot (its reading, read only as far as that one, tells it for free), a tour
+    # nearest-first, not the cycle's order from where it happens to begin
+    k = len(cycle)
+    at = {v: i for i, v in enumerate(cycle)}
+
+    def untold(v: str) -> tuple[str, str, str, str] | None:
+        """The corner at ``v`` to test, ``(u, w, X, Z)`` (``w`` to be placed against edge
+        ``uv`` of triangle ``uvX``; ``Z`` the third vertex on ``vw``), or None if what is
+        known already says its angle is less than 180 degrees."""
+        i = at[v]
+        u, w = cycle[i - 1], cycle[(i + 1) % k]
         if triple(u, v, w) in triangles or triple(u, v, w) in corners:
-            continue  # the fan at v is one triangle (its angle is less than 180 degrees)
+            return None  # the fan at v is one triangle (its angle is less than 180 degrees)
         if v in nav.extreme:
-            continue  # Fact 12: a hull vertex, where the angle of R is less than 180 degrees
-        (X,) = third[edge(u, v)]
-        (Z,) = third[edge(v, w)]
+            return None  # Fact 12: a hull vertex, where the angle of R is less than 180
+        (X,) = plan.third[edge(u, v)]
+        (Z,) = plan.third[edge(v, w)]
         if _acute(nav, u, v, X) and not _acute(nav, w, v, Z):
             u, w, X, Z = w, u, Z, X  # test from the edge whose angle opposite is obtuse
         if w in nav.same_side(u, v, X) or u in nav.same_side(w, v, Z):
             # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
             # of vw: the same turn of the boundary at v, seen from its other edge
-            continue
+            return None
         if w in known_sides(nav, u, v, X)[0] or u in known_sides(nav, w, v, Z)[0]:
-            continue  # remembered circles through the edge (Facts 3, 4, 11) say the same
+            return None  # remembered circles through the edge (Facts 3, 4, 11) say the same
         known = _diametral_side(nav, u, v, X, w)
         if known is None:
             known = _diametral_side(nav, w, v, Z, u)
         if known is True:
-            continue  # Fact 11 at a remembered midpoint: the angle at v is less than 180
+            return None  # Fact 11 at a remembered midpoint: the angle is less than 180
+        return u, w, X, Z
+
+    todo = {v for v in cycle if untold(v) is not None}
+    while todo:
+        v = next(x for x in nav.sense() if x in todo)
+        todo.discard(v)
+        test = untold(v)  # (the tests before may have told it since)
+        if test is None:
+            continue
+        u, w, X, Z = test
+        i = at[v]
         at_x = nav.circumcenter(u, v, X)
         # the midpoint of uv: remembered, or visited now (Lemma 1', from the last one:
         # along the boundary, the next is near) where the robot can rest there
