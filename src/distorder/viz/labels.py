@@ -1,10 +1,22 @@
-"""Labels that do not pile up: placed when the figure is drawn, never over one another.
+"""Labels that do not pile up: placed when the figure is drawn, never over one another,
+each read as its own point's.
 
-Each label tries a few spots around its point (upper right first), at a few font sizes
-(smaller where it is crowded); the first spot inside the axes that overlaps no label placed
-before and no point is taken, and a label with no free spot is left out. Crowded points
-choose first, so isolated points, which have room anywhere, make way. The layout is redone
-whenever the view, the size or the resolution changes.
+Each label first tries a few spots next to its point (:data:`AROUND`, upper right first),
+at a few font sizes (smaller where it is crowded). A spot is taken if it lies inside the
+axes, overlaps no label placed before and covers no point, and if the label's own point
+is plainly the nearest to it: every other point is at least :data:`NEAR` points farther
+from the label (points that coincide on the page excepted), so that no reader gives it
+to a neighbour. Crowded points choose first, so isolated points, which have room
+anywhere, make way.
+
+A label with no free spot next to its point then tries spots farther out, in rings
+(:data:`LEADS`) starting from the side away from its neighbours, and is joined to its
+point by a thin leader line, the way ``annotate`` with ``arrowprops`` or adjustText draw
+them. A far spot must keep clear of every other point, and its leader must cross no label,
+no other leader and pass by no other point. A label that finds no spot even then is left
+out and named in :attr:`Labels.omitted`, and the figure says so in a note under the axes
+("2 labels not shown (no room): a, b"). The layout is deterministic, and redone whenever
+the view, the size or the resolution changes.
 
 Examples
 --------
@@ -13,29 +25,32 @@ Examples
 >>> ax = new_axes(3, 3)
 >>> ax.set_xlim(-1, 11); ax.set_ylim(-1, 11)  # doctest: +ELLIPSIS
 (...)
->>> xy = np.array([[0.0, 0.0], [10.0, 10.0], [10.0, 9.99], [10.0, 9.98]])
->>> labels = add_labels(ax, ["a", "b", "c", "d"], xy)
+>>> square = [[5.0, 5.0], [5.0, 5.5], [5.5, 5.0], [5.5, 5.5]]
+>>> xy = np.array([[0.0, 0.0], *square, [5.25, 5.25]])  # f in the middle of the square
+>>> labels = add_labels(ax, ["a", "b", "c", "d", "e", "f"], xy)
 >>> ax.figure.canvas.draw()
->>> labels.shown >= 3, labels.shown + len(labels.omitted) == 4
-(True, True)
+>>> labels.shown, labels.omitted, [labels.texts[p.i] for p in labels.placed if p.leader]
+(6, [], ['f'])
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from matplotlib import patheffects
 from matplotlib.artist import Artist
 from matplotlib.axes import Axes
 from matplotlib.backend_bases import RendererBase
+from matplotlib.collections import LineCollection
 from matplotlib.text import Text
 from matplotlib.transforms import Bbox, IdentityTransform
 from numpy.typing import NDArray
 from shapely.geometry import Polygon, box
 
-__all__ = ["AROUND", "CENTRE", "Labels", "add_labels"]
+__all__ = ["AROUND", "CENTRE", "LEADS", "NEAR", "Labels", "Placed", "add_labels"]
 
 Spot = tuple[float, float, str, str]  # offset in points, horizontal and vertical alignment
 AROUND: tuple[Spot, ...] = (
@@ -48,11 +63,47 @@ AROUND: tuple[Spot, ...] = (
     (0, 6, "center", "bottom"),
     (0, -6, "center", "top"),
 )
-"""Spots around a point, tried in this order."""
+"""Spots next to a point, tried in this order."""
 CENTRE: tuple[Spot, ...] = ((0, 0, "center", "center"),)
 """A label centred on its anchor (for labels inside regions)."""
+NEAR = 3.0
+"""How much nearer (in points) a label's own point is than any other point, at a spot
+next to it; and, beyond the dots' radius, how far a leader's label keeps from other points."""
+LEADS: tuple[float, ...] = (10.0, 14.0, 18.0, 24.0, 32.0, 42.0, 56.0, 72.0)
+"""How far out (in points) the far spots lie, nearest ring first."""
+DIRECTIONS = 24
+"""Far spots per ring, evenly around the point."""
+ROUNDS, RETRY = 6, 12
+"""Layouts tried at most, while at most ``RETRY`` labels are left out: each again with the
+labels left out so far choosing first (the latest first); the layout that shows the most
+is kept."""
+FULL = 100
+"""After this many labels found no far spot, a layout searches no farther for the rest
+(the figure is full: the search would cost much and find little)."""
 
 Box = tuple[float, float, float, float]
+Segment = tuple[float, float, float, float]
+_X0 = {"left": 0.0, "center": 0.5, "right": 1.0}  # the share of the width left of the anchor
+_Y0 = {"bottom": 0.0, "center": 0.5, "top": 1.0}
+
+
+class Placed(NamedTuple):
+    """A label the layout placed: its index ``i``, its box and, at a far spot, its leader line
+    (both in display coordinates; the leader runs from beside the point to the box)."""
+
+    i: int
+    box: Box
+    leader: Segment | None
+
+
+class _Spot(NamedTuple):
+    x: float
+    y: float
+    ha: str
+    va: str
+    size: float
+    box: Box
+    leader: Segment | None
 
 
 class Labels(Artist):
@@ -71,6 +122,11 @@ class Labels(Artist):
         by default the anchors themselves.
     within
         For each label, a region (data coordinates) the label must fit inside, or None.
+        A label with a region gets no leader.
+    leaders
+        Whether a label with no room next to its point may sit farther out with a leader.
+    note
+        Whether the figure says, under the axes, how many labels it left out.
     text
         Further :class:`matplotlib.text.Text` properties (colour, weight, ...).
 
@@ -82,8 +138,8 @@ class Labels(Artist):
     >>> text = "a label far too long to fit in so small a picture, even at six points"
     >>> labels = add_labels(ax, [text], np.array([[0.5, 0.5]]))
     >>> ax.figure.canvas.draw()
-    >>> labels.omitted == [text], labels.shown
-    (True, 0)
+    >>> labels.omitted == [text], labels.shown, labels.note.get_text()[:30]
+    (True, 0, '1 label not shown (no room): a')
     """
 
     def __init__(
@@ -96,6 +152,8 @@ class Labels(Artist):
         obstacles: NDArray[np.float64] | None = None,
         radius: float = 3.0,
         within: Sequence[Polygon | None] | None = None,
+        leaders: bool = True,
+        note: bool = True,
         zorder: float = 6,
         **text: Any,
     ) -> None:
@@ -106,14 +164,18 @@ class Labels(Artist):
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
         self.radius = radius
         self.within = list(within) if within is not None else [None] * len(self.texts)
+        self.use_leaders, self.use_note = leaders, note
         # a white halo keeps a label readable where it crosses a line
         halo = [patheffects.withStroke(linewidth=2.2, foreground="white")]
         self.text_props = {"color": "black", "path_effects": halo} | text
         self.set_zorder(zorder)
+        self.set_clip_on(False)  # the note sits under the axes (and counts in a tight bbox)
         self._key: tuple[Any, ...] | None = None
-        self._placed: list[tuple[Text, Box]] = []
-        self._extent: dict[tuple[str, float], tuple[float, float]] = {}
+        self._placed: list[tuple[Text, Placed]] = []
+        self._lines: LineCollection | None = None
+        self._extent: dict[tuple[str, float], tuple[float, float]] = {}  # by text and px
         self.omitted: list[str] = []
+        self.note: Text | None = None
 
     @property
     def shown(self) -> int:
@@ -121,20 +183,34 @@ class Labels(Artist):
         return len(self._placed)
 
     @property
+    def placed(self) -> list[Placed]:
+        """The labels the last layout placed, with their boxes and leaders."""
+        return [p for _, p in self._placed]
+
+    @property
     def boxes(self) -> list[Box]:
         """The display-space boxes ``(x0, y0, x1, y1)`` of the labels the last layout placed."""
-        return [b for _, b in self._placed]
+        return [p.box for _, p in self._placed]
+
+    @property
+    def leaders(self) -> list[Segment]:
+        """The leader lines ``(x0, y0, x1, y1)`` of the last layout, in display space."""
+        return [p.leader for _, p in self._placed if p.leader is not None]
 
     def _measure(self, s: str, size: float, renderer: RendererBase) -> tuple[float, float]:
-        key = (s, size)
+        """The extent of ``s`` in pixels at ``size``: measured once at the largest size,
+        scaled for the others (the box's pixel of margin covers the difference)."""
+        key = (s, _px(renderer))
         if key not in self._extent:
-            t = Text(0, 0, s, fontsize=size, **self.text_props)
+            t = Text(0, 0, s, fontsize=self.sizes[0], **self.text_props)
             t.set_figure(self.get_figure(root=True))  # type: ignore[arg-type]
             bb = t.get_window_extent(renderer)
             self._extent[key] = (bb.width, bb.height)
-        return self._extent[key]
+        w, h = self._extent[key]
+        k = size / self.sizes[0]
+        return w * k, h * k
 
-    def _layout(self, renderer: RendererBase) -> list[tuple[Text, Box]]:
+    def _layout(self, renderer: RendererBase) -> list[tuple[Text, Placed]]:
         ax = self.axes
         assert ax is not None
         key = (
@@ -144,77 +220,218 @@ class Labels(Artist):
         )
         if key == self._key:
             return self._placed
-        self._key, self._placed, self._extent = key, [], {}
+        self._key, self._placed = key, []
         px = _px(renderer)
         anchors = ax.transData.transform(self.xy) if len(self.xy) else self.xy
         obst = ax.transData.transform(self.obstacles) if len(self.obstacles) else self.obstacles
-        r = self.radius * px
-        frame = ax.bbox
+        # the points a label must not be read as belonging to: obstacles and anchors
+        points = obst if self.obstacles is self.xy else np.concatenate([obst, anchors])
+        frame = ax.bbox.bounds
         to_data = ax.transData.inverted()
         # crowded anchors choose first: count the others within 40 points
         if len(anchors) > 1:
             d = np.hypot(*(anchors[:, None, :] - anchors[None, :, :]).transpose(2, 0, 1))
-            crowd = (d < 40 * px).sum(axis=1)
+            near = d < 40 * px
+            crowd = near.sum(axis=1)
         else:
+            near = np.ones((len(anchors), len(anchors)), dtype=bool)
             crowd = np.zeros(len(anchors), dtype=int)
         order = sorted(range(len(self.texts)), key=lambda i: (-int(crowd[i]), i))
-        boxes: list[Box] = []
-        self.omitted = []
+
+        def attempt(order: list[int]) -> dict[int, _Spot]:
+            room = _Room(frame, obst, points, self.radius * px, NEAR * px)
+            found: dict[int, _Spot] = {}
+            failed = 0
+            for i in order:  # next to the point, else farther out with a leader
+                spot = self._next_to(i, anchors[i], room, px, renderer, to_data)
+                if spot is None and self.use_leaders and self.within[i] is None and failed < FULL:
+                    away = anchors[i] - anchors[near[i]].mean(axis=0)
+                    spot = self._far(i, anchors[i], away, room, px, renderer)
+                    failed += spot is None
+                if spot is not None:
+                    found[i] = spot
+                    room.take(spot)
+            return found
+
+        # a few labels left out: again, those first (see ROUNDS)
+        found = last = attempt(order)
+        first: list[int] = []
+        for _ in range(ROUNDS - 1):
+            missing = [i for i in order if i not in last]
+            if not missing or len(missing) > RETRY:
+                break
+            first = list(dict.fromkeys(missing + first))
+            order = first + [i for i in order if i not in first]
+            last = attempt(order)
+            if len(last) > len(found):
+                found = last
+        self.omitted = [t for i, t in enumerate(self.texts) if i not in found]
+        fig = self.get_figure(root=True)
         for i in order:
-            ax_, ay_ = float(anchors[i, 0]), float(anchors[i, 1])
-            found = None
-            for size in self.sizes:
-                w, h = self._measure(self.texts[i], size, renderer)
-                for dx, dy, ha, va in self.spots:
-                    x = ax_ + dx * px
-                    y = ay_ + dy * px
-                    x0 = x - {"left": 0.0, "center": w / 2, "right": w}[ha]
-                    y0 = y - {"bottom": 0.0, "center": h / 2, "top": h}[va]
-                    b = (x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1)
-                    if not _fits(b, frame.bounds, boxes, obst, r):
-                        continue
-                    region = self.within[i]
-                    if region is not None:
-                        (u0, v0), (u1, v1) = to_data.transform([(b[0], b[1]), (b[2], b[3])])
-                        if not region.contains(box(u0, v0, u1, v1)):
-                            continue
-                    found = (x, y, ha, va, size, b)
-                    break
-                if found:
-                    break
-            if found is None:
-                self.omitted.append(self.texts[i])
+            if i not in found:
                 continue
-            x, y, ha, va, size, b = found
+            s = found[i]
             t = Text(
-                x,
-                y,
+                s.x,
+                s.y,
                 self.texts[i],
-                fontsize=size,
-                ha=ha,
-                va=va,
+                fontsize=s.size,
+                ha=s.ha,
+                va=s.va,
                 transform=IdentityTransform(),
                 **self.text_props,
             )
-            t.set_figure(self.get_figure(root=True))  # type: ignore[arg-type]
-            boxes.append(b)
-            self._placed.append((t, b))
+            t.set_figure(fig)  # type: ignore[arg-type]
+            self._placed.append((t, Placed(i, s.box, s.leader)))
+        segs = [[(s[0], s[1]), (s[2], s[3])] for s in self.leaders]
+        # dotted, on a white halo: not to be read as one of the lines of the map
+        self._lines = LineCollection(
+            segs,
+            colors="0.15",
+            linewidths=0.8,
+            linestyles=(0, (1, 1.5)),
+            capstyle="round",
+            transform=IdentityTransform(),
+            path_effects=[patheffects.withStroke(linewidth=2.4, foreground="white")],
+        )
+        self._lines.set_figure(fig)  # type: ignore[arg-type]
+        self.note = None
+        if self.use_note and self.omitted:
+            self.note = Text(
+                0,
+                0,
+                omitted_words(self.omitted),
+                fontsize=7,
+                color="0.3",
+                style="italic",
+                ha="right",
+                va="top",
+                transform=IdentityTransform(),
+            )
+            self.note.set_figure(fig)  # type: ignore[arg-type]
         return self._placed
+
+    def _next_to(
+        self,
+        i: int,
+        anchor: NDArray[np.float64],
+        room: _Room,
+        px: float,
+        renderer: RendererBase,
+        to_data: Any,
+    ) -> _Spot | None:
+        """The first free spot next to point ``i`` that reads as its own, or None."""
+        cands: list[_Spot] = []
+        for size in self.sizes:
+            w, h = self._measure(self.texts[i], size, renderer)
+            for dx, dy, ha, va in self.spots:
+                x, y = float(anchor[0]) + dx * px, float(anchor[1]) + dy * px
+                x0, y0 = x - _X0[ha] * w, y - _Y0[va] * h
+                cands.append(
+                    _Spot(x, y, ha, va, size, (x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1), None)
+                )
+        ok = room.free(np.array([c.box for c in cands]), anchor, None)
+        region = self.within[i]
+        for c, good in zip(cands, ok, strict=True):
+            if not good:
+                continue
+            if region is not None:
+                (u0, v0), (u1, v1) = to_data.transform([(c.box[0], c.box[1]), (c.box[2], c.box[3])])
+                if not region.contains(box(u0, v0, u1, v1)):
+                    continue
+            return c
+        return None
+
+    def _far(
+        self,
+        i: int,
+        anchor: NDArray[np.float64],
+        away: NDArray[np.float64],
+        room: _Room,
+        px: float,
+        renderer: RendererBase,
+    ) -> _Spot | None:
+        """The first free spot farther out from point ``i`` (nearest ring first, each ring
+        from the side away from the neighbours) whose leader is clear, or None."""
+        left, bottom, fw, fh = room.frame
+        ax_, ay_ = float(anchor[0]), float(anchor[1])
+        if not (left <= ax_ <= left + fw and bottom <= ay_ <= bottom + fh):
+            return None  # a point out of view gets no leader into the view
+        phi = math.atan2(float(away[1]), float(away[0])) if np.any(away) else math.pi / 4
+        turn = 2 * np.pi * np.arange(DIRECTIONS) / DIRECTIONS
+        turn = turn[
+            np.argsort(np.abs(np.remainder(turn - phi + np.pi, 2 * np.pi) - np.pi), kind="stable")
+        ]
+        c, s = np.cos(turn), np.sin(turn)
+        # the side of the box the spot is on: its left, middle or right; bottom, middle, top
+        fx = np.where(c > 0.5, 0.0, np.where(c < -0.5, 1.0, 0.5))
+        fy = np.where(s > 0.5, 0.0, np.where(s < -0.5, 1.0, 0.5))
+        wh = np.array([self._measure(self.texts[i], size, renderer) for size in self.sizes])
+        w = np.repeat(wh[:, 0], DIRECTIONS)
+        h = np.repeat(wh[:, 1], DIRECTIONS)
+        fx, fy = np.tile(fx, len(self.sizes)), np.tile(fy, len(self.sizes))
+        c, s = np.tile(c, len(self.sizes)), np.tile(s, len(self.sizes))
+        for dist in LEADS:  # a ring at a time: most labels find a spot on the first
+            x, y = ax_ + dist * px * c, ay_ + dist * px * s
+            x0, y0 = x - fx * w, y - fy * h
+            boxes = np.stack([x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1], axis=1)
+            leaders = _leaders(anchor, boxes, room.r)
+            hit = np.flatnonzero(room.free(boxes, anchor, leaders))
+            if len(hit):
+                k = int(hit[0])
+                size = self.sizes[k // DIRECTIONS]
+                ha = "left" if fx[k] == 0 else "right" if fx[k] == 1 else "center"
+                va = "bottom" if fy[k] == 0 else "top" if fy[k] == 1 else "center"
+                b = tuple(float(v) for v in boxes[k])
+                lead = tuple(float(v) for v in leaders[k])
+                return _Spot(float(x[k]), float(y[k]), ha, va, size, b, lead)  # type: ignore[arg-type]
+        return None
+
+    def _note_at(self, renderer: RendererBase) -> None:
+        """Put the note under the axes, at their right, below the tick labels."""
+        ax = self.axes
+        if self.note is None or ax is None:
+            return
+        below = ax.xaxis.get_tightbbox(renderer)
+        y = min(ax.bbox.y0, below.y0 if below is not None else ax.bbox.y0)
+        self.note.set_position((ax.bbox.x1, y - 2 * _px(renderer)))
 
     def draw(self, renderer: RendererBase) -> None:
         if not self.get_visible():
             return
-        for t, _ in self._layout(renderer):
+        placed = self._layout(renderer)
+        if self._lines is not None and self.leaders:
+            self._lines.draw(renderer)
+        for t, _ in placed:
             t.draw(renderer)
+        if self.note is not None:
+            self._note_at(renderer)
+            self.note.draw(renderer)
 
     def get_window_extent(self, renderer: RendererBase | None = None) -> Bbox:
         if renderer is None:
             return Bbox.null()
         placed = self._layout(renderer)
-        if not placed:
-            return Bbox.null()
-        bs = np.array([b for _, b in placed])
-        return Bbox([[bs[:, 0].min(), bs[:, 1].min()], [bs[:, 2].max(), bs[:, 3].max()]])
+        boxes = [Bbox.from_extents(*p.box) for _, p in placed]
+        if self.note is not None:
+            self._note_at(renderer)
+            boxes.append(self.note.get_window_extent(renderer))
+        return Bbox.union(boxes) if boxes else Bbox.null()
+
+
+def omitted_words(omitted: Sequence[str], named: int = 3) -> str:
+    """What a figure says of the labels it left out: how many, and which if few.
+
+    Examples
+    --------
+    >>> omitted_words(["Vaduz", "San Marino"])
+    '2 labels not shown (no room): Vaduz, San Marino'
+    >>> omitted_words([f"l{k}" for k in range(40)])
+    '40 labels not shown (no room)'
+    """
+    n = len(omitted)
+    words = f"{n} label{'' if n == 1 else 's'} not shown (no room)"
+    return words + (": " + ", ".join(omitted) if n <= named else "")
 
 
 def _px(renderer: RendererBase) -> float:
@@ -222,25 +439,189 @@ def _px(renderer: RendererBase) -> float:
     return float(renderer.points_to_pixels(1.0))  # type: ignore[arg-type]
 
 
-def _fits(
-    b: Box,
-    frame: tuple[float, float, float, float],
-    boxes: list[Box],
-    obstacles: NDArray[np.float64],
-    r: float,
-) -> bool:
-    fx, fy, fw, fh = frame
-    if b[0] < fx or b[1] < fy or b[2] > fx + fw or b[3] > fy + fh:
-        return False
-    for o in boxes:
-        if b[0] < o[2] and o[0] < b[2] and b[1] < o[3] and o[1] < b[3]:
-            return False
-    if len(obstacles):
-        cx = np.clip(obstacles[:, 0], b[0], b[2])
-        cy = np.clip(obstacles[:, 1], b[1], b[3])
-        if bool((np.hypot(obstacles[:, 0] - cx, obstacles[:, 1] - cy) < r).any()):
-            return False
-    return True
+def _leaders(
+    anchor: NDArray[np.float64], boxes: NDArray[np.float64], r: float
+) -> NDArray[np.float64]:
+    """Leaders ``(x0, y0, x1, y1)`` from just outside the point's dot (``r`` pixels out) to
+    the nearest point of each label's box."""
+    end = np.clip(anchor, boxes[:, :2], boxes[:, 2:])
+    d = end - anchor
+    n = np.hypot(d[:, 0], d[:, 1])
+    start = anchor + r * d / np.where(n > 0, n, 1.0)[:, None]
+    return np.concatenate([start, end], axis=1)
+
+
+class _Room:
+    """What the labels placed so far leave free: boxes, leaders, points (display space)."""
+
+    def __init__(
+        self,
+        frame: tuple[float, float, float, float],
+        obstacles: NDArray[np.float64],
+        points: NDArray[np.float64],
+        r: float,
+        near: float,
+    ) -> None:
+        self.frame, self.obstacles, self.points = frame, obstacles, points
+        self.r, self.near = r, near
+        self.boxes = np.empty((0, 4))
+        self.leaders = np.empty((0, 4))
+
+    def take(self, spot: _Spot) -> None:
+        self.boxes = np.vstack([self.boxes, spot.box])
+        if spot.leader is not None:
+            self.leaders = np.vstack([self.leaders, spot.leader])
+
+    def free(
+        self,
+        boxes: NDArray[np.float64],
+        anchor: NDArray[np.float64],
+        leaders: NDArray[np.float64] | None,
+    ) -> NDArray[np.bool_]:
+        """Which candidate boxes (next to ``anchor``, or far with ``leaders``) are free.
+
+        The tests run cheapest first, each on the candidates the ones before left, and
+        each against what lies within reach of those only."""
+        fx, fy, fw, fh = self.frame
+        ok = np.zeros(len(boxes), dtype=bool)
+        idx = np.flatnonzero(
+            (boxes[:, 0] >= fx)
+            & (boxes[:, 1] >= fy)
+            & (boxes[:, 2] <= fx + fw)
+            & (boxes[:, 3] <= fy + fh)
+        )
+        reach = self.r + self.near
+        own_point = anchor.reshape(1, 2)
+        far = leaders is not None
+
+        def near(items: NDArray[np.float64], grow: float, segs: bool = False) -> Any:
+            b = boxes[idx]
+            lo, hi = b[:, :2].min(axis=0) - grow, b[:, 2:].max(axis=0) + grow
+            if segs and leaders is not None:
+                s = leaders[idx]
+                lo = np.minimum(lo, np.minimum(s[:, :2], s[:, 2:]).min(axis=0) - grow)
+                hi = np.maximum(hi, np.maximum(s[:, :2], s[:, 2:]).max(axis=0) + grow)
+            if items.shape[1] == 2:
+                return items[_within(items, lo, hi)]
+            return items[_near_box(items, lo, hi)]
+
+        def keep(mask: Any) -> bool:
+            nonlocal idx
+            idx = idx[mask]
+            return len(idx) > 0
+
+        if not len(idx):
+            return ok
+        if not keep(~_overlap(boxes[idx], near(self.boxes, 0.0)).any(axis=1)):
+            return ok
+        if not keep((_box_distance(boxes[idx], near(self.obstacles, reach)) >= self.r).all(1)):
+            return ok
+        # the label reads as its point's: next to it, every other point is NEAR farther;
+        # far out, other points keep clear, and for a short leader stay farther than its
+        # own point (a leader too short to see does not tell whose the label is); points
+        # that coincide with the anchor on the page cannot be told from it
+        pts = near(self.points, 2 * reach)
+        pts = pts[np.hypot(*(pts - anchor).T) > self.r]
+        own = _box_distance(boxes[idx], own_point)[:, 0]
+        d = _box_distance(boxes[idx], pts)
+        if far:
+            plain = (d >= np.minimum(own + self.near, 2 * reach)[:, None]).all(axis=1)
+        else:
+            plain = (d >= (own + self.near)[:, None]).all(axis=1) | (own == 0)
+        if not keep(plain):
+            return ok
+        if len(self.leaders) and not keep(~_hits(near(self.leaders, 0.0), boxes[idx]).any(0)):
+            return ok
+        if leaders is not None:  # the leader crosses no label, passes by no point and
+            # crosses no other leader
+            if not keep(~_hits(leaders[idx], near(self.boxes, 0.0, True)).any(axis=1)):
+                return ok
+            obst = near(self.obstacles, reach, True)
+            obst = obst[np.hypot(*(obst - anchor).T) > self.r]  # it starts at its own
+            if not keep((_segment_distance(leaders[idx], obst) >= self.r).all(axis=1)):
+                return ok
+            if len(self.leaders) and not keep(
+                ~_cross(leaders[idx], near(self.leaders, 0.0, True)).any(axis=1)
+            ):
+                return ok
+        ok[idx] = True
+        return ok
+
+
+def _within(p: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> Any:
+    return (p[:, 0] >= lo[0]) & (p[:, 0] <= hi[0]) & (p[:, 1] >= lo[1]) & (p[:, 1] <= hi[1])
+
+
+def _near_box(b: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> Any:
+    """Which boxes (or segments' bounding boxes) meet the box ``lo``-``hi``."""
+    x0, x1 = np.minimum(b[:, 0], b[:, 2]), np.maximum(b[:, 0], b[:, 2])
+    y0, y1 = np.minimum(b[:, 1], b[:, 3]), np.maximum(b[:, 1], b[:, 3])
+    return (x0 <= hi[0]) & (lo[0] <= x1) & (y0 <= hi[1]) & (lo[1] <= y1)
+
+
+def _overlap(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """``(len(a), len(b))``: whether the boxes' interiors meet."""
+    A, B = a[:, None, :], b[None, :, :]
+    return (
+        (A[..., 0] < B[..., 2])
+        & (B[..., 0] < A[..., 2])
+        & (A[..., 1] < B[..., 3])
+        & (B[..., 1] < A[..., 3])
+    )
+
+
+def _box_distance(b: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(len(b), len(p))``: the distance from each point to each box (0 inside)."""
+    dx = np.maximum(np.maximum(b[:, None, 0] - p[None, :, 0], 0.0), p[None, :, 0] - b[:, None, 2])
+    dy = np.maximum(np.maximum(b[:, None, 1] - p[None, :, 1], 0.0), p[None, :, 1] - b[:, None, 3])
+    return np.asarray(np.hypot(dx, dy))
+
+
+def _segment_distance(s: NDArray[np.float64], p: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(len(s), len(p))``: the distance from each point to each segment."""
+    a, d = s[:, None, :2], (s[:, 2:] - s[:, :2])[:, None, :]
+    q = p[None, :, :] - a
+    dd = (d * d).sum(axis=2)
+    t = np.clip((q * d).sum(axis=2) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
+    return np.asarray(np.hypot(*(q - t[..., None] * d).transpose(2, 0, 1)))
+
+
+def _hits(s: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """``(len(s), len(b))``: whether each segment passes through each box's interior
+    (Liang and Barsky's clipping: the parameter range left inside the box is not empty)."""
+    x, y = s[:, None, 0], s[:, None, 1]
+    dx, dy = (s[:, 2] - s[:, 0])[:, None], (s[:, 3] - s[:, 1])[:, None]
+    lo = np.zeros((len(s), len(b)))
+    hi = np.ones((len(s), len(b)))
+    inside = np.ones((len(s), len(b)), dtype=bool)
+    for p, q in (
+        (-dx, x - b[None, :, 0]),
+        (dx, b[None, :, 2] - x),
+        (-dy, y - b[None, :, 1]),
+        (dy, b[None, :, 3] - y),
+    ):
+        p = np.broadcast_to(p, lo.shape)
+        q = np.broadcast_to(q, lo.shape)
+        zero = p == 0
+        inside &= ~(zero & (q <= 0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(zero, 0.0, q / np.where(zero, 1.0, p))
+        lo = np.where(~zero & (p < 0), np.maximum(lo, t), lo)
+        hi = np.where(~zero & (p > 0), np.minimum(hi, t), hi)
+    return inside & (lo < hi)
+
+
+def _cross(s: NDArray[np.float64], o: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """``(len(s), len(o))``: whether the segments cross (proper crossings)."""
+
+    def side(a: Any, b: Any, c: Any) -> Any:
+        return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (
+            c[..., 0] - a[..., 0]
+        )
+
+    p, q = s[:, None, :2], s[:, None, 2:]
+    u, v = o[None, :, :2], o[None, :, 2:]
+    return np.asarray((side(p, q, u) * side(p, q, v) < 0) & (side(u, v, p) * side(u, v, q) < 0))
 
 
 def add_labels(ax: Axes, texts: Sequence[str], xy: NDArray[np.float64], **kw: Any) -> Labels:

@@ -416,6 +416,7 @@ def plot_preimages(
                 spots=CENTRE,
                 obstacles=landmarks.xy,
                 within=polys,
+                note=False,
                 zorder=4,
                 color="0.15",
             )
