@@ -205,6 +205,134 @@ def test_plot_of_the_sample_reads_at_a_glance(europe, tmp_path):
         assert not inside.any()
 
 
+# --- labels: next to their point, or farther out with a leader, or reported left out ----
+
+
+def _laid_out(points, size=3.0):
+    """Landmark-style labels at ``points`` on a ``size``-inch axes, laid out."""
+    ax = new_axes(size, size)
+    ax.set_xlim(-1, 11)
+    ax.set_ylim(-1, 11)
+    xy = np.array(points, dtype=float)
+    labels = Labels([f"p{k}" for k in range(len(xy))], xy)
+    ax.add_artist(labels)
+    ax.figure.canvas.draw()
+    px = ax.figure.dpi / 72
+    return ax, labels, ax.transData.transform(xy), px
+
+
+def _box_gap(b, p):
+    """Distance from point p to box b = (x0, y0, x1, y1), by hand (0 inside)."""
+    dx = max(b[0] - p[0], 0.0, p[0] - b[2])
+    dy = max(b[1] - p[1], 0.0, p[1] - b[3])
+    return float(np.hypot(dx, dy))
+
+
+crowds = st.lists(
+    st.tuples(st.floats(0, 10), st.floats(0, 10)), min_size=2, max_size=30
+) | st.lists(  # a tight cluster, as the small capitals of Europe
+    st.tuples(st.floats(4, 5.5), st.floats(4, 5.5)), min_size=4, max_size=16
+)
+
+
+@settings(max_examples=30)
+@given(crowds)
+def test_labels_neither_overlap_nor_lie_about_their_point(points):
+    from shapely.geometry import LineString
+    from shapely.geometry import box as shapely_box
+
+    from distorder.viz.labels import AROUND, LEADS, NEAR
+
+    ax, labels, pts, px = _laid_out(points)
+    placed = labels.placed
+    assert labels.shown + len(labels.omitted) == len(points)
+    assert sorted(labels.omitted) == sorted(
+        labels.texts[k] for k in set(range(len(points))) - {p.i for p in placed}
+    )
+    boxes = [shapely_box(*p.box) for p in placed]
+    r = labels.radius * px
+    far_out = max(abs(dx) + abs(dy) for dx, dy, _, _ in AROUND) * px
+    for k, p in enumerate(placed):
+        own = pts[p.i]
+        # points that coincide on the page cannot be told apart
+        others = [q for q in pts if np.hypot(*(q - own)) > r]
+        gap = _box_gap(p.box, own)
+        for o, b in enumerate(boxes):  # no two labels overlap
+            assert o == k or b.intersection(boxes[k]).area < 1e-9
+        if p.leader is None:  # next to its point, and plainly its point's
+            assert gap <= far_out
+            assert all(_box_gap(p.box, q) >= gap + NEAR * px - 1e-9 for q in others)
+        else:  # farther out, and the leader joins this label to this point
+            assert gap >= LEADS[0] * px - far_out
+            start, end = np.array(p.leader[:2]), np.array(p.leader[2:])
+            assert np.hypot(*(start - own)) == pytest.approx(r)
+            assert _box_gap(p.box, end) == pytest.approx(0, abs=1e-9)  # on the box
+            assert np.hypot(*(end - own)) == pytest.approx(gap)  # its nearest point
+            line = LineString([start, end])
+            assert all(
+                line.distance(shapely_box(q[0], q[1], q[0], q[1])) >= r - 1e-6 for q in others
+            )
+            for o, b in enumerate(boxes):  # it crosses no other label, no other leader
+                assert o == k or line.intersection(b).length < 1e-9
+                lead = placed[o].leader
+                if o != k and lead is not None:
+                    assert not line.crosses(LineString([lead[:2], lead[2:]]))
+
+
+def test_the_small_capitals_of_europe_are_all_labelled_each_at_its_own_point(europe, tmp_path):
+    """The crowd from Andorra to San Marino: every label shown (Vaduz and San Marino were
+    left out), and none next to a neighbour's dot (Rome's sat nearer San Marino's)."""
+    world, _, res = europe
+    L = world.landmarks
+    ax = new_axes()
+    artists = plot_result(L, res, ax)
+    save(ax.figure, tmp_path / "eu.png")
+    ax.figure.canvas.draw()
+    labels = next(a for a in artists if isinstance(a, Labels))
+    assert labels.omitted == [] and labels.note is None and labels.leaders
+    pts = ax.transData.transform(L.xy)
+    r = labels.radius * ax.figure.dpi / 72
+    for p in labels.placed:
+        if p.leader is None:  # Rome and Vatican City are one dot on the page
+            own = _box_gap(p.box, pts[p.i])
+            others = [q for q in pts if np.hypot(*(q - pts[p.i])) > r]
+            assert all(_box_gap(p.box, q) > own for q in others), L.labels[p.i]
+
+
+def test_a_figure_says_how_many_labels_it_left_out(tmp_path):
+    grid = [(x, y) for x in np.linspace(0, 10, 9) for y in np.linspace(0, 10, 9)]
+    ax, labels, _, _ = _laid_out(grid, size=1.6)
+    n = len(labels.omitted)
+    assert n > 3 and labels.note is not None
+    assert labels.note.get_text() == f"{n} labels not shown (no room)"
+    # under the axes, and inside the picture written
+    r = ax.figure.canvas.get_renderer()
+    box = labels.note.get_window_extent(r)
+    assert box.y1 <= ax.bbox.y0 and not box.overlaps(ax.xaxis.get_tightbbox(r))
+    tight = ax.figure.get_tightbbox(r)  # inches
+    dpi = ax.figure.dpi
+    assert tight.y0 * dpi <= box.y0 and box.x1 <= tight.x1 * dpi + 1e-6
+    # a few are named
+    ax, labels, _, _ = _laid_out([(5, 5), (5, 5.08), (5.08, 5), (5.08, 5.08)], size=1.0)
+    if labels.omitted:
+        assert all(t in labels.note.get_text() for t in labels.omitted)
+
+
+def test_the_layout_is_the_same_each_time_and_follows_the_view():
+    points = [(x, 0.37 * x % 3 + 4) for x in np.linspace(3, 7, 14)]
+    ax, labels, _, _ = _laid_out(points)
+    first = (labels.boxes, labels.leaders, labels.omitted)
+    labels._key = None  # force a new layout of the same view
+    ax.figure.canvas.draw()
+    assert (labels.boxes, labels.leaders, labels.omitted) == first
+    ax.set_xlim(2, 8)  # zoomed in: laid out again, as a new figure of this view is
+    ax.figure.canvas.draw()
+    again, fresh, _, _ = _laid_out(points)
+    fresh.axes.set_xlim(2, 8)
+    again.figure.canvas.draw()
+    assert labels.boxes != first[0] and labels.boxes == fresh.boxes
+
+
 def test_dpi_is_honoured_and_sets_without_units_have_bare_axes(tmp_path):
     L = generate(8, seed=2)
     ax = new_axes()
