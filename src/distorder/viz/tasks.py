@@ -28,10 +28,11 @@ from ._figure import fit_figure, legend_outside, new_axes
 from .preimages import label_axes, landmark_handle, plot_landmarks
 from .result import plot_protected
 
-__all__ = ["plot_patrol", "plot_route"]
+__all__ = ["plot_patrol", "plot_patrol_set", "plot_route"]
 
 Edge = tuple[str, str]
 GREEDY, SMALLEST, ROUTE, LAPS = "#f57f17", "#6a1b9a", "#1565c0", "#2e7d32"
+PROTECTED = "#c62828"  # the rings around M in a patrol's pictures
 
 
 def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
@@ -127,37 +128,17 @@ def plot_patrol(
     for members, cyc, colour, name in sets:
         # over the greedy set the smallest is hatched, not filled: two fills would blend
         # into a colour neither swatch of the legend shows
-        hatched = greedy is not None and colour == SMALLEST
-        fill = {"fill": False, "hatch": "////"} if hatched else {"facecolor": colour}
-        patch = MplPolygon(
-            [landmarks[x] for x in cyc],
-            closed=True,
-            edgecolor=colour,
-            alpha=0.35 if hatched else 0.18,
-            lw=0.0 if hatched else 2.2,
-            zorder=2,
-            **fill,
+        drawn, entry = plot_patrol_set(
+            landmarks,
+            members,
+            cyc,
+            ax,
+            colour=colour,
+            name=name,
+            hatched=greedy is not None and colour == SMALLEST,
         )
-        edge = MplPolygon(
-            [landmarks[x] for x in cyc],
-            closed=True,
-            fill=False,
-            edgecolor=colour,
-            lw=2.2,
-            zorder=3,
-        )
-        ax.add_patch(patch)
-        ax.add_patch(edge)
-        artists += [patch, edge]
-        handles.append(
-            MplPolygon(
-                [(0, 0)],
-                edgecolor=colour,
-                alpha=0.6 if hatched else 0.5,
-                label=f"{name}: {len(members)} landmarks",
-                **fill,
-            )
-        )
+        artists += drawn
+        handles.append(entry)
     if laps is not None and len(laps):  # on W's own cycle: a white halo lifts it off W's edge
         halo = [patheffects.withStroke(linewidth=4.0, foreground="white")]
         (lap,) = ax.plot(
@@ -167,8 +148,52 @@ def plot_patrol(
         handles.append(
             Line2D([], [], color=LAPS, lw=1.8, ls="--", label="laps driven", path_effects=halo)
         )
-    ring, handle = plot_protected(landmarks, protect, ax, colour="#c62828")
+    ring, handle = plot_protected(landmarks, protect, ax, colour=PROTECTED)
     artists.append(ring)
     handles.append(handle)
     ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
     return _finish(landmarks, ax, handles, artists)
+
+
+def plot_patrol_set(
+    landmarks: Landmarks,
+    W: Sequence[str],
+    cycle: Sequence[str],
+    ax: Axes,
+    *,
+    colour: str = GREEDY,
+    name: str = "patrol set W",
+    hatched: bool = False,
+) -> tuple[list[Any], MplPolygon]:
+    """A patrol set ``W``: the polygon of its cycle filled (or hatched) and outlined, and
+    its legend entry.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3), (1, 1)])
+    >>> drawn, handle = plot_patrol_set(L, ["l1", "l2", "l3"], ["l1", "l2", "l3"], new_axes())
+    >>> len(drawn), handle.get_label()
+    (2, 'patrol set W: 3 landmarks')
+    """
+    fill: dict[str, Any] = {"fill": False, "hatch": "////"} if hatched else {"facecolor": colour}
+    ring = [landmarks[x] for x in cycle]
+    patch = MplPolygon(
+        ring,
+        closed=True,
+        edgecolor=colour,
+        alpha=0.35 if hatched else 0.18,
+        lw=0.0 if hatched else 2.2,
+        zorder=2,
+        **fill,
+    )
+    edge = MplPolygon(ring, closed=True, fill=False, edgecolor=colour, lw=2.2, zorder=3)
+    ax.add_patch(patch)
+    ax.add_patch(edge)
+    handle = MplPolygon(
+        [(0, 0)],
+        edgecolor=colour,
+        alpha=0.6 if hatched else 0.5,
+        label=f"{name}: {len(W)} landmarks",
+        **fill,
+    )
+    return [patch, edge], handle
