@@ -38,7 +38,7 @@ from distorder.viz.result import wrong_edges
 from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, default_landmarks, generate, sample
-from distorder.world.verify import true_triangles, verify_triangulation
+from distorder.world.verify import true_hull, true_triangles, verify_triangulation
 
 from .conftest import landmark_sets, true_reading
 
@@ -453,6 +453,81 @@ def test_far_paths_get_an_inset_and_the_map_keeps_the_landmarks(europe, walk_run
     inset = plot_trajectory(world, world.record(robot), ax)[-1]
     assert ax.get_xlim() == pytest.approx(view[0::2]) and ax.get_ylim() == pytest.approx(view[1::2])
     assert inset in ax.child_axes and inset.get_ylim()[0] <= pts[:, 1].min()
+
+
+# --- a long patrol's animation: old navigations fade, W is drawn once it is known -------
+
+
+@pytest.fixture(scope="module")
+def patrol_run():
+    from distorder.robot.strategies import info
+    from distorder.viz.animate import Patrol
+
+    L = generate(30, seed=3)
+    world = World(L)
+    robot = world.robot()
+    walk = info("walk")
+    own = walk.function(robot)
+    centre = L.xy.mean(axis=0)
+    inside = [x for x in L.labels if x not in true_hull(L)]
+    protect = [min(inside, key=lambda x: np.hypot(*(np.array(L[x]) - centre)))]
+    W, cycle = walk.patrol(robot, own, protect)
+    return world, robot, Patrol(W, cycle, protect, robot.counters.navigations)
+
+
+def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path):
+    world, robot, patrol = patrol_run
+    rec = world.record(robot)
+    r = _Renderer(world, rec, 6.4, 100, patrol=patrol)
+    known = rec.navigations[patrol.known - 1][2]
+    assert known > 0
+    r.frame(max(known - 1, 0))
+    assert r.patrol and not any(a.get_visible() for a in r.patrol)  # not yet known
+    last = np.asarray(r.frame(len(rec.trajectory) - 1)).astype(int)
+    assert all(a.get_visible() and a in r.ax.patches for a in r.patrol)
+    ring = np.array([world.landmarks[x] for x in patrol.cycle])
+    assert np.allclose(r.patrol[1].get_xy()[: len(ring)], ring)  # W's own cycle
+    legend = r.fig.legends[0]
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert f"patrol set W: {len(patrol.W)} landmarks" in texts and "protected (M)" in texts
+    # W's outline shows in the last frame's pixels, in its colour
+    from matplotlib.colors import to_rgb
+
+    from distorder.viz.tasks import GREEDY
+
+    colour = np.array(to_rgb(GREEDY)) * 255
+    assert (np.abs(last - colour).sum(axis=2) < 40).sum() > 50
+    # and the CLI passes the patrol on
+    L = tmp_path / "l.csv"
+    world.landmarks.save(L)
+    gif = tmp_path / "p.gif"
+    args = ["patrol", str(L), "--protect", patrol.protect[0], "--animate", str(gif), "--quiet"]
+    assert main([*args, "--frames", "20"]) == 0
+    assert Image.open(gif).n_frames == 20
+
+
+@pytest.mark.parametrize("recent", [0, 1, 3])
+def test_a_long_animation_draws_only_the_last_few_navigations_in_full(patrol_run, recent):
+    from bisect import bisect_left
+
+    world, robot, patrol = patrol_run
+    rec = world.record(robot)
+    assert len(rec.navigations) > 50  # a long run
+    r = _Renderer(world, rec, 6.4, 100, patrol=patrol, recent=recent)
+    _, _, starts = segments(world, rec)
+    ends = [e for _, s, e in rec.navigations if e >= s]
+    for idx in np.linspace(0, len(rec.trajectory) - 1, 9).round().astype(int):
+        r.frame(int(idx))
+        done = [e for e in ends if e <= idx]
+        faint, old = len(r.faint.get_segments()), len(r.old.get_segments())
+        bold = len(r.lines.get_segments())
+        assert faint + old + bold == int(np.searchsorted(starts, idx))  # nothing dropped
+        # the faded layer holds at most `recent` navigations, all before the one under way
+        navs = {bisect_left(done, int(starts[j])) for j in range(faint, faint + old)}
+        assert len(navs) <= recent
+        assert all(n < len(done) for n in navs)
+        full, small = len(r.stars.get_xdata()), len(r.old_stars.get_xdata())
+        assert full == min(recent, len(done)) and full + small == len(done)
 
 
 @pytest.mark.slow

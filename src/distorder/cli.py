@@ -538,9 +538,15 @@ def cmd_learn(args: argparse.Namespace) -> int:
 
 
 def _pictures(
-    args: argparse.Namespace, world: World, robot: Robot, result: LearnResult, **options: Any
+    args: argparse.Namespace,
+    world: World,
+    robot: Robot,
+    result: LearnResult,
+    patrol: Any = None,
+    **options: Any,
 ) -> None:
-    """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``."""
+    """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``
+    (with ``patrol``, a :class:`~distorder.viz.animate.Patrol`, drawn over it)."""
     if args.plot:
         _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
         print(f"{'plot':>14}: {args.plot}")
@@ -555,6 +561,7 @@ def _pictures(
             quiet=args.quiet,
             result=result,
             dpi=int(args.dpi or 100),
+            patrol=patrol,
         )
         print(f"{'animation':>14}: {args.animate} ({frames} frames)")
 
@@ -781,7 +788,12 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     if args.plot:
         _plot_patrol(args.plot, world, robot, result, protect, W, cycle, doc, args.dpi)
         args.plot = None  # drawn: _pictures only animates
-    _pictures(args, world, robot, result)
+    patrol = None
+    if args.animate:  # W drawn over the animation from the navigation that found it
+        from .viz.animate import Patrol
+
+        patrol = Patrol(W, cycle, protect, patrolled)
+    _pictures(args, world, robot, result, patrol=patrol)
     if args.json:
         doc.update(W=W, cycle=cycle, check=check, stats=stats)
         _write_json(args.json, doc)

@@ -6,6 +6,12 @@ not grow with the length of the run. Long runs are subsampled to a frame budget;
 circumcenters reached are drawn as markers that stay, so every navigation's end is visible
 even when its own frame was skipped.
 
+A long run stays readable: the path of the navigation under way is bold, the last few
+navigations before it (:data:`RECENT`) are drawn faded in their primitives' colours, and
+everything earlier is a thin grey trace, its circumcenters small. A patrol's set ``W`` is
+drawn as the still picture draws it (:func:`~distorder.viz.tasks.plot_patrol_set`) from
+the moment the robot knows it, and the protected landmarks ``M`` are ringed throughout.
+
 Each frame says in words where the run is ("navigation 12 of 46: circumcenter of a, b, c")
 and what the robot does; a legend sits beside the map. The map keeps the landmarks' frame,
 so they stay readable; when the path runs far outside it, an inset beside the map shows the
@@ -20,9 +26,9 @@ import io
 import shutil
 import struct
 import subprocess
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, BinaryIO
+from typing import Any, BinaryIO, NamedTuple
 
 import numpy as np
 from matplotlib.artist import Artist
@@ -38,6 +44,8 @@ from ..world.record import RunRecord
 from ._figure import new_figure
 from .html import write_viewer
 from .preimages import label_axes, plot_landmarks
+from .result import plot_protected
+from .tasks import GREEDY, PROTECTED, plot_patrol_set
 from .trajectory import (
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
@@ -50,7 +58,27 @@ from .trajectory import (
     segments,
 )
 
-__all__ = ["GifStream", "Mp4Stream", "animate", "ffmpeg_executable"]
+__all__ = ["RECENT", "GifStream", "Mp4Stream", "Patrol", "animate", "ffmpeg_executable"]
+
+RECENT = 3
+"""How many navigations before the one under way keep their colours (faded)."""
+
+
+class Patrol(NamedTuple):
+    """A patrol to draw over an animation: the set ``W``, its cycle (the hull of ``W``),
+    the protected landmarks ``M`` and after how many of the record's navigations the robot
+    knows ``W`` (drawn from then on; None: at the end of the run).
+
+    Examples
+    --------
+    >>> Patrol(["a", "b", "c"], ["a", "b", "c"], ["d"], 12).known
+    12
+    """
+
+    W: Sequence[str]
+    cycle: Sequence[str]
+    protect: Sequence[str] = ()
+    known: int | None = None
 
 
 class GifStream:
@@ -192,25 +220,39 @@ def ffmpeg_executable() -> str | None:
 
 
 class _Renderer:
-    """One figure, redrawn for each frame: the map with the path so far, the robot and the
-    circumcenters reached; beside it the legend and, if the path runs far, the whole run."""
+    """One figure, redrawn for each frame: the map with the path so far (the last
+    ``recent`` navigations in colour, the earlier ones a grey trace), the robot, the
+    circumcenters reached and a patrol's set; beside it the legend and, if the path runs
+    far, the whole run."""
 
-    def __init__(self, world: World, record: RunRecord, size: float, dpi: int) -> None:
+    def __init__(
+        self,
+        world: World,
+        record: RunRecord,
+        size: float,
+        dpi: int,
+        *,
+        patrol: Patrol | None = None,
+        recent: int = RECENT,
+    ) -> None:
         self.pts = world.trajectory_points(record)
         self.record = record
         self.segs, kinds, self.starts = segments(world, record)
         self.colours = [MOTION_COLOURS[k] for k in kinds]
         self.ends = navigation_ends(record)
+        self.recent = recent
         view, whole = map_view(world, self.pts)
         self.view = view
-        handles = _legend(kinds, bool(self.ends), whole is not None)
+        handles = _legend(kinds, bool(self.ends), whole is not None, recent)
+        # the patrol's entries join the legend once W and M are drawn
+        patrol_rows = 0 if patrol is None else 1 + bool(patrol.protect)
         # layout in inches: the map top left; the inset of the whole run (if the path runs
         # far) beside it; the legend beside the map, or under it if the map is wide
         w, h = view[2] - view[0], view[3] - view[1]
         aw, ah = (size, max(2.5, size * h / w)) if w >= h else (max(2.5, size * w / h), size)
         left, bottom, top = 0.75, 0.55, 0.8
         wide = aw > 1.6 * ah
-        rows = -(-len(handles) // 3) if wide else len(handles)
+        rows = -(-(len(handles) + patrol_rows) // 3) if wide else len(handles) + patrol_rows
         legend_h = 0.19 * rows + 0.1
         iw = ih = 0.0
         if whole is not None:
@@ -234,11 +276,28 @@ class _Renderer:
         self.dots = ax.scatter(
             world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5
         )
-        self.old = LineCollection([], linewidths=0.8, alpha=0.3, zorder=2)
+        self.faint = LineCollection([], colors=FAINT, linewidths=0.4, alpha=0.3, zorder=1.5)
+        self.old = LineCollection([], linewidths=1.0, alpha=0.5, zorder=2)
         self.lines = LineCollection([], linewidths=1.8, zorder=3)
+        ax.add_collection(self.faint)
         ax.add_collection(self.old)
         ax.add_collection(self.lines)
+        (self.old_stars,) = ax.plot(
+            [], [], marker="*", ms=4, color=NAVIGATION_COLOUR, alpha=0.35, ls="", zorder=5.5
+        )
         (self.stars,) = ax.plot([], [], marker="*", ms=8, color=NAVIGATION_COLOUR, ls="", zorder=6)
+        # a patrol: W as the still picture draws it, once the robot knows it; M throughout
+        self.patrol: list[Artist] = []
+        self.known = len(record.trajectory) - 1
+        if patrol is not None:
+            self.patrol, entry = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, ax)
+            handles.append(entry)
+            if patrol.protect:
+                rings = plot_protected(world.landmarks, patrol.protect, ax, colour=PROTECTED)
+                handles.append(rings[1])
+            navs = record.navigations
+            if patrol.known is not None and patrol.known <= len(navs):
+                self.known = navs[patrol.known - 1][2] if patrol.known > 0 else 0
         (self.robot,) = ax.plot([], [], marker="o", ms=10, mfc=ROBOT, mec="black", ls="", zorder=8)
         (self.beyond,) = ax.plot(
             [], [], marker="D", ms=9, mfc=ROBOT, mec="black", ls="", zorder=8, clip_on=False
@@ -288,7 +347,13 @@ class _Renderer:
         self.subtitle = fig.text(
             mid, 1 - 0.4 / fh, "", ha="center", va="top", fontsize=8.5, color="0.25"
         )
-        self.moving: list[Artist] = [self.old, self.lines, self.dots, self.stars, self.robot]
+        # drawn in this order: W's fill under the path, its outline over all but the
+        # navigation under way (a faded lap along it would tint it)
+        fill, outline = self.patrol or (None, None)
+        self.moving: list[Artist] = [
+            a for a in (fill, self.faint, self.old, outline) if a is not None
+        ]
+        self.moving += [self.lines, self.dots, self.old_stars, self.stars, self.robot]
         self.moving += [self.beyond, self.title, self.subtitle]
         if self.inset is not None:
             self.moving += [self.inset_lines, self.inset_robot]
@@ -299,13 +364,21 @@ class _Renderer:
     def frame(self, idx: int) -> Image.Image:
         k = int(np.searchsorted(self.starts, idx))
         ends = [e for e in self.ends if e <= idx]
-        # the path since the last circumcenter reached is bold, the earlier path faded
+        # the path since the last circumcenter reached is bold, the last few navigations
+        # before it faded, the earlier path a thin grey trace with small circumcenters
+        recent = ends[len(ends) - min(self.recent, len(ends)) :]
+        older = ends[: len(ends) - len(recent)]
         cut = int(np.searchsorted(self.starts, ends[-1])) if ends else 0
-        self.old.set_segments(list(self.segs[:cut]))
-        self.old.set_colors(self.colours[:cut])
+        far = int(np.searchsorted(self.starts, older[-1])) if older else 0
+        self.faint.set_segments(list(self.segs[:far]))
+        self.old.set_segments(list(self.segs[far:cut]))
+        self.old.set_colors(self.colours[far:cut])
         self.lines.set_segments(list(self.segs[cut:k]))
         self.lines.set_colors(self.colours[cut:k])
-        self.stars.set_data(self.pts[ends, 0] if ends else [], self.pts[ends, 1] if ends else [])
+        self.stars.set_data(self.pts[recent, 0], self.pts[recent, 1])
+        self.old_stars.set_data(self.pts[older, 0], self.pts[older, 1])
+        for a in self.patrol:
+            a.set_visible(idx >= self.known)
         x, y = float(self.pts[idx, 0]), float(self.pts[idx, 1])
         v = self.view
         inside = v[0] <= x <= v[2] and v[1] <= y <= v[3]
@@ -342,12 +415,13 @@ class _Renderer:
 
 ROBOT = "#ffeb3b"
 FRAME = "#1565c0"
+FAINT = "#9e9e9e"
 
 
-def _legend(kinds: list[str], navigations: bool, inset: bool) -> list[Line2D]:
+def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> list[Any]:
     """The animation's legend: the robot, the path by primitive, what is marked."""
     robot = Line2D([], [], marker="o", ms=9, mfc=ROBOT, mec="black", ls="", label="robot")
-    handles = [robot]
+    handles: list[Any] = [robot]
     if inset:
         handles.append(
             Line2D(
@@ -363,9 +437,9 @@ def _legend(kinds: list[str], navigations: bool, inset: bool) -> list[Line2D]:
         )
     marks = legend_handles(kinds, navigations=navigations)
     handles += [h for h in marks if h.get_label() not in ("start", "stop")]
-    handles.append(
-        Line2D([], [], color="0.5", lw=0.8, alpha=0.5, label="path before the last circumcenter")
-    )
+    last = "the last navigation" if recent == 1 else f"the last {recent} navigations"
+    handles.append(Line2D([], [], color="0.5", lw=1.0, alpha=0.5, label=f"path of {last}, faded"))
+    handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label="earlier path"))
     if inset:
         handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
     return handles
@@ -374,7 +448,8 @@ def _legend(kinds: list[str], navigations: bool, inset: bool) -> list[Line2D]:
 def _palette(frame: Image.Image) -> Image.Image:
     """One palette for the whole GIF: the last frame's colours, with the colours of the
     primitives, marks and robot kept exact (a block of each weighs in the median cut)."""
-    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, "#000000", "#ffffff"]
+    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, GREEDY, PROTECTED]
+    keys += ["#000000", "#ffffff"]
     strip = Image.new("RGB", (frame.width, 60 * len(keys)), "white")
     for k, c in enumerate(keys):
         strip.paste(c, (0, 60 * k, frame.width, 60 * (k + 1)))
@@ -395,6 +470,8 @@ def animate(
     dpi: int = 100,
     quiet: bool = True,
     result: object = None,
+    patrol: Patrol | None = None,
+    recent: int = RECENT,
 ) -> int:
     """Write an animation of ``record`` to ``path`` (``.gif``, ``.mp4`` or ``.html``) and
     return the number of frames.
@@ -419,6 +496,12 @@ def animate(
         No progress bar (one is shown on a terminal only).
     result
         The learned result (the HTML viewer draws its edges as they are found).
+    patrol
+        A patrol whose set ``W`` and protected ``M`` a GIF or MP4 draws (see
+        :class:`Patrol`).
+    recent
+        How many navigations before the one under way keep their colours; the path
+        before them is a thin grey trace.
 
     Returns
     -------
@@ -445,7 +528,7 @@ def animate(
     if p.suffix.lower() in (".html", ".htm"):
         return write_viewer(p, world, record, result=result)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
-    r = _Renderer(world, record, size, dpi)
+    r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
     last = r.frame(frames[-1])
     writer: GifStream | Mp4Stream
     if p.suffix.lower() == ".gif":
