@@ -173,7 +173,7 @@ class Labels(Artist):
         self._key: tuple[Any, ...] | None = None
         self._placed: list[tuple[Text, Placed]] = []
         self._lines: LineCollection | None = None
-        self._extent: dict[tuple[str, float], tuple[float, float]] = {}  # by text and px
+        self._extent: dict[tuple[str, float, float], tuple[float, float]] = {}  # text, size, px
         self.omitted: list[str] = []
         self.note: Text | None = None
 
@@ -198,17 +198,14 @@ class Labels(Artist):
         return [p.leader for _, p in self._placed if p.leader is not None]
 
     def _measure(self, s: str, size: float, renderer: RendererBase) -> tuple[float, float]:
-        """The extent of ``s`` in pixels at ``size``: measured once at the largest size,
-        scaled for the others (the box's pixel of margin covers the difference)."""
-        key = (s, _px(renderer))
+        """The extent of ``s`` in pixels at ``size`` (hinted text does not scale exactly)."""
+        key = (s, size, _px(renderer))
         if key not in self._extent:
-            t = Text(0, 0, s, fontsize=self.sizes[0], **self.text_props)
+            t = Text(0, 0, s, fontsize=size, **self.text_props)
             t.set_figure(self.get_figure(root=True))  # type: ignore[arg-type]
             bb = t.get_window_extent(renderer)
             self._extent[key] = (bb.width, bb.height)
-        w, h = self._extent[key]
-        k = size / self.sizes[0]
-        return w * k, h * k
+        return self._extent[key]
 
     def _layout(self, renderer: RendererBase) -> list[tuple[Text, Placed]]:
         ax = self.axes
@@ -320,26 +317,28 @@ class Labels(Artist):
         renderer: RendererBase,
         to_data: Any,
     ) -> _Spot | None:
-        """The first free spot next to point ``i`` that reads as its own, or None."""
-        cands: list[_Spot] = []
+        """The first free spot next to point ``i`` that reads as its own, or None (a size
+        at a time, largest first: a smaller size is measured only if needed)."""
+        region = self.within[i]
         for size in self.sizes:
             w, h = self._measure(self.texts[i], size, renderer)
+            cands: list[_Spot] = []
             for dx, dy, ha, va in self.spots:
                 x, y = float(anchor[0]) + dx * px, float(anchor[1]) + dy * px
                 x0, y0 = x - _X0[ha] * w, y - _Y0[va] * h
                 cands.append(
                     _Spot(x, y, ha, va, size, (x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1), None)
                 )
-        ok = room.free(np.array([c.box for c in cands]), anchor, None)
-        region = self.within[i]
-        for c, good in zip(cands, ok, strict=True):
-            if not good:
-                continue
-            if region is not None:
-                (u0, v0), (u1, v1) = to_data.transform([(c.box[0], c.box[1]), (c.box[2], c.box[3])])
-                if not region.contains(box(u0, v0, u1, v1)):
+            ok = room.free(np.array([c.box for c in cands]), anchor, None)
+            for c, good in zip(cands, ok, strict=True):
+                if not good:
                     continue
-            return c
+                if region is not None:
+                    corners = [(c.box[0], c.box[1]), (c.box[2], c.box[3])]
+                    (u0, v0), (u1, v1) = to_data.transform(corners)
+                    if not region.contains(box(u0, v0, u1, v1)):
+                        continue
+                return c
         return None
 
     def _far(
