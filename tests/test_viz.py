@@ -251,7 +251,7 @@ def test_labels_neither_overlap_nor_lie_about_their_point(points):
     )
     boxes = [shapely_box(*p.box) for p in placed]
     r = labels.radius * px
-    far_out = max(abs(dx) + abs(dy) for dx, dy, _, _ in AROUND) * px
+    beside = max(np.hypot(dx, dy) for dx, dy, _, _ in AROUND) * px  # the farthest spot next to
     for k, p in enumerate(placed):
         own = pts[p.i]
         # points that coincide on the page cannot be told apart
@@ -260,10 +260,12 @@ def test_labels_neither_overlap_nor_lie_about_their_point(points):
         for o, b in enumerate(boxes):  # no two labels overlap
             assert o == k or b.intersection(boxes[k]).area < 1e-9
         if p.leader is None:  # next to its point, and plainly its point's
-            assert gap <= far_out
+            assert gap <= beside
             assert all(_box_gap(p.box, q) >= gap + NEAR * px - 1e-9 for q in others)
         else:  # farther out, and the leader joins this label to this point
-            assert gap >= LEADS[0] * px - far_out
+            # on the first ring at least; the box's side nearest the point is within 30
+            # degrees of the ring's direction, and the box has a pixel of margin
+            assert gap >= LEADS[0] * px * np.sqrt(3) / 2 - 2 > beside
             start, end = np.array(p.leader[:2]), np.array(p.leader[2:])
             assert np.hypot(*(start - own)) == pytest.approx(r)
             assert _box_gap(p.box, end) == pytest.approx(0, abs=1e-9)  # on the box
@@ -316,6 +318,18 @@ def test_a_figure_says_how_many_labels_it_left_out(tmp_path):
     ax, labels, _, _ = _laid_out([(5, 5), (5, 5.08), (5.08, 5), (5.08, 5.08)], size=1.0)
     if labels.omitted:
         assert all(t in labels.note.get_text() for t in labels.omitted)
+    # the result's picture says it too, in the file written
+    L = generate(150, seed=1)
+    ax = new_axes(2.5, 2.5)
+    artists = plot_result(L, triangles=[], ax=ax)
+    out = save(ax.figure, tmp_path / "crowd.png")
+    labels = next(a for a in artists if isinstance(a, Labels))
+    assert labels.note is not None and labels.note.get_text().startswith(
+        f"{len(labels.omitted)} labels not shown"
+    )
+    labels.use_note, labels._key = False, None  # the same picture without the note
+    bare = save(ax.figure, tmp_path / "bare.png")
+    assert Image.open(out).size[1] > Image.open(bare).size[1]  # the note is in the file
 
 
 def test_the_layout_is_the_same_each_time_and_follows_the_view():

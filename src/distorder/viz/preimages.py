@@ -466,7 +466,7 @@ def plot_landmarks(
     **kw: Any,
 ) -> list[Any]:
     """Landmarks as black dots with their labels, placed where they do not pile up
-    (:class:`~distorder.viz.labels.Labels`: a label with no room is left out).
+    (:class:`~distorder.viz.labels.Labels`: far out with a leader if need be, else counted).
 
     Examples
     --------
