@@ -69,7 +69,7 @@ CENTRE: tuple[Spot, ...] = ((0, 0, "center", "center"),)
 NEAR = 3.0
 """How much nearer (in points) a label's own point is than any other point, at a spot
 next to it; and, beyond the dots' radius, how far a leader's label keeps from other points."""
-LEADS: tuple[float, ...] = (10.0, 14.0, 18.0, 24.0, 32.0, 42.0, 56.0, 72.0)
+LEADS: tuple[float, ...] = (10.0, 14.0, 18.0, 24.0, 32.0, 42.0)
 """How far out (in points) the far spots lie, nearest ring first."""
 DIRECTIONS = 24
 """Far spots per ring, evenly around the point."""
