@@ -1063,7 +1063,8 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--animate",
         metavar="OUT",
-        help="animate the run and the laps: .gif, .mp4 or .html (default: none)",
+        help="animate the run, W once found, and the laps: .gif, .mp4, or .html (which "
+        "draws no W) (default: none)",
     )
     sp.add_argument(
         "--frames",

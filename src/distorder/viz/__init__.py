@@ -1,8 +1,9 @@
 """Pictures of the robot at work, drawn from recorded runs and results (never inside the
 engine or a strategy). Every plotting function takes an optional matplotlib ``ax`` and
 returns the artists it drew; figures render headless on Agg. Without an ``ax`` the figure
-is sized to the data, legends sit outside the data, labels that have no room are left out
-rather than piled up, and :func:`save` writes at least 800 pixels on the long side.
+is sized to the data, legends sit outside the data, labels that have no room beside their
+dot sit farther out with a leader, or are left out and counted under the axes, rather than
+piled up, and :func:`save` writes at least 800 pixels on the long side.
 
 Examples
 --------
