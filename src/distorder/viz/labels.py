@@ -12,11 +12,14 @@ anywhere, make way.
 A label with no free spot next to its point then tries spots farther out, in rings
 (:data:`LEADS`) starting from the side away from its neighbours, and is joined to its
 point by a thin leader line, the way ``annotate`` with ``arrowprops`` or adjustText draw
-them. A far spot must keep clear of every other point, and its leader must cross no label,
-no other leader and pass by no other point. A label that finds no spot even then is left
-out and named in :attr:`Labels.omitted`, and the figure says so in a note under the axes
-("2 labels not shown (no room): a, b"). The layout is deterministic, and redone whenever
-the view, the size or the resolution changes.
+them (dotted, on a white halo, so that it is not read as a line of the map). A far spot
+must keep clear of every other point, and its leader must cross no label, no other leader
+and pass by no other point. A label that finds no spot even then is left out and named in
+:attr:`Labels.omitted`, and the figure says so in a note under the axes ("2 labels not
+shown (no room): a, b"). When only a few are left out, the layout is tried again with them
+choosing first (:data:`ROUNDS`); a full figure stops searching far out (:data:`FULL`).
+The layout is deterministic, and redone whenever the view, the size or the resolution
+changes.
 
 Examples
 --------
