@@ -416,6 +416,7 @@ def plot_preimages(
                 spots=CENTRE,
                 obstacles=landmarks.xy,
                 within=polys,
+                note=False,
                 zorder=4,
                 color="0.15",
             )
@@ -465,7 +466,7 @@ def plot_landmarks(
     **kw: Any,
 ) -> list[Any]:
     """Landmarks as black dots with their labels, placed where they do not pile up
-    (:class:`~distorder.viz.labels.Labels`: a label with no room is left out).
+    (:class:`~distorder.viz.labels.Labels`: far out with a leader if need be, else counted).
 
     Examples
     --------
