@@ -932,11 +932,10 @@ def certify_hull(
     k = len(cycle)
     at = {v: i for i, v in enumerate(cycle)}
 
-    def untold(v: str, here: Reading) -> tuple[str, str, str, str] | None:
+    def untold(v: str) -> tuple[str, str, str, str] | None:
         """The corner at ``v`` to test, ``(u, w, X, Z)`` (``w`` to be placed against edge
         ``uv`` of triangle ``uvX``; ``Z`` the third vertex on ``vw``), or None if what is
-        known already says its angle is less than 180 degrees (``here``: the reading where
-        the robot stands)."""
+        known already says its angle is less than 180 degrees."""
         i = at[v]
         u, w = cycle[i - 1], cycle[(i + 1) % k]
         if triple(u, v, w) in triangles or triple(u, v, w) in corners:
@@ -945,11 +944,8 @@ def certify_hull(
             return None  # Fact 12: a hull vertex, where the angle of R is less than 180
         (X,) = plan.third[edge(u, v)]
         (Z,) = plan.third[edge(v, w)]
-        acute, other = _acute(nav, u, v, X), _acute(nav, w, v, Z)
-        if (acute and not other) or (acute == other and here.closer(w, u)):
-            # test from the edge whose angle opposite is obtuse, else from the one whose
-            # other end is the nearer to the robot (its midpoint most likely so too)
-            u, w, X, Z = w, u, Z, X
+        if _acute(nav, u, v, X) and not _acute(nav, w, v, Z):
+            u, w, X, Z = w, u, Z, X  # test from the edge whose angle opposite is obtuse
         if w in nav.same_side(u, v, X) or u in nav.same_side(w, v, Z):
             # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
             # of vw: the same turn of the boundary at v, seen from its other edge
@@ -963,13 +959,11 @@ def certify_hull(
             return None  # Fact 11 at a remembered midpoint: the angle is less than 180
         return u, w, X, Z
 
-    here = nav.sense()
-    todo = {v for v in cycle if untold(v, here) is not None}
+    todo = {v for v in cycle if untold(v) is not None}
     while todo:
-        here = nav.sense()
-        v = next(x for x in here if x in todo)
+        v = next(x for x in nav.sense() if x in todo)
         todo.discard(v)
-        test = untold(v, here)  # (the tests before may have told it since)
+        test = untold(v)  # (the tests before may have told it since)
         if test is None:
             continue
         u, w, X, Z = test
