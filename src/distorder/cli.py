@@ -35,7 +35,7 @@ import tempfile
 import typing
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, NoReturn, TextIO
+from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from . import __version__
 from .learning import attach
@@ -85,6 +85,9 @@ from .world.verify import (
     verify_patrol,
 )
 from .world.world import DEFAULT_STEP
+
+if TYPE_CHECKING:  # the pictures are imported when drawn (matplotlib is slow to load)
+    from .viz.animate import Patrol
 
 __all__ = ["EXIT_RUN_FAILED", "EXIT_USAGE", "UsageError", "build_parser", "main"]
 
@@ -542,7 +545,7 @@ def _pictures(
     world: World,
     robot: Robot,
     result: LearnResult,
-    patrol: Any = None,
+    patrol: Patrol | None = None,
     **options: Any,
 ) -> None:
     """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``
