@@ -44,8 +44,8 @@ from ..world.record import RunRecord
 from ._figure import new_figure
 from .html import write_viewer
 from .preimages import label_axes, plot_landmarks
-from .result import plot_protected
-from .tasks import GREEDY, PROTECTED, plot_patrol_set
+from .result import PROTECTED, plot_protected
+from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
@@ -293,7 +293,7 @@ class _Renderer:
             self.patrol, entry = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, ax)
             handles.append(entry)
             if patrol.protect:
-                rings = plot_protected(world.landmarks, patrol.protect, ax, colour=PROTECTED)
+                rings = plot_protected(world.landmarks, patrol.protect, ax)
                 handles.append(rings[1])
             navs = record.navigations
             if patrol.known is not None and patrol.known <= len(navs):

@@ -23,7 +23,6 @@ from typing import Any
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
-from matplotlib.patches import Polygon as MplPolygon
 
 from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
@@ -31,9 +30,19 @@ from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
-__all__ = ["ERROR", "UNSETTLED", "noisy_words", "plot_protected", "plot_result", "wrong_edges"]
+__all__ = [
+    "ERROR",
+    "PROTECTED",
+    "UNSETTLED",
+    "noisy_words",
+    "plot_protected",
+    "plot_result",
+    "wrong_edges",
+]
 
 ERROR = "#d62728"
+PROTECTED = "#c62828"
+"""The rings around the protected landmarks ``M`` of a patrol, in every picture of one."""
 """The colour of what the verification found wrong."""
 
 UNSETTLED = "#ff8f00"
@@ -87,7 +96,7 @@ def wrong_edges(
 
 
 def plot_protected(
-    landmarks: Landmarks, protect: Sequence[str], ax: Axes, colour: str = "#f57f17"
+    landmarks: Landmarks, protect: Sequence[str], ax: Axes, colour: str = PROTECTED
 ) -> tuple[Any, Line2D]:
     """Rings around the protected landmarks ``M`` of a patrol, and their legend entry.
 
@@ -256,21 +265,12 @@ def plot_result(
                 label="convex hull" + ("" if ok else " (differs from the true hull)"),
             )
         )
-    if patrol:
-        ring = [landmarks[x] for x in true_hull(landmarks, patrol)]
-        patch = MplPolygon(
-            ring, closed=True, facecolor="#ffd54f", edgecolor="#f57f17", alpha=0.45, lw=2, zorder=1
-        )
-        ax.add_patch(patch)
-        artists.append(patch)
-        handles.append(
-            MplPolygon(
-                [(0, 0)],
-                facecolor="#ffd54f",
-                edgecolor="#f57f17",
-                label=f"patrol set W ({len(patrol)}), its hull",
-            )
-        )
+    if patrol:  # as the patrol's own pictures draw it (tasks imports this module)
+        from .tasks import plot_patrol_set
+
+        drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(landmarks, patrol), ax)
+        artists.extend(drawn)
+        handles.append(entry)
     artists.extend(plot_landmarks(landmarks, ax))
     if protect:
         ring, handle = plot_protected(landmarks, protect, ax)

@@ -32,7 +32,6 @@ __all__ = ["plot_patrol", "plot_patrol_set", "plot_route"]
 
 Edge = tuple[str, str]
 GREEDY, SMALLEST, ROUTE, LAPS = "#f57f17", "#6a1b9a", "#1565c0", "#2e7d32"
-PROTECTED = "#c62828"  # the rings around M in a patrol's pictures
 
 
 def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
@@ -148,7 +147,7 @@ def plot_patrol(
         handles.append(
             Line2D([], [], color=LAPS, lw=1.8, ls="--", label="laps driven", path_effects=halo)
         )
-    ring, handle = plot_protected(landmarks, protect, ax, colour=PROTECTED)
+    ring, handle = plot_protected(landmarks, protect, ax)
     artists.append(ring)
     handles.append(handle)
     ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
