@@ -558,7 +558,8 @@ class WalkState:
 
 
 def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str | None]:
-    """What memory says about sides of ``AB`` (``ABC`` a Delaunay triangle), without moving.
+    """What memory says about sides of ``AB`` (``ABC`` a Delaunay triangle, its center
+    remembered), without moving.
 
     Returns the landmarks known to be on ``C``'s side (with ``A, B, C``), and a landmark
     known to be on the far side, nearest to the center of ``ABC``, or None. Uses every
@@ -574,7 +575,19 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
     >>> sorted(on_c_side), far
     (['A', 'B', 'D'], None)
     """
+    eliminated, far, diametral = _known(nav, A, B, C)
     at_c = nav.circumcenter(A, B, C)
+    # of the diametral circle's landmarks (the far side), only the nearest to the center
+    nearest = [] if diametral is None else diametral.nearest(at_c, 1, skip=eliminated)
+    far = [x for x in far if x not in eliminated] + nearest
+    return eliminated, (at_c.first_of(far) if far else None)
+
+
+def _known(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, list[str], Inside | None]:
+    """:func:`known_sides` before the ranking, read from memory alone (it never moves, nor
+    needs the center of ``ABC``): the landmarks known on ``C``'s side, those remembered
+    circles put on the far side (Fact 3), and the circle on diameter ``AB`` if Fact 11 puts
+    what it holds on the far side (else None)."""
     eliminated = Eliminated((A, B, C))
     eliminated.update(nav.same_side(A, B, C))  # proved by slides (Navigator.cross)
     far: list[str] = []
@@ -587,15 +600,12 @@ def known_sides(nav: Navigator, A: str, B: str, C: str) -> tuple[Eliminated, str
         else:
             far.append(Z)
     m = nav.midpoint_reading(A, B)
-    nearest: list[str] = []
     if m is not None:  # Fact 11
         diametral = Inside(m, (A, B))
-        if C in diametral:
-            eliminated.update(diametral)
-        else:  # of them, only the nearest to the center of ABC matters
-            nearest = diametral.nearest(at_c, 1, skip=eliminated)
-    far = [x for x in far if x not in eliminated] + nearest
-    return eliminated, (at_c.first_of(far) if far else None)
+        if C not in diametral:
+            return eliminated, far, diametral
+        eliminated.update(diametral)
+    return eliminated, far, None
 
 
 class Eliminated:
@@ -946,17 +956,11 @@ def certify_hull(
         (Z,) = plan.third[edge(v, w)]
         if _acute(nav, u, v, X) and not _acute(nav, w, v, Z):
             u, w, X, Z = w, u, Z, X  # test from the edge whose angle opposite is obtuse
-        if w in nav.same_side(u, v, X) or u in nav.same_side(w, v, Z):
-            # a slide proved w on X's side of uv before (Navigator.cross), or u on Z's side
-            # of vw: the same turn of the boundary at v, seen from its other edge
+        if w in _known(nav, u, v, X)[0] or u in _known(nav, w, v, Z)[0]:
+            # memory (a slide's verdict, remembered circles through the edge, its midpoint:
+            # Facts 3, 4, 11, 13) puts w on X's side of uv, or u on Z's side of vw: the
+            # same turn of the boundary at v, seen from either edge
             return None
-        if w in known_sides(nav, u, v, X)[0] or u in known_sides(nav, w, v, Z)[0]:
-            return None  # remembered circles through the edge (Facts 3, 4, 11) say the same
-        known = _diametral_side(nav, u, v, X, w)
-        if known is None:
-            known = _diametral_side(nav, w, v, Z, u)
-        if known is True:
-            return None  # Fact 11 at a remembered midpoint: the angle is less than 180
         return u, w, X, Z
 
     todo = {v for v in cycle if untold(v) is not None}
@@ -976,7 +980,7 @@ def certify_hull(
             m = nav.midpoint(u, v) if nav.farthest_start else nav.midpoint_reading(u, v)
         if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
             diametral = Inside(m, (u, v))
-            near_v = [cycle[(i + j) % len(cycle)] for j in (2, -2, 3, -3)]  # along R's boundary
+            near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
             more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
             more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
             got = nav.cross(u, v, X, w, at_x, more)
@@ -1002,20 +1006,6 @@ def _acute(nav: Navigator, A: str, B: str, C: str) -> bool:
     landmarks near it joins, not back at the center of ``ABC``."""
     m = nav.midpoint_reading(A, B)
     return m is None or not m.closer(C, A)
-
-
-def _diametral_side(nav: Navigator, A: str, B: str, C: str, D: str) -> bool | None:
-    """Fact 11 from the remembered reading at the midpoint of ``AB`` (``ABC`` a Delaunay
-    triangle): True if ``D`` is inside the circle on diameter ``AB`` and on ``C``'s side,
-    False if inside and on the far side, None if that reading is not remembered or ``D`` is
-    not inside it."""
-    m = nav.midpoint_reading(A, B)
-    if m is None:
-        return None
-    diametral = Inside(m, (A, B))
-    if D not in diametral:
-        return None
-    return C in diametral
 
 
 def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
