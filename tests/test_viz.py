@@ -691,3 +691,13 @@ def test_a_preimage_map_of_distances_spanning_too_much_is_refused(tmp_path, caps
     err = capsys.readouterr().err
     assert "distances span" in err and err.count("\n") == 1
     assert not (tmp_path / "p.png").exists()
+
+
+@pytest.mark.parametrize("recent", [-1, 2.5, None])
+def test_an_animation_refuses_a_count_of_recent_navigations_that_is_not_one(tmp_path, recent):
+    world = World(Landmarks.from_points([(0, 0), (6, 1), (2, 5)]))
+    robot = world.robot("l3")
+    robot.toward("l1")
+    with pytest.raises(ValueError, match="recent"):
+        animate(world, world.record(robot), tmp_path / "run.gif", recent=recent)
+    assert not (tmp_path / "run.gif").exists()  # before any work

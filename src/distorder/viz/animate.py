@@ -525,6 +525,8 @@ def animate(
     p = Path(path)
     if not record.trajectory:
         raise ValueError("the run recorded no trajectory (was keep_trajectory off?)")
+    if not (isinstance(recent, int) and recent >= 0):
+        raise ValueError(f"recent: a count of navigations, 0 or more, not {recent!r}")
     if p.suffix.lower() in (".html", ".htm"):
         return write_viewer(p, world, record, result=result)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
