@@ -170,7 +170,8 @@ class Labels(Artist):
         self.use_leaders, self.use_note = leaders, note
         # a white halo keeps a label readable where it crosses a line
         halo = [patheffects.withStroke(linewidth=2.2, foreground="white")]
-        self.text_props = {"color": "black", "path_effects": halo} | text
+        # (any Text property a caller passes; matplotlib checks them, not this class)
+        self.text_props: dict[str, Any] = {"color": "black", "path_effects": halo} | text
         self.set_zorder(zorder)
         self.set_clip_on(False)  # the note sits under the axes (and counts in a tight bbox)
         self._key: tuple[Any, ...] | None = None
