@@ -8,7 +8,7 @@ import random
 from fractions import Fraction as F
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from distorder.robot.strategies import learn
@@ -20,8 +20,9 @@ from distorder.robot.strategies.paper import (
     is_delaunay,
     learn_paper,
 )
-from distorder.robot.strategies.patrol import patrol
+from distorder.robot.strategies.patrol import patrol, patrol_walk
 from distorder.world import World
+from distorder.world.landmark_set import LandmarkError
 from distorder.world.landmarks import Landmarks, generate
 from distorder.world.predicates import incircle, orient
 from distorder.world.verify import qhull_hull, same_cycle, true_hull, true_triangles, verify_patrol
@@ -203,3 +204,128 @@ def test_paper_strategy_from_any_start(L):
     for start in ((-30.0, 200.0), L.labels[0]):
         res = learn(world.robot(start=start, keep_trajectory=False), "paper")
         assert res.triangles == true_triangles(L)
+
+
+# -- Algorithm 9's subsets need not be in general position ---------------------------------
+# Four landmarks on one circle are accepted when a landmark lies inside it (no Delaunay circle
+# of L passes through them), but a subset without that landmark has an empty circle through
+# four: its Delaunay triangulation is not unique. Points with integer coordinates on the
+# circle of radius 65 about the origin make such sets exactly.
+_R = 65
+_ON_CIRCLE = [
+    (x, y) for x in range(-_R, _R + 1) for y in range(-_R, _R + 1) if x * x + y * y == _R * _R
+]
+
+
+@st.composite
+def cocircular_sets(draw: st.DrawFn) -> Landmarks:
+    """Four to six landmarks on one circle, one or two inside it, up to two outside."""
+    on = draw(st.lists(st.sampled_from(_ON_CIRCLE), min_size=4, max_size=6, unique=True))
+    inner = st.tuples(st.floats(-40, 40), st.floats(-40, 40))
+    outer = st.tuples(st.floats(-150, 150), st.floats(-150, 150))
+    pts = on + draw(st.lists(inner, min_size=1, max_size=2)) + draw(st.lists(outer, max_size=2))
+    try:
+        L = Landmarks.from_points(pts)
+        World(L)  # validates: general position, four on a circle with a landmark inside
+    except LandmarkError:
+        assume(False)
+    return L
+
+
+def _orient(L: Landmarks, a: str, b: str, c: str) -> int:
+    (ax, ay), (bx, by), (cx, cy) = (tuple(map(F, L[x])) for x in (a, b, c))
+    v = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    return (v > 0) - (v < 0)
+
+
+def _power(L: Landmarks, a: str, b: str, c: str, x: str) -> int:
+    """Sign of |Ox|^2 - r^2 for the circle through a, b, c (exact): -1 inside, 0 on it."""
+    ox, oy = exact_circumcenter(L, a, b, c)
+    ax, ay = map(F, L[a])
+    px, py = map(F, L[x])
+    v = (px - ox) ** 2 + (py - oy) ** 2 - (ax - ox) ** 2 - (ay - oy) ** 2
+    return (v > 0) - (v < 0)
+
+
+@settings(max_examples=25, deadline=None)
+@given(cocircular_sets())
+def test_memory_inside_on_circle_and_sides_are_exact_with_four_on_a_circle(L):
+    """Section IV-A's memory with ties: ``inside`` holds exactly the landmarks strictly inside
+    a triple's circle (a landmark on it is tied, not inside), ``on_circle`` those on it, and
+    ``same_side`` is the orientation test of the pencil through two landmarks, against exact
+    rational arithmetic."""
+    memory = learn(World(L).robot(keep_trajectory=False), "paper").memory
+    labels = L.labels
+    for t in itertools.combinations(labels, 3):
+        others = [x for x in labels if x not in t]
+        assert sorted(memory.inside(t)) == sorted(x for x in others if _power(L, *t, x) < 0)
+        assert sorted(memory.on_circle(t)) == sorted(x for x in others if _power(L, *t, x) == 0)
+    for a, b in itertools.combinations(labels, 2):
+        rest = [x for x in labels if x not in (a, b)]
+        for x, y in itertools.combinations(rest, 2):
+            assert memory.same_side(a, b, x, y) == (_orient(L, a, b, x) == _orient(L, a, b, y))
+
+
+@settings(max_examples=20, deadline=None)
+@given(cocircular_sets(), st.data())
+def test_subset_hulls_and_patrol_with_four_on_a_circle(L, data):
+    """Algorithm 8 from memory for every subset of at least three landmarks, and Algorithm 9
+    (from memory and by walking), on sets whose subsets can have four landmarks on an empty
+    circle: the hull against the exact orientation test, W valid and minimal, its cycle the
+    hull of W, whose boundary no protected landmark touches."""
+    robot = World(L).robot(keep_trajectory=False)
+    memory = learn(robot, "paper").memory
+    degenerate = 0
+    for k in range(3, len(L.labels) + 1):
+        for S in itertools.combinations(L.labels, k):
+            degenerate += memory.degenerate(S)
+            assert same_cycle(memory.hull(S), true_hull(L, S)), S
+    assert degenerate > 0  # the subset of the circle's four and nothing else, at least
+    interior = [lab for lab in L.labels if lab not in true_hull(L)]
+    assume(interior)
+    M = data.draw(st.lists(st.sampled_from(interior), min_size=1, unique=True))
+    W = patrol(memory, M)
+    assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}
+    assert not set(M) & set(memory.hull(W))
+    walker = World(L).robot(keep_trajectory=False)
+    assert patrol_walk(walker, learn(walker, "walk"), M)[0] == W
+
+
+def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():
+    """Found by a fuzz run: with the landmark inside the circle through four removed, the
+    subset's triangles on that circle overlapped; Algorithm 8 raised (the boundary was no
+    simple cycle) or, worse, returned a cycle through a protected landmark."""
+    cases = [
+        (
+            [
+                (-52, -39),
+                (-63, 16),
+                (-63, -16),
+                (-60, -25),
+                (5.81197, -19.90871),
+                (-76.7803, -56.8598),
+            ],
+            ["l3"],
+        ),
+        (
+            [(0, 65), (52, 39), (56, 33), (39, 52), (-0.52366, -17.61653), (106.51305, 32.1922)],
+            ["l2", "l3", "l4"],
+        ),
+        (
+            [
+                (-65, 0),
+                (33, 56),
+                (-60, 25),
+                (-25, -60),
+                (-13.62581, 1.83718),
+                (-153.0614, 15.46199),
+            ],
+            ["l1", "l3"],
+        ),
+    ]
+    for pts, M in cases:
+        L = Landmarks.from_points(pts)
+        memory = learn(World(L).robot(keep_trajectory=False), "paper").memory
+        W = patrol(memory, M)
+        assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}, pts
+        assert same_cycle(memory.hull(W), true_hull(L, W)) and not set(M) & set(memory.hull(W))

@@ -182,6 +182,7 @@ class Memory:
         self._code = "H" if len(self.labels) <= 1 << 16 else "L"  # label indices
         self._readings: dict[Triangle, Reading] = {}
         self._inside: dict[Triangle, array[int] | None] = {}
+        self._sets: dict[Triangle, frozenset[int]] = {}  # insides as sets (same_side)
 
     def __len__(self) -> int:
         return len(self._readings)
@@ -202,20 +203,18 @@ class Memory:
         self._inside[t] = self._list(t, reading, self.CAP)
 
     def _list(self, t: Triangle, reading: Reading, cap: float) -> array[int] | None:
-        """The indices of the landmarks before the last of ``t`` in ``reading``, other
-        than ``t``, sorted (None if more than ``cap``)."""
-        idx = self._idx
+        """The indices of the landmarks strictly closer than ``t`` in ``reading`` (strictly
+        inside its circle, when taken at the center), sorted (None if more than ``cap``)."""
+        idx, labels = self._idx, self.labels
         out: list[int] = []
-        found = 0
-        for lab in reading:  # the head, read once as far as the last of t (never past cap)
-            if lab in t:
-                found += 1
-                if found == 3:
-                    return array(self._code, sorted(out))
-            elif len(out) >= cap:
+        for lab in reading:  # the head, read once as far as the first of t (never past cap)
+            if lab in t:  # those just before it and tied with it are on the circle
+                while out and reading.equidistant(labels[out[-1]], lab):
+                    out.pop()
+                return array(self._code, sorted(out))
+            if len(out) >= cap:
                 return None
-            else:
-                out.append(idx[lab])
+            out.append(idx[lab])
         raise KeyError(f"{t} is not in the reading")
 
     def _inside_of(self, t: Triangle) -> array[int]:
@@ -268,9 +267,137 @@ class Memory:
             and S.isdisjoint(self._inside_of(t) if inside is None else inside)
         )
 
+    def on_circle(self, triple: Iterable[str]) -> list[str]:
+        """The landmarks other than ``triple`` on its circumcircle: those tied with it in
+        the reading at the circle's center (the sensor reports ties exactly).
+
+        Examples
+        --------
+        >>> from distorder.robot import Reading
+        >>> m = Memory(["a", "b", "c", "d", "e"])
+        >>> m.remember(("a", "b", "c"), Reading(("e", "a", "b", "c", "d"), {2, 3, 4}))
+        >>> m.on_circle(("c", "b", "a")), m.inside(("a", "b", "c"))
+        (['d'], ['e'])
+        """
+        t = _tri(triple)
+        r = self._readings[t].lean()
+        out: list[str] = []
+        group = False
+        for x in r:  # the inside first, then the circle's tie group, read once
+            if not r.equidistant(x, t[0]):
+                if group:
+                    break
+                continue
+            group = True
+            if x not in t:
+                out.append(x)
+        return out
+
+    def _inside_set(self, a: str, b: str, x: str) -> frozenset[int]:
+        t = triple(a, b, x)
+        got = self._sets.get(t)
+        if got is None:
+            got = self._sets[t] = frozenset(self._inside_of(t))
+        return got
+
+    def same_side(self, a: str, b: str, x: str, y: str) -> bool:
+        """Whether ``x`` and ``y`` lie on the same side of line ``ab``, from the remembered
+        circles through ``a`` and ``b`` (a complete memory: Algorithm 7's).
+
+        *Proof (ours).* The circles through ``a`` and ``b`` form a pencil, their centers
+        ``c(t)`` on the bisector, ``t`` signed positive toward ``x``'s side. A point on that
+        side is inside circle ``c(t)`` iff ``t > t_p``, one on the other side iff
+        ``t < t_p``, where ``c(t_p)`` is the center of the circle through ``a, b, p``. On the
+        same side, ``y`` is inside circle(abx) iff ``t_x > t_y`` and ``x`` inside circle(aby)
+        iff ``t_y > t_x``: exactly one holds unless ``t_x = t_y``. On opposite sides both
+        read ``t_x < t_y``: both hold or neither. So exactly one inside means the same side;
+        both, opposite sides; neither, opposite sides unless ``x`` lies on circle(aby) (a
+        tie, :meth:`on_circle`); then any ``z`` off that circle decides, as ``x`` and ``y``
+        are on one side iff both are on ``z``'s side or neither is (no three landmarks are
+        collinear, so no landmark lies on line ``ab``).
+
+        Examples
+        --------
+        >>> from distorder.world import Landmarks, World
+        >>> from distorder.robot.strategies import learn
+        >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3), (3, -2), (2.5, 5)])
+        >>> m = learn(World(L).robot(), "paper").memory
+        >>> m.same_side("l1", "l2", "l3", "l5"), m.same_side("l1", "l2", "l3", "l4")
+        (True, False)
+        """
+        if x == y:
+            return True
+        idx = self._idx
+        y_in = idx[y] in self._inside_set(a, b, x)
+        x_in = idx[x] in self._inside_set(a, b, y)
+        if y_in != x_in:
+            return True
+        if y_in or x not in self.on_circle((a, b, y)):
+            return False
+        on = {a, b, x, y, *self.on_circle((a, b, x))}
+        z = next(z for z in self.labels if z not in on)  # the circle holds not all landmarks
+        return self.same_side(a, b, x, z) == self.same_side(a, b, y, z)
+
+    def degenerate(self, subset: Iterable[str]) -> bool:
+        """Whether four or more landmarks of ``subset`` lie on one circle with none of
+        ``subset`` inside: then the Delaunay triangulation of ``subset`` is not unique, and
+        :meth:`triangulation` lists every triangle on that circle (they overlap)."""
+        S = set(subset)
+        return any(S.intersection(self.on_circle(t)) for t in self.triangulation(S))
+
     def hull(self, subset: Iterable[str] | None = None) -> list[str]:
-        """Convex hull of ``subset`` (Algorithm 8 on :meth:`triangulation`)."""
-        return hull_from_triangles(self.triangulation(subset))
+        """Convex hull of ``subset`` (default: all landmarks), as Algorithm 8's cycle.
+
+        Algorithm 8 on :meth:`triangulation`, unless the subset is :meth:`degenerate` (a
+        subset of landmarks in general position need not be: four on a circle around a
+        landmark left out, Algorithm 9's subsets among them); then the hull edges are the
+        pairs with all of the subset on one side (:meth:`same_side`), chained the same way
+        from a hull vertex: the subset's last label in any reading (Fact 12 of
+        :mod:`~distorder.robot.strategies.walk`).
+
+        Examples
+        --------
+        >>> from distorder.world import Landmarks, World
+        >>> from distorder.robot.strategies import learn
+        >>> # four on a circle of radius 5 about the origin, l5 inside it, l6 far away
+        >>> L = Landmarks.from_points([(3, 4), (-3, 4), (-4, -3), (5, 0), (0.7, 0.3), (9, 9)])
+        >>> m = learn(World(L).robot(), "paper").memory
+        >>> m.degenerate(["l1", "l2", "l3", "l4", "l6"]), m.degenerate(m.labels)
+        (True, False)
+        >>> m.hull(["l1", "l2", "l3", "l4", "l6"])  # l1 is below the line from l2 to l6
+        ['l2', 'l3', 'l4', 'l6']
+        """
+        S = list(self.labels if subset is None else dict.fromkeys(subset))
+        triangles = self.triangulation(S)
+        members = set(S)
+        if not any(members.intersection(self.on_circle(t)) for t in triangles):
+            return hull_from_triangles(triangles)
+        return self._hull_by_sides(S)
+
+    def _hull_by_sides(self, S: Sequence[str]) -> list[str]:
+        """The hull of ``S`` (at least three landmarks) by wrapping: from a hull vertex, the
+        next is the one whose line leaves all of ``S`` on one side (:meth:`same_side`)."""
+        members = set(S)
+        any_reading = next(iter(self._readings.values())).lean()
+        start = any_reading.last_of(S)  # Fact 12: farthest from a point, a hull vertex
+        nbrs: dict[str, list[str]] = {}
+        prev, a = None, start
+        while True:
+            b = next(
+                b
+                for b in S
+                if b not in (a, prev) and self._hull_edge(a, b, [x for x in S if x not in (a, b)])
+            )
+            nbrs.setdefault(a, []).append(b)
+            nbrs.setdefault(b, []).append(a)
+            if b == start:
+                break
+            prev, a = a, b
+        assert len(nbrs) <= len(members)
+        return chain_cycle(nbrs)
+
+    def _hull_edge(self, a: str, b: str, others: Sequence[str]) -> bool:
+        return all(self.same_side(a, b, others[0], x) for x in others[1:])
 
 
 @dataclass
