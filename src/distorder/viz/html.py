@@ -8,7 +8,21 @@ circumcenters reached and the Delaunay edges as they are found, with a legend be
 view fits the whole path or the landmarks, and a button toggles between them; it starts on
 the whole path unless that would shrink the landmarks' box to less than a third of the
 canvas. Either way the robot is on the canvas: beyond the landmarks' view it is drawn at
-the edge, as a diamond. Landmark labels that have no room are left out.
+the edge, as a diamond. The canvas takes the room the window leaves beside the panel.
+
+As in the GIF (:mod:`~distorder.viz.animate`), the path of the navigation under way is
+bold, the last few navigations before it (``recent``) faded in their colours, and the
+earlier path a thin grey trace with small circumcenters. A patrol's set ``W`` is drawn as
+the pictures draw it (:func:`~distorder.viz.tasks.plot_patrol_set`) from the frame that
+ends the navigation after which the robot knows it, and its protected landmarks ``M`` are
+ringed (:data:`~distorder.viz.result.PROTECTED`) throughout.
+
+Landmark labels follow the rules of the pictures' (:mod:`~distorder.viz.labels`),
+re-implemented in the page: a spot next to the dot that reads as its own, else one
+farther out with a dotted leader, else left out, and a note under the canvas says how
+many ("3 labels not shown (no room): a, b, c") and what shows more. The page exposes what
+it drew for tests: ``window.distorderViewer.labels`` and ``.patrol``, and the note's
+``data-placed``, ``data-omitted`` and ``data-leaders``.
 
 See :func:`write_viewer` for an example.
 """
@@ -18,13 +32,14 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
 from .preimages import view_box
-from .result import ERROR, wrong_edges
+from .result import ERROR, PROTECTED, wrong_edges
+from .tasks import GREEDY
 from .trajectory import (
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
@@ -35,10 +50,14 @@ from .trajectory import (
     navigation_ends,
 )
 
+if TYPE_CHECKING:  # animate imports this module
+    from .animate import Patrol
+
 __all__ = [
     "MAX_FRAMES",
     "NEAREST_SHOWN",
     "nearest_groups",
+    "patrol_data",
     "read_viewer_data",
     "viewer_data",
     "write_viewer",
@@ -76,13 +95,54 @@ def nearest_groups(world: World, v: Any, k: int = NEAREST_SHOWN) -> list[list[st
     return groups
 
 
+def patrol_data(record: RunRecord, patrol: Patrol | None) -> dict[str, Any] | None:
+    """What the viewer draws of a patrol (None without one): the set ``W``, its cycle, the
+    protected ``M``, their colours, and the trajectory vertex from which ``W`` is drawn:
+    the end of the navigation after which the robot knows it (``patrol.known``, the way
+    the GIF draws it), or the last vertex when that is not known.
+
+    Examples
+    --------
+    >>> from distorder.viz.animate import Patrol
+    >>> rec = RunRecord(navigations=[("a,b,c", 0, 4), ("a,b,d", 5, 9)], trajectory=[0] * 12)
+    >>> patrol_data(rec, Patrol(["a", "b", "c"], ["a", "b", "c"], ["d"], 1))["vertex"]
+    4
+    >>> patrol_data(rec, Patrol(["a", "b", "c"], ["a", "b", "c"]))["vertex"]
+    11
+    >>> patrol_data(rec, None) is None
+    True
+    """
+    if patrol is None:
+        return None
+    navs, known = record.navigations, patrol.known
+    vertex = len(record.trajectory) - 1
+    if known is not None and 0 <= known <= len(navs):
+        vertex = navs[known - 1][2] if known > 0 else 0
+    return {
+        "W": list(patrol.W),
+        "cycle": list(patrol.cycle),
+        "protect": list(patrol.protect),
+        "vertex": vertex,
+        "colour": GREEDY,
+        "ring": PROTECTED,
+    }
+
+
 def viewer_data(
-    world: World, record: RunRecord, result: Any = None, budget: int = MAX_FRAMES
+    world: World,
+    record: RunRecord,
+    result: Any = None,
+    budget: int = MAX_FRAMES,
+    *,
+    patrol: Patrol | None = None,
+    recent: int | None = None,
 ) -> dict[str, Any]:
     """The data the viewer embeds: landmarks, frames (position, reading, motion, the
     navigation in words, navigations so far), the circumcenters reached and the Delaunay
-    edges with the vertex at which each was found, and two views: the landmarks' box and
-    the box of the whole path.
+    edges with the vertex at which each was found, two views (the landmarks' box and the
+    box of the whole path), how many navigations before the one under way keep their
+    colours (``recent``, by default :data:`~distorder.viz.animate.RECENT`) and a patrol
+    (:func:`patrol_data`; ``"patrol"`` is None without one).
 
     Examples
     --------
@@ -95,7 +155,15 @@ def viewer_data(
     ['l1 < l3 < l2', 'l1 < l2 = l3', 'l1 = l2 < l3', 'l2 < l1 < l3']
     >>> data["frames"][0]["kind"], data["frames"][1]["caption"]
     ('toward', 'no navigations')
+    >>> data["recent"], data["patrol"]
+    (3, None)
     """
+    if recent is None:
+        from .animate import RECENT  # animate imports this module
+
+        recent = RECENT
+    if not (isinstance(recent, int) and recent >= 0):
+        raise ValueError(f"recent: a count of navigations, 0 or more, not {recent!r}")
     ends = navigation_ends(record)
     idx = frame_indices(len(record.trajectory), ends, budget)
     pts = world.trajectory_points(record)
@@ -165,11 +233,23 @@ def viewer_data(
         "sensor_words": sensor_words(world.sensor.params()),
         "vertices": len(record.trajectory),
         "strategy": getattr(result, "strategy", None),
+        "recent": recent,
+        "patrol": patrol_data(record, patrol),
     }
 
 
-def write_viewer(path: str | Path, world: World, record: RunRecord, result: Any = None) -> int:
-    """Write the viewer to ``path``; returns the number of frames embedded.
+def write_viewer(
+    path: str | Path,
+    world: World,
+    record: RunRecord,
+    result: Any = None,
+    *,
+    patrol: Patrol | None = None,
+    recent: int | None = None,
+) -> int:
+    """Write the viewer to ``path``; returns the number of frames embedded. A ``patrol``
+    (:class:`~distorder.viz.animate.Patrol`) is drawn as the GIF draws it: ``W`` from the
+    frame at which the robot knows it, ``M`` ringed throughout.
 
     Examples
     --------
@@ -185,7 +265,7 @@ def write_viewer(path: str | Path, world: World, record: RunRecord, result: Any 
     >>> [f["doing"] for f in read_viewer_data(page)["frames"]][-2:]
     ['TOWARD l3', 'stopped']
     """
-    data = viewer_data(world, record, result)
+    data = viewer_data(world, record, result, patrol=patrol, recent=recent)
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     Path(path).write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
     return len(data["frames"])
@@ -212,6 +292,8 @@ _PAGE = """<!doctype html>
  #legend { font-size: 12px; margin-top: 6px; display: flex; flex-wrap: wrap; gap: 4px 14px;
            width: 720px; }
  #legend span { white-space: nowrap; }
+ #label-note { font-size: 11px; font-style: italic; color: #555; text-align: right; width: 720px;
+               min-height: 1.2em; }
  #legend svg { vertical-align: middle; margin-right: 4px; }
  #panel { width: 330px; flex: none; }
  #controls button, #controls select { font-size: 14px; margin-right: 4px; }
@@ -236,6 +318,7 @@ _PAGE = """<!doctype html>
 <body>
 <div id="left">
 <canvas id="stage" width="720" height="620"></canvas>
+<div id="label-note"></div>
 <div id="legend"></div>
 </div>
 <div id="panel">
@@ -276,20 +359,39 @@ _PAGE = """<!doctype html>
     : "";
   scrub.max = String(n - 1);
   const M = 14;  // margin in canvas pixels
+  const MIN_SIZE = [480, 400], MAX_SIZE = [1400, 1000];  // the canvas fits the window
   let view = data.view, x0, y0, s, ox, oy;
+  function transform(v) {  // the view's box, fitted to the canvas and centred
+    const [a, b, c, d] = v === "path" ? data.path_bounds : data.bounds;
+    const s = Math.min((canvas.width - 2 * M) / (c - a), (canvas.height - 2 * M) / (d - b));
+    return { s, x0: a, y0: b, ox: (canvas.width - 2 * M - (c - a) * s) / 2,
+             oy: (canvas.height - 2 * M - (d - b) * s) / 2 };
+  }
   function setView(v) {
     view = v;
-    const [a, b, c, d] = v === "path" ? data.path_bounds : data.bounds;
-    s = Math.min((canvas.width - 2 * M) / (c - a), (canvas.height - 2 * M) / (d - b));
-    x0 = a; y0 = b;
-    ox = (canvas.width - 2 * M - (c - a) * s) / 2; oy = (canvas.height - 2 * M - (d - b) * s) / 2;
+    ({ s, x0, y0, ox, oy } = transform(v));
     fitBtn.textContent = v === "path" ? "view: whole path" : "view: landmarks";
     draw();
   }
   const X = x => M + ox + (x - x0) * s, Y = y => canvas.height - M - oy - (y - y0) * s;
   const pos = {};
   data.landmarks.forEach(l => { pos[l.label] = l; });
-  let current = 0, timer = null, robot = [0, 0];
+  let current = 0, timer = null, robot = [0, 0], patrolShown = false, pathShown = null;
+  const RECENT = data.recent === undefined ? 3 : data.recent, FAINT = "#9e9e9e";
+  const ends = data.centers.map(c => c.vertex).sort((a, b) => a - b), centre = {};
+  data.centers.forEach(c => { centre[c.vertex] = c; });
+  const P = data.patrol || null;  // a patrol: W drawn from P.vertex on, M throughout
+  function ring() {
+    ctx.beginPath();
+    P.cycle.forEach((x, j) => { const q = pos[x]; (j ? ctx.lineTo : ctx.moveTo).call(ctx, X(q.x), Y(q.y)); });
+    ctx.closePath();
+  }
+  function patrolFill() {
+    ring(); ctx.fillStyle = P.colour; ctx.globalAlpha = 0.18; ctx.fill(); ctx.globalAlpha = 1;
+  }
+  function patrolOutline() {
+    ring(); ctx.strokeStyle = P.colour; ctx.lineWidth = 2.2; ctx.lineJoin = "round"; ctx.stroke();
+  }
 
   function star(x, y, r) {
     ctx.beginPath();
@@ -299,33 +401,222 @@ _PAGE = """<!doctype html>
     }
     ctx.closePath(); ctx.fill();
   }
-  let labelKey = "", labelCache = [];
-  function placeLabels() {
-    // labels that do not pile up: the first free spot around the dot, smaller if crowded,
-    // left out if there is none (crowded dots choose first)
-    const key = view + s;
-    if (key === labelKey) return labelCache;
-    const pts = data.landmarks.map(l => [l.label, X(l.x), Y(l.y)]);
-    const crowd = pts.map(p => pts.filter(q => Math.hypot(p[1] - q[1], p[2] - q[2]) < 40).length);
-    const order = pts.map((_, i) => i).sort((a, b) => crowd[b] - crowd[a] || a - b);
-    const boxes = [], out = [];
-    const free = b => b[0] >= 0 && b[1] >= 0 && b[2] <= canvas.width && b[3] <= canvas.height
-      && boxes.every(o => b[0] >= o[2] || o[0] >= b[2] || b[1] >= o[3] || o[1] >= b[3])
-      && pts.every(p => Math.max(b[0] - p[1], 0, p[1] - b[2]) ** 2
-                        + Math.max(b[1] - p[2], 0, p[2] - b[3]) ** 2 >= 16);
-    order.forEach(i => {
-      const [text, x, y] = pts[i];
-      for (const size of [11, 10, 9]) {
-        ctx.font = size + "px sans-serif";
-        const w = ctx.measureText(text).width, h = size;
-        const spots = [[x + 5, y - 4], [x - 5 - w, y - 4], [x + 5, y + 4 + h], [x - 5 - w, y + 4 + h],
-                       [x + 7, y + h / 2 - 1], [x - 7 - w, y + h / 2 - 1]];
-        const hit = spots.find(([u, v]) => free([u - 1, v - h, u + w + 1, v + 2]));
-        if (hit) { boxes.push([hit[0] - 1, hit[1] - h, hit[0] + w + 1, hit[1] + 2]); out.push([text, hit[0], hit[1], size]); return; }
+  // Labels by the rules of the pictures' (distorder.viz.labels): a spot next to the dot,
+  // upper right first, at a smaller size if crowded, taken if it is on the canvas, overlaps
+  // no label, covers no dot and its own dot is plainly the nearest to it (every other dot
+  // NEAR farther); else a spot farther out, in rings from the side away from the
+  // neighbours, joined to the dot by a dotted leader that crosses no label or leader and
+  // passes by no dot; else the label is left out and counted in the note under the canvas.
+  // Crowded dots choose first; while a few are left out, the layout is tried again with
+  // them first. One layout per view and scale, cached.
+  const DOT = 3.5, R = 4.5, NEAR = 4, REACH = R + NEAR, CROWD = 40, SIZES = [11, 10, 9];
+  const AROUND = [  // dx, dy (canvas, y down), share of the width left of the spot, above it
+    [5, -5, 0, 1], [-5, -5, 1, 1], [5, 5, 0, 0], [-5, 5, 1, 0],
+    [7, 0, 0, 0.5], [-7, 0, 1, 0.5], [0, -7, 0.5, 1], [0, 7, 0.5, 0]];
+  const LEADS = [14, 19, 25, 33, 44, 58], DIRECTIONS = 24, ROUNDS = 6, RETRY = 12, FULL = 100;
+  const TURNS = [];  // the far spots' directions: angle, cosine, sine, the box's side
+  for (let k = 0; k < DIRECTIONS; k++) {
+    const a = 2 * Math.PI * k / DIRECTIONS, c = Math.cos(a), s = Math.sin(a);
+    TURNS.push([a, c, s, c > 0.5 ? 0 : c < -0.5 ? 1 : 0.5, s > 0.5 ? 0 : s < -0.5 ? 1 : 0.5]);
+  }
+  const CELL = 16;
+  function Grid() { this.cells = new Map(); }
+  Grid.prototype.add = function (b, item) {  // b: the item's bounding box
+    for (let i = Math.floor(b[0] / CELL); i <= Math.floor(b[2] / CELL); i++)
+      for (let j = Math.floor(b[1] / CELL); j <= Math.floor(b[3] / CELL); j++) {
+        const k = i * 100003 + j, c = this.cells.get(k);
+        if (c) c.push(item); else this.cells.set(k, [item]);
       }
+  };
+  Grid.prototype.any = function (b, grow, test) {  // whether test holds for an item near b
+    for (let i = Math.floor((b[0] - grow) / CELL); i <= Math.floor((b[2] + grow) / CELL); i++)
+      for (let j = Math.floor((b[1] - grow) / CELL); j <= Math.floor((b[3] + grow) / CELL); j++) {
+        const c = this.cells.get(i * 100003 + j);
+        if (c) for (let k = 0; k < c.length; k++) if (test(c[k])) return true;
+      }
+    return false;
+  };
+  const hypot = (a, b) => Math.sqrt(a * a + b * b);  // Math.hypot is slow, and called often
+  const boxDist = (b, x, y) => {
+    const dx = b[0] > x ? b[0] - x : x > b[2] ? x - b[2] : 0, dy = b[1] > y ? b[1] - y : y > b[3] ? y - b[3] : 0;
+    return Math.sqrt(dx * dx + dy * dy);
+  };
+  const overlap = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  function segDist(s, x, y) {
+    const dx = s[2] - s[0], dy = s[3] - s[1], dd = dx * dx + dy * dy;
+    const t = dd > 0 ? Math.max(0, Math.min(1, ((x - s[0]) * dx + (y - s[1]) * dy) / dd)) : 0;
+    return hypot(x - s[0] - t * dx, y - s[1] - t * dy);
+  }
+  function hits(s, b) {  // the segment passes through the box's interior (Liang-Barsky)
+    let lo = 0, hi = 1;
+    const dx = s[2] - s[0], dy = s[3] - s[1];
+    for (const [p, q] of [[-dx, s[0] - b[0]], [dx, b[2] - s[0]], [-dy, s[1] - b[1]], [dy, b[3] - s[1]]]) {
+      if (p === 0) { if (q <= 0) return false; continue; }
+      const t = q / p;
+      if (p < 0) lo = Math.max(lo, t); else hi = Math.min(hi, t);
+    }
+    return lo < hi;
+  }
+  function cross(s, o) {  // proper crossings
+    const side = (ax, ay, bx, by, cx, cy) => (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    return side(s[0], s[1], s[2], s[3], o[0], o[1]) * side(s[0], s[1], s[2], s[3], o[2], o[3]) < 0
+      && side(o[0], o[1], o[2], o[3], s[0], s[1]) * side(o[0], o[1], o[2], o[3], s[2], s[3]) < 0;
+  }
+  const segBox = s => [Math.min(s[0], s[2]), Math.min(s[1], s[3]), Math.max(s[0], s[2]), Math.max(s[1], s[3])];
+  const widths = new Map();
+  function extent(text, size) {
+    const k = size + " " + text;
+    if (!widths.has(k)) { ctx.font = size + "px sans-serif"; widths.set(k, ctx.measureText(text).width); }
+    return [widths.get(k), size];
+  }
+  function layout(v) {
+    const t = transform(v), W = canvas.width, H = canvas.height;
+    const pts = data.landmarks.map(l => [M + t.ox + (l.x - t.x0) * t.s, H - M - t.oy - (l.y - t.y0) * t.s]);
+    const grid = new Grid();
+    pts.forEach((p, i) => grid.add([p[0], p[1], p[0], p[1]], i));
+    const nearby = pts.map(p => {
+      const out = [];
+      grid.any([p[0], p[1], p[0], p[1]], CROWD, j => {
+        if (hypot(pts[j][0] - p[0], pts[j][1] - p[1]) < CROWD) out.push(j);
+        return false;
+      });
+      return out;
     });
-    labelKey = key; labelCache = out;
-    return out;
+    let order = pts.map((_, i) => i).sort((a, b) => nearby[b].length - nearby[a].length || a - b);
+    function attempt(order) {
+      const boxes = new Grid(), leaders = new Grid(), found = new Map();
+      let failed = 0;
+      function free(b, i, lead) {  // the cheap tests first
+        if (b[0] < 0 || b[1] < 0 || b[2] > W || b[3] > H) return false;
+        if (boxes.any(b, 0, o => overlap(b, o))) return false;
+        const [ax, ay] = pts[i], own = boxDist(b, ax, ay);
+        // no dot under it, and no other dot as near as its own, or nearer (next to it: NEAR
+        // farther; far out: NEAR farther or out of reach)
+        const plain = lead ? Math.min(own + NEAR, 2 * REACH) : own > 0 ? own + NEAR : R;
+        if (grid.any(b, plain, j => {
+          const x = pts[j][0], y = pts[j][1];
+          if (x < b[0] - plain || x > b[2] + plain || y < b[1] - plain || y > b[3] + plain) return false;
+          const d = boxDist(b, x, y);
+          if (d < R) return true;  // it covers a dot
+          return d < plain && (x - ax) ** 2 + (y - ay) ** 2 > R * R;  // not one with its own
+        })) return false;
+        if (leaders.any(b, 0, s => hits(s, b))) return false;
+        if (lead) {
+          const sb = segBox(lead);
+          if (boxes.any(sb, 0, o => hits(lead, o))) return false;
+          if (grid.any(sb, R, j => {
+            const [x, y] = pts[j];
+            return hypot(x - ax, y - ay) > R && segDist(lead, x, y) < R;
+          })) return false;
+          if (leaders.any(sb, 0, s => cross(lead, s))) return false;
+        }
+        return true;
+      }
+      function nextTo(i) {
+        const [x, y] = pts[i], text = data.landmarks[i].label;
+        for (const size of SIZES) {
+          const [w, h] = extent(text, size);
+          for (const [dx, dy, fx, fy] of AROUND) {
+            const x0 = x + dx - fx * w, y0 = y + dy - fy * h, b = [x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1];
+            if (free(b, i, null)) return { i, text, size, box: b, leader: null };
+          }
+        }
+        return null;
+      }
+      function far(i) {
+        const [x, y] = pts[i], text = data.landmarks[i].label;
+        if (x < 0 || x > W || y < 0 || y > H) return null;  // no leader into the view
+        let mx = 0, my = 0;
+        nearby[i].forEach(j => { mx += pts[j][0]; my += pts[j][1]; });
+        mx = x - mx / nearby[i].length; my = y - my / nearby[i].length;
+        const phi = mx || my ? Math.atan2(my, mx) : -Math.PI / 4;
+        const gap = a => Math.abs(((a - phi + Math.PI) % (2 * Math.PI) + 2 * Math.PI) % (2 * Math.PI) - Math.PI);
+        const dirs = TURNS.slice().sort((a, b) => gap(a[0]) - gap(b[0]));
+        const sizes = SIZES.map(size => extent(text, size));
+        for (const dist of LEADS) {
+          for (const [w, h] of sizes) {
+            for (const [, c, s, fx, fy] of dirs) {
+              const x0 = x + dist * c - fx * w, y0 = y + dist * s - fy * h;
+              const b = [x0 - 1, y0 - 1, x0 + w + 1, y0 + h + 1];
+              if (b[0] < 0 || b[1] < 0 || b[2] > W || b[3] > H) continue;
+              const ex = Math.max(b[0], Math.min(b[2], x)), ey = Math.max(b[1], Math.min(b[3], y));
+              const n = hypot(ex - x, ey - y) || 1;
+              const lead = [x + R * (ex - x) / n, y + R * (ey - y) / n, ex, ey];
+              if (free(b, i, lead)) return { i, text, size: h, box: b, leader: lead };
+            }
+          }
+        }
+        return null;
+      }
+      for (const i of order) {
+        let spot = nextTo(i);
+        if (!spot && failed < FULL) { spot = far(i); failed += spot ? 0 : 1; }
+        if (spot) {
+          found.set(i, spot); boxes.add(spot.box, spot.box);
+          if (spot.leader) leaders.add(segBox(spot.leader), spot.leader);
+        }
+      }
+      return found;
+    }
+    let found = attempt(order), last = found, first = [];
+    for (let r = 1; r < ROUNDS; r++) {
+      const missing = order.filter(i => !last.has(i));
+      if (!missing.length || missing.length > RETRY) break;
+      first = [...new Set(missing.concat(first))];
+      order = first.concat(order.filter(i => !first.includes(i)));
+      last = attempt(order);
+      if (last.size > found.size) found = last;
+    }
+    const placed = order.filter(i => found.has(i)).map(i => found.get(i));
+    const omitted = data.landmarks.filter((_, i) => !found.has(i)).map(l => l.label);
+    return { placed, omitted };
+  }
+  const layouts = new Map();
+  function placeLabels(v) {
+    v = v || view;
+    const key = v + " " + canvas.width + "x" + canvas.height;
+    if (!layouts.has(key)) layouts.set(key, layout(v));
+    return layouts.get(key);
+  }
+  function drawLeaders() {  // dotted, on a white halo, not a line of the map; under the dots
+    ctx.save();
+    ctx.lineCap = "round";
+    placeLabels().placed.forEach(p => {
+      if (!p.leader) return;
+      const [a, b, c, d] = p.leader;
+      ctx.setLineDash([]); ctx.strokeStyle = "#fff"; ctx.lineWidth = 2.6;
+      ctx.beginPath(); ctx.moveTo(a, b); ctx.lineTo(c, d); ctx.stroke();
+      ctx.setLineDash([1, 2]); ctx.strokeStyle = "#262626"; ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.moveTo(a, b); ctx.lineTo(c, d); ctx.stroke();
+    });
+    ctx.restore();
+  }
+  function drawLabels() {
+    const { placed, omitted } = placeLabels();
+    ctx.save();
+    ctx.textBaseline = "middle"; ctx.lineJoin = "round";
+    placed.forEach(p => {
+      ctx.font = p.size + "px sans-serif";
+      const x = p.box[0] + 1, y = (p.box[1] + p.box[3]) / 2;
+      ctx.strokeStyle = "#fff"; ctx.lineWidth = 3; ctx.strokeText(p.text, x, y);
+      ctx.fillStyle = "#000"; ctx.fillText(p.text, x, y);
+    });
+    ctx.restore();
+    // the note: how many are left out, which if few, and whether the other view shows more
+    const note = document.getElementById("label-note");
+    note.dataset.placed = String(placed.length);
+    note.dataset.omitted = String(omitted.length);
+    note.dataset.leaders = String(placed.filter(p => p.leader).length);
+    let words = "";
+    if (omitted.length) {
+      words = omitted.length + (omitted.length === 1 ? " label" : " labels") + " not shown (no room)"
+        + (omitted.length <= 3 ? ": " + omitted.join(", ") : "");
+      if (view === "path" && placeLabels("landmarks").omitted.length < omitted.length)
+        words += "; the view of the landmarks shows more";
+      else if (canvas.width < MAX_SIZE[0] && canvas.height < MAX_SIZE[1])
+        words += "; a larger window (or zooming out) shows more";
+    }
+    note.textContent = words;
   }
   function draw() {
     if (s === undefined) return;
@@ -345,25 +636,55 @@ _PAGE = """<!doctype html>
       });
       ctx.setLineDash([]);
     }
-    // the path since the last circumcenter reached is bold, the earlier path faded
-    let last = -1;
-    data.centers.forEach(c => { if (c.vertex <= f.vertex) last = Math.max(last, c.vertex); });
+    // the path since the last circumcenter reached is bold, the last `recent` navigations
+    // before it faded in their colours, the earlier path a thin grey trace (as in the GIF)
+    const done = ends.filter(e => e <= f.vertex), k = Math.min(RECENT, done.length);
+    const cut = done.length ? done[done.length - 1] : -1, far = done.length > k ? done[done.length - k - 1] : -1;
+    const layers = { faint: new Map(), old: new Map(), bold: new Map() };
+    pathShown = { faint: 0, old: 0, bold: 0, stars: k, small: done.length - k, far, cut };
     for (let i = 1; i <= current; i++) {
-      const p = frames[i - 1], q = frames[i], old = q.vertex <= last;
-      ctx.globalAlpha = old ? 0.3 : 1; ctx.lineWidth = old ? 1 : 2;
-      ctx.strokeStyle = C[p.kind] || "#999";
-      ctx.beginPath(); ctx.moveTo(X(p.x), Y(p.y)); ctx.lineTo(X(q.x), Y(q.y)); ctx.stroke();
+      const p = frames[i - 1], q = frames[i];
+      const layer = p.vertex < far ? "faint" : p.vertex < cut ? "old" : "bold";
+      pathShown[layer]++;
+      const colour = layer === "faint" ? FAINT : C[p.kind] || "#999", m = layers[layer];
+      if (!m.has(colour)) m.set(colour, []);
+      m.get(colour).push(p.x, p.y, q.x, q.y);
     }
-    ctx.globalAlpha = 1;
+    function stroke(layer, width, alpha) {  // one path a colour: overlaps do not darken
+      ctx.globalAlpha = alpha; ctx.lineWidth = width;
+      layers[layer].forEach((xy, colour) => {
+        ctx.strokeStyle = colour; ctx.beginPath();
+        for (let j = 0; j < xy.length; j += 4) {
+          ctx.moveTo(X(xy[j]), Y(xy[j + 1])); ctx.lineTo(X(xy[j + 2]), Y(xy[j + 3]));
+        }
+        ctx.stroke();
+      });
+      ctx.globalAlpha = 1;
+    }
+    const known = P !== null && f.vertex >= P.vertex;
+    if (known) patrolFill();
+    stroke("faint", 0.6, 0.45);
+    stroke("old", 1.2, 0.5);
+    if (known) patrolOutline();
+    stroke("bold", 2, 1);
     ctx.fillStyle = C.navigation;
-    data.centers.forEach(c => { if (c.vertex <= f.vertex) star(X(c.x), Y(c.y), 6); });
+    ctx.globalAlpha = 0.35;
+    done.slice(0, done.length - k).forEach(e => { const c = centre[e]; star(X(c.x), Y(c.y), 3.5); });
+    ctx.globalAlpha = 1;
+    done.slice(done.length - k).forEach(e => { const c = centre[e]; star(X(c.x), Y(c.y), 6); });
+    drawLeaders();
     ctx.fillStyle = "#000";
     data.landmarks.forEach(l => {
-      ctx.beginPath(); ctx.arc(X(l.x), Y(l.y), 3.5, 0, 2 * Math.PI); ctx.fill();
+      ctx.beginPath(); ctx.arc(X(l.x), Y(l.y), DOT, 0, 2 * Math.PI); ctx.fill();
     });
-    placeLabels().forEach(([text, x, y, size]) => {
-      ctx.font = size + "px sans-serif"; ctx.fillText(text, x, y);
-    });
+    if (P !== null) {  // the protected landmarks M, ringed throughout
+      ctx.strokeStyle = P.ring; ctx.lineWidth = 2;
+      P.protect.forEach(x => {
+        ctx.beginPath(); ctx.arc(X(pos[x].x), Y(pos[x].y), 8, 0, 2 * Math.PI); ctx.stroke();
+      });
+    }
+    patrolShown = known;
+    drawLabels();
     let rx = X(f.x), ry = Y(f.y);
     const beyond = rx < M || rx > canvas.width - M || ry < M || ry > canvas.height - M;
     rx = Math.max(M, Math.min(canvas.width - M, rx));
@@ -442,8 +763,23 @@ _PAGE = """<!doctype html>
       [svg('<path d="M11 1 L12.6 5.2 L17 5.2 L13.4 8 L14.8 12.6 L11 9.8 L7.2 12.6 L8.6 8 L5 5.2 L9.4 5.2 Z" fill="' + C.navigation + '"/>'),
        "circumcenter reached"],
     ];
-    items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="#888" stroke-opacity="0.4"/>'),
-                "path before the last circumcenter"]);
+    const last = RECENT === 1 ? "the last navigation" : "the last " + RECENT + " navigations";
+    if (RECENT > 0) {
+      items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="#777" stroke-width="1.2" stroke-opacity="0.5"/>'),
+                  "path of " + last + " before the one under way, faded"]);
+    }
+    items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + FAINT + '" stroke-width="0.8" stroke-opacity="0.6"/>'),
+                "earlier path, its circumcenters small"]);
+    if (P !== null) {
+      const at = frames.findIndex(f => f.vertex >= P.vertex) + 1 || n;
+      items.push([svg('<path d="M2 12 L6 2 L18 3 L20 12 Z" fill="' + P.colour + '" fill-opacity="0.25" stroke="'
+        + P.colour + '" stroke-width="2"/>'), "patrol set W: " + P.W.length + " landmarks (from frame "
+        + at + ", when the robot knows it)"]);
+      if (P.protect.length) {
+        items.push([svg('<circle cx="11" cy="7" r="5.5" fill="none" stroke="' + P.ring + '" stroke-width="2"/>'),
+                    "protected (M)"]);
+      }
+    }
     if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);
     if (data.edges.some(e => e.wrong)) items.push([line(ERROR), "learned, not Delaunay"]);
     if (data.missing.length) {
@@ -479,9 +815,37 @@ _PAGE = """<!doctype html>
     show, play, stop, setView, frames: n, ready: true,
     get current() { return current; }, get view() { return view; },
     get robot() { return robot.slice(); },
+    get labels() {  // the labels of this view: shown (with their boxes), left out, leaders
+      const { placed, omitted } = placeLabels();
+      return { shown: placed.length, omitted: omitted.slice(), leaders: placed.filter(p => p.leader).length,
+               placed: placed.map(p => ({ label: p.text, box: p.box.slice(), leader: p.leader && p.leader.slice() })) };
+    },
+    get path() {  // this frame's path: segments bold, faded and faint, circumcenters
+      return Object.assign({}, pathShown);
+    },
+    get patrol() {  // what this frame draws of a patrol
+      return P === null ? null : { W: patrolShown ? P.cycle.length : 0, M: P.protect.length };
+    },
     toCanvas(x, y) { return [X(x), Y(y)]; },
   };
+  function fit() {  // the canvas as large as the window leaves room for, the legend in view
+    const w = document.documentElement.clientWidth - document.getElementById("panel").offsetWidth - 60;
+    const width = Math.max(MIN_SIZE[0], Math.min(MAX_SIZE[0], Math.floor(w)));
+    ["legend", "label-note"].forEach(id => { document.getElementById(id).style.width = width + "px"; });
+    const below = document.getElementById("label-note").offsetHeight
+      + document.getElementById("legend").offsetHeight + 16;
+    const top = canvas.getBoundingClientRect().top + window.scrollY;
+    const h = window.innerHeight - top - below - 2;
+    const height = Math.max(MIN_SIZE[1], Math.min(MAX_SIZE[1], Math.floor(h)));
+    if (width !== canvas.width || height !== canvas.height) { canvas.width = width; canvas.height = height; }
+  }
+  let resizing = null;
+  window.addEventListener("resize", () => {
+    clearTimeout(resizing);
+    resizing = setTimeout(() => { fit(); setView(view); }, 150);
+  });
   legend();
+  fit();
   setView(data.view);
 })();
 </script>
