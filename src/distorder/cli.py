@@ -553,7 +553,12 @@ def _pictures(
     if args.plot:
         _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
         print(f"{'plot':>14}: {args.plot}")
-    if args.animate:
+    if args.animate and patrol is not None and args.animate.lower().endswith((".html", ".htm")):
+        from .viz import write_viewer  # the viewer draws the patrol too
+
+        frames = write_viewer(args.animate, world, world.record(robot), result, patrol=patrol)
+        print(f"{'animation':>14}: {args.animate} ({frames} frames)")
+    elif args.animate:
         from .viz import animate
 
         frames = animate(
@@ -1066,8 +1071,8 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--animate",
         metavar="OUT",
-        help="animate the run, W once found, and the laps: .gif, .mp4, or .html (which "
-        "draws no W) (default: none)",
+        help="animate the run, W from the navigation that finds it, M, and the laps: .gif, "
+        ".mp4, or .html (default: none)",
     )
     sp.add_argument(
         "--frames",
