@@ -225,3 +225,210 @@ def test_a_noisy_run_shows_the_true_order_beside_the_reading(browser, tmp_path):
         assert bool(rows) == (str(true) != str(v.at))
     assert "noisy sensor (rssi" in browser.find_element("id", "sensor-line").text
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def _labels(browser):
+    return browser.execute_script("return window.distorderViewer.labels")
+
+
+def _note(browser):
+    note = browser.find_element("id", "label-note")
+    counts = {k: int(note.get_attribute(f"data-{k}")) for k in ("placed", "omitted", "leaders")}
+    return note.text, counts
+
+
+def _box_distance(b, x, y):
+    return float(np.hypot(max(b[0] - x, 0, x - b[2]), max(b[1] - y, 0, y - b[3])))
+
+
+@pytest.fixture(scope="module")
+def crowded_page(tmp_path_factory):
+    """300 landmarks, one short move: more labels than the canvas has room for."""
+    from distorder.viz import write_viewer
+    from distorder.world.landmarks import generate
+
+    world = World(generate(300, seed=1))
+    robot = world.robot()
+    robot.toward("l1")
+    page = tmp_path_factory.mktemp("viewer") / "crowded.html"
+    write_viewer(page, world, world.record(robot))
+    return page, read_viewer_data(page)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("pages", ["crowded_page", "europe_page"])
+def test_labels_keep_the_pictures_rules_and_the_note_counts_those_left_out(browser, pages, request):
+    page, data = request.getfixturevalue(pages)
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    n = len(data["landmarks"])
+    width, height = browser.execute_script(
+        "const c = document.getElementById('stage'); return [c.width, c.height]"
+    )
+    counts = {}
+    for view in ("landmarks", "path"):
+        browser.execute_script("window.distorderViewer.setView(arguments[0])", view)
+        got = _labels(browser)
+        text, note = _note(browser)
+        placed, omitted = got["placed"], got["omitted"]
+        counts[view] = len(placed)
+        # every label is shown or named as left out, and the note says how many
+        assert len(placed) + len(omitted) == n == len({p["label"] for p in placed} | set(omitted))
+        assert note == {
+            "placed": len(placed),
+            "omitted": len(omitted),
+            "leaders": sum(p["leader"] is not None for p in placed),
+        }
+        if omitted:
+            many = "label" if len(omitted) == 1 else "labels"
+            assert text.startswith(f"{len(omitted)} {many} not shown (no room)")
+        else:
+            assert text == ""
+        if pages == "crowded_page":  # some labels left out, some farther out on a leader
+            assert omitted and got["leaders"] > 0
+        # checked here, against the dots where the page draws them
+        xy = {
+            lm["label"]: browser.execute_script(
+                "return window.distorderViewer.toCanvas(arguments[0], arguments[1])",
+                lm["x"],
+                lm["y"],
+            )
+            for lm in data["landmarks"]
+        }
+        boxes = np.array([p["box"] for p in placed])
+        assert (boxes[:, :2] >= 0).all() and (boxes[:, 2] <= width).all()
+        assert (boxes[:, 3] <= height).all()
+        a, b = boxes[:, None, :], boxes[None, :, :]
+        overlap = (a[..., 0] < b[..., 2]) & (b[..., 0] < a[..., 2])
+        overlap &= (a[..., 1] < b[..., 3]) & (b[..., 1] < a[..., 3])
+        assert not (overlap & ~np.eye(len(boxes), dtype=bool)).any()  # no two overlap
+        for p in placed:
+            x, y = xy[p["label"]]
+            own = _box_distance(p["box"], x, y)
+            others = [
+                (_box_distance(p["box"], u, v), float(np.hypot(u - x, v - y)))
+                for lab, (u, v) in xy.items()
+                if lab != p["label"]
+            ]
+            assert own >= 4 and all(d >= 4 for d, _ in others)  # it covers no dot
+            if p["leader"] is None:  # next to its dot: plainly the nearest to it
+                assert all(d >= own + 3.9 for d, apart in others if apart > 4.5), p
+            else:  # far out: its leader runs from beside its own dot to its box
+                x0, y0, x1, y1 = p["leader"]
+                assert abs(np.hypot(x0 - x, y0 - y) - 4.5) < 0.01
+                assert _box_distance(p["box"], x1, y1) < 1e-6
+    # in the view of the whole path, the note points to the landmarks' view if it shows more
+    more = "the view of the landmarks shows more" in _note(browser)[0]
+    assert more == (counts["path"] < counts["landmarks"])
+    if pages == "europe_page":  # this run goes far: the whole path squeezes the landmarks
+        assert more
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def _four(page):
+    """A viewer of four landmarks and one move."""
+    from distorder.viz import write_viewer
+    from distorder.world.landmarks import Landmarks
+
+    world = World(Landmarks.from_points([(0, 0), (5, 1), (2, 4), (7, 5)]))
+    robot = world.robot("l1")
+    robot.toward("l2")
+    write_viewer(page, world, world.record(robot))
+    return page
+
+
+def test_a_set_with_room_for_every_label_has_no_note(browser, tmp_path):
+    browser.get(_four(tmp_path / "few.html").as_uri())
+    text, note = _note(browser)
+    assert note == {"placed": 4, "omitted": 0, "leaders": 0} and text == ""
+
+
+def test_an_old_payload_without_patrol_or_recent_still_plays(browser, tmp_path):
+    """A viewer written before the patrol and the fading were embedded (no such keys)."""
+    import json
+
+    page = _four(tmp_path / "old.html")
+    data = read_viewer_data(page)
+    del data["patrol"], data["recent"]
+    text = page.read_text()
+    start = text.index('type="application/json">') + len('type="application/json">')
+    end = text.index("</script>", start)
+    page.write_text(text[:start] + json.dumps(data) + text[end:])
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    assert browser.execute_script("return window.distorderViewer.patrol") is None
+    _scrub(browser, len(data["frames"]) - 1)
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def _colour_pixels(img, colour, tol):
+    rgb = np.array([int(colour[k : k + 2], 16) for k in (1, 3, 5)])
+    return int((np.abs(img.astype(int) - rgb).sum(axis=2) < tol).sum())
+
+
+@pytest.fixture(scope="module")
+def patrol_page(tmp_path_factory):
+    """``distorder patrol --animate out.html``, as a user writes it."""
+    from distorder.cli import main
+    from distorder.world.landmarks import generate
+    from distorder.world.verify import true_hull
+
+    L = generate(30, seed=3)
+    centre = L.xy.mean(axis=0)
+    inside = [x for x in L.labels if x not in true_hull(L)]
+    protect = min(inside, key=lambda x: np.hypot(*(np.array(L[x]) - centre)))
+    folder = tmp_path_factory.mktemp("viewer")
+    L.save(folder / "l.csv")
+    page = folder / "patrol.html"
+    args = ["patrol", str(folder / "l.csv"), "--protect", protect, "--laps", "1"]
+    assert main([*args, "--animate", str(page), "--quiet"]) == 0
+    return page, read_viewer_data(page)
+
+
+@pytest.mark.slow
+def test_a_patrol_viewer_draws_W_from_the_frame_the_robot_knows_it(browser, patrol_page):
+    from distorder.viz.result import PROTECTED
+    from distorder.viz.tasks import GREEDY
+
+    page, data = patrol_page
+    P = data["patrol"]
+    assert P is not None and P["W"] and P["protect"]
+    browser.get(page.as_uri())
+    frames = [f["vertex"] for f in data["frames"]]
+    known = next(k for k, v in enumerate(frames) if v >= P["vertex"])
+    assert 0 < known < len(frames) - 1  # W is found during the run, then the laps
+    for k, shown in ((0, False), (known - 1, False), (known, True), (len(frames) - 1, True)):
+        _scrub(browser, k)
+        drawn = browser.execute_script("return window.distorderViewer.patrol")
+        assert drawn == {"W": len(P["cycle"]) if shown else 0, "M": len(P["protect"])}, k
+        img = _canvas_pixels(browser)
+        outline = _colour_pixels(img, GREEDY, 12)  # W's outline, in the pictures' colour
+        assert (outline > 50) == shown, (k, outline)
+        assert _colour_pixels(img, PROTECTED, 20) > 20  # M ringed throughout
+    legend = browser.find_element("id", "legend").text
+    assert f"patrol set W: {len(P['W'])} landmarks (from frame {known + 1}" in legend
+    assert "protected (M)" in legend
+    assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+@pytest.mark.slow
+def test_the_path_fades_as_the_gif_fades_it(browser, patrol_page):
+    page, data = patrol_page
+    browser.get(page.as_uri())
+    recent = data["recent"]
+    ends = sorted(c["vertex"] for c in data["centers"])
+    n = len(data["frames"])
+    assert "path of the last 3 navigations" in browser.find_element("id", "legend").text
+    for k in np.linspace(0, n - 1, 9).round().astype(int):
+        _scrub(browser, int(k))
+        got = browser.execute_script("return window.distorderViewer.path")
+        v = data["frames"][k]["vertex"]
+        done = [e for e in ends if e <= v]
+        assert got["faint"] + got["old"] + got["bold"] == k  # every segment, once
+        assert got["stars"] == min(recent, len(done)) and got["small"] == len(done) - got["stars"]
+        # the faded segments start within the last `recent` navigations before this one
+        starts = [f["vertex"] for f in data["frames"][:k]]
+        faded = [s for s in starts if got["far"] <= s < got["cut"]]
+        assert len(faded) == got["old"]
+        assert all(sum(1 for e in done if e > s) <= recent for s in faded)
+        assert all(sum(1 for e in done if e > s) > recent for s in starts if s < got["far"])

@@ -569,6 +569,50 @@ def test_html_viewer_data_round_trips(walk_run, tmp_path):
     assert "http" not in text.replace("http-equiv", "")  # no network
 
 
+def test_html_viewer_embeds_a_patrol_from_the_navigation_that_finds_it(patrol_run, tmp_path):
+    import json
+
+    from distorder.viz import write_viewer
+    from distorder.viz.animate import RECENT
+    from distorder.viz.result import PROTECTED
+    from distorder.viz.tasks import GREEDY
+
+    world, robot, patrol = patrol_run
+    rec = world.record(robot)
+    out = tmp_path / "patrol.html"
+    write_viewer(out, world, rec, patrol=patrol)
+    data = read_viewer_data(out)
+    P = data["patrol"]
+    M = list(patrol.protect)
+    assert (P["W"], P["cycle"], P["protect"]) == (list(patrol.W), list(patrol.cycle), M)
+    assert (P["colour"], P["ring"]) == (GREEDY, PROTECTED)
+    found = rec.navigations[patrol.known - 1][2]  # the end of the navigation that finds W
+    assert P["vertex"] == found and found in {f["vertex"] for f in data["frames"]}
+    assert data["recent"] == RECENT
+    # without a patrol there is none; W of unknown date is drawn at the end
+    assert viewer_data(world, rec)["patrol"] is None
+    last = viewer_data(world, rec, patrol=patrol._replace(known=None))["patrol"]["vertex"]
+    assert last == len(rec.trajectory) - 1
+    assert viewer_data(world, rec, recent=1)["recent"] == 1
+    with pytest.raises(ValueError, match="recent"):
+        viewer_data(world, rec, recent=-1)
+    # the command line writes it: the W it reports, drawn from the navigation after
+    # learning and the patrol search
+    L, page, doc = tmp_path / "l.csv", tmp_path / "cli.html", tmp_path / "p.json"
+    world.landmarks.save(L)
+    args = ["patrol", str(L), "--protect", M[0], "--laps", "1", "--json", str(doc)]
+    assert main([*args, "--animate", str(page), "--quiet"]) == 0
+    P, report = read_viewer_data(page)["patrol"], json.loads(doc.read_text())
+    assert P["W"] == report["W"] and P["cycle"] == report["cycle"] and P["protect"] == M
+    stats = report["stats"]
+    navs = read_viewer_data(page)["frames"][-1]["navigations"]
+    assert navs == stats["navigations"] + stats["patrol_navigations"] + stats["lap_navigations"]
+    known = stats["navigations"] + stats["patrol_navigations"]
+    frames = read_viewer_data(page)["frames"]
+    first = next(f for f in frames if f["vertex"] >= P["vertex"])
+    assert first["navigations"] == known  # W shows once the search for it is done
+
+
 def test_html_viewer_lists_the_nearest_of_all_landmarks_exactly(walk_run):
     """Every frame's list of all landmarks, nearest first, against the exact rational
     distances at the frame's vertex (a brute force independent of the lazy reading)."""
