@@ -765,8 +765,9 @@ _PAGE = """<!doctype html>
     ];
     const last = RECENT === 1 ? "the last navigation" : "the last " + RECENT + " navigations";
     if (RECENT > 0) {
-      items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="#777" stroke-width="1.2" stroke-opacity="0.5"/>'),
-                  "path of " + last + " before the one under way, faded"]);
+      const faded = [C.toward, C.away, C.slide].map((c, j) => '<line x1="' + (1 + 7 * j) + '" y1="7" x2="'
+        + (7 + 7 * j) + '" y2="7" stroke="' + c + '" stroke-width="1.2" stroke-opacity="0.5"/>').join("");
+      items.push([svg(faded), "path of " + last + " before the one under way, faded"]);
     }
     items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + FAINT + '" stroke-width="0.8" stroke-opacity="0.6"/>'),
                 "earlier path, its circumcenters small"]);
