@@ -249,7 +249,7 @@ def crowded_page(tmp_path_factory):
 
     world = World(generate(300, seed=1))
     robot = world.robot()
-    robot.toward("l1")
+    robot.toward("l1", track=("l1", "l2"))  # a short record: the labels are the point
     page = tmp_path_factory.mktemp("viewer") / "crowded.html"
     write_viewer(page, world, world.record(robot))
     return page, read_viewer_data(page)
@@ -287,14 +287,11 @@ def test_labels_keep_the_pictures_rules_and_the_note_counts_those_left_out(brows
         if pages == "crowded_page":  # some labels left out, some farther out on a leader
             assert omitted and got["leaders"] > 0
         # checked here, against the dots where the page draws them
-        xy = {
-            lm["label"]: browser.execute_script(
-                "return window.distorderViewer.toCanvas(arguments[0], arguments[1])",
-                lm["x"],
-                lm["y"],
-            )
-            for lm in data["landmarks"]
-        }
+        where = browser.execute_script(
+            "return arguments[0].map(l => window.distorderViewer.toCanvas(l.x, l.y))",
+            data["landmarks"],
+        )
+        xy = {lm["label"]: p for lm, p in zip(data["landmarks"], where, strict=True)}
         boxes = np.array([p["box"] for p in placed])
         assert (boxes[:, :2] >= 0).all() and (boxes[:, 2] <= width).all()
         assert (boxes[:, 3] <= height).all()
