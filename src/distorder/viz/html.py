@@ -21,8 +21,8 @@ Landmark labels follow the rules of the pictures' (:mod:`~distorder.viz.labels`)
 re-implemented in the page: a spot next to the dot that reads as its own, else one
 farther out with a dotted leader, else left out, and a note under the canvas says how
 many ("3 labels not shown (no room): a, b, c") and what shows more. The page exposes what
-it drew for tests: ``window.distorderViewer.labels`` and ``.patrol``, and the note's
-``data-placed``, ``data-omitted`` and ``data-leaders``.
+it drew for tests: ``window.distorderViewer.labels``, ``.path`` and ``.patrol``, and the
+note's ``data-placed``, ``data-omitted`` and ``data-leaders``.
 
 See :func:`write_viewer` for an example.
 """
