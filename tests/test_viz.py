@@ -596,6 +596,12 @@ def test_html_viewer_embeds_a_patrol_from_the_navigation_that_finds_it(patrol_ru
     assert viewer_data(world, rec, recent=1)["recent"] == 1
     with pytest.raises(ValueError, match="recent"):
         viewer_data(world, rec, recent=-1)
+    # animate(...) to an .html passes the patrol and recent on to the viewer
+    from distorder.viz import animate
+
+    animate(world, rec, tmp_path / "a.html", patrol=patrol, recent=2)
+    data = read_viewer_data(tmp_path / "a.html")
+    assert data["patrol"]["W"] == list(patrol.W) and data["recent"] == 2
     # the command line writes it: the W it reports, drawn from the navigation after
     # learning and the patrol search
     L, page, doc = tmp_path / "l.csv", tmp_path / "cli.html", tmp_path / "p.json"

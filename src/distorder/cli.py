@@ -553,12 +553,7 @@ def _pictures(
     if args.plot:
         _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
         print(f"{'plot':>14}: {args.plot}")
-    if args.animate and patrol is not None and args.animate.lower().endswith((".html", ".htm")):
-        from .viz import write_viewer  # the viewer draws the patrol too
-
-        frames = write_viewer(args.animate, world, world.record(robot), result, patrol=patrol)
-        print(f"{'animation':>14}: {args.animate} ({frames} frames)")
-    elif args.animate:
+    if args.animate:
         from .viz import animate
 
         frames = animate(

@@ -497,7 +497,7 @@ def animate(
     result
         The learned result (the HTML viewer draws its edges as they are found).
     patrol
-        A patrol whose set ``W`` and protected ``M`` a GIF or MP4 draws (see
+        A patrol whose set ``W`` and protected ``M`` are drawn over the run (see
         :class:`Patrol`).
     recent
         How many navigations before the one under way keep their colours; the path
@@ -528,7 +528,7 @@ def animate(
     if not (isinstance(recent, int) and recent >= 0):
         raise ValueError(f"recent: a count of navigations, 0 or more, not {recent!r}")
     if p.suffix.lower() in (".html", ".htm"):
-        return write_viewer(p, world, record, result=result)
+        return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
     last = r.frame(frames[-1])

@@ -41,9 +41,9 @@ __all__ = [
 ]
 
 ERROR = "#d62728"
+"""The colour of what the verification found wrong."""
 PROTECTED = "#c62828"
 """The rings around the protected landmarks ``M`` of a patrol, in every picture of one."""
-"""The colour of what the verification found wrong."""
 
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
