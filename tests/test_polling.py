@@ -201,3 +201,30 @@ def test_a_correct_slide_at_a_fine_delta_is_within_the_default_budget(monkeypatc
     robot = w.robot(start=(2.3, -30), engine="polling", delta=w.default_delta / 10, budget=Budget())
     with pytest.raises(BudgetError):  # an unscaled budget ends the same correct slide
         robot.run(farther, Rest(), track=("a", "b"))
+
+
+@pytest.mark.parametrize("delta", [11.0, 12.9, 14.0])
+def test_the_walk_misled_by_a_coarse_delta_stops_with_a_reason(delta):
+    """A walk on the polling engine whose stops are so far from the points it means that its
+    readings contradict each other stops, with a ContradictionError naming the test it would
+    repeat, instead of repeating it forever without moving (seen at these deltas on this
+    set: the probe of a missing landmark across a deferred edge came back to the same pair,
+    whose reading is remembered). With exact readings a probe never repeats (Facts 3-5)."""
+    import signal
+
+    from distorder.robot import ContradictionError
+    from distorder.robot.strategies import learn
+
+    robot = World(generate(30, seed=1)).robot(keep_trajectory=False, engine="polling", delta=delta)
+
+    def hung(*_):  # pragma: no cover - only if the walk loops again
+        raise AssertionError(f"the walk at delta={delta} ran for 60 s")
+
+    old = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(60)
+    try:
+        with pytest.raises(ContradictionError, match="contradict each other"):
+            learn(robot, "walk")
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)

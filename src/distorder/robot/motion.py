@@ -27,6 +27,7 @@ __all__ = [
     "AWAY",
     "TOWARD",
     "BudgetError",
+    "ContradictionError",
     "Constant",
     "Equidistant",
     "EscapeError",
@@ -122,6 +123,12 @@ class EscapeError(MotionError):
 
 class BudgetError(MotionError):
     """A run exceeded its budget of sensor events or path length."""
+
+
+class ContradictionError(MotionError):
+    """What the robot has read contradicts itself, so a strategy cannot go on: it would
+    repeat a test whose answer it already has. Only where stops or readings are not exact
+    (the polling engine, a noisy sensor); with exact ones it is a bug."""
 
 
 class Stop:

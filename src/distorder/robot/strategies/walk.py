@@ -176,7 +176,7 @@ from enum import Enum
 from itertools import islice
 from typing import Literal
 
-from .. import Robot
+from .. import ContradictionError, Robot
 from ..sensor import Reading
 from .navigate import Inside, Navigator, outside
 from .result import (
@@ -1085,6 +1085,8 @@ def walk(
         if t is not None:
             pending.extend(plan.add(t))
 
+    probed: set[tuple[Edge, str]] = set()  # (edge, landmark) side tests of probe()
+
     while True:
         if pending:
             A, B, C = pending.pop()
@@ -1105,11 +1107,22 @@ def walk(
         if settled is True:
             return plan.triangles
         if settled is not None:
+            if settled in plan.triangles:  # Fact 10 finds a triangle across a boundary edge
+                raise ContradictionError(
+                    f"the hull certificate found {','.join(settled)} again: the readings "
+                    "contradict each other"
+                )
             found(settled)
             continue
         target = probe(nav, plan) if missing else None
         if target is not None:
             (A, B, C), M = target
+            if (edge(A, B), M) in probed:  # Facts 3-5: the answer is in memory already
+                raise ContradictionError(
+                    f"the side test of {M} across edge {A},{B} would be repeated: the readings "
+                    "contradict each other"
+                )
+            probed.add((edge(A, B), M))
             if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
                 plan.interior += 1
                 found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
