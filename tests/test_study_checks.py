@@ -195,6 +195,26 @@ def test_good_slurm_options_make_the_job_script(tmp_path, capsys):
     assert "#SBATCH -t 36:00:00" in script and "#SBATCH --mem=16G" in script
 
 
+def test_slurm_without_sbatch_is_one_line_before_any_work(tmp_path, capsys, monkeypatch):
+    """dask-jobqueue submits its jobs with sbatch; without it the study printed five
+    tracebacks and hung. The job script of a dry run needs no sbatch."""
+    import shutil
+
+    real = shutil.which
+
+    def which(cmd, *args, **kw):
+        return None if cmd == "sbatch" else real(cmd, *args, **kw)
+
+    monkeypatch.setattr(shutil, "which", which)
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    out = tmp_path / "runs"
+    assert main(["study", str(path), "--out", str(out), *SLURM]) == 2
+    one_line_error(capsys, "--cluster slurm", "sbatch", "--cluster local")
+    assert not out.exists()
+    assert main(["study", str(path), "--out", str(out), *SLURM, "--dry-run"]) == 0
+
+
 def test_as_many_workers_as_allowed_are_allowed(tmp_path):
     path = tmp_path / "s.toml"
     path.write_text(TINY)

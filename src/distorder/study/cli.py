@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -198,6 +199,11 @@ def _check(args: argparse.Namespace) -> None:
                 f"{args.cores} workers: give at least {MIN_WORKER_MEMORY // 2**20} MiB each"
             )
         _walltime(args.walltime)
+        if shutil.which("sbatch") is None and not args.dry_run:  # dask-jobqueue's submitter
+            raise StudyError(
+                "--cluster slurm submits jobs with sbatch, which is not on this machine's "
+                "PATH: run on a SLURM login node, or use --cluster local"
+            )
     most = WORKERS_PER_CORE * (os.cpu_count() or 1)
     if args.workers is not None and args.workers > most:
         raise StudyError(
