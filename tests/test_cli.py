@@ -216,6 +216,17 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     assert "smaller one is more exact" in out
 
 
+def test_a_polling_walk_whose_readings_contradict_each_other_fails_in_one_line(tmp_path, capsys):
+    # at delta = 12.9 (the largest allowed is 13.0 for this set) the walk would probe the same
+    # landmark across the same edge again, forever and without moving: now a run failure
+    p = tmp_path / "u30.csv"
+    generate(30, seed=1).save(p)
+    args = ["learn", str(p), "--engine", "polling", "--delta", "12.9", "--quiet"]
+    assert main(args) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "contradict each other" in err[0] and "smaller --delta" in err[0]
+
+
 # -- what the registry offers, asked instead of named ----------------------------------------------
 def _with(monkeypatch, name, **changes):
     """Register ``name`` as the registered strategy ``name`` (or walk) with ``changes``."""
@@ -367,6 +378,8 @@ MISTAKES = [
     # output paths, checked before the landmarks are even read
     (["learn", "{L}", "--json", "/nonexistent/dir/out.json"], "/nonexistent/dir does not exist"),
     (["learn", "{L}", "--json", "{DIR}"], "is a folder"),
+    (["learn", "{J}", "--json", "{J}"], "is the landmark file read"),
+    (["hull", "{J}", "--json", "{DIR}/../l.json"], "is the landmark file read"),
     # a folder its permission bits call writable but whose file system refuses (Linux's
     # /proc for root; permission denied, or no such folder, elsewhere): refused before work
     (["learn", "{L}", "--json", "/proc/out.json"], "--json /proc/out.json: "),
@@ -431,6 +444,8 @@ def mistake_files(tmp_path):
     L.save(p)
     p26 = tmp_path / "l26.csv"
     generate(26, seed=1).save(p26)
+    j = tmp_path / "l.json"
+    L.save(j)
     far = tmp_path / "far.csv"  # at 1e9, a float position cannot step 0.2% of an extent of 100
     Landmarks(L.labels, L.xy + 1e9).save(far)
     folder = tmp_path / "out"
@@ -438,6 +453,7 @@ def mistake_files(tmp_path):
     hull = true_hull(L)
     return {
         "L": str(p),
+        "J": str(j),
         "L26": str(p26),
         "FAR": str(far),
         "DIR": str(folder),

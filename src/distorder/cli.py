@@ -33,14 +33,14 @@ import re
 import sys
 import tempfile
 import typing
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from . import __version__
 from .learning import attach
 from .progress import progress
-from .robot import BudgetError, Equidistant, MotionError, Robot
+from .robot import BudgetError, ContradictionError, Equidistant, MotionError, Robot
 from .robot.strategies import DEFAULT, STRATEGIES, LearnResult, StrategyInfo, info
 from .robot.strategies.drive import drive_patrol
 from .robot.strategies.graphs import (
@@ -143,6 +143,34 @@ def _duration(seconds: float) -> str:
 
 
 # -- checks before any work -----------------------------------------------------------------------
+def _names(labels: Iterable[str]) -> str:
+    """Labels for a line of output: separated by spaces, or by commas where one has a space
+    (``Rome, San Marino`` is two capitals, ``Rome San Marino`` could be three).
+
+    Examples
+    --------
+    >>> _names(["l1", "l2"]), _names(["Rome", "San Marino"])
+    ('l1 l2', 'Rome, San Marino')
+    """
+    labels = list(labels)
+    return (", " if any(re.search(r"[\s,]", x) for x in labels) else " ").join(labels)
+
+
+def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[str]]) -> None:
+    """Refuse an output that would replace the landmark file read, or another output."""
+    given = [(o, getattr(args, o.lstrip("-"))) for o in outputs]
+    given = [(o, Path(p)) for o, p in given if p is not None]
+    source = getattr(args, "landmarks", None)
+    if isinstance(source, str) and Path(source).is_file():
+        for option, p in given:
+            if p.exists() and p.samefile(source):
+                raise UsageError(f"{option} {p}: is the landmark file read; write elsewhere")
+    for i, (option, p) in enumerate(given):
+        for other, q in given[:i]:
+            if p.resolve() == q.resolve():
+                raise UsageError(f"{option} {p}: is also {other}'s file; name two files")
+
+
 def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None:
     """Refuse (:class:`UsageError`) an output path that cannot be written as asked: a folder,
     a suffix not in ``allowed``, a folder that does not exist or is not writable, or an
@@ -205,12 +233,26 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
             if lo == DELTA_MIN * extent
             else f"what a float position can step at coordinates near {largest:.3g}"
         )
-        raise UsageError(f"{given} is finer than {why}: give --delta {lo:.3g} or more")
+        raise UsageError(f"{given} is finer than {why}: give --delta {_rounded(lo, 1)} or more")
     if delta > hi:
         raise UsageError(
             f"{given} is more than {DELTA_MAX:g} times the landmarks' extent "
-            f"{extent:.6g}: give --delta {hi:.3g} or less"
+            f"{extent:.6g}: give --delta {_rounded(hi, -1)} or less"
         )
+
+
+def _rounded(x: float, way: int) -> str:
+    """``x`` to four significant digits, rounded up (``way`` 1) or down (-1), so that the
+    bound a message suggests is itself allowed.
+
+    Examples
+    --------
+    >>> _rounded(12.9974, -1), _rounded(0.0012991, 1)
+    ('12.99', '0.0013')
+    """
+    step = 10.0 ** (math.floor(math.log10(x)) - 3)
+    v = (math.ceil(x / step) if way > 0 else math.floor(x / step)) * step
+    return f"{v:.4g}"
 
 
 def _check_size(strategy: StrategyInfo, n: int, args: argparse.Namespace) -> None:
@@ -367,7 +409,7 @@ def _summary(
         ("edges", str(len(result.edges))),
         (
             "hull",
-            (" ".join(result.hull) or "(the triangles do not tile a disk)")
+            (_names(result.hull) or "(the triangles do not tile a disk)")
             + ("" if ver.hull_matches else "  (DIFFERS from the true hull)"),
         ),
         count("navigations", "navigations"),
@@ -658,7 +700,7 @@ def cmd_route(args: argparse.Namespace) -> int:
     before = robot.counters.navigations
     path = route(robot, result.edges, args.source, args.target, rule=args.rule)
     m = route_metrics(L, path, edges_of(true_triangles(L)))
-    print(f"route ({args.rule}, {len(path) - 1} hops): {' '.join(path)}")
+    print(f"route ({args.rule}, {len(path) - 1} hops): {_names(path)}")
     print(
         f"length {m['length']:.6g}, straight {m['straight']:.6g}, shortest in the Delaunay "
         f"graph {m['shortest_in_graph']:.6g} (stretch {m['length'] / m['straight']:.3f})"
@@ -718,7 +760,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
     world = World(L, check=False)
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
-    print(" ".join(result.hull))
+    print(_names(result.hull))
     print(
         f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
         + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
@@ -756,11 +798,11 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         ok = bool(check["valid"]) and len(W) <= len(greedy)
         doc["greedy_W"] = greedy
         doc["greedy_cycle"] = greedy_cycle
-    print(f"protect: {' '.join(protect)}")
-    print(f"W ({len(W)}{', smallest' if args.smallest else ''}): {' '.join(W)}")
+    print(f"protect: {_names(protect)}")
+    print(f"W ({len(W)}{', smallest' if args.smallest else ''}): {_names(W)}")
     if args.smallest:
-        print(f"greedy W ({len(doc['greedy_W'])}, Algorithm 9): {' '.join(doc['greedy_W'])}")
-    print(f"patrol cycle: {' '.join(cycle)}")
+        print(f"greedy W ({len(doc['greedy_W'])}, Algorithm 9): {_names(doc['greedy_W'])}")
+    print(f"patrol cycle: {_names(cycle)}")
     if args.smallest:
         print("valid and smallest" if ok else f"CHECK FAILED: {check}")
     else:
@@ -858,8 +900,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
     W, cycle, check = done
     _plot_result(args.out, L, result, args.dpi, patrol=W, protect=protect)
     print(
-        f"{'patrol':>14}: protect {' '.join(protect)} with W = {' '.join(W)}, "
-        f"cycle {' '.join(cycle)}"
+        f"{'patrol':>14}: protect {_names(protect)} with W = {_names(W)}, "
+        f"cycle {_names(cycle)}"
         f" ({'valid, minimal' if check['valid'] and check['minimal'] else 'CHECK FAILED'})",
         file=out,
     )
@@ -1183,6 +1225,7 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
     for option, allowed in outputs.items():
         _check_output(getattr(args, option.lstrip("-")), allowed, option)
+    _check_overwrite(args, outputs)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 
@@ -1264,6 +1307,8 @@ def _check_sensor(args: argparse.Namespace) -> None:
 def _run_failed(e: MotionError, engine: str | None) -> str:
     """The one line for a run that could not finish."""
     msg = f"run failed: {e}"
+    if isinstance(e, ContradictionError) and engine == "polling":
+        msg += " (the polling robot stops only within about --delta of a point: a smaller --delta)"
     if isinstance(e, BudgetError) and engine == "polling":
         msg += (
             " (the polling engine takes a sensor event every --delta of travel, and far"
