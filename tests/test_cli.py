@@ -418,6 +418,7 @@ MISTAKES = [
     (["learn", "{L}", "--start", "1,nan"], "finite"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),
     (["learn", "{L}", "--start", "nowhere"], "no such landmark"),
+    (["learn", "{L}", "--start", "1,2,3"], "expected X,Y or a landmark label"),
     (["patrol", "{L}", "--protect", "{HULL}"], "convex hull"),
     (["patrol", "{L}", "--protect", "zz"], "unknown landmarks zz"),
     (["patrol", "{L}", "--protect", ","], "at least one"),

@@ -322,7 +322,8 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
             raise UsageError(f"--start {text!r}: coordinates must be finite")
         return x, y
     if text not in world.landmarks.labels:
-        raise UsageError(f"--start {text!r}: no such landmark")
+        what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
+        raise UsageError(f"--start {text!r}: {what}")
     return text
 
 

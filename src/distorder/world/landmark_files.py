@@ -168,7 +168,7 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
         if len(row) < width or any(c.strip() for c in row[width:]):
             # more fields than the header names: a decimal comma splits a number in two
             whole = sum(bool(re.fullmatch(r"[+-]?\d+", c.strip())) for c in row)
-            hint = " (use a decimal point)" if delim == "," and whole > 2 else ""
+            hint = " (a decimal comma? use a decimal point)" if delim == "," and whole > 2 else ""
             raise LandmarkError(f"{where}: expected {width} fields, got {len(row)}{hint}")
         pts.append((_number(row[ix], where), _number(row[iy], where)))
         if il is not None:
