@@ -5,12 +5,14 @@ from __future__ import annotations
 import itertools
 import math
 import random
+import re
 from fractions import Fraction as F
 
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from distorder.robot import DegenerateError
 from distorder.robot.strategies import learn
 from distorder.robot.strategies.paper import (
     angle_type,
@@ -288,7 +290,40 @@ def test_subset_hulls_and_patrol_with_four_on_a_circle(L, data):
     assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}
     assert not set(M) & set(memory.hull(W))
     walker = World(L).robot(keep_trajectory=False)
-    assert patrol_walk(walker, learn(walker, "walk"), M)[0] == W
+    try:  # by walking: the same W, unless a subset it walks has four on an empty circle
+        assert patrol_walk(walker, learn(walker, "walk"), M)[0] == W
+    except DegenerateError as e:
+        named = re.search(r"landmarks (.*) lie on one circle", str(e))
+        assert named is not None
+        _exactly_cocircular(L, named.group(1).split(", "))
+
+
+def _exactly_cocircular(L: Landmarks, labels: list[str]) -> None:
+    a, b, c, *more = labels
+    assert more and all(_power(L, a, b, c, x) == 0 for x in more), labels
+
+
+def test_patrol_by_walking_stops_where_a_subset_has_four_on_an_empty_circle(capsys, tmp_path):
+    """Found by a fuzz run: walking into the hole a removed landmark leaves, the robot read a
+    fourth landmark tied at a circumcenter; it raised that the triangles did not tile a disk
+    'as inexact readings' would, or returned another W than the memory's. It now says which
+    landmarks are on one circle (exactly so), and the command line exits 3 in one line."""
+    from distorder.cli import main
+
+    pts = [(39, -52), (25, -60), (0, -65), (-39, 52), (13.73193, -13.31782), (-4.82406, -198.5611)]
+    L = Landmarks.from_points(pts)
+    robot = World(L).robot(keep_trajectory=False)
+    with pytest.raises(DegenerateError, match="lie on one circle") as e:
+        patrol_walk(robot, learn(robot, "walk"), ["l2", "l3"])
+    named = re.search(r"landmarks (.*) lie on one circle", str(e.value))
+    assert named is not None
+    _exactly_cocircular(L, named.group(1).split(", "))
+    path = tmp_path / "l.csv"
+    L.save(path)
+    assert main(["patrol", str(path), "--protect", "l2,l3", "--quiet"]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--strategy paper" in err[0]
+    assert main(["patrol", str(path), "--protect", "l2,l3", "--strategy", "paper", "--quiet"]) == 0
 
 
 def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():

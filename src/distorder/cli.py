@@ -40,7 +40,14 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 from . import __version__
 from .learning import attach
 from .progress import progress
-from .robot import BudgetError, ContradictionError, Equidistant, MotionError, Robot
+from .robot import (
+    BudgetError,
+    ContradictionError,
+    DegenerateError,
+    Equidistant,
+    MotionError,
+    Robot,
+)
 from .robot.strategies import DEFAULT, STRATEGIES, LearnResult, StrategyInfo, info
 from .robot.strategies.drive import drive_patrol
 from .robot.strategies.graphs import (
@@ -1308,6 +1315,8 @@ def _check_sensor(args: argparse.Namespace) -> None:
 def _run_failed(e: MotionError, engine: str | None) -> str:
     """The one line for a run that could not finish."""
     msg = f"run failed: {e}"
+    if isinstance(e, DegenerateError):
+        msg += " (--strategy paper reads such hulls from its memory)"
     if isinstance(e, ContradictionError) and engine == "polling":
         msg += " (the polling robot stops only within about --delta of a point: a smaller --delta)"
     if isinstance(e, BudgetError) and engine == "polling":
@@ -1363,7 +1372,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except MotionError as e:
         engine = getattr(args, "engine", None)
-        if engine != "polling" and not isinstance(e, BudgetError):
+        if engine != "polling" and not isinstance(e, (BudgetError, DegenerateError)):
             raise  # the exact engine on validated landmarks never gets stuck: a bug
         print(f"distorder: {_run_failed(e, engine)}", file=sys.stderr)
         return EXIT_RUN_FAILED

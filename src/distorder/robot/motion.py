@@ -28,6 +28,7 @@ __all__ = [
     "TOWARD",
     "BudgetError",
     "ContradictionError",
+    "DegenerateError",
     "Constant",
     "Equidistant",
     "EscapeError",
@@ -123,6 +124,13 @@ class EscapeError(MotionError):
 
 class BudgetError(MotionError):
     """A run exceeded its budget of sensor events or path length."""
+
+
+class DegenerateError(MotionError):
+    """What the robot read shows four or more landmarks on one circle with none inside (a
+    tie at its center), among a subset a strategy works on: that subset's Delaunay
+    triangulation is not unique, and a strategy that walks it cannot go on. (Landmarks in
+    general position can have such subsets: four on a circle around one left out.)"""
 
 
 class ContradictionError(MotionError):
