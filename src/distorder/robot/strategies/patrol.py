@@ -6,7 +6,10 @@ greedily removes hull vertices while ``M`` stays off the hull. It needs the hull
 subsets: :func:`patrol` reads them from the paper strategy's complete memory of C(n, 3)
 circumcenter readings, without moving; :func:`patrol_walk` learns each by walking into the
 hole that a removed hull vertex leaves (:func:`without`), a few navigations per test, after
-the ``walk`` strategy. Both remove in the same order and return the same ``W``.
+the ``walk`` strategy. Both remove in the same order and return the same ``W``, but where a
+subset has four landmarks on an empty circle (those on a circle around one removed): the
+memory reads its hull from the side of each landmark (:meth:`Memory.hull`), the walk stops
+with :class:`~distorder.robot.motion.DegenerateError`.
 
 Examples
 --------
