@@ -404,7 +404,7 @@ def test_a_patrol_viewer_draws_W_from_the_frame_the_robot_knows_it(browser, patr
         assert _colour_pixels(img, PROTECTED, 20) > 20  # M ringed throughout
     legend = browser.find_element("id", "legend").text
     assert f"patrol set W: {len(P['W'])} landmarks (from frame {known + 1}" in legend
-    assert "protected (M)" in legend
+    assert "protected landmarks" in legend and "(M)" not in legend
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
 
 

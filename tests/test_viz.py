@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -34,7 +35,7 @@ from distorder.viz import (
 from distorder.viz.animate import _Renderer
 from distorder.viz.labels import Labels
 from distorder.viz.preimages import drawable, face_colour
-from distorder.viz.result import wrong_edges
+from distorder.viz.result import PROTECTED_WORDS, wrong_edges
 from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, default_landmarks, generate, sample
@@ -489,6 +490,19 @@ def patrol_run():
     return world, robot, Patrol(W, cycle, protect, robot.counters.navigations)
 
 
+def test_the_protected_landmarks_have_one_name_a_user_knows_in_every_picture():
+    """The legend names them in words, as the HTML viewer does: "M" (the paper's letter)
+    means nothing to a user, who gave them with --protect."""
+    from distorder.viz import html
+    from distorder.viz.result import plot_protected
+
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    assert plot_protected(L, ["l3"], new_axes())[1].get_label() == PROTECTED_WORDS
+    assert "(M)" not in PROTECTED_WORDS and "protected" in PROTECTED_WORDS
+    page = Path(html.__file__).read_text()
+    assert f'"{PROTECTED_WORDS}"]);' in page and "protected (M)" not in page
+
+
 def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path):
     world, robot, patrol = patrol_run
     rec = world.record(robot)
@@ -503,7 +517,7 @@ def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path
     assert np.allclose(r.patrol[1].get_xy()[: len(ring)], ring)  # W's own cycle
     legend = r.fig.legends[0]
     texts = [t.get_text() for t in legend.get_texts()]
-    assert f"patrol set W: {len(patrol.W)} landmarks" in texts and "protected (M)" in texts
+    assert f"patrol set W: {len(patrol.W)} landmarks" in texts and PROTECTED_WORDS in texts
     # W's outline shows in the last frame's pixels, in its colour
     from matplotlib.colors import to_rgb
 

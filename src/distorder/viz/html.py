@@ -778,7 +778,7 @@ _PAGE = """<!doctype html>
         + at + ", when the robot knows it)"]);
       if (P.protect.length) {
         items.push([svg('<circle cx="11" cy="7" r="5.5" fill="none" stroke="' + P.ring + '" stroke-width="2"/>'),
-                    "protected (M)"]);
+                    "protected landmarks"]);
       }
     }
     if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);

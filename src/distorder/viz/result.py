@@ -33,6 +33,7 @@ from .preimages import label_axes, landmark_handle, plot_landmarks
 __all__ = [
     "ERROR",
     "PROTECTED",
+    "PROTECTED_WORDS",
     "UNSETTLED",
     "noisy_words",
     "plot_protected",
@@ -44,6 +45,9 @@ ERROR = "#d62728"
 """The colour of what the verification found wrong."""
 PROTECTED = "#c62828"
 """The rings around the protected landmarks ``M`` of a patrol, in every picture of one."""
+PROTECTED_WORDS = "protected landmarks"
+"""Their legend entry, in every picture of a patrol and in the HTML viewer (a user knows
+them as the landmarks given to ``--protect``, not as the paper's ``M``)."""
 
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
@@ -104,7 +108,7 @@ def plot_protected(
     --------
     >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
     >>> plot_protected(L, ["l3"], new_axes())[1].get_label()
-    'protected (M)'
+    'protected landmarks'
     """
     P = landmarks.subset(protect)
     ring = ax.scatter(
@@ -116,7 +120,7 @@ def plot_protected(
         linewidths=2,
         zorder=6,
     )
-    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label="protected (M)")
+    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label=PROTECTED_WORDS)
     return ring, handle
 
 
