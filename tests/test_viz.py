@@ -446,6 +446,70 @@ def test_animation_says_in_words_where_the_run_is(europe):
     assert "robot" in texts and "circumcenter reached" in texts and "landmark" in texts
 
 
+def test_a_gif_counts_its_frames_and_steps_as_the_viewer_and_says_whose_reading(
+    walk_run, tmp_path, monkeypatch
+):
+    """Each frame's subtitle gives the reading of the landmarks the robot tracks (named so:
+    the viewer lists the nearest of all landmarks apart), and counts as the HTML viewer
+    does, from 1 and the last equal to the total: "frame 40 of 40 (step S of S)"."""
+    import importlib
+
+    animation = importlib.import_module("distorder.viz.animate")  # the module, not animate()
+    world, robot, _ = walk_run
+    rec = world.record(robot)
+    seen: list[tuple[int, str]] = []
+    frame = animation._Renderer.frame
+
+    def spy(self, idx, shown=None):
+        img = frame(self, idx, shown)
+        seen.append((idx, self.subtitle.get_text()))
+        return img
+
+    monkeypatch.setattr(animation._Renderer, "frame", spy)
+    assert animate(world, rec, tmp_path / "run.gif", budget=40) == 40
+    steps = len(rec.trajectory)
+    assert steps == viewer_data(world, rec)["vertices"]  # what the viewer counts to
+    written = seen[1:]  # the first renders the last frame, for the palette
+    assert len(written) == 40
+    for k, (idx, text) in enumerate(written, 1):
+        groups = rec.trajectory[idx].at.groups()
+        reading = " < ".join(" = ".join(g) for g in groups[:3])
+        assert f"reading (tracked): {reading}" in text and "nearest" not in text
+        assert text.endswith(f"frame {k} of 40 (step {idx + 1} of {steps})"), text
+    assert written[0][1].endswith(f"frame 1 of 40 (step 1 of {steps})")
+    assert written[-1][1].endswith(f"frame 40 of 40 (step {steps} of {steps})")
+    r = animation._Renderer(world, rec, 6.4, 100)
+    frame(r, 0)  # a frame on its own counts the steps only
+    assert r.subtitle.get_text().endswith(f"·   step 1 of {steps}")
+
+
+def test_a_gif_legend_shows_the_faded_paths_in_their_colours(walk_run):
+    """The swatch of the faded navigations is drawn as they are: in the colours of their
+    primitives, faded (as the viewer's legend), not in one grey."""
+    from matplotlib.colors import to_rgba
+
+    from distorder.viz.animate import _legend
+
+    world, robot, _ = walk_run
+    r = _Renderer(world, world.record(robot), 6.4, 100)
+    legend = r.fig.legends[0]
+    texts = [t.get_text() for t in legend.get_texts()]
+    assert "path of the last 3 navigations, faded" in texts
+    entry = next(h for h in _legend(sorted(MOTION_COLOURS), True, False, 3) if isinstance(h, tuple))
+    assert entry[0].get_label() == "path of the last 3 navigations, faded"
+    assert [to_rgba(h.get_color(), h.get_alpha()) for h in entry] == [
+        to_rgba(c, 0.5) for c in MOTION_COLOURS.values()
+    ]
+    kinds = ["toward", "slide"]  # only the primitives the run used
+    faded = next(h for h in _legend(kinds, True, False, 3) if isinstance(h, tuple))
+    assert [h.get_color() for h in faded] == [MOTION_COLOURS[k] for k in kinds]
+    assert not any(isinstance(h, tuple) for h in _legend(kinds, True, False, 0))  # none faded
+    # the legend draws one swatch per colour, side by side
+    drawn = [h for h in legend.legend_handles if h is not None]
+    colours = {to_rgba(c) for c in MOTION_COLOURS.values()}
+    assert sum(to_rgba(h.get_color()) in colours and h.get_alpha() == 0.5 for h in drawn) >= 1
+
+
 def test_far_paths_get_an_inset_and_the_map_keeps_the_landmarks(europe, walk_run):
     world, robot, _ = europe
     pts = world.trajectory_points(world.record(robot))

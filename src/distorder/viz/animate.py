@@ -33,6 +33,7 @@ from typing import Any, BinaryIO, NamedTuple
 import numpy as np
 from matplotlib.artist import Artist
 from matplotlib.collections import LineCollection
+from matplotlib.legend_handler import HandlerTuple
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
 from numpy.typing import NDArray
@@ -330,6 +331,8 @@ class _Renderer:
             self.inset = inset
         fig.legend(
             handles=handles,
+            labels=[(h[0] if isinstance(h, tuple) else h).get_label() for h in handles],
+            handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
             loc="upper left",
             bbox_to_anchor=(
                 (left / fw, (legend_h + 0.1) / fh)
@@ -361,7 +364,9 @@ class _Renderer:
             a.set_animated(True)
         self.background: Any = None
 
-    def frame(self, idx: int) -> Image.Image:
+    def frame(self, idx: int, shown: tuple[int, int] | None = None) -> Image.Image:
+        """The picture at trajectory vertex ``idx``; ``shown`` is ``(k, n)`` when it is the
+        ``k``-th of ``n`` frames (counted from 1, as the HTML viewer counts)."""
         k = int(np.searchsorted(self.starts, idx))
         ends = [e for e in self.ends if e <= idx]
         # the path since the last circumcenter reached is bold, the last few navigations
@@ -396,9 +401,12 @@ class _Renderer:
         reading = " < ".join(" = ".join(g) for g in groups[:3]) + (
             " < ..." if len(groups) > 3 else ""
         )
+        # the reading of the landmarks the robot tracks, not the nearest of all (the
+        # viewer lists those apart); steps and frames counted from 1, the last = the total
+        step = f"step {idx + 1} of {len(self.record.trajectory)}"
         self.subtitle.set_text(
-            f"{motion_words(vertex.motion)}   ·   nearest: {reading}   ·   "
-            f"step {idx} of {len(self.record.trajectory) - 1}"
+            f"{motion_words(vertex.motion)}   ·   reading (tracked): {reading}   ·   "
+            + (f"frame {shown[0]} of {shown[1]} ({step})" if shown else step)
         )
         # blitting: the still parts (axes, labels, legend) are drawn once, then each frame
         # restores them and draws only what moves
@@ -438,7 +446,14 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     marks = legend_handles(kinds, navigations=navigations)
     handles += [h for h in marks if h.get_label() not in ("start", "stop")]
     last = "the last navigation" if recent == 1 else f"the last {recent} navigations"
-    handles.append(Line2D([], [], color="0.5", lw=1.0, alpha=0.5, label=f"path of {last}, faded"))
+    # drawn in the colours of their primitives, faded: the swatch shows those colours
+    faded = tuple(
+        Line2D([], [], color=MOTION_COLOURS[k], lw=1.6, alpha=0.5, solid_capstyle="butt")
+        for k in MOTION_COLOURS
+        if k in kinds
+    ) or (Line2D([], [], color=FAINT, lw=1.0, alpha=0.5),)
+    faded[0].set_label(f"path of {last}, faded")
+    handles += [faded] if recent else []
     handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label="earlier path"))
     if inset:
         handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
@@ -531,7 +546,7 @@ def animate(
         return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
-    last = r.frame(frames[-1])
+    last = r.frame(frames[-1], (len(frames), len(frames)))
     writer: GifStream | Mp4Stream
     if p.suffix.lower() == ".gif":
         writer = GifStream(p, _palette(last), fps)
@@ -540,10 +555,10 @@ def animate(
     else:
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")
     bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
-    render: Callable[[int], Image.Image] = r.frame
+    render: Callable[[int, tuple[int, int]], Image.Image] = r.frame
     try:
-        for idx in frames:
-            writer.add(render(idx))
+        for k, idx in enumerate(frames, 1):
+            writer.add(render(idx, (k, len(frames))))
             bar.update(1)
     finally:
         writer.close()
