@@ -32,8 +32,9 @@ from distorder.viz import (
     save,
     viewer_data,
 )
+from distorder.viz._figure import figure_of
 from distorder.viz.animate import _Renderer
-from distorder.viz.labels import Labels
+from distorder.viz.labels import CENTRE, Labels, add_labels
 from distorder.viz.preimages import drawable, face_colour
 from distorder.viz.result import PROTECTED_WORDS, wrong_edges
 from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
@@ -282,9 +283,12 @@ def test_labels_neither_overlap_nor_lie_about_their_point(points):
                     assert not line.crosses(LineString([lead[:2], lead[2:]]))
 
 
-def test_the_small_capitals_of_europe_are_all_labelled_each_at_its_own_point(europe, tmp_path):
-    """The crowd from Andorra to San Marino: every label shown (Vaduz and San Marino were
-    left out), and none next to a neighbour's dot (Rome's sat nearer San Marino's)."""
+def test_the_small_capitals_of_europe_are_labelled_readably_each_at_its_own_point(europe, tmp_path):
+    """The crowd from Andorra to San Marino: labelled at a size one can read (at 6 points
+    they were 6 pixels tall), a few left out and counted rather than shrunk, and none next
+    to a neighbour's dot (Rome's sat nearer San Marino's)."""
+    from distorder.viz.labels import MIN_SIZE
+
     world, _, res = europe
     L = world.landmarks
     ax = new_axes()
@@ -292,7 +296,9 @@ def test_the_small_capitals_of_europe_are_all_labelled_each_at_its_own_point(eur
     save(ax.figure, tmp_path / "eu.png")
     ax.figure.canvas.draw()
     labels = next(a for a in artists if isinstance(a, Labels))
-    assert labels.omitted == [] and labels.note is None and labels.leaders
+    assert len(labels.omitted) <= 5 and labels.leaders
+    assert (labels.note is not None) == bool(labels.omitted)
+    assert min(t.get_fontsize() for t, _ in labels._placed) >= MIN_SIZE
     pts = ax.transData.transform(L.xy)
     r = labels.radius * ax.figure.dpi / 72
     for p in labels.placed:
@@ -300,6 +306,88 @@ def test_the_small_capitals_of_europe_are_all_labelled_each_at_its_own_point(eur
             own = _box_gap(p.box, pts[p.i])
             others = [q for q in pts if np.hypot(*(q - pts[p.i])) > r]
             assert all(_box_gap(p.box, q) > own for q in others), L.labels[p.i]
+
+
+def test_no_label_at_a_point_is_too_small_to_read(tmp_path):
+    """At the pictures' 100 dpi a label's capital is at least 9 pixels tall, whatever
+    sizes a caller asks for, and an "F" keeps its bars under its halo (drawn as paths,
+    snapped to whole pixels, a small one lost them and read as a "⊢"). Labels inside a
+    region (a preimage's face) keep the sizes that fit their region."""
+    from shapely.geometry import box as shapely_box
+
+    from distorder.viz.labels import MIN_SIZE
+
+    xy = np.array([[5.0, 5.0]])
+    assert Labels(["a"], xy, sizes=(8, 7, 6)).sizes == [MIN_SIZE]
+    assert Labels(["a"], xy, sizes=(11, 10)).sizes == [11.0, 10.0]
+    inside = Labels(["a"], xy, sizes=(6.5, 5.5), within=[shapely_box(0, 0, 10, 10)])
+    assert inside.region_sizes == [6.5, 5.5]
+
+    def ink(**kw):  # the dark pixels of an "F" asked for at 6 points, written at 100 dpi
+        ax = new_axes(1.5, 1.0)
+        ax.set_xlim(0, 10)
+        ax.set_ylim(0, 10)
+        ax.set_axis_off()
+        labels = add_labels(ax, ["F"], xy, sizes=(6,), obstacles=np.empty((0, 2)), **kw)
+        ax.figure.savefig(tmp_path / "f.png", dpi=100)
+        assert labels.shown == 1
+        dark = np.asarray(Image.open(tmp_path / "f.png").convert("L")) < 200
+        rows, _ = np.nonzero(dark)
+        return dark[rows.min() : rows.max() + 1]
+
+    assert len(ink()) >= 9  # at a point: the capital's height, in pixels
+    small = ink(spots=CENTRE, within=[shapely_box(0, 0, 10, 10)])  # in a region, 6 points
+    assert small.shape[0] >= 5
+    bars = small.sum(axis=1) >= 3  # the rows wider than the stem: the top and middle bars
+    assert bars[0] and bars[1:].any(), small.astype(int)
+    # the pictures' landmark labels, none smaller, in the demo's picture and a crowd's
+    for L in (default_landmarks(), sample("european-capitals")):
+        artists = plot_result(L, distorder_learn(L, "walk"))
+        figure_of(artists[-1].axes).canvas.draw()
+        labels = next(a for a in artists if isinstance(a, Labels))
+        assert labels.shown and min(t.get_fontsize() for t, _ in labels._placed) >= MIN_SIZE
+
+
+def test_leaders_are_drawn_unlike_any_line_of_data(europe):
+    """A leader is a fine grey dotted line, not the route's dark dotted straight line (Rome
+    and San Marino's leaders read as more straight lines) nor any other line drawn."""
+    from matplotlib.colors import to_rgba
+    from matplotlib.lines import Line2D
+
+    from distorder.viz.labels import LEADER
+    from distorder.viz.tasks import plot_patrol, plot_route
+
+    world, _, res = europe
+    L = world.landmarks
+    route = ["Paris", "Luxembourg", "Vaduz", "Vienna", "Budapest", "Belgrade", "Athens"]
+    edges = set(res.edges) | set(zip(route, route[1:], strict=False))
+    W = ["Prague", "Bratislava", "Warsaw"]
+    pictures = [
+        plot_route(L, edges, route),
+        plot_result(L, res),
+        plot_patrol(L, res.edges, ["Vienna"], W, W),
+    ]
+    leader = (to_rgba(LEADER["colors"]), LEADER["linestyles"][1])
+    grey = to_rgba(LEADER["colors"])[0]
+    assert 0.35 <= grey <= 0.7  # grey, lighter than the map's dark lines
+    for artists in pictures:
+        ax = artists[-1].axes
+        figure_of(ax).canvas.draw()
+        labels = next(a for a in ax.artists if isinstance(a, Labels))
+        assert labels._lines is not None
+        assert to_rgba(labels._lines.get_colors()[0]) == leader[0]
+        scale = LEADER["linewidths"]
+        assert [d for _, d in labels._lines.get_linestyle()] == [[v * scale for v in leader[1]]]
+        for line in ax.lines:  # no line of data is drawn so
+            assert isinstance(line, Line2D)
+            same = to_rgba(line.get_color()) == leader[0]
+            assert not (same and line.get_linestyle() not in ("-", "None", "")), line
+        for coll in ax.collections:
+            colours = {to_rgba(c) for c in np.atleast_2d(coll.get_edgecolor())}
+            dashed = any(d is not None for _, d in coll.get_linestyle())
+            assert not (leader[0] in colours and dashed), coll
+    straight = next(ln for ln in pictures[0][-1].axes.lines if ln.get_linestyle() == ":")
+    assert to_rgba(straight.get_color()) != leader[0]
 
 
 def test_a_figure_says_how_many_labels_it_left_out(tmp_path):

@@ -44,6 +44,7 @@ from ..world import World
 from ..world.record import RunRecord
 from ._figure import new_figure
 from .html import write_viewer
+from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
 from .result import PROTECTED, plot_protected
 from .tasks import GREEDY, plot_patrol_set
@@ -272,7 +273,7 @@ class _Renderer:
         ax.set_aspect("equal")
         label_axes(ax, world.landmarks)
         ax.tick_params(labelsize=8)
-        plot_landmarks(world.landmarks, ax)
+        plot_landmarks(world.landmarks, ax, sizes=SIZES)
         # the dots again, over the path (the labels stay in the background)
         self.dots = ax.scatter(
             world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5

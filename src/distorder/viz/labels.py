@@ -2,7 +2,9 @@
 each read as its own point's.
 
 Each label first tries a few spots next to its point (:data:`AROUND`, upper right first),
-at a few font sizes (smaller where it is crowded). A spot is taken if it lies inside the
+at a few font sizes (smaller where it is crowded), none below :data:`MIN_SIZE` (but for
+labels inside regions, which fit their region): a label too small to read is no better
+than one left out. A spot is taken if it lies inside the
 axes, overlaps no label placed before and covers no point, and if the label's own point
 is plainly the nearest to it: every other point is at least :data:`NEAR` points farther
 from the label (points that coincide on the page excepted), so that no reader gives it
@@ -12,7 +14,8 @@ anywhere, make way.
 A label with no free spot next to its point then tries spots farther out, in rings
 (:data:`LEADS`) starting from the side away from its neighbours, and is joined to its
 point by a thin leader line, the way ``annotate`` with ``arrowprops`` or adjustText draw
-them (dotted, on a white halo, so that it is not read as a line of the map). A far spot
+them (grey, in fine round dots, on a white halo: a style no picture draws its data in, so
+that it is not read as a line of the map, such as a route's dotted straight line). A far spot
 must keep clear of every other point, and its leader must cross no label, no other leader
 and pass by no other point. A label that finds no spot even then is left out and named in
 :attr:`Labels.omitted`, and the figure says so in a note under the axes ("2 labels not
@@ -53,7 +56,18 @@ from matplotlib.transforms import Bbox, IdentityTransform
 from numpy.typing import NDArray
 from shapely.geometry import Polygon, box
 
-__all__ = ["AROUND", "CENTRE", "LEADS", "NEAR", "Labels", "Placed", "add_labels"]
+__all__ = [
+    "AROUND",
+    "CENTRE",
+    "LEADER",
+    "LEADS",
+    "MIN_SIZE",
+    "NEAR",
+    "SIZES",
+    "Labels",
+    "Placed",
+    "add_labels",
+]
 
 Spot = tuple[float, float, str, str]  # offset in points, horizontal and vertical alignment
 AROUND: tuple[Spot, ...] = (
@@ -69,6 +83,22 @@ AROUND: tuple[Spot, ...] = (
 """Spots next to a point, tried in this order."""
 CENTRE: tuple[Spot, ...] = ((0, 0, "center", "center"),)
 """A label centred on its anchor (for labels inside regions)."""
+MIN_SIZE = 9.0
+"""The smallest font size of a label, in points: smaller sizes asked for are raised to it.
+At the pictures' 100 dpi a capital is then 9 pixels tall (at 6 points it was 6, and an
+"F" under its halo lost its bars); where 9 points do not fit, the label goes farther out
+or is left out and counted in the note."""
+SIZES = (10.0, 9.0)
+"""The font sizes of landmark labels in the pictures, tried largest first."""
+LEADER: dict[str, Any] = {
+    "colors": "0.45",
+    "linewidths": 1.0,
+    "linestyles": (0, (0.01, 2.2)),
+    "capstyle": "round",
+}
+"""How leader lines are drawn: grey round dots, 1 point wide, 2.2 points apart (the dash
+pattern scales with the width); no picture draws data so (a route's straight line is dark,
+in longer dashes)."""
 NEAR = 3.0
 """How much nearer (in points) a label's own point is than any other point, at a spot
 next to it; and, beyond the dots' radius, how far a leader's label keeps from other points."""
@@ -117,7 +147,9 @@ class Labels(Artist):
     texts, xy
         The labels and their anchors in data coordinates, ``(n, 2)``.
     sizes
-        Font sizes in points, tried largest first.
+        Font sizes in points, tried largest first; for a label at a point none below
+        :data:`MIN_SIZE` (smaller ones are raised to it), while a label inside a region
+        (``within``) takes them as they are, to fit its region.
     spots
         Where a label may sit relative to its anchor (:data:`AROUND` or :data:`CENTRE`).
     obstacles
@@ -138,7 +170,7 @@ class Labels(Artist):
     >>> import numpy as np
     >>> from distorder.viz import new_axes
     >>> ax = new_axes(2, 2)
-    >>> text = "a label far too long to fit in so small a picture, even at six points"
+    >>> text = "a label far too long to fit in so small a picture, even at nine points"
     >>> labels = add_labels(ax, [text], np.array([[0.5, 0.5]]))
     >>> ax.figure.canvas.draw()
     >>> labels.omitted == [text], labels.shown, labels.note.get_text()[:30]
@@ -163,15 +195,25 @@ class Labels(Artist):
         super().__init__()
         self.texts = list(texts)
         self.xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-        self.sizes, self.spots = list(sizes), list(spots)
+        # a label inside a region (a preimage's face) is sized to fit it; one at a point
+        # is never smaller than MIN_SIZE
+        self.region_sizes = sorted({float(z) for z in sizes}, reverse=True)
+        self.sizes = sorted({max(z, MIN_SIZE) for z in self.region_sizes}, reverse=True)
+        self.spots = list(spots)
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
         self.radius = radius
         self.within = list(within) if within is not None else [None] * len(self.texts)
         self.use_leaders, self.use_note = leaders, note
         # a white halo keeps a label readable where it crosses a line
         halo = [patheffects.withStroke(linewidth=2.2, foreground="white")]
-        # (any Text property a caller passes; matplotlib checks them, not this class)
-        self.text_props: dict[str, Any] = {"color": "black", "path_effects": halo} | text
+        # (any Text property a caller passes; matplotlib checks them, not this class);
+        # not snapped: a text with a halo is drawn as paths, and Agg snaps the straight
+        # strokes of "F" or "E" to whole pixels, where the thin bars of a small one vanish
+        self.text_props: dict[str, Any] = {
+            "color": "black",
+            "path_effects": halo,
+            "snap": False,
+        } | text
         self.set_zorder(zorder)
         self.set_clip_on(False)  # the note sits under the axes (and counts in a tight bbox)
         self._key: tuple[Any, ...] | None = None
@@ -285,15 +327,12 @@ class Labels(Artist):
             t.set_figure(fig)  # type: ignore[arg-type]
             self._placed.append((t, Placed(i, s.box, s.leader)))
         segs = [[(s[0], s[1]), (s[2], s[3])] for s in self.leaders]
-        # dotted, on a white halo: not to be read as one of the lines of the map
+        # fine grey dots on a white halo: not to be read as one of the lines of the map
         self._lines = LineCollection(
             segs,
-            colors="0.15",
-            linewidths=0.8,
-            linestyles=(0, (1, 1.5)),
-            capstyle="round",
             transform=IdentityTransform(),
             path_effects=[patheffects.withStroke(linewidth=2.4, foreground="white")],
+            **LEADER,
         )
         self._lines.set_figure(fig)  # type: ignore[arg-type]
         self.note = None
@@ -302,7 +341,7 @@ class Labels(Artist):
                 0,
                 0,
                 omitted_words(self.omitted),
-                fontsize=7,
+                fontsize=8,
                 color="0.3",
                 style="italic",
                 ha="right",
@@ -324,7 +363,7 @@ class Labels(Artist):
         """The first free spot next to point ``i`` that reads as its own, or None (a size
         at a time, largest first: a smaller size is measured only if needed)."""
         region = self.within[i]
-        for size in self.sizes:
+        for size in self.sizes if region is None else self.region_sizes:
             w, h = self._measure(self.texts[i], size, renderer)
             cands: list[_Spot] = []
             for dx, dy, ha, va in self.spots:

@@ -28,6 +28,7 @@ from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
 from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
+from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
 __all__ = [
@@ -275,7 +276,7 @@ def plot_result(
         drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(landmarks, patrol), ax)
         artists.extend(drawn)
         handles.append(entry)
-    artists.extend(plot_landmarks(landmarks, ax))
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
     if protect:
         ring, handle = plot_protected(landmarks, protect, ax)
         artists.append(ring)

@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 
 from ..world.landmarks import Landmarks
 from ._figure import fit_figure, legend_outside, new_axes
+from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 from .result import plot_protected
 
@@ -42,7 +43,7 @@ def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
 
 
 def _finish(landmarks: Landmarks, ax: Axes, handles: list[Any], artists: list[Any]) -> list[Any]:
-    artists.extend(plot_landmarks(landmarks, ax))
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
     label_axes(ax, landmarks)
     ax.set_aspect("equal", adjustable="datalim")
     fit_figure(ax)

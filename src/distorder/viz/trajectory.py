@@ -23,6 +23,7 @@ from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
 from ._figure import figure_of, fit_figure, legend_outside, new_axes
+from .labels import SIZES
 from .preimages import Box, label_axes, landmark_handle, plot_landmarks, plot_preimages, view_box
 
 __all__ = [
@@ -342,7 +343,7 @@ def plot_trajectory(
     if circle is not None:
         artists.append(_circle(world.landmarks, circle, ax))
     if landmarks:
-        artists.extend(plot_landmarks(world.landmarks, ax))
+        artists.extend(plot_landmarks(world.landmarks, ax, sizes=SIZES))
     ax.set_aspect("equal")
     ax.autoscale_view()
     if landmarks:
