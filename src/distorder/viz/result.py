@@ -28,11 +28,13 @@ from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
 from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
+from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
 __all__ = [
     "ERROR",
     "PROTECTED",
+    "PROTECTED_WORDS",
     "UNSETTLED",
     "noisy_words",
     "plot_protected",
@@ -44,6 +46,9 @@ ERROR = "#d62728"
 """The colour of what the verification found wrong."""
 PROTECTED = "#c62828"
 """The rings around the protected landmarks ``M`` of a patrol, in every picture of one."""
+PROTECTED_WORDS = "protected landmarks"
+"""Their legend entry, in every picture of a patrol and in the HTML viewer (a user knows
+them as the landmarks given to ``--protect``, not as the paper's ``M``)."""
 
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
@@ -104,7 +109,7 @@ def plot_protected(
     --------
     >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
     >>> plot_protected(L, ["l3"], new_axes())[1].get_label()
-    'protected (M)'
+    'protected landmarks'
     """
     P = landmarks.subset(protect)
     ring = ax.scatter(
@@ -116,7 +121,7 @@ def plot_protected(
         linewidths=2,
         zorder=6,
     )
-    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label="protected (M)")
+    handle = Line2D([], [], marker="o", mfc="none", mec=colour, ls="", ms=10, label=PROTECTED_WORDS)
     return ring, handle
 
 
@@ -271,7 +276,7 @@ def plot_result(
         drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(landmarks, patrol), ax)
         artists.extend(drawn)
         handles.append(entry)
-    artists.extend(plot_landmarks(landmarks, ax))
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
     if protect:
         ring, handle = plot_protected(landmarks, protect, ax)
         artists.append(ring)
