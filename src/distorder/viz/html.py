@@ -586,7 +586,8 @@ _PAGE = """<!doctype html>
       const [a, b, c, d] = p.leader;
       ctx.setLineDash([]); ctx.strokeStyle = "#fff"; ctx.lineWidth = 2.6;
       ctx.beginPath(); ctx.moveTo(a, b); ctx.lineTo(c, d); ctx.stroke();
-      ctx.setLineDash([1, 2]); ctx.strokeStyle = "#262626"; ctx.lineWidth = 1;
+      // grey round dots, as the pictures' leaders (labels.LEADER): no data line is drawn so
+      ctx.setLineDash([0.01, 3]); ctx.strokeStyle = "#737373"; ctx.lineWidth = 1.3;
       ctx.beginPath(); ctx.moveTo(a, b); ctx.lineTo(c, d); ctx.stroke();
     });
     ctx.restore();
