@@ -52,7 +52,16 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import AbstractContextManager
 
 from .. import Robot
-from ..motion import BudgetError, Constant, Equidistant, MotionError, Never, Policy, Stop
+from ..motion import (
+    BudgetError,
+    Constant,
+    ContradictionError,
+    Equidistant,
+    MotionError,
+    Never,
+    Policy,
+    Stop,
+)
 from ..robot import Counters
 from ..sensor import Reading
 from .result import LearnResult, Progress, Triangle, edge, triple
@@ -485,8 +494,8 @@ def learn_noisy(
             kept |= rewalk(inner, learned, progress)
     except GlobalBudgetError as e:
         stop_reason = str(e)
-    except ValueError as e:  # an exact strategy's invariant, contradicted by noisy readings
-        stop_reason = f"inconsistent readings: {e}"
+    except (ValueError, ContradictionError) as e:  # an exact strategy's invariant (or the
+        stop_reason = f"inconsistent readings: {e}"  # walk's memory) contradicted by noise
     learned, dropped = planar(_voted(conf, kept), conf)
     best: dict[Edge, float | None] = {}
     for t in sorted(learned):

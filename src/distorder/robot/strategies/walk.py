@@ -1085,7 +1085,16 @@ def walk(
         if t is not None:
             pending.extend(plan.add(t))
 
-    probed: set[tuple[Edge, str]] = set()  # (edge, landmark) side tests of probe()
+    # A test asked again with nothing learned and no move since it was last asked would be
+    # asked forever: with exact readings that never happens (Facts 3-5, 10); inexact stops
+    # can contradict what memory says (a noisy sensor's repeated navigation reads afresh)
+    asked: dict[object, tuple[int, int]] = {}
+
+    def again(test: object, what: str) -> None:
+        stamp = (len(plan.triangles), nav.robot.counters.runs)
+        if asked.get(test) == stamp:
+            raise ContradictionError(f"{what}: the readings contradict each other")
+        asked[test] = stamp
 
     while True:
         if pending:
@@ -1108,21 +1117,13 @@ def walk(
             return plan.triangles
         if settled is not None:
             if settled in plan.triangles:  # Fact 10 finds a triangle across a boundary edge
-                raise ContradictionError(
-                    f"the hull certificate found {','.join(settled)} again: the readings "
-                    "contradict each other"
-                )
+                again(settled, f"the hull certificate found {','.join(settled)} again")
             found(settled)
             continue
         target = probe(nav, plan) if missing else None
         if target is not None:
             (A, B, C), M = target
-            if (edge(A, B), M) in probed:  # Facts 3-5: the answer is in memory already
-                raise ContradictionError(
-                    f"the side test of {M} across edge {A},{B} would be repeated: the readings "
-                    "contradict each other"
-                )
-            probed.add((edge(A, B), M))
+            again((edge(A, B), M), f"the side test of {M} across edge {A},{B} is asked again")
             if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
                 plan.interior += 1
                 found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
