@@ -171,6 +171,18 @@ def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browse
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
 
 
+def test_play_and_pause_leave_the_other_controls_where_they_are(browser, europe_page):
+    page, _ = europe_page
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    where = [browser.find_element("id", b).location["x"] for b in ("next", "fit")]
+    play = browser.find_element("id", "play")
+    play.click()
+    assert play.text == "pause"
+    assert [browser.find_element("id", b).location["x"] for b in ("next", "fit")] == where
+    play.click()
+
+
 def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, tmp_path):
     # the walk tracks a few landmarks at a time and records the readings it takes of them;
     # a primitive that tracks them all records all 49 ranks

@@ -297,6 +297,7 @@ _PAGE = """<!doctype html>
  #legend svg { vertical-align: middle; margin-right: 4px; }
  #panel { width: 330px; flex: none; }
  #controls button, #controls select { font-size: 14px; margin-right: 4px; }
+ #play { min-width: 4.5em; } /* "play" and "pause" alike: the controls after it stay put */
  #scrub { width: 100%; }
  #caption { font-weight: 600; }
  #reading { list-style: none; padding-left: 0; max-height: 420px; overflow: auto;
