@@ -164,18 +164,15 @@ def _names(labels: Iterable[str]) -> str:
 
 
 def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[str]]) -> None:
-    """Refuse an output that would replace the landmark file read, or another output."""
-    given = [(o, getattr(args, o.lstrip("-"))) for o in outputs]
-    given = [(o, Path(p)) for o, p in given if p is not None]
+    """Refuse an output that would replace the landmark file read (two outputs cannot be
+    one file: each option takes its own suffixes)."""
     source = getattr(args, "landmarks", None)
-    if isinstance(source, str) and Path(source).is_file():
-        for option, p in given:
-            if p.exists() and p.samefile(source):
-                raise UsageError(f"{option} {p}: is the landmark file read; write elsewhere")
-    for i, (option, p) in enumerate(given):
-        for other, q in given[:i]:
-            if p.resolve() == q.resolve():
-                raise UsageError(f"{option} {p}: is also {other}'s file; name two files")
+    if not (isinstance(source, str) and Path(source).is_file()):
+        return
+    for option in outputs:
+        path = getattr(args, option.lstrip("-"))
+        if path is not None and Path(path).exists() and Path(path).samefile(source):
+            raise UsageError(f"{option} {path}: is the landmark file read; write elsewhere")
 
 
 def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None:

@@ -494,8 +494,9 @@ def learn_noisy(
             kept |= rewalk(inner, learned, progress)
     except GlobalBudgetError as e:
         stop_reason = str(e)
-    except (ValueError, ContradictionError) as e:  # an exact strategy's invariant (or the
-        stop_reason = f"inconsistent readings: {e}"  # walk's memory) contradicted by noise
+    # an exact strategy's invariant, or the walk's memory, contradicted by noisy readings
+    except (ValueError, ContradictionError) as e:
+        stop_reason = f"inconsistent readings: {e}"
     learned, dropped = planar(_voted(conf, kept), conf)
     best: dict[Edge, float | None] = {}
     for t in sorted(learned):

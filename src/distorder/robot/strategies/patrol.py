@@ -32,7 +32,7 @@ from .navigate import Navigator
 from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
 from .walk import WalkState, first_triangle, walk
 
-__all__ = ["cocircular", "patrol", "patrol_walk", "protected", "remove_greedily", "without"]
+__all__ = ["patrol", "patrol_walk", "protected", "remove_greedily", "without"]
 
 
 def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
@@ -188,31 +188,6 @@ def without(nav: Navigator, triangles: set[Triangle], hull: list[str], gone: str
     return walk(view, plan, pending, corners)
 
 
-def cocircular(memory: Memory, triangles: Iterable[Triangle]) -> list[str]:
-    """The labels of the first of ``triangles`` whose remembered circumcenter reading ties a
-    fourth of their landmarks with its three (on the circle, none of them inside it, as the
-    triangles are Delaunay for them), with those tied; empty if there is none. A triangle
-    of the landmarks' own Delaunay triangulation has none (general position); only a circle
-    that held a landmark since left out can.
-
-    Examples
-    --------
-    >>> from distorder.robot import Reading
-    >>> m = Memory(["a", "b", "c", "d", "e"])
-    >>> m.remember(("a", "b", "c"), Reading(("e", "a", "b", "c", "d"), {2, 3, 4}))
-    >>> cocircular(m, [("a", "b", "c"), ("b", "c", "d")]), cocircular(m, [("a", "b", "c")])
-    (['a', 'b', 'c', 'd'], [])
-    """
-    triangles = list(triangles)
-    labels = {v for t in triangles for v in t}
-    for t in sorted(triangles):
-        if t in memory:
-            on = labels.intersection(memory.on_circle(t))
-            if on:
-                return sorted({*t, *on})
-    return []
-
-
 def patrol_walk(
     robot: Robot, result: LearnResult, protect: Iterable[str]
 ) -> tuple[list[str], list[str]]:
@@ -232,7 +207,7 @@ def patrol_walk(
         If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
     DegenerateError
         If a subset it walks has four landmarks or more on one circle with none inside
-        (the robot reads the tie at the circle's center; :func:`cocircular`).
+        (the robot reads the tie at the circle's center; :meth:`Memory.tied`).
     MotionError
         If the triangles learned around a hole do not tile a disk, which only inexact
         readings (the polling engine's) can make happen.
@@ -246,7 +221,7 @@ def patrol_walk(
         if len({v for t in triangles for v in t}) <= 3:  # two would remain
             return None
         rest = without(nav, triangles, hull, lab)
-        tied = cocircular(nav.memory, rest - triangles)
+        tied = nav.memory.tied(rest - triangles)
         if tied:
             raise DegenerateError(
                 f"without {lab}, landmarks {', '.join(tied)} lie on one circle with none "

@@ -338,12 +338,35 @@ class Memory:
         z = next(z for z in self.labels if z not in on)  # the circle holds not all landmarks
         return self.same_side(a, b, x, z) == self.same_side(a, b, y, z)
 
+    def tied(self, triangles: Iterable[Triangle], among: Iterable[str] | None = None) -> list[str]:
+        """The first of the remembered ``triangles`` (in sorted order) whose circle has
+        another landmark of ``among`` (default: the triangles' vertices) on it, with those
+        (:meth:`on_circle`), sorted; empty if there is none. For triangles that are Delaunay
+        for ``among``, that is four or more of it on a circle with none inside.
+
+        Examples
+        --------
+        >>> from distorder.robot import Reading
+        >>> m = Memory(["a", "b", "c", "d", "e"])
+        >>> m.remember(("a", "b", "c"), Reading(("e", "a", "b", "c", "d"), {2, 3, 4}))
+        >>> m.tied([("a", "b", "c"), ("b", "c", "d")]), m.tied([("a", "b", "c")])
+        (['a', 'b', 'c', 'd'], [])
+        """
+        triangles = list(triangles)
+        members = {v for t in triangles for v in t} if among is None else set(among)
+        for t in sorted(triangles):
+            if t in self:
+                on = members.intersection(self.on_circle(t))
+                if on:
+                    return sorted({*t, *on})
+        return []
+
     def degenerate(self, subset: Iterable[str]) -> bool:
         """Whether four or more landmarks of ``subset`` lie on one circle with none of
         ``subset`` inside: then the Delaunay triangulation of ``subset`` is not unique, and
         :meth:`triangulation` lists every triangle on that circle (they overlap)."""
         S = set(subset)
-        return any(S.intersection(self.on_circle(t)) for t in self.triangulation(S))
+        return bool(self.tied(self.triangulation(S), S))
 
     def hull(self, subset: Iterable[str] | None = None) -> list[str]:
         """Convex hull of ``subset`` (default: all landmarks), as Algorithm 8's cycle.
@@ -369,15 +392,13 @@ class Memory:
         """
         S = list(self.labels if subset is None else dict.fromkeys(subset))
         triangles = self.triangulation(S)
-        members = set(S)
-        if not any(members.intersection(self.on_circle(t)) for t in triangles):
+        if not self.tied(triangles, S):
             return hull_from_triangles(triangles)
         return self._hull_by_sides(S)
 
     def _hull_by_sides(self, S: Sequence[str]) -> list[str]:
         """The hull of ``S`` (at least three landmarks) by wrapping: from a hull vertex, the
         next is the one whose line leaves all of ``S`` on one side (:meth:`same_side`)."""
-        members = set(S)
         any_reading = next(iter(self._readings.values())).lean()
         start = any_reading.last_of(S)  # Fact 12: farthest from a point, a hull vertex
         nbrs: dict[str, list[str]] = {}
@@ -393,7 +414,6 @@ class Memory:
             if b == start:
                 break
             prev, a = a, b
-        assert len(nbrs) <= len(members)
         return chain_cycle(nbrs)
 
     def _hull_edge(self, a: str, b: str, others: Sequence[str]) -> bool:
