@@ -38,7 +38,7 @@ from ..robot.sensor import Reading
 from ..world import World
 from ..world.landmarks import Landmarks, sample
 from ._figure import fit_figure, legend_outside, new_axes
-from .labels import CENTRE, Labels, add_labels
+from .labels import CENTRE, MIN_SIZE, Labels, add_labels
 
 __all__ = [
     "SAMPLE_AXES",
@@ -462,11 +462,13 @@ def plot_landmarks(
     ax: Axes,
     *,
     labels: bool = True,
-    sizes: Sequence[float] = (8, 7, 6),
+    sizes: Sequence[float] = (MIN_SIZE,),
     **kw: Any,
 ) -> list[Any]:
     """Landmarks as black dots with their labels, placed where they do not pile up
-    (:class:`~distorder.viz.labels.Labels`: far out with a leader if need be, else counted).
+    (:class:`~distorder.viz.labels.Labels`: far out with a leader if need be, else counted),
+    at ``sizes`` (no label at a point is smaller than :data:`~distorder.viz.labels.MIN_SIZE`;
+    the pictures of a run try :data:`~distorder.viz.labels.SIZES`).
 
     Examples
     --------
