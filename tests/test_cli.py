@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from distorder.cli import main
+from distorder.world.landmark_files import parse_csv
 from distorder.world.landmarks import Landmarks, generate, sample
 from distorder.world.verify import same_cycle, true_hull, true_triangles
 
@@ -99,6 +100,33 @@ def test_random_and_validate(tmp_path, capsys):
     assert "15 landmarks in general position" in capsys.readouterr().out
     assert main(["random", "5", "--seed", "1"]) == 0
     assert capsys.readouterr().out.startswith("label,x,y\n")
+
+
+def test_landmarks_from_standard_input(capsys, monkeypatch):
+    """``distorder random 12 | distorder learn -``: the set ``random`` writes, read back
+    from a pipe; a terminal (nothing piped in) is one line, not a wait for typing."""
+    import io
+
+    assert main(["random", "12", "--seed", "2"]) == 0
+    csv = capsys.readouterr().out
+
+    class Piped(io.TextIOWrapper):
+        def isatty(self) -> bool:
+            return False
+
+    monkeypatch.setattr(sys, "stdin", Piped(io.BytesIO(csv.encode())))
+    assert main(["hull", "-"]) == 0
+    cycle = capsys.readouterr().out.splitlines()[0].split()
+    assert same_cycle(cycle, true_hull(parse_csv(csv)))
+
+    class Terminal(Piped):
+        def isatty(self) -> bool:
+            return True
+
+    monkeypatch.setattr(sys, "stdin", Terminal(io.BytesIO(csv.encode())))
+    assert main(["learn", "-"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "standard input" in err and "terminal" in err
 
 
 def test_demo_runs_and_verifies(capsys, tmp_path, monkeypatch):

@@ -352,3 +352,15 @@ def test_a_report_without_plots_says_why(tmp_path, capsys):
     assert re.fullmatch(r"distorder: no plots: n takes one value \(6\), .*\n", err)
     assert "no plots: n takes one value (6)" in html.read_text()
     assert list(png.iterdir()) == []
+
+
+def test_a_dry_run_counts_what_is_to_do_and_creates_nothing(tmp_path, capsys):
+    """``--dry-run`` opened the store to count the runs done, and so left an empty folder."""
+    code, out = study(tmp_path, TINY, "--dry-run")
+    assert code == 0 and not out.exists()
+    assert "tiny: 2 runs, 2 to do" in capsys.readouterr().out
+    assert study(tmp_path, TINY)[0] == 0  # the runs themselves
+    capsys.readouterr()
+    more = TINY.replace("n = [6, 7]", "n = [6, 7, 8]")
+    assert study(tmp_path, more, "--dry-run")[0] == 0
+    assert "tiny: 3 runs, 1 to do" in capsys.readouterr().out

@@ -123,7 +123,8 @@ NOTICE_SECONDS = 10.0
 """A run expected to take longer than this says so before it starts."""
 
 LANDMARKS_HELP = (
-    "CSV (x,y[,label]) or JSON landmark file, or sample:NAME with NAME one of " + ", ".join(SAMPLES)
+    "CSV (x,y[,label]) or JSON landmark file, - for standard input, or sample:NAME with NAME "
+    "one of " + ", ".join(SAMPLES)
 )
 
 

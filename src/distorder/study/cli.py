@@ -228,22 +228,22 @@ def cmd_study(args: argparse.Namespace) -> int:
     _check(args)
     spec = load_spec(args.spec, force=args.force)
     _require()
-    from .runner import connect, execute, slurm_cluster
+    from .runner import connect, execute
     from .store import Store
 
+    if args.dry_run and not Path(args.out).exists():  # a dry run creates nothing
+        print(
+            f"{spec.name}: {len(spec.runs)} runs, {len(spec.runs)} to do in {args.out} "
+            "(not created: --dry-run)"
+        )
+        if args.cluster == "slurm":
+            print(_job_script(args), end="")
+        return 0
     with Store(args.out, spec.columns, name=spec.name, description=spec.description) as store:
         have = store.ids()
         todo = sum(r.run_id not in have for r in spec.runs)
         print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
-        cluster = None
-        if args.cluster == "slurm":
-            cluster = slurm_cluster(
-                cores=args.cores,
-                memory=args.memory,
-                walltime=args.walltime,
-                queue=args.queue,
-                account=args.account,
-            )
+        cluster = _slurm(args) if args.cluster == "slurm" else None
         try:
             if cluster is not None and args.dry_run:
                 print(cluster.job_script(), end="")
@@ -276,6 +276,28 @@ def cmd_study(args: argparse.Namespace) -> int:
                 cluster.close()
         print("\n".join(out.report(where, start)))
     return _exit(args.out, spec)
+
+
+def _slurm(args: argparse.Namespace) -> Any:
+    """The dask-jobqueue SLURMCluster the options describe (no job is submitted yet)."""
+    from .runner import slurm_cluster
+
+    return slurm_cluster(
+        cores=args.cores,
+        memory=args.memory,
+        walltime=args.walltime,
+        queue=args.queue,
+        account=args.account,
+    )
+
+
+def _job_script(args: argparse.Namespace) -> str:
+    """The SLURM job script of ``--cluster slurm`` (for ``--dry-run``)."""
+    cluster = _slurm(args)
+    try:
+        return str(cluster.job_script())
+    finally:
+        cluster.close()
 
 
 def _exit(directory: str, spec: Any) -> int:

@@ -28,6 +28,7 @@ import math
 import os
 import re
 import stat
+import sys
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -274,19 +275,43 @@ def read_text(path: str | Path) -> str:
         raise LandmarkError(f"{p}: no such file") from None
     except OSError as e:
         raise LandmarkError(f"{p}: cannot read ({e.strerror or e.__class__.__name__})") from None
+    return _text(data, str(p))
+
+
+def _text(data: bytes, name: str) -> str:
+    """``data`` (read up to one byte more than :data:`MAX_FILE_BYTES`) as UTF-8 text."""
     if len(data) > MAX_FILE_BYTES:
-        raise LandmarkError(f"{p}: more than {MAX_FILE_BYTES:,} bytes")
+        raise LandmarkError(f"{name}: more than {MAX_FILE_BYTES:,} bytes")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise LandmarkError(f"{p}: not UTF-8 text (byte {e.start})") from None
+        raise LandmarkError(f"{name}: not UTF-8 text (byte {e.start})") from None
+
+
+def read_stdin() -> str:
+    """Standard input's text (the landmark file ``-``), as :func:`read_text` reads a file.
+
+    Raises
+    ------
+    LandmarkError
+        If standard input is a terminal (nothing was piped in: reading would wait for
+        typing), too large, or not UTF-8.
+    """
+    stream = sys.stdin
+    if stream is None or stream.isatty():
+        raise LandmarkError(
+            "-: reads the landmarks from standard input, which is a terminal: pipe them in "
+            "(distorder random 10 | distorder learn -)"
+        )
+    return _text(stream.buffer.read(MAX_FILE_BYTES + 1), "<stdin>")
 
 
 def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmarks:
     """Load landmarks from a CSV or JSON file and (by default) validate them (unless
     ``quiet``, a large set shows the check's progress bar on a terminal).
 
-    ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead. A file is
+    ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead, and ``-``
+    reads standard input (:func:`read_stdin`; a file named ``-`` is ``./-``). A file is
     read as JSON when its name ends in ``.json`` or its text starts with ``{``.
 
     Raises
@@ -303,8 +328,11 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
         return sample(path.removeprefix("sample:"))
     if isinstance(path, str) and not path.strip():
         raise LandmarkError("the landmark file's name is empty")  # Path("") is "."
-    p = Path(path)
-    text = read_text(p)
+    if path == "-":
+        p, text = Path("<stdin>"), read_stdin()
+    else:
+        p = Path(path)
+        text = read_text(p)
     if p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{"):
         L = parse_json(text, str(p))
     else:
