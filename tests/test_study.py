@@ -351,6 +351,36 @@ def test_a_study_killed_part_way_resumes_with_every_run_once(tmp_path):
     assert rows(out).equals(rows(whole))
 
 
+@pytest.mark.slow
+def test_sigterm_stops_a_study_as_ctrl_c_does(tmp_path):
+    """``kill``, ``timeout`` or a batch system's end of a job send SIGTERM: the study closes
+    its cluster, keeps the runs committed and exits 143 with one line (it ended at once,
+    and Python's resource tracker warned of the workers' leaked semaphores)."""
+    spec = tmp_path / "term.toml"
+    spec.write_text("[grid]\nstrategy = 'walk'\nn = 30\nseeds = {from = 1, to = 40}\n")
+    out = tmp_path / "runs"
+    command = [sys.executable, "-c", "import sys; from distorder.cli import main; sys.exit(main())"]
+    command += ["study", str(spec), "--out", str(out), "--batch-size", "1", "--quiet"]
+    env = {**os.environ, "PYTHONPATH": str(Path(distorder.__file__).parents[1])}
+    proc = subprocess.Popen(
+        command, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while len(list(out.glob("part-*.parquet"))) < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+    text = err.decode()
+    assert proc.returncode == 143, text
+    assert text.strip().splitlines() == ["distorder: terminated (SIGTERM); the runs done are kept"]
+    committed = pd.read_parquet(out)
+    assert committed["run_id"].is_unique and 2 <= len(committed) < 40
+
+
 # -- the report -------------------------------------------------------------------------------
 @pytest.mark.slow
 def test_the_report_is_one_self_contained_html_file(reference, tmp_path, capsys):

@@ -61,7 +61,7 @@ from .robot.strategies.graphs import (
 from .robot.strategies.noisy import learn_noisy
 from .robot.strategies.result import edges_of
 from .robot.strategies.smallest import smallest_patrol
-from .study.cli import add_study_commands
+from .study.cli import Terminated, add_study_commands
 from .study.spec import StudyError
 from .world import World
 from .world.bounds import BOUNDS
@@ -1374,6 +1374,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise  # the exact engine on validated landmarks never gets stuck: a bug
         print(f"distorder: {_run_failed(e, engine)}", file=sys.stderr)
         return EXIT_RUN_FAILED
+    except Terminated:
+        print("distorder: terminated (SIGTERM); the runs done are kept", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("distorder: interrupted", file=sys.stderr)
         return 130

@@ -36,8 +36,11 @@ import argparse
 import os
 import re
 import shutil
+import signal
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -214,6 +217,27 @@ def _check(args: argparse.Namespace) -> None:
         _scheduler(args.scheduler)
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill``, ``timeout``, a batch system's end of the job) during a study: it
+    stops as at Ctrl-C, its cluster closed; the runs committed stay (exit 143)."""
+
+
+@contextmanager
+def _terminable() -> Iterator[None]:
+    """SIGTERM raises :class:`Terminated` while inside (where the study's cluster is
+    open): by default it ends the process at once, and the worker processes' semaphores
+    were left to Python's resource tracker, which warned of them."""
+
+    def stop(signum: int, frame: object) -> None:
+        raise Terminated
+
+    old = signal.signal(signal.SIGTERM, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
 def _require() -> None:
     try:
         import distributed  # noqa: F401
@@ -239,7 +263,10 @@ def cmd_study(args: argparse.Namespace) -> int:
         if args.cluster == "slurm":
             print(_job_script(args), end="")
         return 0
-    with Store(args.out, spec.columns, name=spec.name, description=spec.description) as store:
+    with (
+        _terminable(),
+        Store(args.out, spec.columns, name=spec.name, description=spec.description) as store,
+    ):
         have = store.ids()
         todo = sum(r.run_id not in have for r in spec.runs)
         print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
