@@ -319,6 +319,13 @@ def test_slurm_job_script(tmp_path, capsys):
     assert not list(out.glob("part-*"))
 
 
+def _study_command(spec: Path, out: Path) -> tuple[list[str], dict[str, str]]:
+    """``distorder study SPEC --out OUT`` (a run a batch) as a process, and its environment."""
+    command = [sys.executable, "-c", "import sys; from distorder.cli import main; sys.exit(main())"]
+    command += ["study", str(spec), "--out", str(out), "--batch-size", "1", "--quiet"]
+    return command, {**os.environ, "PYTHONPATH": str(Path(distorder.__file__).parents[1])}
+
+
 @pytest.mark.slow
 def test_a_study_killed_part_way_resumes_with_every_run_once(tmp_path):
     """SIGKILL part-way, run the same command again: every run present exactly once, the
@@ -326,9 +333,7 @@ def test_a_study_killed_part_way_resumes_with_every_run_once(tmp_path):
     spec = tmp_path / "kill.toml"
     spec.write_text("[grid]\nstrategy = 'walk'\nn = 30\nseeds = {from = 1, to = 30}\n")
     out = tmp_path / "runs"
-    command = [sys.executable, "-c", "import sys; from distorder.cli import main; sys.exit(main())"]
-    command += ["study", str(spec), "--out", str(out), "--batch-size", "1", "--quiet"]
-    env = {**os.environ, "PYTHONPATH": str(Path(distorder.__file__).parents[1])}
+    command, env = _study_command(spec, out)
     proc = subprocess.Popen(command, env=env, start_new_session=True, stdout=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 120
@@ -359,9 +364,7 @@ def test_sigterm_stops_a_study_as_ctrl_c_does(tmp_path):
     spec = tmp_path / "term.toml"
     spec.write_text("[grid]\nstrategy = 'walk'\nn = 30\nseeds = {from = 1, to = 40}\n")
     out = tmp_path / "runs"
-    command = [sys.executable, "-c", "import sys; from distorder.cli import main; sys.exit(main())"]
-    command += ["study", str(spec), "--out", str(out), "--batch-size", "1", "--quiet"]
-    env = {**os.environ, "PYTHONPATH": str(Path(distorder.__file__).parents[1])}
+    command, env = _study_command(spec, out)
     proc = subprocess.Popen(
         command, env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
     )
