@@ -129,6 +129,28 @@ def test_landmarks_from_standard_input(capsys, monkeypatch):
     assert err.count("\n") == 1 and "standard input" in err and "terminal" in err
 
 
+@pytest.mark.parametrize("command", [["learn"], ["hull"], ["route", "--from", "l1", "--to", "l5"]])
+def test_json_to_standard_output_is_the_json_alone(tmp_path, capsys, command):
+    """``--json -`` for a pipe (``| jq``): standard output holds the document the file
+    would, and the summary goes to standard error."""
+    L = tmp_path / "s.csv"
+    assert main(["random", "12", "--seed", "2", "--out", str(L)]) == 0
+    capsys.readouterr()
+    name, *rest = command
+    assert main([name, str(L), *rest, "--json", str(tmp_path / "r.json")]) == 0
+    printed = capsys.readouterr().out
+    assert main([name, str(L), *rest, "--json", "-"]) == 0
+    out, err = capsys.readouterr()
+
+    def same(doc):  # but for timings, which differ between the two runs
+        stats = {k: v for k, v in doc.pop("stats").items() if "time" not in k}
+        assert stats
+        return doc, stats
+
+    assert same(json.loads(out)) == same(json.loads((tmp_path / "r.json").read_text()))
+    assert err.splitlines()[:2] == printed.splitlines()[:2]
+
+
 def test_demo_runs_and_verifies(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # the demo draws to distorder-demo.png by default
     assert main(["demo", "--quiet"]) == 0

@@ -24,6 +24,7 @@ sample:european-capitals: 49 landmarks in general position
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import functools
 import json
@@ -364,10 +365,20 @@ def _learn_with_robot(
 
 
 def _write_json(path: str, doc: dict[str, Any]) -> None:
+    """``doc`` as JSON to ``path``, or to standard output for ``-`` (where :func:`main`
+    keeps it for the JSON alone: the summary goes to standard error then)."""
+    text = json.dumps(doc, indent=1) + "\n"
+    if path == "-":
+        (_STDOUT or sys.stdout).write(text)
+        return
     try:
-        Path(path).write_text(json.dumps(doc, indent=1) + "\n")
+        Path(path).write_text(text)
     except OSError as e:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
+
+
+_STDOUT: Any = None
+"""Standard output while :func:`main` sends what it prints to standard error (``--json -``)."""
 
 
 COUNTS = {
@@ -988,7 +999,10 @@ def build_parser() -> argparse.ArgumentParser:
             "(default: below and left of the landmarks)",
         )
         sp.add_argument(
-            "--json", metavar="OUT.json", help="also write the result as JSON (default: none)"
+            "--json",
+            metavar="OUT.json",
+            help="also write the result as JSON, - for standard output (the summary then goes "
+            "to standard error; default: none)",
         )
         engine_opts(sp, noisy)
 
@@ -1230,7 +1244,9 @@ def _check_args(args: argparse.Namespace) -> None:
     if dpi is not None and not any(getattr(args, o.lstrip("-")) for o in drawn):
         raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
     for option, allowed in outputs.items():
-        _check_output(getattr(args, option.lstrip("-")), allowed, option)
+        path = getattr(args, option.lstrip("-"))
+        if not (option == "--json" and path == "-"):  # standard output
+            _check_output(path, allowed, option)
     _check_overwrite(args, outputs)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
@@ -1364,7 +1380,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_help(sys.stderr)
             return EXIT_USAGE
         _check_args(args)
-        return int(args.func(args))
+        if getattr(args, "json", None) != "-":
+            return int(args.func(args))
+        global _STDOUT
+        _STDOUT = sys.stdout
+        try:  # the JSON alone on standard output, for a pipe: the summary beside it
+            with contextlib.redirect_stdout(sys.stderr):
+                return int(args.func(args))
+        finally:
+            _STDOUT = None
     except (UsageError, LandmarkError, StudyError) as e:
         print(f"distorder: error: {e}", file=sys.stderr)
         return EXIT_USAGE
