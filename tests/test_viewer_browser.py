@@ -16,6 +16,8 @@ from PIL import Image
 
 from distorder.robot.strategies import learn
 from distorder.viz import animate, read_viewer_data
+from distorder.viz.result import PROTECTED_WORDS
+from distorder.viz.trajectory import EARLIER_WORDS, MOTION_NAMES
 from distorder.world import World
 from distorder.world.landmarks import default_landmarks, sample
 
@@ -205,8 +207,9 @@ def test_ranks_are_never_clipped_and_the_legend_names_the_marks(browser, tmp_pat
         assert width <= r.rect["width"] + 0.5  # the whole number fits in its box
     assert ranks[9].text == "10."
     legend = browser.find_element("id", "legend").text
-    for mark in ("landmark", "robot", "TOWARD", "AWAY", "bisector", "circumcenter"):
+    for mark in ("landmark", "robot", "circumcenter reached", *MOTION_NAMES.values()):
         assert mark in legend
+    assert EARLIER_WORDS in legend  # the GIF's words (test_viz)
 
 
 @pytest.mark.slow
@@ -416,7 +419,7 @@ def test_a_patrol_viewer_draws_W_from_the_frame_the_robot_knows_it(browser, patr
         assert _colour_pixels(img, PROTECTED, 20) > 20  # M ringed throughout
     legend = browser.find_element("id", "legend").text
     assert f"patrol set W: {len(P['W'])} landmarks (from frame {known + 1}" in legend
-    assert "protected landmarks" in legend and "(M)" not in legend
+    assert PROTECTED_WORDS in legend and "(M)" not in legend
     assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
 
 

@@ -37,7 +37,13 @@ from distorder.viz.animate import _Renderer
 from distorder.viz.labels import CENTRE, Labels, add_labels
 from distorder.viz.preimages import drawable, face_colour
 from distorder.viz.result import PROTECTED_WORDS, wrong_edges
-from distorder.viz.trajectory import MOTION_COLOURS, map_view, navigation_at, segments
+from distorder.viz.trajectory import (
+    EARLIER_WORDS,
+    MOTION_COLOURS,
+    map_view,
+    navigation_at,
+    segments,
+)
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, default_landmarks, generate, sample
 from distorder.world.verify import true_hull, true_triangles, verify_triangulation
@@ -583,6 +589,7 @@ def test_a_gif_legend_shows_the_faded_paths_in_their_colours(walk_run):
     legend = r.fig.legends[0]
     texts = [t.get_text() for t in legend.get_texts()]
     assert "path of the last 3 navigations, faded" in texts
+    assert EARLIER_WORDS in texts  # the viewer's words (test_viewer_browser)
     entry = next(h for h in _legend(sorted(MOTION_COLOURS), True, False, 3) if isinstance(h, tuple))
     assert entry[0].get_label() == "path of the last 3 navigations, faded"
     assert [to_rgba(h.get_color(), h.get_alpha()) for h in entry] == [
@@ -651,8 +658,15 @@ def test_the_protected_landmarks_have_one_name_a_user_knows_in_every_picture():
     L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
     assert plot_protected(L, ["l3"], new_axes())[1].get_label() == PROTECTED_WORDS
     assert "(M)" not in PROTECTED_WORDS and "protected" in PROTECTED_WORDS
-    page = Path(html.__file__).read_text()
-    assert f'"{PROTECTED_WORDS}"]);' in page and "protected (M)" not in page
+    # the viewer is given the words (its legend shows them: test_viewer_browser), and
+    # has none of its own
+    page = Path(html.__file__).read_text().split("_PAGE = ", 1)[1]
+    assert f'"{PROTECTED_WORDS}"' not in page and "(M)" not in page
+    assert "data.words.protected" in page
+    world = World(L)
+    robot = world.robot()
+    robot.toward("l3")
+    assert viewer_data(world, world.record(robot))["words"]["protected"] == PROTECTED_WORDS
 
 
 def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path):

@@ -49,6 +49,7 @@ from .preimages import label_axes, plot_landmarks
 from .result import PROTECTED, plot_protected
 from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
+    EARLIER_WORDS,
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
     frame_indices,
@@ -455,7 +456,7 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     ) or (Line2D([], [], color=FAINT, lw=1.0, alpha=0.5),)
     faded[0].set_label(f"path of {last}, faded")
     handles += [faded] if recent else []
-    handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label="earlier path"))
+    handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label=EARLIER_WORDS))
     if inset:
         handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
     return handles

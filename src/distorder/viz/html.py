@@ -38,10 +38,12 @@ from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
 from .preimages import view_box
-from .result import ERROR, PROTECTED, wrong_edges
+from .result import ERROR, PROTECTED, PROTECTED_WORDS, wrong_edges
 from .tasks import GREEDY
 from .trajectory import (
+    EARLIER_WORDS,
     MOTION_COLOURS,
+    MOTION_NAMES,
     NAVIGATION_COLOUR,
     frame_indices,
     motion_kind,
@@ -226,6 +228,7 @@ def viewer_data(
         "view": "path" if far <= 3 else "landmarks",
         "centers": [{"x": float(pts[e, 0]), "y": float(pts[e, 1]), "vertex": e} for e in ends],
         "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR},
+        "words": MOTION_NAMES | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS},
         "frames": frames,
         "edges": edges,
         "missing": missing,
@@ -759,9 +762,9 @@ _PAGE = """<!doctype html>
       [svg('<circle cx="11" cy="7" r="6" fill="#ffeb3b" stroke="#000" stroke-width="1.5"/>'), "robot"],
       [svg('<path d="M11 0 L19 7 L11 14 L3 7 Z" fill="#ffeb3b" stroke="#000" stroke-width="1.5"/>'),
        "robot beyond the edge (view: landmarks)"],
-      [line(C.toward), "path: TOWARD a landmark"],
-      [line(C.away), "path: AWAY from a landmark"],
-      [line(C.slide), "path: along a bisector (Prop. 1)"],
+      [line(C.toward), data.words.toward],
+      [line(C.away), data.words.away],
+      [line(C.slide), data.words.slide],
       [svg('<path d="M11 1 L12.6 5.2 L17 5.2 L13.4 8 L14.8 12.6 L11 9.8 L7.2 12.6 L8.6 8 L5 5.2 L9.4 5.2 Z" fill="' + C.navigation + '"/>'),
        "circumcenter reached"],
     ];
@@ -772,7 +775,7 @@ _PAGE = """<!doctype html>
       items.push([svg(faded), "path of " + last + " before the one under way, faded"]);
     }
     items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + FAINT + '" stroke-width="0.8" stroke-opacity="0.6"/>'),
-                "earlier path, its circumcenters small"]);
+                data.words.earlier]);
     if (P !== null) {
       const at = frames.findIndex(f => f.vertex >= P.vertex) + 1 || n;
       items.push([svg('<path d="M2 12 L6 2 L18 3 L20 12 Z" fill="' + P.colour + '" fill-opacity="0.25" stroke="'
@@ -780,7 +783,7 @@ _PAGE = """<!doctype html>
         + at + ", when the robot knows it)"]);
       if (P.protect.length) {
         items.push([svg('<circle cx="11" cy="7" r="5.5" fill="none" stroke="' + P.ring + '" stroke-width="2"/>'),
-                    "protected landmarks"]);
+                    data.words.protected]);
       }
     }
     if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);

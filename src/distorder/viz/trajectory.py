@@ -27,6 +27,7 @@ from .labels import SIZES
 from .preimages import Box, label_axes, landmark_handle, plot_landmarks, plot_preimages, view_box
 
 __all__ = [
+    "EARLIER_WORDS",
     "MOTION_COLOURS",
     "MOTION_NAMES",
     "NAVIGATION_COLOUR",
@@ -50,6 +51,9 @@ MOTION_NAMES = {
     "slide": "path: along a bisector (Prop. 1)",
 }
 NAVIGATION_COLOUR = "#c2185b"
+EARLIER_WORDS = "earlier path, its circumcenters small"
+"""The legend's words for the thin grey trace of an animation's earlier path (GIF, MP4 and
+the HTML viewer alike)."""
 
 
 def motion_kind(motion: Any) -> str | None:
