@@ -6,9 +6,10 @@ targets of issue 11; asserts nothing. Times are CPU times of this process
 is printed at the start and the end, to say how loaded the machine was.
 
 Exact against polling: a strategy learns small uniform sets (seeds 1-3) on both engines.
-The polling step ``delta`` halves from 1 until polling learns the exact triangulation of
-every seed (a seed that fails ends that step's trial); the ratio is the polling engine's
-time over the exact engine's on all seeds at that ``delta``.
+The polling step ``delta`` doubles from 1 while polling still learns the exact
+triangulation of every seed, or halves from 1 until it does (a seed that fails ends that
+step's trial); the ratio is the polling engine's time over the exact engine's on all seeds
+at the largest such ``delta``.
 
     python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100] [--polling walk:20,paper:10]
 """
@@ -82,11 +83,13 @@ def _learned(world: World, strategy: str, truth: object, **engine: object) -> tu
 
 
 def polling_against_exact(
-    strategy: str, n: int, seeds: tuple[int, ...] = (1, 2, 3), coarsest: float = 1.0
+    strategy: str, n: int, seeds: tuple[int, ...] = (1, 2, 3), start: float = 1.0
 ) -> tuple[float | None, float, float]:
-    """The largest ``delta = coarsest / 2**i`` (down to 1/1024) at which the polling engine
+    """The largest ``delta = start * 2**i`` (from 1/1024 to 64) at which the polling engine
     learns the exact triangulation of every seed, and the CPU seconds of both engines on
-    all seeds there (the exact engine's: the best of three)."""
+    all seeds there (the exact engine's: the best of three). From ``start`` the step
+    doubles while polling is still right (a coarser step is faster), else it halves until
+    polling is right."""
     worlds = [World(generate(n, seed=s), check=False) for s in seeds]
     truths = [true_triangles(w.landmarks) for w in worlds]
     exact = 0.0
@@ -94,17 +97,26 @@ def polling_against_exact(
         times = [_learned(w, strategy, truth) for _ in range(3)]
         assert all(ok for _, ok in times), f"the exact engine got {strategy} n={n} wrong"
         exact += min(t for t, _ in times)
-    delta = coarsest
-    while delta >= 2.0**-10:
-        polling = 0.0
+
+    def polling(delta: float) -> float | None:
+        """CPU seconds of polling on every seed at ``delta``; None at its first wrong seed."""
+        total = 0.0
         for w, truth in zip(worlds, truths, strict=True):
             secs, ok = _learned(w, strategy, truth, engine="polling", delta=delta)
-            polling += secs
+            total += secs
             if not ok:
-                break
-        else:
-            return delta, exact, polling
+                return None
+        return total
+
+    delta, secs = start, polling(start)
+    if secs is not None:
+        while delta < 64 and (coarser := polling(2 * delta)) is not None:
+            delta, secs = 2 * delta, coarser
+        return delta, exact, secs
+    while delta > 2.0**-10:
         delta /= 2
+        if (secs := polling(delta)) is not None:
+            return delta, exact, secs
     return None, exact, 0.0
 
 
