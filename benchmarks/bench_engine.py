@@ -21,6 +21,7 @@ import itertools
 import os
 import random
 import time
+from typing import NamedTuple
 
 from distorder.robot import MotionError
 from distorder.robot.strategies import learn
@@ -82,9 +83,20 @@ def _learned(world: World, strategy: str, truth: object, **engine: object) -> tu
     return clock() - t0, ok
 
 
+class PollingTrial(NamedTuple):
+    """The search of :func:`polling_against_exact`: the largest correct ``delta`` (None if
+    none), the CPU seconds of both engines there, and the seeds polling got wrong at twice
+    that ``delta`` (the first step that fails; empty if the search stopped at 64)."""
+
+    delta: float | None
+    exact: float
+    polling: float
+    wrong_coarser: tuple[int, ...]
+
+
 def polling_against_exact(
     strategy: str, n: int, seeds: tuple[int, ...] = (1, 2, 3), start: float = 1.0
-) -> tuple[float | None, float, float]:
+) -> PollingTrial:
     """The largest ``delta = start * 2**i`` (from 1/1024 to 64) at which the polling engine
     learns the exact triangulation of every seed, and the CPU seconds of both engines on
     all seeds there (the exact engine's: the best of three). From ``start`` the step
@@ -98,26 +110,31 @@ def polling_against_exact(
         assert all(ok for _, ok in times), f"the exact engine got {strategy} n={n} wrong"
         exact += min(t for t, _ in times)
 
-    def polling(delta: float) -> float | None:
-        """CPU seconds of polling on every seed at ``delta``; None at its first wrong seed."""
-        total = 0.0
-        for w, truth in zip(worlds, truths, strict=True):
+    def polling(delta: float) -> tuple[float, tuple[int, ...]]:
+        """CPU seconds of polling on every seed at ``delta``, and the seeds it got wrong."""
+        total, wrong = 0.0, []
+        for seed, w, truth in zip(seeds, worlds, truths, strict=True):
             secs, ok = _learned(w, strategy, truth, engine="polling", delta=delta)
             total += secs
-            if not ok:
-                return None
-        return total
+            wrong += [] if ok else [seed]
+        return total, tuple(wrong)
 
-    delta, secs = start, polling(start)
-    if secs is not None:
-        while delta < 64 and (coarser := polling(2 * delta)) is not None:
+    delta = start
+    secs, wrong = polling(delta)
+    if not wrong:
+        while delta < 64:
+            coarser, wrong = polling(2 * delta)
+            if wrong:
+                break
             delta, secs = 2 * delta, coarser
-        return delta, exact, secs
+        return PollingTrial(delta, exact, secs, wrong)
     while delta > 2.0**-10:
+        coarser_wrong = wrong
         delta /= 2
-        if (secs := polling(delta)) is not None:
-            return delta, exact, secs
-    return None, exact, 0.0
+        secs, wrong = polling(delta)
+        if not wrong:
+            return PollingTrial(delta, exact, secs, coarser_wrong)
+    return PollingTrial(None, exact, 0.0, wrong)
 
 
 def main() -> None:
@@ -151,16 +168,18 @@ def main() -> None:
         )
     for work in (w for w in args.polling.split(",") if w):
         strategy, n_text = work.split(":")
-        delta, exact, polling = polling_against_exact(strategy, int(n_text))
+        trial = polling_against_exact(strategy, int(n_text))
+        delta, exact, polling = trial.delta, trial.exact, trial.polling
         head = f"exact against polling, {strategy} n = {n_text} (seeds 1-3):"
         if delta is None:
             print(f"{head} polling wrong at every delta down to 1/1024 (exact: {exact:.3f} s)")
             continue
         ratio = polling / exact
+        coarser = ", ".join(map(str, trial.wrong_coarser)) or "none (the search stops at 64)"
         print(
-            f"{head} largest correct delta = {delta:g}; exact {exact:.3f} s, polling "
-            f"{polling:.2f} s: {ratio:,.0f} times faster   (target: at least 100 times: "
-            f"{'met' if ratio >= 100 else 'NOT met'})"
+            f"{head} largest correct delta = {delta:g} (at {2 * delta:g} wrong on seeds "
+            f"{coarser}); exact {exact:.3f} s, polling {polling:.2f} s: {ratio:,.0f} times "
+            f"faster   (target: at least 100 times: {'met' if ratio >= 100 else 'NOT met'})"
         )
 
     print(f"load average {_load()}")

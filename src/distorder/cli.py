@@ -1001,8 +1001,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument(
             "--json",
             metavar="OUT.json",
-            help="also write the result as JSON, - for standard output (the summary then goes "
-            "to standard error; default: none)",
+            help="also write the result as JSON; - writes it to standard output, the summary "
+            "to standard error (default: none)",
         )
         engine_opts(sp, noisy)
 
