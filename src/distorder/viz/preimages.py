@@ -60,6 +60,10 @@ Box = tuple[float, float, float, float]
 ExactLine = tuple[Fraction, Fraction, Fraction]  # a x + b y = c
 ExactPoint = tuple[Fraction, Fraction]
 
+FACE_SIZES = (8.5, 7.5, 6.5, 5.5)
+"""The font sizes of a face's reading, tried largest first: a large face is read at 8.5
+points, and only a face too small for 6.5 gets the smallest (a map of 5 landmarks has about
+25 faces, many of them slivers; at the 9 points of a landmark's label half would show none)."""
 SAMPLE_AXES = {"european-capitals": ("longitude (degrees east)", "latitude (degrees north)")}
 """What the axes of each shipped sample (:data:`distorder.world.landmarks.SAMPLES`) measure."""
 
@@ -412,7 +416,7 @@ def plot_preimages(
                 ax,
                 [sep.join(r.order) for _, r in faces],
                 np.array([[p.x, p.y] for p in anchors], dtype=np.float64),
-                sizes=(6.5, 5.5),
+                sizes=FACE_SIZES,
                 spots=CENTRE,
                 obstacles=landmarks.xy,
                 within=polys,
