@@ -17,6 +17,8 @@ from distorder.robot.strategies.patrol import patrol_walk
 from distorder.robot.strategies.smallest import Sides, shortest_cycle, smallest_patrol
 from distorder.world import World, generate
 
+from .test_paper import cocircular_sets
+
 
 def _orient(L, a, b, c):
     (ax, ay), (bx, by), (cx, cy) = (tuple(map(Fraction, L[x])) for x in (a, b, c))
@@ -79,6 +81,39 @@ def test_side_tests_agree_with_exact_orientation():
         assert sides.orient(q, p, r) == -_orient(L, p, q, r) * ref
     assert robot.counters.navigations > 0  # circumcenters were reached by navigation
     assert sides.tests > 0
+
+
+@settings(max_examples=15, deadline=None)
+@given(L=cocircular_sets(), strategy=st.sampled_from(["walk", "paper"]), pick=st.randoms())
+def test_four_on_a_circle_around_a_landmark(L, strategy, pick):
+    """Valid input (the circle holds a landmark) whose four cocircular landmarks have no
+    unique Delaunay triangulation: the side tests are the pencil's, exact for every
+    quadruple, and W is a smallest one (it raised 'no patrol set exists' where the four
+    were the hull)."""
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, strategy)
+    sides = Sides(Navigator(robot, memory=res.memory), ("l1", "l2", "l3"))
+    labels = sorted(L.labels)
+    for p, q in combinations(labels, 2):
+        for x, y in combinations([z for z in labels if z not in (p, q)], 2):
+            exact = _orient(L, p, q, x) == _orient(L, p, q, y)
+            assert sides.same_side(p, q, x, y) == exact, (p, q, x, y)
+    inner = [m for m in labels if _strictly_inside_hull(L, set(labels) - {m}, m)]
+    assume(inner)
+    M = [pick.choice(inner)]
+    W, _ = smallest_patrol(robot, M, memory=res.memory)
+    assert _valid(L, M, W) and len(W) == _brute_smallest(L, M)
+
+
+def test_the_four_on_a_circle_may_be_the_hull():
+    """The newcomer's set: a, b, c, d on a circle around e, the hull."""
+    from distorder.world import Landmarks
+
+    L = Landmarks.from_points([(5, 0), (4, 3), (-3, 4), (0, -5), (0.3, 0.2)], list("abcde"))
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    W, cycle = smallest_patrol(robot, ["e"], memory=res.memory)
+    assert _valid(L, ["e"], W) and len(W) == _brute_smallest(L, ["e"]) == 4 and len(cycle) == 3
 
 
 def test_no_patrol_set_when_m_touches_the_hull():

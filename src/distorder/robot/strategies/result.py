@@ -26,6 +26,7 @@ __all__ = [
     "edge",
     "edges_of",
     "hull_from_triangles",
+    "pencil_same_side",
     "timed",
     "triple",
 ]
@@ -37,6 +38,38 @@ class Progress(Protocol):
     """Anything with tqdm's ``update(n)``: a strategy ticks it once per navigation."""
 
     def update(self, n: int = 1) -> object: ...
+
+
+def pencil_same_side(y_in_abx: bool, x_in_aby: bool, x_on_aby: bool) -> bool | None:
+    """Whether landmarks ``x`` and ``y`` lie on the same side of line ``ab``, from the
+    readings at the centers of circle(abx) and circle(aby): ``y`` strictly inside the
+    first (``y_in_abx``), ``x`` strictly inside the second (``x_in_aby``) or on it
+    (``x_on_aby``). None when the two circles are one (``a, b, x, y`` cocircular): then any
+    landmark ``z`` off it decides, ``x`` and ``y`` being on one side iff both are on
+    ``z``'s side or neither is.
+
+    *Proof (ours).* The circles through ``a`` and ``b`` form a pencil, their centers
+    ``c(t)`` on the bisector, ``t`` signed positive toward ``x``'s side. A point on that
+    side is inside circle ``c(t)`` iff ``t > t_p``, one on the other side iff ``t < t_p``,
+    where ``c(t_p)`` is the center of the circle through ``a, b, p``. On the same side,
+    ``y`` is inside circle(abx) iff ``t_x > t_y`` and ``x`` inside circle(aby) iff
+    ``t_y > t_x``: exactly one holds unless ``t_x = t_y``. On opposite sides both read
+    ``t_x < t_y``: both hold or neither. So exactly one inside means the same side; both,
+    opposite sides; neither, opposite sides unless ``t_x = t_y``, where ``x`` lies on
+    circle(aby). No three landmarks are collinear, so none lies on line ``ab``.
+
+    Examples
+    --------
+    >>> pencil_same_side(True, False, False), pencil_same_side(True, True, False)
+    (True, False)
+    >>> pencil_same_side(False, False, True) is None  # one circle through all four
+    True
+    """
+    if y_in_abx != x_in_aby:
+        return True
+    if y_in_abx or not x_on_aby:
+        return False
+    return None
 
 
 def triple(a: str, b: str, c: str) -> Triangle:
@@ -302,19 +335,8 @@ class Memory:
 
     def same_side(self, a: str, b: str, x: str, y: str) -> bool:
         """Whether ``x`` and ``y`` lie on the same side of line ``ab``, from the remembered
-        circles through ``a`` and ``b`` (a complete memory: Algorithm 7's).
-
-        *Proof (ours).* The circles through ``a`` and ``b`` form a pencil, their centers
-        ``c(t)`` on the bisector, ``t`` signed positive toward ``x``'s side. A point on that
-        side is inside circle ``c(t)`` iff ``t > t_p``, one on the other side iff
-        ``t < t_p``, where ``c(t_p)`` is the center of the circle through ``a, b, p``. On the
-        same side, ``y`` is inside circle(abx) iff ``t_x > t_y`` and ``x`` inside circle(aby)
-        iff ``t_y > t_x``: exactly one holds unless ``t_x = t_y``. On opposite sides both
-        read ``t_x < t_y``: both hold or neither. So exactly one inside means the same side;
-        both, opposite sides; neither, opposite sides unless ``x`` lies on circle(aby) (a
-        tie, :meth:`on_circle`); then any ``z`` off that circle decides, as ``x`` and ``y``
-        are on one side iff both are on ``z``'s side or neither is (no three landmarks are
-        collinear, so no landmark lies on line ``ab``).
+        circles through ``a`` and ``b`` (a complete memory: Algorithm 7's): the pencil's
+        test, :func:`pencil_same_side`.
 
         Examples
         --------
@@ -330,10 +352,9 @@ class Memory:
         idx = self._idx
         y_in = idx[y] in self._inside_set(a, b, x)
         x_in = idx[x] in self._inside_set(a, b, y)
-        if y_in != x_in:
-            return True
-        if y_in or x not in self.on_circle((a, b, y)):
-            return False
+        same = pencil_same_side(y_in, x_in, not x_in and x in self.on_circle((a, b, y)))
+        if same is not None:
+            return same
         on = {a, b, x, y, *self.on_circle((a, b, x))}
         z = next(z for z in self.labels if z not in on)  # the circle holds not all landmarks
         return self.same_side(a, b, x, z) == self.same_side(a, b, y, z)

@@ -24,14 +24,13 @@ wind around ``m`` otherwise. So ``W = M ∪ V(C)`` is valid, with ``|W| = |M| + 
 
 **Side tests by the sensor.** The robot cannot tell an orientation (a landmark set and its
 mirror image give the same readings), but it can tell whether two landmarks ``x, y`` lie
-on the same side of the line through ``p, q``: the Delaunay triangulation of the four
-landmarks, read off the circumcenters of their four triples on the sub-sensor that sees
-only them (Lemma 5), gives their convex hull (Algorithm 8), and
-
-* a hull of four: ``x, y`` are on the same side iff ``p, q`` are adjacent on it;
-* a hull of three with ``x`` or ``y`` inside: the same side (``pq`` is a hull edge);
-* a hull of three with ``p`` or ``q`` inside: opposite sides (the line from a vertex through
-  an interior point separates the other two vertices).
+on the same side of the line through ``p, q``: from the readings at the centers of
+circle(pqx) and circle(pqy), two circles of the pencil through ``p`` and ``q``
+(:func:`~distorder.robot.strategies.result.pencil_same_side`, proved there): the same side
+iff exactly one of ``x, y`` is inside the other's circle; where the four lie on one circle,
+a fifth landmark ``z`` off it decides (``x, y`` on one side iff both or neither are on
+``z``'s). Four on a circle are valid input (around a landmark inside it), so the Delaunay
+triangulation of the four, which an earlier version read, need not be unique.
 
 Declaring one Delaunay triangle counter-clockwise fixes an orientation; the sign of any
 triple then follows by a chain of at most three same-side tests, each changing one vertex
@@ -55,7 +54,7 @@ from collections.abc import Iterable, Sequence
 
 from .. import Robot
 from .navigate import Navigator
-from .result import Memory, hull_from_triangles, triple
+from .result import Memory, pencil_same_side
 
 __all__ = ["Sides", "shortest_cycle", "smallest_patrol"]
 
@@ -77,33 +76,22 @@ class Sides:
         self.tests = 0  # same-side tests decided
         self._same: dict[tuple[frozenset[str], frozenset[str]], bool] = {}
 
-    def hull4(self, four: Sequence[str]) -> list[str]:
-        """The convex hull of four landmarks, from the readings at their triples'
-        circumcenters restricted to the four (Lemma 5)."""
-        labs = tuple(four)
-        tris = []
-        for i in range(4):
-            t = tuple(lab for j, lab in enumerate(labs) if j != i)
-            r = self.nav.circumcenter(*t).restrict(labs)
-            if r.last == labs[i]:  # the fourth is outside the circle: Delaunay
-                tris.append(triple(*t))
-        return hull_from_triangles(tris)
-
     def same_side(self, p: str, q: str, x: str, y: str) -> bool:
-        """True when ``x`` and ``y`` lie on the same side of the line through ``p`` and ``q``."""
+        """True when ``x`` and ``y`` lie on the same side of the line through ``p`` and ``q``
+        (module docstring): two circumcenter readings, or four where ``p, q, x, y`` are
+        cocircular."""
         if x == y:
             return True
         key = (frozenset((p, q)), frozenset((x, y)))
         hit = self._same.get(key)
         if hit is None:
             self.tests += 1
-            hull = self.hull4((p, q, x, y))
-            if len(hull) == 4:
-                i, j = hull.index(p), hull.index(q)
-                hit = (i - j) % 4 in (1, 3)
-            else:
-                inside = ({p, q, x, y} - set(hull)).pop()
-                hit = inside in (x, y)
+            at_x, at_y = self.nav.circumcenter(p, q, x), self.nav.circumcenter(p, q, y)
+            x_in = at_y.closer(x, p)
+            hit = pencil_same_side(at_x.closer(y, p), x_in, not x_in and at_y.equidistant(x, p))
+            if hit is None:  # one circle through the four: a landmark off it decides
+                z = next(z for z in at_x if not at_x.equidistant(z, p))
+                hit = self.same_side(p, q, x, z) == self.same_side(p, q, y, z)
             self._same[key] = hit
         return hit
 
