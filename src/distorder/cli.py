@@ -76,6 +76,7 @@ from .world.graphs import (
 )
 from .world.landmarks import (
     LAYOUTS,
+    MAX_COORDINATE,
     SAMPLES,
     LandmarkError,
     Landmarks,
@@ -326,6 +327,8 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
             raise UsageError(f"--start {text!r}: expected X,Y or a landmark label") from None
         if not (math.isfinite(x) and math.isfinite(y)):
             raise UsageError(f"--start {text!r}: coordinates must be finite")
+        if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
+            raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
     if text not in world.landmarks.labels:
         what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
