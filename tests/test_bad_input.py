@@ -107,6 +107,11 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "blank lines only": (_text("\n  \n\n"), "empty file"),
     "not UTF-8": (_text(b"x,y\n\xff\xfe,1\n"), "not UTF-8"),
     "binary": (_text(bytes(range(256)) * 4), "not UTF-8"),
+    "Latin-1, line named": (
+        _text("label,x,y\na,0,0\n\u00fc,1,0\n".encode("latin-1")),
+        ":3: not UTF-8",
+    ),
+    "UTF-16 (a spreadsheet's Unicode text)": (_text("x,y\n0,0\n".encode("utf-16")), "UTF-16"),
     "NUL in a number": (_text("x,y\n0\x00,0\n1,0\n0,1\n"), "not a number"),
     "no header": (_text("1,2\n3,4\n5,6\n"), "header"),
     "header without y": (_text("x,z\n1,2\n3,4\n5,6\n"), "header"),
@@ -205,7 +210,9 @@ ACCEPTED = {
     "tabs": GOOD.replace(",", "\t"),
     "spaces around fields": GOOD.replace(",", " , "),
     "CRLF line ends": GOOD.replace("\n", "\r\n"),
+    "CR line ends (old Mac)": GOOD.replace("\n", "\r"),
     "name column": GOOD.replace("label", "name"),
+    "id column": GOOD.replace("label", "id"),
     "quoted header": GOOD.replace("label,x,y", '"label","x","y"'),
 }
 

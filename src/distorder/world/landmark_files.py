@@ -59,6 +59,8 @@ MAX_FIELD = 1000
 """The longest label or number accepted, in characters."""
 
 DELIMITERS = (",", ";", "\t")
+LABEL_COLUMNS = ("label", "name", "id")
+"""The CSV columns a label is read from, the first present."""
 """The CSV separators recognised, from the header line."""
 
 SAMPLES = {
@@ -121,7 +123,8 @@ def _delimiter(header: str, source: str) -> str:
 
 
 def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
-    """Parse CSV with a header naming ``x`` and ``y`` and optionally ``label`` or ``name``.
+    """Parse CSV with a header naming ``x`` and ``y`` and optionally ``label``, ``name`` or
+    ``id`` (:data:`LABEL_COLUMNS`, the first present).
 
     The separator (comma, semicolon or tab) is the one that splits the header into
     ``x`` and ``y``; a leading byte-order mark is dropped.
@@ -150,7 +153,11 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     try:
         rows = [
             (k, r)
-            for k, r in enumerate(csv.reader(io.StringIO(text), delimiter=delim), start=1)
+            # universal newlines: a lone carriage return ends a line too (old Mac files),
+            # as in splitlines above, so the line numbers agree
+            for k, r in enumerate(
+                csv.reader(io.StringIO(text, newline=None), delimiter=delim), start=1
+            )
             if any(c.strip() for c in r)
         ]
     except csv.Error as e:
@@ -160,7 +167,7 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     if "x" not in header or "y" not in header:  # a header spread over lines by quotes
         raise LandmarkError(f"{source}: header must name columns 'x' and 'y' (got {head!r})")
     ix, iy = header.index("x"), header.index("y")
-    il = next((header.index(h) for h in ("label", "name") if h in header), None)
+    il = next((header.index(h) for h in LABEL_COLUMNS if h in header), None)
     pts: list[tuple[float, float]] = []
     labs: list[str] = []
     width = max(i for i, h in enumerate(header) if h) + 1  # empty names after the last: none
@@ -282,10 +289,18 @@ def _text(data: bytes, name: str) -> str:
     """``data`` (read up to one byte more than :data:`MAX_FILE_BYTES`) as UTF-8 text."""
     if len(data) > MAX_FILE_BYTES:
         raise LandmarkError(f"{name}: more than {MAX_FILE_BYTES:,} bytes")
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise LandmarkError(
+            f"{name}: UTF-16 text (a spreadsheet's 'Unicode text'); save it as CSV UTF-8"
+        )
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise LandmarkError(f"{name}: not UTF-8 text (byte {e.start})") from None
+        line = data.count(b"\n", 0, e.start) + 1
+        raise LandmarkError(
+            f"{name}:{line}: not UTF-8 text (byte {e.start}: {data[e.start : e.start + 1]!r}); "
+            "save it as UTF-8"
+        ) from None
 
 
 def read_stdin() -> str:
