@@ -60,7 +60,7 @@ MAX_FIELD = 1000
 
 DELIMITERS = (",", ";", "\t")
 LABEL_COLUMNS = ("label", "name", "id")
-"""The CSV columns a label is read from, the first present."""
+"""The CSV columns (JSON keys) a label is read from, the first present."""
 """The CSV separators recognised, from the header line."""
 
 SAMPLES = {
@@ -206,7 +206,8 @@ def _unique_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 
 
 def parse_json(text: str, source: str = "<json>") -> Landmarks:
-    """Parse ``{"landmarks": [{"label": ..., "x": ..., "y": ...}, ...]}`` (label optional).
+    """Parse ``{"landmarks": [{"label": ..., "x": ..., "y": ...}, ...]}`` (label optional;
+    ``name`` or ``id`` serve as the label too, :data:`LABEL_COLUMNS`).
 
     Raises
     ------
@@ -246,7 +247,7 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
         if not isinstance(item, dict) or "x" not in item or "y" not in item:
             raise LandmarkError(f"{where}: expected an object with 'x' and 'y'")
         pts.append((_number(item["x"], where), _number(item["y"], where)))
-        lab = item.get("label", item.get("name"))
+        lab = next((item[k] for k in LABEL_COLUMNS if k in item), None)
         labs.append(f"l{k + 1}" if lab is None else _label(lab, where))
     return Landmarks.from_points(pts, labs)
 
