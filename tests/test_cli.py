@@ -264,6 +264,14 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "DIFFERS from the exact Delaunay triangulation" in out
     assert "smaller one is more exact" in out
+    # the differences counted, a few named, all in --json (the line had every triangle)
+    assert main([*args, "--quiet", "--json", str(tmp_path / "r.json")]) == 1
+    line = next(x for x in capsys.readouterr().out.splitlines() if "verification" in x)
+    ver = json.loads((tmp_path / "r.json").read_text())["verification"]
+    for what in ("missing", "extra"):
+        if ver[what]:
+            assert f"{what} {len(ver[what])} (" in line and " ".join(ver[what][0]) in line
+    assert len(line) < 300
 
 
 def test_a_polling_walk_whose_readings_contradict_each_other_fails_in_one_line(tmp_path, capsys):

@@ -384,6 +384,46 @@ _STDOUT: Any = None
 """Standard output while :func:`main` sends what it prints to standard error (``--json -``)."""
 
 
+def _triangle_count(k: int, n: int) -> str:
+    """``k`` learned triangles of ``n`` landmarks, with a note where no triangulation has as
+    many: one of ``n`` points with ``h`` on the hull has ``2n - 2 - h <= 2n - 5`` triangles.
+
+    Examples
+    --------
+    >>> _triangle_count(48, 30), _triangle_count(100, 30)
+    ('48', '100  (more than the 55 any triangulation of 30 landmarks has: they overlap)')
+    """
+    most = 2 * n - 5
+    if k <= most:
+        return str(k)
+    return f"{k}  (more than the {most} any triangulation of {n} landmarks has: they overlap)"
+
+
+def _differences(ver: Verification, shown: int = 3) -> str:
+    """The triangles missing and extra, counted, the first ``shown`` of each named (all
+    of them are in ``--json``).
+
+    Examples
+    --------
+    >>> from distorder.world.verify import Verification
+    >>> extra = [list("abd"), list("bcd"), list("acd"), list("abe")]
+    >>> _differences(Verification(False, [list("abc")], extra, False, 0, "exact"))
+    'missing 1 (a b c), extra 4 (a b d; b c d; a c d; and 1 more; all in --json)'
+    """
+
+    def listed(ts: list[list[str]]) -> str:
+        names = [" ".join(t) for t in ts[:shown]]
+        more = len(ts) - shown
+        return "; ".join(names + ([f"and {more:,} more; all in --json"] if more > 0 else []))
+
+    parts = [
+        f"{what} {len(ts):,} ({listed(ts)})"
+        for what, ts in (("missing", ver.missing), ("extra", ver.extra))
+        if ts
+    ]
+    return ", ".join(parts) or "the hull"
+
+
 COUNTS = {
     "exact": {
         "primitives": "straight TOWARD/AWAY motions",
@@ -410,10 +450,7 @@ def _summary(
     verdict = (
         "matches the exact Delaunay triangulation"
         if ver.matches_qhull
-        else (
-            f"DIFFERS from the exact Delaunay triangulation: missing {ver.missing}, "
-            f"extra {ver.extra}"
-        )
+        else f"DIFFERS from the exact Delaunay triangulation: {_differences(ver)}"
     )
     notes = COUNTS.get(engine, {})
 
@@ -425,7 +462,7 @@ def _summary(
         ("strategy", result.strategy)
         if "objective" not in result.extra
         else ("strategy", f"{result.strategy} (objective: {result.extra['objective']})"),
-        ("triangles", str(len(result.triangles))),
+        ("triangles", _triangle_count(len(result.triangles), len(landmarks))),
         ("edges", str(len(result.edges))),
         (
             "hull",
@@ -545,8 +582,8 @@ def _patrol(
     from it would be wrong too."""
     if not (ver.matches_qhull and ver.hull_matches):
         print(
-            f"the learned triangulation DIFFERS from the exact one (missing {ver.missing}, "
-            f"extra {ver.extra}): no patrol set computed"
+            f"the learned triangulation DIFFERS from the exact one ({_differences(ver)}): "
+            "no patrol set computed"
         )
         return None
     assert strategy.patrol is not None  # checked by _strategy(patrols=True)
@@ -713,8 +750,8 @@ def cmd_route(args: argparse.Namespace) -> int:
     ver = result.verification
     if not ver.matches_qhull:
         print(
-            f"the learned triangulation DIFFERS from the exact one (missing {ver.missing}, "
-            f"extra {ver.extra}): no route planned"
+            f"the learned triangulation DIFFERS from the exact one ({_differences(ver)}): "
+            "no route planned"
         )
         return 1
     before = robot.counters.navigations
