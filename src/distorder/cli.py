@@ -446,6 +446,7 @@ def _summary(
     start: tuple[float, float] | None = None,
 ) -> None:
     c = result.counters
+    assert result.path_length is not None  # the world attaches it (learn)
     ver: Verification = result.verification
     verdict = (
         "matches the exact Delaunay triangulation"
@@ -455,7 +456,7 @@ def _summary(
     notes = COUNTS.get(engine, {})
 
     def count(name: str, key: str) -> tuple[str, str]:
-        return name, str(c[key]) + (f"  ({notes[name]})" if name in notes else "")
+        return name, f"{c[key]:,}" + (f"  ({notes[name]})" if name in notes else "")
 
     rows = [
         ("landmarks", str(len(landmarks))),
@@ -473,7 +474,7 @@ def _summary(
         count("primitives", "primitives"),
         count("sensor events", "sensor_events"),
         count("slides", "slides"),
-        ("path length", f"{result.path_length:.6g}" + _bound(landmarks, result, ver, start)),
+        ("path length", _length(result.path_length) + _bound(landmarks, result, ver, start)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),
     ]
@@ -521,10 +522,39 @@ def _bound(
         return "  (no lower bound: floats cannot square coordinates this large or small)"
     if lb <= 0:
         return ""
-    out = f"  (lower bound {lb:.6g}, ratio {_times(path / lb)}"
+    out = f"  (lower bound {_length(lb)}, ratio {_times(path / lb)}"
     if b is not None:  # its points grow as the navigations do: up to 20,000 of them
-        out += f"; the {result.strategy}'s own bound {b:.6g}, ratio {_times(path / b)}"
+        out += f"; the {result.strategy}'s own bound {_length(b)}, ratio {_times(path / b)}"
     return out + ")"
+
+
+def _many(k: int, noun: str) -> str:
+    """``k`` of ``noun``, with thousands separators and the plural's ``s`` where it is one.
+
+    Examples
+    --------
+    >>> _many(1, "navigation"), _many(4060, "navigation")
+    ('1 navigation', '4,060 navigations')
+    """
+    return f"{k:,} {noun}" + ("" if k == 1 else "s")
+
+
+def _length(x: float) -> str:
+    """A length for the summary: six significant digits with thousands separators, an
+    exponent only outside 1e-3 to 1e15 (where the digits would be all zeros).
+
+    Examples
+    --------
+    >>> _length(1590890.4), _length(109.92917), _length(3.162278), _length(1.4e300)
+    ('1,590,890', '109.929', '3.16228', '1.4e+300')
+    """
+    if x == 0 or not math.isfinite(x):
+        return f"{x:g}"
+    if not 1e-3 <= abs(x) < 1e15:
+        return f"{x:.6g}"
+    decimals = max(0, 5 - math.floor(math.log10(abs(x))))
+    text = f"{x:,.{decimals}f}"
+    return text.rstrip("0").rstrip(".") if "." in text else text
 
 
 def _times(ratio: float) -> str:
@@ -533,9 +563,9 @@ def _times(ratio: float) -> str:
     Examples
     --------
     >>> _times(9.44), _times(93816.64), _times(3.8e297)
-    ('9.4', '93816.6', '3.8e+297')
+    ('9.4', '93,816.6', '3.8e+297')
     """
-    return f"{ratio:.1f}" if ratio < 1e6 else f"{ratio:.3g}"
+    return f"{ratio:,.1f}" if ratio < 1e6 else f"{ratio:.3g}"
 
 
 def _save(ax: Any, path: str, dpi: float | None) -> None:
@@ -560,9 +590,9 @@ def _plot_result(
     if ver is not None and not ver.matches_qhull and scores is not None:  # a noisy run's guess
         learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
     else:
-        learned = f"{len(result.triangles)} Delaunay triangles"
+        learned = _many(len(result.triangles), "Delaunay triangle")
     ax.set_title(
-        f"{result.strategy}: {learned}, {result.counters['navigations']} navigations",
+        f"{result.strategy}: {learned}, {_many(result.counters['navigations'], 'navigation')}",
         fontsize=10,
     )
     _save(ax, path, dpi)
@@ -700,8 +730,8 @@ def _graphs(
         verdict = (
             "matches the truth" if c.matches else f"DIFFERS: missing {c.missing}, extra {c.extra}"
         )
-        print(f"{name + ' graph':>14}: {len(learned[name])} edges, {verdict}")
-    print(f"{'graphs cost':>14}: {spent} navigations more")
+        print(f"{name + ' graph':>14}: {_many(len(learned[name]), 'edge')}, {verdict}")
+    print(f"{'graphs cost':>14}: {_many(spent, 'navigation')} more")
     doc["graphs"] = {name: [list(e) for e in learned[name]] for name in names}
     doc["graphs_verification"] = {name: checks[name].as_dict() for name in names}
     doc["stats"]["graph_navigations"] = spent
@@ -757,10 +787,11 @@ def cmd_route(args: argparse.Namespace) -> int:
     before = robot.counters.navigations
     path = route(robot, result.edges, args.source, args.target, rule=args.rule)
     m = route_metrics(L, path, edges_of(true_triangles(L)))
-    print(f"route ({args.rule}, {len(path) - 1} hops): {_names(path)}")
+    print(f"route ({args.rule}, {_many(len(path) - 1, 'hop')}): {_names(path)}")
     print(
-        f"length {m['length']:.6g}, straight {m['straight']:.6g}, shortest in the Delaunay "
-        f"graph {m['shortest_in_graph']:.6g} (stretch {m['length'] / m['straight']:.3f})"
+        f"length {_length(m['length'])}, straight {_length(m['straight'])}, shortest in the "
+        f"Delaunay graph {_length(m['shortest_in_graph'])} (stretch "
+        f"{m['length'] / m['straight']:.3f})"
         if m["straight"] > 0
         else "length 0: the route starts at its end"
     )
@@ -818,8 +849,9 @@ def cmd_hull(args: argparse.Namespace) -> int:
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
     print(_names(result.hull))
+    spent = _many(result.counters["navigations"], "navigation")
     print(
-        f"{len(result.hull)} hull landmarks, {result.counters['navigations']} navigations; "
+        f"{len(result.hull)} hull landmarks, {spent}; "
         + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
         file=sys.stdout,
     )
@@ -874,8 +906,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
             if laps.inside
             else f"LOOP CHECK FAILED: {'; '.join(laps.failures)}"
         )
-        plural = "lap" if laps.laps == 1 else "laps"
-        print(f"drove {laps.laps} {plural} of {laps.lap_length:.6g}: {verdict}")
+        print(f"drove {_many(laps.laps, 'lap')} of {_length(laps.lap_length)}: {verdict}")
         doc.update(laps=laps.laps, lap_length=laps.lap_length, laps_check=laps.as_dict())
     stats = {
         "navigations": learned,
