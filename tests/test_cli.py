@@ -568,6 +568,43 @@ def test_version(capsys):
     )
 
 
+@pytest.mark.slow
+def test_every_command_s_help_ends_with_examples_that_run(tmp_path, monkeypatch, capsys):
+    """Each example in ``COMMAND --help`` runs as written, in a folder where the earlier
+    ones made their files (a pipe's output is the next command's standard input); a study
+    on a cluster is only parsed."""
+    import io
+    import shlex
+
+    from distorder.cli import EXAMPLES, build_parser
+
+    monkeypatch.chdir(tmp_path)
+    Path("studies").mkdir()
+    Path("studies/readme.toml").write_text("[grid]\nstrategy = 'walk'\nn = 6\nseeds = 1\n")
+    commands = [
+        *EXAMPLES["random"],
+        *(x for n, xs in EXAMPLES.items() if n != "random" for x in xs),
+    ]
+    assert {shlex.split(c)[1] for c in commands} == set(EXAMPLES)
+    for line in commands:
+        piped = None
+        for part in line.split("#")[0].split("|"):
+            argv = shlex.split(part)
+            if argv[0] == "jq":
+                assert piped is not None and "stats" in json.loads(piped)
+                continue
+            assert argv[0] == "distorder", line
+            if piped is not None:
+                stdin = io.TextIOWrapper(io.BytesIO(piped.encode()))
+                stdin.isatty = lambda: False  # type: ignore[method-assign]
+                monkeypatch.setattr(sys, "stdin", stdin)
+            if "--workers" in argv and argv[argv.index("--workers") + 1] != "0":
+                assert build_parser().parse_args(argv[1:]).command == "study"
+                continue
+            assert main(argv[1:]) == 0, line
+            piped = capsys.readouterr().out
+
+
 def test_every_option_says_what_it_does_and_its_default():
     import argparse
 

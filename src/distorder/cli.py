@@ -206,7 +206,9 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
         with tempfile.TemporaryFile(dir=folder):
             pass
     except OSError as e:
-        raise UsageError(f"{option} {path}: cannot write in {folder}: {e.strerror}") from None
+        raise UsageError(
+            f"{option} {path}: {folder} does not take new files ({e.strerror}); write elsewhere"
+        ) from None
     if p.suffix.lower() == ".mp4":
         from .viz.animate import ffmpeg_executable
 
@@ -1052,9 +1054,10 @@ def build_parser() -> argparse.ArgumentParser:
             "--objective",
             choices=sorted({o for s in STRATEGIES.values() for o in s.objectives}),
             default=None,
-            help="what the strategy's planning favours: path or navigations (default: the "
-            "strategy's own, path for walk; walk's navigations settles suspected hull edges "
-            "at once, the way before its hull certificate, and no longer saves navigations)",
+            help="what the strategy's planning favours where the two conflict: path or "
+            "navigations (default: the strategy's own, path for walk; with navigations the "
+            "walk tests each edge it suspects on the hull at once, where path waits for one "
+            "certificate of the whole hull, which is shorter and saves navigations too)",
         )
         sp.add_argument(
             "--force",
@@ -1270,7 +1273,47 @@ def build_parser() -> argparse.ArgumentParser:
     dpi_opt(sp)
     sp.set_defaults(func=cmd_demo, outputs={"--out": PICTURES})
     add_study_commands(sub)
+    for name, lines in EXAMPLES.items():  # each command's help ends with what to type
+        sp = sub.choices[name]
+        sp.formatter_class = argparse.RawDescriptionHelpFormatter
+        sp.epilog = "examples:\n" + "\n".join(f"  {line}" for line in lines)
     return p
+
+
+EXAMPLES = {
+    "learn": [
+        "distorder random 30 --seed 1 --out landmarks.csv",
+        "distorder learn landmarks.csv --json result.json        # walk, verified",
+        "distorder learn landmarks.csv --strategy paper          # Algorithm 7",
+        "distorder learn landmarks.csv --plot result.png --animate run.html",
+        "distorder learn few.csv --engine polling --delta 0.05   # sensor polled every δ",
+        "distorder learn few.csv --sensor rssi --sigma 2         # a noisy radio sensor",
+        "distorder random 30 | distorder learn - --json - | jq .stats",
+    ],
+    "preimages": ["distorder preimages few.csv --plot preimages.png   # at most 25 landmarks"],
+    "hull": ["distorder hull landmarks.csv", "distorder hull sample:european-capitals"],
+    "patrol": [
+        "distorder patrol landmarks.csv --protect l4              # by walking",
+        "distorder patrol landmarks.csv --protect l4,l9 --strategy paper",
+        "distorder patrol landmarks.csv --protect l4,l9 --smallest --laps 2",
+    ],
+    "route": ["distorder route landmarks.csv --from l1 --to l20 --plot route.png"],
+    "random": [
+        "distorder random 30 --seed 1 --out landmarks.csv",
+        "distorder random 8 --seed 2 --out few.csv",
+        "distorder random 200 --layout clustered --out c.json",
+        "distorder random 10                                    # CSV to standard output",
+    ],
+    "validate": ["distorder validate landmarks.csv"],
+    "demo": ["distorder demo", "distorder demo --out demo.svg"],
+    "study": [
+        "distorder study studies/readme.toml --out runs/readme --dry-run",
+        "distorder study studies/readme.toml --out runs/readme --workers 0  # a plain loop",
+        "distorder study studies/readme.toml --out runs/readme --workers 2  # on Dask",
+    ],
+    "report": ["distorder report runs/readme --out report.html --png plots"],
+}
+"""What a command's ``--help`` shows at its end, each line a command that runs."""
 
 
 def _graph_list(text: str) -> list[str]:
