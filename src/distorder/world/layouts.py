@@ -22,10 +22,10 @@ __all__ = ["LAYOUTS", "MAX_GENERATED", "check_count", "default_landmarks", "gene
 LAYOUTS = ("uniform", "clustered", "circle", "convex")
 """The layouts :func:`generate` draws from."""
 
-MAX_GENERATED = 1_000_000
-"""The most landmarks :func:`generate` draws: about what a landmark file holds (64 MiB), and
-more than the exact check of general position does in an hour (``O(n^2 log n)``;
-``benchmarks/bench_validation.py``: 146 s of CPU at 100,000)."""
+MAX_GENERATED = 200_000
+"""The most landmarks :func:`generate` draws: the exact check of general position that
+every set passes is ``O(n^2 log n)`` (``benchmarks/bench_validation.py``: 146 s of CPU at
+100,000, so about 10 minutes at 200,000 and 5 hours at a million, the limit there was)."""
 
 _REDRAW = ("position", "collinear", "equidistant", "cocircular")
 
@@ -43,7 +43,10 @@ def check_count(n: int) -> None:
     if n < 3:
         raise LandmarkError(f"need at least 3 landmarks, got {n}")
     if n > MAX_GENERATED:
-        raise LandmarkError(f"at most {MAX_GENERATED:,} landmarks are generated, got {n:,}")
+        raise LandmarkError(
+            f"at most {MAX_GENERATED:,} landmarks are generated, got {n:,} (general position "
+            "is checked exactly, in time growing as n^2 log n: about 10 minutes at 200,000)"
+        )
 
 
 def generate(
