@@ -274,6 +274,27 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     assert len(line) < 300
 
 
+def test_a_polling_run_is_told_before_it_starts_that_a_circumcenter_is_out_of_its_reach(capsys):
+    """Twelve landmarks nearly on a parabola: a Delaunay circumcenter about 5e5 beyond them,
+    past what a polling run's event budget lets the robot slide (it ran 90 s, then exit 3);
+    the exact engine is not warned, nor a set whose circles are near."""
+    import argparse
+    import random
+
+    from distorder.cli import _check_reach
+    from distorder.world import World
+
+    rng = random.Random(1)
+    xs = [i * 10 + rng.random() for i in range(12)]
+    L = Landmarks.from_points([(x, 1e-6 * x * x + rng.random() * 1e-4) for x in xs])
+    _check_reach(World(L), argparse.Namespace(engine="polling", quiet=False))
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "beyond the landmarks" in err and "exit 3" in err
+    _check_reach(World(L), argparse.Namespace(engine="exact", quiet=False))
+    _check_reach(World(generate(12, seed=1)), argparse.Namespace(engine="polling", quiet=False))
+    assert capsys.readouterr().err == ""
+
+
 def test_a_polling_walk_whose_readings_contradict_each_other_fails_in_one_line(tmp_path, capsys):
     # at delta = 12.9 (the largest allowed is 13.0 for this set) the walk would probe the same
     # landmark across the same edge again, forever and without moving: now a run failure

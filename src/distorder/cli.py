@@ -38,6 +38,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
+import numpy as np
+
 from . import __version__
 from .learning import attach
 from .progress import progress
@@ -67,6 +69,7 @@ from .study.spec import StudyError
 from .world import World
 from .world.bounds import BOUNDS
 from .world.drive import check_laps
+from .world.engine.base import Budget
 from .world.graphs import (
     check_graph,
     route_metrics,
@@ -88,6 +91,7 @@ from .world.landmarks import (
 from .world.sensors import Sensor, make_sensor, sensor_words
 from .world.verify import (
     Verification,
+    circumcenters,
     path_lower_bound,
     true_hull,
     true_triangles,
@@ -250,6 +254,31 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
         )
 
 
+def _check_reach(world: World, args: argparse.Namespace) -> None:
+    """Say before a polling run that it will likely spend its budget: a Delaunay
+    circumcenter (every strategy reaches them all) lies farther from the landmarks than a
+    run's event budget lets the polling robot slide, one event about every step (the budget
+    scales with the step: the same travel at every ``--delta``, :class:`Budget`)."""
+    if getattr(args, "engine", "exact") != "polling" or getattr(args, "quiet", False):
+        return
+    L = world.landmarks
+    with np.errstate(all="ignore"):
+        centers = circumcenters(L, true_triangles(L))
+    lo, hi = L.xy.min(axis=0), L.xy.max(axis=0)
+    beyond = np.hypot(*np.maximum(0.0, np.maximum(lo - centers, centers - hi)).T)
+    reach = Budget.BASE * world.default_delta
+    if not len(beyond) or not beyond.max() > reach:
+        return
+    far = true_triangles(L)[int(np.nanargmax(beyond))]
+    print(
+        f"distorder: the circumcenter of {_names(list(far))} lies {beyond.max():.3g} beyond the "
+        f"landmarks, farther than a polling run's budget lets it slide ({reach:.3g}, one "
+        "event a step at any --delta): the run will likely stop with a spent budget (exit 3); "
+        "the exact engine reaches it",
+        file=sys.stderr,
+    )
+
+
 def _rounded(x: float, way: int) -> str:
     """``x`` to four significant digits, rounded up (``way`` 1) or down (-1), so that the
     bound a message suggests is itself allowed.
@@ -301,6 +330,7 @@ def _strategy(world: World, args: argparse.Namespace, *, patrols: bool = False) 
         )
     _start(getattr(args, "start", None), world)
     _check_delta(world, args)
+    _check_reach(world, args)
     _check_size(strategy, len(world.landmarks), args)
     return strategy
 
@@ -509,7 +539,6 @@ def _bound(
     the truth), the common yardstick, and the bound proved for the strategy
     (:mod:`distorder.world.bounds`) where it has one and it is cheap (over as many points
     as the navigations, when they are known in advance: up to 20,000 of them)."""
-    import numpy as np
 
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     path = float(result.path_length or 0.0)
