@@ -363,3 +363,25 @@ def test_bench_noise_draws_its_plot_from_rows(tmp_path):
         capture_output=True,
     )
     assert out.stat().st_size > 10_000
+
+
+@given(
+    st.lists(st.tuples(*[st.sampled_from("abcdef")] * 3), min_size=1, max_size=8),
+    st.data(),
+)
+def test_an_edge_s_confidence_is_the_best_of_its_visited_triangles(raw, data):
+    """The docstring's rule, against a brute force: the best vote fraction of a triangle on
+    the edge that was visited, None only if none was (an inferred triangle made it None)."""
+    from distorder.robot.strategies.noisy import edge_confidence
+    from distorder.robot.strategies.result import triple
+
+    triangles = sorted({triple(*t) for t in raw if len(set(t)) == 3})
+    assume(triangles)
+    visited = data.draw(st.lists(st.sampled_from(triangles), unique=True))
+    conf = {t: data.draw(st.floats(0, 1)) for t in visited}
+    got = edge_confidence(triangles, conf)
+    edges = {e for a, b, c in triangles for e in ((a, b), (a, c), (b, c))}
+    assert set(got) == edges
+    for a, b in edges:
+        votes = [conf[t] for t in triangles if t in conf and a in t and b in t]
+        assert got[(a, b)] == (max(votes) if votes else None)

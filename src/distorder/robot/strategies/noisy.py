@@ -48,7 +48,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import AbstractContextManager
 
 from .. import Robot
@@ -69,6 +69,7 @@ from .result import LearnResult, Progress, Triangle, edge, triple
 __all__ = [
     "GlobalBudgetError",
     "Guard",
+    "edge_confidence",
     "empty_by_middle",
     "euler",
     "filtered_at",
@@ -427,6 +428,30 @@ def _voted(conf: dict[Triangle, float], kept: set[Triangle]) -> set[Triangle]:
     return {t for t in conf if conf[t] > 0.5} | {t for t in kept if t not in conf}
 
 
+def edge_confidence(
+    triangles: Iterable[Triangle], confidence: Mapping[Triangle, float]
+) -> dict[Edge, float | None]:
+    """Each edge of ``triangles``: the best ``confidence`` (vote fraction) of a triangle on
+    it that was visited, ``None`` if the strategy inferred every triangle on it without a
+    visit (one inferred triangle made the edge ``None`` before, whatever the other's votes).
+
+    Examples
+    --------
+    >>> conf = {("a", "b", "c"): 0.8}
+    >>> edge_confidence([("a", "b", "c"), ("a", "b", "d")], conf)[("a", "b")]
+    0.8
+    >>> edge_confidence([("a", "b", "c"), ("a", "b", "d")], conf)[("a", "d")] is None
+    True
+    """
+    best: dict[Edge, float | None] = {}
+    for t in sorted(triangles):
+        c = confidence.get(t)
+        for ed in _edges(t):
+            old = best.get(ed)
+            best[ed] = old if c is None else (c if old is None else max(old, c))
+    return best
+
+
 def rewalk(robot: Robot, triangles: set[Triangle], progress: Progress | None) -> set[Triangle]:
     """A second walk (Facts 3-11) from the triangles learned so far, across every edge that
     has one of them only, with a fresh navigator: every circumcenter is reached and read
@@ -498,12 +523,7 @@ def learn_noisy(
     except (ValueError, ContradictionError) as e:
         stop_reason = f"inconsistent readings: {e}"
     learned, dropped = planar(_voted(conf, kept), conf)
-    best: dict[Edge, float | None] = {}
-    for t in sorted(learned):
-        c = conf.get(t)
-        for ed in _edges(t):
-            old = best.get(ed, -1.0)
-            best[ed] = None if (c is None or old is None) else max(old, c)
+    best = edge_confidence(learned, conf)
     doubtful: dict[Edge, str] = {}
     shaky = dict(guard.unsettled)
     shaky.update({t: f"votes {c:.2f}" for t, c in conf.items() if 1 / 3 <= c <= 2 / 3})
