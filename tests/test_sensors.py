@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from distorder import generate, learn
 from distorder.robot import Equidistant
@@ -241,3 +243,29 @@ def test_the_cli_learns_with_a_noisy_sensor(tmp_path, capsys):
     edges = doc["verification"]["edges"]
     assert 0 <= edges["precision"] <= 1 and 0 <= edges["recall"] <= 1
     assert set(edges["confidence"]) == {f"{a}-{b}" for a, b in doc["edges"]}
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    scale=st.sampled_from([1e-300, 1e-200, 1e-160, 1.0, 1e150, 1e160, 1e250, 1e300]),
+    seed=st.integers(0, 1000),
+    model=st.sampled_from(["flip", "rssi"]),
+)
+def test_noise_free_sensors_read_the_exact_order_at_every_magnitude(scale, seed, model):
+    """flip at p = 0 and rssi at sigma = 0 read the distance order at every magnitude a
+    landmark file may hold: squared distances in world units overflowed beyond 1e154 and
+    underflowed below 1e-160, and the order was garbage (F1 0.3)."""
+    import warnings
+    from fractions import Fraction
+
+    rng = np.random.default_rng(seed)
+    pts = [(float(x) * scale, float(y) * scale) for x, y in rng.uniform(0, 1, (8, 2))]
+    sensor = FlipSensor(p=0.0) if model == "flip" else RSSISensor(sigma=0.0)
+    x, y = (float(v) * scale for v in rng.uniform(-0.5, 1.5, 2))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow, underflow or division by zero
+        got = np.argsort(-sensor.bind(pts).scores(x, y, range(8)), kind="stable").tolist()
+    exact = [
+        (Fraction(px) - Fraction(x)) ** 2 + (Fraction(py) - Fraction(y)) ** 2 for px, py in pts
+    ]
+    assert got == sorted(range(8), key=lambda i: exact[i])

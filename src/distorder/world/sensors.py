@@ -313,16 +313,30 @@ class BoundSensor:
         self.standing_vertex = STANDING * model.margin  # read standing, on CONFIRM x polls
         # where the stop's labels are within this spread, the robot polls FINE times as often
         self.slow_within = SLOW_DB if isinstance(model, RSSISensor) else None
-        self._pts = points
+        # distances in units of the landmarks' extent about their middle, so that squares
+        # neither overflow nor underflow at any magnitude a landmark file may hold (1e-300
+        # to 1e300: they did beyond 1e154 and below 1e-160, and the sensor's order was
+        # garbage); a uniform scale changes no order, and the path loss's log10 of it is
+        # one constant for all landmarks (:attr:`_log_scale`)
+        box = points.reshape(-1, 2) if len(points) else np.zeros((1, 2))
+        self._mid: NDArray[np.float64] = 0.5 * (box.min(axis=0) + box.max(axis=0))
+        self._unit = float(np.ptp(box, axis=0).max()) or 1.0
+        self._pts = (points - self._mid) / self._unit
+        self._log_scale = (
+            2.0 * (math.log10(self._unit) - math.log10(model.d0))
+            if isinstance(model, RSSISensor)
+            else 0.0
+        )
         self._P = offsets
         self._rng = rng
         self._shadow = shadow
-        top = float(np.max(np.abs(points))) if len(points) else 1.0
-        self._tiny = (top * 1e-150) ** 2 if top > 0 else 1e-300
+        self._tiny = 1e-300  # at a landmark: its distance is 0, its log10 finite
 
     def _d2(self, x: float, y: float, T: Sequence[int]) -> NDArray[np.float64]:
+        """Squared distances to ``T`` from ``(x, y)``, in squared units of the extent."""
         pts = self._pts[list(T)]
-        d2 = (pts[:, 0] - x) ** 2 + (pts[:, 1] - y) ** 2
+        u, v = (x - self._mid[0]) / self._unit, (y - self._mid[1]) / self._unit
+        d2: NDArray[np.float64] = (pts[:, 0] - u) ** 2 + (pts[:, 1] - v) ** 2
         return np.maximum(d2, self._tiny)
 
     def scores(
@@ -335,7 +349,7 @@ class BoundSensor:
         if isinstance(m, RSSISensor):
             idx = list(T)
             assert self._P is not None
-            base = self._P[idx] - 5.0 * m.gamma * np.log10(self._d2(x, y, T) / (m.d0 * m.d0))
+            base = self._P[idx] - 5.0 * m.gamma * (np.log10(self._d2(x, y, T)) + self._log_scale)
             if self._shadow is not None:
                 w, b, s = self._shadow
                 phase = w[idx, :, 0] * x + w[idx, :, 1] * y + b[idx]
