@@ -11,6 +11,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from distorder.cli import main
 from distorder.world.landmarks import (
@@ -125,6 +127,25 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "line separator in a label": (
         _text("label,x,y\na\u2028b,0,0\nb,1,0\nc,0,1\n"),
         "control character",
+    ),
+    "collinear as written in decimals": (
+        _points(("0", "0"), ("0.1", "0.3"), ("1", "3"), ("5", "1")),
+        "as written, landmarks l1, l2, l3 are collinear",
+    ),
+    "a grid of beacons 0.5 apart, turned": (  # steps (-0.4, 0.3) and (0.3, 0.4)
+        _text(
+            "x,y\n0.1,0.7\n-0.3,1.0\n-0.7,1.3\n0.4,1.1\n0.0,1.4\n-0.4,1.7\n0.7,1.5\n0.3,1.8\n"
+            "-0.1,2.1\n"
+        ),
+        "as written",
+    ),
+    "equidistant as written in decimals": (
+        _points(("0", "0"), ("0.3", "0.4"), ("0.5", "0"), ("2", "7")),
+        "as written, landmark l1 is equidistant from l2, l3",
+    ),
+    "a JSON string for a number": (
+        _text('{"landmarks": [{"x": "0", "y": 0}, {"x": 4, "y": 0}, {"x": 1, "y": 3}]}', "l.json"),
+        'x is "0", not a number',
     ),
     "nan": (_points(("nan", "0"), ("1", "0"), ("0", "1")), "not finite"),
     "inf": (_points(("0", "-inf"), ("1", "0"), ("0", "1")), "not finite"),
@@ -251,3 +272,47 @@ def test_save_writes_the_type_asked_for_or_refuses(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and ".csv or .json" in err
     assert not (tmp_path / "x.txt").exists()
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.integers(-30, 30), st.integers(-30, 30)), min_size=3, max_size=8, unique=True
+    )
+)
+def test_a_set_accepted_is_in_general_position_as_written(tenths):
+    """Decimals are read as the nearest binary floats; a set collinear or equidistant as
+    written (in tenths, brute force over Fractions) must not pass because its floats are
+    not (three on a line 0.1 apart passed, and so did a grid of beacons)."""
+    from fractions import Fraction
+    from itertools import combinations, permutations
+
+    from distorder.world.landmark_files import parse_csv
+
+    text = "x,y\n" + "".join(f"{x / 10:.1f},{y / 10:.1f}\n" for x, y in tenths)
+    P = [(Fraction(x, 10), Fraction(y, 10)) for x, y in tenths]
+    collinear = any(
+        (b[0] - a[0]) * (c[1] - a[1]) == (b[1] - a[1]) * (c[0] - a[0])
+        for a, b, c in combinations(P, 3)
+    )
+    equidistant = any(
+        (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 == (a[0] - c[0]) ** 2 + (a[1] - c[1]) ** 2
+        for a, b, c in permutations(P, 3)
+    )
+    try:
+        _validate_as_written_of(text)
+        accepted = True
+    except LandmarkError:
+        accepted = False
+    assert not (accepted and (collinear or equidistant)), text
+    assert len(parse_csv(text)) == len(P)
+
+
+def _validate_as_written_of(text: str) -> None:
+    """``load`` of ``text`` as a file (its checks as the command line runs them)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as d:
+        p = Path(d) / "l.csv"
+        p.write_text(text)
+        load(p)

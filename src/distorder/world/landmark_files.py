@@ -29,12 +29,14 @@ import os
 import re
 import stat
 import sys
+from collections.abc import Sequence
+from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from .landmark_set import LandmarkError, Landmarks
-from .position import validate
+from .position import validate, violation
 
 __all__ = [
     "DELIMITERS",
@@ -141,6 +143,11 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     >>> parse_csv("y,x\\n1,2\\n3,1\\n0,0\\n")["l1"]
     (2.0, 1.0)
     """
+    return _read_csv(text, source)[0]
+
+
+def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]:
+    """:func:`parse_csv`, and the coordinates as written (for :func:`as_written`)."""
     text = text.removeprefix("\ufeff")
     lines = text.splitlines()
     for k, line in enumerate(lines, start=1):
@@ -169,6 +176,7 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     ix, iy = header.index("x"), header.index("y")
     il = next((header.index(h) for h in LABEL_COLUMNS if h in header), None)
     pts: list[tuple[float, float]] = []
+    written: list[tuple[str, str]] = []
     labs: list[str] = []
     width = max(i for i, h in enumerate(header) if h) + 1  # empty names after the last: none
     for k, row in body:
@@ -179,9 +187,10 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
             hint = " (a decimal comma? use a decimal point)" if delim == "," and whole > 2 else ""
             raise LandmarkError(f"{where}: expected {width} fields, got {len(row)}{hint}")
         pts.append((_number(row[ix], where), _number(row[iy], where)))
+        written.append((row[ix].strip(), row[iy].strip()))
         if il is not None:
             labs.append(_label(row[il], where))
-    return Landmarks.from_points(pts, labs if il is not None else None)
+    return Landmarks.from_points(pts, labs if il is not None else None), written
 
 
 class _Number(str):
@@ -220,6 +229,11 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
     >>> parse_json('{"landmarks": [{"x": 0, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}')
     Landmarks(n=3, labels=['l1', 'l2', 'l3'])
     """
+    return _read_json(text, source)[0]
+
+
+def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]:
+    """:func:`parse_json`, and the coordinates as written (for :func:`as_written`)."""
     text = text.removeprefix("\ufeff")
     if not text.strip():
         raise LandmarkError(f"{source}: empty file")
@@ -241,15 +255,20 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
     if not isinstance(items, list):
         raise LandmarkError(f"{source}: expected an object with a list 'landmarks'")
     pts: list[tuple[float, float]] = []
+    written: list[tuple[str, str]] = []
     labs: list[str] = []
     for k, item in enumerate(items):
         where = f"{source}: landmarks[{k}]"
         if not isinstance(item, dict) or "x" not in item or "y" not in item:
             raise LandmarkError(f"{where}: expected an object with 'x' and 'y'")
+        for key in ("x", "y"):
+            if not isinstance(item[key], _Number):  # a string, though it spells a number
+                raise LandmarkError(f"{where}: {key} is {json.dumps(item[key])}, not a number")
         pts.append((_number(item["x"], where), _number(item["y"], where)))
+        written.append((str(item["x"]).strip(), str(item["y"]).strip()))
         lab = next((item[k] for k in LABEL_COLUMNS if k in item), None)
         labs.append(f"l{k + 1}" if lab is None else _label(lab, where))
-    return Landmarks.from_points(pts, labs)
+    return Landmarks.from_points(pts, labs), written
 
 
 def read_text(path: str | Path) -> str:
@@ -350,12 +369,63 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
         p = Path(path)
         text = read_text(p)
     if p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{"):
-        L = parse_json(text, str(p))
+        L, written = _read_json(text, str(p))
     else:
-        L = parse_csv(text, str(p))
+        L, written = _read_csv(text, str(p))
     if check:
-        validate(L, source=str(p), quiet=quiet)
+        _validate_as_written(validate(L, source=str(p), quiet=quiet), written, str(p))
     return L
+
+
+def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | None:
+    """The landmarks at their ``written`` decimal coordinates, all scaled by one power of
+    ten to integers that are exact floats; None where every written value is its float
+    already (nothing was rounded), or where the scaled integers are too large to be floats
+    exactly (about 16 significant digits), or for more than :data:`WRITTEN_CHECKED`.
+
+    A file's decimals are read as the nearest binary floats (``0.3`` is
+    ``0.299999999999999988898...``), on which everything is decided exactly; a uniform
+    scale changes no collinearity, equidistance or cocircularity, so this set decides
+    general position as written.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (0.1, 0.3), (1, 3)])
+    >>> as_written(L, [("0", "0"), ("0.1", "0.3"), ("1", "3")]).points()  # collinear
+    [(0.0, 0.0), (1.0, 3.0), (10.0, 30.0)]
+    >>> exact = Landmarks.from_points([(0, 0), (0.5, 0.25), (1, 3)])
+    >>> as_written(exact, [("0", "0"), ("0.5", "0.25"), ("1", "3")]) is None  # binary already
+    True
+    """
+    if len(written) > WRITTEN_CHECKED:
+        return None
+    exact = [(Fraction(a), Fraction(b)) for a, b in written]
+    pairs = zip(L.points(), exact, strict=True)
+    if all(Fraction(x) == a and Fraction(y) == b for (x, y), (a, b) in pairs):
+        return None
+    scale = math.lcm(*(v.denominator for pair in exact for v in pair))
+    ints = [(int(a * scale), int(b * scale)) for a, b in exact]
+    if max(max(abs(a), abs(b)) for a, b in ints) >= 2**53:
+        return None
+    return Landmarks.from_points([(float(a), float(b)) for a, b in ints], L.labels)
+
+
+WRITTEN_CHECKED = 20_000
+"""The most landmarks whose general position :func:`load` also checks as written (a second
+``O(n^2 log n)`` check, about 4 s of CPU at 20,000; `benchmarks/bench_validation.py`)."""
+
+
+def _validate_as_written(L: Landmarks, written: Sequence[tuple[str, str]], source: str) -> None:
+    """Refuse a set in general position as read (the floats) but not as written: a grid of
+    beacons spaced 0.3 apart is one, and its readings would tie where the simulation's
+    do not."""
+    scaled = as_written(L, written)
+    found = None if scaled is None else violation(scaled)
+    if found is not None:
+        raise LandmarkError(
+            f"{source}: as written, {found.message}, though their nearest binary floats, "
+            "which distorder reads, are not: move them, or write the floats themselves"
+        )
 
 
 def sample(name: str) -> Landmarks:
@@ -370,4 +440,6 @@ def sample(name: str) -> Landmarks:
     if name not in SAMPLES:
         raise LandmarkError(f"unknown sample {name!r}; choose one of {', '.join(SAMPLES)}")
     text = resources.files("distorder.world").joinpath("data", f"{name}.csv").read_text()
-    return validate(parse_csv(text, f"sample:{name}"), source=f"sample:{name}")
+    L, written = _read_csv(text, f"sample:{name}")
+    _validate_as_written(validate(L, source=f"sample:{name}"), written, f"sample:{name}")
+    return L
