@@ -506,7 +506,7 @@ MISTAKES = [
     (["patrol", "{L}", "--protect", "{INNER}", "--strategy", "lazy"], "cannot patrol"),
     (["random", "2"], "at least 3"),
     (["preimages", "{L26}", "--plot", "{DIR}/p.png"], "at most 25"),
-    (["learn", "{FAR}", "--engine", "polling"], "what a float position can step"),
+    (["learn", "{FAR}", "--engine", "polling"], "where float rounding makes finer steps drift"),
     (["learn", "{L}", "--engine", "polling", "--start", "1e300,1e300"], "cannot simulate"),
     # what argparse refuses
     (["learn"], "required"),

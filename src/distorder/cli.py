@@ -123,8 +123,9 @@ DELTA_MIN, DELTA_MAX = 1e-5, 0.1
 """``--delta`` is refused outside these fractions of the landmarks' extent: finer, a run
 takes millions of polls per navigation; coarser, the robot jumps across whole preimages."""
 FLOAT_STEP = 1e-9
-"""...and below this fraction of the largest coordinate, where a step of a float position
-is lost to rounding (the robot would stand still forever)."""
+"""...and below this fraction of the largest coordinate: a float position holds about 16
+digits, so a step finer than this keeps fewer than 7 of them, and the polling robot's many
+steps drift with rounding (at 1e-16 a step is lost entirely and the robot stands still)."""
 NOTICE_SECONDS = 10.0
 """A run expected to take longer than this says so before it starts."""
 
@@ -235,8 +236,9 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
     if lo > hi:  # no step is both fine enough to say something and coarse enough for floats
         raise UsageError(
             f"the polling engine cannot simulate this run: at coordinates near {largest:.3g} "
-            f"a float position steps no finer than {lo:.3g}, more than {DELTA_MAX:g} times the "
-            f"landmarks' extent {extent:.6g}; use the exact engine"
+            f"a polling step must be at least {FLOAT_STEP:g} of them ({lo:.3g}) not to drift "
+            f"with float rounding, more than {DELTA_MAX:g} times the landmarks' extent "
+            f"{extent:.6g}; use the exact engine, or move the landmarks nearer the origin"
         )
     delta = args.delta if args.delta is not None else world.default_delta
     given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
@@ -244,7 +246,10 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
         why = (
             f"{DELTA_MIN:g} times the landmarks' extent {extent:.6g}"
             if lo == DELTA_MIN * extent
-            else f"what a float position can step at coordinates near {largest:.3g}"
+            else (
+                f"{FLOAT_STEP:g} of the coordinates near {largest:.3g}, where float rounding "
+                "makes finer steps drift"
+            )
         )
         raise UsageError(f"{given} is finer than {why}: give --delta {_rounded(lo, 1)} or more")
     if delta > hi:
