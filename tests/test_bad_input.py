@@ -143,6 +143,11 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         _points(("0", "0"), ("0.3", "0.4"), ("0.5", "0"), ("2", "7")),
         "as written, landmark l1 is equidistant from l2, l3",
     ),
+    "a column named twice": (_text("x,x,y\n0,1,0\n4,5,0\n1,2,3\n"), "names column 'x' twice"),
+    "one label typed two ways (NFC, NFD)": (
+        _text("label,x,y\n\u00e9,0,0\ne\u0301,4,0\nb,1,3\n"),
+        "duplicate label",
+    ),
     "a JSON string for a number": (
         _text('{"landmarks": [{"x": "0", "y": 0}, {"x": 4, "y": 0}, {"x": 1, "y": 3}]}', "l.json"),
         'x is "0", not a number',

@@ -178,7 +178,7 @@ def route_metrics(
     def dist(a: str, b: str) -> float:
         return math.dist(landmarks[a], landmarks[b])
 
-    length = sum(dist(u, v) for u, v in zip(route, route[1:], strict=False))
+    length = float(sum(dist(u, v) for u, v in zip(route, route[1:], strict=False)))
     s, t = route[0], route[-1]
     nbrs: dict[str, list[str]] = {}
     for a, b in delaunay_edges:

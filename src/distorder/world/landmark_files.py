@@ -29,6 +29,7 @@ import os
 import re
 import stat
 import sys
+import unicodedata
 from collections.abc import Sequence
 from fractions import Fraction
 from importlib import resources
@@ -99,7 +100,7 @@ def _number(value: Any, where: str) -> float:
 def _label(value: Any, where: str) -> str:
     if isinstance(value, bool) or not isinstance(value, str | int):
         raise LandmarkError(f"{where}: label {value!r} is not text")
-    lab = str(value).strip()
+    lab = unicodedata.normalize("NFC", str(value).strip())  # é one way, however typed
     if not lab:
         raise LandmarkError(f"{where}: empty label")
     if len(lab) > MAX_FIELD:
@@ -173,6 +174,9 @@ def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]
     header = [h.strip().lower() for h in head]
     if "x" not in header or "y" not in header:  # a header spread over lines by quotes
         raise LandmarkError(f"{source}: header must name columns 'x' and 'y' (got {head!r})")
+    twice = [h for h in ("x", "y", *LABEL_COLUMNS) if header.count(h) > 1]
+    if twice:
+        raise LandmarkError(f"{source}: the header names column {twice[0]!r} twice")
     ix, iy = header.index("x"), header.index("y")
     il = next((header.index(h) for h in LABEL_COLUMNS if h in header), None)
     pts: list[tuple[float, float]] = []
