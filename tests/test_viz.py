@@ -931,3 +931,139 @@ def test_an_animation_refuses_a_count_of_recent_navigations_that_is_not_one(tmp_
     with pytest.raises(ValueError, match="recent"):
         animate(world, world.record(robot), tmp_path / "run.gif", recent=recent)
     assert not (tmp_path / "run.gif").exists()  # before any work
+
+
+def _only(folder, *names):
+    """The folder holds these files and nothing else (no temporary file left behind)."""
+    return sorted(q.name for q in folder.iterdir()) == sorted(names)
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg", ".html", ".gif", ".mp4"])
+def test_an_interrupted_write_leaves_the_previous_file_whole_and_nothing_beside_it(
+    walk_run, tmp_path, monkeypatch, suffix
+):
+    import pathlib
+
+    from matplotlib.figure import Figure
+
+    from distorder.viz.animate import GifStream, Mp4Stream
+
+    world, robot, res = walk_run
+    out = tmp_path / f"prev{suffix}"
+    old = b"the previous file"
+    out.write_bytes(old)
+    if suffix in (".png", ".svg"):  # Ctrl-C when half the picture is written
+        savefig = Figure.savefig
+
+        def half(self, fname, **kw):
+            buf = io.BytesIO()
+            savefig(self, buf, **kw)
+            Path(fname).write_bytes(buf.getvalue()[: len(buf.getvalue()) // 2])
+            raise KeyboardInterrupt
+
+        monkeypatch.setattr(Figure, "savefig", half)
+        ax = new_axes()
+        plot_result(world.landmarks, res, ax)
+        with pytest.raises(KeyboardInterrupt):
+            save(ax.figure, out)
+    elif suffix == ".html":
+        write_text = pathlib.Path.write_text
+
+        def half_text(self, text, *a, **kw):
+            write_text(self, text[: len(text) // 2], *a, **kw)
+            raise KeyboardInterrupt
+
+        monkeypatch.setattr(pathlib.Path, "write_text", half_text)
+        with pytest.raises(KeyboardInterrupt):
+            animate(world, world.record(robot), out, result=res)
+    else:  # Ctrl-C after a few frames
+        stream = GifStream if suffix == ".gif" else Mp4Stream
+        add = stream.add
+
+        def add_then_stop(self, frame):
+            add(self, frame)
+            if self.frames == 3:
+                raise KeyboardInterrupt
+
+        monkeypatch.setattr(stream, "add", add_then_stop)
+        with pytest.raises(KeyboardInterrupt):
+            animate(world, world.record(robot), out, budget=10)
+    assert out.read_bytes() == old
+    assert _only(tmp_path, out.name)
+
+
+def test_a_picture_written_anew_replaces_the_old_and_keeps_its_mode(walk_run, tmp_path):
+    world, robot, res = walk_run
+    out = tmp_path / "run.gif"
+    out.write_bytes(b"old")
+    out.chmod(0o640)
+    assert animate(world, world.record(robot), out, budget=4) == 4
+    assert Image.open(out).n_frames == 4 and (out.stat().st_mode & 0o777) == 0o640
+    fresh = tmp_path / "new.png"
+    ax = new_axes()
+    plot_result(world.landmarks, res, ax)
+    save(ax.figure, fresh)
+    assert Image.open(fresh).format == "PNG" and _only(tmp_path, out.name, fresh.name)
+
+
+def test_ctrl_c_that_also_stops_ffmpeg_ends_the_cli_as_interrupted(tmp_path, monkeypatch, capsys):
+    """At a terminal, Ctrl-C may reach ffmpeg too: it fails, and that failure must not hide
+    the interruption (the CLI's contract: one line, exit 130)."""
+    import signal
+
+    from distorder.viz.animate import Mp4Stream
+
+    csv, out = tmp_path / "landmarks.csv", tmp_path / "run.mp4"
+    assert main(["random", "10", "--seed", "1", "--out", str(csv)]) == 0
+    add = Mp4Stream.add
+
+    def ffmpeg_interrupted_too(self, frame):
+        add(self, frame)
+        if self.frames == 3:
+            self._p.send_signal(signal.SIGINT)  # it exits once its input ends
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(Mp4Stream, "add", ffmpeg_interrupted_too)
+    capsys.readouterr()
+    assert main(["learn", str(csv), "--animate", str(out), "--quiet"]) == 130
+    assert capsys.readouterr().err == "distorder: interrupted\n"
+    assert _only(tmp_path, csv.name)
+
+
+@pytest.mark.parametrize(
+    "suffix, sig", [(".mp4", "SIGINT"), (".gif", "SIGINT"), (".gif", "SIGTERM")]
+)
+def test_a_signal_while_an_animation_is_written_keeps_the_previous_file(tmp_path, suffix, sig):
+    """The signal as a terminal (Ctrl-C: to the whole process group) or ``timeout`` sends
+    it, once frames are being written: the previous animation is untouched, nothing is
+    left beside it, and the process ends as the CLI says (130) or as SIGTERM ends it."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    csv, out = tmp_path / "landmarks.csv", tmp_path / f"prev{suffix}"
+    assert main(["random", "12", "--seed", "1", "--out", str(csv)]) == 0
+    out.write_bytes(b"the previous animation")
+    cmd = [sys.executable, "-m", "distorder.cli", "learn", str(csv), "--animate", str(out)]
+    proc = subprocess.Popen(
+        [*cmd, "--quiet"],
+        stderr=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
+        text=True,
+        start_new_session=True,
+    )
+    start = time.monotonic()
+    while not any(q.stat().st_size for q in tmp_path.glob(".*.part")):
+        assert proc.poll() is None and time.monotonic() - start < 120
+        time.sleep(0.05)
+    time.sleep(0.3)  # a few frames in
+    os.killpg(proc.pid, getattr(signal, sig))
+    _, err = proc.communicate(timeout=60)
+    if sig == "SIGINT":
+        assert (proc.returncode, err) == (130, "distorder: interrupted\n")
+    else:
+        assert proc.returncode == -signal.SIGTERM
+    assert out.read_bytes() == b"the previous animation"
+    assert _only(tmp_path, csv.name, out.name)

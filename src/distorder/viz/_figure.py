@@ -18,6 +18,13 @@ True
 from __future__ import annotations
 
 import math
+import os
+import secrets
+import signal
+import stat
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +35,7 @@ from matplotlib.legend import Legend
 
 __all__ = [
     "MIN_PIXELS",
+    "atomic_path",
     "figure_of",
     "fit_figure",
     "legend_outside",
@@ -177,5 +185,67 @@ def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
     if dpi is None:
         dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
-    root.savefig(p, dpi=dpi, bbox_inches=bb)
+    fmt = p.suffix[1:].lower() or None  # the temporary file's name says nothing of it
+    with atomic_path(p) as tmp:
+        root.savefig(tmp, dpi=dpi, bbox_inches=bb, format=fmt)
     return p
+
+
+class _Terminated(BaseException):
+    """SIGTERM while a file is written (:func:`atomic_path`): the write stops as at Ctrl-C."""
+
+
+@contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """A temporary path in the folder of ``path`` to write a picture, an animation or a
+    viewer to: when the block ends, the file replaces ``path`` in one step
+    (:func:`os.replace`), so ``path`` holds the old file or the whole new one, never a
+    part. On any exception (Ctrl-C included) the temporary file is removed and ``path``
+    is left as it was. SIGTERM (``kill``, ``timeout``) is an exception while inside if it
+    would otherwise end the process at once: the file is removed, then the process ends
+    by the same signal, as it would have. A path that is not a regular file (a FIFO,
+    ``/dev/null``) is written directly; a symbolic link's target is replaced.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> out = Path(tempfile.mkdtemp()) / "a.txt"
+    >>> with atomic_path(out) as tmp:
+    ...     _ = tmp.write_text("new")
+    ...     out.exists()
+    False
+    >>> out.read_text(), sorted(q.name for q in out.parent.iterdir())
+    ('new', ['a.txt'])
+    """
+    p = Path(os.path.realpath(path))
+    if p.exists() and not p.is_file():
+        yield p
+        return
+    tmp = p.with_name(f".{p.name}.{secrets.token_hex(4)}.part")
+    # created as open() creates a file (the umask applies); a file replaced keeps its mode
+    mode = stat.S_IMODE(p.stat().st_mode) if p.exists() else None
+    os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+    catch = (
+        threading.current_thread() is threading.main_thread()
+        and signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
+    )
+
+    def stop(signum: int, frame: object) -> None:
+        raise _Terminated
+
+    if catch:
+        signal.signal(signal.SIGTERM, stop)
+    try:
+        yield tmp
+        if mode is not None:
+            os.chmod(tmp, mode)
+        os.replace(tmp, p)
+    except BaseException as e:
+        tmp.unlink(missing_ok=True)
+        if isinstance(e, _Terminated):
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            signal.raise_signal(signal.SIGTERM)  # ends the process, as SIGTERM would have
+        raise
+    finally:
+        if catch:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)

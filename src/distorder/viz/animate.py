@@ -22,6 +22,7 @@ See :func:`animate` for an example.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import shutil
 import struct
@@ -42,7 +43,7 @@ from PIL import Image
 from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import new_figure
+from ._figure import atomic_path, new_figure
 from .html import write_viewer
 from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
@@ -156,9 +157,16 @@ class GifStream:
         self._f.write(b"\x3b")
         self._f.close()
 
+    def abort(self) -> None:
+        """Stop writing (the file is left unfinished: the caller removes it)."""
+        self._f.close()
+
 
 class Mp4Stream:
-    """Raw RGB frames piped to ffmpeg (from imageio-ffmpeg, or on the PATH)."""
+    """Raw RGB frames piped to ffmpeg (from imageio-ffmpeg, or on the PATH).
+
+    ffmpeg runs in a session of its own, so Ctrl-C at the terminal reaches only this
+    process, which stops ffmpeg (:meth:`abort`) rather than see it fail."""
 
     def __init__(self, path: str | Path, size: tuple[int, int], fps: float) -> None:
         exe = ffmpeg_executable()
@@ -187,9 +195,12 @@ class Mp4Stream:
                 "yuv420p",
                 "-vcodec",
                 "libx264",
+                "-f",
+                "mp4",  # the file's name may not say so (animate writes a temporary file)
                 str(path),
             ],
             stdin=subprocess.PIPE,
+            start_new_session=True,
         )
         self.frames = 0
 
@@ -203,6 +214,14 @@ class Mp4Stream:
         self._p.stdin.close()
         if self._p.wait() != 0:
             raise RuntimeError("ffmpeg failed to write the video")
+
+    def abort(self) -> None:
+        """Stop ffmpeg (the file is left unfinished: the caller removes it)."""
+        self._p.kill()
+        with contextlib.suppress(OSError):
+            assert self._p.stdin is not None
+            self._p.stdin.close()
+        self._p.wait()
 
 
 def ffmpeg_executable() -> str | None:
@@ -549,20 +568,26 @@ def animate(
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
     last = r.frame(frames[-1], (len(frames), len(frames)))
-    writer: GifStream | Mp4Stream
-    if p.suffix.lower() == ".gif":
-        writer = GifStream(p, _palette(last), fps)
-    elif p.suffix.lower() == ".mp4":
-        writer = Mp4Stream(p, last.size, fps)
-    else:
+    if p.suffix.lower() not in (".gif", ".mp4"):
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")
-    bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
     render: Callable[[int, tuple[int, int]], Image.Image] = r.frame
-    try:
-        for k, idx in enumerate(frames, 1):
-            writer.add(render(idx, (k, len(frames))))
-            bar.update(1)
-    finally:
+    # written to a temporary file that replaces p when done: Ctrl-C, SIGTERM or an error
+    # leave p as it was, not a part of the new animation
+    with atomic_path(p) as tmp:
+        writer: GifStream | Mp4Stream
+        if p.suffix.lower() == ".gif":
+            writer = GifStream(tmp, _palette(last), fps)
+        else:
+            writer = Mp4Stream(tmp, last.size, fps)
+        bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
+        try:
+            for k, idx in enumerate(frames, 1):
+                writer.add(render(idx, (k, len(frames))))
+                bar.update(1)
+        except BaseException:
+            writer.abort()  # not close(): ffmpeg's own failure would hide why it stopped
+            raise
+        finally:
+            bar.close()
         writer.close()
-        bar.close()
     return writer.frames

@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING, Any
 from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
+from ._figure import atomic_path
 from .preimages import view_box
 from .result import ERROR, PROTECTED, PROTECTED_WORDS, wrong_edges
 from .tasks import GREEDY
@@ -270,7 +271,8 @@ def write_viewer(
     """
     data = viewer_data(world, record, result, patrol=patrol, recent=recent)
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    Path(path).write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
+    with atomic_path(path) as tmp:  # Ctrl-C or SIGTERM leave an older file as it was
+        tmp.write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
     return len(data["frames"])
 
 
