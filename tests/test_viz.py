@@ -1067,3 +1067,20 @@ def test_a_signal_while_an_animation_is_written_keeps_the_previous_file(tmp_path
         assert proc.returncode == -signal.SIGTERM
     assert out.read_bytes() == b"the previous animation"
     assert _only(tmp_path, csv.name, out.name)
+
+
+def test_an_mp4_of_odd_size_is_padded_white(tmp_path):
+    import imageio_ffmpeg
+
+    from distorder.viz.animate import Mp4Stream
+
+    out = tmp_path / "odd.mp4"
+    mp4 = Mp4Stream(out, (9, 7), fps=5)
+    for _ in range(3):
+        mp4.add(Image.new("RGB", (9, 7), "white"))
+    mp4.close()
+    frames = imageio_ffmpeg.read_frames(str(out))
+    meta = next(frames)
+    first = np.frombuffer(next(frames), dtype=np.uint8).reshape(*meta["size"][::-1], 3)
+    assert first.shape == (8, 10, 3)  # even: H.264 needs it
+    assert first.min() > 240  # the padded row and column are white, as the frame

@@ -166,7 +166,8 @@ class Mp4Stream:
     """Raw RGB frames piped to ffmpeg (from imageio-ffmpeg, or on the PATH).
 
     ffmpeg runs in a session of its own, so Ctrl-C at the terminal reaches only this
-    process, which stops ffmpeg (:meth:`abort`) rather than see it fail."""
+    process, which stops ffmpeg (:meth:`abort`) rather than see it fail. A frame of odd
+    width or height is padded white to the even size H.264 needs."""
 
     def __init__(self, path: str | Path, size: tuple[int, int], fps: float) -> None:
         exe = ffmpeg_executable()
@@ -190,7 +191,7 @@ class Mp4Stream:
                 "-i",
                 "-",
                 "-vf",
-                "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
                 "-pix_fmt",
                 "yuv420p",
                 "-vcodec",
