@@ -1084,3 +1084,53 @@ def test_an_mp4_of_odd_size_is_padded_white(tmp_path):
     first = np.frombuffer(next(frames), dtype=np.uint8).reshape(*meta["size"][::-1], 3)
     assert first.shape == (8, 10, 3)  # even: H.264 needs it
     assert first.min() > 240  # the padded row and column are white, as the frame
+
+
+def _drawn_edges(world, collection):
+    at = {tuple(world.landmarks[x]): x for x in world.landmarks.labels}
+    return {tuple(sorted((at[tuple(a)], at[tuple(b)]))) for a, b in collection.get_segments()}
+
+
+def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_run):
+    """Learned edges appear as in the viewer (from the end of the navigation that finds
+    them), wrong ones in red, and in the last frame the Delaunay edges not learned; the
+    legend names them in the viewer's words."""
+    from types import SimpleNamespace
+
+    from distorder.robot.strategies.result import edges_of
+    from distorder.viz.result import EDGE, EDGE_WORDS
+
+    world, robot, res = walk_run
+    record = world.record(robot)
+    navigated = {tuple(sorted(n.split(","))) for n, _, _ in record.navigations}
+    learned = {tuple(sorted(t)) for t in res.triangles}
+    # a wrong result: a navigated triangle that is not Delaunay in, a hull triangle out
+    hull_edges = {e for e in edges_of(learned) if sum(set(e) <= set(t) for t in learned) == 1}
+    out = next(t for t in sorted(learned) if any(set(e) <= set(t) for e in hull_edges))
+    wrong_tri = next(t for t in sorted(navigated) if t not in learned)
+    tris = sorted(learned - {out}) + [wrong_tri]
+    guess = SimpleNamespace(
+        triangles=tris, verification=verify_triangulation(world.landmarks, tris)
+    )
+    for result in (res, guess):
+        data = viewer_data(world, record, result)
+        r = _Renderer(world, record, 6.4, 100, result=result)
+        legend = [t.get_text() for t in r.fig.legends[0].get_texts()]
+        assert EDGE_WORDS["learned"] in legend
+        assert (EDGE_WORDS["wrong"] in legend) == (result is guess) == bool(data["missing"])
+        last = len(record.trajectory) - 1
+        for idx in (0, *navigation_ends(record), last):
+            img = np.asarray(r.frame(idx)).astype(int)
+            shown = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx}
+            wrong = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx and e["wrong"]}
+            assert _drawn_edges(world, r.edges) == shown - wrong
+            assert _drawn_edges(world, r.wrong) == wrong
+            missing = {(e["a"], e["b"]) for e in data["missing"]} if idx == last else set()
+            assert _drawn_edges(world, r.missing) == missing
+            bb, h = r.ax.get_window_extent(), img.shape[0]  # the map, not the legend's swatch
+            on_map = img[round(h - bb.y1) : round(h - bb.y0), round(bb.x0) : round(bb.x1)]
+            grey = np.abs(on_map - np.array(Image.new("RGB", (1, 1), EDGE).getpixel((0, 0))))
+            assert ((grey.sum(2) < 10).sum() > 100) == bool(shown - wrong)  # drawn, not listed
+        assert _drawn_edges(world, r.edges) | _drawn_edges(world, r.wrong) == set(
+            edges_of({tuple(sorted(t)) for t in result.triangles} & navigated)
+        )

@@ -47,7 +47,7 @@ from ._figure import atomic_path, new_figure
 from .html import write_viewer
 from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
-from .result import PROTECTED, plot_protected
+from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, edges_found, plot_protected
 from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
     EARLIER_WORDS,
@@ -257,6 +257,7 @@ class _Renderer:
         *,
         patrol: Patrol | None = None,
         recent: int = RECENT,
+        result: Any = None,
     ) -> None:
         self.pts = world.trajectory_points(record)
         self.record = record
@@ -267,6 +268,16 @@ class _Renderer:
         view, whole = map_view(world, self.pts)
         self.view = view
         handles = _legend(kinds, bool(self.ends), whole is not None, recent)
+        # the learned edges, each from the navigation that finds it (as the viewer draws
+        # them), and at the end the Delaunay edges not learned
+        self.found, missing = edges_found(record, result)
+        handles += _edge_handles(self.found, missing)
+        xy = {x: world.landmarks[x] for x in world.landmarks.labels}
+        self.edge_at = np.array([e.vertex for e in self.found], dtype=int)
+        lines = [(xy[e.a], xy[e.b]) for e in self.found]
+        self.edge_lines = np.asarray(lines, dtype=np.float64).reshape(-1, 2, 2)
+        self.edge_wrong = np.array([e.wrong for e in self.found], dtype=bool)
+        self.missing_lines = [(xy[a], xy[b]) for a, b in missing]
         # the patrol's entries join the legend once W and M are drawn
         patrol_rows = 0 if patrol is None else 1 + bool(patrol.protect)
         # layout in inches: the map top left; the inset of the whole run (if the path runs
@@ -299,6 +310,13 @@ class _Renderer:
         self.dots = ax.scatter(
             world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5
         )
+        self.edges = LineCollection([], colors=EDGE, linewidths=1.0, zorder=1.2)
+        self.wrong = LineCollection([], colors=ERROR, linewidths=2.0, zorder=1.3)
+        self.missing = LineCollection(
+            [], colors=ERROR, linewidths=2.0, linestyles=(0, (4, 3)), zorder=1.3
+        )
+        for lc in (self.edges, self.wrong, self.missing):
+            ax.add_collection(lc)
         self.faint = LineCollection([], colors=FAINT, linewidths=0.4, alpha=0.3, zorder=1.5)
         self.old = LineCollection([], linewidths=1.0, alpha=0.5, zorder=2)
         self.lines = LineCollection([], linewidths=1.8, zorder=3)
@@ -375,9 +393,8 @@ class _Renderer:
         # drawn in this order: W's fill under the path, its outline over all but the
         # navigation under way (a faded lap along it would tint it)
         fill, outline = self.patrol or (None, None)
-        self.moving: list[Artist] = [
-            a for a in (fill, self.faint, self.old, outline) if a is not None
-        ]
+        self.moving: list[Artist] = [self.edges, self.wrong, self.missing]
+        self.moving += [a for a in (fill, self.faint, self.old, outline) if a is not None]
         self.moving += [self.lines, self.dots, self.old_stars, self.stars, self.robot]
         self.moving += [self.beyond, self.title, self.subtitle]
         if self.inset is not None:
@@ -406,6 +423,11 @@ class _Renderer:
         self.old_stars.set_data(self.pts[older, 0], self.pts[older, 1])
         for a in self.patrol:
             a.set_visible(idx >= self.known)
+        found = self.edge_at <= idx
+        self.edges.set_segments(list(self.edge_lines[found & ~self.edge_wrong]))
+        self.wrong.set_segments(list(self.edge_lines[found & self.edge_wrong]))
+        end = idx == len(self.record.trajectory) - 1
+        self.missing.set_segments(self.missing_lines if end else [])
         x, y = float(self.pts[idx, 0]), float(self.pts[idx, 1])
         v = self.view
         inside = v[0] <= x <= v[2] and v[1] <= y <= v[3]
@@ -482,10 +504,25 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     return handles
 
 
+def _edge_handles(found: Sequence[Any], missing: Sequence[Any]) -> list[Line2D]:
+    """The legend's entries for the edges drawn as they are found (the viewer's words)."""
+    handles = []
+    if found:
+        handles.append(Line2D([], [], color=EDGE, lw=1.0, label=EDGE_WORDS["learned"]))
+    if any(e.wrong for e in found):
+        handles.append(Line2D([], [], color=ERROR, lw=2.0, label=EDGE_WORDS["wrong"]))
+    if missing:
+        handles.append(
+            Line2D([], [], color=ERROR, lw=2.0, ls=(0, (4, 3)), label=EDGE_WORDS["missing"])
+        )
+    return handles
+
+
 def _palette(frame: Image.Image) -> Image.Image:
     """One palette for the whole GIF: the last frame's colours, with the colours of the
     primitives, marks and robot kept exact (a block of each weighs in the median cut)."""
-    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, GREEDY, PROTECTED]
+    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, GREEDY, PROTECTED, EDGE]
+    keys += [ERROR]
     keys += ["#000000", "#ffffff"]
     strip = Image.new("RGB", (frame.width, 60 * len(keys)), "white")
     for k, c in enumerate(keys):
@@ -532,7 +569,10 @@ def animate(
     quiet
         No progress bar (one is shown on a terminal only).
     result
-        The learned result (the HTML viewer draws its edges as they are found).
+        The learned result: its edges are drawn as they are found, each from the end of
+        the first navigation to a learned triangle that has it
+        (:func:`~distorder.viz.result.edges_found`), wrong ones in red, and at the end the
+        Delaunay edges not learned, dashed.
     patrol
         A patrol whose set ``W`` and protected ``M`` are drawn over the run (see
         :class:`Patrol`).
@@ -567,7 +607,7 @@ def animate(
     if p.suffix.lower() in (".html", ".htm"):
         return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
-    r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
+    r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent, result=result)
     last = r.frame(frames[-1], (len(frames), len(frames)))
     if p.suffix.lower() not in (".gif", ".mp4"):
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")

@@ -39,7 +39,7 @@ from ..world.record import RunRecord
 from ..world.sensors import sensor_words
 from ._figure import atomic_path
 from .preimages import view_box
-from .result import ERROR, PROTECTED, PROTECTED_WORDS, wrong_edges
+from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, PROTECTED_WORDS, edges_found
 from .tasks import GREEDY
 from .trajectory import (
     EARLIER_WORDS,
@@ -194,25 +194,9 @@ def viewer_data(
                 "navigations": sum(1 for e in ends if e <= i),
             }
         )
-    edges: list[dict[str, Any]] = []
-    missing: list[dict[str, str]] = []
-    verification = getattr(result, "verification", None)
-    extra_edges: set[tuple[str, str]] = set()
-    if verification is not None and result is not None:
-        extra_edges, lost = wrong_edges(result.triangles, verification)
-        missing = [{"a": a, "b": b} for a, b in sorted(lost)]
-    if result is not None and getattr(result, "triangles", None):
-        tris = {tuple(sorted(t)) for t in result.triangles}
-        seen: set[tuple[str, str]] = set()
-        for name, _start, end in record.navigations:
-            t = tuple(sorted(name.split(",")))
-            if t in tris:
-                a, b, c = t
-                for e in ((a, b), (a, c), (b, c)):
-                    if e not in seen:
-                        seen.add(e)
-                        wrong = e in extra_edges
-                        edges.append({"a": e[0], "b": e[1], "vertex": end, "wrong": wrong})
+    found, lost = edges_found(record, result)  # when each appears: as in the GIF
+    edges = [e._asdict() for e in found]
+    missing = [{"a": a, "b": b} for a, b in lost]
     shown = idx + ends
     xs = pts[shown, 0].tolist() + world.landmarks.xy[:, 0].tolist()
     ys = pts[shown, 1].tolist() + world.landmarks.xy[:, 1].tolist()
@@ -228,8 +212,10 @@ def viewer_data(
         "path_bounds": whole,
         "view": "path" if far <= 3 else "landmarks",
         "centers": [{"x": float(pts[e, 0]), "y": float(pts[e, 1]), "vertex": e} for e in ends],
-        "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR},
-        "words": MOTION_NAMES | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS},
+        "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR, "edge": EDGE},
+        "words": MOTION_NAMES
+        | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS}
+        | {f"edge_{k}": w for k, w in EDGE_WORDS.items()},
         "frames": frames,
         "edges": edges,
         "missing": missing,
@@ -631,7 +617,7 @@ _PAGE = """<!doctype html>
     ctx.clearRect(0, 0, canvas.width, canvas.height);
     data.edges.forEach(e => {
       if (e.vertex > f.vertex) return;
-      ctx.strokeStyle = e.wrong ? ERROR : "#555"; ctx.lineWidth = e.wrong ? 2 : 1;
+      ctx.strokeStyle = e.wrong ? ERROR : C.edge; ctx.lineWidth = e.wrong ? 2 : 1;
       ctx.beginPath(); ctx.moveTo(X(pos[e.a].x), Y(pos[e.a].y));
       ctx.lineTo(X(pos[e.b].x), Y(pos[e.b].y)); ctx.stroke();
     });
@@ -788,11 +774,11 @@ _PAGE = """<!doctype html>
                     data.words.protected]);
       }
     }
-    if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);
-    if (data.edges.some(e => e.wrong)) items.push([line(ERROR), "learned, not Delaunay"]);
+    if (data.edges.length) items.push([line(C.edge), data.words.edge_learned]);
+    if (data.edges.some(e => e.wrong)) items.push([line(ERROR), data.words.edge_wrong]);
     if (data.missing.length) {
       items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + ERROR
-        + '" stroke-width="2" stroke-dasharray="6 4"/>'), "Delaunay, not learned (at the end)"]);
+        + '" stroke-width="2" stroke-dasharray="6 4"/>'), data.words.edge_missing]);
     }
     document.getElementById("legend").innerHTML =
       items.map(([icon, text]) => "<span>" + icon + text + "</span>").join("");

@@ -18,7 +18,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
@@ -26,16 +26,21 @@ from matplotlib.lines import Line2D
 
 from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
+from ..world.record import RunRecord
 from ..world.verify import Verification, true_hull
 from ._figure import fit_figure, legend_outside, new_axes
 from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
 __all__ = [
+    "EDGE",
+    "EDGE_WORDS",
     "ERROR",
     "PROTECTED",
     "PROTECTED_WORDS",
     "UNSETTLED",
+    "Found",
+    "edges_found",
     "noisy_words",
     "plot_protected",
     "plot_result",
@@ -52,6 +57,16 @@ them as the landmarks given to ``--protect``, not as the paper's ``M``)."""
 
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
+EDGE = "#555555"
+"""The colour of a learned edge in an animation (GIF, MP4 and the HTML viewer alike)."""
+EDGE_WORDS = {
+    "learned": "Delaunay edge learned",
+    "wrong": "learned, not Delaunay",
+    "missing": "Delaunay, not learned (at the end)",
+}
+"""The legend's words for the edges an animation draws as they are found (GIF, MP4 and
+the HTML viewer alike): learned, learned but wrong (in :data:`ERROR`), and, at the end,
+those the robot did not learn (dashed, in :data:`ERROR`)."""
 
 
 def noisy_words(sensor: dict[str, Any]) -> str:
@@ -98,6 +113,52 @@ def wrong_edges(
     }
     e_learned, e_truth = set(edges_of(learned)), set(edges_of(truth))  # type: ignore[arg-type]
     return e_learned - e_truth, e_truth - e_learned
+
+
+class Found(NamedTuple):
+    """A learned edge, the trajectory vertex at which it is found and whether it is wrong
+    (learned, not Delaunay)."""
+
+    a: str
+    b: str
+    vertex: int
+    wrong: bool
+
+
+def edges_found(record: RunRecord, result: Any) -> tuple[list[Found], list[Edge]]:
+    """When an animation draws each learned edge: at the end of the first navigation to
+    the circumcenter of a learned triangle that has it; and the Delaunay edges the result
+    lacks (from its verification; none without one). An edge of no navigated triangle is
+    not drawn.
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace
+    >>> rec = RunRecord(navigations=[("c,a,b", 0, 4), ("a,b,d", 5, 9), ("b,c,d", 10, 12)])
+    >>> res = SimpleNamespace(triangles=[("a", "b", "c"), ("b", "c", "d")], verification=None)
+    >>> found, missing = edges_found(rec, res)
+    >>> [(e.a, e.b, e.vertex) for e in found], missing
+    ([('a', 'b', 4), ('a', 'c', 4), ('b', 'c', 4), ('b', 'd', 12), ('c', 'd', 12)], [])
+    """
+    verification = getattr(result, "verification", None)
+    extra: set[Edge] = set()
+    missing: list[Edge] = []
+    if verification is not None and result is not None:
+        extra, lost = wrong_edges(result.triangles, verification)
+        missing = sorted(lost)
+    found: list[Found] = []
+    if result is not None and getattr(result, "triangles", None):
+        tris = {tuple(sorted(t)) for t in result.triangles}
+        seen: set[Edge] = set()
+        for name, _start, end in record.navigations:
+            t = tuple(sorted(name.split(",")))
+            if t in tris:
+                a, b, c = t
+                for e in ((a, b), (a, c), (b, c)):
+                    if e not in seen:
+                        seen.add(e)
+                        found.append(Found(e[0], e[1], end, e in extra))
+    return found, missing
 
 
 def plot_protected(
