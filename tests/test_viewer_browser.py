@@ -444,3 +444,25 @@ def test_the_path_fades_as_the_gif_fades_it(browser, patrol_page):
         assert len(faded) == got["old"]
         assert all(sum(1 for e in done if e > s) <= recent for s in faded)
         assert all(sum(1 for e in done if e > s) > recent for s in starts if s < got["far"])
+
+
+def test_the_red_of_tied_readings_has_a_key(browser, tmp_path):
+    """Tied landmarks are listed in red; while any are, a key beside the list says what
+    red means, in the same red; without a tie it is not shown."""
+    world = World(default_landmarks())
+    robot = world.robot()
+    learn(robot, "walk")
+    page = tmp_path / "ties.html"
+    animate(world, world.record(robot), page)
+    frames = read_viewer_data(page)["frames"]
+    tied = next(k for k, f in enumerate(frames) if any(len(g) > 1 for g in f["groups"]))
+    untied = next(k for k, f in enumerate(frames) if all(len(g) == 1 for g in f["groups"]))
+    browser.get(page.as_uri())
+    _scrub(browser, tied)
+    key = browser.find_element("id", "reading-key")
+    assert key.is_displayed() and "tied" in key.text and "equal distance" in key.text
+    red = browser.find_element("css selector", "#reading li.tied").value_of_css_property("color")
+    word = browser.find_element("css selector", "#reading-key .tied")
+    assert word.value_of_css_property("color") == red and "red" in word.text
+    _scrub(browser, untied)
+    assert not key.is_displayed()

@@ -1134,3 +1134,21 @@ def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_r
         assert _drawn_edges(world, r.edges) | _drawn_edges(world, r.wrong) == set(
             edges_of({tuple(sorted(t)) for t in result.triangles} & navigated)
         )
+
+
+def test_a_patrol_set_has_a_colour_that_no_mark_of_the_path_has(patrol_run):
+    """W's outline is not read as a motion (TOWARD, AWAY, a slide), a circumcenter, a
+    protected ring, an error or a learned edge, in the pictures and the viewer alike."""
+    from matplotlib.colors import to_rgb
+
+    from distorder.viz.result import EDGE, ERROR, PROTECTED
+    from distorder.viz.tasks import plot_patrol_set
+    from distorder.viz.trajectory import NAVIGATION_COLOUR
+
+    world, robot, patrol = patrol_run
+    (_, outline), _ = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, new_axes())
+    viewer = viewer_data(world, world.record(robot), patrol=patrol)["patrol"]["colour"]
+    assert to_rgb(outline.get_edgecolor()) == to_rgb(viewer)
+    w = np.array(to_rgb(viewer)) * 255
+    for other in [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, PROTECTED, ERROR, EDGE]:
+        assert np.linalg.norm(w - np.array(to_rgb(other)) * 255) > 80, other

@@ -296,7 +296,8 @@ _PAGE = """<!doctype html>
  #reading li { display: flex; gap: 0.5em; }
  #reading .rank { flex: none; min-width: 3.2ch; text-align: right; color: #666;
                   font-variant-numeric: tabular-nums; }
- #reading li.tied { color: #b71c1c; }
+ #reading li.tied, #reading-key .tied { color: #b71c1c; } /* one colour: the key says it */
+ #reading-key { font-size: 12px; margin: 2px 0 0; }
  #reading .true { color: #2e7d32; margin-left: auto; }
  #reading li.differs .names { color: #e65100; font-weight: 600; }
  #reading-text { word-break: break-word; }
@@ -331,6 +332,8 @@ _PAGE = """<!doctype html>
  <p>reading: <code id="reading-text"></code></p>
  <p id="true-line">true order: <code id="true-text"></code></p>
  <ol id="reading"></ol>
+ <p id="reading-key" class="muted"><span class="tied">in red</span>: tied, landmarks at equal
+  distance from the robot</p>
  <p id="nearest-line" class="muted"></p>
  <ol id="nearest"></ol>
 </div>
@@ -708,13 +711,15 @@ _PAGE = """<!doctype html>
       head.innerHTML = '<span class="rank"></span><span>sensor</span><span class="true muted">true</span>';
       ol.appendChild(head);
     }
+    // the key to the red rows, shown while there are some
+    document.getElementById("reading-key").style.display = f.groups.some(g => g.length > 1) ? "" : "none";
     for (let k = 0; k < rows; k++) {
       const g = f.groups[k] || [], li = document.createElement("li");
       const rank = document.createElement("span"), names = document.createElement("span");
       rank.className = "rank"; rank.textContent = (k + 1) + ".";
       names.className = "names"; names.textContent = g.join(" = ");
       li.appendChild(rank); li.appendChild(names);
-      if (g.length > 1) li.classList.add("tied");
+      if (g.length > 1) { li.classList.add("tied"); li.title = "tied: at equal distance"; }
       if (noisy) {  // the true group at the same rank, and whether the sensor has it there
         const t = f.true_groups[k] || [], truth = document.createElement("span");
         truth.className = "true"; truth.textContent = t.join(" = ");

@@ -32,7 +32,10 @@ from .result import plot_protected
 __all__ = ["plot_patrol", "plot_patrol_set", "plot_route"]
 
 Edge = tuple[str, str]
-GREEDY, SMALLEST, ROUTE, LAPS = "#f57f17", "#6a1b9a", "#1565c0", "#2e7d32"
+GREEDY, SMALLEST, ROUTE, LAPS = "#6a1b9a", "#00838f", "#1565c0", "#2e7d32"
+"""The colours of a patrol set ``W`` (purple: no motion of the robot's path is drawn so,
+nor a circumcenter, the protected rings, an error or a learned edge), the smallest ``W``
+beside Algorithm 9's, a route, the laps driven."""
 
 
 def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
