@@ -1152,3 +1152,65 @@ def test_a_patrol_set_has_a_colour_that_no_mark_of_the_path_has(patrol_run):
     w = np.array(to_rgb(viewer)) * 255
     for other in [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, PROTECTED, ERROR, EDGE]:
         assert np.linalg.norm(w - np.array(to_rgb(other)) * 255) > 80, other
+
+
+FAR = [(1e15, 1e15), (1e15 + 0.125, 1e15), (1e15, 1e15 + 0.375), (1e15 + 0.5, 1e15 + 0.25)]
+"""Four landmarks spread over 0.5 near 1e15, where a float step is 0.125."""
+
+
+def _on_screen(ax, xy):
+    ax.figure.canvas.draw()
+    return ax.transData.transform(np.asarray(xy, dtype=float))
+
+
+def test_landmarks_far_from_the_origin_are_drawn_apart_and_the_axes_say_from_where():
+    from distorder.viz.tasks import plot_route
+
+    L = Landmarks.from_points(FAR)
+    res = distorder_learn(L, "walk")
+    for draw in (
+        lambda ax: plot_result(L, res, ax),
+        lambda ax: plot_route(L, res.edges, ["l1", "l2", "l4"], ax),
+    ):
+        ax = new_axes()
+        artists = draw(ax)
+        dots = next(a for a in artists if len(getattr(a, "get_offsets", list)()) == 4)
+        px = _on_screen(ax, dots.get_offsets())
+        gaps = [np.hypot(*(px[i] - px[j])) for i in range(4) for j in range(i)]
+        assert min(gaps) > 40  # pixels: four dots, not one
+        assert (ax.get_xlabel(), ax.get_ylabel()) == ("x - 1e15", "y - 1e15")
+        # the drawn coordinates are the exact ones less the origin
+        assert sorted(map(tuple, dots.get_offsets().tolist())) == sorted(
+            (x - 1e15, y - 1e15) for x, y in FAR
+        )
+
+
+def test_the_robot_far_from_the_origin_is_drawn_where_it_is_exactly():
+    """On the bisector of l1 and l2 (0.0625 from each, half a float step at 1e15) the robot
+    is drawn midway between them, in the GIF and the viewer, not on l1's line."""
+    world = World(Landmarks.from_points(FAR))
+    robot = world.robot("l1")
+    robot.toward("l2")
+    record = world.record(robot)
+    mid = next(i for i, v in enumerate(record.trajectory) if v.at.equidistant("l1", "l2"))
+    r = _Renderer(world, record, 6.4, 100)
+    r.frame(mid)
+    (x,), (y,) = r.robot.get_data()
+    px = _on_screen(r.ax, [[x, y], [0.0, 0.0], [0.125, 0.0]])
+    assert abs(px[0, 0] - (px[1, 0] + px[2, 0]) / 2) < 0.5 and px[2, 0] - px[1, 0] > 40
+    assert r.ax.get_xlabel() == "x - 1e15"
+    data = viewer_data(world, record)
+    frame = next(f for f in data["frames"] if f["vertex"] == mid)
+    assert (frame["x"], frame["y"]) == (0.0625, 0.0) and data["origin"] == ["x - 1e15", "y - 1e15"]
+    assert {(p["x"], p["y"]) for p in data["landmarks"]} == {(x - 1e15, y - 1e15) for x, y in FAR}
+
+
+@pytest.mark.parametrize(
+    "L", [default_landmarks(), sample("european-capitals"), generate(30, seed=1)]
+)
+def test_landmarks_near_the_origin_are_drawn_in_their_own_coordinates(L):
+    world = World(L)
+    assert viewer_data(world, world.record(world.robot()))["origin"] is None
+    ax = new_axes()
+    plot_result(L, None, ax)
+    assert "-" not in ax.get_xlabel() + ax.get_ylabel()

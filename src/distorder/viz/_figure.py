@@ -23,25 +23,35 @@ import secrets
 import signal
 import stat
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
+import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure, FigureBase
 from matplotlib.legend import Legend
+from numpy.typing import NDArray
+
+from ..world.landmarks import Landmarks
 
 __all__ = [
     "MIN_PIXELS",
+    "STEPS",
+    "Shift",
     "atomic_path",
     "figure_of",
     "fit_figure",
     "legend_outside",
     "new_axes",
     "new_figure",
+    "drawn_landmarks",
     "save",
+    "shift_for",
 ]
 
 MIN_PIXELS = 800
@@ -249,3 +259,107 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     finally:
         if catch:
             signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+STEPS = 1e9
+"""Pictures draw landmarks in their own coordinates while a float at their magnitude takes
+at least this many steps to cross their extent; with fewer (a set spread over 0.5 near
+1e15 spans 4 steps), they are drawn relative to an origin near them (:class:`Shift`)."""
+
+
+def _decimal(q: Fraction) -> str:
+    """A number with a short exact decimal expansion, in few characters."""
+    d = (Decimal(q.numerator) / Decimal(q.denominator)).normalize()
+    plain = format(d, "f")
+    return plain if len(plain) <= 12 else format(d, "e").replace("e+", "e")
+
+
+class Shift(NamedTuple):
+    """The origin ``(x, y)`` (exact) that a picture draws its coordinates from: each is
+    drawn as the float nearest to its exact difference from the origin, so points closer
+    than a float step of the magnitude stay apart. See :func:`shift_for`.
+
+    Examples
+    --------
+    >>> s = Shift(Fraction(10**15), Fraction(0))
+    >>> s.points([(Fraction(10**15) + Fraction(1, 16), Fraction(1))]).tolist()
+    [[0.0625, 1.0]]
+    >>> s.label("x"), s.label("y"), Shift(Fraction(-5, 2), Fraction(0)).label("x", "east")
+    ('x - 1e15', 'y', 'east + 2.5')
+    """
+
+    x: Fraction
+    y: Fraction
+
+    def points(self, exact: Iterable[tuple[Fraction, Fraction]]) -> NDArray[np.float64]:
+        """Exact points, as drawn: ``(m, 2)`` floats relative to the origin."""
+        out = [(float(x - self.x), float(y - self.y)) for x, y in exact]
+        return np.asarray(out, dtype=np.float64).reshape(-1, 2)
+
+    def landmarks(self, landmarks: Landmarks) -> Landmarks:
+        """The landmarks as drawn (their labels, coordinates relative to the origin)."""
+        xy = self.points((Fraction(float(x)), Fraction(float(y))) for x, y in landmarks.xy)
+        return Landmarks(landmarks.labels, xy)
+
+    def name_axes(self, ax: Axes) -> None:
+        """Say on the axes' labels that they are drawn relative to the origin."""
+        ax.set_xlabel(self.label("x", ax.get_xlabel() or None), fontsize=9)
+        ax.set_ylabel(self.label("y", ax.get_ylabel() or None), fontsize=9)
+
+    def label(self, axis: str, name: str | None = None) -> str:
+        """The name of an axis drawn relative to the origin: "x - 1e15"."""
+        o = self.x if axis == "x" else self.y
+        name = name or axis
+        if o == 0:
+            return name
+        return f"{name} {'-' if o > 0 else '+'} {_decimal(abs(o))}"
+
+
+def shift_for(landmarks: Landmarks) -> Shift | None:
+    """Where floats would lose the landmarks' shape in a picture (fewer than :data:`STEPS`
+    float steps across their extent at their magnitude), the origin to draw them from:
+    for each axis the number with the fewest significant digits within their extent of
+    the middle of their box, computed exactly; else None.
+
+    Examples
+    --------
+    >>> far = Landmarks.from_points([(1e15, 1e15), (1e15 + 0.125, 1e15), (1e15, 1e15 + 0.5)])
+    >>> shift = shift_for(far)
+    >>> shift.label("x"), shift.landmarks(far).xy.tolist()
+    ('x - 1e15', [[0.0, 0.0], [0.125, 0.0], [0.0, 0.5]])
+    >>> shift_for(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])) is None
+    True
+    """
+    xy = landmarks.xy
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    extent = float(max(hi - lo))
+    magnitude = float(np.max(np.abs(xy)))
+    if not (math.isfinite(extent) and extent > 0) or extent >= STEPS * math.ulp(magnitude):
+        return None
+    span = Fraction(extent)
+    origin = []
+    for axis in (0, 1):
+        centre = (Fraction(float(lo[axis])) + Fraction(float(hi[axis]))) / 2
+        k = math.floor(math.log10(magnitude)) + 1  # a power of ten above every coordinate
+        while True:  # the coarsest multiple of a power of ten within the extent of it
+            step = Fraction(10) ** k
+            o = round(centre / step) * step
+            if abs(o - centre) <= span:
+                break
+            k -= 1
+        origin.append(o)
+    return Shift(origin[0], origin[1])
+
+
+def drawn_landmarks(landmarks: Landmarks) -> tuple[Landmarks, Shift | None]:
+    """The landmarks as a picture draws them, and the origin they are drawn from (None: in
+    their own coordinates); see :func:`shift_for`.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    >>> drawn_landmarks(L) == (L, None)
+    True
+    """
+    shift = shift_for(landmarks)
+    return (landmarks if shift is None else shift.landmarks(landmarks)), shift

@@ -43,7 +43,7 @@ from PIL import Image
 from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import atomic_path, new_figure
+from ._figure import atomic_path, drawn_landmarks, new_figure
 from .html import write_viewer
 from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
@@ -53,6 +53,7 @@ from .trajectory import (
     EARLIER_WORDS,
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
+    drawn_points,
     frame_indices,
     legend_handles,
     map_view,
@@ -259,20 +260,22 @@ class _Renderer:
         recent: int = RECENT,
         result: Any = None,
     ) -> None:
-        self.pts = world.trajectory_points(record)
+        # far from the origin, drawn relative to a point near the landmarks (the axes say so)
+        L, shift = drawn_landmarks(world.landmarks)
+        self.pts = drawn_points(world, record, shift)
         self.record = record
-        self.segs, kinds, self.starts = segments(world, record)
+        self.segs, kinds, self.starts = segments(world, record, self.pts)
         self.colours = [MOTION_COLOURS[k] for k in kinds]
         self.ends = navigation_ends(record)
         self.recent = recent
-        view, whole = map_view(world, self.pts)
+        view, whole = map_view(world, self.pts, L)
         self.view = view
         handles = _legend(kinds, bool(self.ends), whole is not None, recent)
         # the learned edges, each from the navigation that finds it (as the viewer draws
         # them), and at the end the Delaunay edges not learned
         self.found, missing = edges_found(record, result)
         handles += _edge_handles(self.found, missing)
-        xy = {x: world.landmarks[x] for x in world.landmarks.labels}
+        xy = {x: L[x] for x in L.labels}
         self.edge_at = np.array([e.vertex for e in self.found], dtype=int)
         lines = [(xy[e.a], xy[e.b]) for e in self.found]
         self.edge_lines = np.asarray(lines, dtype=np.float64).reshape(-1, 2, 2)
@@ -304,12 +307,12 @@ class _Renderer:
         ax.set_ylim(view[1], view[3])
         ax.set_aspect("equal")
         label_axes(ax, world.landmarks)
+        if shift is not None:
+            shift.name_axes(ax)
         ax.tick_params(labelsize=8)
-        plot_landmarks(world.landmarks, ax, sizes=SIZES)
+        plot_landmarks(L, ax, sizes=SIZES)
         # the dots again, over the path (the labels stay in the background)
-        self.dots = ax.scatter(
-            world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5
-        )
+        self.dots = ax.scatter(L.xy[:, 0], L.xy[:, 1], s=28, c="black", zorder=5)
         self.edges = LineCollection([], colors=EDGE, linewidths=1.0, zorder=1.2)
         self.wrong = LineCollection([], colors=ERROR, linewidths=2.0, zorder=1.3)
         self.missing = LineCollection(
@@ -331,10 +334,10 @@ class _Renderer:
         self.patrol: list[Artist] = []
         self.known = len(record.trajectory) - 1
         if patrol is not None:
-            self.patrol, entry = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, ax)
+            self.patrol, entry = plot_patrol_set(L, patrol.W, patrol.cycle, ax)
             handles.append(entry)
             if patrol.protect:
-                rings = plot_protected(world.landmarks, patrol.protect, ax)
+                rings = plot_protected(L, patrol.protect, ax)
                 handles.append(rings[1])
             navs = record.navigations
             if patrol.known is not None and patrol.known <= len(navs):
@@ -357,9 +360,7 @@ class _Renderer:
             inset.set_yticks([])
             inset.set_title("the whole run", fontsize=8)
             inset.add_collection(LineCollection(list(self.segs), colors="0.85", linewidths=0.6))
-            inset.scatter(
-                world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=3, c="black", zorder=3
-            )
+            inset.scatter(L.xy[:, 0], L.xy[:, 1], s=3, c="black", zorder=3)
             inset.add_patch(
                 Rectangle((view[0], view[1]), w, h, fill=False, ec=FRAME, lw=1.0, zorder=4)
             )

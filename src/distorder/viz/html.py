@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING, Any
 from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
-from ._figure import atomic_path
+from ._figure import atomic_path, drawn_landmarks
 from .preimages import view_box
 from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, PROTECTED_WORDS, edges_found
 from .tasks import GREEDY
@@ -46,6 +46,7 @@ from .trajectory import (
     MOTION_COLOURS,
     MOTION_NAMES,
     NAVIGATION_COLOUR,
+    drawn_points,
     frame_indices,
     motion_kind,
     motion_words,
@@ -169,7 +170,10 @@ def viewer_data(
         raise ValueError(f"recent: a count of navigations, 0 or more, not {recent!r}")
     ends = navigation_ends(record)
     idx = frame_indices(len(record.trajectory), ends, budget)
-    pts = world.trajectory_points(record)
+    # far from the origin, every coordinate relative to a point near the landmarks
+    # ("origin"), from the exact ones: the robot on a bisector stays on it
+    L, shift = drawn_landmarks(world.landmarks)
+    pts = drawn_points(world, record, shift)
     noisy = world.sensor.noisy
     frames = []
     for i in idx:
@@ -198,16 +202,17 @@ def viewer_data(
     edges = [e._asdict() for e in found]
     missing = [{"a": a, "b": b} for a, b in lost]
     shown = idx + ends
-    xs = pts[shown, 0].tolist() + world.landmarks.xy[:, 0].tolist()
-    ys = pts[shown, 1].tolist() + world.landmarks.xy[:, 1].tolist()
+    xs = pts[shown, 0].tolist() + L.xy[:, 0].tolist()
+    ys = pts[shown, 1].tolist() + L.xy[:, 1].tolist()
     pad = 0.03 * max(max(xs) - min(xs), max(ys) - min(ys))
     whole = [min(xs) - pad, min(ys) - pad, max(xs) + pad, max(ys) + pad]
-    box = view_box(world.landmarks, 0.12)
+    box = view_box(L, 0.12)
     # how much the whole path would shrink the landmarks: start fitted to the landmarks if
     # the path box is more than three times theirs (the robot then shows at the edge)
     far = max((whole[2] - whole[0]) / (box[2] - box[0]), (whole[3] - whole[1]) / (box[3] - box[1]))
     return {
-        "landmarks": world.landmarks.to_records(),
+        "landmarks": L.to_records(),
+        "origin": None if shift is None else [shift.label("x"), shift.label("y")],
         "bounds": list(box),
         "path_bounds": whole,
         "view": "path" if far <= 3 else "landmarks",

@@ -28,7 +28,7 @@ from ..robot.strategies.result import LearnResult, edges_of
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
 from ..world.verify import Verification, true_hull
-from ._figure import fit_figure, legend_outside, new_axes
+from ._figure import drawn_landmarks, fit_figure, legend_outside, new_axes
 from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 
@@ -239,6 +239,8 @@ def plot_result(
     ['extra: learned, not Delaunay (1)', 'missing: Delaunay, not learned (13)']
     """
     ax = ax or new_axes()
+    given = landmarks  # far from the origin, drawn relative to a point near them
+    landmarks, shift = drawn_landmarks(given)
     tris = [
         tuple(sorted(t))
         for t in (triangles if triangles is not None else (result.triangles if result else []))
@@ -334,7 +336,7 @@ def plot_result(
     if patrol:  # as the patrol's own pictures draw it (tasks imports this module)
         from .tasks import plot_patrol_set
 
-        drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(landmarks, patrol), ax)
+        drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(given, patrol), ax)
         artists.extend(drawn)
         handles.append(entry)
     artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
@@ -346,7 +348,9 @@ def plot_result(
         handles.append(Line2D([], [], ls="", label="(not verified: no errors marked)"))
     ax.set_aspect("equal")
     ax.autoscale_view()
-    label_axes(ax, landmarks, xlabel, ylabel)
+    label_axes(ax, given, xlabel, ylabel)
+    if shift is not None:
+        shift.name_axes(ax)
     artists.append(legend_outside(ax, handles))
     fit_figure(ax)
     return artists

@@ -13,6 +13,7 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -24,7 +25,7 @@ from matplotlib.patches import Polygon as MplPolygon
 from numpy.typing import NDArray
 
 from ..world.landmarks import Landmarks
-from ._figure import fit_figure, legend_outside, new_axes
+from ._figure import Shift, drawn_landmarks, fit_figure, legend_outside, new_axes
 from .labels import SIZES
 from .preimages import label_axes, landmark_handle, plot_landmarks
 from .result import plot_protected
@@ -45,9 +46,19 @@ def _map(landmarks: Landmarks, edges: Iterable[Edge], ax: Axes) -> list[Any]:
     return [lc]
 
 
-def _finish(landmarks: Landmarks, ax: Axes, handles: list[Any], artists: list[Any]) -> list[Any]:
+def _finish(
+    landmarks: Landmarks,
+    ax: Axes,
+    handles: list[Any],
+    artists: list[Any],
+    given: Landmarks,
+    shift: Shift | None,
+) -> list[Any]:
+    """The landmarks (as drawn), the axes named (after the ``given`` set), the legend."""
     artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
-    label_axes(ax, landmarks)
+    label_axes(ax, given)
+    if shift is not None:
+        shift.name_axes(ax)
     ax.set_aspect("equal", adjustable="datalim")
     fit_figure(ax)
     artists.append(legend_outside(ax, handles))
@@ -68,6 +79,8 @@ def plot_route(
     Returns the artists drawn, the legend last.
     """
     ax = ax or new_axes()
+    given = landmarks  # far from the origin, drawn relative to a point near them
+    landmarks, shift = drawn_landmarks(given)
     artists = _map(landmarks, edges, ax)
     pts = np.asarray([landmarks[x] for x in route], dtype=float)
     (a,) = ax.plot(pts[:, 0], pts[:, 1], color=ROUTE, lw=2.6, zorder=3)
@@ -99,7 +112,7 @@ def plot_route(
         Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {route[-1]}"),
     ]
     ax.set_title(f"routing from {route[0]} to {route[-1]} on the learned map", fontsize=10)
-    return _finish(landmarks, ax, handles, artists)
+    return _finish(landmarks, ax, handles, artists, given, shift)
 
 
 def plot_patrol(
@@ -120,6 +133,10 @@ def plot_patrol(
     Returns the artists drawn, the legend last.
     """
     ax = ax or new_axes()
+    given = landmarks  # far from the origin, drawn relative to a point near them
+    landmarks, shift = drawn_landmarks(given)
+    if shift is not None and laps is not None:  # the recorded floats, moved likewise
+        laps = shift.points((Fraction(x), Fraction(y)) for x, y in laps)
     artists = _map(landmarks, edges, ax)
     handles: list[Any] = [
         landmark_handle(),
@@ -155,7 +172,7 @@ def plot_patrol(
     artists.append(ring)
     handles.append(handle)
     ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
-    return _finish(landmarks, ax, handles, artists)
+    return _finish(landmarks, ax, handles, artists, given, shift)
 
 
 def plot_patrol_set(

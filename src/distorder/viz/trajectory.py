@@ -22,7 +22,14 @@ from ..robot.motion import Slide
 from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
-from ._figure import figure_of, fit_figure, legend_outside, new_axes
+from ._figure import (
+    Shift,
+    drawn_landmarks,
+    figure_of,
+    fit_figure,
+    legend_outside,
+    new_axes,
+)
 from .labels import SIZES
 from .preimages import Box, label_axes, landmark_handle, plot_landmarks, plot_preimages, view_box
 
@@ -33,6 +40,7 @@ __all__ = [
     "NAVIGATION_COLOUR",
     "figure_acute",
     "figure_obtuse",
+    "drawn_points",
     "frame_indices",
     "legend_handles",
     "map_view",
@@ -70,9 +78,35 @@ def motion_kind(motion: Any) -> str | None:
     return "slide" if isinstance(motion, Slide) else str(motion.kind)
 
 
-def segments(world: World, record: RunRecord) -> tuple[NDArray[np.float64], list[str], list[int]]:
+def drawn_points(world: World, record: RunRecord, shift: Shift | None) -> NDArray[np.float64]:
+    """The recorded polyline as drawn, ``(m, 2)``: its vertices' exact coordinates less the
+    origin ``shift`` (:func:`~distorder.viz._figure.shift_for`), then rounded; without a
+    shift, :meth:`World.trajectory_points`.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> far = [(1e15, 1e15), (1e15 + 0.125, 1e15), (1e15, 1e15 + 0.5)]
+    >>> world = World(Landmarks.from_points(far))
+    >>> robot = world.robot("l1")
+    >>> _ = robot.toward("l2")
+    >>> _, shift = drawn_landmarks(world.landmarks)
+    >>> drawn_points(world, world.record(robot), shift)[1].tolist()  # the bisector of l1, l2
+    [0.0625, 0.0]
+    >>> world.trajectory_points(world.record(robot))[1].tolist() == [1e15, 1e15]
+    True
+    """
+    if shift is None:
+        return world.trajectory_points(record)
+    return shift.points(world.vertex_point(v) for v in record.trajectory)
+
+
+def segments(
+    world: World, record: RunRecord, pts: NDArray[np.float64] | None = None
+) -> tuple[NDArray[np.float64], list[str], list[int]]:
     """The recorded polyline as segments ``(m, 2, 2)``, their motion kinds and, for each,
-    the index of the vertex it leaves.
+    the index of the vertex it leaves; ``pts``: its vertices as drawn
+    (:func:`drawn_points`), by default :meth:`World.trajectory_points`.
 
     Examples
     --------
@@ -84,7 +118,7 @@ def segments(world: World, record: RunRecord) -> tuple[NDArray[np.float64], list
     >>> segs.shape[1:], set(kinds)
     ((2, 2), {'toward'})
     """
-    pts = world.trajectory_points(record)
+    pts = world.trajectory_points(record) if pts is None else pts
     traj = record.trajectory
     segs, kinds, starts = [], [], []
     for k in range(len(traj) - 1):
@@ -227,8 +261,11 @@ def legend_handles(kinds: Iterable[str], *, navigations: bool = True) -> list[Li
     return handles + [landmark_handle()]
 
 
-def map_view(world: World, points: NDArray[np.float64]) -> tuple[Box, Box | None]:
-    """The map of an animation and, when the path runs far, the box of the whole run.
+def map_view(
+    world: World, points: NDArray[np.float64], landmarks: Landmarks | None = None
+) -> tuple[Box, Box | None]:
+    """The map of an animation and, when the path runs far, the box of the whole run
+    (``landmarks``: the world's as drawn, by default the world's own).
 
     The map is the landmarks' frame (:func:`~distorder.viz.preimages.view_box`), grown to
     hold the path when that costs at most half the frame again on each side; otherwise it
@@ -242,8 +279,9 @@ def map_view(world: World, points: NDArray[np.float64]) -> tuple[Box, Box | None
     >>> map_view(world, near)[1] is None, map_view(world, far)[1] is not None
     (True, True)
     """
-    bx = view_box(world.landmarks, 0.12)
-    allpts = np.vstack([points, world.landmarks.xy]) if len(points) else world.landmarks.xy
+    L = world.landmarks if landmarks is None else landmarks
+    bx = view_box(L, 0.12)
+    allpts = np.vstack([points, L.xy]) if len(points) else L.xy
     lo, hi = allpts.min(axis=0), allpts.max(axis=0)
     pad = 0.04 * float(max(hi - lo))
     whole = (float(lo[0]) - pad, float(lo[1]) - pad, float(hi[0]) + pad, float(hi[1]) + pad)
@@ -311,7 +349,10 @@ def plot_trajectory(
     """
     ax = ax or new_axes()
     artists: list[Any] = []
-    segs, kinds, starts = segments(world, record)
+    # far from the origin, drawn relative to a point near the landmarks (the axes say so)
+    L, shift = drawn_landmarks(world.landmarks)
+    pts = drawn_points(world, record, shift)
+    segs, kinds, starts = segments(world, record, pts)
     if upto is not None:
         keep = [i for i, s in enumerate(starts) if s < upto]
         segs, kinds = segs[keep], [kinds[i] for i in keep]
@@ -321,7 +362,6 @@ def plot_trajectory(
         )
         ax.add_collection(lc)
         artists.append(lc)
-    pts = world.trajectory_points(record)
     last = len(pts) - 1 if upto is None else min(upto, len(pts) - 1)
     if len(pts):
         artists.append(
@@ -345,14 +385,16 @@ def plot_trajectory(
                 )[0]
             )
     if circle is not None:
-        artists.append(_circle(world.landmarks, circle, ax))
+        artists.append(_circle(L, circle, ax))
     if landmarks:
-        artists.extend(plot_landmarks(world.landmarks, ax, sizes=SIZES))
+        artists.extend(plot_landmarks(L, ax, sizes=SIZES))
     ax.set_aspect("equal")
     ax.autoscale_view()
     if landmarks:
         label_axes(ax, world.landmarks)
-    view, whole = map_view(world, pts[: last + 1]) if inset and len(pts) else (None, None)
+    if shift is not None:
+        shift.name_axes(ax)
+    view, whole = map_view(world, pts[: last + 1], L) if inset and len(pts) else (None, None)
     if view is not None and whole is not None:
         ax.set_xlim(view[0], view[2])
         ax.set_ylim(view[1], view[3])
@@ -361,12 +403,12 @@ def plot_trajectory(
         artists.append(legend_outside(ax, handles))
     fit_figure(ax, legend=legend or whole is not None)
     if view is not None and whole is not None:
-        artists.append(_whole_run(ax, world, segs, kinds, view, whole))
+        artists.append(_whole_run(ax, L, segs, kinds, view, whole))
     return artists
 
 
 def _whole_run(
-    ax: Axes, world: World, segs: NDArray[np.float64], kinds: list[str], view: Box, whole: Box
+    ax: Axes, L: Landmarks, segs: NDArray[np.float64], kinds: list[str], view: Box, whole: Box
 ) -> Axes:
     """An inset beside ``ax``, under its legend: the whole run, and the frame ``ax`` shows."""
     w, h = whole[2] - whole[0], whole[3] - whole[1]
@@ -384,7 +426,7 @@ def _whole_run(
     inset.add_collection(
         LineCollection(list(segs), colors=[MOTION_COLOURS[k] for k in kinds], linewidths=0.6)
     )
-    inset.scatter(world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=2, c="black", zorder=3)
+    inset.scatter(L.xy[:, 0], L.xy[:, 1], s=2, c="black", zorder=3)
     inset.add_patch(
         Rectangle(
             (view[0], view[1]), view[2] - view[0], view[3] - view[1], fill=False, ec="0.2", lw=0.8
