@@ -1003,7 +1003,9 @@ def test_a_picture_written_anew_replaces_the_old_and_keeps_its_mode(walk_run, tm
     ax = new_axes()
     plot_result(world.landmarks, res, ax)
     save(ax.figure, fresh)
-    assert Image.open(fresh).format == "PNG" and _only(tmp_path, out.name, fresh.name)
+    bare = save(ax.figure, tmp_path / "bare")  # no suffix: matplotlib's default format
+    assert Image.open(fresh).format == Image.open(bare).format == "PNG"
+    assert _only(tmp_path, out.name, fresh.name, bare.name)
 
 
 def test_ctrl_c_that_also_stops_ffmpeg_ends_the_cli_as_interrupted(tmp_path, monkeypatch, capsys):

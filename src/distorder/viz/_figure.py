@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
+from matplotlib import rcParams
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure, FigureBase
@@ -195,7 +196,8 @@ def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
     if dpi is None:
         dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
-    fmt = p.suffix[1:].lower() or None  # the temporary file's name says nothing of it
+    # the temporary file's name says nothing of the format: the path's suffix, or the default
+    fmt = p.suffix[1:].lower() or rcParams["savefig.format"]
     with atomic_path(p) as tmp:
         root.savefig(tmp, dpi=dpi, bbox_inches=bb, format=fmt)
     return p
