@@ -931,3 +931,288 @@ def test_an_animation_refuses_a_count_of_recent_navigations_that_is_not_one(tmp_
     with pytest.raises(ValueError, match="recent"):
         animate(world, world.record(robot), tmp_path / "run.gif", recent=recent)
     assert not (tmp_path / "run.gif").exists()  # before any work
+
+
+def _only(folder, *names):
+    """The folder holds these files and nothing else (no temporary file left behind)."""
+    return sorted(q.name for q in folder.iterdir()) == sorted(names)
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg", ".html", ".gif", ".mp4"])
+def test_an_interrupted_write_leaves_the_previous_file_whole_and_nothing_beside_it(
+    walk_run, tmp_path, monkeypatch, suffix
+):
+    import pathlib
+
+    from matplotlib.figure import Figure
+
+    from distorder.viz.animate import GifStream, Mp4Stream
+
+    world, robot, res = walk_run
+    out = tmp_path / f"prev{suffix}"
+    old = b"the previous file"
+    out.write_bytes(old)
+    if suffix in (".png", ".svg"):  # Ctrl-C when half the picture is written
+        savefig = Figure.savefig
+
+        def half(self, fname, **kw):
+            buf = io.BytesIO()
+            savefig(self, buf, **kw)
+            Path(fname).write_bytes(buf.getvalue()[: len(buf.getvalue()) // 2])
+            raise KeyboardInterrupt
+
+        monkeypatch.setattr(Figure, "savefig", half)
+        ax = new_axes()
+        plot_result(world.landmarks, res, ax)
+        with pytest.raises(KeyboardInterrupt):
+            save(ax.figure, out)
+    elif suffix == ".html":
+        write_text = pathlib.Path.write_text
+
+        def half_text(self, text, *a, **kw):
+            write_text(self, text[: len(text) // 2], *a, **kw)
+            raise KeyboardInterrupt
+
+        monkeypatch.setattr(pathlib.Path, "write_text", half_text)
+        with pytest.raises(KeyboardInterrupt):
+            animate(world, world.record(robot), out, result=res)
+    else:  # Ctrl-C after a few frames
+        stream = GifStream if suffix == ".gif" else Mp4Stream
+        add = stream.add
+
+        def add_then_stop(self, frame):
+            add(self, frame)
+            if self.frames == 3:
+                raise KeyboardInterrupt
+
+        monkeypatch.setattr(stream, "add", add_then_stop)
+        with pytest.raises(KeyboardInterrupt):
+            animate(world, world.record(robot), out, budget=10)
+    assert out.read_bytes() == old
+    assert _only(tmp_path, out.name)
+
+
+def test_a_picture_written_anew_replaces_the_old_and_keeps_its_mode(walk_run, tmp_path):
+    world, robot, res = walk_run
+    out = tmp_path / "run.gif"
+    out.write_bytes(b"old")
+    out.chmod(0o640)
+    assert animate(world, world.record(robot), out, budget=4) == 4
+    assert Image.open(out).n_frames == 4 and (out.stat().st_mode & 0o777) == 0o640
+    fresh = tmp_path / "new.png"
+    ax = new_axes()
+    plot_result(world.landmarks, res, ax)
+    save(ax.figure, fresh)
+    bare = save(ax.figure, tmp_path / "bare")  # no suffix: matplotlib's default format
+    assert Image.open(fresh).format == Image.open(bare).format == "PNG"
+    assert _only(tmp_path, out.name, fresh.name, bare.name)
+
+
+def test_ctrl_c_that_also_stops_ffmpeg_ends_the_cli_as_interrupted(tmp_path, monkeypatch, capsys):
+    """At a terminal, Ctrl-C may reach ffmpeg too: it fails, and that failure must not hide
+    the interruption (the CLI's contract: one line, exit 130)."""
+    import signal
+
+    from distorder.viz.animate import Mp4Stream
+
+    csv, out = tmp_path / "landmarks.csv", tmp_path / "run.mp4"
+    assert main(["random", "10", "--seed", "1", "--out", str(csv)]) == 0
+    add = Mp4Stream.add
+
+    def ffmpeg_interrupted_too(self, frame):
+        add(self, frame)
+        if self.frames == 3:
+            self._p.send_signal(signal.SIGINT)  # it exits once its input ends
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(Mp4Stream, "add", ffmpeg_interrupted_too)
+    capsys.readouterr()
+    assert main(["learn", str(csv), "--animate", str(out), "--quiet"]) == 130
+    assert capsys.readouterr().err == "distorder: interrupted\n"
+    assert _only(tmp_path, csv.name)
+
+
+@pytest.mark.parametrize(
+    "suffix, sig", [(".mp4", "SIGINT"), (".gif", "SIGINT"), (".gif", "SIGTERM")]
+)
+def test_a_signal_while_an_animation_is_written_keeps_the_previous_file(tmp_path, suffix, sig):
+    """The signal as a terminal (Ctrl-C: to the whole process group) or ``timeout`` sends
+    it, once frames are being written: the previous animation is untouched, nothing is
+    left beside it, and the process ends as the CLI says (130) or as SIGTERM ends it."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    csv, out = tmp_path / "landmarks.csv", tmp_path / f"prev{suffix}"
+    assert main(["random", "12", "--seed", "1", "--out", str(csv)]) == 0
+    out.write_bytes(b"the previous animation")
+    cmd = [sys.executable, "-m", "distorder.cli", "learn", str(csv), "--animate", str(out)]
+    proc = subprocess.Popen(
+        [*cmd, "--quiet"],
+        stderr=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
+        text=True,
+        start_new_session=True,
+    )
+    start = time.monotonic()
+    while not any(q.stat().st_size for q in tmp_path.glob(".*.part")):
+        assert proc.poll() is None and time.monotonic() - start < 120
+        time.sleep(0.05)
+    time.sleep(0.3)  # a few frames in
+    os.killpg(proc.pid, getattr(signal, sig))
+    _, err = proc.communicate(timeout=60)
+    if sig == "SIGINT":
+        assert (proc.returncode, err) == (130, "distorder: interrupted\n")
+    else:
+        assert proc.returncode == -signal.SIGTERM
+    assert out.read_bytes() == b"the previous animation"
+    assert _only(tmp_path, csv.name, out.name)
+
+
+def test_an_mp4_of_odd_size_is_padded_white(tmp_path):
+    import imageio_ffmpeg
+
+    from distorder.viz.animate import Mp4Stream
+
+    out = tmp_path / "odd.mp4"
+    mp4 = Mp4Stream(out, (9, 7), fps=5)
+    for _ in range(3):
+        mp4.add(Image.new("RGB", (9, 7), "white"))
+    mp4.close()
+    frames = imageio_ffmpeg.read_frames(str(out))
+    meta = next(frames)
+    first = np.frombuffer(next(frames), dtype=np.uint8).reshape(*meta["size"][::-1], 3)
+    assert first.shape == (8, 10, 3)  # even: H.264 needs it
+    assert first.min() > 240  # the padded row and column are white, as the frame
+
+
+def _drawn_edges(world, collection):
+    at = {tuple(world.landmarks[x]): x for x in world.landmarks.labels}
+    return {tuple(sorted((at[tuple(a)], at[tuple(b)]))) for a, b in collection.get_segments()}
+
+
+def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_run):
+    """Learned edges appear as in the viewer (from the end of the navigation that finds
+    them), wrong ones in red, and in the last frame the Delaunay edges not learned; the
+    legend names them in the viewer's words."""
+    from types import SimpleNamespace
+
+    from distorder.robot.strategies.result import edges_of
+    from distorder.viz.result import EDGE, EDGE_WORDS
+
+    world, robot, res = walk_run
+    record = world.record(robot)
+    navigated = {tuple(sorted(n.split(","))) for n, _, _ in record.navigations}
+    learned = {tuple(sorted(t)) for t in res.triangles}
+    # a wrong result: a navigated triangle that is not Delaunay in, a hull triangle out
+    hull_edges = {e for e in edges_of(learned) if sum(set(e) <= set(t) for t in learned) == 1}
+    out = next(t for t in sorted(learned) if any(set(e) <= set(t) for e in hull_edges))
+    wrong_tri = next(t for t in sorted(navigated) if t not in learned)
+    tris = sorted(learned - {out}) + [wrong_tri]
+    guess = SimpleNamespace(
+        triangles=tris, verification=verify_triangulation(world.landmarks, tris)
+    )
+    for result in (res, guess):
+        data = viewer_data(world, record, result)
+        r = _Renderer(world, record, 6.4, 100, result=result)
+        legend = [t.get_text() for t in r.fig.legends[0].get_texts()]
+        assert EDGE_WORDS["learned"] in legend
+        assert (EDGE_WORDS["wrong"] in legend) == (result is guess) == bool(data["missing"])
+        last = len(record.trajectory) - 1
+        for idx in (0, *navigation_ends(record), last):
+            img = np.asarray(r.frame(idx)).astype(int)
+            shown = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx}
+            wrong = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx and e["wrong"]}
+            assert _drawn_edges(world, r.edges) == shown - wrong
+            assert _drawn_edges(world, r.wrong) == wrong
+            missing = {(e["a"], e["b"]) for e in data["missing"]} if idx == last else set()
+            assert _drawn_edges(world, r.missing) == missing
+            bb, h = r.ax.get_window_extent(), img.shape[0]  # the map, not the legend's swatch
+            on_map = img[round(h - bb.y1) : round(h - bb.y0), round(bb.x0) : round(bb.x1)]
+            grey = np.abs(on_map - np.array(Image.new("RGB", (1, 1), EDGE).getpixel((0, 0))))
+            assert ((grey.sum(2) < 10).sum() > 100) == bool(shown - wrong)  # drawn, not listed
+        assert _drawn_edges(world, r.edges) | _drawn_edges(world, r.wrong) == set(
+            edges_of({tuple(sorted(t)) for t in result.triangles} & navigated)
+        )
+
+
+def test_a_patrol_set_has_a_colour_that_no_mark_of_the_path_has(patrol_run):
+    """W's outline is not read as a motion (TOWARD, AWAY, a slide), a circumcenter, a
+    protected ring, an error or a learned edge, in the pictures and the viewer alike."""
+    from matplotlib.colors import to_rgb
+
+    from distorder.viz.result import EDGE, ERROR, PROTECTED
+    from distorder.viz.tasks import plot_patrol_set
+    from distorder.viz.trajectory import NAVIGATION_COLOUR
+
+    world, robot, patrol = patrol_run
+    (_, outline), _ = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, new_axes())
+    viewer = viewer_data(world, world.record(robot), patrol=patrol)["patrol"]["colour"]
+    assert to_rgb(outline.get_edgecolor()) == to_rgb(viewer)
+    w = np.array(to_rgb(viewer)) * 255
+    for other in [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, PROTECTED, ERROR, EDGE]:
+        assert np.linalg.norm(w - np.array(to_rgb(other)) * 255) > 80, other
+
+
+FAR = [(1e15, 1e15), (1e15 + 0.125, 1e15), (1e15, 1e15 + 0.375), (1e15 + 0.5, 1e15 + 0.25)]
+"""Four landmarks spread over 0.5 near 1e15, where a float step is 0.125."""
+
+
+def _on_screen(ax, xy):
+    ax.figure.canvas.draw()
+    return ax.transData.transform(np.asarray(xy, dtype=float))
+
+
+def test_landmarks_far_from_the_origin_are_drawn_apart_and_the_axes_say_from_where():
+    from distorder.viz.tasks import plot_route
+
+    L = Landmarks.from_points(FAR)
+    res = distorder_learn(L, "walk")
+    for draw in (
+        lambda ax: plot_result(L, res, ax),
+        lambda ax: plot_route(L, res.edges, ["l1", "l2", "l4"], ax),
+    ):
+        ax = new_axes()
+        artists = draw(ax)
+        dots = next(a for a in artists if len(getattr(a, "get_offsets", list)()) == 4)
+        px = _on_screen(ax, dots.get_offsets())
+        gaps = [np.hypot(*(px[i] - px[j])) for i in range(4) for j in range(i)]
+        assert min(gaps) > 40  # pixels: four dots, not one
+        assert (ax.get_xlabel(), ax.get_ylabel()) == ("x - 1e15", "y - 1e15")
+        # the drawn coordinates are the exact ones less the origin
+        assert sorted(map(tuple, dots.get_offsets().tolist())) == sorted(
+            (x - 1e15, y - 1e15) for x, y in FAR
+        )
+
+
+def test_the_robot_far_from_the_origin_is_drawn_where_it_is_exactly():
+    """On the bisector of l1 and l2 (0.0625 from each, half a float step at 1e15) the robot
+    is drawn midway between them, in the GIF and the viewer, not on l1's line."""
+    world = World(Landmarks.from_points(FAR))
+    robot = world.robot("l1")
+    robot.toward("l2")
+    record = world.record(robot)
+    mid = next(i for i, v in enumerate(record.trajectory) if v.at.equidistant("l1", "l2"))
+    r = _Renderer(world, record, 6.4, 100)
+    r.frame(mid)
+    (x,), (y,) = r.robot.get_data()
+    px = _on_screen(r.ax, [[x, y], [0.0, 0.0], [0.125, 0.0]])
+    assert abs(px[0, 0] - (px[1, 0] + px[2, 0]) / 2) < 0.5 and px[2, 0] - px[1, 0] > 40
+    assert r.ax.get_xlabel() == "x - 1e15"
+    data = viewer_data(world, record)
+    frame = next(f for f in data["frames"] if f["vertex"] == mid)
+    assert (frame["x"], frame["y"]) == (0.0625, 0.0) and data["origin"] == ["x - 1e15", "y - 1e15"]
+    assert {(p["x"], p["y"]) for p in data["landmarks"]} == {(x - 1e15, y - 1e15) for x, y in FAR}
+
+
+@pytest.mark.parametrize(
+    "L", [default_landmarks(), sample("european-capitals"), generate(30, seed=1)]
+)
+def test_landmarks_near_the_origin_are_drawn_in_their_own_coordinates(L):
+    world = World(L)
+    assert viewer_data(world, world.record(world.robot()))["origin"] is None
+    ax = new_axes()
+    plot_result(L, None, ax)
+    assert "-" not in ax.get_xlabel() + ax.get_ylabel()

@@ -18,22 +18,41 @@ True
 from __future__ import annotations
 
 import math
+import os
+import secrets
+import signal
+import stat
+import threading
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
+from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
+import numpy as np
+from matplotlib import rcParams
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure, FigureBase
 from matplotlib.legend import Legend
+from numpy.typing import NDArray
+
+from ..world.landmarks import Landmarks
 
 __all__ = [
     "MIN_PIXELS",
+    "STEPS",
+    "Shift",
+    "atomic_path",
     "figure_of",
     "fit_figure",
     "legend_outside",
     "new_axes",
     "new_figure",
+    "drawn_landmarks",
     "save",
+    "shift_for",
 ]
 
 MIN_PIXELS = 800
@@ -177,5 +196,172 @@ def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
     if dpi is None:
         dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
-    root.savefig(p, dpi=dpi, bbox_inches=bb)
+    # the temporary file's name says nothing of the format: the path's suffix, or the default
+    fmt = p.suffix[1:].lower() or rcParams["savefig.format"]
+    with atomic_path(p) as tmp:
+        root.savefig(tmp, dpi=dpi, bbox_inches=bb, format=fmt)
     return p
+
+
+class _Terminated(BaseException):
+    """SIGTERM while a file is written (:func:`atomic_path`): the write stops as at Ctrl-C."""
+
+
+@contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """A temporary path in the folder of ``path`` to write a picture, an animation or a
+    viewer to: when the block ends, the file replaces ``path`` in one step
+    (:func:`os.replace`), so ``path`` holds the old file or the whole new one, never a
+    part. On any exception (Ctrl-C included) the temporary file is removed and ``path``
+    is left as it was. SIGTERM (``kill``, ``timeout``) is an exception while inside if it
+    would otherwise end the process at once: the file is removed, then the process ends
+    by the same signal, as it would have. A path that is not a regular file (a FIFO,
+    ``/dev/null``) is written directly; a symbolic link's target is replaced.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> out = Path(tempfile.mkdtemp()) / "a.txt"
+    >>> with atomic_path(out) as tmp:
+    ...     _ = tmp.write_text("new")
+    ...     out.exists()
+    False
+    >>> out.read_text(), sorted(q.name for q in out.parent.iterdir())
+    ('new', ['a.txt'])
+    """
+    p = Path(os.path.realpath(path))
+    if p.exists() and not p.is_file():
+        yield p
+        return
+    tmp = p.with_name(f".{p.name}.{secrets.token_hex(4)}.part")
+    # created as open() creates a file (the umask applies); a file replaced keeps its mode
+    mode = stat.S_IMODE(p.stat().st_mode) if p.exists() else None
+    os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+    catch = (
+        threading.current_thread() is threading.main_thread()
+        and signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
+    )
+
+    def stop(signum: int, frame: object) -> None:
+        raise _Terminated
+
+    if catch:
+        signal.signal(signal.SIGTERM, stop)
+    try:
+        yield tmp
+        if mode is not None:
+            os.chmod(tmp, mode)
+        os.replace(tmp, p)
+    except BaseException as e:
+        tmp.unlink(missing_ok=True)
+        if isinstance(e, _Terminated):
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            signal.raise_signal(signal.SIGTERM)  # ends the process, as SIGTERM would have
+        raise
+    finally:
+        if catch:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+STEPS = 1e9
+"""Pictures draw landmarks in their own coordinates while a float at their magnitude takes
+at least this many steps to cross their extent; with fewer (a set spread over 0.5 near
+1e15 spans 4 steps), they are drawn relative to an origin near them (:class:`Shift`)."""
+
+
+def _decimal(q: Fraction) -> str:
+    """A number with a short exact decimal expansion, in few characters."""
+    d = (Decimal(q.numerator) / Decimal(q.denominator)).normalize()
+    plain = format(d, "f")
+    return plain if len(plain) <= 12 else format(d, "e").replace("e+", "e")
+
+
+class Shift(NamedTuple):
+    """The origin ``(x, y)`` (exact) that a picture draws its coordinates from: each is
+    drawn as the float nearest to its exact difference from the origin, so points closer
+    than a float step of the magnitude stay apart. See :func:`shift_for`.
+
+    Examples
+    --------
+    >>> s = Shift(Fraction(10**15), Fraction(0))
+    >>> s.points([(Fraction(10**15) + Fraction(1, 16), Fraction(1))]).tolist()
+    [[0.0625, 1.0]]
+    >>> s.label("x"), s.label("y"), Shift(Fraction(-5, 2), Fraction(0)).label("x", "east")
+    ('x - 1e15', 'y', 'east + 2.5')
+    """
+
+    x: Fraction
+    y: Fraction
+
+    def points(self, exact: Iterable[tuple[Fraction, Fraction]]) -> NDArray[np.float64]:
+        """Exact points, as drawn: ``(m, 2)`` floats relative to the origin."""
+        out = [(float(x - self.x), float(y - self.y)) for x, y in exact]
+        return np.asarray(out, dtype=np.float64).reshape(-1, 2)
+
+    def landmarks(self, landmarks: Landmarks) -> Landmarks:
+        """The landmarks as drawn (their labels, coordinates relative to the origin)."""
+        xy = self.points((Fraction(float(x)), Fraction(float(y))) for x, y in landmarks.xy)
+        return Landmarks(landmarks.labels, xy)
+
+    def name_axes(self, ax: Axes) -> None:
+        """Say on the axes' labels that they are drawn relative to the origin."""
+        ax.set_xlabel(self.label("x", ax.get_xlabel() or None), fontsize=9)
+        ax.set_ylabel(self.label("y", ax.get_ylabel() or None), fontsize=9)
+
+    def label(self, axis: str, name: str | None = None) -> str:
+        """The name of an axis drawn relative to the origin: "x - 1e15"."""
+        o = self.x if axis == "x" else self.y
+        name = name or axis
+        if o == 0:
+            return name
+        return f"{name} {'-' if o > 0 else '+'} {_decimal(abs(o))}"
+
+
+def shift_for(landmarks: Landmarks) -> Shift | None:
+    """Where floats would lose the landmarks' shape in a picture (fewer than :data:`STEPS`
+    float steps across their extent at their magnitude), the origin to draw them from:
+    for each axis the number with the fewest significant digits within their extent of
+    the middle of their box, computed exactly; else None.
+
+    Examples
+    --------
+    >>> far = Landmarks.from_points([(1e15, 1e15), (1e15 + 0.125, 1e15), (1e15, 1e15 + 0.5)])
+    >>> shift = shift_for(far)
+    >>> shift.label("x"), shift.landmarks(far).xy.tolist()
+    ('x - 1e15', [[0.0, 0.0], [0.125, 0.0], [0.0, 0.5]])
+    >>> shift_for(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])) is None
+    True
+    """
+    xy = landmarks.xy
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    extent = float(max(hi - lo))
+    magnitude = float(np.max(np.abs(xy)))
+    if not (math.isfinite(extent) and extent > 0) or extent >= STEPS * math.ulp(magnitude):
+        return None
+    span = Fraction(extent)
+    origin = []
+    for axis in (0, 1):
+        centre = (Fraction(float(lo[axis])) + Fraction(float(hi[axis]))) / 2
+        k = math.floor(math.log10(magnitude)) + 1  # a power of ten above every coordinate
+        while True:  # the coarsest multiple of a power of ten within the extent of it
+            step = Fraction(10) ** k
+            o = round(centre / step) * step
+            if abs(o - centre) <= span:
+                break
+            k -= 1
+        origin.append(o)
+    return Shift(origin[0], origin[1])
+
+
+def drawn_landmarks(landmarks: Landmarks) -> tuple[Landmarks, Shift | None]:
+    """The landmarks as a picture draws them, and the origin they are drawn from (None: in
+    their own coordinates); see :func:`shift_for`.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    >>> drawn_landmarks(L) == (L, None)
+    True
+    """
+    shift = shift_for(landmarks)
+    return (landmarks if shift is None else shift.landmarks(landmarks)), shift

@@ -22,6 +22,7 @@ See :func:`animate` for an example.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import shutil
 import struct
@@ -42,16 +43,17 @@ from PIL import Image
 from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import new_figure
+from ._figure import atomic_path, drawn_landmarks, new_figure
 from .html import write_viewer
 from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
-from .result import PROTECTED, plot_protected
+from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, edges_found, plot_protected
 from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
     EARLIER_WORDS,
     MOTION_COLOURS,
     NAVIGATION_COLOUR,
+    drawn_points,
     frame_indices,
     legend_handles,
     map_view,
@@ -156,9 +158,17 @@ class GifStream:
         self._f.write(b"\x3b")
         self._f.close()
 
+    def abort(self) -> None:
+        """Stop writing (the file is left unfinished: the caller removes it)."""
+        self._f.close()
+
 
 class Mp4Stream:
-    """Raw RGB frames piped to ffmpeg (from imageio-ffmpeg, or on the PATH)."""
+    """Raw RGB frames piped to ffmpeg (from imageio-ffmpeg, or on the PATH).
+
+    ffmpeg runs in a session of its own, so Ctrl-C at the terminal reaches only this
+    process, which stops ffmpeg (:meth:`abort`) rather than see it fail. A frame of odd
+    width or height is padded white to the even size H.264 needs."""
 
     def __init__(self, path: str | Path, size: tuple[int, int], fps: float) -> None:
         exe = ffmpeg_executable()
@@ -182,14 +192,17 @@ class Mp4Stream:
                 "-i",
                 "-",
                 "-vf",
-                "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
                 "-pix_fmt",
                 "yuv420p",
                 "-vcodec",
                 "libx264",
+                "-f",
+                "mp4",  # the file's name may not say so (animate writes a temporary file)
                 str(path),
             ],
             stdin=subprocess.PIPE,
+            start_new_session=True,
         )
         self.frames = 0
 
@@ -203,6 +216,14 @@ class Mp4Stream:
         self._p.stdin.close()
         if self._p.wait() != 0:
             raise RuntimeError("ffmpeg failed to write the video")
+
+    def abort(self) -> None:
+        """Stop ffmpeg (the file is left unfinished: the caller removes it)."""
+        self._p.kill()
+        with contextlib.suppress(OSError):
+            assert self._p.stdin is not None
+            self._p.stdin.close()
+        self._p.wait()
 
 
 def ffmpeg_executable() -> str | None:
@@ -237,16 +258,29 @@ class _Renderer:
         *,
         patrol: Patrol | None = None,
         recent: int = RECENT,
+        result: Any = None,
     ) -> None:
-        self.pts = world.trajectory_points(record)
+        # far from the origin, drawn relative to a point near the landmarks (the axes say so)
+        L, shift = drawn_landmarks(world.landmarks)
+        self.pts = drawn_points(world, record, shift)
         self.record = record
-        self.segs, kinds, self.starts = segments(world, record)
+        self.segs, kinds, self.starts = segments(world, record, self.pts)
         self.colours = [MOTION_COLOURS[k] for k in kinds]
         self.ends = navigation_ends(record)
         self.recent = recent
-        view, whole = map_view(world, self.pts)
+        view, whole = map_view(world, self.pts, L)
         self.view = view
         handles = _legend(kinds, bool(self.ends), whole is not None, recent)
+        # the learned edges, each from the navigation that finds it (as the viewer draws
+        # them), and at the end the Delaunay edges not learned
+        self.found, missing = edges_found(record, result)
+        handles += _edge_handles(self.found, missing)
+        xy = {x: L[x] for x in L.labels}
+        self.edge_at = np.array([e.vertex for e in self.found], dtype=int)
+        lines = [(xy[e.a], xy[e.b]) for e in self.found]
+        self.edge_lines = np.asarray(lines, dtype=np.float64).reshape(-1, 2, 2)
+        self.edge_wrong = np.array([e.wrong for e in self.found], dtype=bool)
+        self.missing_lines = [(xy[a], xy[b]) for a, b in missing]
         # the patrol's entries join the legend once W and M are drawn
         patrol_rows = 0 if patrol is None else 1 + bool(patrol.protect)
         # layout in inches: the map top left; the inset of the whole run (if the path runs
@@ -273,12 +307,19 @@ class _Renderer:
         ax.set_ylim(view[1], view[3])
         ax.set_aspect("equal")
         label_axes(ax, world.landmarks)
+        if shift is not None:
+            shift.name_axes(ax)
         ax.tick_params(labelsize=8)
-        plot_landmarks(world.landmarks, ax, sizes=SIZES)
+        plot_landmarks(L, ax, sizes=SIZES)
         # the dots again, over the path (the labels stay in the background)
-        self.dots = ax.scatter(
-            world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=28, c="black", zorder=5
+        self.dots = ax.scatter(L.xy[:, 0], L.xy[:, 1], s=28, c="black", zorder=5)
+        self.edges = LineCollection([], colors=EDGE, linewidths=1.0, zorder=1.2)
+        self.wrong = LineCollection([], colors=ERROR, linewidths=2.0, zorder=1.3)
+        self.missing = LineCollection(
+            [], colors=ERROR, linewidths=2.0, linestyles=(0, (4, 3)), zorder=1.3
         )
+        for lc in (self.edges, self.wrong, self.missing):
+            ax.add_collection(lc)
         self.faint = LineCollection([], colors=FAINT, linewidths=0.4, alpha=0.3, zorder=1.5)
         self.old = LineCollection([], linewidths=1.0, alpha=0.5, zorder=2)
         self.lines = LineCollection([], linewidths=1.8, zorder=3)
@@ -293,10 +334,10 @@ class _Renderer:
         self.patrol: list[Artist] = []
         self.known = len(record.trajectory) - 1
         if patrol is not None:
-            self.patrol, entry = plot_patrol_set(world.landmarks, patrol.W, patrol.cycle, ax)
+            self.patrol, entry = plot_patrol_set(L, patrol.W, patrol.cycle, ax)
             handles.append(entry)
             if patrol.protect:
-                rings = plot_protected(world.landmarks, patrol.protect, ax)
+                rings = plot_protected(L, patrol.protect, ax)
                 handles.append(rings[1])
             navs = record.navigations
             if patrol.known is not None and patrol.known <= len(navs):
@@ -319,9 +360,7 @@ class _Renderer:
             inset.set_yticks([])
             inset.set_title("the whole run", fontsize=8)
             inset.add_collection(LineCollection(list(self.segs), colors="0.85", linewidths=0.6))
-            inset.scatter(
-                world.landmarks.xy[:, 0], world.landmarks.xy[:, 1], s=3, c="black", zorder=3
-            )
+            inset.scatter(L.xy[:, 0], L.xy[:, 1], s=3, c="black", zorder=3)
             inset.add_patch(
                 Rectangle((view[0], view[1]), w, h, fill=False, ec=FRAME, lw=1.0, zorder=4)
             )
@@ -355,9 +394,8 @@ class _Renderer:
         # drawn in this order: W's fill under the path, its outline over all but the
         # navigation under way (a faded lap along it would tint it)
         fill, outline = self.patrol or (None, None)
-        self.moving: list[Artist] = [
-            a for a in (fill, self.faint, self.old, outline) if a is not None
-        ]
+        self.moving: list[Artist] = [self.edges, self.wrong, self.missing]
+        self.moving += [a for a in (fill, self.faint, self.old, outline) if a is not None]
         self.moving += [self.lines, self.dots, self.old_stars, self.stars, self.robot]
         self.moving += [self.beyond, self.title, self.subtitle]
         if self.inset is not None:
@@ -386,6 +424,11 @@ class _Renderer:
         self.old_stars.set_data(self.pts[older, 0], self.pts[older, 1])
         for a in self.patrol:
             a.set_visible(idx >= self.known)
+        found = self.edge_at <= idx
+        self.edges.set_segments(list(self.edge_lines[found & ~self.edge_wrong]))
+        self.wrong.set_segments(list(self.edge_lines[found & self.edge_wrong]))
+        end = idx == len(self.record.trajectory) - 1
+        self.missing.set_segments(self.missing_lines if end else [])
         x, y = float(self.pts[idx, 0]), float(self.pts[idx, 1])
         v = self.view
         inside = v[0] <= x <= v[2] and v[1] <= y <= v[3]
@@ -462,10 +505,25 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     return handles
 
 
+def _edge_handles(found: Sequence[Any], missing: Sequence[Any]) -> list[Line2D]:
+    """The legend's entries for the edges drawn as they are found (the viewer's words)."""
+    handles = []
+    if found:
+        handles.append(Line2D([], [], color=EDGE, lw=1.0, label=EDGE_WORDS["learned"]))
+    if any(e.wrong for e in found):
+        handles.append(Line2D([], [], color=ERROR, lw=2.0, label=EDGE_WORDS["wrong"]))
+    if missing:
+        handles.append(
+            Line2D([], [], color=ERROR, lw=2.0, ls=(0, (4, 3)), label=EDGE_WORDS["missing"])
+        )
+    return handles
+
+
 def _palette(frame: Image.Image) -> Image.Image:
     """One palette for the whole GIF: the last frame's colours, with the colours of the
     primitives, marks and robot kept exact (a block of each weighs in the median cut)."""
-    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, GREEDY, PROTECTED]
+    keys = [*MOTION_COLOURS.values(), NAVIGATION_COLOUR, ROBOT, FRAME, GREEDY, PROTECTED, EDGE]
+    keys += [ERROR]
     keys += ["#000000", "#ffffff"]
     strip = Image.new("RGB", (frame.width, 60 * len(keys)), "white")
     for k, c in enumerate(keys):
@@ -512,7 +570,10 @@ def animate(
     quiet
         No progress bar (one is shown on a terminal only).
     result
-        The learned result (the HTML viewer draws its edges as they are found).
+        The learned result: its edges are drawn as they are found, each from the end of
+        the first navigation to a learned triangle that has it
+        (:func:`~distorder.viz.result.edges_found`), wrong ones in red, and at the end the
+        Delaunay edges not learned, dashed.
     patrol
         A patrol whose set ``W`` and protected ``M`` are drawn over the run (see
         :class:`Patrol`).
@@ -547,22 +608,28 @@ def animate(
     if p.suffix.lower() in (".html", ".htm"):
         return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
-    r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent)
+    r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent, result=result)
     last = r.frame(frames[-1], (len(frames), len(frames)))
-    writer: GifStream | Mp4Stream
-    if p.suffix.lower() == ".gif":
-        writer = GifStream(p, _palette(last), fps)
-    elif p.suffix.lower() == ".mp4":
-        writer = Mp4Stream(p, last.size, fps)
-    else:
+    if p.suffix.lower() not in (".gif", ".mp4"):
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")
-    bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
     render: Callable[[int, tuple[int, int]], Image.Image] = r.frame
-    try:
-        for k, idx in enumerate(frames, 1):
-            writer.add(render(idx, (k, len(frames))))
-            bar.update(1)
-    finally:
+    # written to a temporary file that replaces p when done: Ctrl-C, SIGTERM or an error
+    # leave p as it was, not a part of the new animation
+    with atomic_path(p) as tmp:
+        writer: GifStream | Mp4Stream
+        if p.suffix.lower() == ".gif":
+            writer = GifStream(tmp, _palette(last), fps)
+        else:
+            writer = Mp4Stream(tmp, last.size, fps)
+        bar = progress(len(frames), "frames", quiet=quiet, delay=1.0)
+        try:
+            for k, idx in enumerate(frames, 1):
+                writer.add(render(idx, (k, len(frames))))
+                bar.update(1)
+        except BaseException:
+            writer.abort()  # not close(): ffmpeg's own failure would hide why it stopped
+            raise
+        finally:
+            bar.close()
         writer.close()
-        bar.close()
     return writer.frames

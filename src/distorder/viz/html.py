@@ -37,14 +37,16 @@ from typing import TYPE_CHECKING, Any
 from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
+from ._figure import atomic_path, drawn_landmarks
 from .preimages import view_box
-from .result import ERROR, PROTECTED, PROTECTED_WORDS, wrong_edges
+from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, PROTECTED_WORDS, edges_found
 from .tasks import GREEDY
 from .trajectory import (
     EARLIER_WORDS,
     MOTION_COLOURS,
     MOTION_NAMES,
     NAVIGATION_COLOUR,
+    drawn_points,
     frame_indices,
     motion_kind,
     motion_words,
@@ -168,7 +170,10 @@ def viewer_data(
         raise ValueError(f"recent: a count of navigations, 0 or more, not {recent!r}")
     ends = navigation_ends(record)
     idx = frame_indices(len(record.trajectory), ends, budget)
-    pts = world.trajectory_points(record)
+    # far from the origin, every coordinate relative to a point near the landmarks
+    # ("origin"), from the exact ones: the robot on a bisector stays on it
+    L, shift = drawn_landmarks(world.landmarks)
+    pts = drawn_points(world, record, shift)
     noisy = world.sensor.noisy
     frames = []
     for i in idx:
@@ -193,42 +198,29 @@ def viewer_data(
                 "navigations": sum(1 for e in ends if e <= i),
             }
         )
-    edges: list[dict[str, Any]] = []
-    missing: list[dict[str, str]] = []
-    verification = getattr(result, "verification", None)
-    extra_edges: set[tuple[str, str]] = set()
-    if verification is not None and result is not None:
-        extra_edges, lost = wrong_edges(result.triangles, verification)
-        missing = [{"a": a, "b": b} for a, b in sorted(lost)]
-    if result is not None and getattr(result, "triangles", None):
-        tris = {tuple(sorted(t)) for t in result.triangles}
-        seen: set[tuple[str, str]] = set()
-        for name, _start, end in record.navigations:
-            t = tuple(sorted(name.split(",")))
-            if t in tris:
-                a, b, c = t
-                for e in ((a, b), (a, c), (b, c)):
-                    if e not in seen:
-                        seen.add(e)
-                        wrong = e in extra_edges
-                        edges.append({"a": e[0], "b": e[1], "vertex": end, "wrong": wrong})
+    found, lost = edges_found(record, result)  # when each appears: as in the GIF
+    edges = [e._asdict() for e in found]
+    missing = [{"a": a, "b": b} for a, b in lost]
     shown = idx + ends
-    xs = pts[shown, 0].tolist() + world.landmarks.xy[:, 0].tolist()
-    ys = pts[shown, 1].tolist() + world.landmarks.xy[:, 1].tolist()
+    xs = pts[shown, 0].tolist() + L.xy[:, 0].tolist()
+    ys = pts[shown, 1].tolist() + L.xy[:, 1].tolist()
     pad = 0.03 * max(max(xs) - min(xs), max(ys) - min(ys))
     whole = [min(xs) - pad, min(ys) - pad, max(xs) + pad, max(ys) + pad]
-    box = view_box(world.landmarks, 0.12)
+    box = view_box(L, 0.12)
     # how much the whole path would shrink the landmarks: start fitted to the landmarks if
     # the path box is more than three times theirs (the robot then shows at the edge)
     far = max((whole[2] - whole[0]) / (box[2] - box[0]), (whole[3] - whole[1]) / (box[3] - box[1]))
     return {
-        "landmarks": world.landmarks.to_records(),
+        "landmarks": L.to_records(),
+        "origin": None if shift is None else [shift.label("x"), shift.label("y")],
         "bounds": list(box),
         "path_bounds": whole,
         "view": "path" if far <= 3 else "landmarks",
         "centers": [{"x": float(pts[e, 0]), "y": float(pts[e, 1]), "vertex": e} for e in ends],
-        "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR},
-        "words": MOTION_NAMES | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS},
+        "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR, "edge": EDGE},
+        "words": MOTION_NAMES
+        | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS}
+        | {f"edge_{k}": w for k, w in EDGE_WORDS.items()},
         "frames": frames,
         "edges": edges,
         "missing": missing,
@@ -270,7 +262,8 @@ def write_viewer(
     """
     data = viewer_data(world, record, result, patrol=patrol, recent=recent)
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
-    Path(path).write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
+    with atomic_path(path) as tmp:  # Ctrl-C or SIGTERM leave an older file as it was
+        tmp.write_text(_PAGE.replace("/*ERROR*/", ERROR).replace("/*DATA*/null", payload))
     return len(data["frames"])
 
 
@@ -308,7 +301,8 @@ _PAGE = """<!doctype html>
  #reading li { display: flex; gap: 0.5em; }
  #reading .rank { flex: none; min-width: 3.2ch; text-align: right; color: #666;
                   font-variant-numeric: tabular-nums; }
- #reading li.tied { color: #b71c1c; }
+ #reading li.tied, #reading-key .tied { color: #b71c1c; } /* one colour: the key says it */
+ #reading-key { font-size: 12px; margin: 2px 0 0; }
  #reading .true { color: #2e7d32; margin-left: auto; }
  #reading li.differs .names { color: #e65100; font-weight: 600; }
  #reading-text { word-break: break-word; }
@@ -343,6 +337,8 @@ _PAGE = """<!doctype html>
  <p>reading: <code id="reading-text"></code></p>
  <p id="true-line">true order: <code id="true-text"></code></p>
  <ol id="reading"></ol>
+ <p id="reading-key" class="muted"><span class="tied">in red</span>: tied, landmarks at equal
+  distance from the robot</p>
  <p id="nearest-line" class="muted"></p>
  <ol id="nearest"></ol>
 </div>
@@ -629,7 +625,7 @@ _PAGE = """<!doctype html>
     ctx.clearRect(0, 0, canvas.width, canvas.height);
     data.edges.forEach(e => {
       if (e.vertex > f.vertex) return;
-      ctx.strokeStyle = e.wrong ? ERROR : "#555"; ctx.lineWidth = e.wrong ? 2 : 1;
+      ctx.strokeStyle = e.wrong ? ERROR : C.edge; ctx.lineWidth = e.wrong ? 2 : 1;
       ctx.beginPath(); ctx.moveTo(X(pos[e.a].x), Y(pos[e.a].y));
       ctx.lineTo(X(pos[e.b].x), Y(pos[e.b].y)); ctx.stroke();
     });
@@ -720,13 +716,15 @@ _PAGE = """<!doctype html>
       head.innerHTML = '<span class="rank"></span><span>sensor</span><span class="true muted">true</span>';
       ol.appendChild(head);
     }
+    // the key to the red rows, shown while there are some
+    document.getElementById("reading-key").style.display = f.groups.some(g => g.length > 1) ? "" : "none";
     for (let k = 0; k < rows; k++) {
       const g = f.groups[k] || [], li = document.createElement("li");
       const rank = document.createElement("span"), names = document.createElement("span");
       rank.className = "rank"; rank.textContent = (k + 1) + ".";
       names.className = "names"; names.textContent = g.join(" = ");
       li.appendChild(rank); li.appendChild(names);
-      if (g.length > 1) li.classList.add("tied");
+      if (g.length > 1) { li.classList.add("tied"); li.title = "tied: at equal distance"; }
       if (noisy) {  // the true group at the same rank, and whether the sensor has it there
         const t = f.true_groups[k] || [], truth = document.createElement("span");
         truth.className = "true"; truth.textContent = t.join(" = ");
@@ -786,11 +784,11 @@ _PAGE = """<!doctype html>
                     data.words.protected]);
       }
     }
-    if (data.edges.length) items.push([line("#555"), "Delaunay edge learned"]);
-    if (data.edges.some(e => e.wrong)) items.push([line(ERROR), "learned, not Delaunay"]);
+    if (data.edges.length) items.push([line(C.edge), data.words.edge_learned]);
+    if (data.edges.some(e => e.wrong)) items.push([line(ERROR), data.words.edge_wrong]);
     if (data.missing.length) {
       items.push([svg('<line x1="1" y1="7" x2="21" y2="7" stroke="' + ERROR
-        + '" stroke-width="2" stroke-dasharray="6 4"/>'), "Delaunay, not learned (at the end)"]);
+        + '" stroke-width="2" stroke-dasharray="6 4"/>'), data.words.edge_missing]);
     }
     document.getElementById("legend").innerHTML =
       items.map(([icon, text]) => "<span>" + icon + text + "</span>").join("");
