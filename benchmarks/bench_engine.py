@@ -175,10 +175,14 @@ def main() -> None:
             print(f"{head} polling wrong at every delta down to 1/1024 (exact: {exact:.3f} s)")
             continue
         ratio = polling / exact
-        coarser = ", ".join(map(str, trial.wrong_coarser)) or "none (the search stops at 64)"
+        coarser = (
+            f"at {2 * delta:g} wrong on seeds {', '.join(map(str, trial.wrong_coarser))}"
+            if trial.wrong_coarser
+            else "the search stops there"
+        )
         print(
-            f"{head} largest correct delta = {delta:g} (at {2 * delta:g} wrong on seeds "
-            f"{coarser}); exact {exact:.3f} s, polling {polling:.2f} s: {ratio:,.0f} times "
+            f"{head} largest correct delta = {delta:g} of those tried ({coarser}); exact "
+            f"{exact:.3f} s, polling {polling:.2f} s: {ratio:,.0f} times "
             f"faster   (target: at least 100 times: {'met' if ratio >= 100 else 'NOT met'})"
         )
 

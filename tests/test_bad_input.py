@@ -143,6 +143,12 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         _points(("0", "0"), ("0.3", "0.4"), ("0.5", "0"), ("2", "7")),
         "as written, landmark l1 is equidistant from l2, l3",
     ),
+    "Latin-1 in an old Mac file, line named": (_text(b"x,y\r0,0\r1,\xfc\r"), ":3: not UTF-8"),
+    "a bad number after a field over two lines": (
+        _text('label,x,y,note\na,0,0,"one\ntwo"\nb,4,0,x\nc,zz,3,y\n'),
+        ":5: 'zz' is not a number",  # the line it is on, not the record's number
+    ),
+    "UTF-32": (_text("x,y\n0,0\n".encode("utf-32")), "UTF-32"),
     "a column named twice": (_text("x,x,y\n0,1,0\n4,5,0\n1,2,3\n"), "names column 'x' twice"),
     "one label typed two ways (NFC, NFD)": (
         _text("label,x,y\n\u00e9,0,0\ne\u0301,4,0\nb,1,3\n"),
@@ -239,6 +245,7 @@ ACCEPTED = {
     "CR line ends (old Mac)": GOOD.replace("\n", "\r"),
     "name column": GOOD.replace("label", "name"),
     "id column": GOOD.replace("label", "id"),
+    "a zero with a long exponent": GOOD.replace("a,0,0", "a,0e-30000000,0"),  # it hung
     "quoted header": GOOD.replace("label,x,y", '"label","x","y"'),
 }
 

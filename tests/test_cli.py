@@ -151,6 +151,27 @@ def test_json_to_standard_output_is_the_json_alone(tmp_path, capsys, command):
     assert err.splitlines()[:2] == printed.splitlines()[:2]
 
 
+def test_a_label_typed_as_macos_types_it_names_the_landmark(tmp_path, capsys):
+    """A file's labels are kept in NFC; a label typed on the command line is looked up so
+    (e + combining accent, as macOS writes it, names the landmark é)."""
+    nfd = "e\u0301"
+    p = tmp_path / "accents.csv"
+    p.write_text(f"label,x,y\n{nfd},50,50\na,0,0\nb,100,5\nc,40,100\nd,97,90\n")
+    assert main(["route", str(p), "--from", nfd, "--to", "a"]) == 0
+    assert main(["patrol", str(p), "--protect", nfd]) == 0
+    assert main(["learn", str(p), "--start", nfd]) == 0
+    assert "\u00e9" in capsys.readouterr().out
+
+
+def test_json_to_standard_output_beside_a_file_named_dash(tmp_path, capsys, monkeypatch):
+    """``--json -`` is standard output even where a file named ``-`` is the landmarks."""
+    monkeypatch.chdir(tmp_path)
+    generate(12, seed=2).save(tmp_path / "-.csv")
+    (tmp_path / "-.csv").rename(tmp_path / "-")
+    assert main(["hull", "./-", "--json", "-"]) == 0
+    assert "hull" in json.loads(capsys.readouterr().out)
+
+
 def test_demo_runs_and_verifies(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # the demo draws to distorder-demo.png by default
     assert main(["demo", "--quiet"]) == 0

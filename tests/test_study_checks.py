@@ -362,5 +362,11 @@ def test_a_dry_run_counts_what_is_to_do_and_creates_nothing(tmp_path, capsys):
     assert study(tmp_path, TINY)[0] == 0  # the runs themselves
     capsys.readouterr()
     more = TINY.replace("n = [6, 7]", "n = [6, 7, 8]")
+    before = sorted(p.name for p in out.iterdir())
     assert study(tmp_path, more, "--dry-run")[0] == 0
     assert "tiny: 3 runs, 1 to do" in capsys.readouterr().out
+    assert sorted(p.name for p in out.iterdir()) == before  # nothing written, not a lock
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    argv = ["study", str(tmp_path / "s.toml"), "--out", str(empty), "--dry-run"]
+    assert main(argv) == 0 and not list(empty.iterdir())

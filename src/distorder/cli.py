@@ -71,6 +71,7 @@ from .world.bounds import BOUNDS
 from .world.drive import check_laps
 from .world.engine.base import Budget
 from .world.graphs import (
+    GraphCheck,
     check_graph,
     route_metrics,
     true_gabriel_graph,
@@ -86,6 +87,7 @@ from .world.landmarks import (
     check_count,
     default_landmarks,
     generate,
+    label_key,
     load,
 )
 from .world.sensors import Sensor, make_sensor, sensor_words
@@ -175,11 +177,11 @@ def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[st
     """Refuse an output that would replace the landmark file read (two outputs cannot be
     one file: each option takes its own suffixes)."""
     source = getattr(args, "landmarks", None)
-    if not (isinstance(source, str) and Path(source).is_file()):
-        return
+    if not (isinstance(source, str) and source != "-" and Path(source).is_file()):
+        return  # ("-": standard input, read; as an output, standard output)
     for option in outputs:
         path = getattr(args, option.lstrip("-"))
-        if path is not None and Path(path).exists() and Path(path).samefile(source):
+        if path not in (None, "-") and Path(path).exists() and Path(path).samefile(source):
             raise UsageError(f"{option} {path}: is the landmark file read; write elsewhere")
 
 
@@ -278,7 +280,8 @@ def _check_reach(world: World, args: argparse.Namespace) -> None:
     print(
         f"distorder: the circumcenter of {_names(list(far))} lies {beyond.max():.3g} beyond the "
         f"landmarks, farther than a polling run's budget lets it slide ({reach:.3g}, one "
-        "event a step at any --delta): the run will likely stop with a spent budget (exit 3); "
+        "event a step at the default --delta or finer): the run will likely stop with a spent "
+        "budget (exit 3); "
         "the exact engine reaches it",
         file=sys.stderr,
     )
@@ -367,10 +370,10 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
-    if text not in world.landmarks.labels:
+    if label_key(text) not in world.landmarks.labels:
         what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
         raise UsageError(f"--start {text!r}: {what}")
-    return text
+    return label_key(text)
 
 
 # -- running ------------------------------------------------------------------------------------
@@ -436,9 +439,9 @@ def _triangle_count(k: int, n: int) -> str:
     return f"{k}  (more than the {most} any triangulation of {n} landmarks has: they overlap)"
 
 
-def _differences(ver: Verification, shown: int = 3) -> str:
-    """The triangles missing and extra, counted, the first ``shown`` of each named (all
-    of them are in ``--json``).
+def _differences(ver: Verification | GraphCheck, shown: int = 3) -> str:
+    """The triangles (or edges) missing and extra, counted, the first ``shown`` of each
+    named (all of them are in ``--json``).
 
     Examples
     --------
@@ -448,7 +451,7 @@ def _differences(ver: Verification, shown: int = 3) -> str:
     'missing 1 (a b c), extra 4 (a b d; b c d; a c d; and 1 more; all in --json)'
     """
 
-    def listed(ts: list[list[str]]) -> str:
+    def listed(ts: Sequence[Sequence[str]]) -> str:
         names = [" ".join(t) for t in ts[:shown]]
         more = len(ts) - shown
         return "; ".join(names + ([f"and {more:,} more; all in --json"] if more > 0 else []))
@@ -576,8 +579,8 @@ def _many(k: int, noun: str) -> str:
 
 
 def _length(x: float) -> str:
-    """A length for the summary: six significant digits with thousands separators, an
-    exponent only outside 1e-3 to 1e15 (where the digits would be all zeros).
+    """A length for the summary: six significant digits (every digit of the integer part
+    where it has more), with thousands separators; an exponent only outside 1e-3 to 1e15.
 
     Examples
     --------
@@ -659,7 +662,7 @@ def _patrol(
 
 def _protect(text: str, L: Landmarks) -> list[str]:
     """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
-    protect = list(dict.fromkeys(p.strip() for p in text.split(",") if p.strip()))
+    protect = list(dict.fromkeys(label_key(p) for p in text.split(",") if p.strip()))
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
         raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
@@ -763,9 +766,7 @@ def _graphs(
     spent = robot.counters.navigations - before
     for name in names:
         c = checks[name]
-        verdict = (
-            "matches the truth" if c.matches else f"DIFFERS: missing {c.missing}, extra {c.extra}"
-        )
+        verdict = "matches the truth" if c.matches else f"DIFFERS: {_differences(c)}"
         print(f"{name + ' graph':>14}: {_many(len(learned[name]), 'edge')}, {verdict}")
     print(f"{'graphs cost':>14}: {_many(spent, 'navigation')} more")
     doc["graphs"] = {name: [list(e) for e in learned[name]] for name in names}
@@ -1254,8 +1255,12 @@ def build_parser() -> argparse.ArgumentParser:
         "route", help="learn, then drive from one landmark to another along learned edges"
     )
     learn_opts(sp)
-    sp.add_argument("--from", dest="source", required=True, help="the landmark to start at")
-    sp.add_argument("--to", dest="target", required=True, help="the landmark to reach")
+    sp.add_argument(
+        "--from", dest="source", type=label_key, required=True, help="the landmark to start at"
+    )
+    sp.add_argument(
+        "--to", dest="target", type=label_key, required=True, help="the landmark to reach"
+    )
     sp.add_argument(
         "--rule",
         choices=ROUTING_RULES,

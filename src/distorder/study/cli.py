@@ -255,14 +255,19 @@ def cmd_study(args: argparse.Namespace) -> int:
     from .runner import connect, execute
     from .store import Store
 
-    if args.dry_run and not Path(args.out).exists():  # a dry run creates nothing
-        print(
-            f"{spec.name}: {len(spec.runs)} runs, {len(spec.runs)} to do in {args.out} "
-            "(not created: --dry-run)"
-        )
+    if args.dry_run:  # counts what is done, writes nothing (no store, no lock)
+        from .store import read_results
+
+        folder = Path(args.out)
+        if folder.exists() and not folder.is_dir():
+            raise StudyError(f"--out {args.out}: is a file; name a folder for the results")
+        done = set(read_results(folder, ["run_id"]).column("run_id").to_pylist())
+        todo = sum(r.run_id not in done for r in spec.runs)
+        where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"
+        print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {where}")
         if args.cluster == "slurm":
             print(_job_script(args), end="")
-        return 0
+        return _exit(args.out, spec) if folder.exists() else 0
     with (
         _terminable(),
         Store(args.out, spec.columns, name=spec.name, description=spec.description) as store,
@@ -272,9 +277,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
         cluster = _slurm(args) if args.cluster == "slurm" else None
         try:
-            if cluster is not None and args.dry_run:
-                print(cluster.job_script(), end="")
-            if args.dry_run or not todo:
+            if not todo:
                 return _exit(args.out, spec)
             t0 = time.perf_counter()
             if args.workers == 0:

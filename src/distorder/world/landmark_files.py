@@ -41,13 +41,18 @@ from .position import validate, violation
 
 __all__ = [
     "DELIMITERS",
+    "LABEL_COLUMNS",
     "MAX_FIELD",
     "MAX_FILE_BYTES",
     "MAX_LINE",
     "SAMPLES",
+    "WRITTEN_CHECKED",
+    "as_written",
+    "label_key",
     "load",
     "parse_csv",
     "parse_json",
+    "read_stdin",
     "read_text",
     "sample",
 ]
@@ -62,9 +67,10 @@ MAX_FIELD = 1000
 """The longest label or number accepted, in characters."""
 
 DELIMITERS = (",", ";", "\t")
+"""The CSV separators recognised, from the header line."""
+
 LABEL_COLUMNS = ("label", "name", "id")
 """The CSV columns (JSON keys) a label is read from, the first present."""
-"""The CSV separators recognised, from the header line."""
 
 SAMPLES = {
     "european-capitals": "49 capitals of Europe and its neighbours, from Reykjavik to Baku: "
@@ -97,10 +103,23 @@ def _number(value: Any, where: str) -> float:
     return v
 
 
+def label_key(text: str) -> str:
+    """A label in its one form: stripped, Unicode NFC (``é`` one code point however it was
+    typed: macOS writes it as ``e`` and a combining accent). Labels read from files are
+    kept so, and a label typed on the command line is looked up so.
+
+    Examples
+    --------
+    >>> label_key(" e\u0301 ") == "\u00e9"
+    True
+    """
+    return unicodedata.normalize("NFC", text.strip())
+
+
 def _label(value: Any, where: str) -> str:
     if isinstance(value, bool) or not isinstance(value, str | int):
         raise LandmarkError(f"{where}: label {value!r} is not text")
-    lab = unicodedata.normalize("NFC", str(value).strip())  # é one way, however typed
+    lab = label_key(str(value))
     if not lab:
         raise LandmarkError(f"{where}: empty label")
     if len(lab) > MAX_FIELD:
@@ -158,16 +177,17 @@ def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]
     if first is None:
         raise LandmarkError(f"{source}: empty file")
     delim = _delimiter(lines[first], source)
+    # universal newlines: a lone carriage return ends a line too (old Mac files), as in
+    # splitlines above; a record is named by the line it starts on (a quoted field may
+    # span lines)
+    reader = csv.reader(io.StringIO(text, newline=None), delimiter=delim)
+    rows: list[tuple[int, list[str]]] = []
     try:
-        rows = [
-            (k, r)
-            # universal newlines: a lone carriage return ends a line too (old Mac files),
-            # as in splitlines above, so the line numbers agree
-            for k, r in enumerate(
-                csv.reader(io.StringIO(text, newline=None), delimiter=delim), start=1
-            )
-            if any(c.strip() for c in r)
-        ]
+        start = 1
+        for r in reader:
+            if any(c.strip() for c in r):
+                rows.append((start, r))
+            start = reader.line_num + 1
     except csv.Error as e:
         raise LandmarkError(f"{source}: not a CSV file ({e})") from None
     (_, head), body = rows[0], rows[1:]
@@ -270,7 +290,7 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
                 raise LandmarkError(f"{where}: {key} is {json.dumps(item[key])}, not a number")
         pts.append((_number(item["x"], where), _number(item["y"], where)))
         written.append((str(item["x"]).strip(), str(item["y"]).strip()))
-        lab = next((item[k] for k in LABEL_COLUMNS if k in item), None)
+        lab = next((item[k] for k in LABEL_COLUMNS if item.get(k) is not None), None)
         labs.append(f"l{k + 1}" if lab is None else _label(lab, where))
     return Landmarks.from_points(pts, labs), written
 
@@ -313,6 +333,8 @@ def _text(data: bytes, name: str) -> str:
     """``data`` (read up to one byte more than :data:`MAX_FILE_BYTES`) as UTF-8 text."""
     if len(data) > MAX_FILE_BYTES:
         raise LandmarkError(f"{name}: more than {MAX_FILE_BYTES:,} bytes")
+    if data.startswith((b"\xff\xfe\x00\x00", b"\x00\x00\xfe\xff")):
+        raise LandmarkError(f"{name}: UTF-32 text; save it as CSV UTF-8")
     if data.startswith((b"\xff\xfe", b"\xfe\xff")):
         raise LandmarkError(
             f"{name}: UTF-16 text (a spreadsheet's 'Unicode text'); save it as CSV UTF-8"
@@ -320,7 +342,7 @@ def _text(data: bytes, name: str) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
+        line = len(re.findall(rb"\r\n|\r|\n", data[: e.start])) + 1  # as splitlines counts
         raise LandmarkError(
             f"{name}:{line}: not UTF-8 text (byte {e.start}: {data[e.start : e.start + 1]!r}); "
             "save it as UTF-8"
@@ -337,7 +359,9 @@ def read_stdin() -> str:
         typing), too large, or not UTF-8.
     """
     stream = sys.stdin
-    if stream is None or stream.isatty():
+    if stream is None or stream.closed:
+        raise LandmarkError("-: reads the landmarks from standard input, which is closed")
+    if stream.isatty():
         raise LandmarkError(
             "-: reads the landmarks from standard input, which is a terminal: pipe them in "
             "(distorder random 10 | distorder learn -)"
@@ -382,8 +406,9 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
 
 
 def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | None:
-    """The landmarks at their ``written`` decimal coordinates, all scaled by one power of
-    ten to integers that are exact floats; None where every written value is its float
+    """The landmarks at their ``written`` decimal coordinates, all scaled by one factor (the
+    least common multiple of their denominators, a divisor of a power of ten) to integers
+    that are exact floats; None where every written value is its float
     already (nothing was rounded), or where the scaled integers are too large to be floats
     exactly (about 16 significant digits), or for more than :data:`WRITTEN_CHECKED`.
 
@@ -403,13 +428,18 @@ def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | 
     """
     if len(written) > WRITTEN_CHECKED:
         return None
-    exact = [(Fraction(a), Fraction(b)) for a, b in written]
+    # a zero is 0 (Fraction("0e-30000000") would compute 10**30000000); any other written
+    # number has an exponent within about 330 of its float's, or it was refused
+    exact = [
+        (Fraction(a) if x else Fraction(0), Fraction(b) if y else Fraction(0))
+        for (a, b), (x, y) in zip(written, L.points(), strict=True)
+    ]
     pairs = zip(L.points(), exact, strict=True)
     if all(Fraction(x) == a and Fraction(y) == b for (x, y), (a, b) in pairs):
         return None
     scale = math.lcm(*(v.denominator for pair in exact for v in pair))
     ints = [(int(a * scale), int(b * scale)) for a, b in exact]
-    if max(max(abs(a), abs(b)) for a, b in ints) >= 2**53:
+    if max(max(abs(a), abs(b)) for a, b in ints) > 2**53:
         return None
     return Landmarks.from_points([(float(a), float(b)) for a, b in ints], L.labels)
 
