@@ -987,7 +987,8 @@ def cmd_random(args: argparse.Namespace) -> int:
 
 def cmd_validate(args: argparse.Namespace) -> int:
     L = _load(args)
-    print(f"{args.landmarks}: {len(L)} landmarks in general position")
+    name = "<stdin>" if args.landmarks == "-" else args.landmarks
+    print(f"{name}: {len(L)} landmarks in general position")
     return 0
 
 
