@@ -296,7 +296,12 @@ def test_labels_keep_the_pictures_rules_and_the_note_counts_those_left_out(brows
         }
         if omitted:
             many = "label" if len(omitted) == 1 else "labels"
-            assert text.startswith(f"{len(omitted)} {many} not shown (no room)")
+            named = (
+                ", ".join(omitted)
+                if len(omitted) <= 5
+                else ", ".join(omitted[:3]) + f" and {len(omitted) - 3} more"
+            )  # as the PNGs name them
+            assert text.startswith(f"{len(omitted)} {many} not shown (no room): {named}")
         else:
             assert text == ""
         if pages == "crowded_page":  # some labels left out, some farther out on a leader

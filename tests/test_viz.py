@@ -400,8 +400,9 @@ def test_a_figure_says_how_many_labels_it_left_out(tmp_path):
     grid = [(x, y) for x in np.linspace(0, 10, 9) for y in np.linspace(0, 10, 9)]
     ax, labels, _, _ = _laid_out(grid, size=1.6)
     n = len(labels.omitted)
-    assert n > 3 and labels.note is not None
-    assert labels.note.get_text() == f"{n} labels not shown (no room)"
+    assert n > 5 and labels.note is not None
+    first = ", ".join(labels.omitted[:3])  # three named, the rest counted
+    assert labels.note.get_text() == f"{n} labels not shown (no room): {first} and {n - 3} more"
     # under the axes, and inside the picture written
     r = ax.figure.canvas.get_renderer()
     box = labels.note.get_window_extent(r)
@@ -424,7 +425,12 @@ def test_a_figure_says_how_many_labels_it_left_out(tmp_path):
     )
     labels.use_note, labels._key = False, None  # the same picture without the note
     bare = save(ax.figure, tmp_path / "bare.png")
-    assert Image.open(out).size[1] > Image.open(bare).size[1]  # the note is in the file
+
+    def inches(p):  # the height written (the dpi is chosen for at least 800 px across)
+        im = Image.open(p)
+        return im.size[1] / im.info["dpi"][1]
+
+    assert inches(out) > inches(bare)  # the note is in the file
 
 
 def test_the_layout_is_the_same_each_time_and_follows_the_view():

@@ -20,7 +20,7 @@ ringed (:data:`~distorder.viz.result.PROTECTED`) throughout.
 Landmark labels follow the rules of the pictures' (:mod:`~distorder.viz.labels`),
 re-implemented in the page: a spot next to the dot that reads as its own, else one
 farther out with a dotted leader, else left out, and a note under the canvas says how
-many ("3 labels not shown (no room): a, b, c") and what shows more. The page exposes what
+many and which ("3 labels not shown (no room): a, b, c"; past five, three and how many more) and what shows more. The page exposes what
 it drew for tests: ``window.distorderViewer.labels``, ``.path`` and ``.patrol``, and the
 note's ``data-placed``, ``data-omitted`` and ``data-leaders``.
 
@@ -38,6 +38,7 @@ from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
 from ._figure import atomic_path, drawn_landmarks
+from .labels import NAMED
 from .preimages import view_box
 from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, PROTECTED_WORDS, edges_found
 from .tasks import GREEDY
@@ -218,6 +219,7 @@ def viewer_data(
         "view": "path" if far <= 3 else "landmarks",
         "centers": [{"x": float(pts[e, 0]), "y": float(pts[e, 1]), "vertex": e} for e in ends],
         "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR, "edge": EDGE},
+        "named": list(NAMED),
         "words": MOTION_NAMES
         | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS}
         | {f"edge_{k}": w for k, w in EDGE_WORDS.items()},
@@ -610,8 +612,10 @@ _PAGE = """<!doctype html>
     note.dataset.leaders = String(placed.filter(p => p.leader).length);
     let words = "";
     if (omitted.length) {
-      words = omitted.length + (omitted.length === 1 ? " label" : " labels") + " not shown (no room)"
-        + (omitted.length <= 3 ? ": " + omitted.join(", ") : "");
+      const [all, some] = data.named;  // labels.NAMED: the PNGs' rule
+      words = omitted.length + (omitted.length === 1 ? " label" : " labels") + " not shown (no room): "
+        + (omitted.length <= all ? omitted.join(", ")
+           : omitted.slice(0, some).join(", ") + " and " + (omitted.length - some) + " more");
       if (view === "path" && placeLabels("landmarks").omitted.length < omitted.length)
         words += "; the view of the landmarks shows more";
       else if (canvas.width < MAX_SIZE[0] && canvas.height < MAX_SIZE[1])

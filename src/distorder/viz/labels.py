@@ -62,11 +62,13 @@ __all__ = [
     "LEADER",
     "LEADS",
     "MIN_SIZE",
+    "NAMED",
     "NEAR",
     "SIZES",
     "Labels",
     "Placed",
     "add_labels",
+    "omitted_words",
 ]
 
 Spot = tuple[float, float, str, str]  # offset in points, horizontal and vertical alignment
@@ -461,19 +463,26 @@ class Labels(Artist):
         return Bbox.union(boxes) if boxes else Bbox.null()
 
 
-def omitted_words(omitted: Sequence[str], named: int = 3) -> str:
-    """What a figure says of the labels it left out: how many, and which if few.
+NAMED = (5, 3)
+"""The labels a note names: all of them up to the first number left out, else the second
+number of them and how many more (the HTML viewer's note follows the same rule)."""
+
+
+def omitted_words(omitted: Sequence[str]) -> str:
+    """What a figure says of the labels it left out: how many, and which (:data:`NAMED`).
 
     Examples
     --------
     >>> omitted_words(["Vaduz", "San Marino"])
     '2 labels not shown (no room): Vaduz, San Marino'
     >>> omitted_words([f"l{k}" for k in range(40)])
-    '40 labels not shown (no room)'
+    '40 labels not shown (no room): l0, l1, l2 and 37 more'
     """
     n = len(omitted)
-    words = f"{n} label{'' if n == 1 else 's'} not shown (no room)"
-    return words + (": " + ", ".join(omitted) if n <= named else "")
+    words = f"{n} label{'' if n == 1 else 's'} not shown (no room): "
+    if n <= NAMED[0]:
+        return words + ", ".join(omitted)
+    return words + ", ".join(omitted[: NAMED[1]]) + f" and {n - NAMED[1]} more"
 
 
 def _px(renderer: RendererBase) -> float:
