@@ -269,20 +269,20 @@ def _check_reach(world: World, args: argparse.Namespace) -> None:
     if getattr(args, "engine", "exact") != "polling" or getattr(args, "quiet", False):
         return
     L = world.landmarks
+    truth = true_triangles(L)
     with np.errstate(all="ignore"):
-        centers = circumcenters(L, true_triangles(L))
+        centers = circumcenters(L, truth)
     lo, hi = L.xy.min(axis=0), L.xy.max(axis=0)
     beyond = np.hypot(*np.maximum(0.0, np.maximum(lo - centers, centers - hi)).T)
     reach = Budget.BASE * world.default_delta
     if not len(beyond) or not beyond.max() > reach:
         return
-    far = true_triangles(L)[int(np.nanargmax(beyond))]
+    far = truth[int(np.nanargmax(beyond))]
     print(
         f"distorder: the circumcenter of {_names(list(far))} lies {beyond.max():.3g} beyond the "
         f"landmarks, farther than a polling run's budget lets it slide ({reach:.3g}, one "
         "event a step at the default --delta or finer): the run will likely stop with a spent "
-        "budget (exit 3); "
-        "the exact engine reaches it",
+        "budget (exit 3); the exact engine reaches it",
         file=sys.stderr,
     )
 
@@ -370,10 +370,11 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
-    if label_key(text) not in world.landmarks.labels:
+    label = label_key(text)
+    if label not in world.landmarks.labels:
         what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
         raise UsageError(f"--start {text!r}: {what}")
-    return label_key(text)
+    return label
 
 
 # -- running ------------------------------------------------------------------------------------

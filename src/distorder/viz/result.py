@@ -24,7 +24,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 
-from ..robot.strategies.result import LearnResult, edges_of
+from ..robot.strategies.result import LearnResult, edges_of, triple
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
 from ..world.verify import Verification, true_hull
@@ -148,13 +148,12 @@ def edges_found(record: RunRecord, result: Any) -> tuple[list[Found], list[Edge]
         missing = sorted(lost)
     found: list[Found] = []
     if result is not None and getattr(result, "triangles", None):
-        tris = {tuple(sorted(t)) for t in result.triangles}
+        tris = {triple(*t) for t in result.triangles}
         seen: set[Edge] = set()
         for name, _start, end in record.navigations:
             t = tuple(sorted(name.split(",")))
             if t in tris:
-                a, b, c = t
-                for e in ((a, b), (a, c), (b, c)):
+                for e in edges_of([t]):
                     if e not in seen:
                         seen.add(e)
                         found.append(Found(e[0], e[1], end, e in extra))

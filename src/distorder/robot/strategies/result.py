@@ -10,7 +10,7 @@ import functools
 import math
 import time
 from array import array
-from collections.abc import Collection, Iterable, Mapping, Sequence
+from collections.abc import Callable, Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -40,13 +40,19 @@ class Progress(Protocol):
     def update(self, n: int = 1) -> object: ...
 
 
-def pencil_same_side(y_in_abx: bool, x_in_aby: bool, x_on_aby: bool) -> bool | None:
-    """Whether landmarks ``x`` and ``y`` lie on the same side of line ``ab``, from the
-    readings at the centers of circle(abx) and circle(aby): ``y`` strictly inside the
-    first (``y_in_abx``), ``x`` strictly inside the second (``x_in_aby``) or on it
-    (``x_on_aby``). None when the two circles are one (``a, b, x, y`` cocircular): then any
-    landmark ``z`` off it decides, ``x`` and ``y`` being on one side iff both are on
-    ``z``'s side or neither is.
+def pencil_same_side(
+    x: str,
+    y: str,
+    inside: Callable[[str, str], bool],
+    on: Callable[[str, str], bool],
+    others: Iterable[str],
+) -> bool:
+    """Whether landmarks ``x`` and ``y`` lie on the same side of a line ``ab``, from the
+    circles of the pencil through ``a`` and ``b``: ``inside(p, q)`` tells whether ``q`` is
+    strictly inside circle(abp), ``on(p, q)`` whether it is on it (both read at that
+    circle's center; ``on`` holds for ``a`` and ``b``). Where ``a, b, x, y`` are
+    cocircular, the first landmark ``z`` of ``others`` off their circle decides: ``x`` and
+    ``y`` are on one side iff both are on ``z``'s side or neither is.
 
     *Proof (ours).* The circles through ``a`` and ``b`` form a pencil, their centers
     ``c(t)`` on the bisector, ``t`` signed positive toward ``x``'s side. A point on that
@@ -56,20 +62,32 @@ def pencil_same_side(y_in_abx: bool, x_in_aby: bool, x_on_aby: bool) -> bool | N
     ``t_y > t_x``: exactly one holds unless ``t_x = t_y``. On opposite sides both read
     ``t_x < t_y``: both hold or neither. So exactly one inside means the same side; both,
     opposite sides; neither, opposite sides unless ``t_x = t_y``, where ``x`` lies on
-    circle(aby). No three landmarks are collinear, so none lies on line ``ab``.
+    circle(aby). No three landmarks are collinear, so none lies on line ``ab``. A ``z`` off
+    the circle has ``t_z`` other than ``t_x = t_y``, so neither test against it ties.
 
     Examples
     --------
-    >>> pencil_same_side(True, False, False), pencil_same_side(True, True, False)
-    (True, False)
-    >>> pencil_same_side(False, False, True) is None  # one circle through all four
+    Line ``ab`` the x-axis; circle(abp) holds ``inner[p]``, passes through ``cocircular[p]``:
+
+    >>> inner = {"x": set(), "y": {"x"}, "z": set(), "w": set()}
+    >>> cocircular = {"x": {"w"}, "y": set(), "z": set(), "w": {"x"}}
+    >>> inside, on = (lambda p, q: q in inner[p]), (lambda p, q: q in cocircular[p])
+    >>> pencil_same_side("x", "y", inside, on, "xyzw")
     True
     """
-    if y_in_abx != x_in_aby:
+    if x == y:
         return True
-    if y_in_abx or not x_on_aby:
+    y_in, x_in = inside(x, y), inside(y, x)
+    if y_in != x_in:
+        return True
+    if y_in or not on(y, x):
         return False
-    return None
+    z = next(z for z in others if z not in (x, y) and not on(x, z))
+
+    def side(p: str) -> bool:
+        return pencil_same_side(p, z, inside, on, others)
+
+    return side(x) == side(y)
 
 
 def triple(a: str, b: str, c: str) -> Triangle:
@@ -347,17 +365,14 @@ class Memory:
         >>> m.same_side("l1", "l2", "l3", "l5"), m.same_side("l1", "l2", "l3", "l4")
         (True, False)
         """
-        if x == y:
-            return True
         idx = self._idx
-        y_in = idx[y] in self._inside_set(a, b, x)
-        x_in = idx[x] in self._inside_set(a, b, y)
-        same = pencil_same_side(y_in, x_in, not x_in and x in self.on_circle((a, b, y)))
-        if same is not None:
-            return same
-        on = {a, b, x, y, *self.on_circle((a, b, x))}
-        z = next(z for z in self.labels if z not in on)  # the circle holds not all landmarks
-        return self.same_side(a, b, x, z) == self.same_side(a, b, y, z)
+        return pencil_same_side(
+            x,
+            y,
+            lambda p, q: idx[q] in self._inside_set(a, b, p),
+            lambda p, q: q in (a, b) or q in self.on_circle((a, b, p)),
+            self.labels,
+        )
 
     def tied(self, triangles: Iterable[Triangle], among: Iterable[str] | None = None) -> list[str]:
         """The first of the remembered ``triangles`` (in sorted order) whose circle has

@@ -86,13 +86,14 @@ class Sides:
         hit = self._same.get(key)
         if hit is None:
             self.tests += 1
-            at_x, at_y = self.nav.circumcenter(p, q, x), self.nav.circumcenter(p, q, y)
-            x_in = at_y.closer(x, p)
-            hit = pencil_same_side(at_x.closer(y, p), x_in, not x_in and at_y.equidistant(x, p))
-            if hit is None:  # one circle through the four: a landmark off it decides
-                z = next(z for z in at_x if not at_x.equidistant(z, p))
-                hit = self.same_side(p, q, x, z) == self.same_side(p, q, y, z)
-            self._same[key] = hit
+            nav = self.nav
+            hit = self._same[key] = pencil_same_side(
+                x,
+                y,
+                lambda u, v: nav.circumcenter(p, q, u).closer(v, p),
+                lambda u, v: nav.circumcenter(p, q, u).equidistant(v, p),
+                nav.circumcenter(p, q, x),  # nearest first, p and q on the circle
+            )
         return hit
 
     def orient(self, p: str, q: str, r: str) -> int:
