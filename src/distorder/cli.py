@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 import numpy as np
 
 from . import __version__
+from ._words import many
 from .learning import attach
 from .progress import progress
 from .robot import (
@@ -568,17 +569,6 @@ def _bound(
     return out + ")"
 
 
-def _many(k: int, noun: str) -> str:
-    """``k`` of ``noun``, with thousands separators and the plural's ``s`` where it is one.
-
-    Examples
-    --------
-    >>> _many(1, "navigation"), _many(4060, "navigation")
-    ('1 navigation', '4,060 navigations')
-    """
-    return f"{k:,} {noun}" + ("" if k == 1 else "s")
-
-
 def _length(x: float) -> str:
     """A length for the summary: six significant digits (every digit of the integer part
     where it has more), with thousands separators; an exponent only outside 1e-3 to 1e15.
@@ -630,9 +620,9 @@ def _plot_result(
     if ver is not None and not ver.matches_qhull and scores is not None:  # a noisy run's guess
         learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
     else:
-        learned = _many(len(result.triangles), "Delaunay triangle")
+        learned = many(len(result.triangles), "Delaunay triangle")
     ax.set_title(
-        f"{result.strategy}: {learned}, {_many(result.counters['navigations'], 'navigation')}",
+        f"{result.strategy}: {learned}, {many(result.counters['navigations'], 'navigation')}",
         fontsize=10,
     )
     _save(ax, path, dpi)
@@ -768,8 +758,8 @@ def _graphs(
     for name in names:
         c = checks[name]
         verdict = "matches the truth" if c.matches else f"DIFFERS: {_differences(c)}"
-        print(f"{name + ' graph':>14}: {_many(len(learned[name]), 'edge')}, {verdict}")
-    print(f"{'graphs cost':>14}: {_many(spent, 'navigation')} more")
+        print(f"{name + ' graph':>14}: {many(len(learned[name]), 'edge')}, {verdict}")
+    print(f"{'graphs cost':>14}: {many(spent, 'navigation')} more")
     doc["graphs"] = {name: [list(e) for e in learned[name]] for name in names}
     doc["graphs_verification"] = {name: checks[name].as_dict() for name in names}
     doc["stats"]["graph_navigations"] = spent
@@ -825,7 +815,7 @@ def cmd_route(args: argparse.Namespace) -> int:
     before = robot.counters.navigations
     path = route(robot, result.edges, args.source, args.target, rule=args.rule)
     m = route_metrics(L, path, edges_of(true_triangles(L)))
-    print(f"route ({args.rule}, {_many(len(path) - 1, 'hop')}): {_names(path)}")
+    print(f"route ({args.rule}, {many(len(path) - 1, 'hop')}): {_names(path)}")
     print(
         f"length {_length(m['length'])}, straight {_length(m['straight'])}, shortest in the "
         f"Delaunay graph {_length(m['shortest_in_graph'])} (stretch "
@@ -887,7 +877,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
     print(_names(result.hull))
-    spent = _many(result.counters["navigations"], "navigation")
+    spent = many(result.counters["navigations"], "navigation")
     print(
         f"{len(result.hull)} hull landmarks, {spent}; "
         + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
@@ -944,7 +934,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
             if laps.inside
             else f"LOOP CHECK FAILED: {'; '.join(laps.failures)}"
         )
-        print(f"drove {_many(laps.laps, 'lap')} of {_length(laps.lap_length)}: {verdict}")
+        print(f"drove {many(laps.laps, 'lap')} of {_length(laps.lap_length)}: {verdict}")
         doc.update(laps=laps.laps, lap_length=laps.lap_length, laps_check=laps.as_dict())
     stats = {
         "navigations": learned,

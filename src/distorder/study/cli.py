@@ -44,6 +44,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from .._words import many
 from ..robot.strategies import STRATEGIES
 from .runner import SCHEDULER_TIMEOUT
 from .spec import StudyError, load_spec
@@ -292,7 +293,7 @@ def cmd_study(args: argparse.Namespace) -> int:
                     cores=args.cores,
                 ) as (client, workers):
                     start = time.perf_counter() - t0
-                    where = f"on {workers} Dask worker" + ("s" if workers != 1 else "")
+                    where = f"on {many(workers, 'Dask worker')}"
                     out = execute(
                         spec.runs,
                         store,

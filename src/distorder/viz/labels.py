@@ -56,6 +56,8 @@ from matplotlib.transforms import Bbox, IdentityTransform
 from numpy.typing import NDArray
 from shapely.geometry import Polygon, box
 
+from .._words import many
+
 __all__ = [
     "AROUND",
     "CENTRE",
@@ -479,7 +481,7 @@ def omitted_words(omitted: Sequence[str]) -> str:
     '40 labels not shown (no room): l0, l1, l2 and 37 more'
     """
     n = len(omitted)
-    words = f"{n} label{'' if n == 1 else 's'} not shown (no room): "
+    words = f"{many(n, 'label')} not shown (no room): "
     if n <= NAMED[0]:
         return words + ", ".join(omitted)
     return words + ", ".join(omitted[: NAMED[1]]) + f" and {n - NAMED[1]} more"

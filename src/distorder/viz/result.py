@@ -24,6 +24,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 
+from .._words import many
 from ..robot.strategies.result import LearnResult, edges_of, triple
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
@@ -82,8 +83,7 @@ def noisy_words(sensor: dict[str, Any]) -> str:
     model = sensor.get("model", "exact")
     noise = f"σ {sensor.get('sigma', 0):g} dB" if model == "rssi" else f"p {sensor.get('p', 0):g}"
     k = sensor.get("polls", 1)
-    polls = f"{k} poll" + ("" if k == 1 else "s")
-    return f"{model} sensor, {noise}, {polls}, seed {sensor.get('seed', 0)}"
+    return f"{model} sensor, {noise}, {many(k, 'poll')}, seed {sensor.get('seed', 0)}"
 
 
 Edge = tuple[str, str]
