@@ -370,3 +370,17 @@ def test_a_dry_run_counts_what_is_to_do_and_creates_nothing(tmp_path, capsys):
     empty.mkdir()
     argv = ["study", str(tmp_path / "s.toml"), "--out", str(empty), "--dry-run"]
     assert main(argv) == 0 and not list(empty.iterdir())
+
+
+@pytest.mark.parametrize("dry", [False, True])
+def test_a_folder_another_version_wrote_is_refused_by_a_run_and_a_dry_run(tmp_path, capsys, dry):
+    """Rows with other columns (another version of distorder wrote them) are refused in one
+    line before any run; the dry run read only their ``run_id`` and counted them done."""
+    out = tmp_path / "runs"
+    with Store(out, {"n": "int64", "layout": "string"}) as store:
+        store.commit([{"run_id": "x1", "n": 6, "layout": "uniform"}])
+    before = sorted(p.name for p in out.iterdir())
+    code, _ = study(tmp_path, TINY, *(["--dry-run"] if dry else []))
+    assert code == 2
+    one_line_error(capsys, str(out), "other columns", "choose a new --out")
+    assert sorted(p.name for p in out.iterdir()) == before

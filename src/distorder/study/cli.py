@@ -257,12 +257,12 @@ def cmd_study(args: argparse.Namespace) -> int:
     from .store import Store
 
     if args.dry_run:  # counts what is done, writes nothing (no store, no lock)
-        from .store import read_results
+        from .store import committed_ids, schema
 
         folder = Path(args.out)
         if folder.exists() and not folder.is_dir():
             raise StudyError(f"--out {args.out}: is a file; name a folder for the results")
-        done = set(read_results(folder, ["run_id"]).column("run_id").to_pylist())
+        done = committed_ids(folder, schema(spec.columns))
         todo = sum(r.run_id not in done for r in spec.runs)
         where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"
         print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {where}")

@@ -49,7 +49,16 @@ import pyarrow.parquet as pq
 
 from .spec import RESULT_COLUMNS, StudyError
 
-__all__ = ["META_KEY", "RESULT_COLUMNS", "Store", "part_files", "read_results", "schema", "studies"]
+__all__ = [
+    "META_KEY",
+    "RESULT_COLUMNS",
+    "Store",
+    "committed_ids",
+    "part_files",
+    "read_results",
+    "schema",
+    "studies",
+]
 
 #: The key of a part file's schema metadata that holds the study's name and description.
 META_KEY = b"distorder.study"
@@ -125,6 +134,38 @@ def studies(directory: str | Path) -> list[dict[str, str]]:
     return out
 
 
+def committed_ids(directory: str | Path, rows: pa.Schema) -> set[str]:
+    """The ``run_id`` of every run committed in ``directory`` (none if it has no part file
+    or does not exist), after checking that its rows have the columns of ``rows`` (the
+    schema of :func:`schema`): a folder another study wrote is refused, by name.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> d = tempfile.mkdtemp()
+    >>> with Store(d, {"n": "int64"}) as store:
+    ...     _ = store.commit([{"run_id": "a1", "n": 5}])
+    >>> committed_ids(d, schema({"n": "int64"}))
+    {'a1'}
+    >>> committed_ids(d, schema({"seed": "int64"}))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    distorder.study.spec.StudyError: ...: its rows have other columns (n, seed): ...
+    >>> import shutil; shutil.rmtree(d)
+    """
+    files = part_files(directory)
+    if not files:
+        return set()
+    have = files[0][1]
+    if not have.equals(rows):
+        theirs, ours = set(have.names), set(rows.names)
+        diff = sorted(theirs ^ ours) or ["the column types"]
+        raise StudyError(
+            f"{directory}: its rows have other columns ({', '.join(diff)}): another "
+            "study or version of distorder wrote them; choose a new --out"
+        )
+    return set(read_results(directory, ["run_id"]).column("run_id").to_pylist())
+
+
 class Store:
     """The Parquet dataset in ``directory`` (created if missing), locked while open; its
     files record the study's ``name`` and ``description`` (:func:`studies`)."""
@@ -161,18 +202,7 @@ class Store:
             raise
 
     def _read_ids(self) -> set[str]:
-        files = part_files(self.directory)
-        if not files:
-            return set()
-        have = files[0][1]
-        if not have.equals(self.schema):
-            theirs, ours = set(have.names), set(self.schema.names)
-            diff = sorted(theirs ^ ours) or ["the column types"]
-            raise StudyError(
-                f"{self.directory}: its rows have other columns ({', '.join(diff)}): another "
-                "study or version of distorder wrote them; choose a new --out"
-            )
-        return set(read_results(self.directory, ["run_id"]).column("run_id").to_pylist())
+        return committed_ids(self.directory, self.schema)
 
     def ids(self) -> set[str]:
         """The ``run_id`` of every run committed in the folder."""
