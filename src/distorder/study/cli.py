@@ -36,14 +36,12 @@ import argparse
 import os
 import re
 import shutil
-import signal
 import sys
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from .._signals import sigterm_raises
 from .._words import many
 from ..robot.strategies import STRATEGIES
 from .runner import SCHEDULER_TIMEOUT
@@ -223,22 +221,6 @@ class Terminated(KeyboardInterrupt):
     stops as at Ctrl-C, its cluster closed; the runs committed stay (exit 143)."""
 
 
-@contextmanager
-def _terminable() -> Iterator[None]:
-    """SIGTERM raises :class:`Terminated` while inside (where the study's cluster is
-    open): by default it ends the process at once, and the worker processes' semaphores
-    were left to Python's resource tracker, which warned of them."""
-
-    def stop(signum: int, frame: object) -> None:
-        raise Terminated
-
-    old = signal.signal(signal.SIGTERM, stop)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, old)
-
-
 def _require() -> None:
     try:
         import distributed  # noqa: F401
@@ -270,7 +252,7 @@ def cmd_study(args: argparse.Namespace) -> int:
             print(_job_script(args), end="")
         return _exit(args.out, spec) if folder.exists() else 0
     with (
-        _terminable(),
+        sigterm_raises(Terminated),
         Store(args.out, spec.columns, name=spec.name, description=spec.description) as store,
     ):
         have = store.ids()

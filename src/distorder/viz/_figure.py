@@ -22,7 +22,6 @@ import os
 import secrets
 import signal
 import stat
-import threading
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from decimal import Decimal
@@ -38,6 +37,7 @@ from matplotlib.figure import Figure, FigureBase
 from matplotlib.legend import Legend
 from numpy.typing import NDArray
 
+from .._signals import sigterm_raises
 from ..world.landmarks import Landmarks
 
 __all__ = [
@@ -237,30 +237,18 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     # created as open() creates a file (the umask applies); a file replaced keeps its mode
     mode = stat.S_IMODE(p.stat().st_mode) if p.exists() else None
     os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
-    catch = (
-        threading.current_thread() is threading.main_thread()
-        and signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
-    )
-
-    def stop(signum: int, frame: object) -> None:
-        raise _Terminated
-
-    if catch:
-        signal.signal(signal.SIGTERM, stop)
-    try:
-        yield tmp
-        if mode is not None:
-            os.chmod(tmp, mode)
-        os.replace(tmp, p)
-    except BaseException as e:
-        tmp.unlink(missing_ok=True)
-        if isinstance(e, _Terminated):
-            signal.signal(signal.SIGTERM, signal.SIG_DFL)
-            signal.raise_signal(signal.SIGTERM)  # ends the process, as SIGTERM would have
-        raise
-    finally:
-        if catch:
-            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    with sigterm_raises(_Terminated):
+        try:
+            yield tmp
+            if mode is not None:
+                os.chmod(tmp, mode)
+            os.replace(tmp, p)
+        except BaseException as e:
+            tmp.unlink(missing_ok=True)
+            if isinstance(e, _Terminated):
+                signal.signal(signal.SIGTERM, signal.SIG_DFL)
+                signal.raise_signal(signal.SIGTERM)  # ends the process, as SIGTERM would have
+            raise
 
 
 STEPS = 1e9
