@@ -95,10 +95,13 @@ def test_feedback_runs_record_exact_trajectories(L, start):
             run()
         except StuckError as e:
             assert "comes to rest" in str(e)
-            last = world.record(robot).trajectory[-1]
+            trajectory = world.record(robot).trajectory
+            last = next(v for v in reversed(trajectory) if v.motion is not None)
             x, y = longest_side(L, a, b, c)
             assert isinstance(last.motion, Slide) and {last.motion.a, last.motion.b} == {x, y}
-            q = world.vertex_point(last)
+            # the run ends where the engine refused to go on: on that bisector, recorded
+            q = world.position(robot)
+            assert world.vertex_point(trajectory[-1]) == q
             assert true_reading(L, q, [x, y]).equidistant(x, y)
         else:
             assert world.position(robot) == exact_circumcenter(L, a, b, c)

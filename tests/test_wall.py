@@ -6,8 +6,12 @@ from __future__ import annotations
 import ast
 import importlib
 import importlib.util
+import math
 import pkgutil
+from itertools import combinations
 from pathlib import Path
+
+import pytest
 
 import distorder.robot.strategies as strategies
 from distorder.robot import AWAY, TOWARD, Equidistant, Reading, Robot
@@ -221,3 +225,76 @@ def test_the_object_graph_walk_finds_a_planted_leak():
     assert _leaks(Holder(world)) == ["World"]
     assert _leaks(Holder(world.record(robot))) == ["RunRecord"]
     assert isinstance(robot, Robot)
+
+
+# -- an error ends a run where the robot is: no free look-ahead ----------------------------------
+class _Abort(Exception):
+    pass
+
+
+def _aborting(k: int, inner=None):
+    """A stop condition (or, with ``inner``, a policy) that raises at its ``k``-th call."""
+    calls = []
+
+    def f(r):
+        calls.append(r)
+        if len(calls) >= k:
+            raise _Abort
+        return inner(r) if inner is not None else False
+
+    return f, calls
+
+
+ABC = ("l1", "l2", "l3")
+
+
+def _algorithm3(r):
+    return TOWARD(r.last_of(ABC))
+
+
+@pytest.mark.parametrize(("engine", "keep"), [("exact", True), ("exact", False), ("polling", True)])
+def test_a_policy_that_raises_leaves_the_robot_where_it_was_asked_and_charges_the_way(engine, keep):
+    """A strategy that stops a run by raising (here Algorithm 3's policy, at each of its
+    calls in turn) was put back where the run began at no cost (exact engine) or left
+    uncharged (polling): a free look along the way. Now it stands where it was when the
+    error came, and Algorithm 3 resumed from there (it reads only where it is) ends where
+    and as far as one unbroken run does."""
+    L = generate(12, seed=3)
+    ws = World(L)
+    whole = ws.robot("l4", engine=engine, keep_trajectory=keep)
+    counted, calls = _aborting(10**9, _algorithm3)
+    whole.run(counted, Equidistant(*ABC), track=ABC)
+    assert len(calls) >= 2
+    for k in range(1, len(calls) + 1):
+        w = World(L)
+        robot = w.robot("l4", engine=engine, keep_trajectory=keep)
+        policy, seen = _aborting(k, _algorithm3)
+        with pytest.raises(_Abort):
+            robot.run(policy, Equidistant(*ABC), track=ABC)
+        assert (w.path_length(robot) > 0) == (k > 1)  # the first call is at the start
+        if engine == "exact":  # where the policy was asked (it reads the order just after)
+            here = w.reading_at(w.position(robot)).restrict(ABC)
+            for a, b in combinations(ABC, 2):
+                assert not here.closer(a, b) or seen[-1].closer(a, b), (here, seen[-1])
+        if keep:
+            assert w.vertex_point(w.record(robot).trajectory[-1]) == w.position(robot)
+        robot.run(_algorithm3, Equidistant(*ABC), track=ABC)
+        total, one = w.path_length(robot), ws.path_length(whole)
+        if engine == "exact":
+            assert w.position(robot) == ws.position(whole)
+        assert total == pytest.approx(one, rel=1e-9 if engine == "exact" else 0.02)
+
+
+@pytest.mark.parametrize("engine", ["exact", "polling"])
+def test_a_stop_that_raises_is_no_free_look_along_the_way(engine):
+    """The outside audit's look-ahead: TOWARD(l2) with a stop that raises at its 20th
+    reading, then TOWARD(l2) again, cost the second leg only."""
+    w = World(generate(30, seed=1))
+    robot = w.robot("l1", engine=engine)
+    stop, seen = _aborting(20)
+    with pytest.raises(_Abort):
+        robot.toward("l2", until=stop)
+    assert len(seen) == 20 and w.path_length(robot) > 0
+    robot.toward("l2")
+    (x1, y1), (x2, y2) = w.landmarks["l1"], w.landmarks["l2"]
+    assert w.path_length(robot) == pytest.approx(math.hypot(x2 - x1, y2 - y1), rel=1e-6)

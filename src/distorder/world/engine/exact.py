@@ -1007,8 +1007,14 @@ class ExactEngine:
         end = None if eq is None else _stop_time(G0, G1, eq, toward)
         times = _crossings(G0, G1)
         if end is None:
-            if not toward:
+            if not toward:  # it crosses them all, then nothing: it stops at the last one
                 cnt.sensor_events += _distinct(times)
+                last = None
+                for t in times:
+                    if last is None or t[0] * last[1] > last[0] * t[1]:
+                        last = t
+                step = _length(DX, DY, W * self._scale)
+                self._stopped_by_error(tr, X, Y, W, DX, DY, last, 0.0, step, cnt.runs - 1)
                 raise EscapeError(
                     f"{prim} meets no further bisector: the robot would move away forever"
                 )
@@ -1070,6 +1076,9 @@ class ExactEngine:
         previous: Primitive | Slide | None = None
         events = 0
         path = 0.0
+        reached: tuple[int, int] | None = None  # as in run(): where an error leaves it
+        DX = DY = 0
+        step = 0.0
         try:
             while True:
                 kind, DX, DY, to_target, motion, _ = move
@@ -1097,6 +1106,7 @@ class ExactEngine:
                         if at_rest is not None:
                             num, den = at_rest  # at rest at the midpoint first
                         else:
+                            reached = (num, den)
                             events += 1
                             if events > max_events:
                                 raise BudgetError(
@@ -1128,6 +1138,7 @@ class ExactEngine:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
                         )
+                    reached = (num, den)
                     events += 1
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
@@ -1145,6 +1156,7 @@ class ExactEngine:
                         self.record.path_length += path
                         return _reading(labs, at_order, at_ties)
                     # the policy changes its choice here: Proposition 1 decides what follows
+                    reached = None
                     U, V = _offsets(lx, ly, X, Y, W)
                     G0 = _norms(U, V)
                     move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
@@ -1153,6 +1165,9 @@ class ExactEngine:
                         self.record.path_length += path
                         return _reading(labs, at_order, at_ties)
                     break
+        except BaseException:
+            self._stopped_by_error(tr, X, Y, W, DX, DY, reached, path, step, cnt.runs - 1)
+            raise
         finally:
             cnt.sensor_events += events
 
@@ -1231,11 +1246,16 @@ class ExactEngine:
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
         choices = _Choices(policy, labs)
-        move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
         previous: Primitive | Slide | None = None
         events = 0
         path = 0.0
+        # where an error leaves the robot: the event reached last on the segment from
+        # (X, Y, W), at time reached[0] / reached[1] along (DX, DY), ``step`` a unit of time
+        reached: tuple[int, int] | None = None
+        DX = DY = 0
+        step = 0.0
         try:
+            move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
             while move is not None:
                 kind, DX, DY, to_target, motion, _ = move
                 if motion != previous:  # a slide that goes on past a crossing is one slide
@@ -1264,6 +1284,7 @@ class ExactEngine:
                         if at_rest is not None:
                             num, den = at_rest  # at rest at the midpoint first
                             jt = None
+                        reached = (num, den)
                         if jt is not None:
                             events += 1
                             if events > max_events:
@@ -1305,7 +1326,7 @@ class ExactEngine:
                         raise EscapeError(
                             f"{motion} meets no further bisector: the robot would move away forever"
                         )
-                    num, den = ev
+                    num, den = reached = ev
                     events += 1
                     at_one = to_target and num == den
                     travelled = path + _travel(step, DX, DY, ws, num, den)
@@ -1355,6 +1376,7 @@ class ExactEngine:
                     # the policy changes its choice here: Proposition 1 decides what follows
                     path = travelled
                     X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                    reached = None
                     G0 = _squared(tr, X, Y, W)
                     move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
                     if move is None:  # a TOWARD done where the policy changed (or at rest)
@@ -1366,8 +1388,40 @@ class ExactEngine:
             self.pos = (X, Y, W)
             rec.path_length += path
             return at
+        except BaseException:
+            self._stopped_by_error(tr, X, Y, W, DX, DY, reached, path, step, run_id)
+            raise
         finally:
             cnt.sensor_events += events
+
+    def _stopped_by_error(
+        self,
+        tr: _Tracked,
+        X: int,
+        Y: int,
+        W: int,
+        DX: int,
+        DY: int,
+        reached: tuple[int, int] | None,
+        path: float,
+        step: float,
+        run_id: int,
+    ) -> None:
+        """A run that ends in an error (a budget, an escape, a stop condition or a policy
+        that raised) leaves the robot where it was when the error came: at the event
+        ``reached`` last on its segment from ``(X, Y, W)`` along ``(DX, DY)``, or at the
+        segment's start, with the path up to there charged and the point recorded (a
+        strategy that catches the error is where it went, at the cost of going there)."""
+        if reached is not None:
+            num, den = reached
+            ws = W * self._scale
+            path += _travel(step, DX, DY, ws, num, den)
+            X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+        self.pos = (X, Y, W)
+        self.record.path_length += path
+        if self.record.keep_trajectory:
+            at = _reading(tr.labs, *rank(_squared(tr, X, Y, W)))
+            self.record.add(Vertex(X, Y, W, at, None, None, run_id))
 
 
 _PAIRS = ExactEngine.SMALL * (ExactEngine.SMALL - 1) // 2

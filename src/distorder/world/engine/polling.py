@@ -264,119 +264,128 @@ class PollingEngine:
         prev = (0.0, 0.0)  # the heading of the last step
         trail: deque[tuple[float, float]] | None = deque(maxlen=self.REST) if stop.rest else None
         side: dict[str, bool] | None = None  # a Joins stop: watched farther than its a?
-        while True:
-            changed = reading != last
-            quiet_polls = 0 if changed else quiet_polls + 1
-            if changed and last is not None:
-                events += 1
-                cnt.sensor_events += 1
-                if events > self.budget.events(len(T)):
-                    raise BudgetError(
-                        f"run exceeded its budget of {self.budget.events(len(T))} sensor events"
-                    )
-            if joins is not None:  # a watched one has crossed a (or is tied with it)
-                if side is None:
-                    side = {x: reading.closer(joins.a, x) for x in joins.labels}
-                flipped = [x for x in joins.labels if reading.closer(joins.a, x) != side[x]]
-                tied = [x for x in joins.labels if reading.equidistant(x, joins.a)]
-                if tied or flipped:
-                    joins.joined = (tied or flipped)[0]
-                done = bool(tied or flipped)
-            elif eq_labels is None:
-                done = stop(reading)
-            elif reading.equidistant(*eq_labels):
-                done = True
-            elif len(eq_labels) == 2:
-                done = reading.closer(*eq_labels) != initial_pair and self._switched(*eq_labels)
-            elif self._sensor is not None and self._sensor.vertex > 0:
-                done = self._spread(eq_labels) <= self._sensor.vertex
-                if done:  # confirmed standing, on CONFIRM times the polls, without lag
-                    reading = self._noisy_reading(T, CONFIRM * self._sensor.polls)
+        try:
+            while True:
+                changed = reading != last
+                quiet_polls = 0 if changed else quiet_polls + 1
+                if changed and last is not None:
+                    events += 1
                     cnt.sensor_events += 1
-                    done = self._spread(eq_labels) <= self._sensor.standing_vertex
-                    rejected += not done
-            else:
-                history.append(tuple(lab for lab in reading.order if lab in eq_labels))
-                done = _near_vertex(set(history))
-            if trail is not None and not done:  # at rest: it has not moved on for REST polls
-                trail.append((self._x, self._y))
-                x0, y0 = trail[0]
-                moved = math.hypot(self._x - x0, self._y - y0)
-                done = len(trail) == self.REST and moved <= 2 * delta
-            if done:
-                rec.add(Vertex(*self._frame(), reading, None, None, run_id))
-                rec.path_length += path
-                self.pos = self._frame()
-                return reading
-            strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
-            prim = policy(strict)
-            g = target_index(self._index, prim)
-            dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
-            dist = math.hypot(dx, dy)
-            if not math.isfinite(dist):
-                raise MotionError(
-                    f"the polling engine cannot move {prim}: the distance overflows floats; "
-                    "use the exact engine"
-                )
-            if prim != last_prim:
-                cnt.primitives += 1
-            if changed or prim != last_prim:
-                rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
-            turned = last_prim is not None and prim != last_prim
-            last, last_prim = reading, prim
-            step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
-            near = None if self._sensor is None else self._sensor.slow_within
-            slow = eq_labels is not None and near is not None and self._spread(eq_labels) < near
-            if slow:
-                step = delta / FINE
-            if prim.kind == "toward":
-                if dist <= step:  # arrives within this step
-                    path += dist
-                    self._x, self._y = self._fx[g], self._fy[g]
-                    reading = self._reading(T)
+                    if events > self.budget.events(len(T)):
+                        raise BudgetError(
+                            f"run exceeded its budget of {self.budget.events(len(T))} sensor events"
+                        )
+                if joins is not None:  # a watched one has crossed a (or is tied with it)
+                    if side is None:
+                        side = {x: reading.closer(joins.a, x) for x in joins.labels}
+                    flipped = [x for x in joins.labels if reading.closer(joins.a, x) != side[x]]
+                    tied = [x for x in joins.labels if reading.equidistant(x, joins.a)]
+                    if tied or flipped:
+                        joins.joined = (tied or flipped)[0]
+                    done = bool(tied or flipped)
+                elif eq_labels is None:
+                    done = stop(reading)
+                elif reading.equidistant(*eq_labels):
+                    done = True
+                elif len(eq_labels) == 2:
+                    done = reading.closer(*eq_labels) != initial_pair and self._switched(*eq_labels)
+                elif self._sensor is not None and self._sensor.vertex > 0:
+                    done = self._spread(eq_labels) <= self._sensor.vertex
+                    if done:  # confirmed standing, on CONFIRM times the polls, without lag
+                        reading = self._noisy_reading(T, CONFIRM * self._sensor.polls)
+                        cnt.sensor_events += 1
+                        done = self._spread(eq_labels) <= self._sensor.standing_vertex
+                        rejected += not done
+                else:
+                    history.append(tuple(lab for lab in reading.order if lab in eq_labels))
+                    done = _near_vertex(set(history))
+                if trail is not None and not done:  # at rest: it has not moved on for REST polls
+                    trail.append((self._x, self._y))
+                    x0, y0 = trail[0]
+                    moved = math.hypot(self._x - x0, self._y - y0)
+                    done = len(trail) == self.REST and moved <= 2 * delta
+                if done:
                     rec.add(Vertex(*self._frame(), reading, None, None, run_id))
                     rec.path_length += path
                     self.pos = self._frame()
                     return reading
-                ux, uy = dx / dist, dy / dist
-            elif prim.kind == "away":
-                if dist == 0.0:
-                    raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
-                ux, uy = -dx / dist, -dy / dist
-                if self._sensor is not None:  # noisy readings never go quiet: ask the truth
-                    escaping = False
-                    if round(path / delta) % 64 == 63:  # the truth never changes again, and
-                        true = self._reading_exact(T)  # on it the policy moves away too
-                        escaping = policy(true) == prim and self._escapes(T, true, ux, uy)
-                else:
-                    escaping = bool(quiet_polls) and quiet_polls % 64 == 0
-                    escaping = escaping and self._escapes(T, reading, ux, uy)
-                if escaping:
-                    rec.path_length += path
-                    raise EscapeError(
-                        f"{prim} meets no further bisector: the robot would move away forever"
-                    )
-            else:
-                raise MotionError(f"unknown primitive kind {prim.kind!r}")
-            heading = (ux, uy)
-            if turned and self._sensor is not None:  # it turned: slide on (Proposition 1)
-                sx, sy = ux + prev[0], uy + prev[1]
-                norm = math.hypot(sx, sy)
-                if norm > 1e-9:
-                    ux, uy = sx / norm, sy / norm
-            prev = heading
-            x, y = self._x + step * ux, self._y + step * uy
-            if x == self._x and y == self._y:
-                raise MotionError(
-                    f"the polling step delta = {delta:g} does not move the robot at "
-                    f"({self._x:g}, {self._y:g}) in floats: choose delta above "
-                    f"{4e-16 * max(abs(self._x), abs(self._y)):.1g} or the exact engine"
+                strict = (
+                    reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
                 )
-            self._x, self._y = x, y
-            path += step
-            if path > max_path:
-                raise BudgetError(f"run exceeded its path budget of {max_path:g}")
-            if slow and rejected >= self.REJECTED and self._sensor is not None:  # stop and go
-                reading = self._noisy_reading(T, self._sensor.polls)
-            else:
-                reading = self._reading(T)
+                prim = policy(strict)
+                g = target_index(self._index, prim)
+                dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
+                dist = math.hypot(dx, dy)
+                if not math.isfinite(dist):
+                    raise MotionError(
+                        f"the polling engine cannot move {prim}: the distance overflows floats; "
+                        "use the exact engine"
+                    )
+                if prim != last_prim:
+                    cnt.primitives += 1
+                if changed or prim != last_prim:
+                    rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
+                turned = last_prim is not None and prim != last_prim
+                last, last_prim = reading, prim
+                step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
+                near = None if self._sensor is None else self._sensor.slow_within
+                slow = eq_labels is not None and near is not None and self._spread(eq_labels) < near
+                if slow:
+                    step = delta / FINE
+                if prim.kind == "toward":
+                    if dist <= step:  # arrives within this step
+                        path += dist
+                        self._x, self._y = self._fx[g], self._fy[g]
+                        reading = self._reading(T)
+                        rec.add(Vertex(*self._frame(), reading, None, None, run_id))
+                        rec.path_length += path
+                        self.pos = self._frame()
+                        return reading
+                    ux, uy = dx / dist, dy / dist
+                elif prim.kind == "away":
+                    if dist == 0.0:
+                        raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
+                    ux, uy = -dx / dist, -dy / dist
+                    if self._sensor is not None:  # noisy readings never go quiet: ask the truth
+                        escaping = False
+                        if round(path / delta) % 64 == 63:  # the truth never changes again, and
+                            true = self._reading_exact(T)  # on it the policy moves away too
+                            escaping = policy(true) == prim and self._escapes(T, true, ux, uy)
+                    else:
+                        escaping = bool(quiet_polls) and quiet_polls % 64 == 0
+                        escaping = escaping and self._escapes(T, reading, ux, uy)
+                    if escaping:
+                        raise EscapeError(
+                            f"{prim} meets no further bisector: the robot would move away forever"
+                        )
+                else:
+                    raise MotionError(f"unknown primitive kind {prim.kind!r}")
+                heading = (ux, uy)
+                if turned and self._sensor is not None:  # it turned: slide on (Proposition 1)
+                    sx, sy = ux + prev[0], uy + prev[1]
+                    norm = math.hypot(sx, sy)
+                    if norm > 1e-9:
+                        ux, uy = sx / norm, sy / norm
+                prev = heading
+                x, y = self._x + step * ux, self._y + step * uy
+                if x == self._x and y == self._y:
+                    raise MotionError(
+                        f"the polling step delta = {delta:g} does not move the robot at "
+                        f"({self._x:g}, {self._y:g}) in floats: choose delta above "
+                        f"{4e-16 * max(abs(self._x), abs(self._y)):.1g} or the exact engine"
+                    )
+                self._x, self._y = x, y
+                path += step
+                if path > max_path:
+                    raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                if slow and rejected >= self.REJECTED and self._sensor is not None:  # stop and go
+                    reading = self._noisy_reading(T, self._sensor.polls)
+                else:
+                    reading = self._reading(T)
+        except BaseException:
+            # an error (a budget, an escape, a stop or a policy that raised) leaves the robot
+            # where it is, the path up to there charged (ExactEngine._stopped_by_error)
+            self.pos = self._frame()
+            rec.path_length += path
+            rec.add(Vertex(*self.pos, reading, None, None, run_id))
+            raise
