@@ -4,9 +4,13 @@ a distance, a path length or the truth (the paper's robot has no odometry)."""
 from __future__ import annotations
 
 import ast
+import copy
+import copyreg
+import dataclasses
 import importlib
 import importlib.util
 import math
+import pickle
 import pkgutil
 from itertools import combinations
 from pathlib import Path
@@ -102,9 +106,15 @@ def test_strategies_read_no_private_attribute_they_did_not_define():
                 attr = node.attr
                 if attr.startswith("_") and not (attr.startswith("__") and attr.endswith("__")):
                     assert attr in own, f"{name}:{node.lineno} reaches behind the wall via .{attr}"
-                assert attr not in {"__dict__", "__closure__", "__self__", "__globals__"}, (
-                    f"{name}:{node.lineno} inspects an object via .{attr}"
-                )
+                assert attr not in {
+                    "__dict__",
+                    "__closure__",
+                    "__self__",
+                    "__globals__",
+                    "__reduce__",
+                    "__reduce_ex__",
+                    "__getstate__",
+                }, f"{name}:{node.lineno} inspects an object via .{attr}"
                 assert attr not in {"trajectory", "xy", "ix", "iy", "pos", "record"}, (
                     f"{name}:{node.lineno} reads .{attr}"
                 )
@@ -298,3 +308,75 @@ def test_a_stop_that_raises_is_no_free_look_along_the_way(engine):
     robot.toward("l2")
     (x1, y1), (x2, y2) = w.landmarks["l1"], w.landmarks["l2"]
     assert w.path_length(robot) == pytest.approx(math.hypot(x2 - x1, y2 - y1), rel=1e-6)
+
+
+# -- Python's own protocols: no copy of the robot, no pickle of the world -------------------------
+def test_a_robot_cannot_be_copied_or_pickled_by_any_of_pythons_protocols():
+    """The outside audit's cheats: ``copy.deepcopy(robot)`` made a shadow robot that learned
+    everything at no recorded cost; ``pickle`` and ``__reduce_ex__`` handed out the engine's
+    state (coordinates, position, path length), writable."""
+    robot = World(generate(12, seed=5)).robot()
+    ways = [
+        copy.copy,
+        copy.deepcopy,
+        pickle.dumps,
+        lambda r: r.__reduce_ex__(4),
+        lambda r: r.__reduce__(),
+        lambda r: r.__getstate__(),
+        lambda r: object.__reduce_ex__(r, 2),
+        lambda r: copyreg._reduce_ex(r, 1),
+    ]
+    for way in ways:
+        with pytest.raises(TypeError, match="cannot be copied or pickled"):
+            way(robot)
+
+
+def test_a_reading_copies_as_itself_and_pickles_as_its_labels():
+    """A reading is an immutable value (copy and deepcopy failed: ``Reading is immutable``);
+    pickled it is the labels and ties it shows, not the point it was taken at."""
+    world = World(generate(40, seed=2))
+    robot = world.robot()
+    robot.toward("l3", until=Equidistant("l3", "l7"))
+    full, part = robot.sense(), robot.sense(["l1", "l3", "l7"])
+    for r in (full, part, Reading(("a", "b", "c"), {2})):
+        assert copy.copy(r) is r and copy.deepcopy(r) is r
+        back = pickle.loads(pickle.dumps(r))
+        assert back == r and back.ties == r.ties and len(back.order) == len(r.order)
+        assert _leaks(back) == []
+    assert pickle.loads(pickle.dumps(part)).order == part.order  # its three labels only
+    res = learn(World(default_landmarks()).robot(), "paper")
+    again = copy.deepcopy(res)  # a paper result, with its memory of readings
+    assert again.memory.triangulation(["A", "B", "C", "D"]) == res.memory.triangulation(
+        ["A", "B", "C", "D"]
+    )
+
+
+def test_a_strategy_cannot_make_its_counts_look_cheaper():
+    """``robot.counters`` was the engine's live tally, writable: the counts a result records
+    (and the world's record's run numbers) were what the strategy set."""
+    robot = World(generate(12, seed=5)).robot()
+    robot.toward("l2")
+    c = robot.counters
+    for name in ("navigations", "primitives", "sensor_events", "slides", "runs"):
+        with pytest.raises(dataclasses.FrozenInstanceError):
+            setattr(c, name, 0)
+    assert robot.counters == c and c.primitives == 1 and c.sensor_events > 0
+    robot.toward("l3")
+    assert c.primitives == 1 and robot.counters.primitives == 2  # a snapshot, not a view
+
+
+def test_reading_an_unknown_label_is_an_error_with_or_without_ties():
+    """``equidistant`` of a label the reading lacks returned False on a reading without
+    ties (a stop asking it of an untracked label never fired) and raised with ties."""
+    for r in (Reading(("a", "b", "c")), Reading(("a", "b", "c"), {1})):
+        for ask in (
+            lambda r: r.equidistant("a", "zz"),
+            lambda r: r.equidistant("zz", "a"),
+            lambda r: r.closer("a", "zz"),
+        ):
+            with pytest.raises(KeyError, match="zz"):
+                ask(r)
+    big = Reading(tuple(f"x{i}" for i in range(20)))
+    with pytest.raises(KeyError, match="zz"):
+        big.equidistant("x1", "zz")
+    assert big.equidistant("x3", "x3") and not big.equidistant("x3", "x4")

@@ -27,7 +27,7 @@ from collections.abc import Callable, Iterable, Sequence
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from types import TracebackType
-from typing import Protocol
+from typing import NoReturn, Protocol, SupportsIndex
 
 from .motion import (
     AWAY,
@@ -48,12 +48,27 @@ __all__ = ["Body", "Counters", "Robot"]
 StopLike = Stop | Callable[[Reading], bool] | None
 
 
-@dataclass
+@dataclass(frozen=True, slots=True)
 class Counters:
     """What a strategy has done, counted (the costs the paper and its successors compare).
 
     Counts only: no path length, which the robot cannot measure (it lives on the world
-    side, :meth:`distorder.world.World.path_length`).
+    side, :meth:`distorder.world.World.path_length`). A snapshot, taken when
+    :attr:`Robot.counters` is read: the running tally is the world's, and a strategy
+    cannot change it.
+
+    Examples
+    --------
+    >>> from distorder.world import Landmarks, World
+    >>> robot = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])).robot()
+    >>> before = robot.counters
+    >>> _ = robot.toward("l2")
+    >>> before.primitives, robot.counters.primitives
+    (0, 1)
+    >>> before.primitives = 0
+    Traceback (most recent call last):
+    ...
+    dataclasses.FrozenInstanceError: cannot assign to field 'primitives'
     """
 
     navigations: int = 0
@@ -81,13 +96,14 @@ class Body(Protocol):
     """
 
     labels: tuple[str, ...]
-    counters: Counters
+
+    def counts(self) -> Counters: ...
 
     def sense(self, track: Sequence[int] | None = None) -> Reading: ...
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading: ...
 
-    def begin_navigation(self) -> None: ...
+    def begin_navigation(self) -> None: ...  # counts it
 
     def end_navigation(self, name: str) -> None: ...
 
@@ -101,6 +117,13 @@ def _as_stop(until: StopLike) -> Stop:
     if isinstance(until, Stop):
         return until
     return When(until)
+
+
+def _uncopyable() -> TypeError:
+    return TypeError(
+        "a robot cannot be copied or pickled: it is one body in one world "
+        "(ask the world for another robot)"
+    )
 
 
 class Robot:
@@ -133,6 +156,25 @@ class Robot:
         self._tracks: dict[tuple[str, ...], tuple[int, ...]] = {}
         self._const: dict[tuple[str, str], Constant] = {}
 
+    # One body in one world: a copy would move where the world does not see it, at no cost,
+    # and a pickle would hold the world (positions, coordinates). Python's protocols for
+    # both stop here; introspection (gc, frames, object.__getattribute__) is beyond any
+    # wall Python can build.
+    def __copy__(self) -> NoReturn:
+        raise _uncopyable()
+
+    def __deepcopy__(self, memo: object) -> NoReturn:
+        raise _uncopyable()
+
+    def __reduce__(self) -> NoReturn:
+        raise _uncopyable()
+
+    def __reduce_ex__(self, protocol: SupportsIndex) -> NoReturn:
+        raise _uncopyable()
+
+    def __getstate__(self) -> NoReturn:
+        raise _uncopyable()
+
     @property
     def labels(self) -> tuple[str, ...]:
         """The landmark labels (in no meaningful order)."""
@@ -140,8 +182,8 @@ class Robot:
 
     @property
     def counters(self) -> Counters:
-        """Navigations, primitives, sensor events, slides and runs so far."""
-        return self._body.counters
+        """Navigations, primitives, sensor events, slides and runs so far (a snapshot)."""
+        return self._body.counts()
 
     def _track(self, track: Iterable[str] | None) -> tuple[int, ...] | None:
         if track is None:
@@ -256,7 +298,6 @@ class _Navigation(AbstractContextManager[None]):
         self._body, self._name = body, name
 
     def __enter__(self) -> None:
-        self._body.counters.navigations += 1
         self._body.begin_navigation()
 
     def __exit__(

@@ -150,6 +150,17 @@ class Reading:
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Reading is immutable")
 
+    # an immutable value: a copy is the reading itself; pickled, it is its labels and ties
+    # (what it shows), never the point it was taken at
+    def __copy__(self) -> Reading:
+        return self
+
+    def __deepcopy__(self, memo: dict[int, Any]) -> Reading:
+        return self
+
+    def __reduce__(self) -> tuple[type[Reading], tuple[tuple[str, ...], tuple[int, ...]]]:
+        return (Reading, (self.order, tuple(sorted(self.ties))))
+
     # -- what is known, and asking for more ------------------------------------------------
     def _complete(self, order: tuple[str, ...], ties: frozenset[int]) -> tuple[str, ...]:
         s = object.__setattr__
@@ -411,11 +422,13 @@ class Reading:
         if len(labels) == 1:
             self._known(first)
             return True
-        if self._source is None and not self._ties:
-            if any(lab != first for lab in labels):
-                return False
-            self._known(first)
-            return True
+        if self._source is None and not self._ties:  # strict: only a label is tied with itself
+            order = self._order
+            assert order is not None
+            for lab in labels:  # a label the reading lacks is a KeyError, as with ties
+                if not (self._n <= _FEW and lab in order):
+                    self._known(lab)
+            return all(lab == first for lab in labels)
         return all(self._compare(first, lab) == 0 for lab in labels[1:])
 
     def groups(self) -> tuple[tuple[str, ...], ...]:

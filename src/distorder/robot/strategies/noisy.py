@@ -243,7 +243,6 @@ class Guard:
             raise ValueError(f"votes must be at least 1, got {votes}")
         self.robot = robot
         self.labels: tuple[str, ...] = robot.labels
-        self.counters: Counters = robot.counters
         self.max_navigations = max_navigations
         self.max_runs = 20 * max_navigations + 100
         self.max_events = 2000 * max_navigations  # sensor events (polls that change it)
@@ -264,6 +263,10 @@ class Guard:
         self._held_conf: float | None = None
         self._open: AbstractContextManager[None] | None = None
         self._name = ""
+
+    def counts(self) -> Counters:
+        """What the inner robot did so far (its snapshot)."""
+        return self.robot.counters
 
     def _labels(self, track: Sequence[int] | None) -> list[str] | None:
         return None if track is None else [self.labels[i] for i in track]
@@ -297,7 +300,7 @@ class Guard:
         self.runs += 1
         if self.runs > self.max_runs:
             raise GlobalBudgetError(f"the noisy run met its budget of {self.max_runs} runs")
-        if self.counters.sensor_events > self.max_events:
+        if self.robot.counters.sensor_events > self.max_events:
             raise GlobalBudgetError(
                 f"the noisy run met its budget of {self.max_events} sensor events"
             )
@@ -339,8 +342,7 @@ class Guard:
             )
         self._failed = None
         self._open = self.robot.navigation(lambda: self._name)
-        self._open.__enter__()
-        self.counters.navigations -= 1  # the outer robot has counted it already
+        self._open.__enter__()  # counted by the inner robot, once
 
     def end_navigation(self, name: str) -> None:
         """The navigation ends: a circumcenter's triple is voted on, or marked unsettled."""

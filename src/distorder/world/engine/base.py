@@ -1,4 +1,5 @@
-"""What both motion engines share: the budget of a run and the target of a primitive."""
+"""What both motion engines share: the budget of a run, the tally of what a robot did and
+the target of a primitive."""
 
 from __future__ import annotations
 
@@ -6,8 +7,35 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from ...robot.motion import MotionError, Primitive
+from ...robot.robot import Counters
 
-__all__ = ["Budget", "target_index"]
+__all__ = ["Budget", "Tally", "target_index"]
+
+
+@dataclass(slots=True)
+class Tally:
+    """The running counts of what a robot did, kept by its engine (the world's side): the
+    robot shows a strategy only their :meth:`snapshot`, which it cannot change.
+
+    Examples
+    --------
+    >>> t = Tally()
+    >>> t.primitives += 2
+    >>> t.snapshot()
+    Counters(navigations=0, primitives=2, sensor_events=0, slides=0, runs=0)
+    """
+
+    navigations: int = 0
+    primitives: int = 0
+    sensor_events: int = 0
+    slides: int = 0
+    runs: int = 0
+
+    def snapshot(self) -> Counters:
+        """The counts as they are now."""
+        return Counters(
+            self.navigations, self.primitives, self.sensor_events, self.slides, self.runs
+        )
 
 
 @dataclass(frozen=True)

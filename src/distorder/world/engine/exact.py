@@ -84,7 +84,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
 from ..nearest import reading_at
 from ..record import RunRecord, Vertex
-from .base import Budget, target_index
+from .base import Budget, Tally, target_index
 
 __all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
@@ -698,7 +698,7 @@ class ExactEngine:
         self.pos: Homogeneous = normalise(*pos)
         self.budget = budget
         self.record = record
-        self.counters = Counters()
+        self.counters = Tally()
         # tracked subsets seen so far (a strategy tracks the same few triples again and again)
         self._tracked: dict[tuple[int, ...] | None, _Tracked] = {}
 
@@ -721,8 +721,13 @@ class ExactEngine:
         return tr
 
     # -- sensing -------------------------------------------------------------------------------
+    def counts(self) -> Counters:
+        """What the robot did so far (a snapshot of the tally)."""
+        return self.counters.snapshot()
+
     def begin_navigation(self) -> None:
-        """A strategy begins a navigation (the record marks where)."""
+        """A strategy begins a navigation: counted, and the record marks where."""
+        self.counters.navigations += 1
         self.record.begin_navigation()
 
     def end_navigation(self, name: str) -> None:
@@ -1461,7 +1466,7 @@ def _ties3(first: bool, second: bool) -> set[int]:
     return {2} if second else set()
 
 
-def _count(cnt: Counters, kind: str) -> None:
+def _count(cnt: Tally, kind: str) -> None:
     """Count a new motion of a run: a slide or a primitive."""
     if kind == "slide":
         cnt.slides += 1

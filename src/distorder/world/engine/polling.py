@@ -82,7 +82,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
 from ..sensors import CONFIRM, FINE, BoundSensor, MovingMedian
-from .base import Budget, target_index
+from .base import Budget, Tally, target_index
 
 __all__ = ["PollingEngine"]
 
@@ -133,7 +133,7 @@ class PollingEngine:
         self.delta = float(delta)
         self.budget = budget
         self.record = record
-        self.counters = Counters()
+        self.counters = Tally()
         self._x, self._y = (float(c) for c in frame.from_frame(*pos))
         self.pos = frame.to_frame(self._x, self._y)
         self._sensor = sensor  # a noisy sensor (distorder.world.sensors), or None: exact
@@ -143,8 +143,13 @@ class PollingEngine:
     def _frame(self) -> Homogeneous:
         return self._f.to_frame(self._x, self._y)
 
+    def counts(self) -> Counters:
+        """What the robot did so far (a snapshot of the tally)."""
+        return self.counters.snapshot()
+
     def begin_navigation(self) -> None:
-        """A strategy begins a navigation (the record marks where)."""
+        """A strategy begins a navigation: counted, and the record marks where."""
+        self.counters.navigations += 1
         self.record.begin_navigation()
 
     def end_navigation(self, name: str) -> None:
