@@ -380,3 +380,22 @@ def test_reading_an_unknown_label_is_an_error_with_or_without_ties():
     with pytest.raises(KeyError, match="zz"):
         big.equidistant("x1", "zz")
     assert big.equidistant("x3", "x3") and not big.equidistant("x3", "x4")
+
+
+def test_errors_a_strategy_can_catch_tell_no_length_or_position():
+    """``run exceeded its path budget of 323.313`` told a strategy the landmarks' extent
+    (a noisy sensor's budget is two extents); the polling engine's float-step error named
+    the robot's position and the step."""
+    from distorder.robot.motion import BudgetError, MotionError
+    from distorder.world.engine.base import Budget
+
+    for engine in ("exact", "polling"):
+        robot = World(generate(12, seed=5)).robot("l1", engine=engine, budget=Budget(max_path=1.0))
+        with pytest.raises(BudgetError) as e:
+            robot.toward("l2")
+        assert not any(ch.isdigit() for ch in str(e.value)), e.value
+    far = Landmarks.from_points([(1e17, 1e17), (1e17 + 64, 1e17), (1e17 + 16, 1e17 + 48)])
+    robot = World(far).robot("l1", engine="polling", delta=0.2)
+    with pytest.raises(MotionError) as e:
+        robot.toward("l2")
+    assert not any(ch.isdigit() for ch in str(e.value)), e.value

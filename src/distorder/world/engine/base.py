@@ -9,7 +9,12 @@ from typing import ClassVar
 from ...robot.motion import MotionError, Primitive
 from ...robot.robot import Counters
 
-__all__ = ["Budget", "Tally", "target_index"]
+__all__ = ["PATH_BUDGET", "Budget", "Tally", "target_index"]
+
+PATH_BUDGET = "run exceeded its path budget"
+"""What a run that travels past :attr:`Budget.max_path` raises (a :class:`BudgetError`): no
+number, which would tell a strategy that catches it a length in world units (the noisy
+sensor's default budget is two extents of the landmarks)."""
 
 
 @dataclass(slots=True)

@@ -84,7 +84,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
 from ..nearest import reading_at
 from ..record import RunRecord, Vertex
-from .base import Budget, Tally, target_index
+from .base import PATH_BUDGET, Budget, Tally, target_index
 
 __all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
@@ -1298,7 +1298,7 @@ class ExactEngine:
                                 )
                         path += _travel(step, DX, DY, ws, num, den)
                         if path > max_path:
-                            raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                            raise BudgetError(PATH_BUDGET)
                         X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
                         at = _reading(labs, *rank(_squared(tr, X, Y, W)))
                         if jt is not None:
@@ -1338,7 +1338,7 @@ class ExactEngine:
                     if events > max_events:
                         raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
                     if travelled > max_path:
-                        raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                        raise BudgetError(PATH_BUDGET)
                     seg.advance(num, den)
                     # -- the stop condition at the event ----------------------------------------
                     after: Reading | None = None

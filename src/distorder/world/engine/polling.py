@@ -82,7 +82,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
 from ..sensors import CONFIRM, FINE, BoundSensor, MovingMedian
-from .base import Budget, Tally, target_index
+from .base import PATH_BUDGET, Budget, Tally, target_index
 
 __all__ = ["PollingEngine"]
 
@@ -375,14 +375,14 @@ class PollingEngine:
                 x, y = self._x + step * ux, self._y + step * uy
                 if x == self._x and y == self._y:
                     raise MotionError(
-                        f"the polling step delta = {delta:g} does not move the robot at "
-                        f"({self._x:g}, {self._y:g}) in floats: choose delta above "
-                        f"{4e-16 * max(abs(self._x), abs(self._y)):.1g} or the exact engine"
+                        "the polling step delta does not move the robot where it stands, so "
+                        "far from the origin that floats step more coarsely: a larger delta or "
+                        "the exact engine"
                     )
                 self._x, self._y = x, y
                 path += step
                 if path > max_path:
-                    raise BudgetError(f"run exceeded its path budget of {max_path:g}")
+                    raise BudgetError(PATH_BUDGET)
                 if slow and rejected >= self.REJECTED and self._sensor is not None:  # stop and go
                     reading = self._noisy_reading(T, self._sensor.polls)
                 else:
