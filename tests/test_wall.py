@@ -399,3 +399,23 @@ def test_errors_a_strategy_can_catch_tell_no_length_or_position():
     with pytest.raises(MotionError) as e:
         robot.toward("l2")
     assert not any(ch.isdigit() for ch in str(e.value)), e.value
+
+
+@pytest.mark.parametrize("engine", ["exact", "polling"])
+def test_a_robot_moves_only_by_landmarks_it_tracks(engine):
+    """``toward("l9", track=())`` arrived at l9 with an empty reading and no sensor event:
+    the robot moved by a landmark it did not sense, and its events were pushed to none."""
+    from distorder.robot.motion import MotionError
+
+    world = World(generate(30, seed=1))
+    robot = world.robot("l1", engine=engine)
+    start = world.position(robot)
+    for move in (
+        lambda: robot.toward("l9", track=()),
+        lambda: robot.away("l9", track=("l1", "l2")),
+        lambda: robot.run(lambda r: TOWARD("l9"), Equidistant("l1", "l2"), track=("l1", "l2")),
+    ):
+        with pytest.raises(MotionError, match="l9, which the run does not track"):
+            move()
+    assert world.position(robot) == start and world.path_length(robot) == 0
+    assert robot.toward("l9", track=("l9", "l1")).first == "l9"  # tracked, it goes

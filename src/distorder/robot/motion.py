@@ -43,6 +43,7 @@ __all__ = [
     "Stop",
     "StuckError",
     "When",
+    "untracked_target",
 ]
 
 
@@ -112,6 +113,19 @@ class Constant:
 
 class MotionError(RuntimeError):
     """A run cannot go on; the message says why."""
+
+
+def untracked_target(prim: Primitive) -> MotionError:
+    """The error of a primitive whose landmark the run does not track: the robot moves
+    toward or away from a landmark it senses (TOWARD(l) ends on arrival at ``l``, which an
+    untracked ``l`` would not tell it), and its sensor events are those of what it tracks.
+
+    Examples
+    --------
+    >>> untracked_target(TOWARD("l9"))
+    MotionError('TOWARD(l9) moves by l9, which the run does not track: track it')
+    """
+    return MotionError(f"{prim} moves by {prim.label}, which the run does not track: track it")
 
 
 class StuckError(MotionError):

@@ -78,6 +78,7 @@ from ...robot.motion import (
     Slide,
     Stop,
     StuckError,
+    untracked_target,
 )
 from ...robot.robot import Counters
 from ...robot.sensor import Reading
@@ -273,7 +274,10 @@ class _Choices:
         key = (tuple(order), frozenset(ties) if ties else _EMPTY)
         prim = self._seen.get(key)
         if prim is None:
-            prim = self._seen[key] = self.policy(_reading(self.labs, key[0], key[1]))
+            prim = self.policy(_reading(self.labs, key[0], key[1]))
+            if isinstance(prim, Primitive) and prim.label not in self.labs:
+                raise untracked_target(prim)  # (what is no primitive: target_index says)
+            self._seen[key] = prim
         return prim
 
 

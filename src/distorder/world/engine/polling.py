@@ -76,6 +76,7 @@ from ...robot.motion import (
     Policy,
     Primitive,
     Stop,
+    untracked_target,
 )
 from ...robot.robot import Counters
 from ...robot.sensor import Reading
@@ -240,6 +241,7 @@ class PollingEngine:
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
+        tracked = set(T)  # what the policy may move by (the watched ones are not tracked)
         joins = stop if isinstance(stop, Joins) else None
         if joins is not None:  # watched landmarks are tracked here (the policy sees them)
             joins.joined = None
@@ -319,6 +321,8 @@ class PollingEngine:
                 )
                 prim = policy(strict)
                 g = target_index(self._index, prim)
+                if g not in tracked:
+                    raise untracked_target(prim)
                 dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
                 dist = math.hypot(dx, dy)
                 if not math.isfinite(dist):
