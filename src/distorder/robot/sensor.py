@@ -391,9 +391,11 @@ class Reading:
         while True:
             h = self._head
             idx = self._index
-            if idx is None or len(idx) != len(h):
-                idx = {lab: i for i, lab in enumerate(h)}
+            if idx is None:
+                idx = {}
                 object.__setattr__(self, "_index", idx)
+            if len(idx) != len(h):  # the head grew: index what is new (a cache of this one)
+                idx.update(zip(h[len(idx) :], range(len(idx), len(h)), strict=True))
             p = idx.get(label)
             if p is not None:
                 return p
