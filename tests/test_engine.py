@@ -635,3 +635,28 @@ def test_a_watched_landmark_ends_a_polling_run_where_it_crosses():
     robot.run(farther, stop, track=("l1", "l2"))
     x, y = world.position(robot)  # the exact engine stops at (2, 1)
     assert stop.joined == "l4" and abs(x - 2) < 0.05 and abs(y - 1) < 0.1
+
+
+NEWCOMER = [  # four landmarks near 1e-40 and two near 1e40 (a newcomer's set, exit 1 before)
+    (5.733827030223086, 8.965657460164286, -1),
+    (5.914093121448057, 4.923507504494802, -1),
+    (9.379539017823154, 3.9006053876930964, -1),
+    (5.041073672458523, 0.17200196723235028, -1),
+    (8.575367430429212, 8.111390619505174, 1),
+    (5.633405356310336, 1.351431409947249, 1),
+]
+
+
+@pytest.mark.parametrize("e", [20, 40, 100, 200])
+@pytest.mark.parametrize("objective", ["path", "navigations"])
+def test_the_walk_learns_clusters_far_apart_in_magnitude(e, objective):
+    """A slide to the midpoint of two landmarks near 1e-40, begun 1e40 away, was taken for
+    one that never comes to rest: the engine looked 2**64 world units down the bisector for
+    the sign that says so (EscapeError, a traceback from ``distorder learn``). Now it looks
+    past every landmark's projection on the line."""
+    from distorder.robot.strategies import learn
+
+    L = Landmarks.from_points([(x * 10.0 ** (s * e), y * 10.0 ** (s * e)) for x, y, s in NEWCOMER])
+    world = World(L, check=False)
+    res = learn(world.robot(keep_trajectory=False), "walk", objective=objective)
+    assert res.triangles == brute_force_delaunay(L)

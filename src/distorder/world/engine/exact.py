@@ -699,6 +699,8 @@ class ExactEngine:
         self._index = {lab: i for i, lab in enumerate(self.labels)}
         self._ix, self._iy = frame.ix, frame.iy
         self._scale = frame.scale
+        # no landmark coordinate is larger (frame units): what "far away" must pass
+        self._reach = max(max(map(abs, self._ix), default=0), max(map(abs, self._iy), default=0))
         self.pos: Homogeneous = normalise(*pos)
         self.budget = budget
         self.record = record
@@ -873,8 +875,10 @@ class ExactEngine:
         are opposite: on segment ``ab``): returns the time ``(num, den)`` of ``M`` on the
         segment, exact. Otherwise None, or a :class:`StuckError`.
         """
-        # with no event ahead, look 2**64 world units down the bisector
-        num, den = until if until is not None else (W * self._scale << 64, 1)
+        # with no event ahead, look down the bisector past every landmark's projection on it,
+        # beyond which no TOWARD or AWAY term changes sign: 4 (reach + |robot|) frame units
+        # (2**64 world units were not enough for landmarks 1e40 apart)
+        num, den = until if until is not None else self._beyond(X, Y, W, DX, DY)
         PX, PY, PW = X * den + num * DX, Y * den + num * DY, W * den
         d1 = self._direction(sl.first, PX, PY, PW)
         d2 = self._direction(sl.second, PX, PY, PW)
@@ -897,6 +901,14 @@ class ExactEngine:
                 f"{where}: the robot is stuck on the bisector of {sl.a} and {sl.b}"
             )
         return None
+
+    def _beyond(self, X: int, Y: int, W: int, DX: int, DY: int) -> tuple[int, int]:
+        """A time on the segment from ``(X, Y, W)`` along ``(DX, DY)`` where the robot has
+        moved at least ``4 (reach + |robot|)`` frame units, ``reach`` the largest landmark
+        coordinate: beyond the projection of every landmark on the line (a displacement of
+        ``s |D| / W >= s max(|DX|, |DY|) / W``)."""
+        here = (abs(X) + abs(Y)) // W + 1
+        return 4 * (self._reach + here) * W, max(abs(DX), abs(DY))
 
     def _rest_time(
         self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, rest: bool
