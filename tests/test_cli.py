@@ -50,8 +50,10 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
         "stats",
         "verification",
         "sensor",
+        "engine",
     ]
     assert doc["sensor"] == {"model": "exact"}
+    assert doc["engine"] == {"name": "exact", "delta": None}
     assert doc["verification"]["edges"]["f1"] == 1.0
     assert doc["landmarks"] == [{"label": lab, "x": x, "y": y} for lab, x, y in L]
     assert doc["strategy"] == "paper"
@@ -61,11 +63,43 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
     )
     assert doc["edges"] == sorted(sorted(e) for e in doc["edges"])
     assert same_cycle(doc["hull"], true_hull(L))
-    assert set(doc["stats"]) == {"navigations", "primitives", "sensor_events", "path_length"}
+    assert set(doc["stats"]) == {
+        "navigations",
+        "primitives",
+        "sensor_events",
+        "slides",
+        "runs",
+        "path_length",
+    }
     assert doc["stats"]["navigations"] == 84 and isinstance(doc["stats"]["path_length"], float)
     assert doc["verification"]["truth"].startswith("exact (")  # which exact truth was used
     ver = {k: doc["verification"][k] for k in ("matches_qhull", "missing", "extra")}
     assert ver == {"matches_qhull": True, "missing": [], "extra": []}
+
+
+def test_the_json_says_how_the_run_was_made_and_is_strict_json(tmp_path, capsys):
+    """The JSON could not reproduce a run (no engine, no polling step, no slides, a noisy
+    walk without its objective), and a path beyond the float range (a sliver's circle
+    1e398 away) was written ``Infinity``, which strict parsers refuse."""
+    far = tmp_path / "far.json"
+    pts = [(9.145297958284514e198, -9.307518444611334e-06), (-3.227503941919347e199, 0.937)]
+    pts.append((-4.993803823000385e-201, 0.4705979705826304))
+    Landmarks.from_points(pts).save(far)
+    out = tmp_path / "r.json"
+    assert main(["learn", str(far), "--json", str(out), "--quiet"]) == 0
+    strict = json.loads(out.read_text(), parse_constant=lambda c: pytest.fail(c))
+    assert strict["stats"]["path_length"] is None  # beyond the float range
+    assert "path length: inf" in capsys.readouterr().out  # as the summary says
+    small = tmp_path / "s.csv"
+    generate(9, seed=4).save(small)
+    assert main(["learn", str(small), "--engine", "polling", "--json", str(out), "--quiet"]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["engine"]["name"] == "polling" and doc["engine"]["delta"] > 0
+    assert doc["stats"]["slides"] == 0 and doc["stats"]["runs"] > 0  # polling slides none
+    args = ["learn", str(small), "--sensor", "flip", "--p", "0.05", "--json", str(out), "--quiet"]
+    assert main(args) == 0
+    doc = json.loads(out.read_text())
+    assert doc["objective"] == "navigations" and doc["engine"]["name"] == "polling"
 
 
 def test_learn_on_the_polling_engine(landmarks_file, capsys):

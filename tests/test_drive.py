@@ -57,3 +57,25 @@ def test_bad_cycles_are_refused():
         drive_patrol(robot, ["l1", "l2"], 1)
     with pytest.raises(ValueError, match="laps"):
         drive_patrol(robot, ["l1", "l2", "l3"], 0)
+
+
+@pytest.mark.parametrize("e", [-250, -160, 0, 160, 250])
+def test_the_lap_length_is_right_at_every_magnitude(e):
+    """A lap's length squared its sides in floats: beyond about 1e154 ``OverflowError`` (a
+    traceback from ``patrol --laps``), below about 1e-154 a lap of length 0."""
+    from fractions import Fraction
+
+    from distorder.world.landmarks import Landmarks
+
+    s = 10.0**e
+    P = {"a": (-8 * s, -3 * s), "b": (9 * s, -1 * s), "c": (1 * s, 7 * s), "m": (0.2 * s, 0.3 * s)}
+    world = World(Landmarks(tuple(P), [P[k] for k in P]))
+    robot = world.robot("a")
+    cycle = ["a", "b", "c"]
+    drive_patrol(robot, cycle, 1)
+    check = check_laps(world, robot, cycle, 1, ["m"])
+    exact = 0.0
+    for u, v in zip(cycle, [*cycle[1:], cycle[0]], strict=True):
+        (ux, uy), (vx, vy) = (tuple(map(Fraction, P[k])) for k in (u, v))
+        exact += float(((vx - ux) ** 2 + (vy - uy) ** 2) / Fraction(s) ** 2) ** 0.5 * s
+    assert check.inside and check.lap_length == pytest.approx(exact, rel=1e-12)

@@ -647,6 +647,21 @@ NEWCOMER = [  # four landmarks near 1e-40 and two near 1e40 (a newcomer's set, e
 ]
 
 
+FUZZ = [  # an outside fuzz run's sets: the same traceback
+    [(0, 0), (1, 2), (3, -100000000000), (3, -100000000001)],
+    [(-3e20, 1), (1e20, 0), (0, 0.5)],
+]
+
+
+@pytest.mark.parametrize("points", FUZZ)
+def test_the_walk_learns_sets_with_far_circumcenters(points):
+    from distorder.robot.strategies import learn
+
+    L = Landmarks.from_points(points)
+    res = learn(World(L).robot(keep_trajectory=False), "walk")
+    assert res.triangles == brute_force_delaunay(L)
+
+
 @pytest.mark.parametrize("e", [20, 40, 100, 200])
 @pytest.mark.parametrize("objective", ["path", "navigations"])
 def test_the_walk_learns_clusters_far_apart_in_magnitude(e, objective):

@@ -409,10 +409,35 @@ def _learn_with_robot(
     return attach(world, robot, own), robot, own
 
 
+def _engine_doc(world: World, args: argparse.Namespace) -> dict[str, Any]:
+    """How motion was simulated, for the JSON: the engine, and the polling step used."""
+    engine = args.engine or ("polling" if world.sensor.noisy else "exact")
+    delta = (args.delta or world.default_delta) if engine == "polling" else None
+    return {"name": engine, "delta": delta}
+
+
+def _finite(doc: Any) -> Any:
+    """``doc`` with every number beyond the float range (a path of 1e398 sums to ``inf``)
+    written as ``null``: JSON has no infinity (``Infinity`` is refused by strict parsers).
+
+    Examples
+    --------
+    >>> _finite({"stats": {"path_length": float("inf"), "navigations": 3}, "x": [1.5]})
+    {'stats': {'path_length': None, 'navigations': 3}, 'x': [1.5]}
+    """
+    if isinstance(doc, float):
+        return doc if math.isfinite(doc) else None
+    if isinstance(doc, dict):
+        return {k: _finite(v) for k, v in doc.items()}
+    if isinstance(doc, list | tuple):
+        return [_finite(v) for v in doc]
+    return doc
+
+
 def _write_json(path: str, doc: dict[str, Any]) -> None:
     """``doc`` as JSON to ``path``, or to standard output for ``-`` (where :func:`main`
     keeps it for the JSON alone: the summary goes to standard error then)."""
-    text = json.dumps(doc, indent=1) + "\n"
+    text = json.dumps(_finite(doc), indent=1, allow_nan=False) + "\n"
     if path == "-":
         (_STDOUT or sys.stdout).write(text)
         return
@@ -681,6 +706,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
     if "objective" in result.extra:  # what the strategy's planning favoured (walk)
         doc["objective"] = result.extra["objective"]
     doc["sensor"] = world.sensor.params()
+    doc["engine"] = _engine_doc(world, args)
     if doc["verification"] is not None:
         doc["verification"]["edges"] = {
             **{k: result.extra["scores"]["edges"][k] for k in ("precision", "recall", "f1")},

@@ -19,6 +19,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from fractions import Fraction
@@ -104,9 +105,11 @@ def check_laps(
         poly = [p for i, p in enumerate(pts) if i == 0 or p != pts[i - 1]]
         if poly and poly[0] == poly[-1]:
             poly.pop()
+        # the exact differences, then floats: squaring them in floats (or their squares'
+        # sum) overflows beyond about 1e154 and underflows to 0 below about 1e-154
         lengths.append(
             sum(
-                float((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5
+                math.hypot(float(b[0] - a[0]), float(b[1] - a[1]))
                 for a, b in zip(poly, [*poly[1:], poly[0]], strict=True)
             )
         )

@@ -65,6 +65,7 @@ from ..motion import (
 from ..robot import Counters
 from ..sensor import Reading
 from .result import LearnResult, Progress, Triangle, edge, triple
+from .walk import WalkState
 
 __all__ = [
     "GlobalBudgetError",
@@ -469,7 +470,7 @@ def rewalk(robot: Robot, triangles: set[Triangle], progress: Progress | None) ->
     15
     """
     from .navigate import Navigator
-    from .walk import WalkState, walk
+    from .walk import walk
 
     nav = Navigator(robot, progress, exact=False)
     plan = WalkState.inexact()
@@ -548,5 +549,7 @@ def learn_noisy(
         euler=euler(learned, len(labels)),
         repairs=rounds,
     )
+    if name == "walk":  # what its planning favoured: the inexact readings' (learn_walk)
+        res.extra["objective"] = WalkState.inexact().objective
     res.wall_time = time.perf_counter() - t0
     return res

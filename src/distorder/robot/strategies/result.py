@@ -496,7 +496,7 @@ class LearnResult:
     >>> res.hull, res.edges[:3], res.path_length is None
     (['A', 'B', 'C', 'F', 'L', 'J', 'G'], [('A', 'B'), ('A', 'D'), ('A', 'G')], True)
     >>> sorted(res.to_dict()["stats"])
-    ['navigations', 'path_length', 'primitives', 'sensor_events']
+    ['navigations', 'path_length', 'primitives', 'runs', 'sensor_events', 'slides']
     """
 
     strategy: str
@@ -527,6 +527,8 @@ class LearnResult:
                 "navigations": int(c["navigations"]),
                 "primitives": int(c["primitives"]),
                 "sensor_events": int(c["sensor_events"]),
+                "slides": int(c.get("slides", 0)),
+                "runs": int(c.get("runs", 0)),
                 "path_length": None if self.path_length is None else float(self.path_length),
             },
             "verification": None
