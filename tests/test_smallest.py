@@ -128,3 +128,33 @@ def test_no_patrol_set_when_m_touches_the_hull():
 def test_shortest_cycle_on_small_graphs():
     assert shortest_cycle("ab", {"a": ["b"]}) is None
     assert shortest_cycle("abc", {"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c"]
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 10_000), n=st.integers(8, 16))
+def test_every_patrol_cycle_is_given_in_the_hulls_one_direction(seed, n):
+    """The smallest W's cycle came in whichever direction its side tests' signs gave (the
+    walk's robot and the paper's memory gave opposite ones for the same W); every cycle now
+    starts at its smallest label and goes on to the smaller of its two neighbours, as the
+    hull's does. Checked on the cycle itself, and that it is the boundary of hull(W)."""
+    from distorder.robot.strategies import patrol_from_memory
+
+    L = generate(n, seed=seed)
+    inner = [x for x in L.labels if _strictly_inside_hull(L, set(L.labels) - {x}, x)]
+    assume(inner)
+    M = [random.Random(seed).choice(inner)]
+    cycles = []
+    for strategy in ("walk", "paper"):
+        robot = World(L).robot()
+        res = learn(robot, strategy)
+        W, cycle = (patrol_walk if strategy == "walk" else patrol_from_memory)(robot, res, M)
+        cycles.append(cycle)
+        memory = res.memory if strategy == "paper" else None
+        cycles.append(smallest_patrol(robot, M, memory=memory)[1])
+    for cycle in cycles:
+        i = cycle.index(min(cycle))
+        assert i == 0 and cycle[1] < cycle[-1], cycle  # from the smallest, to the smaller
+        for p, q in zip(cycle, [*cycle[1:], cycle[0]], strict=True):  # a boundary, one way
+            others = [w for w in cycle if w not in (p, q)]
+            assert len({_orient(L, p, q, w) for w in others}) == 1, cycle
+    assert cycles[1] == cycles[3]  # the same smallest W, the same cycle, both ways

@@ -26,6 +26,7 @@ __all__ = [
     "edge",
     "edges_of",
     "hull_from_triangles",
+    "oriented",
     "pencil_same_side",
     "timed",
     "triple",
@@ -198,6 +199,24 @@ def chain_cycle(nbrs: Mapping[str, Collection[str]]) -> list[str]:
     if len(cycle) != len(nbrs):
         raise ValueError("boundary edges form more than one cycle")
     return cycle
+
+
+def oriented(cycle: Sequence[str]) -> list[str]:
+    """``cycle`` from its smallest label toward the smaller of that label's two neighbours:
+    the one direction every hull and patrol cycle is given in (the sensor cannot tell a
+    set from its mirror image, so a direction is a convention; :func:`chain_cycle`'s).
+
+    Examples
+    --------
+    >>> oriented(["l30", "l11", "l1"]), oriented(["c", "a", "b"])
+    (['l1', 'l11', 'l30'], ['a', 'b', 'c'])
+    """
+    c = list(cycle)
+    if len(c) < 3:
+        return c
+    i = c.index(min(c))
+    c = c[i:] + c[:i]
+    return c if c[1] < c[-1] else [c[0], *reversed(c[1:])]
 
 
 class Memory:

@@ -54,7 +54,7 @@ from collections.abc import Iterable, Sequence
 
 from .. import Robot
 from .navigate import Navigator
-from .result import Memory, pencil_same_side
+from .result import Memory, oriented, pencil_same_side
 
 __all__ = ["Sides", "shortest_cycle", "smallest_patrol"]
 
@@ -191,7 +191,7 @@ def smallest_patrol(
     cycle = shortest_cycle(rest, succ)
     if cycle is None:
         raise ValueError(f"no patrol set exists: {', '.join(M)} touch the hull of all landmarks")
-    return sorted(set(M) | set(cycle)), cycle
+    return sorted(set(M) | set(cycle)), oriented(cycle)
 
 
 def _reference(memory: Memory | None, labels: Sequence[str]) -> tuple[str, str, str]:
