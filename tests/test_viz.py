@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import re
 from pathlib import Path
 
 import numpy as np
@@ -916,6 +917,20 @@ def test_a_preimage_map_far_from_unit_coordinates_is_drawn_from_a_similar_copy(s
     assert note is not None and note.startswith("coordinates scaled")
     assert len(preimage_faces(copy)) == len(preimage_faces(L))
     assert drawable(L) == (L, None)
+    # the note says how the copy was made: each drawn point is (x - cx) * k, (y - cy) * k
+    # (its centre was rounded to three digits: at 1e15 + 2.5 it said 1e+15)
+    m = re.fullmatch(r"coordinates scaled: \(x - (\S+)\) \* (\S+), \(y - (\S+)\) \* (\S+)", note)
+    assert m is not None, note
+    cx, kx, cy, ky = map(float, m.groups())
+    assert np.allclose(copy.xy, (far.xy - (cx, cy)) * (kx, ky), rtol=2e-3, atol=0)
+
+
+def test_the_scaled_preimage_maps_note_names_its_centre_exactly():
+    pts = [(1e15, 1e15), (1e15 + 1, 1e15), (1e15, 1e15 + 3), (1e15 + 5, 1e15 + 7)]
+    _, note = drawable(Landmarks.from_points(pts))
+    assert note == (
+        "coordinates scaled: (x - 1000000000000002.5) * 14.3, (y - 1000000000000003.5) * 14.3"
+    )
 
 
 def test_a_preimage_map_of_distances_spanning_too_much_is_refused(tmp_path, capsys):

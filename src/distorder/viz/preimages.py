@@ -128,10 +128,10 @@ def drawable(landmarks: Landmarks) -> tuple[Landmarks, str | None]:
     if 1e-3 <= span <= 1e9 and float(np.max(np.abs(centre))) <= 1e6 * span:
         return landmarks, None
     scale = 100.0 / span
-    note = (
-        f"coordinates scaled: (x - {centre[0]:.3g}) * {scale:.3g}, "
-        f"(y - {centre[1]:.3g}) * {scale:.3g}"
-    )
+    # the centre in the shortest digits that give it back (at 1e15 + 2.5, ``.3g`` said
+    # 1e+15 and every landmark looked drawn 35.7 off); the scale is only a ratio
+    cx, cy = (repr(float(c)).removesuffix(".0") for c in centre)
+    note = f"coordinates scaled: (x - {cx}) * {scale:.3g}, (y - {cy}) * {scale:.3g}"
     return Landmarks(landmarks.labels, (xy - centre) * scale), note
 
 
