@@ -384,3 +384,26 @@ def test_a_folder_another_version_wrote_is_refused_by_a_run_and_a_dry_run(tmp_pa
     assert code == 2
     one_line_error(capsys, str(out), "other columns", "choose a new --out")
     assert sorted(p.name for p in out.iterdir()) == before
+
+
+def test_a_polling_step_the_command_line_refuses_a_study_refuses_too(tmp_path, capsys):
+    """``learn --engine polling --delta 50`` on a set 161 wide is refused (more than 0.1 of
+    its extent); a grid with ``delta = 50`` ran and wrote a wrong row without an error. A
+    read set's step is refused before any run, in the command line's words; a generated
+    set's extent is known only when it is drawn, so its run is a row with that reason."""
+    L = generate(10, seed=1)
+    L.save(tmp_path / "t.csv")
+    cli = ["learn", str(tmp_path / "t.csv"), "--engine", "polling", "--delta", "50", "--quiet"]
+    assert main(cli) == 2
+    said = capsys.readouterr().err.split(": ", 2)[-1]  # after "distorder: error: "
+    grid = "[grid]\nstrategy = 'walk'\nlandmarks = ['t.csv']\nengine = 'polling'\ndelta = 50\n"
+    code, out = study(tmp_path, "[study]\nname = 's'\n" + grid)
+    assert code == 2 and not out.exists()
+    err = one_line_error(capsys, "t.csv", "delta = 50 is more than 0.1 times", "delta = ")
+    assert said.replace("--delta 50", "delta = 50").split(":")[0] in err
+    grid = "[grid]\nstrategy = 'walk'\nn = 10\nseeds = 1\nengine = 'polling'\ndelta = 50\n"
+    code, out = study(tmp_path, "[study]\nname = 'g'\n" + grid)
+    assert code == 1  # a run failed: it is in its row
+    row = pd.read_parquet(out).iloc[0]
+    assert "delta = 50 is more than 0.1 times the landmarks' extent" in row.error
+    assert row.correct is None or pd.isna(row.correct)

@@ -100,7 +100,7 @@ from .world.verify import (
     true_triangles,
     verify_patrol,
 )
-from .world.world import DEFAULT_STEP
+from .world.world import DEFAULT_STEP, DELTA_MAX, DELTA_MIN, step_problem
 
 if TYPE_CHECKING:  # the pictures are imported when drawn (matplotlib is slow to load)
     from .viz.animate import Patrol
@@ -122,13 +122,6 @@ FRAMES = 200
 MAX_LAPS = 1000
 """The most laps of a patrol driven (each is a navigation per edge of its cycle)."""
 
-DELTA_MIN, DELTA_MAX = 1e-5, 0.1
-"""``--delta`` is refused outside these fractions of the landmarks' extent: finer, a run
-takes millions of polls per navigation; coarser, the robot jumps across whole preimages."""
-FLOAT_STEP = 1e-9
-"""...and below this fraction of the largest coordinate: a float position holds about 16
-digits, so a step finer than this keeps fewer than 7 of them, and the polling robot's many
-steps drift with rounding (at 1e-16 a step is lost entirely and the robot stands still)."""
 NOTICE_SECONDS = 10.0
 """A run expected to take longer than this says so before it starts."""
 
@@ -231,35 +224,11 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
     """Refuse a polling step the run could not finish with, or that says nothing."""
     if getattr(args, "engine", "exact") != "polling":
         return
-    extent = world.extent
-    largest = float(abs(world.landmarks.xy).max())
-    start = _start_point(args, world)
-    largest = max(largest, abs(start[0]), abs(start[1]))  # where the robot steps from too
-    lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
-    if lo > hi:  # no step is both fine enough to say something and coarse enough for floats
-        raise UsageError(
-            f"the polling engine cannot simulate this run: at coordinates near {largest:.3g} "
-            f"a polling step must be at least {FLOAT_STEP:g} of them ({lo:.3g}) not to drift "
-            f"with float rounding, more than {DELTA_MAX:g} times the landmarks' extent "
-            f"{extent:.6g}; use the exact engine, or move the landmarks nearer the origin"
-        )
     delta = args.delta if args.delta is not None else world.default_delta
     given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
-    if delta < lo:
-        why = (
-            f"{DELTA_MIN:g} times the landmarks' extent {extent:.6g}"
-            if lo == DELTA_MIN * extent
-            else (
-                f"{FLOAT_STEP:g} of the coordinates near {largest:.3g}, where float rounding "
-                "makes finer steps drift"
-            )
-        )
-        raise UsageError(f"{given} is finer than {why}: give --delta {_rounded(lo, 1)} or more")
-    if delta > hi:
-        raise UsageError(
-            f"{given} is more than {DELTA_MAX:g} times the landmarks' extent "
-            f"{extent:.6g}: give --delta {_rounded(hi, -1)} or less"
-        )
+    problem = step_problem(world, delta, _start_point(args, world), given, "--delta")
+    if problem is not None:
+        raise UsageError(problem)
 
 
 def _check_reach(world: World, args: argparse.Namespace) -> None:
@@ -286,20 +255,6 @@ def _check_reach(world: World, args: argparse.Namespace) -> None:
         "budget (exit 3); the exact engine reaches it",
         file=sys.stderr,
     )
-
-
-def _rounded(x: float, way: int) -> str:
-    """``x`` to four significant digits, rounded up (``way`` 1) or down (-1), so that the
-    bound a message suggests is itself allowed.
-
-    Examples
-    --------
-    >>> _rounded(12.9974, -1), _rounded(0.0012991, 1)
-    ('12.99', '0.0013')
-    """
-    step = 10.0 ** (math.floor(math.log10(x)) - 3)
-    v = (math.ceil(x / step) if way > 0 else math.floor(x / step)) * step
-    return f"{v:.4g}"
 
 
 def _check_size(strategy: StrategyInfo, n: int, args: argparse.Namespace) -> None:

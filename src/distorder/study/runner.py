@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING, Any
 from ..learning import learn
 from ..progress import progress
 from ..world.verify import path_lower_bound, true_triangles
-from .spec import RESULT_COLUMNS, Run, StudyError
+from .spec import RESULT_COLUMNS, Run, StudyError, step_refusal
 
 if TYPE_CHECKING:  # a worker needs no pyarrow: only this process commits
     from .store import Store
@@ -165,6 +165,9 @@ def run_one(run: Run) -> dict[str, Any]:
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
         L = run.landmarks()
+        why = step_refusal(L, run.params)  # a generated set's extent is known only now
+        if why is not None:
+            raise ValueError(why)
         t1 = time.perf_counter()
         res = learn(L, run.params["strategy"], **run.options())
         took = time.perf_counter() - t1

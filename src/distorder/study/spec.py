@@ -74,7 +74,7 @@ from ..world.landmarks import (
     load,
 )
 from ..world.sensors import Sensor, make_sensor
-from ..world.world import World
+from ..world.world import World, step_problem
 
 __all__ = [
     "COLUMN_TYPES",
@@ -91,6 +91,7 @@ __all__ = [
     "parameter_columns",
     "parse_spec",
     "sensor_axes",
+    "step_refusal",
 ]
 
 
@@ -480,6 +481,20 @@ def _starts(
                 )
 
 
+def step_refusal(L: Landmarks, params: Mapping[str, Any]) -> str | None:
+    """Why a run's polling ``delta`` is one the command line refuses for its set and start
+    (:func:`~distorder.world.world.step_problem`), or None: checked for a read set before
+    any run (:func:`_expand`), for a generated one when it is drawn (its extent is known
+    then: the runner records the run as failed, with this reason)."""
+    delta = params.get("delta")
+    if params.get("engine") != "polling" or delta is None:
+        return None
+    world = World(L, check=False)
+    start = params.get("start")
+    point = world.default_start if start is None else L[start]
+    return step_problem(world, delta, point, f"delta = {delta:g}", "delta =")
+
+
 def _expand(raw: Any, where: str, base: Path, *, force: bool, before: int) -> list[Run]:
     """Every combination of one grid's axes as a run, after checking each axis (``before``:
     how many runs the grids above it have; ``force``: as :func:`parse_spec`'s)."""
@@ -537,6 +552,8 @@ def _expand(raw: Any, where: str, base: Path, *, force: bool, before: int) -> li
             params |= {k: d for k, (_, d) in sensor_axes()[model].items() if k not in opts}
             if params["sensor_seed"] is None:
                 params["sensor_seed"] = source.get("seed", 0)
+        if L is not None and (why := step_refusal(L, params)) is not None:
+            raise StudyError(f"{where} {source['landmarks']}: {why}")
         runs.append(Run(run_id(params, digest), params, L))
     return runs
 

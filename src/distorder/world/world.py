@@ -26,7 +26,16 @@ from .landmarks import Landmarks, validate
 from .record import RunRecord, Vertex
 from .sensors import ExactSensor, FlipSensor, RSSISensor, Sensor
 
-__all__ = ["World"]
+__all__ = ["DELTA_MAX", "DELTA_MIN", "FLOAT_STEP", "World", "step_problem"]
+
+DELTA_MIN, DELTA_MAX = 1e-5, 0.1
+"""A polling step is refused outside these fractions of the landmarks' extent (the command
+line's ``--delta``, a study's ``delta``): finer, a run takes millions of polls per
+navigation; coarser, the robot jumps across whole preimages."""
+FLOAT_STEP = 1e-9
+"""...and below this fraction of the largest coordinate: a float position holds about 16
+digits, so a step finer than this keeps fewer than 7 of them, and the polling robot's many
+steps drift with rounding (at 1e-16 a step is lost entirely and the robot stands still)."""
 
 DEFAULT_STEP = 0.002  # the polling step, as a fraction of the landmarks' extent
 
@@ -206,3 +215,64 @@ class World:
             out[k, 0] = v.X / d
             out[k, 1] = v.Y / d
         return out
+
+
+def step_problem(
+    world: World, delta: float, start: Sequence[float], given: str, option: str
+) -> str | None:
+    """Why the polling step ``delta`` cannot serve a run from ``start`` in ``world``
+    (:data:`DELTA_MIN`, :data:`DELTA_MAX`, :data:`FLOAT_STEP`), as one line naming it as
+    ``given`` and suggesting a bound for ``option``; None if it can. The command line and
+    a study's spec refuse the same steps with it.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import Landmarks
+    >>> w = World(Landmarks.from_points([(0, 0), (100, 0), (30, 60)]))
+    >>> step_problem(w, 0.2, (0, 0), "--delta 0.2", "--delta") is None
+    True
+    >>> step_problem(w, 50, (0, 0), "delta = 50", "delta =")
+    "delta = 50 is more than 0.1 times the landmarks' extent 160: give delta = 16 or less"
+    """
+    extent = world.extent
+    largest = float(abs(world.landmarks.xy).max())
+    largest = max(largest, abs(float(start[0])), abs(float(start[1])))  # it steps from there
+    lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
+    if lo > hi:  # no step is both fine enough to say something and coarse enough for floats
+        return (
+            f"the polling engine cannot simulate this run: at coordinates near {largest:.3g} "
+            f"a polling step must be at least {FLOAT_STEP:g} of them ({lo:.3g}) not to drift "
+            f"with float rounding, more than {DELTA_MAX:g} times the landmarks' extent "
+            f"{extent:.6g}; use the exact engine, or move the landmarks (and the start) "
+            "nearer the origin"
+        )
+    if delta < lo:
+        why = (
+            f"{DELTA_MIN:g} times the landmarks' extent {extent:.6g}"
+            if lo == DELTA_MIN * extent
+            else (
+                f"{FLOAT_STEP:g} of the coordinates near {largest:.3g}, where float rounding "
+                "makes finer steps drift"
+            )
+        )
+        return f"{given} is finer than {why}: give {option} {_rounded(lo, 1)} or more"
+    if delta > hi:
+        return (
+            f"{given} is more than {DELTA_MAX:g} times the landmarks' extent "
+            f"{extent:.6g}: give {option} {_rounded(hi, -1)} or less"
+        )
+    return None
+
+
+def _rounded(x: float, way: int) -> str:
+    """``x`` to four significant digits, rounded up (``way`` 1) or down (-1), so that the
+    bound a message suggests is itself allowed.
+
+    Examples
+    --------
+    >>> _rounded(12.9974, -1), _rounded(0.0012991, 1)
+    ('12.99', '0.0013')
+    """
+    step = 10.0 ** (math.floor(math.log10(x)) - 3)
+    v = (math.ceil(x / step) if way > 0 else math.floor(x / step)) * step
+    return f"{v:.4g}"
