@@ -869,3 +869,23 @@ def test_no_float_bound_at_extreme_magnitudes_and_no_warnings(tmp_path, capsys):
         out = capsys.readouterr()
         assert "no lower bound: floats cannot square coordinates" in out.out
         assert out.err == ""
+
+
+@pytest.mark.parametrize(
+    ("extra", "words"),
+    [
+        (["--frames", "1", "--animate", "a.gif"], "at least 2"),
+        (["--frames", "100"], "add --animate OUT"),
+        (["--frames", "100", "--animate", "a.html"], "a .gif or .mp4: the .html viewer keeps"),
+    ],
+)
+def test_frames_is_refused_where_it_would_be_ignored(
+    landmarks_file, tmp_path, capsys, extra, words
+):
+    """``--frames 100 --animate out.html`` wrote 134 frames without a word."""
+    _, p = landmarks_file
+    extra = [str(tmp_path / a) if a.endswith((".gif", ".html")) else a for a in extra]
+    assert main(["learn", str(p), "--quiet", *extra]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and words in err, err
+    assert not list(tmp_path.glob("a.*"))

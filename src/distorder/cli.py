@@ -1362,6 +1362,13 @@ def _check_args(args: argparse.Namespace) -> None:
             raise UsageError(f"--frames must be at least 2, got {args.frames}")
         if not args.animate:
             raise UsageError("--frames is the number of frames of --animate: add --animate OUT")
+        if Path(args.animate).suffix.lower() in (".html", ".htm"):
+            from .viz.html import MAX_FRAMES
+
+            raise UsageError(
+                "--frames is the number of frames of a .gif or .mp4: the .html viewer keeps "
+                f"every change of reading, up to {MAX_FRAMES:,} (drop --frames)"
+            )
     if getattr(args, "laps", 0) > MAX_LAPS:
         raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps:,}")
     outputs = getattr(args, "outputs", {})

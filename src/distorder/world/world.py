@@ -235,16 +235,20 @@ def step_problem(
     "delta = 50 is more than 0.1 times the landmarks' extent 160: give delta = 16 or less"
     """
     extent = world.extent
-    largest = float(abs(world.landmarks.xy).max())
-    largest = max(largest, abs(float(start[0])), abs(float(start[1])))  # it steps from there
+    own = float(abs(world.landmarks.xy).max())
+    largest = max(own, abs(float(start[0])), abs(float(start[1])))  # it steps from there
     lo, hi = max(DELTA_MIN * extent, FLOAT_STEP * largest), DELTA_MAX * extent
     if lo > hi:  # no step is both fine enough to say something and coarse enough for floats
+        move = (
+            "start the robot nearer the landmarks"
+            if largest > own
+            else "move the landmarks nearer the origin"
+        )
         return (
             f"the polling engine cannot simulate this run: at coordinates near {largest:.3g} "
             f"a polling step must be at least {FLOAT_STEP:g} of them ({lo:.3g}) not to drift "
             f"with float rounding, more than {DELTA_MAX:g} times the landmarks' extent "
-            f"{extent:.6g}; use the exact engine, or move the landmarks (and the start) "
-            "nearer the origin"
+            f"{extent:.6g}; use the exact engine, or {move}"
         )
     if delta < lo:
         why = (
