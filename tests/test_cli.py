@@ -325,7 +325,9 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     ver = json.loads((tmp_path / "r.json").read_text())["verification"]
     for what in ("missing", "extra"):
         if ver[what]:
-            assert f"{what} {len(ver[what])} (" in line and " ".join(ver[what][0]) in line
+            k = len(ver[what])
+            counted = f"{what} {k} triangle{'' if k == 1 else 's'} ("  # the unit named
+            assert counted in line and " ".join(ver[what][0]) in line
     assert len(line) < 300
 
 

@@ -430,7 +430,7 @@ def _differences(ver: Verification | GraphCheck, shown: int = 3) -> str:
     >>> from distorder.world.verify import Verification
     >>> extra = [list("abd"), list("bcd"), list("acd"), list("abe")]
     >>> _differences(Verification(False, [list("abc")], extra, False, 0, "exact"))
-    'missing 1 (a b c), extra 4 (a b d; b c d; a c d; and 1 more; all in --json)'
+    'missing 1 triangle (a b c), extra 4 triangles (a b d; b c d; a c d; and 1 more; all in --json)'
     """
 
     def listed(ts: Sequence[Sequence[str]]) -> str:
@@ -438,8 +438,9 @@ def _differences(ver: Verification | GraphCheck, shown: int = 3) -> str:
         more = len(ts) - shown
         return "; ".join(names + ([f"and {more:,} more; all in --json"] if more > 0 else []))
 
+    noun = "edge" if isinstance(ver, GraphCheck) else "triangle"  # (a picture counts edges)
     parts = [
-        f"{what} {len(ts):,} ({listed(ts)})"
+        f"{what} {many(len(ts), noun)} ({listed(ts)})"
         for what, ts in (("missing", ver.missing), ("extra", ver.extra))
         if ts
     ]
@@ -543,9 +544,14 @@ def _bound(
         return "  (no lower bound: floats cannot square coordinates this large or small)"
     if lb <= 0:
         return ""
-    out = f"  (lower bound {_length(lb)}, ratio {_times(path / lb)}"
+    # the yardstick every strategy is compared by, which counts no start; then the bound
+    # proved for this strategy from where it started
+    out = f"  (circumcenter MST {_length(lb)}, ratio {_times(path / lb)}"
     if b is not None:  # its points grow as the navigations do: up to 20,000 of them
-        out += f"; the {result.strategy}'s own bound {_length(b)}, ratio {_times(path / b)}"
+        out += (
+            f"; the {result.strategy}'s own lower bound from its start {_length(b)}, "
+            f"ratio {_times(path / b)}"
+        )
     return out + ")"
 
 

@@ -235,7 +235,7 @@ def plot_result(
     >>> wrong = [("l1", "l2", "l3")]
     >>> legend = plot_result(L, triangles=wrong, verification=verify_triangulation(L, wrong))[-1]
     >>> [t.get_text() for t in legend.get_texts() if ":" in t.get_text()]
-    ['extra: learned, not Delaunay (1)', 'missing: Delaunay, not learned (13)']
+    ['extra edges: learned, not Delaunay (1)', 'missing edges: Delaunay, not learned (13)']
     """
     ax = ax or new_axes()
     given = landmarks  # far from the origin, drawn relative to a point near them
@@ -258,8 +258,8 @@ def plot_result(
     name = "learned edges" if extra or missing else "Delaunay edges"  # a wrong guess is no DT
     handles.append(Line2D([], [], color="0.25", lw=1, label=f"{name} ({len(learned)})"))
     for edges, style, text in (
-        (extra, "-", f"extra: learned, not Delaunay ({len(extra)})"),
-        (missing, "--", f"missing: Delaunay, not learned ({len(missing)})"),
+        (extra, "-", f"extra edges: learned, not Delaunay ({len(extra)})"),
+        (missing, "--", f"missing edges: Delaunay, not learned ({len(missing)})"),
     ):
         if edges:
             artists.append(
