@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction as F
 
 import pytest
@@ -222,7 +223,7 @@ def test_event_and_path_budgets():
     L = generate(60, seed=2)
     world = World(L)
     robot = world.robot(budget=Budget(max_events=5))
-    with pytest.raises(BudgetError, match="5 sensor events"):
+    with pytest.raises(BudgetError, match="budget of sensor events"):
         robot.toward(L.labels[0])
     robot = world.robot(budget=Budget(max_path=1.0))
     with pytest.raises(BudgetError, match="path budget"):
@@ -675,3 +676,59 @@ def test_the_walk_learns_clusters_far_apart_in_magnitude(e, objective):
     world = World(L, check=False)
     res = learn(world.robot(keep_trajectory=False), "walk", objective=objective)
     assert res.triangles == brute_force_delaunay(L)
+
+
+@pytest.mark.parametrize(("away_from", "error"), [((11, -10), StuckError), ((5, -10), EscapeError)])
+@pytest.mark.parametrize("keep", [True, False])
+def test_a_mixed_slide_with_no_event_ahead_is_judged_in_the_limit(away_from, error, keep):
+    """A slide up the bisector of l1 (-10, 0) and l2 (10, 0), TOWARD(l2) on one side and
+    AWAY(l3) on the other, meets no further event. Far up, TOWARD's term is
+    ``-1 + h_T^2 / 2t^2`` and AWAY's ``1 - h_A^2 / 2t^2`` (h: the distance from the line),
+    so with l3 farther from the line than l2 (11 > 10) the sum turns negative and the robot
+    comes to rest (at y = 100 here; a look 48 units up saw it still positive and said it
+    would move away forever), and with l3 nearer (5 < 10) it moves away forever."""
+    L = Landmarks.from_points([(-10, 0), (10, 0), away_from])
+    robot = World(L, check=False).robot((0, 1), keep_trajectory=keep)
+
+    def policy(r):
+        return TOWARD("l2") if r.closer("l1", "l2") else AWAY("l3")
+
+    with pytest.raises(error):
+        robot.run(policy, track=("l1", "l2", "l3"))
+    # the brute force: the projection of the two unit vectors on (0, 1), far up, in floats
+    (tx, ty), (ax, ay) = (10, 0), away_from
+    y = 1e6
+    f = (ty - y) / math.hypot(tx, ty - y) + (y - ay) / math.hypot(ax, y - ay)
+    assert (f > 0) == (error is EscapeError)
+
+
+@pytest.mark.parametrize("keep", [True, False])
+def test_a_subclass_of_constant_moves_only_by_what_it_tracks(keep):
+    """``Robot._run`` checked ``type(policy) is Constant``; the engine takes any Constant's
+    fast path, so a subclass moved the robot by an untracked landmark, with no event."""
+    from distorder.robot.motion import Constant, UntrackedError
+
+    class Mine(Constant):
+        pass
+
+    world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3), (9, 7)]))
+    robot = world.robot((5, -1), keep_trajectory=keep)
+    with pytest.raises(UntrackedError):
+        robot.run(Mine(TOWARD("l4")), track=("l1", "l2"))
+    assert world.position(robot) == (5, -1)
+    with pytest.raises(MotionError, match="not TOWARD/AWAY of a known label"):
+        robot.run(lambda r: TOWARD("zz"), track=("l1", "l2"))  # unknown: said so first
+
+
+def test_a_path_budget_met_at_a_join_charges_the_way_once():
+    """The join branch added its travel to the path, then the error charged it again: the
+    robot stood 3.25 along, its path said 6.5."""
+    from distorder.robot.motion import Joins
+    from distorder.world.engine.base import Budget
+
+    world = World(Landmarks.from_points([(0, 0), (10, 0), (2, 3)]))
+    robot = world.robot("l1", budget=Budget(max_path=1.0))
+    with pytest.raises(BudgetError):
+        robot.toward("l2", Joins("l1", "l3"), track=("l1", "l2"))
+    x, y = world.position(robot)
+    assert world.path_length(robot) == pytest.approx(math.hypot(float(x), float(y)), rel=1e-12)

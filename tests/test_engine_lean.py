@@ -133,7 +133,7 @@ def _pair_options(L, x, y, t, policy, check=True):
     order, ties = rank(G)
     if len(ties) != 1:
         return None
-    choices = _Choices(policy, tr.labs)
+    choices = _Choices(policy, tr.labs, engine._index)
 
     def options(fast):
         p1 = _Proposition1(engine, (X, Y, W), tr, choices, order, ties)

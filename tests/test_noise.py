@@ -297,7 +297,7 @@ def test_no_crash_no_hang_at_any_noise(strategy, sensor, seed):
     L = generate(n, seed=seed)
     res = learn(L, strategy, sensor=sensor)
     assert 0.0 <= res.extra["scores"]["edges"]["f1"] <= 1.0
-    assert res.counters["navigations"] <= navigation_budget(strategy, n) + 1
+    assert res.counters["navigations"] <= navigation_budget(strategy, n)  # a refused one uncounted
     assert res.extra["stop_reason"] is None or isinstance(res.extra["stop_reason"], str)
     for key, c in res.extra["edge_confidence"].items():
         assert c is None or 0.5 < c <= 1.0, key

@@ -121,7 +121,7 @@ def test_one_tied_pair_resolves_as_proposition1(L, data):
     G = [(X - a * W) ** 2 + (Y - b * W) ** 2 for a, b in zip(tr.lx, tr.ly, strict=True)]
     order, ties = rank(G)
     assume(len(ties) == 1)  # x and y tied, nothing else
-    policy = _Choices(lambda r: table[r.order], tr.labs)
+    policy = _Choices(lambda r: table[r.order], tr.labs, engine._index)
 
     def outcome(fast: bool, rest: bool) -> object:
         try:

@@ -10,7 +10,7 @@ from fractions import Fraction as F
 import pytest
 
 from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
-from distorder.world import World
+from distorder.world import Budget, World
 from distorder.world.landmarks import Landmarks, generate
 
 
@@ -228,3 +228,21 @@ def test_the_walk_misled_by_a_coarse_delta_stops_with_a_reason(delta):
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, old)
+
+
+def test_a_path_budget_leaves_the_robot_where_it_polled_with_that_reading():
+    """The robot stepped, then the budget raised, and the point was recorded with the
+    reading of the poll before it (l1 < l2 where l2 was nearer)."""
+    from distorder.robot import BudgetError
+
+    from .conftest import true_reading
+
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    world = World(L)
+    robot = world.robot("l1", engine="polling", delta=0.3, budget=Budget(max_path=2.0))
+    with pytest.raises(BudgetError):
+        robot.toward("l2")
+    last = world.record(robot).trajectory[-1]
+    assert world.vertex_point(last) == world.position(robot)
+    assert last.at == true_reading(L, world.vertex_point(last))
+    assert world.path_length(robot) <= 2.0

@@ -168,7 +168,7 @@ def test_no_crash_no_hang_over_a_grid_of_noise(strategy, sensor):
     res = learn(L, strategy, sensor=sensor)
     s = res.extra["scores"]["edges"]
     assert 0.0 <= s["f1"] <= 1.0
-    assert res.counters["navigations"] <= navigation_budget(strategy, 7) + 1
+    assert res.counters["navigations"] <= navigation_budget(strategy, 7)
     for a, b, why in res.extra["unsettled"]:
         assert a in L.labels and b in L.labels and why
     for key, c in res.extra["edge_confidence"].items():

@@ -364,13 +364,6 @@ def _learn_with_robot(
     return attach(world, robot, own), robot, own
 
 
-def _engine_doc(world: World, args: argparse.Namespace) -> dict[str, Any]:
-    """How motion was simulated, for the JSON: the engine, and the polling step used."""
-    engine = args.engine or ("polling" if world.sensor.noisy else "exact")
-    delta = (args.delta or world.default_delta) if engine == "polling" else None
-    return {"name": engine, "delta": delta}
-
-
 def _finite(doc: Any) -> Any:
     """``doc`` with every number beyond the float range (a path of 1e398 sums to ``inf``)
     written as ``null``: JSON has no infinity (``Infinity`` is refused by strict parsers).
@@ -667,7 +660,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
     if "objective" in result.extra:  # what the strategy's planning favoured (walk)
         doc["objective"] = result.extra["objective"]
     doc["sensor"] = world.sensor.params()
-    doc["engine"] = _engine_doc(world, args)
+    doc["engine"] = world.engine(robot)
     if doc["verification"] is not None:
         doc["verification"]["edges"] = {
             **{k: result.extra["scores"]["edges"][k] for k in ("precision", "recall", "f1")},

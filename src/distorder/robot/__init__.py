@@ -33,6 +33,7 @@ from .motion import (
     Slide,
     Stop,
     StuckError,
+    UntrackedError,
     When,
 )
 from .robot import Body, Counters, Robot
@@ -61,5 +62,6 @@ __all__ = [
     "Slide",
     "Stop",
     "StuckError",
+    "UntrackedError",
     "When",
 ]

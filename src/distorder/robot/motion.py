@@ -42,6 +42,7 @@ __all__ = [
     "Slide",
     "Stop",
     "StuckError",
+    "UntrackedError",
     "When",
     "untracked_target",
 ]
@@ -123,9 +124,15 @@ def untracked_target(prim: Primitive) -> MotionError:
     Examples
     --------
     >>> untracked_target(TOWARD("l9"))
-    MotionError('TOWARD(l9) moves by l9, which the run does not track: track it')
+    UntrackedError('TOWARD(l9) moves by l9, which the run does not track: track it')
     """
-    return MotionError(f"{prim} moves by {prim.label}, which the run does not track: track it")
+    return UntrackedError(f"{prim} moves by {prim.label}, which the run does not track: track it")
+
+
+class UntrackedError(MotionError):
+    """A primitive moves by a landmark its run does not track (:func:`untracked_target`): a
+    strategy's mistake, which no reading explains (a noisy run's guard does not take it
+    for noise)."""
 
 
 class StuckError(MotionError):

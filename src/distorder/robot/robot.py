@@ -40,7 +40,6 @@ from .motion import (
     Policy,
     Stop,
     When,
-    untracked_target,
 )
 from .sensor import Reading
 
@@ -246,8 +245,6 @@ class Robot:
                 )
         if track is None:
             return self._body.run(policy, stop, None)
-        if type(policy) is Constant and policy.primitive.label not in track:
-            raise untracked_target(policy.primitive)
         return self._body.run(policy, stop, self._tracks.get(track) or self._track(track))
 
     def toward(

@@ -175,6 +175,21 @@ class World:
         except KeyError:
             raise ValueError("this robot was not made by this world") from None
 
+    def engine(self, robot: Robot) -> dict[str, str | float | None]:
+        """How ``robot``'s motion is simulated: the engine's name, and its polling step.
+
+        Examples
+        --------
+        >>> from distorder.world.landmarks import Landmarks
+        >>> w = World(Landmarks.from_points([(0, 0), (100, 0), (30, 60)]))
+        >>> w.engine(w.robot()), w.engine(w.robot(engine="polling", delta=0.5))
+        ({'name': 'exact', 'delta': None}, {'name': 'polling', 'delta': 0.5})
+        """
+        body = self._body(robot)
+        if isinstance(body, PollingEngine):
+            return {"name": "polling", "delta": body.delta}
+        return {"name": "exact", "delta": None}
+
     def position(self, robot: Robot) -> tuple[Fraction, Fraction]:
         """Where ``robot`` really is, exactly."""
         return self.from_frame(*self._body(robot).pos)

@@ -61,6 +61,7 @@ from ..motion import (
     Never,
     Policy,
     Stop,
+    UntrackedError,
 )
 from ..robot import Counters
 from ..sensor import Reading
@@ -320,6 +321,8 @@ class Guard:
             return self.robot.sense(labels)  # the navigation is abandoned: no more moves
         try:
             end = self.robot.run(policy, stop, track=labels)
+        except UntrackedError:
+            raise  # the strategy's mistake, not noise
         except MotionError as e:
             reason = f"{type(e).__name__}: {e}"
             self._at = self._mid = None  # the run did not end where it should have

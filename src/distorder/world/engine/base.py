@@ -9,12 +9,15 @@ from typing import ClassVar
 from ...robot.motion import MotionError, Primitive
 from ...robot.robot import Counters
 
-__all__ = ["PATH_BUDGET", "Budget", "Tally", "target_index"]
+__all__ = ["EVENT_BUDGET", "PATH_BUDGET", "Budget", "Tally", "target_index"]
 
 PATH_BUDGET = "run exceeded its path budget"
 """What a run that travels past :attr:`Budget.max_path` raises (a :class:`BudgetError`): no
 number, which would tell a strategy that catches it a length in world units (the noisy
 sensor's default budget is two extents of the landmarks)."""
+EVENT_BUDGET = "run exceeded its budget of sensor events"
+"""What a run that meets more than :meth:`Budget.events` raises: no number either (the
+polling engine's budget scales with its step, so it would tell the extent in steps)."""
 
 
 @dataclass(slots=True)
@@ -39,7 +42,11 @@ class Tally:
     def snapshot(self) -> Counters:
         """The counts as they are now."""
         return Counters(
-            self.navigations, self.primitives, self.sensor_events, self.slides, self.runs
+            navigations=self.navigations,
+            primitives=self.primitives,
+            sensor_events=self.sensor_events,
+            slides=self.slides,
+            runs=self.runs,
         )
 
 

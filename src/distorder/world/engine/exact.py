@@ -59,7 +59,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from itertools import combinations, permutations, product
 from typing import NamedTuple
 
@@ -85,7 +85,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
 from ..nearest import reading_at
 from ..record import RunRecord, Vertex
-from .base import PATH_BUDGET, Budget, Tally, target_index
+from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Tally, target_index
 
 __all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
@@ -263,10 +263,10 @@ class _Choices:
     and a run meets the same few preimages again and again (Proposition 1 asks about the
     preimages around a tie, the run loop about the one it enters)."""
 
-    __slots__ = ("policy", "labs", "_seen")
+    __slots__ = ("policy", "labs", "known", "_seen")
 
-    def __init__(self, policy: Policy, labs: tuple[str, ...]) -> None:
-        self.policy, self.labs = policy, labs
+    def __init__(self, policy: Policy, labs: tuple[str, ...], known: Mapping[str, int]) -> None:
+        self.policy, self.labs, self.known = policy, labs, known  # known: every label
         self._seen: dict[tuple[tuple[int, ...], frozenset[int]], Primitive] = {}
 
     def __call__(self, order: Sequence[int], ties: set[int] | frozenset[int]) -> Primitive:
@@ -275,8 +275,10 @@ class _Choices:
         prim = self._seen.get(key)
         if prim is None:
             prim = self.policy(_reading(self.labs, key[0], key[1]))
-            if isinstance(prim, Primitive) and prim.label not in self.labs:
-                raise untracked_target(prim)  # (what is no primitive: target_index says)
+            # a known label not tracked (an unknown one, or no primitive: target_index says)
+            known = isinstance(prim, Primitive) and prim.label in self.known
+            if known and prim.label not in self.labs:
+                raise untracked_target(prim)
             self._seen[key] = prim
         return prim
 
@@ -699,8 +701,6 @@ class ExactEngine:
         self._index = {lab: i for i, lab in enumerate(self.labels)}
         self._ix, self._iy = frame.ix, frame.iy
         self._scale = frame.scale
-        # no landmark coordinate is larger (frame units): what "far away" must pass
-        self._reach = max(max(map(abs, self._ix), default=0), max(map(abs, self._iy), default=0))
         self.pos: Homogeneous = normalise(*pos)
         self.budget = budget
         self.record = record
@@ -862,11 +862,11 @@ class ExactEngine:
         """A slide goes on only while the projection of ``d1 + d2`` points along it.
 
         TOWARD terms of the projection decrease monotonically along a line and AWAY terms
-        increase, so the sign at the next event (or far away, if there is none) tells
-        whether the robot comes to rest first, at a point where the two directions cancel
-        and its reading does not change: it is stuck there. (For a TOWARD/AWAY pair the
-        projection could, in principle, vanish twice between two events; only the sign at
-        the events is checked.)
+        increase, so the sign at the next event (or far away, if there is none: in the
+        limit, :meth:`_far_sign`) tells whether the robot comes to rest first, at a point
+        where the two directions cancel and its reading does not change: it is stuck there.
+        (For a TOWARD/AWAY pair the projection could, in principle, vanish twice between two
+        events; only the sign at the events is checked.)
 
         With ``rest`` (the stop condition accepts it, :class:`~distorder.robot.motion.Rest`)
         and a slide ``TOWARD(a) / TOWARD(b)`` on the bisector of ``a`` and ``b``, the robot
@@ -875,17 +875,16 @@ class ExactEngine:
         are opposite: on segment ``ab``): returns the time ``(num, den)`` of ``M`` on the
         segment, exact. Otherwise None, or a :class:`StuckError`.
         """
-        # with no event ahead, look down the bisector past every landmark's projection on it,
-        # beyond which no TOWARD or AWAY term changes sign: 4 (reach + |robot|) frame units
-        # (2**64 world units were not enough for landmarks 1e40 apart)
-        num, den = until if until is not None else self._beyond(X, Y, W, DX, DY)
-        PX, PY, PW = X * den + num * DX, Y * den + num * DY, W * den
-        d1 = self._direction(sl.first, PX, PY, PW)
-        d2 = self._direction(sl.second, PX, PY, PW)
-        # at an event the projection may just reach zero (the robot arrives there); with
-        # no event ahead, a projection that is not positive far away means it rests first
-        bad = -1 if until is not None else 0
-        if d1 is None or d2 is None or _proj_sign(DX, DY, d1, d2) <= bad:
+        if until is not None:
+            num, den = until
+            PX, PY, PW = X * den + num * DX, Y * den + num * DY, W * den
+            d1 = self._direction(sl.first, PX, PY, PW)
+            d2 = self._direction(sl.second, PX, PY, PW)
+            # at an event the projection may just reach zero (the robot arrives there)
+            ahead = -1 if d1 is None or d2 is None else _proj_sign(DX, DY, d1, d2) + 1
+        else:  # no event ahead: the projection's sign far away decides (not positive: rest)
+            ahead = self._far_sign(sl, X, Y, W, DX, DY)
+        if ahead <= 0:
             at_rest = self._rest_time(sl, X, Y, W, DX, DY, rest)
             if at_rest is not None:
                 num, den = at_rest
@@ -902,13 +901,37 @@ class ExactEngine:
             )
         return None
 
-    def _beyond(self, X: int, Y: int, W: int, DX: int, DY: int) -> tuple[int, int]:
-        """A time on the segment from ``(X, Y, W)`` along ``(DX, DY)`` where the robot has
-        moved at least ``4 (reach + |robot|)`` frame units, ``reach`` the largest landmark
-        coordinate: beyond the projection of every landmark on the line (a displacement of
-        ``s |D| / W >= s max(|DX|, |DY|) / W``)."""
-        here = (abs(X) + abs(Y)) // W + 1
-        return 4 * (self._reach + here) * W, max(abs(DX), abs(DY))
+    def _far_sign(self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int) -> int:
+        """The sign of a slide's projection (:meth:`_check_slide`) far down its line from
+        ``(X, Y, W)`` along ``(DX, DY)``, exactly, in the limit.
+
+        With ``u`` the unit direction, a landmark at signed position ``c`` along the line and
+        distance ``h`` from it, TOWARD's term is ``(c - t) / sqrt((t - c)^2 + h^2)`` at ``t``,
+        AWAY's the opposite: -1 and +1 far away. Two TOWARD terms: negative (it rests); two
+        AWAY terms: positive. TOWARD(T) with AWAY(A): the sum is
+        ``(h_T^2 - h_A^2) / 2t^2 + O(1/t^3)``, and with ``h_T = h_A`` it has the sign of
+        ``c_T - c_A``; beyond both projections it vanishes at most once (where
+        ``(t - c_T) / h_T = (t - c_A) / h_A``, a linear equation), so this sign is the one
+        at every far point. (Looking 2**64 world units down the line missed a landmark pair
+        near 1e-40 seen from 1e40, and a mixed pair's root lies arbitrarily far.)"""
+        kinds = (sl.first.kind, sl.second.kind)
+        if kinds == ("toward", "toward"):
+            return -1
+        if kinds == ("away", "away"):
+            return 1
+        T, A = (sl.first, sl.second) if kinds[0] == "toward" else (sl.second, sl.first)
+
+        def along_and_off(label: str) -> tuple[int, int]:  # c and h, both times W |D|
+            g = self._index[label]
+            vx, vy = self._ix[g] * W - X, self._iy[g] * W - Y
+            return DX * vx + DY * vy, DX * vy - DY * vx
+
+        cT, hT = along_and_off(T.label)
+        cA, hA = along_and_off(A.label)
+        d = hT * hT - hA * hA
+        if d == 0:
+            d = cT - cA
+        return (d > 0) - (d < 0)
 
     def _rest_time(
         self, sl: Slide, X: int, Y: int, W: int, DX: int, DY: int, rest: bool
@@ -1088,7 +1111,7 @@ class ExactEngine:
             if g is not None:
                 joins.joined = self.labels[g]
                 return _reading(labs, at_order, at_ties)
-        choices = _Choices(policy, labs)
+        choices = _Choices(policy, labs, self._index)
         move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
         if move is None:  # a TOWARD done where it starts (or at rest there)
             return _reading(labs, at_order, at_ties)
@@ -1130,9 +1153,7 @@ class ExactEngine:
                             reached = (num, den)
                             events += 1
                             if events > max_events:
-                                raise BudgetError(
-                                    f"run exceeded its budget of {max_events} sensor events"
-                                )
+                                raise BudgetError(EVENT_BUDGET)
                         travelled = path + _travel(step, DX, DY, ws, num, den)
                         end = self._lean_end(tr, X, Y, W, DX, DY, num, den, travelled)
                         if at_rest is None:
@@ -1162,7 +1183,7 @@ class ExactEngine:
                     reached = (num, den)
                     events += 1
                     if events > max_events:
-                        raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
+                        raise BudgetError(EVENT_BUDGET)
                     G = _at_time(G0, G1, num, den)
                     done = eq is not None and _tied(G, eq)
                     if not done and kind != "slide" and choices(*_order_after(G, G1)) == motion:
@@ -1214,6 +1235,10 @@ class ExactEngine:
         """
         tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
         labs = tr.labs
+        if track is not None and isinstance(policy, Constant):  # (feedback: _Choices checks)
+            prim = policy.primitive
+            if prim.label in self._index and prim.label not in labs:
+                raise untracked_target(prim)
         rec = self.record
         keep = rec.keep_trajectory
         if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:
@@ -1266,7 +1291,7 @@ class ExactEngine:
         if stopped:
             rec.add(Vertex(X, Y, W, at, None, None, run_id))
             return at
-        choices = _Choices(policy, labs)
+        choices = _Choices(policy, labs, self._index)
         previous: Primitive | Slide | None = None
         events = 0
         path = 0.0
@@ -1309,13 +1334,13 @@ class ExactEngine:
                         if jt is not None:
                             events += 1
                             if events > max_events:
-                                raise BudgetError(
-                                    f"run exceeded its budget of {max_events} sensor events"
-                                )
-                        path += _travel(step, DX, DY, ws, num, den)
-                        if path > max_path:
+                                raise BudgetError(EVENT_BUDGET)
+                        travelled = path + _travel(step, DX, DY, ws, num, den)
+                        if travelled > max_path:  # (charged to ``reached`` on the way out)
                             raise BudgetError(PATH_BUDGET)
+                        path = travelled
                         X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                        reached = None  # (where it stands now)
                         at = _reading(labs, *rank(_squared(tr, X, Y, W)))
                         if jt is not None:
                             g = self._tied_with(X, Y, W, watch)
@@ -1327,6 +1352,7 @@ class ExactEngine:
                         path += step
                         g = self._index[motion[1]]  # exactly the landmark: no gcd needed
                         X, Y, W = self._ix[g], self._iy[g], 1
+                        reached = None
                         if at_one or seg.ptie:  # ties at l: read them off the distances
                             at = _reading(labs, *rank(_squared(tr, X, Y, W)))
                         else:  # no root at s = 1: the order of the last segment holds at l
@@ -1340,6 +1366,7 @@ class ExactEngine:
                             num, den = at_rest
                             path += _travel(step, DX, DY, ws, num, den)
                             X, Y, W = normalise(X * den + num * DX, Y * den + num * DY, W * den)
+                            reached = None
                             at = _reading(labs, *rank(_squared(tr, X, Y, W)))
                             move = None
                             break
@@ -1352,7 +1379,7 @@ class ExactEngine:
                     at_one = to_target and num == den
                     travelled = path + _travel(step, DX, DY, ws, num, den)
                     if events > max_events:
-                        raise BudgetError(f"run exceeded its budget of {max_events} sensor events")
+                        raise BudgetError(EVENT_BUDGET)
                     if travelled > max_path:
                         raise BudgetError(PATH_BUDGET)
                     seg.advance(num, den)

@@ -83,7 +83,7 @@ from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
 from ..sensors import CONFIRM, FINE, BoundSensor, MovingMedian
-from .base import PATH_BUDGET, Budget, Tally, target_index
+from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Tally, target_index
 
 __all__ = ["PollingEngine"]
 
@@ -279,9 +279,7 @@ class PollingEngine:
                     events += 1
                     cnt.sensor_events += 1
                     if events > self.budget.events(len(T)):
-                        raise BudgetError(
-                            f"run exceeded its budget of {self.budget.events(len(T))} sensor events"
-                        )
+                        raise BudgetError(EVENT_BUDGET)
                 if joins is not None:  # a watched one has crossed a (or is tied with it)
                     if side is None:
                         side = {x: reading.closer(joins.a, x) for x in joins.labels}
@@ -383,10 +381,10 @@ class PollingEngine:
                         "far from the origin that floats step more coarsely: a larger delta or "
                         "the exact engine"
                     )
+                if path + step > max_path:  # it stops where it polled last, with that reading
+                    raise BudgetError(PATH_BUDGET)
                 self._x, self._y = x, y
                 path += step
-                if path > max_path:
-                    raise BudgetError(PATH_BUDGET)
                 if slow and rejected >= self.REJECTED and self._sensor is not None:  # stop and go
                     reading = self._noisy_reading(T, self._sensor.polls)
                 else:
