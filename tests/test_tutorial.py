@@ -18,3 +18,21 @@ def test_the_tutorial_runs(tmp_path, monkeypatch, capsys):
     assert "Gabriel edges" in out and "matches_qhull=True" in out
     for picture in ("gabriel.png", "walk.png"):
         assert (tmp_path / picture).stat().st_size > 1000, picture
+
+
+def test_the_api_takes_points_and_says_plainly_what_it_does_not_take():
+    """``learn([(0, 0), (10, 1), (3, 9)], "walk")`` raised ``AttributeError: 'list' object
+    has no attribute 'labels'``; ``learn(L, "foo")`` a ``KeyError`` with its message in
+    quotes."""
+    import pytest
+
+    from distorder import learn
+    from distorder.robot.strategies import UnknownStrategyError
+
+    res = learn([(0, 0), (10, 1), (3, 9), (6, 5)], "walk")
+    assert res.verification.matches_qhull and res.labels == ["l1", "l2", "l3", "l4"]
+    with pytest.raises(TypeError, match="a sequence of \\(x, y\\) points, not int"):
+        learn(5, "walk")
+    with pytest.raises(ValueError, match="^unknown strategy 'foo'; choose one of paper, walk$"):
+        learn([(0, 0), (10, 1), (3, 9)], "foo")
+    assert issubclass(UnknownStrategyError, KeyError)  # what it raised before

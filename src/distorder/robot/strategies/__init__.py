@@ -132,18 +132,34 @@ def register(
     return deco
 
 
+class UnknownStrategyError(ValueError, KeyError):
+    """No strategy of that name is registered: a bad value (``ValueError``), and a missing
+    key of :data:`STRATEGIES` (``KeyError``, as it always was), said in plain words."""
+
+    __str__ = ValueError.__str__  # (a KeyError would show its message in quotes)
+
+
 def info(name: str) -> StrategyInfo:
     """What the registered strategy ``name`` offers.
 
     Raises
     ------
-    KeyError
+    UnknownStrategyError
         If no strategy of that name is registered (the message lists those that are).
+
+    Examples
+    --------
+    >>> info("walk").name
+    'walk'
+    >>> info("foo")
+    Traceback (most recent call last):
+    ...
+    distorder.robot.strategies.UnknownStrategyError: unknown strategy 'foo'; choose one of ...
     """
     try:
         return STRATEGIES[name]
     except KeyError:
-        raise KeyError(
+        raise UnknownStrategyError(
             f"unknown strategy {name!r}; choose one of {', '.join(sorted(STRATEGIES))}"
         ) from None
 
@@ -202,6 +218,7 @@ __all__ = [
     "Patrol",
     "Strategy",
     "StrategyInfo",
+    "UnknownStrategyError",
     "angle_type",
     "circumcenter",
     "convex_hull",
