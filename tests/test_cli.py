@@ -891,3 +891,10 @@ def test_frames_is_refused_where_it_would_be_ignored(
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and words in err, err
     assert not list(tmp_path.glob("a.*"))
+
+
+def test_random_writes_csv_to_standard_output_for_a_dash(capsys):
+    """``random 10 --out -`` was refused ("a file without a suffix") while ``--json -`` works."""
+    assert main(["random", "5", "--seed", "2", "--out", "-"]) == 0
+    out = capsys.readouterr().out
+    assert parse_csv(out, "<stdout>") == generate(5, seed=2)

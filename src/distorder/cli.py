@@ -944,7 +944,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
 def cmd_random(args: argparse.Namespace) -> int:
     check_count(args.n)  # before any work
     L = generate(args.n, seed=args.seed, layout=args.layout, quiet=False)
-    if args.out:
+    if args.out and args.out != "-":
         try:
             L.save(args.out)
         except OSError as e:
@@ -1266,7 +1266,7 @@ def build_parser() -> argparse.ArgumentParser:
         "-o",
         "--out",
         metavar="OUT",
-        help="the file to write: .csv or .json (default: CSV on stdout)",
+        help="the file to write: .csv or .json, or - for CSV on standard output (default: -)",
     )
     sp.set_defaults(func=cmd_random, outputs={"--out": LANDMARK_FILES})
     sp = sub.add_parser("validate", help="check a landmark file for general position")
@@ -1377,8 +1377,8 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
     for option, allowed in outputs.items():
         path = getattr(args, option.lstrip("-"))
-        if not (option == "--json" and path == "-"):  # standard output
-            _check_output(path, allowed, option)
+        if not (path == "-" and set(allowed) <= {*JSON_FILES, *LANDMARK_FILES}):
+            _check_output(path, allowed, option)  # (-: text to standard output)
     _check_overwrite(args, outputs)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
