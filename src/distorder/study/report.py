@@ -2,8 +2,9 @@
 
 The plots answer a study's usual questions: navigations per Delaunay triangle against
 ``n`` (by strategy, layout and every other parameter that varies; the band is the spread
-over seeds), the path length over its lower bound, the wall time against ``n`` on log-log
-axes with fitted slopes and the share of correct results against ``n`` (when ``n``
+over seeds), the path length over the circumcenter MST (the common yardstick, a lower
+bound for a strategy that visits every Delaunay circumcenter), the wall time against ``n``
+on log-log axes with fitted slopes and the share of correct results against ``n`` (when ``n``
 varies), and the F1 score of the learned edges against each real-valued parameter with two
 values or more (sensor noise ``sigma`` or ``p``, the polling step ``delta``) and each
 integer one with three or more, with how many runs failed in each curve's label; a report
@@ -151,7 +152,7 @@ def aggregate(df: pd.DataFrame) -> pd.DataFrame:
             "navigations": ("navigations", "mean"),
             "nav_sum": ("navigations", "sum"),
             "tri_sum": ("triangles", "sum"),
-            "path / bound": ("ratio", "mean"),
+            "path / circumcenter MST": ("ratio", "mean"),
             "wall time (s)": ("wall_time", "mean"),
             "peak memory rise (MB)": ("peak_memory", lambda m: m.max() / 2**20),
         }
@@ -264,7 +265,9 @@ def _against_n(ok: pd.DataFrame, keys: list[str], out: dict[str, Figure]) -> Non
     _log(ax, "x", "y")
     out["per_triangle"] = fig
     fig, ax = _fig(
-        "path length over its lower bound (band: spread over seeds)", "n", "path / bound"
+        "path length over the circumcenter MST (band: spread over seeds)",
+        "n",
+        "path / circumcenter MST",
     )
     _band(ax, ok, ok["path_length"] / ok["path_bound"].where(ok["path_bound"] > 0), keys)
     _log(ax, "x", "y")
