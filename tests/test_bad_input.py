@@ -92,7 +92,7 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "missing file": (lambda d: d / "absent.csv", "no such file"),
     "directory": (_directory, "is a directory"),
     "symlink to /dev/zero": (_symlink_to_dev_zero, "not a regular file"),
-    "fifo": (_fifo, "not a regular file"),
+    "fifo nobody writes to": (_fifo, "empty file"),  # read at once, not waited on
     "file over the size cap": (_too_large, "at most"),
     "50 MB single line": (_long_line, f"longer than {MAX_LINE}"),
     "1 MB label": (_text("label,x,y\n" + "a" * 2**20 + ",0,0\nb,1,0\nc,0,1\n"), "longer"),

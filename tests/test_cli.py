@@ -898,3 +898,26 @@ def test_random_writes_csv_to_standard_output_for_a_dash(capsys):
     assert main(["random", "5", "--seed", "2", "--out", "-"]) == 0
     out = capsys.readouterr().out
     assert parse_csv(out, "<stdout>") == generate(5, seed=2)
+
+
+def test_a_pipe_is_read_as_a_landmark_file_and_a_fifo_nobody_writes_is_no_hang(tmp_path, capsys):
+    """``validate <(distorder random 10)`` said "/dev/fd/63: not a regular file"; a named
+    FIFO that nobody writes to must not make it wait."""
+    import os
+    import shlex
+
+    csv = tmp_path / "l.csv"
+    generate(8, seed=3).save(csv)
+    cli = f"{shlex.quote(sys.executable)} -c 'import sys; from distorder.cli import main; "
+    cli += "sys.exit(main())'"
+    done = subprocess.run(
+        ["bash", "-c", f"{cli} validate <(cat {shlex.quote(str(csv))})"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 0 and "8 landmarks in general position" in done.stdout, done
+    lonely = tmp_path / "lonely"
+    os.mkfifo(lonely)
+    assert main(["validate", str(lonely)]) == 2  # at once: nobody has it open to write
+    assert "empty file" in capsys.readouterr().err

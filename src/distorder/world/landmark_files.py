@@ -296,13 +296,14 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
 
 
 def read_text(path: str | Path) -> str:
-    """The text of a regular file of at most :data:`MAX_FILE_BYTES`, as UTF-8.
+    """The text of a regular file or a pipe (``<(distorder random 10)``, a named FIFO) of
+    at most :data:`MAX_FILE_BYTES`, as UTF-8.
 
     Raises
     ------
     LandmarkError
-        For a missing file, a directory, a FIFO or device (never opened), a file too
-        large, unreadable, or not UTF-8.
+        For a missing file, a directory, a device (never opened), a file too large,
+        unreadable, or not UTF-8.
 
     Examples
     --------
@@ -316,17 +317,35 @@ def read_text(path: str | Path) -> str:
         st = os.stat(p)
         if stat.S_ISDIR(st.st_mode):
             raise LandmarkError(f"{p}: is a directory, not a landmark file")
-        if not stat.S_ISREG(st.st_mode):
+        if stat.S_ISFIFO(st.st_mode):
+            data = _read_pipe(p)
+        elif not stat.S_ISREG(st.st_mode):
             raise LandmarkError(f"{p}: not a regular file")
-        if st.st_size > MAX_FILE_BYTES:
+        elif st.st_size > MAX_FILE_BYTES:
             raise LandmarkError(f"{p}: {st.st_size:,} bytes; at most {MAX_FILE_BYTES:,} are read")
-        with open(p, "rb") as f:
-            data = f.read(MAX_FILE_BYTES + 1)
+        else:
+            with open(p, "rb") as f:
+                data = f.read(MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise LandmarkError(f"{p}: no such file") from None
     except OSError as e:
         raise LandmarkError(f"{p}: cannot read ({e.strerror or e.__class__.__name__})") from None
     return _text(data, str(p))
+
+
+def _read_pipe(p: Path) -> bytes:
+    """A pipe's bytes, up to one more than :data:`MAX_FILE_BYTES`: opened without waiting
+    for a writer (a named FIFO nobody writes to would make ``open`` wait for ever), then
+    read as usual, which ends at once with nothing if no writer has it open."""
+    fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)
+    try:
+        os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb") as f:
+            fd = -1
+            return f.read(MAX_FILE_BYTES + 1)
+    finally:
+        if fd >= 0:
+            os.close(fd)
 
 
 def _text(data: bytes, name: str) -> str:
