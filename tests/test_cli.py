@@ -921,3 +921,17 @@ def test_a_pipe_is_read_as_a_landmark_file_and_a_fifo_nobody_writes_is_no_hang(t
     os.mkfifo(lonely)
     assert main(["validate", str(lonely)]) == 2  # at once: nobody has it open to write
     assert "empty file" in capsys.readouterr().err
+
+
+def test_a_label_with_a_comma_can_be_protected_and_is_printed_quoted(tmp_path, capsys):
+    """``--protect "d,e"`` split the label in two (unknown landmarks d, e), and lists of
+    labels with a comma could not be split back."""
+    import csv as csv_module
+
+    p = tmp_path / "c.csv"
+    p.write_text('label,x,y\na,0,0\nb,10,1\nc,11,12\nf,1,9\n"d,e",4,5\ng,6,3\n')
+    assert main(["patrol", str(p), "--protect", '"d,e"', "--quiet"]) == 0
+    out = capsys.readouterr().out
+    line = next(x for x in out.splitlines() if x.startswith("W ("))
+    listed = next(csv_module.reader([line.split(": ", 1)[1]], skipinitialspace=True))
+    assert "d,e" in listed and set(listed) <= {"a", "b", "c", "f", "d,e", "g"}

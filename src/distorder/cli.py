@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import csv
 import dataclasses
 import functools
 import json
@@ -156,15 +157,31 @@ def _duration(seconds: float) -> str:
 # -- checks before any work -----------------------------------------------------------------------
 def _names(labels: Iterable[str]) -> str:
     """Labels for a line of output: separated by spaces, or by commas where one has a space
-    (``Rome, San Marino`` is two capitals, ``Rome San Marino`` could be three).
+    (``Rome, San Marino`` is two capitals, ``Rome San Marino`` could be three); a label with
+    a comma or a quote in double quotes, as ``--protect`` and CSV read it back.
 
     Examples
     --------
-    >>> _names(["l1", "l2"]), _names(["Rome", "San Marino"])
-    ('l1 l2', 'Rome, San Marino')
+    >>> _names(["l1", "l2"]), _names(["Rome", "San Marino"]), _names(["a", "d,e"])
+    ('l1 l2', 'Rome, San Marino', 'a, "d,e"')
     """
-    labels = list(labels)
+    labels = [
+        f'"{x.replace(chr(34), chr(34) * 2)}"' if re.search(r'[,"]', x) else x for x in labels
+    ]
     return (", " if any(re.search(r"[\s,]", x) for x in labels) else " ").join(labels)
+
+
+def _label_list(text: str) -> list[str]:
+    """The labels of a comma-separated option (``--protect``), read as one CSV row: a label
+    with a comma is written in double quotes (``--protect '"d,e",a'``).
+
+    Examples
+    --------
+    >>> _label_list('l4, l9'), _label_list('"d,e",a')
+    (['l4', 'l9'], ['d,e', 'a'])
+    """
+    (row,) = list(csv.reader([text], skipinitialspace=True)) or [[]]
+    return [label_key(p) for p in row if p.strip()]
 
 
 def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[str]]) -> None:
@@ -632,7 +649,7 @@ def _patrol(
 
 def _protect(text: str, L: Landmarks) -> list[str]:
     """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
-    protect = list(dict.fromkeys(label_key(p) for p in text.split(",") if p.strip()))
+    protect = list(dict.fromkeys(_label_list(text)))
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
         raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
