@@ -197,7 +197,7 @@ def test_the_command_line_takes_an_objective(tmp_path, capsys):
     out = tmp_path / "r.json"
     assert main(["learn", str(p), "--objective", "navigations", "--json", str(out), "--quiet"]) == 0
     text = capsys.readouterr().out
-    assert "objective: navigations" in text and "the walk's own bound" in text
+    assert "objective: navigations" in text and "the walk's own lower bound" in text
     assert json.loads(out.read_text())["objective"] == "navigations"
     assert main(["learn", str(p), "--json", str(out), "--quiet"]) == 0
     assert json.loads(out.read_text())["objective"] == "path"  # the walk's default
