@@ -12,6 +12,7 @@ import pytest
 from distorder.robot import AWAY, TOWARD, Equidistant, MotionError, Slide
 from distorder.world import Budget, World
 from distorder.world.landmarks import Landmarks, generate
+from distorder.world.sensors import FlipSensor, RSSISensor
 
 
 def _unit(v):
@@ -246,3 +247,28 @@ def test_a_path_budget_leaves_the_robot_where_it_polled_with_that_reading():
     assert world.vertex_point(last) == world.position(robot)
     assert last.at == true_reading(L, world.vertex_point(last))
     assert world.path_length(robot) <= 2.0
+
+
+@pytest.mark.parametrize(
+    "sensor", [FlipSensor(p=0.05, seed=1), RSSISensor(sigma=2.0, seed=1)], ids=["flip", "rssi"]
+)
+def test_noisy_away_into_empty_space_ends_and_the_policy_never_sees_the_truth(sensor):
+    """Under a noisy sensor the engine asked the strategy's policy about the noise-free
+    reading (to decide that AWAY would go on forever), so a policy could keep it: a free
+    exact reading. Now it is asked of noisy readings only, and the run still ends."""
+    from distorder.robot import EscapeError
+
+    L = Landmarks.from_points([(0.0, 0.0), (4.0, 0.0), (1.0, 3.0)], labels="abc")
+    world = World(L, sensor=sensor)
+    robot = world.robot(start=(1.0, 1.0), delta=0.05, budget=Budget())
+    seen = []
+
+    def policy(r):
+        seen.append(r)
+        return AWAY("b")
+
+    with pytest.raises(EscapeError, match="AWAY"):
+        robot.run(policy, None, track=("a", "b", "c"))
+    steps = round(world.path_length(robot) / 0.05)
+    assert steps >= 64
+    assert len(seen) == steps + 1  # asked once a poll (the truth made one more every 64)
