@@ -6,8 +6,11 @@ segment to vertex ``i + 1`` (strict unless the robot slides along a bisector). P
 are kept exactly, as homogeneous integer triples in the world's integer frame; the world
 turns them into coordinates (see :meth:`distorder.world.World.trajectory_points`).
 
-None of this is reachable from a :class:`~distorder.robot.Robot`: the world keeps one
-record per robot (:meth:`distorder.world.World.record`).
+None of this is reachable from a :class:`~distorder.robot.Robot` by its public interface
+or Python's copy and pickle protocols (which a robot refuses): the world keeps one record
+per robot (:meth:`distorder.world.World.record`). Private attributes, ``gc`` and frame
+inspection reach everything, as in any Python program: the wall is a contract, checked for
+the shipped strategies by ``tests/test_wall.py``.
 
 Examples
 --------
