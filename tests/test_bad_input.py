@@ -143,6 +143,14 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         _points(("0", "0"), ("0.3", "0.4"), ("0.5", "0"), ("2", "7")),
         "as written, landmark l1 is equidistant from l2, l3",
     ),
+    "equidistant as written at 1e155 (a fuzz run's; its integers were past 2^53)": (
+        _points(("0", "0"), ("3e155", "4e155"), ("5e155", "0")),
+        "as written, landmark l1 is equidistant from l2, l3",
+    ),
+    "collinear as written 1e15 away": (
+        _points(("1e15", "0"), ("1000000000000000.1", "0.3"), ("1000000000000001", "3")),
+        "as written, landmarks l1, l2, l3 are collinear",
+    ),
     "Latin-1 in an old Mac file, line named": (_text(b"x,y\r0,0\r1,\xfc\r"), ":3: not UTF-8"),
     "a bad number after a field over two lines": (
         _text('label,x,y,note\na,0,0,"one\ntwo"\nb,4,0,x\nc,zz,3,y\n'),

@@ -426,8 +426,10 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
 
 def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | None:
     """The landmarks at their ``written`` decimal coordinates, all scaled by one factor (the
-    least common multiple of their denominators, a divisor of a power of ten) to integers
-    that are exact floats; None where every written value is its float
+    least common multiple of their denominators, a divisor of a power of ten) to integers,
+    moved to the first landmark and divided by their common factor: integers that are exact
+    floats (a similar set: it has the same collinear, equidistant and cocircular landmarks);
+    None where every written value is its float
     already (nothing was rounded), or where the scaled integers are too large to be floats
     exactly (about 16 significant digits), or for more than :data:`WRITTEN_CHECKED`.
 
@@ -441,6 +443,9 @@ def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | 
     >>> L = Landmarks.from_points([(0, 0), (0.1, 0.3), (1, 3)])
     >>> as_written(L, [("0", "0"), ("0.1", "0.3"), ("1", "3")]).points()  # collinear
     [(0.0, 0.0), (1.0, 3.0), (10.0, 30.0)]
+    >>> big = Landmarks.from_points([(0, 0), (3e155, 4e155), (5e155, 0)])  # isosceles
+    >>> as_written(big, [("0", "0"), ("3e155", "4e155"), ("5e155", "0")]).points()
+    [(0.0, 0.0), (3.0, 4.0), (5.0, 0.0)]
     >>> exact = Landmarks.from_points([(0, 0), (0.5, 0.25), (1, 3)])
     >>> as_written(exact, [("0", "0"), ("0.5", "0.25"), ("1", "3")]) is None  # binary already
     True
@@ -458,6 +463,12 @@ def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | 
         return None
     scale = math.lcm(*(v.denominator for pair in exact for v in pair))
     ints = [(int(a * scale), int(b * scale)) for a, b in exact]
+    # moved to the first and divided by the integers' common factor, which changes no
+    # predicate either (3e155, 4e155 and 5e155 are 3, 4 and 5), so that more of them fit
+    ox, oy = ints[0]
+    ints = [(a - ox, b - oy) for a, b in ints]
+    g = math.gcd(*(v for pair in ints for v in pair)) or 1
+    ints = [(a // g, b // g) for a, b in ints]
     if max(max(abs(a), abs(b)) for a, b in ints) > 2**53:
         return None
     return Landmarks.from_points([(float(a), float(b)) for a, b in ints], L.labels)
