@@ -267,7 +267,6 @@ class PollingEngine:
         events = 0
         path = 0.0
         quiet_polls = 0  # polls since the reading last changed
-        steady = 0  # polls since the policy last changed its choice
         rejected = 0  # stops the window saw that a standing reading did not confirm
         prev = (0.0, 0.0)  # the heading of the last step
         trail: deque[tuple[float, float]] | None = deque(maxlen=self.REST) if stop.rest else None
@@ -334,7 +333,6 @@ class PollingEngine:
                 if changed or prim != last_prim:
                     rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
                 turned = last_prim is not None and prim != last_prim
-                steady = 0 if prim != last_prim else steady + 1
                 last, last_prim = reading, prim
                 step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
                 near = None if self._sensor is None else self._sensor.slow_within
@@ -356,12 +354,14 @@ class PollingEngine:
                         raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
                     ux, uy = -dx / dist, -dy / dist
                     if self._sensor is not None:  # noisy readings never go quiet: ask the truth
-                        # whether it never changes again, the policy having chosen this AWAY
-                        # for 64 polls on end (asked nothing on the truth: the strategy would
-                        # see a noise-free reading)
-                        escaping = steady >= 64 and steady % 64 == 0
-                        if escaping:
-                            escaping = self._escapes(T, self._reading_exact(T), ux, uy)
+                        escaping = False
+                        if round(path / delta) % 64 == 63:  # the truth never changes again,
+                            # and the policy chose this AWAY on the true order itself (asked
+                            # nothing of the truth: the strategy would see a noise-free
+                            # reading; where the orders differ, it is asked again later)
+                            true = self._reading_exact(T)
+                            escaping = true.order == strict.order and not true.ties
+                            escaping = escaping and self._escapes(T, true, ux, uy)
                     else:
                         escaping = bool(quiet_polls) and quiet_polls % 64 == 0
                         escaping = escaping and self._escapes(T, reading, ux, uy)
