@@ -275,12 +275,17 @@ class _Choices:
         prim = self._seen.get(key)
         if prim is None:
             prim = self.policy(_reading(self.labs, key[0], key[1]))
-            # a known label not tracked (an unknown one, or no primitive: target_index says)
-            known = isinstance(prim, Primitive) and prim.label in self.known
-            if known and prim.label not in self.labs:
-                raise untracked_target(prim)
+            _check_tracked(prim, self.labs, self.known)
             self._seen[key] = prim
         return prim
+
+
+def _check_tracked(prim: object, labs: tuple[str, ...], known: Mapping[str, int]) -> None:
+    """An :class:`~distorder.robot.motion.UntrackedError` for a primitive that moves by a
+    known landmark the run does not track (``labs``); an unknown label, or no primitive at
+    all, is :func:`~distorder.world.engine.base.target_index`'s to report."""
+    if isinstance(prim, Primitive) and prim.label in known and prim.label not in labs:
+        raise untracked_target(prim)
 
 
 # -- the kinetic sorted order -----------------------------------------------------------------
@@ -1236,9 +1241,7 @@ class ExactEngine:
         tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
         labs = tr.labs
         if track is not None and isinstance(policy, Constant):  # (feedback: _Choices checks)
-            prim = policy.primitive
-            if prim.label in self._index and prim.label not in labs:
-                raise untracked_target(prim)
+            _check_tracked(policy.primitive, labs, self._index)
         rec = self.record
         keep = rec.keep_trajectory
         if not keep and len(labs) <= self.SMALL and self.budget.max_path is None:

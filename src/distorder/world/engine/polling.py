@@ -157,6 +157,13 @@ class PollingEngine:
         """The navigation begun last ends here."""
         self.record.end_navigation(name)
 
+    def _end_run(self, reading: Reading, path: float, run_id: int) -> None:
+        """A run ends where the robot stands (done, arrived, or stopped by an error):
+        there it is, with ``reading``, and ``path`` is charged."""
+        self.pos = self._frame()
+        self.record.path_length += path
+        self.record.add(Vertex(*self.pos, reading, None, None, run_id))
+
     def _reading(self, T: Sequence[int]) -> Reading:
         """The exact reading at the (float) position: float distances decide every pair
         whose gap exceeds their rounding error; near-ties are decided in integers.
@@ -310,9 +317,7 @@ class PollingEngine:
                     moved = math.hypot(self._x - x0, self._y - y0)
                     done = len(trail) == self.REST and moved <= 2 * delta
                 if done:
-                    rec.add(Vertex(*self._frame(), reading, None, None, run_id))
-                    rec.path_length += path
-                    self.pos = self._frame()
+                    self._end_run(reading, path, run_id)
                     return reading
                 strict = (
                     reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
@@ -344,9 +349,7 @@ class PollingEngine:
                         path += dist
                         self._x, self._y = self._fx[g], self._fy[g]
                         reading = self._reading(T)
-                        rec.add(Vertex(*self._frame(), reading, None, None, run_id))
-                        rec.path_length += path
-                        self.pos = self._frame()
+                        self._end_run(reading, path, run_id)
                         return reading
                     ux, uy = dx / dist, dy / dist
                 elif prim.kind == "away":
@@ -396,7 +399,5 @@ class PollingEngine:
         except BaseException:
             # an error (a budget, an escape, a stop or a policy that raised) leaves the robot
             # where it is, the path up to there charged (ExactEngine._stopped_by_error)
-            self.pos = self._frame()
-            rec.path_length += path
-            rec.add(Vertex(*self.pos, reading, None, None, run_id))
+            self._end_run(reading, path, run_id)
             raise
