@@ -165,7 +165,8 @@ def run_one(run: Run) -> dict[str, Any]:
     t0, c0 = time.perf_counter(), time.thread_time()
     try:
         L = run.landmarks()
-        why = step_refusal(L, run.params)  # a generated set's extent is known only now
+        # a generated set's extent is known only now (a read set's step was checked)
+        why = None if run.landmark_set is not None else step_refusal(L, run.params)
         if why is not None:
             raise ValueError(why)
         t1 = time.perf_counter()

@@ -481,15 +481,17 @@ def _starts(
                 )
 
 
-def step_refusal(L: Landmarks, params: Mapping[str, Any]) -> str | None:
+def step_refusal(L: Landmarks | World, params: Mapping[str, Any]) -> str | None:
     """Why a run's polling ``delta`` is one the command line refuses for its set and start
     (:func:`~distorder.world.world.step_problem`), or None: checked for a read set before
-    any run (:func:`_expand`), for a generated one when it is drawn (its extent is known
-    then: the runner records the run as failed, with this reason)."""
+    any run (:func:`_expand`, given the set's one :class:`World`), for a generated one when
+    it is drawn (its extent is known then: the runner records the run as failed, with this
+    reason)."""
     delta = params.get("delta")
     if params.get("engine") != "polling" or delta is None:
         return None
-    world = World(L, check=False)
+    world = L if isinstance(L, World) else World(L, check=False)
+    L = world.landmarks
     start = params.get("start")
     point = world.default_start if start is None else L[start]
     return step_problem(world, delta, point, f"delta = {delta:g}", "delta =")
@@ -536,6 +538,7 @@ def _expand(raw: Any, where: str, base: Path, *, force: bool, before: int) -> li
         for strategy in grid["strategy"]:
             _trial(where, strategy, {**defaults, **own, **combo}, named)
     runs = []
+    worlds: dict[str | None, World] = {}
     for (source, L, digest), strategy, opts in itertools.product(sources, grid["strategy"], combos):
         params = {
             **dict.fromkeys(LANDMARK_AXES),
@@ -552,8 +555,12 @@ def _expand(raw: Any, where: str, base: Path, *, force: bool, before: int) -> li
             params |= {k: d for k, (_, d) in sensor_axes()[model].items() if k not in opts}
             if params["sensor_seed"] is None:
                 params["sensor_seed"] = source.get("seed", 0)
-        if L is not None and (why := step_refusal(L, params)) is not None:
-            raise StudyError(f"{where} {source['landmarks']}: {why}")
+        if L is not None:  # a read set: its world made once for all its runs
+            world = worlds.get(digest)
+            if world is None:
+                world = worlds[digest] = World(L, check=False)
+            if (why := step_refusal(world, params)) is not None:
+                raise StudyError(f"{where} {source['landmarks']}: {why}")
         runs.append(Run(run_id(params, digest), params, L))
     return runs
 
