@@ -113,7 +113,8 @@ EXIT_RUN_FAILED = 3
 
 PICTURES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
 """What ``--plot`` and ``demo --out`` write: the format follows the suffix."""
-ANIMATIONS = (".gif", ".mp4", ".html", ".htm")
+VIEWERS = (".html", ".htm")
+ANIMATIONS = (".gif", ".mp4", *VIEWERS)
 LANDMARK_FILES = (".csv", ".json")
 JSON_FILES = (".json",)
 
@@ -1378,7 +1379,7 @@ def _check_args(args: argparse.Namespace) -> None:
             raise UsageError(f"--frames must be at least 2, got {args.frames}")
         if not args.animate:
             raise UsageError("--frames is the number of frames of --animate: add --animate OUT")
-        if Path(args.animate).suffix.lower() in (".html", ".htm"):
+        if Path(args.animate).suffix.lower() in VIEWERS:
             from .viz.html import MAX_FRAMES
 
             raise UsageError(
