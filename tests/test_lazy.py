@@ -17,7 +17,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from distorder.robot.sensor import Reading
+from distorder.robot.sensor import _FIRST, Reading
 from distorder.robot.strategies import learn
 from distorder.robot.strategies.navigate import Inside
 from distorder.robot.strategies.result import Memory
@@ -229,24 +229,37 @@ def test_inside_tests_membership_without_reading_the_circle():
         assert inside.upto(len(want)) == want
 
 
-def test_memory_of_readings_on_demand_lists_large_insides_on_request(monkeypatch):
-    """Memory lists an inside with its reading only up to CAP landmarks; beyond, it reads
-    it again when asked, with the same answers."""
-    L = generate(60, seed=6)
+@pytest.mark.parametrize("cap", [Memory.CAP, 2])
+def test_memory_reads_a_circle_only_when_asked_and_exactly(monkeypatch, cap):
+    """Section IV-A's memory keeps a reading by reading its first tie group only (whether
+    the circle is empty); the landmarks inside are read when asked, kept up to CAP and read
+    again beyond it, with the exact answers (the truth: squared distances in Fractions)."""
+    L = generate(300, seed=6)
     world = World(L)
     rng = random.Random(6)
-    triples = [tuple(rng.sample(L.labels, 3)) for _ in range(40)]
-    full, capped = Memory(L.labels), Memory(L.labels)
-    monkeypatch.setattr(capped, "CAP", 2)
+    triples = [tuple(sorted(rng.sample(L.labels, 3))) for _ in range(40)]
+    memory = Memory(L.labels)
+    monkeypatch.setattr(memory, "CAP", cap)
+    asked: list[int] = []
+    prefix = PointSource.prefix
+    monkeypatch.setattr(PointSource, "prefix", lambda src, k: asked.append(k) or prefix(src, k))
+    inside = {}
     for t in triples:
         o = exact_circumcenter(L, *t)
-        full.remember(t, true_reading(L, o))
-        capped.remember(t, world.reading_at(o))
-    subsets = [None, list(L.labels[:30]), rng.sample(L.labels, 12)]
-    for S in subsets:
-        assert capped.triangulation(S) == full.triangulation(S)
+        memory.remember(t, world.reading_at(o))
+
+        def d2(x: str, o: tuple[F, F] = o) -> F:
+            return (F(L[x][0]) - o[0]) ** 2 + (F(L[x][1]) - o[1]) ** 2
+
+        inside[t] = {x for x in L.labels if d2(x) < d2(t[0])}
+    assert asked and max(asked) <= _FIRST  # one first chunk of the head: the first group
+    assert any(inside.values())  # (random triples: most circles hold landmarks)
+    for S in (None, list(L.labels[:150]), rng.sample(L.labels, 40)):
+        keep = set(L.labels if S is None else S)
+        want = sorted(t for t in triples if set(t) <= keep and not inside[t] & keep)
+        assert memory.triangulation(S) == want
     for t in triples:
-        assert capped.inside(t) == full.inside(t) and capped.reading(t) == full.reading(t)
+        assert memory.inside(t) == [x for x in L.labels if x in inside[t]]
 
 
 def test_walk_on_a_nudged_grid_through_readings_on_demand():

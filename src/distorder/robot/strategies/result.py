@@ -25,6 +25,7 @@ __all__ = [
     "chain_cycle",
     "edge",
     "edges_of",
+    "empty_circle",
     "hull_from_triangles",
     "oriented",
     "pencil_same_side",
@@ -219,6 +220,34 @@ def oriented(cycle: Sequence[str]) -> list[str]:
     return c if c[1] < c[-1] else [c[0], *reversed(c[1:])]
 
 
+def empty_circle(reading: Reading, triple: Iterable[str]) -> bool:
+    """Whether no landmark comes strictly before the first of ``triple`` in ``reading``: at
+    the circumcenter of the triple, whether its circle is empty (Lemma 5; those tied with
+    it lie on the circle, not inside). Reads the first tie group only.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> empty_circle(Reading(("d", "a", "b", "c"), {2, 3}), ("a", "b", "c"))
+    False
+    >>> empty_circle(Reading(("d", "a", "b", "c"), {1, 2, 3}), ("c", "b", "a"))  # d on it
+    True
+    """
+    members = set(triple)
+    first = reading.first
+    i = 1
+    while first not in members:
+        head = reading.head(i + 1)
+        if len(head) <= i:
+            raise KeyError(f"{tuple(triple)} is not in the reading")
+        if not reading.equidistant(first, head[i]):
+            return False  # the first tie group holds none of them: its labels are inside
+        if head[i] in members:
+            return True
+        i += 1
+    return True
+
+
 class Memory:
     """The full reading at every circumcenter the robot reached (Section IV-A).
 
@@ -228,8 +257,11 @@ class Memory:
     sub-sensor that sees only ``M``). Memory is linear in the number of triples: each
     reading is kept lean (:meth:`~distorder.robot.sensor.Reading.lean`: a reading taken by
     the robot keeps the point where it was taken, on the world side, not its labels) with
-    the indices of the landmarks inside the circle if they are at most :attr:`CAP` (a
-    larger inside is read again from the reading when it is asked for).
+    whether its circle is empty, read from the first labels (:func:`empty_circle`). The
+    landmarks inside a circle are read from its reading only when they are asked for (a
+    subset's triangulation, a side test), and kept if they are at most :attr:`CAP`: the
+    robot pays for what it reads (Algorithm 7 at n = 100 read some 30 labels of each of
+    its 161,700 readings to list insides nobody asked for).
 
     Examples
     --------
@@ -251,7 +283,8 @@ class Memory:
         self._idx = {lab: i for i, lab in enumerate(self.labels)}
         self._code = "H" if len(self.labels) <= 1 << 16 else "L"  # label indices
         self._readings: dict[Triangle, Reading] = {}
-        self._inside: dict[Triangle, array[int] | None] = {}
+        self._empty: dict[Triangle, bool] = {}  # whether the circle holds no landmark
+        self._inside: dict[Triangle, array[int]] = {}  # insides read so far (up to CAP)
         self._sets: dict[Triangle, frozenset[int]] = {}  # insides as sets (same_side)
 
     def __len__(self) -> int:
@@ -270,28 +303,30 @@ class Memory:
         """Keep the full reading taken at the circumcenter of ``triple``."""
         t = _tri(triple)
         self._readings[t] = reading.lean()
-        self._inside[t] = self._list(t, reading, self.CAP)
+        self._empty[t] = empty_circle(reading, t)
+        self._inside.pop(t, None)
 
-    def _list(self, t: Triangle, reading: Reading, cap: float) -> array[int] | None:
+    def _list(self, t: Triangle, reading: Reading) -> array[int]:
         """The indices of the landmarks strictly closer than ``t`` in ``reading`` (strictly
-        inside its circle, when taken at the center), sorted (None if more than ``cap``)."""
+        inside its circle, when taken at the center), sorted."""
         idx, labels = self._idx, self.labels
         out: list[int] = []
-        for lab in reading:  # the head, read once as far as the first of t (never past cap)
+        for lab in reading:  # the head, read once as far as the first of t
             if lab in t:  # those just before it and tied with it are on the circle
                 while out and reading.equidistant(labels[out[-1]], lab):
                     out.pop()
                 return array(self._code, sorted(out))
-            if len(out) >= cap:
-                return None
             out.append(idx[lab])
         raise KeyError(f"{t} is not in the reading")
 
     def _inside_of(self, t: Triangle) -> array[int]:
-        inside = self._inside[t]
+        inside = self._inside.get(t)
         if inside is None:
-            inside = self._list(t, self._readings[t].lean(), math.inf)
-            assert inside is not None
+            if self._empty[t]:
+                return array(self._code)
+            inside = self._list(t, self._readings[t].lean())
+            if len(inside) <= self.CAP:
+                self._inside[t] = inside
         return inside
 
     def reading(self, triple: Iterable[str]) -> Reading:
@@ -321,20 +356,18 @@ class Memory:
         remembered triples can be found (a partial memory, as the walk strategy keeps,
         yields the Delaunay triangles of ``L`` itself but not those of every subset).
         """
-        if subset is None:  # a listed inside may be empty; one not listed is not
-            return sorted(
-                t for t, inside in self._inside.items() if inside is not None and not inside
-            )
+        if subset is None:
+            return sorted(t for t, empty in self._empty.items() if empty)
         labels = set(subset)
         idx = self._idx
         S = {idx[lab] for lab in labels}
         return sorted(
             t
-            for t, inside in self._inside.items()
+            for t, empty in self._empty.items()
             if t[0] in labels
             and t[1] in labels
             and t[2] in labels
-            and S.isdisjoint(self._inside_of(t) if inside is None else inside)
+            and (empty or S.isdisjoint(self._inside_of(t)))
         )
 
     def on_circle(self, triple: Iterable[str]) -> list[str]:
