@@ -831,6 +831,8 @@ def test_sensor_options_that_do_not_apply_are_refused(tmp_path, capsys):
         (["--sensor", "rssi", "--p", "0.1"], "--p applies to --sensor flip only"),
         (["--sensor", "rssi", "--offset-sigma", "-1"], "--offset-sigma must be finite"),
         (["--sensor", "flip", "--seed", "-2"], "invalid seed -2"),
+        (["--sensor", "flip", "--d0", "2"], "--d0 applies to --sensor rssi only"),
+        (["--votes", "3"], "--votes applies to a noisy --sensor (rssi or flip) only"),
     ):
         try:
             code = main(["learn", str(p), *args])

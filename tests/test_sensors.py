@@ -215,6 +215,13 @@ def test_a_heavy_offset_grows_a_cell():
         ["--sensor", "flip", "--p", "0.7"],
         ["--sensor", "rssi", "--polls", "0"],
         ["--sensor", "rssi", "--engine", "exact"],
+        ["--sensor", "rssi", "--window", "0"],
+        ["--sensor", "flip", "--window", "1001"],
+        ["--sensor", "rssi", "--d0", "0"],
+        ["--sensor", "flip", "--tie-db", "-0.5"],
+        ["--sensor", "rssi", "--hysteresis", "inf"],
+        ["--sensor", "rssi", "--votes", "0"],
+        ["--sensor", "flip", "--votes", "100000"],
     ],
 )
 def test_the_cli_refuses_bad_sensor_parameters(args, tmp_path, capsys):
@@ -243,6 +250,28 @@ def test_the_cli_learns_with_a_noisy_sensor(tmp_path, capsys):
     edges = doc["verification"]["edges"]
     assert 0 <= edges["precision"] <= 1 and 0 <= edges["recall"] <= 1
     assert set(edges["confidence"]) == {f"{a}-{b}" for a, b in doc["edges"]}
+
+
+def test_the_cli_sets_every_sensor_parameter_and_the_votes(tmp_path, capsys):
+    """Each sensor option reaches the world's sensor (the JSON's ``sensor`` is the bound
+    sensor's own record) and ``--votes`` the noisy guard (the result's ``votes``)."""
+    import json
+
+    from distorder.cli import main
+
+    p, out = tmp_path / "L.csv", tmp_path / "r.json"
+    generate(8, seed=1).save(p)
+    flip = ["--sensor", "flip", "--p", "0.02", "--polls", "3", "--window", "2", "--tie-db", "0.5"]
+    argv = ["learn", str(p), "--quiet", *flip, "--hysteresis", "0.25", "--votes", "2"]
+    assert main([*argv, "--json", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["votes"] == 2 and "2 votes at each point" in capsys.readouterr().out
+    got = {k: doc["sensor"][k] for k in ("p", "polls", "window", "tie_db", "hysteresis")}
+    assert got == {"p": 0.02, "polls": 3, "window": 2, "tie_db": 0.5, "hysteresis": 0.25}
+    rssi = ["--sensor", "rssi", "--sigma", "1", "--d0", "2.5", "--window", "4"]
+    assert main(["learn", str(p), "--quiet", *rssi, "--json", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["sensor"]["d0"] == 2.5 and doc["sensor"]["window"] == 4 and doc["votes"] == 5
 
 
 @settings(max_examples=30, deadline=None)

@@ -74,7 +74,7 @@ def test_a_noisy_grid_is_every_combination_on_the_polling_engine():
         ("sensor = 'rssi'\npolls = 0", "polls must be an integer from 1 to"),
         ("sensor = 'rssi'\npolls = 1.5", "polls = 1.5: expected an integer"),
         ("sensor = 'rssi'\nengine = 'exact'", "runs on the polling engine, not the exact one"),
-        ("sensor = 'rssi'\nvotes = 0", "votes must be at least 1"),
+        ("sensor = 'rssi'\nvotes = 0", "votes must be an integer from 1 to 1,000"),
     ],
 )
 def test_a_parameter_the_sensor_does_not_have_is_a_one_line_error(tmp_path, capsys, axes, message):

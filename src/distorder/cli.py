@@ -63,7 +63,7 @@ from .robot.strategies.graphs import (
     relative_neighbourhood_graph,
     route,
 )
-from .robot.strategies.noisy import learn_noisy
+from .robot.strategies.noisy import check_votes, learn_noisy
 from .robot.strategies.result import edges_of
 from .robot.strategies.smallest import smallest_patrol
 from .study.cli import Terminated, add_study_commands
@@ -374,7 +374,9 @@ def _learn_with_robot(
         function = functools.partial(function, objective=objective)
     try:
         if world.sensor.noisy:
-            own = learn_noisy(robot, function, strategy.name, progress=bar)
+            votes = getattr(args, "votes", None)
+            more = {} if votes is None else {"votes": votes}
+            own = learn_noisy(robot, function, strategy.name, progress=bar, **more)
         else:
             own = function(robot, progress=bar)
     finally:
@@ -515,7 +517,9 @@ def _summary(
     scores = result.extra.get("scores")
     if scores is not None and result.extra.get("sensor", {}).get("model", "exact") != "exact":
         e = scores["edges"]
-        rows.append(("sensor", sensor_words(result.extra["sensor"])))
+        votes = result.extra.get("votes")
+        tail = "" if votes is None else f"; {many(votes, 'vote')} at each point"
+        rows.append(("sensor", sensor_words(result.extra["sensor"]) + tail))
         rows.append(
             ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
         )
@@ -678,6 +682,8 @@ def cmd_learn(args: argparse.Namespace) -> int:
     if "objective" in result.extra:  # what the strategy's planning favoured (walk)
         doc["objective"] = result.extra["objective"]
     doc["sensor"] = world.sensor.params()
+    if "votes" in result.extra:  # the readings that voted at each point (noisy sensors)
+        doc["votes"] = result.extra["votes"]
     doc["engine"] = world.engine(robot)
     if doc["verification"] is not None:
         doc["verification"]["edges"] = {
@@ -1143,7 +1149,40 @@ def build_parser() -> argparse.ArgumentParser:
             "moving, the same over the last POLLS readings (default: 1, unfiltered)",
         )
         g.add_argument(
+            "--tie-db",
+            type=float,
+            default=None,
+            help="readings closer than this are a tie: dB (rssi) or mean ranks (flip) (default: 0)",
+        )
+        g.add_argument(
+            "--hysteresis",
+            type=float,
+            default=None,
+            help="the margin past which a stop's labels count as switched, in the same units "
+            "(default: one standard deviation of the filtered noise)",
+        )
+        g.add_argument(
+            "--window",
+            type=int,
+            default=None,
+            help="readings in the moving window while moving (default: --polls when there "
+            "is noise to filter, else 1)",
+        )
+        g.add_argument(
+            "--d0",
+            type=float,
+            default=None,
+            help="rssi reference distance of the path loss, world units (default: 1)",
+        )
+        g.add_argument(
             "--seed", type=_seed, default=None, help="the seed of the sensor's noise (default: 0)"
+        )
+        g.add_argument(
+            "--votes",
+            type=int,
+            default=None,
+            help="noisy sensors: fresh readings that vote at each circumcenter and midpoint "
+            "(default: 5)",
         )
 
     pictures = _kinds(PICTURES[:4])
@@ -1402,7 +1441,18 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 
 
-SENSOR_OPTIONS = ("--sigma", "--gamma", "--offset-sigma", "--p", "--polls", "--seed")
+SENSOR_OPTIONS = (
+    "--sigma",
+    "--gamma",
+    "--offset-sigma",
+    "--p",
+    "--polls",
+    "--tie-db",
+    "--hysteresis",
+    "--window",
+    "--d0",
+    "--seed",
+)
 """The sensor's options; each sets the parameter of its name (``--offset-sigma``:
 ``offset_sigma``)."""
 
@@ -1459,13 +1509,22 @@ def _check_sensor(args: argparse.Namespace) -> None:
         if model not in takes:
             needs = " or ".join(f"--sensor {m}" for m in takes)
             raise UsageError(f"{option} applies to {needs} only, not --sensor {model}")
+    votes = getattr(args, "votes", None)
+    if votes is not None and model == "exact":
+        raise UsageError("--votes applies to a noisy --sensor (rssi or flip) only")
+    if votes is not None:
+        try:
+            check_votes(votes)
+        except ValueError as e:
+            raise UsageError(f"--{e}") from None
     if model == "exact":
         args.sensor_model = None
     else:
         if args.engine == "exact":
             raise UsageError(f"--sensor {model} is noisy: it runs on --engine polling only")
-        if given.get("--polls", 1) < 1:
-            raise UsageError(f"--polls must be at least 1, got {given['--polls']}")
+        for option in ("--polls", "--window"):
+            if given.get(option, 1) < 1:
+                raise UsageError(f"{option} must be at least 1, got {given[option]}")
         # what is not given: the model's own defaults
         params: dict[str, Any] = {_parameter(o): v for o, v in given.items()}
         try:

@@ -99,9 +99,9 @@ past a thousand the filtered noise is below 4% of one poll's (the median's sprea
 ``1 / sqrt(K)``) while a run slows a thousandfold."""
 
 
-def _check_polls(polls: int) -> None:
+def _check_polls(polls: int, name: str = "polls") -> None:
     if not (isinstance(polls, int) and 1 <= polls <= MAX_POLLS):
-        raise ValueError(f"polls must be an integer from 1 to {MAX_POLLS:,}, got {polls!r}")
+        raise ValueError(f"{name} must be an integer from 1 to {MAX_POLLS:,}, got {polls!r}")
 
 
 def _check_nonneg(name: str, v: float) -> None:
@@ -141,7 +141,7 @@ class RSSISensor:
 
     def __post_init__(self) -> None:
         if self.window is not None:
-            _check_polls(self.window)
+            _check_polls(self.window, "window")
         if not (math.isfinite(self.gamma) and self.gamma > 0):
             raise ValueError(f"gamma must be positive and finite, got {self.gamma!r}")
         _check_nonneg("sigma", self.sigma)
@@ -179,6 +179,7 @@ class RSSISensor:
             "hysteresis": self.margin,
             "window": self.width,
             "seed": self.seed,
+            "d0": self.d0,
         }
 
     @property
@@ -233,7 +234,7 @@ class FlipSensor:
 
     def __post_init__(self) -> None:
         if self.window is not None:
-            _check_polls(self.window)
+            _check_polls(self.window, "window")
         if not (0 <= self.p <= 0.5):
             raise ValueError(f"p must be in [0, 0.5], got {self.p!r}")
         _check_polls(self.polls)
@@ -440,16 +441,19 @@ def make_sensor(model: str, **params: Any) -> Sensor:
 
 
 def sensor_words(params: dict[str, Any]) -> str:
-    """A sensor's model and parameters in a few words (its set parameters, 3 digits).
+    """A sensor's model and parameters in a few words (its set parameters, 3 digits; the
+    path loss's reference distance only where it is not 1).
 
     Examples
     --------
     >>> sensor_words(RSSISensor(sigma=2.0, polls=9, seed=1).params())
     'rssi: gamma 2.5, sigma 2, polls 9, hysteresis 0.833, window 9, seed 1'
+    >>> sensor_words(RSSISensor(d0=0.5).params())
+    'rssi: gamma 2.5, polls 1, window 1, d0 0.5'
     """
     words = [
         f"{k.replace('_', ' ')} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
         for k, v in params.items()
-        if k != "model" and v not in (None, 0, 0.0)
+        if k != "model" and v not in (None, 0, 0.0) and not (k == "d0" and v == 1.0)
     ]
     return f"{params['model']}: {', '.join(words)}"

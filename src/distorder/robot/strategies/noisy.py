@@ -71,6 +71,7 @@ from .walk import WalkState
 __all__ = [
     "GlobalBudgetError",
     "Guard",
+    "check_votes",
     "edge_confidence",
     "empty_by_middle",
     "euler",
@@ -221,6 +222,22 @@ def filtered_midpoint(robot: Robot, x: str, z: str, votes: int) -> Reading:
     return Reading([*rest[:j], x, z, *rest[j:]], {j + 1})
 
 
+MAX_VOTES = 1000
+"""The most fresh readings that vote at one point (as many as a sensor's polls)."""
+
+
+def check_votes(votes: int) -> None:
+    """Refuse a number of votes that is not an integer from 1 to :data:`MAX_VOTES`.
+
+    >>> check_votes(0)
+    Traceback (most recent call last):
+    ...
+    ValueError: votes must be an integer from 1 to 1,000, got 0
+    """
+    if not (isinstance(votes, int) and 1 <= votes <= MAX_VOTES):
+        raise ValueError(f"votes must be an integer from 1 to {MAX_VOTES:,}, got {votes!r}")
+
+
 class Guard:
     """A robot-side :class:`~distorder.robot.robot.Body` over a robot: bounded runs,
     abandoned failed navigations, votes at circumcenters (see the module docstring).
@@ -241,8 +258,7 @@ class Guard:
     """
 
     def __init__(self, robot: Robot, *, max_navigations: int, votes: int = 5) -> None:
-        if votes < 1:
-            raise ValueError(f"votes must be at least 1, got {votes}")
+        check_votes(votes)
         self.robot = robot
         self.labels: tuple[str, ...] = robot.labels
         self.max_navigations = max_navigations
