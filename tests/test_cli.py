@@ -127,6 +127,27 @@ def test_hull_and_patrol(landmarks_file, tmp_path, capsys):
     )
 
 
+def test_hull_plot_draws_the_true_hull(landmarks_file, tmp_path, monkeypatch):
+    """``hull --plot``: the picture's title names the hull's size, its thick cycle runs
+    through the true hull's landmarks (the truth: a float-free hull of the file's points)."""
+    import distorder.cli as cli
+
+    L, p = landmarks_file
+    drawn: list[object] = []
+    save = cli._save
+    monkeypatch.setattr(cli, "_save", lambda ax, path, dpi: drawn.append(ax) or save(ax, path, dpi))
+    out = tmp_path / "hull.png"
+    assert main(["hull", str(p), "--plot", str(out), "--quiet"]) == 0
+    assert out.stat().st_size > 10_000
+    (ax,) = drawn
+    hull = true_hull(L)
+    assert f"convex hull of {len(hull)} landmarks" in ax.get_title()
+    thick = [ln for ln in ax.get_lines() if ln.get_linewidth() >= 2 and len(ln.get_xydata()) > 3]
+    assert thick, "no hull cycle drawn"
+    xy = {tuple(map(float, L[lab])) for lab in hull}
+    assert {tuple(map(float, q)) for q in thick[0].get_xydata()} == xy
+
+
 def test_random_and_validate(tmp_path, capsys):
     out = tmp_path / "g.json"
     assert main(["random", "15", "--seed", "3", "--layout", "clustered", "--out", str(out)]) == 0

@@ -611,8 +611,15 @@ def _save(ax: Any, path: str, dpi: float | None) -> None:
 
 
 def _plot_result(
-    path: str, L: Landmarks, result: LearnResult, dpi: float | None = None, **options: Any
+    path: str,
+    L: Landmarks,
+    result: LearnResult,
+    dpi: float | None = None,
+    hull: bool = False,
+    **options: Any,
 ) -> None:
+    """The result's picture (:func:`~distorder.viz.plot_result`) with a title saying what
+    was learned: the triangles, or with ``hull`` the hull read from them (Algorithm 8)."""
     from .viz import new_axes, plot_result
 
     ax = new_axes()
@@ -622,6 +629,8 @@ def _plot_result(
         learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
     else:
         learned = many(len(result.triangles), "Delaunay triangle")
+    if hull:
+        learned = f"convex hull of {many(len(result.hull), 'landmark')} from {learned}"
     ax.set_title(
         f"{result.strategy}: {learned}, {many(result.counters['navigations'], 'navigation')}",
         fontsize=10,
@@ -880,6 +889,8 @@ def cmd_hull(args: argparse.Namespace) -> int:
     world = World(L, check=False)
     result = _learn_with_robot(world, args, _strategy(world, args))[0]
     ver = result.verification
+    if args.plot:  # the hull over the triangles it was read from
+        _plot_result(args.plot, L, result, args.dpi, hull=True)
     print(_names(result.hull))
     spent = many(result.counters["navigations"], "navigation")
     print(
@@ -896,6 +907,8 @@ def cmd_hull(args: argparse.Namespace) -> int:
                 "stats": result.to_dict()["stats"],
             },
         )
+    if args.plot:
+        print(f"plot: {args.plot}")
     return 0 if ver.hull_matches else 1
 
 
@@ -1237,7 +1250,13 @@ def build_parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_preimages, outputs={"--plot": PICTURES})
     sp = sub.add_parser("hull", help="learn the convex hull (Algorithm 8)")
     learn_opts(sp)
-    sp.set_defaults(func=cmd_hull, outputs={"--json": JSON_FILES})
+    sp.add_argument(
+        "--plot",
+        metavar="OUT",
+        help=f"draw the hull over the learned triangulation: {pictures} (default: none)",
+    )
+    dpi_opt(sp)
+    sp.set_defaults(func=cmd_hull, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("patrol", help="a minimal patrol set around --protect (Algorithm 9)")
     learn_opts(sp)
     sp.add_argument(
@@ -1359,7 +1378,10 @@ EXAMPLES = {
         "distorder random 30 | distorder learn - --json - | jq .stats",
     ],
     "preimages": ["distorder preimages few.csv --plot preimages.png   # at most 25 landmarks"],
-    "hull": ["distorder hull landmarks.csv", "distorder hull sample:european-capitals"],
+    "hull": [
+        "distorder hull landmarks.csv",
+        "distorder hull sample:european-capitals --plot hull.png",
+    ],
     "patrol": [
         "distorder patrol landmarks.csv --protect l4              # by walking",
         "distorder patrol landmarks.csv --protect l4,l9 --strategy paper",
