@@ -206,6 +206,13 @@ def test_a_lean_reading_keeps_nothing_but_is_the_same():
     lean = r.lean()
     assert lean.head(3) == r.head(3) and lean == r
     assert len(Reading(("a", "b")).lean()) == 2
+    # the float distances a comparison keeps at its point stay with the reading compared
+    fresh = world.reading_at((50.0, 50.0))
+    assert [fresh.closer("l1", x) for x in ("l2", "l3")] == [
+        r.closer("l1", x) for x in ("l2", "l3")
+    ]
+    assert fresh._source._d and not fresh.lean()._source._d  # type: ignore[attr-defined]
+    assert fresh.lean().closer("l1", "l2") == r.closer("l1", "l2")
 
 
 def test_inside_tests_membership_without_reading_the_circle():

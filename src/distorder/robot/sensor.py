@@ -40,7 +40,8 @@ class Source(Protocol):
     with the 1-based tied positions among them; ``suffix(k)`` the same for the last labels
     (positions within the returned labels); ``compare(a, b)`` is -1, 0 or 1 as ``a`` is
     closer than, as far as, or farther than ``b``; ``sort(labels)`` puts labels in reading
-    order. Unknown labels raise :class:`KeyError`.
+    order; ``lean()`` is the same source without what it cached (what a memory of many
+    readings keeps). Unknown labels raise :class:`KeyError`.
     """
 
     def __len__(self) -> int: ...
@@ -54,6 +55,8 @@ class Source(Protocol):
     def compare(self, a: str, b: str) -> int: ...
 
     def sort(self, labels: Iterable[str]) -> list[str]: ...
+
+    def lean(self) -> Source: ...
 
 
 def _unknown(label: str) -> KeyError:
@@ -337,7 +340,7 @@ class Reading:
         True
         """
         if self._source is not None:
-            return Reading._lazy(self._source)
+            return Reading._lazy(self._source.lean())
         return Reading._trusted(self._full(), self._ties)
 
     # -- queries ---------------------------------------------------------------------------
@@ -565,6 +568,9 @@ class _Subsequence:
     def __init__(self, of: Reading, keep: frozenset[str]) -> None:
         self._of = of.lean()
         self._keep = keep
+
+    def lean(self) -> _Subsequence:
+        return _Subsequence(self._of, self._keep)
 
     def __len__(self) -> int:
         return len(self._keep)

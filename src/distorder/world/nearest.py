@@ -82,6 +82,9 @@ class NearestIndex:
         self.span: float = float(np.abs(self.xy).sum(axis=1).max()) if len(self.xy) else 0.0
         self.x: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 0])
         self.y: NDArray[np.float64] = np.ascontiguousarray(self.xy[:, 1])
+        # the same as Python floats, for one comparison at a time (no numpy scalar)
+        self.xs: list[float] = self.x.tolist()
+        self.ys: list[float] = self.y.tolist()
         self.label_array: NDArray[np.object_] = np.array(self.labels, dtype=object)
         self._tree: cKDTree | None = None
         self._grid: tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]] | None = None
@@ -183,18 +186,28 @@ class PointSource:
     ((('a', 'c', 'b'), frozenset()), (('a', 'c', 'b'), frozenset()), -1, ['a', 'c', 'b'])
     """
 
-    __slots__ = ("_at", "_X", "_Y", "_W", "_q")
+    __slots__ = ("_at", "_X", "_Y", "_W", "_q", "_d")
 
     def __init__(self, at: NearestIndex, X: int, Y: int, W: int) -> None:
         self._at = at
         self._X, self._Y, self._W = normalise(X, Y, W)
         self._q: tuple[float, float, float] | None = None
+        self._d: dict[int, float] = {}  # float distances compared so far (to filter)
 
     def __len__(self) -> int:
         return len(self._at)
 
     def __contains__(self, label: object) -> bool:
         return label in self._at.index
+
+    def lean(self) -> PointSource:
+        """The same point without the distances compared at it (what a memory keeps)."""
+        if not self._d:
+            return self
+        out = PointSource.__new__(PointSource)
+        out._at, out._X, out._Y, out._W, out._q = self._at, self._X, self._Y, self._W, self._q
+        out._d = {}
+        return out
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, PointSource):
@@ -350,13 +363,22 @@ class PointSource:
         return self._full()
 
     def compare(self, a: str, b: str) -> int:
-        """-1, 0 or 1 as ``a`` is closer than, as far as, or farther than ``b``."""
+        """-1, 0 or 1 as ``a`` is closer than, as far as, or farther than ``b``: by their
+        float distances where these are more than twice their error bound apart, else by
+        the exact squared distances (a strategy compares the same few labels many times:
+        the float distances are kept)."""
         i, j = self._i(a), self._i(b)
-        q = self._point()
+        q = self._q if self._q is not None else self._point()
         if q is not None:
-            xy = self._at.xy
-            da = math.hypot(xy[i, 0] - q[0], xy[i, 1] - q[1])
-            db = math.hypot(xy[j, 0] - q[0], xy[j, 1] - q[1])
+            d = self._d
+            da = d.get(i)
+            if da is None:
+                at = self._at
+                da = d[i] = math.hypot(at.xs[i] - q[0], at.ys[i] - q[1])
+            db = d.get(j)
+            if db is None:
+                at = self._at
+                db = d[j] = math.hypot(at.xs[j] - q[0], at.ys[j] - q[1])
             if abs(da - db) > 2 * q[2]:
                 return -1 if da < db else 1
         ga, gb = self._g(i), self._g(j)
