@@ -221,6 +221,9 @@ def test_a_heavy_offset_grows_a_cell():
         ["--sensor", "flip", "--tie-db", "-0.5"],
         ["--sensor", "rssi", "--hysteresis", "inf"],
         ["--sensor", "rssi", "--votes", "0"],
+        ["--sensor", "rssi", "--shadowing", "4"],
+        ["--sensor", "rssi", "--shadowing", "-1,5"],
+        ["--sensor", "rssi", "--shadowing", "4,0"],
         ["--sensor", "flip", "--votes", "100000"],
     ],
 )
@@ -269,9 +272,11 @@ def test_the_cli_sets_every_sensor_parameter_and_the_votes(tmp_path, capsys):
     got = {k: doc["sensor"][k] for k in ("p", "polls", "window", "tie_db", "hysteresis")}
     assert got == {"p": 0.02, "polls": 3, "window": 2, "tie_db": 0.5, "hysteresis": 0.25}
     rssi = ["--sensor", "rssi", "--sigma", "1", "--d0", "2.5", "--window", "4"]
+    rssi += ["--shadowing", "3,20"]
     assert main(["learn", str(p), "--quiet", *rssi, "--json", str(out)]) == 0
     doc = json.loads(out.read_text())
     assert doc["sensor"]["d0"] == 2.5 and doc["sensor"]["window"] == 4 and doc["votes"] == 5
+    assert doc["sensor"]["shadowing"] == [3.0, 20.0]
 
 
 @settings(max_examples=30, deadline=None)

@@ -1162,6 +1162,14 @@ def build_parser() -> argparse.ArgumentParser:
             "moving, the same over the last POLLS readings (default: 1, unfiltered)",
         )
         g.add_argument(
+            "--shadowing",
+            type=_shadowing,
+            default=None,
+            metavar="SIGMA,DC",
+            help="rssi static shadowing: sigma_S dB, correlated over DC world units "
+            "(default: none)",
+        )
+        g.add_argument(
             "--tie-db",
             type=float,
             default=None,
@@ -1467,6 +1475,7 @@ SENSOR_OPTIONS = (
     "--sigma",
     "--gamma",
     "--offset-sigma",
+    "--shadowing",
     "--p",
     "--polls",
     "--tie-db",
@@ -1504,6 +1513,19 @@ def _seed(text: str) -> int:
     if v < 0:
         raise argparse.ArgumentTypeError(f"invalid seed {v}: seeds are at least 0")
     return v
+
+
+def _shadowing(text: str) -> tuple[float, float]:
+    """``SIGMA,DC``: the shadowing field's sigma (dB) and correlation distance."""
+    parts = text.split(",")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        return float(parts[0]), float(parts[1])
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
+        ) from None
 
 
 def _option_words(message: str) -> str:
@@ -1577,7 +1599,8 @@ _POINT = re.compile(r"-[0-9.][0-9.eE+-]*,[+-]?[0-9.][0-9.eE+-]*")
 
 def _negative_points(argv: Sequence[str]) -> list[str]:
     """``--start -5,-5`` as ``--start=-5,-5``: argparse takes a value that begins with a
-    dash for an option, and a start below and left of the landmarks is a natural one.
+    dash for an option, and a start below and left of the landmarks is a natural one (a
+    negative ``--shadowing`` is read so too, to be refused by what it means).
 
     Examples
     --------
@@ -1588,8 +1611,8 @@ def _negative_points(argv: Sequence[str]) -> list[str]:
     """
     out: list[str] = []
     for arg in argv:
-        if out and out[-1] == "--start" and _POINT.fullmatch(arg):
-            out[-1] = f"--start={arg}"
+        if out and out[-1] in ("--start", "--shadowing") and _POINT.fullmatch(arg):
+            out[-1] = f"{out[-1]}={arg}"
         else:
             out.append(arg)
     return out

@@ -451,8 +451,16 @@ def sensor_words(params: dict[str, Any]) -> str:
     >>> sensor_words(RSSISensor(d0=0.5).params())
     'rssi: gamma 2.5, polls 1, window 1, d0 0.5'
     """
+
+    def value(v: Any) -> str:
+        if isinstance(v, float):
+            return f"{v:.3g}"
+        if isinstance(v, list | tuple):  # shadowing's sigma and distance, offsets
+            return ",".join(value(x) for x in v)
+        return str(v)
+
     words = [
-        f"{k.replace('_', ' ')} {v:.3g}" if isinstance(v, float) else f"{k} {v}"
+        f"{k.replace('_', ' ')} {value(v)}"
         for k, v in params.items()
         if k != "model" and v not in (None, 0, 0.0) and not (k == "d0" and v == 1.0)
     ]
