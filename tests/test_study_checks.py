@@ -7,6 +7,7 @@ Every study here is tiny and runs in this process (``--workers 0``).
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import shutil
@@ -407,3 +408,25 @@ def test_a_polling_step_the_command_line_refuses_a_study_refuses_too(tmp_path, c
     row = pd.read_parquet(out).iloc[0]
     assert "delta = 50 is more than 0.1 times the landmarks' extent" in row.error
     assert row.correct is None or pd.isna(row.correct)
+
+
+def test_a_fine_polling_step_is_checked_without_a_trial_run_at_it(tmp_path, capsys, monkeypatch):
+    """A spec's options are tried on three landmarks before any run; a polling step fine
+    for a generated set (``delta = 1e-9``) took that tiny trial, polled every 1e-9, forever:
+    ``--dry-run`` hung. The step is checked as a value, the trial learns at the default step
+    (a step the value check refuses is still one line); the run itself is its row's error."""
+    tried: list[object] = []
+    learn = spec.learn
+
+    @functools.wraps(learn)  # (its signature names the axes)
+    def trial(*args: object, **options: object) -> object:
+        tried.append(options.get("delta"))
+        return learn(*args, **options)
+
+    monkeypatch.setattr(spec, "learn", trial)
+    grid = "[grid]\nstrategy = 'walk'\nn = 10\nseeds = 1\nengine = 'polling'\ndelta = 1e-9\n"
+    code, _ = study(tmp_path, "[study]\nname = 'f'\n" + grid, "--dry-run")
+    assert code == 0 and tried == [None] and "1 runs, 1 to do" in capsys.readouterr().out
+    code, _ = study(tmp_path, "[study]\nname = 'f'\n" + grid.replace("1e-9", "-1.0"))
+    assert code == 2
+    one_line_error(capsys, "delta = -1.0", "must be positive and finite")

@@ -615,12 +615,16 @@ def _models(grid: Mapping[str, Sequence[Any]], where: str) -> list[str]:
 
 def _trial(where: str, strategy: str, params: dict[str, Any], named: dict[str, Any]) -> None:
     """Learn three landmarks with these parameters (the sensor's seed aside): a value the
-    code refuses is a spec error naming the parameters the grid ``named``."""
+    code refuses is a spec error naming the parameters the grid ``named``. A polling step
+    is checked as a value (a robot is made with it) and the trial learns at the default
+    step: a step fine for the run's own set would take the trial's tiny one forever."""
     params = {**params, "start": None}  # a start names one of the run's own landmarks
     opts = Run("", {**dict.fromkeys(_sensor_columns()), **params, "sensor_seed": 0}).options
     try:
         options = opts()
         sensor = options.pop("sensor", None)
+        if options.get("delta") is not None and options.get("engine") == "polling":
+            World(_TINY).robot(engine="polling", delta=options.pop("delta"))
         if sensor is None:
             learn(_TINY, strategy, **options)
         else:  # a noisy run may fail by chance: check its options without running it
