@@ -854,6 +854,7 @@ def test_sensor_options_that_do_not_apply_are_refused(tmp_path, capsys):
         (["--sensor", "flip", "--seed", "-2"], "invalid seed -2"),
         (["--sensor", "flip", "--d0", "2"], "--d0 applies to --sensor rssi only"),
         (["--votes", "3"], "--votes applies to a noisy --sensor (rssi or flip) only"),
+        (["--sensor", "rssi", "--objective", "path"], "--objective path plans on exact readings"),
     ):
         try:
             code = main(["learn", str(p), *args])

@@ -1099,9 +1099,10 @@ def build_parser() -> argparse.ArgumentParser:
             choices=sorted({o for s in STRATEGIES.values() for o in s.objectives}),
             default=None,
             help="what the strategy's planning favours where the two conflict: path or "
-            "navigations (default: the strategy's own, path for walk; with navigations the "
-            "walk tests each edge it suspects on the hull at once, where path waits for one "
-            "certificate of the whole hull, which is shorter and saves navigations too)",
+            "navigations (default: the strategy's own, path for walk, navigations with a "
+            "noisy --sensor; with navigations the walk tests each edge it suspects on the "
+            "hull at once, where path waits for one certificate of the whole hull, which is "
+            "shorter and saves navigations too)",
         )
         sp.add_argument(
             "--force",
@@ -1561,6 +1562,11 @@ def _check_sensor(args: argparse.Namespace) -> None:
             check_votes(votes)
         except ValueError as e:
             raise UsageError(f"--{e}") from None
+    if model != "exact" and getattr(args, "objective", None) == "path":
+        raise UsageError(
+            "--objective path plans on exact readings; with a noisy --sensor the walk plans "
+            "for navigations (leave --objective out)"
+        )
     if model == "exact":
         args.sensor_model = None
     else:
