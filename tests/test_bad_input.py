@@ -157,6 +157,10 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         ":5: 'zz' is not a number",  # the line it is on, not the record's number
     ),
     "UTF-32": (_text("x,y\n0,0\n".encode("utf-32")), "UTF-32"),
+    "longitude and latitude": (
+        _text("name,lon,lat\nOslo,10.75,59.91\nRiga,24.1,56.95\nBern,7.45,46.95\n"),
+        "name those columns x and y",
+    ),
     "a column named twice": (_text("x,x,y\n0,1,0\n4,5,0\n1,2,3\n"), "names column 'x' twice"),
     "one label typed two ways (NFC, NFD)": (
         _text("label,x,y\n\u00e9,0,0\ne\u0301,4,0\nb,1,3\n"),

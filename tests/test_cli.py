@@ -959,3 +959,19 @@ def test_a_label_with_a_comma_can_be_protected_and_is_printed_quoted(tmp_path, c
     line = next(x for x in out.splitlines() if x.startswith("W ("))
     listed = next(csv_module.reader([line.split(": ", 1)[1]], skipinitialspace=True))
     assert "d,e" in listed and set(listed) <= {"a", "b", "c", "f", "d,e", "g"}
+
+
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["--seed", "1", "random", "10"], "--seed is an option of 'random'"),
+        (["--quiet", "learn", "x.csv"], "'distorder learn ... --quiet'"),
+        (["--out=x.csv", "random", "3"], "--out is an option of 'random'"),
+    ],
+)
+def test_an_option_before_its_command_is_named_with_where_it_goes(argv, words, capsys):
+    """argparse took the option's value for the command (``invalid choice: '1'``) or said
+    the command's own help lacked it; now one line names the option and its place."""
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and words in err and "invalid choice" not in err

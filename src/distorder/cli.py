@@ -1624,15 +1624,39 @@ def _negative_points(argv: Sequence[str]) -> list[str]:
     return out
 
 
+def _options_before_the_command(argv: Sequence[str], parser: argparse.ArgumentParser) -> None:
+    """``distorder --seed 1 random 10``: a command's option written before the command is
+    refused naming it and where it goes (argparse took its value for the command).
+
+    >>> _options_before_the_command(["--quiet", "learn", "f.csv"], build_parser())
+    ... # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    distorder.cli.UsageError: --quiet is an option of 'learn': write it after the command, ...
+    """
+    (sub,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    first = argv[0] if argv else ""
+    if not first.startswith("-") or first in ("-h", "--help", "--version"):
+        return
+    at = next((i for i, a in enumerate(argv) if a in sub.choices), None)
+    if at is not None:
+        command, option = argv[at], first.split("=")[0]
+        written = " ".join(argv[:at])  # the option and the value argparse took
+        raise UsageError(
+            f"{option} is an option of '{command}': write it after the command, "
+            f"'distorder {command} ... {written}'"
+        )
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``distorder`` console script; returns the exit code (see the
     module docstring)."""
     args: argparse.Namespace | None = None
     parser = build_parser()
     try:
-        args, extra = parser.parse_known_args(
-            _negative_points(sys.argv[1:] if argv is None else argv)
-        )
+        argv = list(sys.argv[1:] if argv is None else argv)
+        _options_before_the_command(argv, parser)
+        args, extra = parser.parse_known_args(_negative_points(argv))
         if extra:  # named with the command whose options they are not
             where = f"distorder {args.command}" if args.command else "distorder"
             raise UsageError(f"unrecognized arguments: {' '.join(extra)} (see '{where} --help')")

@@ -133,14 +133,24 @@ def _names(header: str, delimiter: str) -> list[str]:
     return [h.strip().lower() for h in next(csv.reader([header], delimiter=delimiter), [])]
 
 
+_GEOGRAPHIC = {"lon", "lng", "long", "longitude", "lat", "latitude"}
+
+
 def _delimiter(header: str, source: str) -> str:
     for d in DELIMITERS:
         names = _names(header, d)
         if "x" in names and "y" in names:
             return d
+    geographic = any(_GEOGRAPHIC.intersection(_names(header, d)) for d in DELIMITERS)
+    hint = (
+        "; to read longitude and latitude as plane coordinates (as the shipped samples do), "
+        "name those columns x and y"
+        if geographic
+        else ""
+    )
     raise LandmarkError(
         f"{source}: header must name columns 'x' and 'y', separated by commas, semicolons "
-        f"or tabs (got {header[:80]!r})"
+        f"or tabs (got {header[:80]!r}){hint}"
     )
 
 
