@@ -830,9 +830,9 @@ def cmd_route(args: argparse.Namespace) -> int:
     m = route_metrics(L, path, edges_of(true_triangles(L)))
     print(f"route ({args.rule}, {many(len(path) - 1, 'hop')}): {_names(path)}")
     print(
-        f"length {_length(m['length'])}, straight {_length(m['straight'])}, shortest in the "
-        f"Delaunay graph {_length(m['shortest_in_graph'])} (stretch "
-        f"{m['length'] / m['straight']:.3f})"
+        f"length {_length(m['length'])}: {m['length'] / m['straight']:.3f} times the straight "
+        f"line ({_length(m['straight'])}), {m['length'] / m['shortest_in_graph']:.3f} times "
+        f"the shortest route in the Delaunay graph ({_length(m['shortest_in_graph'])})"
         if m["straight"] > 0
         else "length 0: the route starts at its end"
     )
