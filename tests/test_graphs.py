@@ -174,3 +174,33 @@ def test_a_polling_robot_learns_the_gabriel_graph_too(n, seed):
     gg, spent = gabriel_graph(robot, edges)
     assert spent == len(edges)
     assert gg == brute_gabriel(L)
+
+
+def test_learn_plot_draws_each_graph_learned_as_its_band(tmp_path, monkeypatch):
+    """``learn --graphs nn,gabriel,rng --plot``: each graph is a band of its own colour
+    beneath the Delaunay edges, through exactly the true graph's edges (brute force over
+    Fractions), with its size in the legend; the picture without --graphs has none."""
+    from matplotlib.colors import to_hex
+
+    import distorder.cli as cli
+    from distorder.viz.result import GRAPHS
+
+    L = generate(14, seed=4)
+    L.save(tmp_path / "l.csv")
+    drawn: list[object] = []
+    monkeypatch.setattr(cli, "_save", lambda ax, path, dpi: drawn.append(ax))
+    argv = ["learn", str(tmp_path / "l.csv"), "--quiet", "--plot", str(tmp_path / "p.png")]
+    assert cli.main([*argv, "--graphs", "nn,gabriel,rng"]) == 0
+    assert cli.main(argv) == 0
+    with_graphs, without = drawn
+    truth = {"nn": brute_nn(L), "gabriel": brute_gabriel(L), "rng": brute_rng(L)}
+    for name, (words, colour, width) in GRAPHS.items():
+        (band,) = [c for c in with_graphs.collections if list(c.get_linewidths()) == [width]]
+        at = {tuple(map(float, L[x])): x for x in L.labels}
+        got = sorted(tuple(sorted(at[tuple(p)] for p in seg)) for seg in band.get_segments())
+        assert got == truth[name], name
+        assert to_hex(band.get_colors()[0]) == colour
+        texts = [t.get_text() for t in with_graphs.get_legend().get_texts()]
+        assert f"{words} ({len(truth[name])})" in texts
+    widths = [[w] for _, _, w in GRAPHS.values()]
+    assert not [c for c in without.collections if list(c.get_linewidths()) in widths]

@@ -703,12 +703,12 @@ def cmd_learn(args: argparse.Namespace) -> int:
         doc["verification"]["hull_vertices"] = {
             k: result.extra["scores"]["hull"][k] for k in ("precision", "recall", "f1")
         }
-    graphs_ok = True
+    graphs_ok, graphs = True, dict[str, list[tuple[str, str]]]()
     if args.graphs:
-        graphs_ok = _graphs(L, result, robot, args.graphs, doc)
+        graphs_ok, graphs = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
         _write_json(args.json, doc)
-    _pictures(args, world, robot, result)
+    _pictures(args, world, robot, result, graphs=graphs or None)
     return 0 if (ver.matches_qhull or world.sensor.noisy) and graphs_ok else 1
 
 
@@ -747,9 +747,10 @@ GRAPHS = ("nn", "gabriel", "rng")
 
 def _graphs(
     L: Landmarks, result: LearnResult, robot: Robot, names: list[str], doc: dict[str, Any]
-) -> bool:
+) -> tuple[bool, dict[str, list[tuple[str, str]]]]:
     """Learn the proximity graphs ``names`` with the robot after the triangulation, check
-    each on the world side, print a line each and add them to the JSON ``doc``."""
+    each on the world side, print a line each and add them to the JSON ``doc``. Returns
+    whether all match the truth, and the graphs learned (for the picture)."""
     before = robot.counters.navigations
     at = LandmarkReadings(robot)
     true_edges = edges_of(true_triangles(L))  # the candidates of GG and RNG
@@ -776,7 +777,7 @@ def _graphs(
     doc["graphs"] = {name: [list(e) for e in learned[name]] for name in names}
     doc["graphs_verification"] = {name: checks[name].as_dict() for name in names}
     doc["stats"]["graph_navigations"] = spent
-    return all(c.matches for c in checks.values())
+    return all(c.matches for c in checks.values()), learned
 
 
 def _lap_points(world: World, robot: Robot) -> Any:

@@ -17,7 +17,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, NamedTuple
 
 from matplotlib.axes import Axes
@@ -36,6 +36,7 @@ from .preimages import label_axes, landmark_handle, plot_landmarks
 __all__ = [
     "EDGE",
     "EDGE_WORDS",
+    "GRAPHS",
     "ERROR",
     "PROTECTED",
     "PROTECTED_WORDS",
@@ -60,6 +61,14 @@ UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
 EDGE = "#555555"
 """The colour of a learned edge in an animation (GIF, MP4 and the HTML viewer alike)."""
+GRAPHS = {
+    "gabriel": ("Gabriel graph", "#74c476", 8.0),
+    "rng": ("relative neighbourhood graph", "#6baed6", 5.0),
+    "nn": ("nearest-neighbour graph", "#9e4fb0", 2.5),
+}
+"""The proximity graphs ``learn --graphs`` learns, as bands beneath the Delaunay edges:
+name, colour and width, the widest first. Each lies in the next (NN in RNG in Gabriel in
+Delaunay), so an edge shows the band of every graph it is in."""
 EDGE_WORDS = {
     "learned": "Delaunay edge learned",
     "wrong": "learned, not Delaunay",
@@ -195,11 +204,12 @@ def plot_result(
     verification: Verification | None = None,
     patrol: Sequence[str] | None = None,
     protect: Sequence[str] = (),
+    graphs: Mapping[str, Iterable[Sequence[str]]] | None = None,
     xlabel: str | None = None,
     ylabel: str | None = None,
 ) -> list[Any]:
     """Draw learned Delaunay edges, the hull cycle and, if given, a patrol set ``W`` with
-    its hull around the protected landmarks ``M``.
+    its hull around the protected landmarks ``M`` and learned proximity graphs.
 
     Parameters
     ----------
@@ -218,6 +228,9 @@ def plot_result(
         unsettled edges on an amber band beneath, and its sensor and edge F1 in the legend.
     patrol, protect
         A patrol set ``W`` (its hull filled) and the landmarks it protects.
+    graphs
+        Proximity graphs by name (``"nn"``, ``"gabriel"``, ``"rng"``: :data:`GRAPHS`),
+        their edges as pairs of labels: each a band beneath the Delaunay edges.
     xlabel, ylabel
         Axis names; by default what a shipped sample's axes measure (longitude, latitude),
         none for sets without units.
@@ -274,6 +287,15 @@ def plot_result(
                 )
             )
             handles.append(Line2D([], [], color=ERROR, lw=2, ls=style, label=text))
+    for name, (words, colour, width) in GRAPHS.items():
+        if graphs is None or name not in graphs:
+            continue
+        g = sorted({(a, b) if a < b else (b, a) for a, b in graphs[name]})
+        bands = LineCollection(
+            _lines(landmarks, g), colors=colour, linewidths=width, capstyle="round", zorder=1.6
+        )
+        artists.append(ax.add_collection(bands))
+        handles.append(Line2D([], [], color=colour, lw=width, label=f"{words} ({len(g)})"))
     extra_info = result.extra if result is not None and triangles is None else {}
     unsettled = sorted(
         {(a, b) if a < b else (b, a) for a, b, *_ in extra_info.get("unsettled", [])}
