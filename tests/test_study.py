@@ -462,3 +462,32 @@ def test_the_printout_judges_the_targets_against_a_plain_loop(seconds, met):
     assert "load average 0.50 at the start, 0.70 at the end" in text
     long = Outcome(3, 0, 0, 130.0, workers=2, times=(63.0, 64.0, 65.0), busy=190.0)
     assert long.best == 127.0  # the 2nd and 3rd longest share a worker: no split beats it
+
+
+def test_a_report_legend_names_what_tells_its_curves_apart_below_the_axes():
+    """A study mixing the ideal sensor and a noisy one has parameters only the noisy rows
+    have (``gamma 2.5``, ``polls 9``, the same in every such row): a curve's entry names
+    only what differs among the curves, numbers as written, and the legend lies outside
+    the axes (it hid a curve and the tick labels)."""
+    from distorder.study.report import figures
+
+    rows = [
+        {"run_id": f"{e}{n}{s}", "strategy": "walk", "n": n, "seed": s, "engine": e}
+        | {"sensor": "exact" if e == "exact" else "rssi", "gamma": None if e == "exact" else 2.5}
+        | {"polls": None if e == "exact" else 9.0, "triangles": n, "navigations": 2 * n}
+        | {"path_length": 10.0, "path_bound": 5.0, "wall_time": 0.1, "correct": True}
+        | {"f1": 1.0, "error": None}
+        for e in ("exact", "polling")
+        for n in (10, 20)
+        for s in (1, 2)
+    ]
+    fig = figures(pd.DataFrame(rows))["per_triangle"]
+    (legend,) = fig.legends
+    got = [t.get_text() for t in legend.get_texts()]
+    assert got == ["exact, sensor exact", "polling, sensor rssi"]
+    (ax,) = fig.axes
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig).draw()  # lay it out
+    box, data = legend.get_window_extent(), ax.get_window_extent()
+    assert box.y1 <= data.y0  # below the axes

@@ -165,7 +165,8 @@ def test_f1_is_plotted_against_each_noise_parameter_with_its_failed_runs():
     assert list(figs) == ["f1_sigma"]
     (ax,) = figs["f1_sigma"].axes
     assert ax.get_xlabel().startswith("sigma") and ax.get_ylabel().startswith("F1")
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    (legend,) = figs["f1_sigma"].legends  # below the axes, not over the data
+    labels = [t.get_text() for t in legend.get_texts()]
     assert labels == ["polls 1", "polls 9 (1 failed)"]
     for line in ax.get_lines():
         assert list(line.get_xdata()) == [0.0, 2.0, 4.0]

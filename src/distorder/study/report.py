@@ -28,6 +28,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+from collections.abc import Container
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -121,13 +122,42 @@ def absent(df: pd.DataFrame) -> str | None:
     )
 
 
-def _label(keys: list[str], values: Any) -> str:
+def _label(keys: list[str], values: Any, shown: Container[str] | None = None) -> str:
+    """A curve's legend entry: its values of ``keys`` (those in ``shown``, default all),
+    numbers as written (``polls 9``, not ``polls 9.0``), a missing value left out.
+
+    Examples
+    --------
+    >>> _label(["strategy", "polls", "sigma"], ("walk", 9.0, 0.5))
+    'walk, polls 9, sigma 0.5'
+    """
     vals = values if isinstance(values, tuple) else (values,)
     return ", ".join(
-        f"{v}" if k in ("strategy", "layout", "landmarks", "engine") else f"{k} {v}"
+        f"{v}" if k in ("strategy", "layout", "landmarks", "engine") else f"{k} {_value(v)}"
         for k, v in zip(keys, vals, strict=True)
-        if not pd.isna(v)
+        if not pd.isna(v) and (shown is None or k in shown)
     )
+
+
+def _value(v: Any) -> str:
+    return f"{v:g}" if isinstance(v, float) else f"{v}"
+
+
+def _telling(keys: list[str], groups: list[tuple[Any, ...]]) -> list[str]:
+    """The keys worth a word in the legend: those whose values (missing ones aside) differ
+    among the curves; all keys if fewer would leave two curves with one entry.
+
+    Examples
+    --------
+    >>> nan = float("nan")
+    >>> _telling(["engine", "gamma"], [("exact", nan), ("polling", 2.5)])
+    ['engine']
+    """
+    telling = [
+        k for i, k in enumerate(keys) if len({g[i] for g in groups if not pd.isna(g[i])}) > 1
+    ] or keys[:1]
+    labels = [_label(keys, g, telling) for g in groups]
+    return telling if len(set(labels)) == len(labels) else keys
 
 
 def aggregate(df: pd.DataFrame) -> pd.DataFrame:
@@ -208,9 +238,10 @@ def _band(
     data = df.assign(_y=y).dropna(subset=["_y"])
     lost = {} if failed is None else failed.groupby(keys, dropna=False).size().to_dict()
     groups = data.groupby(keys, dropna=False, sort=True)
+    shown = _telling(keys, [v if isinstance(v, tuple) else (v,) for v, _ in groups])
     for i, (values, g) in enumerate(groups):
         s = g.groupby(x)["_y"].agg(["mean", "min", "max"]).sort_index()
-        label = _label(keys, values)
+        label = _label(keys, values, shown)
         k = lost.get(values if len(keys) > 1 else values[0], 0) if lost else 0
         if k:
             label += f" ({k} failed)"
@@ -248,10 +279,15 @@ def figures(df: pd.DataFrame) -> dict[str, Figure]:
         _band(ax, good, good["f1"], keys, x=x, failed=sub[sub["error"].notna()])
         ax.set_ylim(-0.05, 1.05)
         out[f"f1_{x}"] = fig
-    for fig in out.values():
+    for fig in out.values():  # the legend below the axes, never over the data
         for ax in fig.axes:
-            if ax.get_legend_handles_labels()[0]:
-                ax.legend(fontsize=7)
+            handles, labels = ax.get_legend_handles_labels()
+            if handles:
+                cols = 2 if len(labels) > 3 and max(map(len, labels)) < 40 else 1
+                rows = -(-len(labels) // cols)
+                width, height = fig.get_size_inches()
+                fig.set_size_inches(width, height + 0.17 * rows + 0.2)
+                fig.legend(handles, labels, loc="outside lower center", ncols=cols, fontsize=7)
     return out
 
 
