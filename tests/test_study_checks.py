@@ -430,3 +430,8 @@ def test_a_fine_polling_step_is_checked_without_a_trial_run_at_it(tmp_path, caps
     code, _ = study(tmp_path, "[study]\nname = 'f'\n" + grid.replace("1e-9", "-1.0"))
     assert code == 2
     one_line_error(capsys, "delta = -1.0", "must be positive and finite")
+
+
+def test_a_folder_given_as_the_spec_is_one_line_saying_so(tmp_path, capsys):
+    assert main(["study", str(tmp_path), "--out", str(tmp_path / "runs"), "--dry-run"]) == 2
+    one_line_error(capsys, str(tmp_path), "is a directory, not a spec file")

@@ -229,12 +229,11 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
             f"{option} {path}: {folder} does not take new files ({e.strerror}); write elsewhere"
         ) from None
     if p.suffix.lower() == ".mp4":
-        from .viz.animate import ffmpeg_executable
+        from .viz.animate import FFMPEG_HINT, ffmpeg_executable
 
         if ffmpeg_executable() is None:
             raise UsageError(
-                f"{option} {path}: MP4 needs ffmpeg: pip install 'distorder[video]' or install "
-                "ffmpeg, or write a .gif or .html"
+                f"{option} {path}: MP4 needs ffmpeg: {FFMPEG_HINT}; or write a .gif or .html"
             )
 
 

@@ -304,6 +304,8 @@ def load_spec(path: str | Path, *, force: bool = False) -> Spec:
         text = p.read_text()
     except FileNotFoundError:
         raise StudyError(f"{p}: no such file") from None
+    except IsADirectoryError:
+        raise StudyError(f"{p}: is a directory, not a spec file") from None
     except (OSError, UnicodeDecodeError) as e:
         raise StudyError(f"{p}: cannot read ({e.__class__.__name__})") from None
     return parse_spec(text, source=str(p), base=p.parent, default_name=p.stem, force=force)

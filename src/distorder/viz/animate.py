@@ -63,7 +63,15 @@ from .trajectory import (
     segments,
 )
 
-__all__ = ["RECENT", "GifStream", "Mp4Stream", "Patrol", "animate", "ffmpeg_executable"]
+__all__ = [
+    "FFMPEG_HINT",
+    "RECENT",
+    "GifStream",
+    "Mp4Stream",
+    "Patrol",
+    "animate",
+    "ffmpeg_executable",
+]
 
 RECENT = 3
 """How many navigations before the one under way keep their colours (faded)."""
@@ -173,7 +181,7 @@ class Mp4Stream:
     def __init__(self, path: str | Path, size: tuple[int, int], fps: float) -> None:
         exe = ffmpeg_executable()
         if exe is None:
-            raise RuntimeError("MP4 needs ffmpeg: pip install 'distorder[video]' or install ffmpeg")
+            raise RuntimeError(f"MP4 needs ffmpeg: {FFMPEG_HINT}")
         w, h = size
         self._p = subprocess.Popen(
             [
@@ -224,6 +232,13 @@ class Mp4Stream:
             assert self._p.stdin is not None
             self._p.stdin.close()
         self._p.wait()
+
+
+FFMPEG_HINT = (
+    "pip install '.[video]' in distorder's folder (or 'distorder[video]' from a package "
+    "index), or install ffmpeg"
+)
+"""How to get the ffmpeg an MP4 needs, as the README's set-up says it."""
 
 
 def ffmpeg_executable() -> str | None:
