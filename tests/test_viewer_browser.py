@@ -141,7 +141,7 @@ def test_the_robot_is_on_the_canvas_in_both_views_and_the_toggle_switches(browse
         if browser.execute_script("return window.distorderViewer.view") != view:
             browser.find_element("id", "fit").click()
         assert browser.execute_script("return window.distorderViewer.view") == view
-        assert view.replace("path", "whole path") in browser.find_element("id", "fit").text
+        assert browser.find_element("id", "fit").text.startswith(view.replace("path", "whole path"))
         for k in (0, n // 3, n - 1):
             _scrub(browser, k)
             img = _canvas_pixels(browser)

@@ -372,7 +372,7 @@ _PAGE = """<!doctype html>
   function setView(v) {
     view = v;
     ({ s, x0, y0, ox, oy } = transform(v));
-    fitBtn.textContent = v === "path" ? "view: whole path" : "view: landmarks";
+    fitBtn.textContent = v === "path" ? "whole path (show the landmarks)" : "landmarks (show the whole path)";
     draw();
   }
   const X = x => M + ox + (x - x0) * s, Y = y => canvas.height - M - oy - (y - y0) * s;
