@@ -339,7 +339,7 @@ def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "DIFFERS from the exact Delaunay triangulation" in out
-    assert "smaller one is more exact" in out
+    assert "stops within about --delta of a point" in out
     # the differences counted, a few named, all in --json (the line had every triangle)
     assert main([*args, "--quiet", "--json", str(tmp_path / "r.json")]) == 1
     line = next(x for x in capsys.readouterr().out.splitlines() if "verification" in x)

@@ -528,7 +528,14 @@ def _summary(
         if result.extra.get("stop_reason"):
             rows.append(("stopped", str(result.extra["stop_reason"])))
     elif not ver.matches_qhull and engine == "polling":
-        rows.append(("hint", "the sensor is polled every --delta: a smaller one is more exact"))
+        rows.append(
+            (
+                "hint",
+                "the polling robot stops within about --delta of a point, and a nearly "
+                "cocircular quadruple needs it nearer: a --delta well below that "
+                "quadruple's gap, or the exact engine",
+            )
+        )
     for k, v in rows:
         print(f"{k:>14}: {v}", file=out)
 
@@ -1079,8 +1086,8 @@ def build_parser() -> argparse.ArgumentParser:
             type=float,
             default=None,
             help="the polling engine's travel between readings; refused without --engine "
-            f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent "
-            f"(default: {DEFAULT_STEP:g} of the extent)",
+            f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent, "
+            f"their width plus height (default: {DEFAULT_STEP:g} of the extent)",
         )
         sp.add_argument(
             "--quiet",
