@@ -253,6 +253,7 @@ def _doc(res):
     return json.dumps({**res.to_dict(), "extra": res.extra}, sort_keys=True, default=str)
 
 
+@pytest.mark.slow
 def test_a_seed_gives_one_filtered_run():
     L = generate(12, seed=5)
     s = RSSISensor(sigma=4.0, polls=9, seed=3)
@@ -262,6 +263,7 @@ def test_a_seed_gives_one_filtered_run():
     assert _doc(a) != _doc(c)
 
 
+@pytest.mark.slow
 def test_the_ideal_sensor_scores_exactly_one_and_the_filter_does_not_lose_edges():
     L = generate(30, seed=1)
     exact = learn(L, "walk").extra["scores"]["edges"]
@@ -303,6 +305,7 @@ def test_no_crash_no_hang_at_any_noise(strategy, sensor, seed):
         assert c is None or 0.5 < c <= 1.0, key
 
 
+@pytest.mark.slow
 def test_scores_against_the_truth_are_recomputed_independently():
     L = generate(15, seed=2)
     res = learn(L, "walk", sensor=FlipSensor(p=0.05, polls=3, seed=2))

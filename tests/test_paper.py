@@ -249,6 +249,7 @@ def _power(L: Landmarks, a: str, b: str, c: str, x: str) -> int:
     return (v > 0) - (v < 0)
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None)
 @given(cocircular_sets())
 def test_memory_inside_on_circle_and_sides_are_exact_with_four_on_a_circle(L):
@@ -268,6 +269,7 @@ def test_memory_inside_on_circle_and_sides_are_exact_with_four_on_a_circle(L):
             assert memory.same_side(a, b, x, y) == (_orient(L, a, b, x) == _orient(L, a, b, y))
 
 
+@pytest.mark.slow
 @settings(max_examples=20, deadline=None)
 @given(cocircular_sets(), st.data())
 def test_subset_hulls_and_patrol_with_four_on_a_circle(L, data):

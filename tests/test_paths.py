@@ -113,6 +113,7 @@ def test_the_walks_path_is_at_least_its_proved_bound(L, objective, from_a_landma
     assert res.path_length >= walk_lower_bound(L, point) * (1 - 1e-9)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("layout, n", [("uniform", 300), ("clustered", 300), ("circle", 120)])
 def test_the_walks_bound_holds_on_larger_sets(layout, n):
     for seed in (1, 2):

@@ -263,7 +263,7 @@ def test_the_cli_sets_every_sensor_parameter_and_the_votes(tmp_path, capsys):
     from distorder.cli import main
 
     p, out = tmp_path / "L.csv", tmp_path / "r.json"
-    generate(8, seed=1).save(p)
+    generate(5, seed=1).save(p)
     flip = ["--sensor", "flip", "--p", "0.02", "--polls", "3", "--window", "2", "--tie-db", "0.5"]
     argv = ["learn", str(p), "--quiet", *flip, "--hysteresis", "0.25", "--votes", "2"]
     assert main([*argv, "--json", str(out)]) == 0

@@ -130,6 +130,7 @@ def test_shortest_cycle_on_small_graphs():
     assert shortest_cycle("abc", {"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c"]
 
 
+@pytest.mark.slow
 @settings(max_examples=15, deadline=None)
 @given(seed=st.integers(0, 10_000), n=st.integers(8, 16))
 def test_every_patrol_cycle_is_given_in_the_hulls_one_direction(seed, n):
