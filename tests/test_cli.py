@@ -852,7 +852,7 @@ def test_sensor_options_that_do_not_apply_are_refused(tmp_path, capsys):
         (["--sensor", "rssi", "--p", "0.1"], "--p applies to --sensor flip only"),
         (["--sensor", "rssi", "--offset-sigma", "-1"], "--offset-sigma must be finite"),
         (["--sensor", "flip", "--seed", "-2"], "invalid seed -2"),
-        (["--sensor", "flip", "--d0", "2"], "--d0 applies to --sensor rssi only"),
+        (["--sensor", "flip", "--shadowing", "2,5"], "--shadowing applies to --sensor rssi only"),
         (["--votes", "3"], "--votes applies to a noisy --sensor (rssi or flip) only"),
         (["--sensor", "rssi", "--objective", "path"], "--objective path plans on exact readings"),
     ):
@@ -967,6 +967,9 @@ def test_a_label_with_a_comma_can_be_protected_and_is_printed_quoted(tmp_path, c
         (["--seed", "1", "random", "10"], "--seed is an option of 'random'"),
         (["--quiet", "learn", "x.csv"], "'distorder learn ... --quiet'"),
         (["--out=x.csv", "random", "3"], "--out is an option of 'random'"),
+        (["--out", "demo", "random", "3"], "'distorder random ... --out demo'"),  # its value
+        (["--bogus", "learn", "x.csv"], "unrecognized arguments: --bogus"),  # nobody's option
+        (["--plot", "x.png", "random", "3"], "invalid choice: 'x.png'"),  # not random's
     ],
 )
 def test_an_option_before_its_command_is_named_with_where_it_goes(argv, words, capsys):
@@ -974,4 +977,8 @@ def test_an_option_before_its_command_is_named_with_where_it_goes(argv, words, c
     the command's own help lacked it; now one line names the option and its place."""
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
-    assert "\n" not in err and words in err and "invalid choice" not in err
+    assert "\n" not in err and words in err
+    for program in (["--hel", "learn"], ["--vers", "learn"]):  # the program's own, abridged
+        with pytest.raises(SystemExit) as e:
+            main(program)
+        assert e.value.code == 0

@@ -183,7 +183,7 @@ def test_learn_plot_draws_each_graph_learned_as_its_band(tmp_path, monkeypatch):
     from matplotlib.colors import to_hex
 
     import distorder.cli as cli
-    from distorder.viz.result import GRAPHS
+    from distorder.viz.result import GRAPH_BANDS
 
     L = generate(14, seed=4)
     L.save(tmp_path / "l.csv")
@@ -194,7 +194,7 @@ def test_learn_plot_draws_each_graph_learned_as_its_band(tmp_path, monkeypatch):
     assert cli.main(argv) == 0
     with_graphs, without = drawn
     truth = {"nn": brute_nn(L), "gabriel": brute_gabriel(L), "rng": brute_rng(L)}
-    for name, (words, colour, width) in GRAPHS.items():
+    for name, (words, colour, width) in GRAPH_BANDS.items():
         (band,) = [c for c in with_graphs.collections if list(c.get_linewidths()) == [width]]
         at = {tuple(map(float, L[x])): x for x in L.labels}
         got = sorted(tuple(sorted(at[tuple(p)] for p in seg)) for seg in band.get_segments())
@@ -202,5 +202,5 @@ def test_learn_plot_draws_each_graph_learned_as_its_band(tmp_path, monkeypatch):
         assert to_hex(band.get_colors()[0]) == colour
         texts = [t.get_text() for t in with_graphs.get_legend().get_texts()]
         assert f"{words} ({len(truth[name])})" in texts
-    widths = [[w] for _, _, w in GRAPHS.values()]
+    widths = [[w] for _, _, w in GRAPH_BANDS.values()]
     assert not [c for c in without.collections if list(c.get_linewidths()) in widths]

@@ -208,10 +208,12 @@ def test_a_lean_reading_keeps_nothing_but_is_the_same():
     assert len(Reading(("a", "b")).lean()) == 2
     # the float distances a comparison keeps at its point stay with the reading compared
     fresh = world.reading_at((50.0, 50.0))
+    kept = fresh.lean()  # what a memory keeps, before the reading is compared
     assert [fresh.closer("l1", x) for x in ("l2", "l3")] == [
         r.closer("l1", x) for x in ("l2", "l3")
     ]
     assert fresh._source._d and not fresh.lean()._source._d  # type: ignore[attr-defined]
+    assert not kept._source._d  # type: ignore[attr-defined]  # (it shared the cache)
     assert fresh.lean().closer("l1", "l2") == r.closer("l1", "l2")
 
 

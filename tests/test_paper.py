@@ -249,7 +249,6 @@ def _power(L: Landmarks, a: str, b: str, c: str, x: str) -> int:
     return (v > 0) - (v < 0)
 
 
-@pytest.mark.slow
 @settings(max_examples=25, deadline=None)
 @given(cocircular_sets())
 def test_memory_inside_on_circle_and_sides_are_exact_with_four_on_a_circle(L):

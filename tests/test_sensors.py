@@ -217,7 +217,6 @@ def test_a_heavy_offset_grows_a_cell():
         ["--sensor", "rssi", "--engine", "exact"],
         ["--sensor", "rssi", "--window", "0"],
         ["--sensor", "flip", "--window", "1001"],
-        ["--sensor", "rssi", "--d0", "0"],
         ["--sensor", "flip", "--tie-db", "-0.5"],
         ["--sensor", "rssi", "--hysteresis", "inf"],
         ["--sensor", "rssi", "--votes", "0"],
@@ -271,11 +270,10 @@ def test_the_cli_sets_every_sensor_parameter_and_the_votes(tmp_path, capsys):
     assert doc["votes"] == 2 and "2 votes at each point" in capsys.readouterr().out
     got = {k: doc["sensor"][k] for k in ("p", "polls", "window", "tie_db", "hysteresis")}
     assert got == {"p": 0.02, "polls": 3, "window": 2, "tie_db": 0.5, "hysteresis": 0.25}
-    rssi = ["--sensor", "rssi", "--sigma", "1", "--d0", "2.5", "--window", "4"]
-    rssi += ["--shadowing", "3,20"]
+    rssi = ["--sensor", "rssi", "--sigma", "1", "--window", "4", "--shadowing", "3,20"]
     assert main(["learn", str(p), "--quiet", *rssi, "--json", str(out)]) == 0
     doc = json.loads(out.read_text())
-    assert doc["sensor"]["d0"] == 2.5 and doc["sensor"]["window"] == 4 and doc["votes"] == 5
+    assert doc["sensor"]["window"] == 4 and doc["votes"] == 5
     assert doc["sensor"]["shadowing"] == [3.0, 20.0]
 
 

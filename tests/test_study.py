@@ -491,3 +491,6 @@ def test_a_report_legend_names_what_tells_its_curves_apart_below_the_axes():
     FigureCanvasAgg(fig).draw()  # lay it out
     box, data = legend.get_window_extent(), ax.get_window_extent()
     assert box.y1 <= data.y0  # below the axes
+    # what the entries leave out, the same wherever it is set, is said once in the title
+    title = ax.get_title()
+    assert "gamma 2.5" in title and "polls 9" in title

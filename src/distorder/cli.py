@@ -1188,7 +1188,7 @@ def build_parser() -> argparse.ArgumentParser:
             type=float,
             default=None,
             help="the margin past which a stop's labels count as switched, in the same units "
-            "(default: one standard deviation of the filtered noise)",
+            "(default: rssi, one standard deviation of the filtered noise; flip, 0)",
         )
         g.add_argument(
             "--window",
@@ -1196,12 +1196,6 @@ def build_parser() -> argparse.ArgumentParser:
             default=None,
             help="readings in the moving window while moving (default: --polls when there "
             "is noise to filter, else 1)",
-        )
-        g.add_argument(
-            "--d0",
-            type=float,
-            default=None,
-            help="rssi reference distance of the path loss, world units (default: 1)",
         )
         g.add_argument(
             "--seed", type=_seed, default=None, help="the seed of the sensor's noise (default: 0)"
@@ -1489,7 +1483,6 @@ SENSOR_OPTIONS = (
     "--tie-db",
     "--hysteresis",
     "--window",
-    "--d0",
     "--seed",
 )
 """The sensor's options; each sets the parameter of its name (``--offset-sigma``:
@@ -1579,9 +1572,6 @@ def _check_sensor(args: argparse.Namespace) -> None:
     else:
         if args.engine == "exact":
             raise UsageError(f"--sensor {model} is noisy: it runs on --engine polling only")
-        for option in ("--polls", "--window"):
-            if given.get(option, 1) < 1:
-                raise UsageError(f"{option} must be at least 1, got {given[option]}")
         # what is not given: the model's own defaults
         params: dict[str, Any] = {_parameter(o): v for o, v in given.items()}
         try:
@@ -1643,16 +1633,21 @@ def _options_before_the_command(argv: Sequence[str], parser: argparse.ArgumentPa
     """
     (sub,) = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
     first = argv[0] if argv else ""
-    if not first.startswith("-") or first in ("-h", "--help", "--version"):
+    option = first.split("=")[0]
+    program = parser._option_string_actions  # -h, --help, --version (or a prefix of one)
+    if not option.startswith("-") or any(o.startswith(option) for o in program):
         return
-    at = next((i for i, a in enumerate(argv) if a in sub.choices), None)
-    if at is not None:
-        command, option = argv[at], first.split("=")[0]
-        written = " ".join(argv[:at])  # the option and the value argparse took
-        raise UsageError(
-            f"{option} is an option of '{command}': write it after the command, "
-            f"'distorder {command} ... {written}'"
-        )
+    for at, command in enumerate(argv):
+        own = sub.choices.get(command)
+        if own is None:
+            continue
+        actions = [a for o, a in own._option_string_actions.items() if o.startswith(option)]
+        if actions and not (at == 1 and "=" not in first and actions[0].nargs != 0):
+            written = " ".join(argv[:at])  # the option and the value argparse took
+            raise UsageError(
+                f"{option} is an option of '{command}': write it after the command, "
+                f"'distorder {command} ... {written}'"
+            )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

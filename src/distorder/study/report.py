@@ -140,7 +140,15 @@ def _label(keys: list[str], values: Any, shown: Container[str] | None = None) ->
 
 
 def _value(v: Any) -> str:
-    return f"{v:g}" if isinstance(v, float) else f"{v}"
+    """A parameter's value as written: a whole float as an integer, another as Python
+    writes it (the shortest that reads back the same: two values never look alike).
+
+    >>> _value(9.0), _value(0.1000001), _value("walk")
+    ('9', '0.1000001', 'walk')
+    """
+    if isinstance(v, float) and v.is_integer():
+        return f"{int(v)}"
+    return f"{v}"
 
 
 def _telling(keys: list[str], groups: list[tuple[Any, ...]]) -> list[str]:
@@ -238,7 +246,15 @@ def _band(
     data = df.assign(_y=y).dropna(subset=["_y"])
     lost = {} if failed is None else failed.groupby(keys, dropna=False).size().to_dict()
     groups = data.groupby(keys, dropna=False, sort=True)
-    shown = _telling(keys, [v if isinstance(v, tuple) else (v,) for v, _ in groups])
+    values = [v if isinstance(v, tuple) else (v,) for v, _ in groups]
+    shown = _telling(keys, values)
+    same = [  # what no curve's entry says, the same wherever it is set: said once, above
+        (k, next(v[i] for v in values if not pd.isna(v[i])))
+        for i, k in enumerate(keys)
+        if k not in shown and any(not pd.isna(v[i]) for v in values)
+    ]
+    if same:
+        ax.set_title(f"{ax.get_title()}\n{_label([k for k, _ in same], tuple(v for _, v in same))}")
     for i, (values, g) in enumerate(groups):
         s = g.groupby(x)["_y"].agg(["mean", "min", "max"]).sort_index()
         label = _label(keys, values, shown)

@@ -339,7 +339,7 @@ def face_colour(reading: Reading, labels: Sequence[str]) -> tuple[float, float, 
     """
     k = len(labels)
     index = {lab: i for i, lab in enumerate(labels)}
-    h = _hue(index[reading.order[0]])
+    h = _hue(index[reading.order[0]], k)
     l2 = index[reading.order[1]] / k if len(reading) > 1 else 0.5
     l3 = index[reading.order[2]] / k if len(reading) > 2 else 0.5
     return colorsys.hls_to_rgb(h, 0.62 + 0.25 * l2, 0.35 + 0.5 * l3)
@@ -347,14 +347,25 @@ def face_colour(reading: Reading, labels: Sequence[str]) -> tuple[float, float, 
 
 def nearest_colour(label: str, labels: Sequence[str]) -> tuple[float, float, float]:
     """The hue of the faces nearest to ``label``, at middle lightness (the colour key)."""
-    return colorsys.hls_to_rgb(_hue(list(labels).index(label)), 0.72, 0.6)
+    return colorsys.hls_to_rgb(_hue(list(labels).index(label), len(labels)), 0.72, 0.6)
 
 
-def _hue(i: int) -> float:
-    """The hue of the ``i``-th label: steps of the golden ratio around the colour circle,
-    so that labels next to each other in the list (l3, l4) get hues far apart (a rainbow in
-    label order made them look alike)."""
-    return (i * 0.6180339887498949) % 1.0
+def _hue(i: int, k: int) -> float:
+    """The hue of the ``i``-th of ``k`` labels: the ``k`` hues evenly spaced around the
+    colour circle (none nearer to another than ``1/k``), dealt in steps of about 0.38 of the
+    circle (the golden section, a step prime to ``k``), so that labels next to each other in
+    the list (l3, l4) get hues far apart; a rainbow in label order made them look alike.
+
+    Examples
+    --------
+    >>> sorted(round(_hue(i, 5), 1) for i in range(5)), round(_hue(1, 5), 1)
+    ([0.0, 0.2, 0.4, 0.6, 0.8], 0.4)
+    """
+    step = min(
+        (s for s in range(1, max(k, 2)) if math.gcd(s, k) == 1),
+        key=lambda s: abs(s / k - 0.381966),
+    )
+    return (i * step % k) / k if k > 1 else 0.0
 
 
 def plot_preimages(

@@ -36,7 +36,7 @@ from .preimages import label_axes, landmark_handle, plot_landmarks
 __all__ = [
     "EDGE",
     "EDGE_WORDS",
-    "GRAPHS",
+    "GRAPH_BANDS",
     "ERROR",
     "PROTECTED",
     "PROTECTED_WORDS",
@@ -61,7 +61,7 @@ UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
 EDGE = "#555555"
 """The colour of a learned edge in an animation (GIF, MP4 and the HTML viewer alike)."""
-GRAPHS = {
+GRAPH_BANDS = {
     "gabriel": ("Gabriel graph", "#74c476", 8.0),
     "rng": ("relative neighbourhood graph", "#6baed6", 5.0),
     "nn": ("nearest-neighbour graph", "#9e4fb0", 2.5),
@@ -229,7 +229,7 @@ def plot_result(
     patrol, protect
         A patrol set ``W`` (its hull filled) and the landmarks it protects.
     graphs
-        Proximity graphs by name (``"nn"``, ``"gabriel"``, ``"rng"``: :data:`GRAPHS`),
+        Proximity graphs by name (``"nn"``, ``"gabriel"``, ``"rng"``: :data:`GRAPH_BANDS`),
         their edges as pairs of labels: each a band beneath the Delaunay edges.
     xlabel, ylabel
         Axis names; by default what a shipped sample's axes measure (longitude, latitude),
@@ -287,7 +287,7 @@ def plot_result(
                 )
             )
             handles.append(Line2D([], [], color=ERROR, lw=2, ls=style, label=text))
-    for name, (words, colour, width) in GRAPHS.items():
+    for name, (words, colour, width) in GRAPH_BANDS.items():
         if graphs is None or name not in graphs:
             continue
         g = sorted({(a, b) if a < b else (b, a) for a, b in graphs[name]})

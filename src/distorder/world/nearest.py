@@ -201,9 +201,8 @@ class PointSource:
         return label in self._at.index
 
     def lean(self) -> PointSource:
-        """The same point without the distances compared at it (what a memory keeps)."""
-        if not self._d:
-            return self
+        """The same point without the distances compared at it (what a memory keeps): a
+        copy of its own, which later comparisons on this one do not fill."""
         out = PointSource.__new__(PointSource)
         out._at, out._X, out._Y, out._W, out._q = self._at, self._X, self._Y, self._W, self._q
         out._d = {}

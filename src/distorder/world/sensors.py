@@ -154,7 +154,7 @@ class RSSISensor:
             s, dc = self.shadowing
             _check_nonneg("shadowing sigma", s)
             if not (math.isfinite(dc) and dc > 0):
-                raise ValueError(f"shadowing distance d_c must be positive, got {dc!r}")
+                raise ValueError(f"shadowing distance d_c must be positive and finite, got {dc!r}")
         if not (math.isfinite(self.d0) and self.d0 > 0):
             raise ValueError(f"d0 must be positive and finite, got {self.d0!r}")
 

@@ -223,7 +223,8 @@ def filtered_midpoint(robot: Robot, x: str, z: str, votes: int) -> Reading:
 
 
 MAX_VOTES = 1000
-"""The most fresh readings that vote at one point (as many as a sensor's polls)."""
+"""The most fresh readings that vote at one point before re-voting (which reads up to five
+times as many while they disagree)."""
 
 
 def check_votes(votes: int) -> None:

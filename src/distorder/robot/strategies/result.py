@@ -234,6 +234,9 @@ def empty_circle(reading: Reading, triple: Iterable[str]) -> bool:
     True
     """
     members = set(triple)
+    missing = [x for x in members if x not in reading]
+    if missing:
+        raise KeyError(f"{', '.join(sorted(missing))} not in the reading")
     first = reading.first
     i = 1
     while first not in members:
@@ -304,7 +307,8 @@ class Memory:
         t = _tri(triple)
         self._readings[t] = reading.lean()
         self._empty[t] = empty_circle(reading, t)
-        self._inside.pop(t, None)
+        self._inside.pop(t, None)  # what was read of an earlier reading of t
+        self._sets.pop(t, None)
 
     def _list(self, t: Triangle, reading: Reading) -> array[int]:
         """The indices of the landmarks strictly closer than ``t`` in ``reading`` (strictly
