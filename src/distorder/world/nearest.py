@@ -192,7 +192,7 @@ class PointSource:
         self._at = at
         self._X, self._Y, self._W = normalise(X, Y, W)
         self._q: tuple[float, float, float] | None = None
-        self._d: dict[int, float] = {}  # float distances compared so far (to filter)
+        self._d: dict[int, float] | None = None  # float distances compared (to filter)
 
     def __len__(self) -> int:
         return len(self._at)
@@ -205,7 +205,7 @@ class PointSource:
         copy of its own, which later comparisons on this one do not fill."""
         out = PointSource.__new__(PointSource)
         out._at, out._X, out._Y, out._W, out._q = self._at, self._X, self._Y, self._W, self._q
-        out._d = {}
+        out._d = None  # (made at its first comparison: a memory keeps many)
         return out
 
     def __eq__(self, other: object) -> bool:
@@ -370,6 +370,8 @@ class PointSource:
         q = self._q if self._q is not None else self._point()
         if q is not None:
             d = self._d
+            if d is None:
+                d = self._d = {}
             da = d.get(i)
             if da is None:
                 at = self._at
