@@ -235,7 +235,12 @@ def test_a_scheduler_that_does_not_answer_is_one_line_after_a_bounded_wait(
     )
     assert code == 2 and time.monotonic() - t0 < 20
     one_line_error(capsys, "tcp://127.0.0.1:1", "within 1 s")
-    assert not list((tmp_path / "runs").glob("part-*"))
+    assert not (tmp_path / "runs").exists()  # the folder it made, empty but for a lock, is gone
+    (tmp_path / "kept").mkdir()  # a folder that was there before stays
+    argv = ["study", str(path), "--out", str(tmp_path / "kept"), "--scheduler", "tcp://127.0.0.1:1"]
+    assert main(argv) == 2
+    capsys.readouterr()
+    assert (tmp_path / "kept").is_dir()
 
 
 # -- the results: what a study wrote, counted once ------------------------------------------------

@@ -35,6 +35,7 @@ distorder.study.spec.StudyError: .../part-bad.parquet: not a Parquet file of a s
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import json
 import os
@@ -184,6 +185,7 @@ class Store:
         meta = {k: v for k, v in study.items() if v is not None}
         self._written = self.schema.with_metadata({META_KEY: json.dumps(meta)}) if meta else None
         try:
+            self._created = not self.directory.exists()  # (left as it was if nothing came)
             self.directory.mkdir(parents=True, exist_ok=True)
             self._lock = open(self.directory / ".lock", "w")  # noqa: SIM115 (held while open)
         except OSError as e:
@@ -230,8 +232,14 @@ class Store:
         return final
 
     def close(self) -> None:
-        """Release the folder's lock."""
+        """Release the folder's lock; a folder this store created and nothing was committed
+        to (a scheduler that did not answer, an interrupt before the first run) is removed,
+        so that no empty folder with a lock file is left behind."""
         self._lock.close()
+        if self._created and not any(self.directory.glob("part-*.parquet")):
+            (self.directory / ".lock").unlink(missing_ok=True)
+            with contextlib.suppress(OSError):  # (not empty: something else was put there)
+                self.directory.rmdir()
 
     def __enter__(self) -> Store:
         return self
