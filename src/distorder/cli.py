@@ -1555,9 +1555,9 @@ def _check_sensor(args: argparse.Namespace) -> None:
             needs = " or ".join(f"--sensor {m}" for m in takes)
             raise UsageError(f"{option} applies to {needs} only, not --sensor {model}")
     votes = getattr(args, "votes", None)
-    if votes is not None and model == "exact":
-        raise UsageError("--votes applies to a noisy --sensor (rssi or flip) only")
     if votes is not None:
+        if model == "exact":
+            raise UsageError("--votes applies to a noisy --sensor (rssi or flip) only")
         try:
             check_votes(votes)
         except ValueError as e:

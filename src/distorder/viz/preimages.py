@@ -21,7 +21,7 @@ import colorsys
 import math
 from collections.abc import Sequence
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache, lru_cache
 from itertools import combinations
 from typing import Any
 
@@ -361,11 +361,17 @@ def _hue(i: int, k: int) -> float:
     >>> sorted(round(_hue(i, 5), 1) for i in range(5)), round(_hue(1, 5), 1)
     ([0.0, 0.2, 0.4, 0.6, 0.8], 0.4)
     """
-    step = min(
+    return (i * _hue_step(k) % k) / k if k > 1 else 0.0
+
+
+@cache
+def _hue_step(k: int) -> int:
+    """The step prime to ``k`` nearest to the golden section of ``k`` (once per ``k``: a
+    map colours tens of thousands of faces)."""
+    return min(
         (s for s in range(1, max(k, 2)) if math.gcd(s, k) == 1),
         key=lambda s: abs(s / k - 0.381966),
     )
-    return (i * step % k) / k if k > 1 else 0.0
 
 
 def plot_preimages(

@@ -25,7 +25,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 
 from .._words import many
-from ..robot.strategies.result import LearnResult, edges_of, triple
+from ..robot.strategies.result import LearnResult, edge, edges_of, triple
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
 from ..world.verify import Verification, true_hull
@@ -290,16 +290,14 @@ def plot_result(
     for name, (words, colour, width) in GRAPH_BANDS.items():
         if graphs is None or name not in graphs:
             continue
-        g = sorted({(a, b) if a < b else (b, a) for a, b in graphs[name]})
+        g = sorted({edge(a, b) for a, b in graphs[name]})
         bands = LineCollection(
             _lines(landmarks, g), colors=colour, linewidths=width, capstyle="round", zorder=1.6
         )
         artists.append(ax.add_collection(bands))
         handles.append(Line2D([], [], color=colour, lw=width, label=f"{words} ({len(g)})"))
     extra_info = result.extra if result is not None and triangles is None else {}
-    unsettled = sorted(
-        {(a, b) if a < b else (b, a) for a, b, *_ in extra_info.get("unsettled", [])}
-    )
+    unsettled = sorted({edge(a, b) for a, b, *_ in extra_info.get("unsettled", [])})
     if unsettled:  # a noisy run's edges that its votes could not settle: a band beneath,
         # so that an unsettled edge that is also extra or missing still shows its red line
         alpha = 0.45

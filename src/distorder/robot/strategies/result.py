@@ -237,16 +237,11 @@ def empty_circle(reading: Reading, triple: Iterable[str]) -> bool:
     missing = [x for x in members if x not in reading]
     if missing:
         raise KeyError(f"{', '.join(sorted(missing))} not in the reading")
-    first = reading.first
-    i = 1
-    while first not in members:
-        head = reading.head(i + 1)
-        if len(head) <= i:
-            raise KeyError(f"{tuple(triple)} is not in the reading")
-        if not reading.equidistant(first, head[i]):
+    head, i = reading.head(1), 0
+    while head[i] not in members:  # (a member comes later: the reading holds them all)
+        head = reading.head(i + 2)
+        if not reading.equidistant(head[0], head[i + 1]):
             return False  # the first tie group holds none of them: its labels are inside
-        if head[i] in members:
-            return True
         i += 1
     return True
 
