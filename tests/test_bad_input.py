@@ -161,6 +161,14 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         _text("name,lon,lat\nOslo,10.75,59.91\nRiga,24.1,56.95\nBern,7.45,46.95\n"),
         "name those columns x and y",
     ),
+    "a third coordinate, z": (
+        _text("id,x,y,z\na,0,0,0\nb,4,0,0\nc,1,3,7\n"),
+        "column 'z' is a third coordinate",
+    ),
+    "a third coordinate, Z in JSON": (
+        _json({"landmarks": [{"x": 0, "y": 0, "Z": 1}, {"x": 4, "y": 0}, {"x": 1, "y": 3}]}),
+        "landmarks[0]: key 'Z' is a third coordinate",
+    ),
     "a column named twice": (_text("x,x,y\n0,1,0\n4,5,0\n1,2,3\n"), "names column 'x' twice"),
     "one label typed two ways (NFC, NFD)": (
         _text("label,x,y\n\u00e9,0,0\ne\u0301,4,0\nb,1,3\n"),
@@ -259,6 +267,9 @@ ACCEPTED = {
     "id column": GOOD.replace("label", "id"),
     "a zero with a long exponent": GOOD.replace("a,0,0", "a,0e-30000000,0"),  # it hung
     "quoted header": GOOD.replace("label,x,y", '"label","x","y"'),
+    "a column that is not a coordinate": GOOD.replace("label,x,y", "label,x,y,note")
+    .replace(",0\n", ",0,-\n")
+    .replace(",3\n", ",3,tower\n"),
 }
 
 

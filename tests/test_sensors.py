@@ -15,7 +15,7 @@ from distorder import generate, learn
 from distorder.robot import Equidistant
 from distorder.robot.strategies.noisy import navigation_budget
 from distorder.world import Landmarks, World
-from distorder.world.landmarks import default_landmarks
+from distorder.world.landmarks import default_landmarks, load
 from distorder.world.scores import (
     boundary_vertices,
     edges_of_triangles,
@@ -191,6 +191,18 @@ def test_hull_vertices_of_a_hand_made_triangulation():
     assert len(edges_of_triangles(tris)) == 8
 
 
+def test_right_edges_can_bound_a_wrong_triangle():
+    """Three Delaunay edges about a landmark of degree three bound a triangle that is not a
+    face: the edges score 1, the triangles do not (the summary says both)."""
+    L = Landmarks.from_points([(0, 0), (10, 0), (5, 9), (5, 3)], labels="abcd")
+    faces = [("a", "b", "d"), ("b", "c", "d"), ("a", "c", "d")]  # d inside abc: by hand
+    s = score_learned(L, [*faces, ("a", "b", "c")])
+    assert s["edges"].f1 == 1.0 and s["hull"].f1 == 0.0  # every edge in two: no boundary
+    assert (s["triangles"].true_positives, s["triangles"].learned) == (3, 4)
+    assert s["triangles"].precision == 0.75 and s["triangles"].recall == 1.0
+    assert score_learned(L, faces)["triangles"].f1 == 1.0
+
+
 def test_the_weighted_dual_without_offsets_is_delaunay():
     L = default_landmarks()
     dual = weighted_dual_edges(L, [0.0] * len(L), 2.5, pixels=600)
@@ -246,8 +258,12 @@ def test_the_cli_learns_with_a_noisy_sensor(tmp_path, capsys):
     argv = ["learn", str(p), "--quiet", "--sensor", "rssi", "--sigma", "2", "--polls", "3"]
     assert main([*argv, "--seed", "7", "--json", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "edge F1" in text and "unsettled" in text
+    assert "edge F1" in text and "triangle F1" in text and "unsettled" in text
     doc = json.loads(out.read_text())
+    scores = score_learned(load(p), doc["triangles"])
+    assert doc["verification"]["triangles"] == {
+        k: getattr(scores["triangles"], k) for k in ("precision", "recall", "f1")
+    }
     assert doc["sensor"]["model"] == "rssi" and doc["sensor"]["sigma"] == 2.0
     edges = doc["verification"]["edges"]
     assert 0 <= edges["precision"] <= 1 and 0 <= edges["recall"] <= 1

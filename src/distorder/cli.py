@@ -522,6 +522,13 @@ def _summary(
         rows.append(
             ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
         )
+        t = scores["triangles"]
+        rows.append(
+            (
+                "triangle F1",
+                f"{t['f1']:.3f} (precision {t['precision']:.3f}, recall {t['recall']:.3f})",
+            )
+        )
         rows.append(("hull F1", f"{scores['hull']['f1']:.3f}"))
         unsettled = result.extra.get("unsettled", [])
         rows.append(("unsettled", " ".join(f"{a}-{b}" for a, b, _ in unsettled) or "none"))
@@ -705,6 +712,9 @@ def cmd_learn(args: argparse.Namespace) -> int:
             **{k: result.extra["scores"]["edges"][k] for k in ("precision", "recall", "f1")},
             "confidence": result.extra.get("edge_confidence"),
             "unsettled": result.extra.get("unsettled", []),
+        }
+        doc["verification"]["triangles"] = {
+            k: result.extra["scores"]["triangles"][k] for k in ("precision", "recall", "f1")
         }
         doc["verification"]["hull_vertices"] = {
             k: result.extra["scores"]["hull"][k] for k in ("precision", "recall", "f1")

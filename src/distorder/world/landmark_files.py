@@ -30,7 +30,7 @@ import re
 import stat
 import sys
 import unicodedata
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from importlib import resources
 from pathlib import Path
@@ -71,6 +71,25 @@ DELIMITERS = (",", ";", "\t")
 
 LABEL_COLUMNS = ("label", "name", "id")
 """The CSV columns (JSON keys) a label is read from, the first present."""
+
+THIRD_AXES = ("z",)
+"""Columns (JSON keys) that give a landmark a third coordinate: refused, not dropped. The
+landmarks lie in a plane, and the order of distances in space is not the order of their
+shadows in it: ``(3, 0, 4)`` is as far from the origin as ``(5, 0, 0)``, its shadow
+``(3, 0)`` nearer. Reading ``x`` and ``y`` alone would simulate another set without a
+word."""
+
+
+def _no_third_axis(names: Iterable[str], where: str, kind: str = "column") -> None:
+    """Refuse a third coordinate (:data:`THIRD_AXES`) in one line naming it."""
+    third = next((h.strip() for h in names if h.strip().lower() in THIRD_AXES), None)
+    if third is not None:
+        raise LandmarkError(
+            f"{where}: {kind} {third!r} is a third coordinate, but landmarks lie in a plane "
+            f"and dropping it would change their order of distances; remove the {kind} "
+            "to use x and y alone"
+        )
+
 
 SAMPLES = {
     "european-capitals": "49 capitals of Europe and its neighbours, from Reykjavik to Baku: "
@@ -207,6 +226,7 @@ def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]
     twice = [h for h in ("x", "y", *LABEL_COLUMNS) if header.count(h) > 1]
     if twice:
         raise LandmarkError(f"{source}: the header names column {twice[0]!r} twice")
+    _no_third_axis(head, source)
     ix, iy = header.index("x"), header.index("y")
     il = next((header.index(h) for h in LABEL_COLUMNS if h in header), None)
     pts: list[tuple[float, float]] = []
@@ -295,6 +315,7 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
         where = f"{source}: landmarks[{k}]"
         if not isinstance(item, dict) or "x" not in item or "y" not in item:
             raise LandmarkError(f"{where}: expected an object with 'x' and 'y'")
+        _no_third_axis(map(str, item), where, "key")
         for key in ("x", "y"):
             if not isinstance(item[key], _Number):  # a string, though it spells a number
                 raise LandmarkError(f"{where}: {key} is {json.dumps(item[key])}, not a number")

@@ -104,20 +104,25 @@ def boundary_vertices(triangles: Iterable[Sequence[str]]) -> set[str]:
 
 
 def score_learned(landmarks: Landmarks, triangles: Iterable[Sequence[str]]) -> dict[str, Score]:
-    """Edges (against the exact Delaunay graph) and hull vertices (against the exact hull)
-    of learned ``triangles``.
+    """Edges (against the exact Delaunay graph), triangles (against the exact Delaunay
+    triangles) and hull vertices (against the exact hull) of learned ``triangles``.
+
+    The edges can all be right while a triangle is not: three Delaunay edges about a
+    landmark of degree three bound a triangle that is not a face.
 
     Examples
     --------
     >>> from distorder.world.landmarks import default_landmarks
     >>> L = default_landmarks()
     >>> s = score_learned(L, true_triangles(L))
-    >>> s["edges"].f1, s["hull"].f1
-    (1.0, 1.0)
+    >>> s["edges"].f1, s["triangles"].f1, s["hull"].f1
+    (1.0, 1.0, 1.0)
     """
     tris = [tuple(sorted(t)) for t in triangles]
+    truth = true_triangles(landmarks)
     return {
-        "edges": score(edges_of_triangles(tris), edges_of_triangles(true_triangles(landmarks))),
+        "edges": score(edges_of_triangles(tris), edges_of_triangles(truth)),
+        "triangles": score(tris, [tuple(sorted(t)) for t in truth]),
         "hull": score(boundary_vertices(tris), true_hull(landmarks)),
     }
 
