@@ -1228,6 +1228,37 @@ def test_the_robot_far_from_the_origin_is_drawn_where_it_is_exactly():
     assert {(p["x"], p["y"]) for p in data["landmarks"]} == {(x - 1e15, y - 1e15) for x, y in FAR}
 
 
+@pytest.mark.parametrize("power", [-300, -200, 200, 298])
+def test_landmarks_at_extreme_scales_are_drawn_in_units_of_a_power_of_ten(power):
+    """A set 1e-300 across was drawn as one dot (matplotlib takes limits below about 1e-287
+    for a point): the picture draws it in units of a power of ten at or below its extent,
+    the axes say which, and the drawn set is the set (a similar copy, exactly scaled)."""
+    from distorder.viz.tasks import plot_route
+
+    unit = Landmarks.from_points([(0, 0), (7, 1), (2, 6), (5, 4.5)])
+    k = 10.0**power
+    L = Landmarks(unit.labels, unit.xy * k)
+    res = distorder_learn(L, "walk")
+    for draw in (
+        lambda ax: plot_result(L, res, ax),
+        lambda ax: plot_route(L, res.edges, ["l1", "l3"], ax),
+    ):
+        ax = new_axes()
+        artists = draw(ax)
+        dots = next(a for a in artists if len(getattr(a, "get_offsets", list)()) == 4)
+        px = _on_screen(ax, dots.get_offsets())
+        assert min(np.hypot(*(px[i] - px[j])) for i in range(4) for j in range(i)) > 40
+        assert (ax.get_xlabel(), ax.get_ylabel()) == (f"x / 1e{power}", f"y / 1e{power}")
+        assert np.allclose(dots.get_offsets(), unit.xy, rtol=1e-12, atol=0)
+    world = World(L)
+    robot = world.robot("l1")
+    robot.toward("l2")
+    data = viewer_data(world, world.record(robot))
+    assert data["origin"] == [f"x / 1e{power}", f"y / 1e{power}"]
+    drawn = {p["label"]: (p["x"], p["y"]) for p in data["landmarks"]}
+    assert np.allclose([drawn[x] for x in unit.labels], unit.xy, rtol=1e-12, atol=0)
+
+
 @pytest.mark.parametrize(
     "L", [default_landmarks(), sample("european-capitals"), generate(30, seed=1)]
 )

@@ -264,10 +264,19 @@ def _decimal(q: Fraction) -> str:
     return plain if len(plain) <= 12 else format(d, "e").replace("e+", "e")
 
 
+SQUARES = 1e150
+"""Pictures draw landmarks whose extent lies outside ``[1 / SQUARES, SQUARES]`` in units of
+a power of ten (:class:`Shift`'s ``scale``): a square of a length beyond it leaves the float
+range (a picture's label placement measures distances), and matplotlib takes limits below
+about 1e-287 for a single point (a set at 1e-300 was drawn as one dot)."""
+
+
 class Shift(NamedTuple):
-    """The origin ``(x, y)`` (exact) that a picture draws its coordinates from: each is
-    drawn as the float nearest to its exact difference from the origin, so points closer
-    than a float step of the magnitude stay apart. See :func:`shift_for`.
+    """How a picture draws coordinates: from the origin ``(x, y)`` in units of ``scale``
+    (exact), each drawn as the float nearest to its exact difference from the origin over
+    the scale, so points closer than a float step of the magnitude stay apart, and
+    lengths whose squares leave the float range are drawn in units where they do not. See
+    :func:`shift_for`.
 
     Examples
     --------
@@ -276,14 +285,20 @@ class Shift(NamedTuple):
     [[0.0625, 1.0]]
     >>> s.label("x"), s.label("y"), Shift(Fraction(-5, 2), Fraction(0)).label("x", "east")
     ('x - 1e15', 'y', 'east + 2.5')
+    >>> tiny = Shift(Fraction(0), Fraction(1, 10**300), Fraction(1, 10**300))
+    >>> tiny.label("x"), tiny.label("y"), tiny.points([(Fraction(3, 10**300), 0)]).tolist()
+    ('x / 1e-300', '(y - 1e-300) / 1e-300', [[3.0, -1.0]])
     """
 
     x: Fraction
     y: Fraction
+    scale: Fraction = Fraction(1)
 
     def points(self, exact: Iterable[tuple[Fraction, Fraction]]) -> NDArray[np.float64]:
-        """Exact points, as drawn: ``(m, 2)`` floats relative to the origin."""
-        out = [(float(x - self.x), float(y - self.y)) for x, y in exact]
+        """Exact points, as drawn: ``(m, 2)`` floats relative to the origin, in units of
+        the scale."""
+        k = self.scale
+        out = [(float((x - self.x) / k), float((y - self.y) / k)) for x, y in exact]
         return np.asarray(out, dtype=np.float64).reshape(-1, 2)
 
     def landmarks(self, landmarks: Landmarks) -> Landmarks:
@@ -297,19 +312,23 @@ class Shift(NamedTuple):
         ax.set_ylabel(self.label("y", ax.get_ylabel() or None), fontsize=9)
 
     def label(self, axis: str, name: str | None = None) -> str:
-        """The name of an axis drawn relative to the origin: "x - 1e15"."""
+        """The name of an axis as drawn: "x - 1e15", "x / 1e-300", "(y - 2) / 1e-300"."""
         o = self.x if axis == "x" else self.y
         name = name or axis
-        if o == 0:
+        if o != 0:
+            name = f"{name} {'-' if o > 0 else '+'} {_decimal(abs(o))}"
+        if self.scale == 1:
             return name
-        return f"{name} {'-' if o > 0 else '+'} {_decimal(abs(o))}"
+        return f"{name if o == 0 else f'({name})'} / {_decimal(self.scale)}"
 
 
 def shift_for(landmarks: Landmarks) -> Shift | None:
-    """Where floats would lose the landmarks' shape in a picture (fewer than :data:`STEPS`
-    float steps across their extent at their magnitude), the origin to draw them from:
-    for each axis the number with the fewest significant digits within their extent of
-    the middle of their box, computed exactly; else None.
+    """How a picture draws the landmarks where their own coordinates would lose them, else
+    None. Where floats would lose their shape (fewer than :data:`STEPS` float steps across
+    their extent at their magnitude), from an origin: for each axis the number with the
+    fewest significant digits within their extent of the middle of their box, computed
+    exactly. Where their extent is beyond :data:`SQUARES` or below its inverse, in units
+    of the power of ten at or below it.
 
     Examples
     --------
@@ -319,16 +338,23 @@ def shift_for(landmarks: Landmarks) -> Shift | None:
     ('x - 1e15', [[0.0, 0.0], [0.125, 0.0], [0.0, 0.5]])
     >>> shift_for(Landmarks.from_points([(0, 0), (4, 0), (1, 3)])) is None
     True
+    >>> tiny = shift_for(Landmarks.from_points([(0, 0), (4e-300, 0), (1e-300, 3e-300)]))
+    >>> tiny.label("x"), tiny.landmarks(Landmarks.from_points([(4e-300, 3e-300)])).xy.round(9)
+    ('x / 1e-300', array([[4., 3.]]))
     """
     xy = landmarks.xy
     lo, hi = xy.min(axis=0), xy.max(axis=0)
     extent = float(max(hi - lo))
     magnitude = float(np.max(np.abs(xy)))
-    if not (math.isfinite(extent) and extent > 0) or extent >= STEPS * math.ulp(magnitude):
+    if not (math.isfinite(extent) and extent > 0):
+        return None
+    shifted = extent < STEPS * math.ulp(magnitude)
+    scaled = not 1 / SQUARES <= extent <= SQUARES
+    if not shifted and not scaled:
         return None
     span = Fraction(extent)
-    origin = []
-    for axis in (0, 1):
+    origin = [Fraction(0), Fraction(0)]
+    for axis in (0, 1) if shifted else ():
         centre = (Fraction(float(lo[axis])) + Fraction(float(hi[axis]))) / 2
         k = math.floor(math.log10(magnitude)) + 1  # a power of ten above every coordinate
         while True:  # the coarsest multiple of a power of ten within the extent of it
@@ -337,8 +363,12 @@ def shift_for(landmarks: Landmarks) -> Shift | None:
             if abs(o - centre) <= span:
                 break
             k -= 1
-        origin.append(o)
-    return Shift(origin[0], origin[1])
+        origin[axis] = o
+    scale = Fraction(1)
+    if scaled:  # the power of ten at or below the extent (log10 of a float may round up)
+        scale = Fraction(10) ** math.floor(math.log10(extent))
+        scale = scale / 10 if scale > span else scale
+    return Shift(origin[0], origin[1], scale)
 
 
 def drawn_landmarks(landmarks: Landmarks) -> tuple[Landmarks, Shift | None]:

@@ -275,7 +275,7 @@ class _Renderer:
         recent: int = RECENT,
         result: Any = None,
     ) -> None:
-        # far from the origin, drawn relative to a point near the landmarks (the axes say so)
+        # drawn as shift_for says (near the landmarks, in units that fit; the axes say so)
         L, shift = drawn_landmarks(world.landmarks)
         self.pts = drawn_points(world, record, shift)
         self.record = record

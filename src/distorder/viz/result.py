@@ -251,7 +251,7 @@ def plot_result(
     ['extra edges: learned, not Delaunay (1)', 'missing edges: Delaunay, not learned (13)']
     """
     ax = ax or new_axes()
-    given = landmarks  # far from the origin, drawn relative to a point near them
+    given = landmarks  # drawn as shift_for says: from a point near them, in units that fit
     landmarks, shift = drawn_landmarks(given)
     tris = [
         tuple(sorted(t))

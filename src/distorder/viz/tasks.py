@@ -79,7 +79,7 @@ def plot_route(
     Returns the artists drawn, the legend last.
     """
     ax = ax or new_axes()
-    given = landmarks  # far from the origin, drawn relative to a point near them
+    given = landmarks  # drawn as shift_for says: from a point near them, in units that fit
     landmarks, shift = drawn_landmarks(given)
     artists = _map(landmarks, edges, ax)
     pts = np.asarray([landmarks[x] for x in route], dtype=float)
@@ -133,7 +133,7 @@ def plot_patrol(
     Returns the artists drawn, the legend last.
     """
     ax = ax or new_axes()
-    given = landmarks  # far from the origin, drawn relative to a point near them
+    given = landmarks  # drawn as shift_for says: from a point near them, in units that fit
     landmarks, shift = drawn_landmarks(given)
     if shift is not None and laps is not None:  # the recorded floats, moved likewise
         laps = shift.points((Fraction(x), Fraction(y)) for x, y in laps)
@@ -142,7 +142,12 @@ def plot_patrol(
         landmark_handle(),
         Line2D([], [], color="0.6", lw=1, label="learned Delaunay edges"),
     ]
-    sets = [(W, cycle, SMALLEST if greedy else GREEDY, "smallest W" if greedy else "patrol set W")]
+    if greedy is not None and sorted(greedy[0]) == sorted(W):  # one set: drawn once
+        sets = [(W, cycle, GREEDY, "smallest W, the greedy one (Algorithm 9)")]
+        greedy = None
+    else:
+        name = "smallest W" if greedy else "patrol set W"
+        sets = [(W, cycle, SMALLEST if greedy else GREEDY, name)]
     if greedy is not None:
         sets.insert(0, (greedy[0], greedy[1], GREEDY, "greedy W (Algorithm 9)"))
     for members, cyc, colour, name in sets:

@@ -349,7 +349,7 @@ def plot_trajectory(
     """
     ax = ax or new_axes()
     artists: list[Any] = []
-    # far from the origin, drawn relative to a point near the landmarks (the axes say so)
+    # drawn as shift_for says (near the landmarks, in units that fit; the axes say so)
     L, shift = drawn_landmarks(world.landmarks)
     pts = drawn_points(world, record, shift)
     segs, kinds, starts = segments(world, record, pts)
