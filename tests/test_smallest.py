@@ -125,6 +125,29 @@ def test_no_patrol_set_when_m_touches_the_hull():
         smallest_patrol(World(L).robot(), [h])
 
 
+def _perimeter(L, cycle):
+    import math
+
+    pts = [L[x] for x in cycle]
+    return sum(math.dist(p, q) for p, q in zip(pts, pts[1:] + pts[:1], strict=True))
+
+
+def test_of_the_smallest_sets_the_one_near_m_is_taken():
+    """Of many smallest W, the first found in label order was a sliver across the set (on
+    40 landmarks protecting l38, a lap of 173 against 56 for the greedy W, as small);
+    with the learned edges the search takes the one fewest edges from M: as small, and a
+    lap no longer than that sliver's."""
+    L = generate(40, seed=2)
+    M = ["l38"]
+    robot = World(L).robot(keep_trajectory=False)
+    res = learn(robot, "walk")
+    far, far_cycle = smallest_patrol(robot, M, memory=res.memory)
+    near, near_cycle = smallest_patrol(robot, M, memory=res.memory, edges=res.edges)
+    best = _brute_smallest(L, M)
+    assert len(far) == len(near) == best and _valid(L, M, near)
+    assert _perimeter(L, near_cycle) < _perimeter(L, far_cycle) / 1.5
+
+
 def test_shortest_cycle_on_small_graphs():
     assert shortest_cycle("ab", {"a": ["b"]}) is None
     assert shortest_cycle("abc", {"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c"]

@@ -87,6 +87,20 @@ def test_patrol_smallest_and_laps(lfile, tmp_path, capsys):
     assert "strictly inside every lap" in capsys.readouterr().out
 
 
+def test_a_greedy_w_as_small_as_the_smallest_is_the_one_patrolled(tmp_path):
+    """On 40 landmarks protecting l38 the greedy W (around l38) has the smallest size: it is
+    the W patrolled, not another as small across the set, and the picture draws it once."""
+    p, out, svg = tmp_path / "l.csv", tmp_path / "p.json", tmp_path / "p.svg"
+    p.write_text(generate(40, seed=2).to_csv())
+    argv = ["patrol", str(p), "--protect", "l38", "--smallest", "--quiet"]
+    assert main([*argv, "--json", str(out), "--plot", str(svg)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["W"] == doc["greedy_W"] and doc["cycle"] == doc["greedy_cycle"]
+    assert doc["check"] == {"valid": True, "minimal": True}
+    text = svg.read_text()
+    assert "smallest W, the greedy one (Algorithm 9)" in text and "<pattern" not in text
+
+
 def test_learn_graphs_in_the_json(lfile, tmp_path):
     out = tmp_path / "g.json"
     assert (
@@ -124,7 +138,7 @@ def test_pictures_of_the_tasks(lfile, tmp_path):
         == 0
     )
     assert max(Image.open(route_png).size) >= 800
-    inner = ",".join(_inner()[:2])
+    inner = "l15,l16"  # the greedy W has 6 landmarks, the smallest 5
     assert (
         main(
             [
@@ -144,6 +158,7 @@ def test_pictures_of_the_tasks(lfile, tmp_path):
     )
     svg = patrol_png.read_text()
     assert "greedy W (Algorithm 9)" in svg and "smallest W" in svg and "laps driven" in svg
+    assert "<pattern" in svg  # the smallest hatched over the greedy
 
 
 def test_dpi_sets_the_picture_size(lfile, tmp_path):

@@ -944,7 +944,9 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     ok = bool(check["valid"] and check["minimal"])
     if args.smallest:
         greedy, greedy_cycle = W, cycle
-        W, cycle = smallest_patrol(robot, protect, memory=own.memory)
+        W, cycle = smallest_patrol(robot, protect, memory=own.memory, edges=result.edges)
+        if len(greedy) == len(W):  # the greedy W is a smallest one too, and grew from M
+            W, cycle = greedy, greedy_cycle
         check = verify_patrol(L, protect, W)
         ok = bool(check["valid"]) and len(W) <= len(greedy)
         doc["greedy_W"] = greedy
