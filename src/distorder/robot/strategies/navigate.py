@@ -129,15 +129,22 @@ class Inside:
             budget *= 2
 
 
-TRACKED = 16
+TRACKED = 64
 """Landmarks tracked by a slide of :meth:`Navigator.cross` beside the candidate and its
 caller's, from the first outside the circle where it starts (proof (4) there): on uniform
 300-landmark sets, seeds 1-10, the median path over the circumcenter MST went from 6.9 to
 6.3 and the largest from 15.2 to 9.3 with 8 (``benchmarks/bench_paths.py``); 4 did less.
 Since the side test's first leg ends near the midpoint (:data:`EARLY`), 16 did a little
 better than 8 (diagnostic runs, uniform and clustered n = 100, seeds 1-10: medians 2.84 and
-3.13 to 2.81 and 3.04, largest 3.35 and 3.81 to 3.11 and 3.70)."""
-_SCANNED = 64  # labels of a reading scanned for them
+3.13 to 2.81 and 3.04, largest 3.35 and 3.81 to 3.11 and 3.70). With 16, a slide out on the
+far side could pass the neighbour across ``AB`` unwatched (clustered n = 50, seed 3, with
+the pending edges taken in the reverse order: the neighbour ranked 28th where the slide
+began, which went on to a center 2.6 extents outside the hull, and the descent came back:
+3.93 times the circumcenter MST, 3.14 with 64). 64, of :data:`_SCANNED` = 128 labels, was
+no worse on any of uniform and clustered n = 50, 100, 300, seeds 1-10, and shorter on
+some: clustered n = 100 largest 3.42 to 3.33, n = 300 median 2.87 to 2.81 (watched
+landmarks cost a comparison a segment)."""
+_SCANNED = 128  # labels of a reading scanned for them
 BEYOND = 160
 """Landmarks outside circle(ABC) watched by the slide of :meth:`Navigator.cross` that goes on
 past the center of ``ABC`` to the far side (the angle at ``C`` obtuse): the neighbour across
