@@ -9,7 +9,9 @@ largest over the median (the lottery), the path over the bound proved for the wa
 the share of the path spent on the farthest tenth of the navigations; then the paper's
 Algorithm 7 over both of its bounds, and where the path goes: inside the landmarks' convex
 hull and outside it, where the circumcenters of sliver triangles on the hull lie, each over
-its part of the MST. Every run is checked against the exact ground truth.
+its part of the MST, and what one side test by a slide per hull edge costs over the MST
+(:func:`hull_slides`: in convex position that, not the MST, sets the walk's path). Every
+run is checked against the exact ground truth.
 The issue's targets are printed last, each with whether it is met.
 
     python benchmarks/bench_paths.py                 # about 15 minutes on one core
@@ -30,7 +32,13 @@ from distorder.robot.strategies.walk import OBJECTIVES
 from distorder.world import World
 from distorder.world.bounds import paper_lower_bound, walk_lower_bound
 from distorder.world.landmarks import generate
-from distorder.world.verify import circumcenters, mst_length, path_lower_bound, true_triangles
+from distorder.world.verify import (
+    circumcenters,
+    mst_length,
+    path_lower_bound,
+    true_hull,
+    true_triangles,
+)
 
 TARGETS = {"uniform": 3.0, "clustered": 3.0, "convex": 5.0, "circle": 5.0}
 """Largest path over the circumcenter MST the issue asks for, by layout (n up to 1,000)."""
@@ -89,6 +97,32 @@ def inside_outside(world: World, robot: Any, L: Any, truth: Any) -> dict[str, fl
     }
 
 
+def hull_slides(L: Any, truth: Any) -> float:
+    """What one side test by a slide per hull edge costs (a float diagnostic, not a bound):
+    the sum over the hull edges ``uv`` of twice the distance from the midpoint of ``uv`` to
+    the center of its Delaunay triangle ``uvX``. Fact 13's test that puts a landmark on
+    ``X``'s side of ``uv`` (the angle at ``X`` acute, case (3a) of
+    :meth:`~distorder.robot.strategies.navigate.Navigator.cross`) starts at that midpoint
+    and ends where ``X`` joins the circle, at that center; the walk settles each hull edge,
+    or the corner of Fact 10 next to it, with one such test unless memory or Fact 12 tells
+    it. In convex position every landmark is on the hull and this sum, not the
+    circumcenter MST, sets the walk's path (both grow: the MST stays about the set's
+    width, the sum grows as n times the width)."""
+    xy = {lab: np.asarray(p, dtype=np.float64) for lab, p in zip(L.labels, L.points(), strict=True)}
+    hull = true_hull(L)
+    centers = circumcenters(L, truth)
+    on_edge = {}
+    for i, t in enumerate(truth):
+        for e in ((t[0], t[1]), (t[0], t[2]), (t[1], t[2])):
+            on_edge.setdefault(frozenset(e), []).append(i)
+    total = 0.0
+    for i, v in enumerate(hull):
+        u = hull[i - 1]
+        (k,) = on_edge[frozenset((u, v))]
+        total += 2 * float(np.hypot(*((xy[u] + xy[v]) / 2 - centers[k])))
+    return total
+
+
 def _ratio(x: float) -> str:
     """A ratio's cell; "-" where its MST part is empty (no circumcenter there)."""
     return "-" if x == float("inf") else f"{x:.1f}"
@@ -105,8 +139,10 @@ def walk_row(layout: str, n: int, seed: int, objective: str) -> dict[str, float]
     if res.triangles != truth:
         raise SystemExit(f"walk {layout} n={n} seed={seed}: WRONG triangulation")
     path = world.path_length(robot)
+    mst = path_lower_bound(L, truth)
     return {
-        "mst": path / path_lower_bound(L, truth),
+        "mst": path / mst,
+        "slides": hull_slides(L, truth) / mst,
         "own": path / walk_lower_bound(L, triangles=truth),
         "per_triangle": res.counters["navigations"] / len(truth),
         "far": far_tenth_share(navigation_paths(world, robot)),
@@ -158,7 +194,8 @@ def main() -> None:
                     f"| {layout} | {n:,} | {statistics.median(r['mst_out'] for r in rows):.0%} | "
                     f"{_ratio(statistics.median(r['in'] for r in rows))} | "
                     f"{_ratio(statistics.median(r['out'] for r in rows))} | "
-                    f"{_ratio(worst_run['out'])} |"
+                    f"{_ratio(worst_run['out'])} | "
+                    f"{statistics.median(r['slides'] for r in rows):.1f} |"
                 )
             if n <= 1000:
                 w = worst.setdefault((layout, objective), {"top": 0, "lottery": 0, "per": 0})
@@ -170,9 +207,9 @@ def main() -> None:
         print(
             "| where the path goes (path objective) | n | MST outside the hull, median "
             "| path inside / MST inside, median | path outside / MST outside, median "
-            "| the same, at the largest path / MST |"
+            "| the same, at the largest path / MST | a slide per hull edge / MST, median |"
         )
-        print("|---|---:|---:|---:|---:|---:|")
+        print("|---|---:|---:|---:|---:|---:|---:|")
         print("\n".join(where), flush=True)
     paper_sizes = [int(x) for x in args.paper.split(",") if x]
     if paper_sizes:
