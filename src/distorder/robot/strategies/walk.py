@@ -689,7 +689,16 @@ def closing_candidates(plan: WalkState, A: str, B: str, eliminated: Eliminated) 
     the circumcenter MST went from 2.55, 2.72, 2.82 to 2.52, 2.65, 2.76 (uniform) and from
     2.88, 2.95, 2.81 to 2.79, 2.84, 2.72 (clustered), the largest from 3.07, 3.08, 3.54 to
     3.06, 2.95, 3.49 and from 3.54, 3.33, 3.21 to 3.37, 3.17, 3.00; navigations per
-    triangle no more.
+    triangle no more. At n = 1,000 (seeds 1-10) the medians went from 2.95 to 2.91
+    (uniform) and 2.67 to 2.62 (clustered), the clustered largest from 2.91 to 2.86, but
+    the uniform largest from 3.67 to 4.10: on seed 5 (3.48 to 4.10) both rim neighbours
+    of an interior edge near the hull were on the known side, the edge was deferred
+    from a sliver's center far outside, and the chain of slivers beyond it was reached
+    later from its near end, each link out from the hull and back (an edge whose known
+    triangle's center lies beyond it, the angle opposite obtuse, is crossed from its
+    midpoint: Fact 13's point on the candidate's side is near the line). Such chains,
+    not this rule, set the largest ratios; more tries before deferring did worse on the
+    sets of 50 to 300 (diagnostic runs).
     """
     if not plan.closing:
         return []
@@ -1124,7 +1133,7 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 28)
+    (15, 27)
     """
 
     def found(t: Triangle | None) -> None:
