@@ -10,7 +10,7 @@ the share of the path spent on the farthest tenth of the navigations; then the p
 Algorithm 7 over both of its bounds, and where the path goes: inside the landmarks' convex
 hull and outside it, where the circumcenters of sliver triangles on the hull lie, each over
 its part of the MST, and what one side test by a slide per hull edge costs over the MST
-(:func:`hull_slides`: in convex position that, not the MST, sets the walk's path). Every
+(:func:`hull_slides`: in convex position it grows with n, the MST does not). Every
 run is checked against the exact ground truth.
 The issue's targets are printed last, each with whether it is met.
 
@@ -103,11 +103,10 @@ def hull_slides(L: Any, truth: Any) -> float:
     the center of its Delaunay triangle ``uvX``. Fact 13's test that puts a landmark on
     ``X``'s side of ``uv`` (the angle at ``X`` acute, case (3a) of
     :meth:`~distorder.robot.strategies.navigate.Navigator.cross`) starts at that midpoint
-    and ends where ``X`` joins the circle, at that center; the walk settles each hull edge,
-    or the corner of Fact 10 next to it, with one such test unless memory or Fact 12 tells
-    it. In convex position every landmark is on the hull and this sum, not the
-    circumcenter MST, sets the walk's path (both grow: the MST stays about the set's
-    width, the sum grows as n times the width)."""
+    and ends where ``X`` joins the circle, at that center, when the walk tries a hull
+    edge; Fact 10's corner tests end sooner, at a pair's tie (step (5) there). In convex
+    position every landmark is on the hull: the MST stays about the set's width, this sum
+    grows as n times it, and the walk's tries of hull edges pay about half of it."""
     xy = {lab: np.asarray(p, dtype=np.float64) for lab, p in zip(L.labels, L.points(), strict=True)}
     hull = true_hull(L)
     centers = circumcenters(L, truth)

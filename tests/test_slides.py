@@ -52,12 +52,15 @@ class _Checked(Navigator):
         self.world = world
         self.P = _points(world.landmarks)
         self.verdicts = 0
+        self.short = 0  # C's side told by a pair's tie, short of the center of ABC
 
-    def cross(self, A, B, C, D, near, more=(), known=()):  # type: ignore[no-untyped-def]
-        got = super().cross(A, B, C, D, near, more, known)
+    def cross(self, A, B, C, D, near, more=(), known=(), swaps=False):  # type: ignore[no-untyped-def]
+        got = super().cross(A, B, C, D, near, more, known, swaps)
         if got is not None:
             _check_verdict(self.world, self.P, self.robot, (A, B, C, D), got)
             self.verdicts += 1
+            if swaps and not got[0] and _short_of_center(self.world, self.P, self.robot, A, B, C):
+                self.short += 1
         return got
 
 
@@ -78,6 +81,18 @@ def _check_verdict(world, P, robot, abcd, got) -> None:  # type: ignore[no-untyp
                 assert (_orient(P[A], P[B], P[x]) > 0) == side_c, x
 
 
+def _short_of_center(world, P, robot, A, B, C) -> bool:  # type: ignore[no-untyped-def]
+    """Whether the robot stands on the bisector of ``AB`` strictly between the midpoint
+    and the center of ``ABC`` (where step (5) of Navigator._cross stops a slide)."""
+    o = _center(P[A], P[B], P[C])
+    m = ((P[A][0] + P[B][0]) / 2, (P[A][1] + P[B][1]) / 2)
+    x = world.position(robot)
+    d = (o[0] - m[0], o[1] - m[1])
+    along = (x[0] - m[0]) * d[0] + (x[1] - m[1]) * d[1]
+    off = (x[0] - m[0]) * d[1] - (x[1] - m[1]) * d[0]
+    return off == 0 and 0 < along < d[0] ** 2 + d[1] ** 2
+
+
 def _checked_walk(L: Landmarks) -> tuple[set[Triangle], _Checked]:
     nav = _Checked(World(L))
     plan = WalkState(slides=True)
@@ -96,7 +111,8 @@ def test_every_side_test_by_a_slide_matches_the_exact_orientation(L):
 @given(landmark_sets(min_n=5, max_n=14), st.data())
 def test_a_slide_may_track_any_landmarks(L, data):
     # proof (4) of Navigator._cross: whichever landmarks are tracked beside C and D, and
-    # whatever true subset of C's side is named known, the verdict is the exact side
+    # whatever true subset of C's side is named known, the verdict is the exact side; so
+    # too where step (5), a pair's tie, may end the slide (swaps)
     P = _points(L)
     t = data.draw(st.sampled_from(sorted(true_triangles(L))))
     A, B, C = data.draw(st.permutations(t))
@@ -110,10 +126,19 @@ def test_a_slide_may_track_any_landmarks(L, data):
     nav = Navigator(world.robot(keep_trajectory=False))
     nav.midpoint(A, B)
     near = nav.circumcenter(A, B, C)
-    got = nav.cross(A, B, C, D, near, [x for x in more if x != D], set(known))
+    swaps = data.draw(st.booleans())
+    got = nav.cross(A, B, C, D, near, [x for x in more if x != D], set(known), swaps)
     if got is not None:  # None: the premise of Fact 13 fails (decided another way)
         _check_verdict(world, P, nav.robot, (A, B, C, D), got)
         assert (D in nav.same_side(A, B, C)) == (not got[0])
+
+
+def test_pairs_ties_end_the_hull_tests_near_the_hull_in_convex_position():
+    L = generate(80, seed=1, layout="convex")
+    nav = _Checked(World(L))
+    plan = WalkState(slides=True)
+    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+    assert nav.short > 10  # Fact 10's tests, told short of the triangle's center
 
 
 def test_slides_decide_sides_on_larger_sets():

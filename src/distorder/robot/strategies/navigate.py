@@ -164,6 +164,59 @@ a fifth against stopping only where the candidate is as near as an endpoint (dia
 runs of five sets: 4.91 to 3.19, 3.71 to 3.04, 4.74 to 3.32); 3 did a little less."""
 
 
+SWAPS = 64
+"""Landmarks nearest the midpoint ``M`` of ``AB`` among which :meth:`Navigator._cross`
+looks for pairs whose order at ``M`` and at the center of ``ABC`` differ (step (5)), of
+which the slide tracks the pairs of most promise, :data:`SWAP_LABELS` landmarks in all,
+and :data:`SWAP_WATCH` of the first landmarks outside its circle beside ``C`` and ``D``:
+all tracked, where a slide without pairs watches :data:`TRACKED` at the cost of two
+(:class:`~distorder.robot.motion.Joins`). Diagnostic runs with pairs in every side test,
+convex n = 300, seed 1, path over the circumcenter MST: 199 without pairs; with all the
+pairs among the nearest 8, 16, 32, 64, all tracked, and 64 watched: 198, 173, 133, 122
+(ten times the wall time); of 64, the pairs of 8 landmarks and 16 watched: 123 (4
+watched: a slide on the far side passed the neighbour, uniform n = 100, seed 1, 2.89 to
+3.93). The walk uses them in Fact 10's tests only (``swaps``): 125."""
+SWAP_LABELS = 8
+"""See :data:`SWAPS`."""
+SWAP_WATCH = 16
+"""See :data:`SWAPS`."""
+
+
+def _swaps(
+    m: Reading, at_o: Reading, skip: Container[str], k: int, labels: int = 0
+) -> list[tuple[str, str]]:
+    """The pairs ``(Y, Z)`` of the first ``k`` labels of ``m`` not in ``skip`` with ``Y``
+    strictly nearer than ``Z`` in ``m`` and ``Z`` strictly nearer than ``Y`` in ``at_o``;
+    with ``labels``, only the pairs of most promise, of at most that many labels in all.
+
+    Examples
+    --------
+    >>> _swaps(Reading(("a", "b", "y", "z", "w")), Reading(("z", "a", "b", "w", "y")), "ab", 3)
+    [('y', 'z'), ('y', 'w')]
+    """
+    first = [x for x in islice((x for x in m if x not in skip), k)]
+    pairs = [
+        (y, z)
+        for i, y in enumerate(first)
+        for z in first[i + 1 :]
+        if m.closer(y, z) and at_o.closer(z, y)
+    ]
+    if not labels:
+        return pairs
+    at = {x: i for i, x in enumerate(first)}
+    o = {x: at_o.position(x) for x in first}
+    # nearly tied at M, far apart at O: their tie is nearest M
+    pairs.sort(key=lambda p: (at[p[1]] - at[p[0]]) / (o[p[0]] - o[p[1]]))
+    got: list[tuple[str, str]] = []
+    seen: set[str] = set()
+    for y, z in pairs:
+        if len(seen | {y, z}) > labels:
+            continue
+        got.append((y, z))
+        seen.update((y, z))
+    return got
+
+
 def outside(
     r: Reading, on: str, skip: Container[str], known: Container[str], k: int, scan: int = 0
 ) -> list[str]:
@@ -552,11 +605,14 @@ class Navigator:
         near: Reading,
         more: Iterable[str] = (),
         known: Container[str] = (),
+        swaps: bool = False,
     ) -> tuple[bool, Triangle | Inside | None] | None:
         """:meth:`_cross`, remembering (Fact 8) the landmarks it proves on ``C``'s side of
         ``AB`` (``D``, and the landmark that joined on ``C``'s side, if one did): :meth:`same_side`
-        gives them back, and none is tried again."""
-        got = self._cross((A, B, C, D), near, more, known)
+        gives them back, and none is tried again. ``swaps``: step (5) of :meth:`_cross`
+        may end a slide on ``C``'s side short of the center of ``ABC``, so that the robot
+        may not stand there after it."""
+        got = self._cross((A, B, C, D), near, more, known, swaps)
         if got is not None and not got[0]:
             on = self.sides.setdefault((frozenset((A, B)), C), set())
             on.add(D)
@@ -636,6 +692,7 @@ class Navigator:
         near: Reading,
         more: Iterable[str],
         known: Container[str],
+        swaps: bool = False,
     ) -> tuple[bool, Triangle | Inside | None] | None:
         """The side test of Fact 3 for ``D`` across edge ``AB`` of Delaunay triangle
         ``ABC``, and on the far side the crossing, by sliding along the bisector of ``A``
@@ -650,7 +707,8 @@ class Navigator:
         it returns None. ``near``: the reading at the center of ``ABC`` (to choose what to
         track); ``more``: other landmarks to track (those inside the circle where a slide
         starts are not, see (4)); ``known``:
-        landmarks known to be on ``C``'s side (not tracked where they cannot join, (4)).
+        landmarks known to be on ``C``'s side (not tracked where they cannot join, (4));
+        ``swaps``: whether step (5) may end a slide on ``C``'s side before ``O``.
 
         Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
         ``inside`` (an :class:`Inside`, or None); ``(True, t)``: ``D`` is on the far side and
@@ -727,6 +785,21 @@ class Navigator:
         the circle, often one known on ``C``'s side, ends the slide long before). The
         landmark ``X`` that joined on ``C``'s side is on ``C``'s side too: the returned
         :class:`Inside` names it among its circle's landmarks (``abc``).
+
+        (5) A pair's tie (ours; with ``swaps``). In (3a) on ``C``'s side the slide ends
+        where ``C`` joins, back at the center ``O`` of ``ABC``; a tie of two other
+        landmarks can end it sooner. For landmarks ``Y``, ``Z``, ``|pY|^2 - |pZ|^2`` is
+        affine in ``p``, so along the bisector of ``AB`` it changes sign at most once, at
+        a point ``q``. If ``Y`` is strictly nearer than ``Z`` in the reading at ``M`` and
+        ``Z`` strictly nearer than ``Y`` in the remembered reading at ``O`` (both points
+        of the bisector), ``q`` lies strictly between them: ``0 < t_q < t_C``. So if at
+        ``e`` the order of such a pair is not the one at ``M``, ``t_e >= t_q > 0``: ``D`` is
+        on ``C``'s side. Else the slide away from ``M`` also stops where the two of such a
+        pair are tied: on the far side it never meets such a ``q`` and ends as in (3a)
+        (``D`` is tracked); on ``C``'s side nothing joins before ``t_C`` (above), so it
+        stops at the first such ``q``, and that tie proves ``C``'s side. The verdict is
+        the one ``C`` joining gives, near ``M``, without the trip to ``O`` and back. The
+        pairs come from the :data:`SWAPS` landmarks nearest ``M`` (:func:`_swaps`).
         """
         A, B, C, D = abcd
         m = self.midpoint_reading(A, B)
@@ -749,23 +822,34 @@ class Navigator:
                 return False, Inside(here, (A, B))
             if here.closer(here.first, A):  # some landmark inside, not C: t_e < 0
                 return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
-            X, full = self._outward(A, B, [C, *watch], full, keep=2)
+            # (5): pairs whose tie lies between M and the center of ABC (remembered)
+            known_o = swaps and triple(A, B, C) in self.memory
+            at_o = self.circumcenter(A, B, C) if known_o else None
+            pairs = [] if at_o is None else _swaps(m, at_o, (A, B), SWAPS, SWAP_LABELS)
+            if any(not full.closer(y, z) for y, z in pairs):
+                return False, None  # a pair's order here is not the one at M: t_e >= t_q > 0
+            X, full = self._outward(A, B, [C, *watch], full, keep=2, pairs=pairs)
+            if X is None:  # a pair tied (5): at t_q, between M and the center of ABC
+                return False, None
             return (False, None) if X == C else (True, self._arrive(triple(A, B, X), full))
         if not here.closer(C, A):  # C outside or on: t_e <= t_C < 0, the far side
             if here.closer(here.first, A):  # the far cap holds some: shrink it toward M
                 return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
             X, full = self._outward(A, B, watch, full)
+            assert X is not None  # (no pairs)
             return True, self._arrive(triple(A, B, X), full)
         inside = Inside(here, (A, B))
         if any(x not in diametral for x in inside):  # t_e > 0: C's side
             return False, inside
         joins = outside(here, A, (C, D), (), TRACKED)  # (4): on C's side, any may join
         X, full = self._outward(A, B, [C, *dict.fromkeys((*watch, *joins))], full, keep=2)
+        assert X is not None  # (no pairs)
         if X != C:  # it joined on C's side, where C stays inside
             t = self._arrive(triple(A, B, X), full)
             return False, Inside(self._seen(full), t)
         beyond = outside(near, C, watch, known, BEYOND, 2 * BEYOND)  # (4): outside circle(ABC)
         X, full = self._outward(A, B, [*watch, *beyond], full)  # past the centre: far side
+        assert X is not None  # (no pairs)
         return True, self._arrive(triple(A, B, X), full)
 
     def _off_midpoint(self, A: str, B: str, D: str, m: Reading) -> tuple[Reading, Reading]:
@@ -822,15 +906,24 @@ class Navigator:
             return self._slide(A, B, Inside(here, (A, B)), None, away=False, track=4)
         watch = [D, *outside(here, A, (D,), (), TRACKED)]
         X, full = self._outward(A, B, watch, full)
+        assert X is not None  # (no pairs)
         return self._arrive(triple(A, B, X), full)
 
     def _outward(
-        self, A: str, B: str, watch: list[str], full: Reading, keep: int = 1
-    ) -> tuple[str, Reading]:
+        self,
+        A: str,
+        B: str,
+        watch: list[str],
+        full: Reading,
+        keep: int = 1,
+        pairs: list[tuple[str, str]] | None = None,
+    ) -> tuple[str | None, Reading]:
         """From a point of the bisector of ``A`` and ``B`` (``full``: the reading there),
         AWAY from the nearer of the two (a slide away from their midpoint, Proposition 1)
         until one of ``watch`` is tied with them (the caller has proved one will be); that
-        one, and the full reading where the robot stops."""
+        one, and the full reading where the robot stops. With ``pairs`` (step (5) of
+        :meth:`_cross`), the slide also stops where the two of a pair are tied, and None
+        stands for the landmark."""
         # beside the first ``keep`` (C and D), only those strictly outside the circle here,
         # which can only join it (one inside could leave, and be tied with A and B there as
         # one that joins is: proof (4) of _cross); watched, not tracked (Joins), two
@@ -842,11 +935,24 @@ class Navigator:
             def policy(r: Reading) -> Primitive:
                 return AWAY(A) if r.closer(A, B) else AWAY(B)
 
-            # the slide keeps A and B tied: the watched are compared with A only (Joins)
-            self.robot.run(policy, Joins(A, *watch), track=(A, B))
+            if pairs:  # the pairs' ties are events among tracked landmarks: all tracked
+
+                def stop(r: Reading) -> bool:
+                    return any(r.equidistant(x, A) for x in watch) or any(
+                        r.equidistant(y, z) for y, z in pairs
+                    )
+
+                paired = [x for pair in pairs for x in pair]
+                watch = watch[: keep + SWAP_WATCH]
+                track = tuple(dict.fromkeys((A, B, *watch, *paired)))
+                self.robot.run(policy, When(stop, "joins or a pair tied"), track=track)
+            else:  # the slide keeps A and B tied: the watched are compared with A only (Joins)
+                self.robot.run(policy, Joins(A, *watch), track=(A, B))
             full = self.robot.sense()
             self._note(self._seen(full))
             on = [x for x in watch if full.equidistant(x, A)]
+            if not on:
+                return None, full  # a pair tied (only pairs end the slide otherwise)
         return on[0], full  # (two at once only on a circle that holds others: either does)
 
     def _arrive(self, t: Triangle, full: Reading) -> Triangle:

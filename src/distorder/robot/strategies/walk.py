@@ -102,7 +102,12 @@ back at the center of ``ABC``: a short trip and no new circumcenter. The proof i
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8 keeps its verdicts
 (:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact 10's angle test
 is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
-the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw).
+the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw); and
+there the slide on ``X``'s side also ends where two landmarks whose order differs at the
+midpoint and at the center of ``uvX`` are tied (step (5) of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), most often near the
+midpoint, not back at that center (convex n = 300, seed 1: the hull certificate's path
+6,196 -> 464, the walk's path over the circumcenter MST 199 -> 125).
 
 Fact 14 (crossing from the center). From the center of the Delaunay triangle ``ABC``,
 sliding along the bisector of ``AB`` toward its midpoint (TOWARD the farther of the two),
@@ -163,11 +168,11 @@ What the path still costs, beyond the circumcenters (``benchmarks/bench_paths.py
 slides along the Voronoi edges between circumcenters and the legs of the side tests (Fact
 13's first leg ends near the midpoint,
 :data:`~distorder.robot.strategies.navigate.EARLY`); the tries that find the candidate on
-``C``'s side, whose verdict needs the slide back to the center of ``ABC``; and Fact 10's
-corner tests, each from a hull edge's midpoint back to the center of its triangle (on the
-inner side no landmark joins a circle through the edge before its third vertex does, since
-that triangle's circle is empty). In convex position those corner tests and the crossings
-of hull edges, trips from the medial axis out to the hull and back, are most of the path.
+``C``'s side, whose verdict needs the slide back to the center of ``ABC`` (on the inner
+side no landmark joins a circle through the edge before its third vertex does, since that
+triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
+position the crossings of hull edges, trips from the medial axis out to the hull and back,
+are most of the path (``hull_slides`` in ``benchmarks/bench_paths.py``).
 """
 
 from __future__ import annotations
@@ -1038,7 +1043,7 @@ def certify_hull(
             near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
             more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
             more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
-            got = nav.cross(u, v, X, w, at_x, more)
+            got = nav.cross(u, v, X, w, at_x, more, swaps=True)
             if got is not None:
                 far_side, what = got
                 if not far_side:
