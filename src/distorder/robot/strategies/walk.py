@@ -172,7 +172,16 @@ slides along the Voronoi edges between circumcenters and the legs of the side te
 side no landmark joins a circle through the edge before its third vertex does, since that
 triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
 position the crossings of hull edges, trips from the medial axis out to the hull and back,
-are most of the path (``hull_slides`` in ``benchmarks/bench_paths.py``).
+are most of the path (``hull_slides`` in ``benchmarks/bench_paths.py``). An edge whose
+known triangle has its center beyond the edge (the angle opposite obtuse) is crossed by a
+trip from that center to the edge's midpoint and back out past it, since Fact 13 needs a
+point on the candidate's side, near the line, and the crossing from the center (Fact 14)
+cannot meet the neighbour's center, which lies farther out: in convex position the costly
+interior crossings (about 20 units for a Voronoi edge of 0.1 to 0.6, n = 300, seed 1), on
+uniform sets the chains of slivers whose centers lie far outside the hull, each link a
+trip out from the hull and back (uniform n = 1,000, seed 5: one chain, out to 7,685
+units, cost about 35,000 of the 75,300 units of path, where out to its far end and back
+is 15,400).
 """
 
 from __future__ import annotations
