@@ -102,7 +102,12 @@ back at the center of ``ABC``: a short trip and no new circumcenter. The proof i
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8 keeps its verdicts
 (:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact 10's angle test
 is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
-the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw).
+the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw); and
+there the slide on ``X``'s side also ends where two landmarks whose order differs at the
+midpoint and at the center of ``uvX`` are tied (step (5) of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), most often near the
+midpoint, not back at that center (convex n = 300, seed 1: the hull certificate's path
+6,196 -> 464, the walk's path over the circumcenter MST 199 -> 125).
 
 Fact 14 (crossing from the center). From the center of the Delaunay triangle ``ABC``,
 sliding along the bisector of ``AB`` toward its midpoint (TOWARD the farther of the two),
@@ -141,7 +146,9 @@ do not count as tries for the ``"navigations"`` objective, :data:`PATH_TRIES` in
 navigation to it would cost, and most often ends far sooner, proof (4) of
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
 circle(ABD). The crossing from the center tracks the first :data:`CENTER_WATCH` landmarks
-outside circle(ABC). An edge whose nearest candidates fail,
+outside circle(ABC). Once every landmark is placed, the neighbours of ``A`` and ``B`` along
+the rim are tried first and the landmarks off it last (:func:`closing_candidates`: a vertex
+of a missing triangle is on the rim). An edge whose nearest candidates fail,
 or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
 deferred as a suspected hull edge (in convex mode before any motion); when nothing else is
 pending, Fact 10 certifies the deferred edges at once, visiting the midpoints of the
@@ -161,11 +168,20 @@ What the path still costs, beyond the circumcenters (``benchmarks/bench_paths.py
 slides along the Voronoi edges between circumcenters and the legs of the side tests (Fact
 13's first leg ends near the midpoint,
 :data:`~distorder.robot.strategies.navigate.EARLY`); the tries that find the candidate on
-``C``'s side, whose verdict needs the slide back to the center of ``ABC``; and Fact 10's
-corner tests, each from a hull edge's midpoint back to the center of its triangle (on the
-inner side no landmark joins a circle through the edge before its third vertex does, since
-that triangle's circle is empty). In convex position those corner tests and the crossings
-of hull edges, trips from the medial axis out to the hull and back, are most of the path.
+``C``'s side, whose verdict needs the slide back to the center of ``ABC`` (on the inner
+side no landmark joins a circle through the edge before its third vertex does, since that
+triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
+position the crossings of hull edges, trips from the medial axis out to the hull and back,
+are most of the path (``hull_slides`` in ``benchmarks/bench_paths.py``). An edge whose
+known triangle has its center beyond the edge (the angle opposite obtuse) is crossed by a
+trip from that center to the edge's midpoint and back out past it, since Fact 13 needs a
+point on the candidate's side, near the line, and the crossing from the center (Fact 14)
+cannot meet the neighbour's center, which lies farther out: in convex position the costly
+interior crossings (about 20 units for a Voronoi edge of 0.1 to 0.6, n = 300, seed 1), on
+uniform sets the chains of slivers whose centers lie far outside the hull, each link a
+trip out from the hull and back (uniform n = 1,000, seed 5: one chain, out to 7,685
+units, cost about 35,000 of the 75,300 units of path, where out to its far end and back
+is 15,400).
 """
 
 from __future__ import annotations
@@ -199,6 +215,7 @@ __all__ = [
     "across",
     "boundary_cycle",
     "certify_hull",
+    "closing_candidates",
     "descend",
     "first_triangle",
     "known_sides",
@@ -357,6 +374,7 @@ class WalkState:
         self.hull = 0
         self.interior = 0
         self.unseen = 0  # of the hull count: edges deferred by behind(), untried
+        self.closing = False  # every landmark is in a known triangle (set by walk, exact)
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -432,13 +450,17 @@ class WalkState:
     def tier(self, A: str, B: str, D: str) -> int:
         """How unpromising ``D`` is as the neighbour across ``AB``: 0 best, 2 worst.
 
-        2: ``AD`` or ``BD`` is a suspected hull edge (which cannot take a second triangle),
+        2: once every landmark is placed (:attr:`closing`), ``D`` is not on the rim (the
+        edges in one known triangle; see :func:`closing_candidates`), or ``AD`` or ``BD``
+        is a suspected hull edge (which cannot take a second triangle),
         or ``D`` ends the fan of known triangles at ``A`` (or ``B``) while that fan has at
         most two triangles: closing it with ``ABD`` would need the fan to span more than
         180 degrees, which two Delaunay triangles rarely do. 1: otherwise. 0: in convex
         mode, ``D`` is in no known triangle yet (the walk's frontier is where new triangles
         are; behind it, every landmark is on the known side).
         """
+        if self.closing and D not in self.rim:
+            return 2  # its fan is closed: no new triangle has it (see closing_candidates)
         for V in (A, B):
             e = edge(V, D)
             if e in self.deferred or (len(self.third.get(e, ())) == 1 and self.fan[V] <= 2):
@@ -664,6 +686,44 @@ DEFERRED = Deferred.EDGE
 """The one value of :class:`Deferred`."""
 
 
+def closing_candidates(plan: WalkState, A: str, B: str, eliminated: Eliminated) -> list[str]:
+    """Once every landmark is placed (:attr:`WalkState.closing`), the landmarks to try first
+    across the pending edge ``AB``: its ends' neighbours along the rim (the edges in one
+    known triangle), not eliminated, allowed by Fact 9; empty before. A planning rule,
+    which decides nothing.
+
+    Why the rim: a vertex ``Y`` of a missing Delaunay triangle that is in a known triangle
+    has, in its fan, an edge between a known triangle and a missing one, which lies in one
+    known triangle: ``Y`` is on the rim (a vertex all of whose edges lie in two known
+    triangles has its fan closed, and no new triangle). The missing triangle across ``AB``
+    most often closes a gap of the rim next to ``A`` or ``B`` (the sliver triangles on the
+    hull, found last, share vertices with the known ones). With :meth:`WalkState.tier`
+    putting the landmarks off the rim last, on uniform and clustered n = 50, 100, 300,
+    seeds 1-10 (diagnostic runs like ``benchmarks/bench_paths.py``), the median path over
+    the circumcenter MST went from 2.55, 2.72, 2.82 to 2.52, 2.65, 2.76 (uniform) and from
+    2.88, 2.95, 2.81 to 2.79, 2.84, 2.72 (clustered), the largest from 3.07, 3.08, 3.54 to
+    3.06, 2.95, 3.49 and from 3.54, 3.33, 3.21 to 3.37, 3.17, 3.00; navigations per
+    triangle no more. At n = 1,000 (seeds 1-10) the medians went from 2.95 to 2.91
+    (uniform) and 2.67 to 2.62 (clustered), the clustered largest from 2.91 to 2.86, but
+    the uniform largest from 3.67 to 4.10: on seed 5 (3.48 to 4.10) both rim neighbours
+    of an interior edge near the hull were on the known side, the edge was deferred
+    from a sliver's center far outside, and the chain of slivers beyond it was reached
+    later from its near end, each link out from the hull and back (an edge whose known
+    triangle's center lies beyond it, the angle opposite obtuse, is crossed from its
+    midpoint: Fact 13's point on the candidate's side is near the line). Such chains,
+    not this rule, set the largest ratios; more tries before deferring did worse on the
+    sets of 50 to 300 (diagnostic runs).
+    """
+    if not plan.closing:
+        return []
+    return [
+        x
+        for V in (A, B)
+        for x in plan.rim.get(V, ())
+        if x not in (A, B) and x not in eliminated and plan.possible(A, B, x)
+    ]
+
+
 def nearest_candidate(
     nav: Navigator, at_c: Reading, A: str, B: str, eliminated: Eliminated, plan: WalkState
 ) -> tuple[str | None, bool]:
@@ -671,9 +731,11 @@ def nearest_candidate(
     the nearest to the center of ``ABC`` (``at_c``) of the best :meth:`WalkState.tier`, or
     None if there is none; and whether any landmark is not eliminated at all.
 
-    It reads ``at_c`` only as far as it must: up to the first candidate of the lowest tier
-    that can occur (0 in convex mode while some landmark not eliminated is in no known
-    triangle, else 1), or until every landmark not eliminated has been read. In convex mode
+    Once every landmark is placed, the nearest in ``at_c`` of :func:`closing_candidates`,
+    if there is one. Else it reads ``at_c`` only as far as it must: up to the first
+    candidate of the lowest tier that can occur (0 in convex mode while some landmark not
+    eliminated is in no known triangle, else 1), or until every landmark not eliminated
+    has been read. In convex mode
     the tier-0 candidates are exactly the landmarks not eliminated in no known triangle;
     once they are fewer than the labels read, the nearest of them is compared directly.
 
@@ -692,6 +754,9 @@ def nearest_candidate(
     left = len(nav.labels) - len(eliminated.listed)
     if left <= 0:
         return None, False
+    near = closing_candidates(plan, A, B, eliminated)
+    if near:
+        return at_c.first_of(near), True
     unplaced: set[str] | None = None
     floor = 1
     if plan.convex_mode():
@@ -802,7 +867,11 @@ def across(
             if found is None:
                 tried = nearest
                 continue
-            D = plan.likely_far(rank, at_c, A, B, C, found, eliminated)
+            D = (
+                found
+                if found in closing_candidates(plan, A, B, eliminated)
+                else plan.likely_far(rank, at_c, A, B, C, found, eliminated)
+            )
             if defer and plan.behind(A, B, D):
                 plan.unseen += 1  # deferred untried: no evidence for convex_mode
                 return DEFERRED  # a suspected hull edge: Fact 10 settles it with the others
@@ -983,7 +1052,7 @@ def certify_hull(
             near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
             more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
             more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
-            got = nav.cross(u, v, X, w, at_x, more)
+            got = nav.cross(u, v, X, w, at_x, more, swaps=True)
             if got is not None:
                 far_side, what = got
                 if not far_side:
@@ -1078,12 +1147,13 @@ def walk(
     >>> plan = WalkState()
     >>> triangles = walk(nav, plan, plan.add(first_triangle(nav)))
     >>> len(triangles), nav.robot.counters.navigations
-    (15, 28)
+    (15, 27)
     """
 
     def found(t: Triangle | None) -> None:
         if t is not None:
             pending.extend(plan.add(t))
+            plan.closing = nav.exact and len(plan.fan) == len(nav.labels)
 
     # A test asked again with nothing learned and no move since it was last asked would be
     # asked forever: with exact readings that never happens (Facts 3-5, 10); inexact stops
