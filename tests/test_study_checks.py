@@ -335,6 +335,21 @@ def test_the_plots_go_to_a_folder(tmp_path, capsys):
     one_line_error(capsys, "--png", "afile", "is a file")
 
 
+def test_the_plots_folder_is_made_in_a_folder_that_exists(tmp_path, capsys):
+    """``--png /nonexist/plots`` made the whole tree, where every other output whose
+    folder is missing is refused: it is refused so too, before the report is drawn; one
+    folder (the one named) is made, as mkdir makes it."""
+    assert study(tmp_path)[0] == 0
+    capsys.readouterr()
+    args = ["report", str(tmp_path / "runs"), "--out", str(tmp_path / "r.html")]
+    deep = tmp_path / "absent" / "plots"
+    assert main([*args, "--png", str(deep)]) == 2
+    one_line_error(capsys, f"--png {deep}", f"{tmp_path / 'absent'} does not exist")
+    assert not (tmp_path / "absent").exists() and not (tmp_path / "r.html").exists()
+    assert main([*args, "--png", str(tmp_path / "plots")]) == 0
+    assert {p.suffix for p in (tmp_path / "plots").iterdir()} == {".png"}
+
+
 def test_two_values_of_a_noise_parameter_are_plotted():
     rows = [
         {"run_id": f"r{s}{k}{i}", "strategy": "walk", "n": 20, "seed": i, "sensor": "rssi"}

@@ -211,7 +211,22 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
     if p.suffix.lower() not in allowed:
         got = f"a {p.suffix} file" if p.suffix else "a file without a suffix"
         raise UsageError(f"{option} {path}: cannot write {got}; name a {_kinds(allowed)} file")
-    folder = p.parent
+    _check_folder(p.parent, path, option)
+    if p.exists() and not os.access(p, os.W_OK):
+        raise UsageError(f"{option} {path}: permission denied; write elsewhere")
+    if p.suffix.lower() == ".mp4":
+        from .viz.animate import FFMPEG_HINT, ffmpeg_executable
+
+        if ffmpeg_executable() is None:
+            raise UsageError(
+                f"{option} {path}: MP4 needs ffmpeg: {FFMPEG_HINT}; or write a .gif or .html"
+            )
+
+
+def _check_folder(folder: Path, path: str, option: str) -> None:
+    """Refuse (:class:`UsageError`) writing into ``folder`` for ``option path``: it does not
+    exist (nothing creates it: a typo would leave a tree of folders), is a file, or does not
+    take new files."""
     if not folder.is_dir():
         why = (
             "is a file, not a folder; write"
@@ -219,7 +234,7 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
             else "does not exist: create it, or write"
         )
         raise UsageError(f"{option} {path}: {folder} {why} elsewhere")
-    if not os.access(folder, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
+    if not os.access(folder, os.W_OK | os.X_OK):
         raise UsageError(f"{option} {path}: permission denied; write elsewhere")
     try:  # os.access trusts permission bits; a file system may still refuse (read-only, /proc)
         with tempfile.TemporaryFile(dir=folder):
@@ -228,13 +243,18 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
         raise UsageError(
             f"{option} {path}: {folder} does not take new files ({e.strerror}); write elsewhere"
         ) from None
-    if p.suffix.lower() == ".mp4":
-        from .viz.animate import FFMPEG_HINT, ffmpeg_executable
 
-        if ffmpeg_executable() is None:
-            raise UsageError(
-                f"{option} {path}: MP4 needs ffmpeg: {FFMPEG_HINT}; or write a .gif or .html"
-            )
+
+def _check_output_folder(path: str | None, option: str) -> None:
+    """Refuse an output folder (``report --png``) that cannot be written as asked: a file,
+    or a folder that does not exist in a folder that does not exist either (the command
+    makes the folder named, as ``mkdir`` does, and no more), or one not writable."""
+    if path is None:
+        return
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise UsageError(f"{option} {path}: is a file; name a folder")
+    _check_folder(p if p.is_dir() else p.parent, path, option)
 
 
 def _check_delta(world: World, args: argparse.Namespace) -> None:
@@ -1481,6 +1501,8 @@ def _check_args(args: argparse.Namespace) -> None:
         if not (path == "-" and set(allowed) <= {*JSON_FILES, *LANDMARK_FILES}):
             _check_output(path, allowed, option)  # (-: text to standard output)
     _check_overwrite(args, outputs)
+    for option in getattr(args, "folders", ()):
+        _check_output_folder(getattr(args, option.lstrip("-")), option)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
 

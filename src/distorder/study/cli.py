@@ -12,7 +12,7 @@ options without ``--cluster slurm``, ``--memory`` without a unit or below
 :data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
 that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
 exit 2 too: the address names nothing, as a missing file would), a report that is no
-``.html`` or ``.htm`` file.
+``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing.
 
 Examples
 --------
@@ -131,10 +131,14 @@ def add_study_commands(sub: Any) -> None:
     rp.add_argument("directory", metavar="DIR", help="a folder written by distorder study")
     rp.add_argument("--out", required=True, metavar="REPORT.html", help="the HTML report to write")
     rp.add_argument(
-        "--png", metavar="FOLDER", help="also write each plot as a PNG there (default: none)"
+        "--png",
+        metavar="FOLDER",
+        help="also write each plot as a PNG there; the folder is made if missing, in a folder "
+        "that exists (default: none)",
     )
-    # the command line checks --out as it checks every output (suffix, folder, writable)
-    rp.set_defaults(func=cmd_report, outputs={"--out": REPORTS})
+    # the command line checks --out as it checks every output (suffix, folder, writable),
+    # and --png as an output folder (it, or the folder it is made in, exists and is writable)
+    rp.set_defaults(func=cmd_report, outputs={"--out": REPORTS}, folders=("--png",))
 
 
 def _memory(text: str) -> int:
@@ -329,8 +333,6 @@ def _exit(directory: str, spec: Any) -> int:
 
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the HTML report of ``DIR`` (and the PNGs); say why a plot is absent."""
-    if args.png is not None and Path(args.png).exists() and not Path(args.png).is_dir():
-        raise StudyError(f"--png {args.png}: is a file; name a folder for the plots")
     _require()
     from .report import write_report
 
