@@ -36,3 +36,25 @@ def test_the_api_takes_points_and_says_plainly_what_it_does_not_take():
     with pytest.raises(ValueError, match="^unknown strategy 'foo'; choose one of paper, walk$"):
         learn([(0, 0), (10, 1), (3, 9)], "foo")
     assert issubclass(UnknownStrategyError, KeyError)  # what it raised before
+
+
+def test_the_world_takes_points_as_learn_does():
+    """``World([(0, 0), (1, 0), (0, 1)])`` raised ``AttributeError: 'list' object has no
+    attribute 'xy'`` where ``learn`` took the same list; it takes them as learn does (and
+    validates them), or says plainly which entry is no point."""
+    import pytest
+
+    from distorder import learn
+    from distorder.world import LandmarkError, Landmarks, World
+
+    points = [(0, 0), (10, 1), (3, 9), (6, 5)]
+    world = World(points)
+    assert world.landmarks == Landmarks.from_points(points)
+    assert world.robot("l2").sense().first == "l2"
+    assert learn(world, "walk").triangles == learn(points, "walk").triangles
+    with pytest.raises(LandmarkError, match="collinear"):
+        World([(0, 0), (1, 1), (2, 2)])
+    with pytest.raises(TypeError, match=r"^landmarks\[1\]: \(1, 0, 2\) is not an \(x, y\) point$"):
+        World([(0, 0), (1, 0, 2), (0, 1)])
+    with pytest.raises(TypeError, match="a sequence of \\(x, y\\) points, not str"):
+        World("l1,l2,l3")

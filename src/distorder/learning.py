@@ -111,26 +111,10 @@ def learn(
         if sensor is not None and sensor != world.sensor:
             raise ValueError("give the sensor to the World, or landmarks with the sensor")
     else:
-        world = World(_as_landmarks(landmarks), sensor=sensor)
+        world = World(landmarks, sensor=sensor)  # (points: as_landmarks)
     robot = world.robot(start, engine=engine, delta=delta, budget=budget, keep_trajectory=False)
     if world.sensor.noisy:
         result = learn_noisy(robot, get(strategy), strategy, votes=votes, **options)
     else:
         result = get(strategy)(robot, **options)
     return attach(world, robot, result, verify=verify)
-
-
-def _as_landmarks(landmarks: object) -> Landmarks:
-    """``landmarks``, or the points given labelled as :meth:`Landmarks.from_points` does;
-    anything else a ``TypeError`` saying what is expected (a list of points raised
-    ``AttributeError: 'list' object has no attribute 'labels'``)."""
-    if isinstance(landmarks, Landmarks):
-        return landmarks
-    try:
-        points = [(float(x), float(y)) for x, y in landmarks]  # type: ignore[attr-defined]
-    except (TypeError, ValueError):
-        raise TypeError(
-            "landmarks: give a Landmarks, a World or a sequence of (x, y) points, not "
-            f"{type(landmarks).__name__}"
-        ) from None
-    return Landmarks.from_points(points)

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["FORMATS", "LandmarkError", "Landmarks", "default_labels"]
+__all__ = ["FORMATS", "LandmarkError", "Landmarks", "as_landmarks", "default_labels"]
 
 FORMATS = (".csv", ".json")
 """The file types landmarks are written to and read from, by suffix."""
@@ -223,3 +223,39 @@ class Landmarks:
                 f"{p}: cannot write landmarks to {kind}; use {' or '.join(FORMATS)}"
             )
         p.write_text(self.to_json() if suffix == ".json" else self.to_csv())
+
+
+def as_landmarks(landmarks: Landmarks | Iterable[Sequence[float]]) -> Landmarks:
+    """``landmarks``, or the points given, labelled as :meth:`Landmarks.from_points` labels
+    them (what :class:`~distorder.world.World` and :func:`~distorder.learn` take); anything
+    else a ``TypeError`` saying what is expected (a list of points raised
+    ``AttributeError: 'list' object has no attribute 'labels'``).
+
+    Examples
+    --------
+    >>> as_landmarks([(0, 0), (1, 0), (0, 1)]).labels
+    ('l1', 'l2', 'l3')
+    >>> as_landmarks([(0, 0), (1, 0, 2), (0, 1)])
+    Traceback (most recent call last):
+    ...
+    TypeError: landmarks[1]: (1, 0, 2) is not an (x, y) point
+    >>> as_landmarks(5)
+    Traceback (most recent call last):
+    ...
+    TypeError: landmarks: give a Landmarks or a sequence of (x, y) points, not int
+    """
+    if isinstance(landmarks, Landmarks):
+        return landmarks
+    if isinstance(landmarks, str | bytes | dict) or not isinstance(landmarks, Iterable):
+        raise TypeError(
+            "landmarks: give a Landmarks or a sequence of (x, y) points, not "
+            f"{type(landmarks).__name__}"
+        )
+    points: list[tuple[float, float]] = []
+    for k, p in enumerate(landmarks):
+        try:
+            x, y = p
+            points.append((float(x), float(y)))
+        except (TypeError, ValueError):
+            raise TypeError(f"landmarks[{k}]: {p!r} is not an (x, y) point") from None
+    return Landmarks.from_points(points)

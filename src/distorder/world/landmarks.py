@@ -33,7 +33,7 @@ from .landmark_files import (
     read_text,
     sample,
 )
-from .landmark_set import FORMATS, LandmarkError, Landmarks, default_labels
+from .landmark_set import FORMATS, LandmarkError, Landmarks, as_landmarks, default_labels
 from .layouts import LAYOUTS, MAX_GENERATED, check_count, default_landmarks, generate
 from .position import (
     BRUTE_FORCE_LIMIT,
@@ -64,6 +64,7 @@ __all__ = [
     "LandmarkError",
     "Landmarks",
     "Violation",
+    "as_landmarks",
     "as_written",
     "check_count",
     "default_labels",

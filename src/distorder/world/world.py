@@ -22,7 +22,7 @@ from ..robot.sensor import Reading
 from . import nearest
 from .engine import Budget, ExactEngine, PollingEngine
 from .frame import Frame, Homogeneous
-from .landmarks import Landmarks, validate
+from .landmarks import Landmarks, as_landmarks, validate
 from .record import RunRecord, Vertex
 from .sensors import ExactSensor, FlipSensor, RSSISensor, Sensor
 
@@ -46,7 +46,9 @@ class World:
     Parameters
     ----------
     landmarks
-        The landmarks; validated for general position unless ``check=False``.
+        The landmarks, or their points as ``(x, y)`` pairs (labelled ``l1``, ``l2``, ...,
+        as :func:`~distorder.learn` takes them); validated for general position unless
+        ``check=False``.
     sensor
         The robots' sensor (:mod:`distorder.world.sensors`): the ideal
         :class:`~distorder.world.sensors.ExactSensor` by default; a noisy one runs on the
@@ -62,8 +64,13 @@ class World:
     """
 
     def __init__(
-        self, landmarks: Landmarks, *, check: bool = True, sensor: Sensor | None = None
+        self,
+        landmarks: Landmarks | Sequence[Sequence[float]],
+        *,
+        check: bool = True,
+        sensor: Sensor | None = None,
     ) -> None:
+        landmarks = as_landmarks(landmarks)
         if check:
             validate(landmarks)
         self.landmarks = landmarks
