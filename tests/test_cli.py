@@ -10,8 +10,9 @@ from pathlib import Path
 import pytest
 
 from distorder.cli import main
+from distorder.world import World
 from distorder.world.landmark_files import parse_csv
-from distorder.world.landmarks import Landmarks, generate, sample
+from distorder.world.landmarks import Landmarks, generate, load, sample
 from distorder.world.verify import same_cycle, true_hull, true_triangles
 
 
@@ -959,6 +960,28 @@ def test_a_label_with_a_comma_can_be_protected_and_is_printed_quoted(tmp_path, c
     line = next(x for x in out.splitlines() if x.startswith("W ("))
     listed = next(csv_module.reader([line.split(": ", 1)[1]], skipinitialspace=True))
     assert "d,e" in listed and set(listed) <= {"a", "b", "c", "f", "d,e", "g"}
+
+
+def test_a_label_with_a_comma_is_read_whole_first(tmp_path, capsys):
+    """``--protect d,e`` and ``--start d,e`` split on the comma, so the landmark ``d,e``
+    could be named only in quotes, and at the start not at all; a whole label is read
+    first, before splitting (a label that spells a point too: ``--start 4,5``)."""
+    p = tmp_path / "c.csv"
+    p.write_text('label,x,y\na,0,0\nb,10,1\nc,11,12\nf,1,9\n"d,e",4,5\ng,6,3\n"4,5",8,6\n')
+    capsys.readouterr()
+    assert main(["patrol", str(p), "--protect", "d,e", "--quiet"]) == 0
+    assert 'protect: "d,e"\n' in capsys.readouterr().out
+    assert main(["patrol", str(p), "--protect", '"d,e",g', "--quiet"]) == 0
+    assert 'protect: "d,e", g\n' in capsys.readouterr().out
+    assert main(["patrol", str(p), "--protect", "d,g", "--quiet"]) == 2  # a list still
+    assert "unknown landmarks d" in capsys.readouterr().err
+    from distorder import cli
+
+    world = World(load(p))
+    for label in ("d,e", "4,5", " d,e"):  # the label, stripped as labels are
+        assert cli._start(label, world) == label.strip()
+        assert main(["learn", str(p), "--start", label, "--quiet"]) == 0
+    assert cli._start("5,4", world) == (5.0, 4.0)  # no such label: a point
 
 
 @pytest.mark.parametrize(

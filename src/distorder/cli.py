@@ -350,8 +350,13 @@ def _start_point(args: argparse.Namespace, world: World) -> tuple[float, float]:
 
 
 def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
+    """``--start``: a landmark's whole label first (it may hold a comma, or spell a point),
+    else ``X,Y``."""
     if text is None:
         return None
+    label = label_key(text)
+    if label in world.landmarks.labels:
+        return label
     parts = text.split(",")
     if len(parts) == 2:
         try:
@@ -363,11 +368,8 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
-    label = label_key(text)
-    if label not in world.landmarks.labels:
-        what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
-        raise UsageError(f"--start {text!r}: {what}")
-    return label
+    what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
+    raise UsageError(f"--start {text!r}: {what}")
 
 
 # -- running ------------------------------------------------------------------------------------
@@ -695,8 +697,10 @@ def _patrol(
 
 
 def _protect(text: str, L: Landmarks) -> list[str]:
-    """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
-    protect = list(dict.fromkeys(_label_list(text)))
+    """The labels of ``--protect``: known, and none on the convex hull of all landmarks; a
+    whole label first (it may hold a comma), else a comma-separated list."""
+    whole = label_key(text)
+    protect = [whole] if whole in L.labels else list(dict.fromkeys(_label_list(text)))
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
         raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
@@ -1153,7 +1157,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("landmarks", help=LANDMARKS_HELP)
         sp.add_argument(
             "--start",
-            help="where the robot starts: X,Y or a landmark's label "
+            help="where the robot starts: X,Y or a landmark's label; a whole label is read "
+            "first, so a label with a comma (or one that spells X,Y) names its landmark "
             "(default: below and left of the landmarks)",
         )
         sp.add_argument(
@@ -1304,7 +1309,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--protect",
         required=True,
-        help="comma-separated labels of landmarks inside the convex hull to patrol around",
+        help="comma-separated labels of landmarks inside the convex hull to patrol around; "
+        "a whole label is read first, so one label with a comma names its landmark, and in "
+        "a list such a label is written in double quotes ('\"d,e\",a')",
     )
     sp.add_argument(
         "--smallest",
