@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import subprocess
 import sys
@@ -125,6 +126,41 @@ def test_hull_and_patrol(landmarks_file, tmp_path, capsys):
         inner in doc["W"]
         and inner not in doc["cycle"]
         and doc["check"] == {"valid": True, "minimal": True}
+    )
+
+
+def test_a_hull_that_cannot_be_read_says_why(landmarks_file, tmp_path, monkeypatch, capsys):
+    """Triangles that close on themselves (the four faces of a tetrahedron, as a misled
+    polling robot learned on ``random 8 --seed 1`` at ``--delta`` a tenth of the extent)
+    have no boundary: ``hull`` printed an empty line and ``0 hull landmarks``. It says
+    why, in its output and its JSON, and the summary's hull row too."""
+    import distorder.cli as cli
+    from distorder.learning import attach
+    from distorder.robot.strategies import LearnResult
+
+    L, p = landmarks_file
+    four = sorted(L.labels)[:4]
+    closed = list(itertools.combinations(four, 3))
+    real = cli._learn_with_robot
+
+    def misled(world, args, strategy):
+        _, robot, _ = real(world, args, strategy)
+        own = LearnResult.build("walk", L.labels, closed, robot)
+        return attach(world, robot, own), robot, own
+
+    monkeypatch.setattr(cli, "_learn_with_robot", misled)
+    out = tmp_path / "h.json"
+    assert main(["hull", str(p), "--json", str(out), "--quiet"]) == 1
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first == (
+        "no hull: the 4 triangles learned do not tile a disk (no boundary edges: every edge "
+        "is in two triangles, which close on themselves)"
+    )
+    doc = json.loads(out.read_text())
+    assert doc["hull"] == [] and doc["hull_error"] == first.removeprefix("no hull: ")
+    assert main(["learn", str(p), "--quiet"]) == 1
+    assert "hull: (the 4 triangles learned do not tile a disk (no boundary" in (
+        capsys.readouterr().out
     )
 
 

@@ -524,7 +524,7 @@ def _summary(
         ("edges", str(len(result.edges))),
         (
             "hull",
-            (_names(result.hull) or "(the triangles do not tile a disk)")
+            (_names(result.hull) or f"({_no_hull(result)})")
             + ("" if ver.hull_matches else "  (DIFFERS from the true hull)"),
         ),
         count("navigations", "navigations"),
@@ -567,6 +567,23 @@ def _summary(
         )
     for k, v in rows:
         print(f"{k:>14}: {v}", file=out)
+
+
+def _no_hull(result: LearnResult) -> str:
+    """Why ``result`` has no hull (Algorithm 8 reads it from triangles that tile a disk).
+
+    Examples
+    --------
+    >>> from distorder.robot.strategies.result import LearnResult
+    >>> closed = [("a", "b", "c"), ("a", "b", "d"), ("a", "c", "d"), ("b", "c", "d")]
+    >>> _no_hull(LearnResult("walk", list("abcd"), closed, [], [], {}, extra={"hull_error": "x"}))
+    'the 4 triangles learned do not tile a disk (x)'
+    """
+    if not result.triangles:
+        return "no triangles learned"
+    why = result.extra.get("hull_error")
+    tile = f"the {many(len(result.triangles), 'triangle')} learned do not tile a disk"
+    return tile + (f" ({why})" if why else "")
 
 
 def _bound(
@@ -932,7 +949,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
     ver = result.verification
     if args.plot:  # the hull over the triangles it was read from
         _plot_result(args.plot, L, result, args.dpi, hull=True)
-    print(_names(result.hull))
+    print(_names(result.hull) or f"no hull: {_no_hull(result)}")
     spent = many(result.counters["navigations"], "navigation")
     print(
         f"{len(result.hull)} hull landmarks, {spent}; "
@@ -944,6 +961,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
             args.json,
             {
                 "hull": result.hull,
+                **({} if result.hull else {"hull_error": _no_hull(result)}),
                 "matches_qhull": ver.hull_matches,
                 "stats": result.to_dict()["stats"],
             },

@@ -146,7 +146,9 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     Raises
     ------
     ValueError
-        If the boundary edges do not form a single cycle (not a triangulation of a disk).
+        If the boundary edges do not form a single cycle (not a triangulation of a disk),
+        or there are none: every edge in two triangles, which close on themselves (the
+        four faces of a tetrahedron's surface, as a misled polling robot has learned).
 
     Examples
     --------
@@ -156,6 +158,10 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     Traceback (most recent call last):
     ...
     ValueError: boundary edges do not form a simple cycle
+    >>> hull_from_triangles([("a", "b", "c"), ("a", "b", "d"), ("a", "c", "d"), ("b", "c", "d")])
+    Traceback (most recent call last):
+    ...
+    ValueError: no boundary edges: every edge is in two triangles, which close on themselves
     """
     count: dict[tuple[str, str], int] = {}
     for t in triangles:
@@ -167,6 +173,10 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
         if m == 1:
             nbrs.setdefault(u, []).append(v)
             nbrs.setdefault(v, []).append(u)
+    if count and not nbrs:
+        raise ValueError(
+            "no boundary edges: every edge is in two triangles, which close on themselves"
+        )
     return chain_cycle(nbrs)
 
 
