@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from distorder.cli import main
@@ -127,6 +128,39 @@ def test_hull_and_patrol(landmarks_file, tmp_path, capsys):
         and inner not in doc["cycle"]
         and doc["check"] == {"valid": True, "minimal": True}
     )
+
+
+def test_the_summary_gives_each_lower_bound_it_can_and_says_why_not(
+    landmarks_file, monkeypatch, capsys
+):
+    """``--start 1e300,1e300``: the walk's own bound overflowed squaring the start and the
+    circumcenter MST, which counts no start, was dropped with it; the paper's own bound
+    was left out without a word above 20,000 navigations (n = 60, C(60, 3) = 34,220).
+    Each bound is computed on its own, and where one is not given the summary says why."""
+    import distorder.cli as cli
+    from distorder.robot.strategies import LearnResult
+    from distorder.world import bounds
+    from distorder.world.verify import Verification, path_lower_bound
+
+    L, p = landmarks_file
+    assert main(["learn", str(p), "--start", "1e300,1e300", "--quiet"]) == 0
+    row = next(x for x in capsys.readouterr().out.splitlines() if "path length:" in x)
+    mst = path_lower_bound(L, true_triangles(L))
+    assert f"circumcenter MST {cli._length(mst)}, ratio " in row
+    far = cli._length(float(np.hypot(1e300, 1e300)))  # the start to the landmarks near 0
+    assert f"the walk's own lower bound from its start {far}, ratio 1.0" in row
+
+    big = generate(52, seed=1)  # C(52, 3) = 22,100 navigations
+    truth = true_triangles(big)
+    ver = Verification(True, [], [], True, 0, "exact")
+    result = LearnResult("paper", list(big.labels), truth, [], [], {}, path_length=1e9)
+    own = bounds.paper_lower_bound(big, (0.0, 0.0))
+    text = cli._bound(big, result, ver, (0.0, 0.0))
+    assert f"the paper's own lower bound from its start {cli._length(own)}, ratio" in text
+    monkeypatch.setattr(bounds, "PAPER_TRIPLES_MAX", 20_000)
+    text = cli._bound(big, result, ver, (0.0, 0.0))
+    assert "the paper's own lower bound: not computed (22,100 triples: too many" in text
+    assert f"circumcenter MST {cli._length(path_lower_bound(big, truth))}" in text
 
 
 def test_a_hull_that_cannot_be_read_says_why(landmarks_file, tmp_path, monkeypatch, capsys):

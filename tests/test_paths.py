@@ -212,3 +212,23 @@ def test_an_objective_for_a_strategy_without_one_is_a_usage_error(tmp_path, caps
     assert main(["learn", str(p), "--strategy", "paper", "--objective", "path"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--objective path" in err[0] and "--strategy walk" in err[0]
+
+
+@settings(max_examples=15, deadline=None)
+@given(landmark_sets(min_n=3, max_n=12), st.sampled_from([-990, -300, 300, 990]))
+def test_the_walks_bound_scales_with_the_set_at_every_scale(L, k):
+    """A power of two scales floats exactly, so the bound of the set scaled by ``2**k``
+    is ``2**k`` times the bound; at ``2**990`` (1e298) the squares of coordinates
+    overflowed (the command line then gave no bound at all), at ``2**-990`` they
+    underflowed. The start, near or at 1e300 from landmarks near 0, too."""
+    start = (-7.25, 3.5)
+    bound = walk_lower_bound(L, start)
+    f = 2.0**k
+    scaled = Landmarks(L.labels, L.xy * f)
+    with np.errstate(over="raise", invalid="raise"):
+        assert walk_lower_bound(scaled, (start[0] * f, start[1] * f)) == bound * f
+        far = (1e300, -1e300)
+        res = learn(L, "walk", start=far)
+        b = walk_lower_bound(L, far)
+    nearest = np.hypot(*(circumcenters(L, true_triangles(L)) - far).T).min()
+    assert nearest <= b <= res.path_length * (1 + 1e-9)

@@ -592,34 +592,45 @@ def _bound(
     ver: Verification,
     start: tuple[float, float] | None = None,
 ) -> str:
-    """' (lower bound B, ratio R; the walk's own bound B2, ratio R2)': the MST over the true
-    Delaunay circumcenters (the learned triangles when verification found them equal to
-    the truth), the common yardstick, and the bound proved for the strategy
-    (:mod:`distorder.world.bounds`) where it has one and it is cheap (over as many points
-    as the navigations, when they are known in advance: up to 20,000 of them)."""
+    """' (circumcenter MST B, ratio R; the walk's own lower bound from its start B2, ratio
+    R2)': the MST over the true Delaunay circumcenters (the learned triangles when
+    verification found them equal to the truth), the common yardstick, and the bound proved
+    for the strategy (:mod:`distorder.world.bounds`) where it has one, each computed on its
+    own (one that floats cannot give leaves the other) and, where it is not given, the
+    reason said. The paper's bound costs about a tenth of its run (C(n, 3) circumcenters
+    for C(n, 3) navigations) and is computed up to
+    :data:`~distorder.world.bounds.PAPER_TRIPLES_MAX` triples."""
 
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     path = float(result.path_length or 0.0)
+    parts = []
+    lb = _float_bound(lambda: path_lower_bound(landmarks, truth))
+    if isinstance(lb, str):
+        parts.append(f"no circumcenter MST: {lb}")
+    elif lb > 0:  # the yardstick every strategy is compared by, which counts no start
+        parts.append(f"circumcenter MST {_length(lb)}, ratio {_times(path / lb)}")
     own = BOUNDS.get(result.strategy)
-    info = STRATEGIES.get(result.strategy)
-    known = None if info is None or info.navigations is None else info.navigations(len(landmarks))
-    try:  # float yardsticks: where squares of coordinates overflow, there is none to give
+    if own is not None:  # the bound proved for this strategy, from where it started
+        b = _float_bound(lambda: own(landmarks, start))
+        name = f"the {result.strategy}'s own lower bound"
+        if isinstance(b, str):
+            parts.append(f"{name}: {b}")
+        elif b > 0:
+            parts.append(f"{name} from its start {_length(b)}, ratio {_times(path / b)}")
+    return f"  ({'; '.join(parts)})" if parts else ""
+
+
+def _float_bound(bound: typing.Callable[[], float]) -> float | str:
+    """A float yardstick, or why there is none: where floats overflow (a circumcenter of a
+    sliver beyond 1e308), or the bound refuses its size."""
+    try:
         with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
-            lb = path_lower_bound(landmarks, truth)
-            b = own(landmarks, start) if own is not None and (known or 0) <= 20_000 else None
+            value = bound()
     except FloatingPointError:
-        return "  (no lower bound: floats cannot square coordinates this large or small)"
-    if lb <= 0:
-        return ""
-    # the yardstick every strategy is compared by, which counts no start; then the bound
-    # proved for this strategy from where it started
-    out = f"  (circumcenter MST {_length(lb)}, ratio {_times(path / lb)}"
-    if b is not None:  # its points grow as the navigations do: up to 20,000 of them
-        out += (
-            f"; the {result.strategy}'s own lower bound from its start {_length(b)}, "
-            f"ratio {_times(path / b)}"
-        )
-    return out + ")"
+        return "beyond what floats hold at this scale"
+    except ValueError as e:  # paper_lower_bound above PAPER_TRIPLES_MAX triples
+        return f"not computed ({e})"
+    return value if math.isfinite(value) else "beyond what floats hold at this scale"
 
 
 def _length(x: float) -> str:

@@ -25,6 +25,7 @@ True
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from fractions import Fraction
 from itertools import combinations
@@ -56,8 +57,35 @@ PAPER_TRIPLES_MAX = 3_000_000
 def _start(landmarks: Landmarks, start: Start) -> NDArray[np.float64]:
     """The robot's start as a float point (the world's default when None)."""
     if start is None:
-        start = World(landmarks).default_start
+        start = World(landmarks, check=False).default_start
     return np.array([[float(start[0]), float(start[1])]])
+
+
+def _unit_frame(landmarks: Landmarks, start: Start) -> tuple[Landmarks, Start, float]:
+    """The landmarks and the start scaled by the power of two ``f`` that brings the largest
+    landmark coordinate into ``[0.5, 1)``, and ``f``: a bound there, times ``f``, is the
+    bound here. A power of two scales floats exactly (the same circumcenters, wedges and
+    trees, scaled; but for coordinates below 1e-308 of the largest), and there the squares
+    of coordinates neither overflow (landmarks near 1e300) nor underflow (near 1e-300).
+
+    Raises
+    ------
+    FloatingPointError
+        If the start, so scaled, is beyond the float range (a start near 1e300 from
+        landmarks near 1e-300).
+
+    Examples
+    --------
+    >>> L, s, f = _unit_frame(Landmarks.from_points([(0, 0), (6, 0), (2, 1)]), (-24, 8))
+    >>> L.points()[1], s, f
+    ((0.75, 0.0), (-3.0, 1.0), 8.0)
+    """
+    big = float(np.abs(landmarks.xy).max()) if len(landmarks) else 0.0
+    f = math.ldexp(1.0, math.frexp(big)[1]) if big > 0 else 1.0
+    x, y = (float(v) / f for v in _start(landmarks, start)[0])
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise FloatingPointError("the start is too far from landmarks this small for floats")
+    return Landmarks(landmarks.labels, landmarks.xy / f), (x, y), f
 
 
 def wedge_distance(
@@ -102,7 +130,7 @@ def wedge_distance(
     corner = np.array([c1 * n2[1] - c2 * n1[1], n1[0] * c2 - n2[0] * c1]) / det
     inside1 = x @ n1 - c1 >= 0
     inside2 = x @ n2 - c2 >= 0
-    best = np.linalg.norm(x - corner, axis=1)
+    best = np.hypot(*(x - corner).T)  # (a far start's squares would overflow)
     for (n, c), (m, d) in (((n1, c1), (n2, c2)), ((n2, c2), (n1, c1))):
         t = (c - x @ n) / (n @ n)
         foot = x + t[:, None] * n  # the nearest point of the line n . p = c
@@ -196,7 +224,10 @@ def walk_lower_bound(
     ``D`` if it ends the path. The shortened sequence visits all of ``X``, so it is a
     spanning tree of ``X``: the path is at least ``m + min(D, 2 D - d)`` (and ``m``).
 
-    ``triangles``: the Delaunay triangles, if the caller has them (else computed).
+    ``triangles``: the Delaunay triangles, if the caller has them (else computed). The bound
+    is computed with the landmarks scaled by a power of two into ``[-1, 1]`` (exactly,
+    :func:`_unit_frame`): at 1e300 their squares overflowed, and so did a start's at 1e300
+    from landmarks near 0.
 
     Examples
     --------
@@ -205,13 +236,16 @@ def walk_lower_bound(
     >>> walk_lower_bound(L) > path_lower_bound(L, true_triangles(L))
     True
     """
+    unit, start, f = _unit_frame(landmarks, start)
+    if f != 1.0:  # (in the unit frame f is 1)
+        return f * walk_lower_bound(unit, start, triangles)
     s = _start(landmarks, start)
     truth = triangles or true_triangles(landmarks)
     pts = [s, circumcenters(landmarks, truth)]
     xy = np.asarray(landmarks.points(), dtype=np.float64)
-    d2 = ((xy - s) ** 2).sum(axis=1)
-    order = np.argsort(d2)
-    if len(order) == 1 or d2[order[0]] < d2[order[1]]:
+    d = np.hypot(*(xy - s).T)  # distances, which order as their squares do
+    order = np.argsort(d)
+    if len(order) == 1 or d[order[0]] < d[order[1]]:
         pts.append(xy[order[:1]])
     X = np.concatenate(pts)
     m = mst_length(X)
