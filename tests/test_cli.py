@@ -649,6 +649,7 @@ MISTAKES = [
     (["learn", "{L}", "--start", "nowhere"], "no such landmark"),
     (["learn", "{L}", "--start", "1,2,3"], "expected X,Y or a landmark label"),
     (["learn", "{L}", "--start", "1.7e308,1.7e308"], "at most 1e+300"),  # a path of inf
+    (["route", "{L}", "--from", "l1", "--to", " l1"], "--from 'l1' --to 'l1': the same"),
     (["patrol", "{L}", "--protect", "{HULL}"], "convex hull"),
     (["patrol", "{L}", "--protect", "zz"], "unknown landmarks zz"),
     (["patrol", "{L}", "--protect", ","], "at least one"),

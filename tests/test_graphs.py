@@ -138,9 +138,22 @@ def test_routes_on_the_learned_map_arrive_getting_closer_at_every_hop(n, seed, r
             closer = [x for x in nbrs if _d2(L, x, t) < _d2(L, u, t)]
             assert v == min(closer, key=lambda x: _d2(L, u, x))
     assert world.position(robot) == tuple(map(Fraction, L[t]))
-    assert robot.counters.navigations - before == len(path) + 1  # reading at t, to s, hops
+    reading = 1 if s != t else 0  # a route to itself reads nothing at its end
+    assert robot.counters.navigations - before == len(path) + reading  # reading, to s, hops
     m = route_metrics(L, path, res.edges)
     assert m["straight"] <= m["shortest_in_graph"] + 1e-9 <= m["length"] + 2e-9
+
+
+def test_a_route_from_a_landmark_to_itself_is_the_drive_there():
+    """It cost two navigations: the reading at the target, then the drive to the source."""
+    L = generate(10, seed=2)
+    world = World(L)
+    robot = world.robot()
+    res = learn(robot, "walk")
+    before = robot.counters.navigations
+    assert route(robot, res.edges, "l4", "l4") == ["l4"]
+    assert robot.counters.navigations - before == 1
+    assert world.position(robot) == tuple(map(Fraction, L["l4"]))
 
 
 def test_routing_refuses_what_is_not_a_triangulation():

@@ -884,6 +884,11 @@ def cmd_route(args: argparse.Namespace) -> int:
     for option, lab in (("--from", args.source), ("--to", args.target)):
         if lab not in L.labels:
             raise UsageError(f"{option} {lab!r}: no such landmark")
+    if args.source == args.target:
+        raise UsageError(
+            f"--from {args.source!r} --to {args.target!r}: the same landmark; a route joins "
+            "two landmarks"
+        )
     world = World(L, check=False)
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
@@ -902,8 +907,6 @@ def cmd_route(args: argparse.Namespace) -> int:
         f"length {_length(m['length'])}: {m['length'] / m['straight']:.3f} times the straight "
         f"line ({_length(m['straight'])}), {m['length'] / m['shortest_in_graph']:.3f} times "
         f"the shortest route in the Delaunay graph ({_length(m['shortest_in_graph'])})"
-        if m["straight"] > 0
-        else "length 0: the route starts at its end"
     )
     print(f"navigations: {before:,} to learn, {robot.counters.navigations - before:,} to route")
     if args.plot:
@@ -1385,7 +1388,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--from", dest="source", type=label_key, required=True, help="the landmark to start at"
     )
     sp.add_argument(
-        "--to", dest="target", type=label_key, required=True, help="the landmark to reach"
+        "--to",
+        dest="target",
+        type=label_key,
+        required=True,
+        help="the landmark to reach, another than --from (a route to itself is refused)",
     )
     sp.add_argument(
         "--rule",

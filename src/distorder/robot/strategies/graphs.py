@@ -212,7 +212,9 @@ def route(
 
     The robot needs the reading at ``target`` (remembered in ``at``, or taken now: one
     navigation), goes ``TOWARD(source)``, then hops ``TOWARD`` the neighbour the ``rule``
-    picks (module docstring) until it stands at ``target``. Each hop is one navigation.
+    picks (module docstring) until it stands at ``target``. Each hop is one navigation. A
+    route from a landmark to itself is the drive there alone: one navigation, no reading
+    of the target and no hop (it cost two, the reading at the landmark then the drive).
 
     Returns the landmarks visited, ``source`` first and ``target`` last.
 
@@ -231,6 +233,10 @@ def route(
     for lab in (source, target):
         if lab not in robot.labels:
             raise ValueError(f"no landmark labelled {lab!r}")
+    if source == target:  # the drive there alone: no landmark to rank by the target
+        with robot.navigation(f"to {source}"):
+            robot.toward(source, track=(source,))
+        return [source]
     at = at if at is not None else LandmarkReadings(robot)
     to_target = at[target]  # ranks every landmark by its distance to the target
     with robot.navigation(f"to {source}"):
