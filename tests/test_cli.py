@@ -228,6 +228,36 @@ def test_random_and_validate(tmp_path, capsys):
     assert capsys.readouterr().out.startswith("label,x,y\n")
 
 
+def test_random_without_a_seed_says_the_seed_it_drew(tmp_path, capsys):
+    """Without ``--seed`` the set could not be made again: the seed drawn is said (on
+    standard error when the set goes to standard output) and kept in a JSON file; that
+    seed makes the same set."""
+    import re
+
+    out = tmp_path / "g.json"
+    assert main(["random", "7", "--layout", "circle", "--out", str(out)]) == 0
+    line = capsys.readouterr().out
+    seed = int(
+        re.fullmatch(
+            r"wrote 7 landmarks \(circle, drawn seed (\d+)\) to .*; --seed \1 "
+            r"makes it again\n",
+            line,
+        ).group(1)
+    )
+    doc = json.loads(out.read_text())
+    assert doc["generated"] == {"layout": "circle", "seed": seed}
+    assert load(out) == generate(7, seed=seed, layout="circle")
+    assert main(["random", "6"]) == 0
+    printed, err = capsys.readouterr()
+    seed = int(
+        re.fullmatch(r"distorder: the seed drawn was (\d+); --seed \1 makes it again\n", err).group(
+            1
+        )
+    )
+    assert main(["random", "6", "--seed", str(seed)]) == 0
+    assert capsys.readouterr() == (printed, "")  # the same set, and nothing more said
+
+
 def test_landmarks_from_standard_input(capsys, monkeypatch):
     """``distorder random 12 | distorder learn -``: the set ``random`` writes, read back
     from a pipe; a terminal (nothing piped in) is one line, not a wait for typing."""

@@ -32,6 +32,7 @@ import json
 import math
 import os
 import re
+import secrets
 import sys
 import tempfile
 import typing
@@ -1053,18 +1054,32 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+SEED_BITS = 32
+"""``random`` without ``--seed`` draws a seed of this many bits (ten digits at most, to
+type back), says it, and so the set can be made again."""
+
+
 def cmd_random(args: argparse.Namespace) -> int:
     check_count(args.n)  # before any work
-    L = generate(args.n, seed=args.seed, layout=args.layout, quiet=False)
+    drawn = args.seed is None
+    seed = secrets.randbits(SEED_BITS) if drawn else args.seed
+    L = generate(args.n, seed=seed, layout=args.layout, quiet=False)
+    again = f"; --seed {seed} makes it again" if drawn else ""
     if args.out and args.out != "-":
+        made = {"layout": args.layout, "seed": seed}  # (the JSON file keeps how it was made)
         try:
-            L.save(args.out)
+            L.save(args.out, generated=made)
         except OSError as e:
             raise UsageError(f"cannot write {args.out}: {e.strerror}") from None
-        seed = "no seed" if args.seed is None else f"seed {args.seed}"
-        print(f"wrote {len(L)} landmarks ({args.layout}, {seed}) to {args.out}")
+        which = "drawn seed" if drawn else "seed"
+        print(
+            f"wrote {many(len(L), 'landmark')} ({args.layout}, {which} {seed}) to {args.out}"
+            + again
+        )
     else:
         sys.stdout.write(L.to_csv())
+        if drawn:  # standard output is the set: the seed on standard error
+            print(f"distorder: the seed drawn was {seed}{again}", file=sys.stderr)
     return 0
 
 
@@ -1412,8 +1427,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--seed",
         type=_seed,
         default=None,
-        help="seed of the random generator: the same seed, the same set "
-        "(default: a new set each time)",
+        help="seed of the random generator: the same seed, the same set (default: a new "
+        "seed each time, said on output and kept in a .json --out, to make the set again)",
     )
     sp.add_argument(
         "--layout",

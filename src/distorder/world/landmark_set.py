@@ -171,8 +171,9 @@ class Landmarks:
         """
         return [{"label": lab, "x": x, "y": y} for lab, x, y in self]
 
-    def to_json(self) -> str:
-        """The JSON document ``{"landmarks": [...]}``.
+    def to_json(self, generated: dict[str, Any] | None = None) -> str:
+        """The JSON document ``{"landmarks": [...]}``, with ``"generated": {...}`` when
+        given (how a random set was made: its layout and seed; readers ignore it).
 
         Examples
         --------
@@ -180,7 +181,10 @@ class Landmarks:
         >>> json.loads(Landmarks.from_points([(0, 0), (1, 0), (0, 1)]).to_json())["landmarks"][2]
         {'label': 'l3', 'x': 0.0, 'y': 1.0}
         """
-        return json.dumps({"landmarks": self.to_records()}, indent=1)
+        doc: dict[str, Any] = {"landmarks": self.to_records()}
+        if generated is not None:
+            doc["generated"] = generated
+        return json.dumps(doc, indent=1)
 
     def to_csv(self) -> str:
         """CSV with header ``label,x,y``; coordinates written with ``repr`` so they round-trip.
@@ -200,8 +204,9 @@ class Landmarks:
             w.writerow([lab, repr(x), repr(y)])
         return buf.getvalue()
 
-    def save(self, path: str | Path) -> None:
-        """Write to ``path``: JSON for a ``.json`` suffix, CSV for ``.csv``.
+    def save(self, path: str | Path, generated: dict[str, Any] | None = None) -> None:
+        """Write to ``path``: JSON for a ``.json`` suffix (with ``generated``, how the set
+        was made, :meth:`to_json`), CSV for ``.csv``.
 
         Raises
         ------
@@ -222,7 +227,7 @@ class Landmarks:
             raise LandmarkError(
                 f"{p}: cannot write landmarks to {kind}; use {' or '.join(FORMATS)}"
             )
-        p.write_text(self.to_json() if suffix == ".json" else self.to_csv())
+        p.write_text(self.to_json(generated) if suffix == ".json" else self.to_csv())
 
 
 def as_landmarks(landmarks: Landmarks | Iterable[Sequence[float]]) -> Landmarks:
