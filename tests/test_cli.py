@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from distorder.cli import main
+from distorder.robot.strategies.result import edges_of
 from distorder.world import World
 from distorder.world.landmark_files import parse_csv
 from distorder.world.landmarks import Landmarks, generate, load, sample
@@ -256,6 +257,24 @@ def test_random_without_a_seed_says_the_seed_it_drew(tmp_path, capsys):
     )
     assert main(["random", "6", "--seed", str(seed)]) == 0
     assert capsys.readouterr() == (printed, "")  # the same set, and nothing more said
+
+
+def test_counts_are_written_with_thousands_separators(tmp_path, capsys):
+    """The summary's triangles and edges, 'wrote 1001 landmarks', '1001 landmarks in
+    general position' had none (the navigations had them)."""
+    L = generate(600, seed=1)
+    p = tmp_path / "l.csv"
+    L.save(p)
+    assert main(["learn", str(p), "--quiet"]) == 0
+    rows = dict(x.strip().split(": ", 1) for x in capsys.readouterr().out.splitlines())
+    truth = true_triangles(L)
+    assert rows["triangles"] == f"{len(truth):,}" and "," in rows["triangles"]
+    assert rows["edges"] == f"{len(edges_of(truth)):,}"
+    big = tmp_path / "big.csv"
+    assert main(["random", "1001", "--seed", "1", "--out", str(big)]) == 0
+    assert capsys.readouterr().out.startswith("wrote 1,001 landmarks (uniform, seed 1)")
+    assert main(["validate", str(big)]) == 0
+    assert capsys.readouterr().out == f"{big}: 1,001 landmarks in general position\n"
 
 
 def test_landmarks_from_standard_input(capsys, monkeypatch):
@@ -980,23 +999,43 @@ def test_a_patrol_misled_by_polling_is_a_run_failure_not_a_traceback(tmp_path, c
     assert "do not tile a disk" in err and "\n" not in err.strip()
 
 
-def test_no_float_bound_at_extreme_magnitudes_and_no_warnings(tmp_path, capsys):
-    """At coordinates near 1e300 (or 1e-300) the float yardsticks cannot be computed: the
-    summary says so, with no numpy warning and no garbage number."""
+def test_the_float_bounds_hold_at_extreme_magnitudes_with_no_warnings(tmp_path, capsys):
+    """At coordinates near 1e300 (or 1e-300) the summary gave no bound ('floats cannot
+    square coordinates this large'): the walk's bound squared them. Both are computed now,
+    with no numpy warning and no garbage number: a set scaled by ``2**k`` (exactly) has
+    ``2**k`` times the bounds of the set itself, and the same ratios."""
     import random
+    import re
     import warnings
 
+    from distorder.world.bounds import walk_lower_bound
+    from distorder.world.verify import path_lower_bound
+
     rng = random.Random(1)
-    for scale in (1e299, 1e-299):
+    base = Landmarks.from_points([(rng.uniform(0, 9), rng.uniform(0, 9)) for _ in range(12)])
+    rows = {}
+    for k in (0, 990, -990):
+        L = Landmarks(base.labels, base.xy * 2.0**k)
         p = tmp_path / "l.csv"
-        rows = [f"{rng.uniform(0, 9) * scale!r},{rng.uniform(0, 9) * scale!r}" for _ in range(12)]
-        p.write_text("x,y\n" + "\n".join(rows) + "\n")
+        L.save(p)
         with warnings.catch_warnings():
             warnings.simplefilter("error")
             assert main(["learn", str(p), "--quiet"]) == 0
         out = capsys.readouterr()
-        assert "no lower bound: floats cannot square coordinates" in out.out
         assert out.err == ""
+        rows[k] = next(x for x in out.out.splitlines() if "path length:" in x)
+        mst = path_lower_bound(base, true_triangles(base)) * 2.0**k
+        own = walk_lower_bound(base) * 2.0**k
+        assert f"(circumcenter MST {cli_length(mst)}, ratio " in rows[k], rows[k]
+        assert f"the walk's own lower bound from its start {cli_length(own)}, ratio" in rows[k]
+    ratios = {k: re.findall(r"ratio ([0-9.,]+)", row) for k, row in rows.items()}
+    assert len(ratios[0]) == 2 and ratios[0] == ratios[990] == ratios[-990]
+
+
+def cli_length(x: float) -> str:
+    from distorder.cli import _length
+
+    return _length(x)
 
 
 @pytest.mark.parametrize(

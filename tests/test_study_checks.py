@@ -292,7 +292,7 @@ def test_a_failed_run_is_counted_once_and_listed(tmp_path, capsys, monkeypatch):
     shutil.copy(next(out.glob("part-*.parquet")), out / "part-zzcopy.parquet")
     capsys.readouterr()
     assert study(tmp_path, TINY.replace("n = [6, 7]", "n = 6"))[0] == 1
-    assert "1 runs failed, first: ZeroDivisionError: a bug in a strategy" in capsys.readouterr().err
+    assert "1 run failed, first: ZeroDivisionError: a bug in a strategy" in capsys.readouterr().err
     assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
     page = (tmp_path / "r.html").read_text()
     assert "Errors (1 runs)" in page and "ZeroDivisionError" in page
@@ -362,6 +362,16 @@ def test_two_values_of_a_noise_parameter_are_plotted():
     assert noise_axes(df) == ["sigma"]  # polls, a count of two values: a curve each
     (ax,) = figures(df)["f1_sigma"].axes
     assert [list(line.get_xdata()) for line in ax.get_lines()] == [[0.0, 4.0]] * 2
+
+
+def test_one_run_is_one_run(tmp_path, capsys):
+    """'1 runs, 1 to do', '1 runs in', '1 runs from': one place writes counts
+    (distorder._words.many)."""
+    assert study(tmp_path, TINY.replace("n = [6, 7]", "n = 6"))[0] == 0
+    out = capsys.readouterr().out
+    assert "tiny: 1 run, 1 to do in " in out and "\n1 run in " in out and "0 errors" in out
+    assert main(["report", str(tmp_path / "runs"), "--out", str(tmp_path / "r.html")]) == 0
+    assert capsys.readouterr().out.startswith("1 run from ")
 
 
 def test_a_report_without_plots_says_why(tmp_path, capsys):
@@ -446,7 +456,7 @@ def test_a_fine_polling_step_is_checked_without_a_trial_run_at_it(tmp_path, caps
     monkeypatch.setattr(spec, "learn", trial)
     grid = "[grid]\nstrategy = 'walk'\nn = 10\nseeds = 1\nengine = 'polling'\ndelta = 1e-9\n"
     code, _ = study(tmp_path, "[study]\nname = 'f'\n" + grid, "--dry-run")
-    assert code == 0 and tried == [None] and "1 runs, 1 to do" in capsys.readouterr().out
+    assert code == 0 and tried == [None] and "1 run, 1 to do" in capsys.readouterr().out
     code, _ = study(tmp_path, "[study]\nname = 'f'\n" + grid.replace("1e-9", "-1.0"))
     assert code == 2
     one_line_error(capsys, "delta = -1.0", "must be positive and finite")

@@ -300,11 +300,11 @@ def _check_size(strategy: StrategyInfo, n: int, args: argparse.Namespace) -> Non
     will take before it starts."""
     if strategy.navigations is None:
         return
-    navs = strategy.navigations(n)
-    cost = f"{strategy.cost.format(n=n)} = {navs:,}" if strategy.cost else f"{navs:,}"
+    navs = many(strategy.navigations(n), "navigation")
+    cost = f"{strategy.cost.format(n=n)} = {navs}" if strategy.cost else navs
     seconds = strategy.expected_seconds(n)
     took = f", {_duration(seconds)}" if seconds is not None else ""
-    makes = f"--strategy {strategy.name} on {n:,} landmarks makes {cost} navigations{took}"
+    makes = f"--strategy {strategy.name} on {many(n, 'landmark')} makes {cost}{took}"
     other = info(DEFAULT)
     if strategy.force_above is not None and n > strategy.force_above and not args.force:
         instead = f"use --strategy {other.name}, or " if other is not strategy else ""
@@ -447,13 +447,16 @@ def _triangle_count(k: int, n: int) -> str:
 
     Examples
     --------
-    >>> _triangle_count(48, 30), _triangle_count(100, 30)
-    ('48', '100  (more than the 55 any triangulation of 30 landmarks has: they overlap)')
+    >>> _triangle_count(48, 30), _triangle_count(4000, 1500)
+    ('48', '4,000  (more than the 2,995 any triangulation of 1,500 landmarks has: they overlap)')
     """
     most = 2 * n - 5
     if k <= most:
-        return str(k)
-    return f"{k}  (more than the {most} any triangulation of {n} landmarks has: they overlap)"
+        return f"{k:,}"
+    return (
+        f"{k:,}  (more than the {most:,} any triangulation of {many(n, 'landmark')} has: "
+        "they overlap)"
+    )
 
 
 def _differences(ver: Verification | GraphCheck, shown: int = 3) -> str:
@@ -517,12 +520,12 @@ def _summary(
         return name, f"{c[key]:,}" + (f"  ({notes[name]})" if name in notes else "")
 
     rows = [
-        ("landmarks", str(len(landmarks))),
+        ("landmarks", f"{len(landmarks):,}"),
         ("strategy", result.strategy)
         if "objective" not in result.extra
         else ("strategy", f"{result.strategy} (objective: {result.extra['objective']})"),
         ("triangles", _triangle_count(len(result.triangles), len(landmarks))),
-        ("edges", str(len(result.edges))),
+        ("edges", f"{len(result.edges):,}"),
         (
             "hull",
             (_names(result.hull) or f"({_no_hull(result)})")
@@ -690,7 +693,8 @@ def _plot_result(
     plot_result(L, result, ax, **options)
     ver, scores = result.verification, result.extra.get("scores")
     if ver is not None and not ver.matches_qhull and scores is not None:  # a noisy run's guess
-        learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
+        f1 = scores["edges"]["f1"]
+        learned = f"{many(len(result.triangles), 'triangle')} learned (edge F1 {f1:.3f})"
     else:
         learned = many(len(result.triangles), "Delaunay triangle")
     if hull:
@@ -807,7 +811,7 @@ def _pictures(
             dpi=int(args.dpi or 100),
             patrol=patrol,
         )
-        print(f"{'animation':>14}: {args.animate} ({frames} frames)")
+        print(f"{'animation':>14}: {args.animate} ({many(frames, 'frame')})")
 
 
 GRAPHS = ("nn", "gabriel", "rng")
@@ -938,7 +942,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
     L = _load(args)
     if len(L) > 25:
         raise UsageError(
-            f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
+            f"{many(len(L), 'landmark')} have {many(len(L) * (len(L) - 1) // 2, 'bisector')}; "
             "the preimage map is drawn for at most 25"
         )
     from .viz import new_axes, plot_preimages, preimage_faces
@@ -953,7 +957,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
     title = f"preimages of the distance-ordering sensor ({len(L)} landmarks)"
     ax.set_title(title if note is None else f"{title}\n{note}", fontsize=10)
     _save(ax, args.plot, args.dpi)
-    print(f"{len(preimage_faces(L))} preimage faces in view; wrote {args.plot}")
+    print(f"{many(len(preimage_faces(L)), 'preimage face')} in view; wrote {args.plot}")
     return 0
 
 
@@ -967,7 +971,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
     print(_names(result.hull) or f"no hull: {_no_hull(result)}")
     spent = many(result.counters["navigations"], "navigation")
     print(
-        f"{len(result.hull)} hull landmarks, {spent}; "
+        f"{many(len(result.hull), 'hull landmark')}, {spent}; "
         + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
         file=sys.stdout,
     )
@@ -1086,7 +1090,7 @@ def cmd_random(args: argparse.Namespace) -> int:
 def cmd_validate(args: argparse.Namespace) -> int:
     L = _load(args)
     name = "<stdin>" if args.landmarks == "-" else args.landmarks
-    print(f"{name}: {len(L)} landmarks in general position")
+    print(f"{name}: {many(len(L), 'landmark')} in general position")
     return 0
 
 
@@ -1096,7 +1100,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     strategy = _strategy(world, args, patrols=True)
     out = sys.stdout
     print(
-        f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} "
+        f"distorder demo: {many(len(L), 'landmark')} {' '.join(L.labels)} "
         "(positions hidden from the robot)",
         file=out,
     )
@@ -1111,7 +1115,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
         before = robot.counters.sensor_events
         act()
         print(
-            f"{name:<26} {robot.sense()}   ({robot.counters.sensor_events - before} sensor events)",
+            f"{name:<26} {robot.sense()}   "
+            f"({many(robot.counters.sensor_events - before, 'sensor event')})",
             file=out,
         )
     print("", file=out)

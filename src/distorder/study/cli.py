@@ -251,7 +251,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         done = committed_ids(folder, schema(spec.columns))
         todo = sum(r.run_id not in done for r in spec.runs)
         where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"
-        print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {where}")
+        print(f"{spec.name}: {many(len(spec.runs), 'run')}, {todo:,} to do in {where}")
         if args.cluster == "slurm":
             print(_job_script(args), end="")
         return _exit(args.out, spec) if folder.exists() else 0
@@ -261,7 +261,7 @@ def cmd_study(args: argparse.Namespace) -> int:
     ):
         have = store.ids()
         todo = sum(r.run_id not in have for r in spec.runs)
-        print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
+        print(f"{spec.name}: {many(len(spec.runs), 'run')}, {todo:,} to do in {args.out}")
         cluster = _slurm(args) if args.cluster == "slurm" else None
         try:
             if not todo:
@@ -327,7 +327,7 @@ def _exit(directory: str, spec: Any) -> int:
     ids = {r.run_id for r in spec.runs}
     bad = df[df["run_id"].isin(ids) & df["error"].notna()]
     if len(bad):
-        print(f"{len(bad)} runs failed, first: {bad['error'].iloc[0]}", file=sys.stderr)
+        print(f"{many(len(bad), 'run')} failed, first: {bad['error'].iloc[0]}", file=sys.stderr)
     return 1 if len(bad) else 0
 
 
@@ -339,5 +339,5 @@ def cmd_report(args: argparse.Namespace) -> int:
     written = write_report(args.directory, args.out, png=args.png)
     for note in written.notes:
         print(f"distorder: {note}", file=sys.stderr)
-    print(f"{written.runs} runs from {args.directory}: wrote {args.out}")
+    print(f"{many(written.runs, 'run')} from {args.directory}: wrote {args.out}")
     return 0

@@ -39,6 +39,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from .._words import many
 from ..learning import learn
 from ..progress import progress
 from ..world.verify import path_lower_bound, true_triangles
@@ -278,10 +279,10 @@ class Outcome:
         (two workers), the best any schedule could do and the machine's load."""
         w = max(1, self.workers)
         lines = [
-            f"{self.done} runs in {self.seconds:.1f} s {where}: {self.rate:.2f} runs/s"
+            f"{many(self.done, 'run')} in {self.seconds:.1f} s {where}: {self.rate:.2f} runs/s"
             + (f", {self.rate / w:.2f} per worker" if self.workers else "")
             + (f" ({start:.1f} s to start the cluster before)" if self.workers else "")
-            + f", {self.errors} errors"
+            + f", {many(self.errors, 'error')}"
         ]
         if self.cpu > 0:
             loop = self.done / self.cpu

@@ -51,6 +51,7 @@ import time
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import AbstractContextManager
 
+from ..._words import many
 from .. import Robot
 from ..motion import (
     BudgetError,
@@ -318,10 +319,10 @@ class Guard:
         robot is, with its reason recorded."""
         self.runs += 1
         if self.runs > self.max_runs:
-            raise GlobalBudgetError(f"the noisy run met its budget of {self.max_runs} runs")
+            raise GlobalBudgetError(f"the noisy run met its budget of {many(self.max_runs, 'run')}")
         if self.robot.counters.sensor_events > self.max_events:
             raise GlobalBudgetError(
-                f"the noisy run met its budget of {self.max_events} sensor events"
+                f"the noisy run met its budget of {many(self.max_events, 'sensor event')}"
             )
         labels = self._labels(track)
         self._held = None
@@ -359,7 +360,7 @@ class Guard:
         self.navigations += 1
         if self.navigations > self.max_navigations:
             raise GlobalBudgetError(
-                f"the noisy run met its budget of {self.max_navigations} navigations"
+                f"the noisy run met its budget of {many(self.max_navigations, 'navigation')}"
             )
         self._failed = None
         self._open = self.robot.navigation(lambda: self._name)
