@@ -211,9 +211,16 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         _json({"landmarks": [{"x": True, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),
         "not a number",
     ),
-    "JSON list coordinate": (
+    "JSON list coordinate, echoed as written": (
         _json({"landmarks": [{"x": [1], "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),
-        "not a number",
+        "landmarks[0]: x is [1], not a number",  # it said ["1"]
+    ),
+    "JSON object coordinate, echoed as written": (
+        _text(
+            '{"landmarks": [{"x": 0, "y": {"v": 1.50}}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}',
+            "l.json",
+        ),
+        'landmarks[0]: y is {"v": 1.50}, not a number',
     ),
     "JSON object label": (
         _json({"landmarks": [{"label": {}, "x": 0, "y": 0}, {"x": 1, "y": 0}, {"x": 0, "y": 1}]}),

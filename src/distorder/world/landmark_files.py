@@ -105,7 +105,7 @@ _CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")  # what could break a 
 def _number(value: Any, where: str) -> float:
     """A coordinate from a decimal string (or a JSON number's text), strictly."""
     if isinstance(value, bool) or not isinstance(value, str):  # as JSON spells it
-        raise LandmarkError(f"{where}: {json.dumps(value)} is not a number")
+        raise LandmarkError(f"{where}: {_as_json(value)} is not a number")
     text = value.strip()
     if len(text) > MAX_FIELD:
         raise LandmarkError(f"{where}: a number of {len(text)} characters is too long")
@@ -251,6 +251,36 @@ class _Number(str):
     """The text of a JSON number, kept for :func:`_number` to parse strictly."""
 
 
+_SHOWN = 60
+"""At most this many characters of a JSON value are quoted in a message."""
+
+
+def _as_json(value: Any) -> str:
+    """A JSON value in a message as the file wrote it: its numbers as their text (a
+    :class:`_Number` is a ``str``, which ``json.dumps`` quoted: ``["1"]`` for ``[1]``),
+    cut at :data:`_SHOWN` characters.
+
+    Examples
+    --------
+    >>> _as_json([_Number("1"), {"v": _Number("1.50")}, "a", None, True])
+    '[1, {"v": 1.50}, "a", null, true]'
+    >>> _as_json([_Number("1")] * 40)
+    '[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,...'
+    """
+
+    def text(v: Any) -> str:
+        if isinstance(v, _Number):
+            return str(v)
+        if isinstance(v, list):
+            return "[" + ", ".join(map(text, v)) + "]"
+        if isinstance(v, dict):
+            return "{" + ", ".join(f"{json.dumps(k)}: {text(x)}" for k, x in v.items()) + "}"
+        return json.dumps(v)
+
+    out = text(value)
+    return out if len(out) <= _SHOWN else out[: _SHOWN - 3] + "..."
+
+
 def _constant(name: str) -> Any:
     return _Number(name)
 
@@ -318,7 +348,7 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
         _no_third_axis(map(str, item), where, "key")
         for key in ("x", "y"):
             if not isinstance(item[key], _Number):  # a string, though it spells a number
-                raise LandmarkError(f"{where}: {key} is {json.dumps(item[key])}, not a number")
+                raise LandmarkError(f"{where}: {key} is {_as_json(item[key])}, not a number")
         pts.append((_number(item["x"], where), _number(item["y"], where)))
         written.append((str(item["x"]).strip(), str(item["y"]).strip()))
         lab = next((item[k] for k in LABEL_COLUMNS if item.get(k) is not None), None)
