@@ -27,6 +27,7 @@ import argparse
 import contextlib
 import csv
 import dataclasses
+import difflib
 import functools
 import json
 import math
@@ -141,6 +142,32 @@ class UsageError(Exception):
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+    def _check_value(self, action: argparse.Action, value: Any) -> None:
+        """A choice not among the choices, with the one it may have meant (``--strategy
+        Walk``: walk; choices are matched as written, as ``--graphs`` matches its names)."""
+        choices = action.choices
+        if choices is not None and isinstance(value, str) and value not in choices:
+            hint = _did_you_mean(value, [str(c) for c in choices])
+            if hint:
+                raise argparse.ArgumentError(action, f"invalid choice: {value!r}{hint}")
+        super()._check_value(action, value)
+
+
+def _did_you_mean(text: str, choices: Sequence[str]) -> str:
+    """``' (did you mean walk?)'`` for a near miss of one of ``choices`` (the same letters
+    in another case first, then the closest spelling), else ``''``.
+
+    Examples
+    --------
+    >>> _did_you_mean("NN", ["nn", "gabriel"]), _did_you_mean("gabrel", ["nn", "gabriel"])
+    (' (did you mean nn?)', ' (did you mean gabriel?)')
+    >>> _did_you_mean("zz", ["nn", "gabriel"])
+    ''
+    """
+    near = [c for c in choices if c.lower() == text.lower()]
+    near = near or difflib.get_close_matches(text, choices, n=1)
+    return f" (did you mean {near[0]}?)" if near else ""
 
 
 def _kinds(suffixes: Sequence[str]) -> str:
@@ -1512,17 +1539,23 @@ EXAMPLES = {
 
 
 def _graph_list(text: str) -> list[str]:
-    """``--graphs``: known names, each once."""
-    names = [t.strip().lower() for t in text.split(",") if t.strip()]
-    if "mst" in names:
+    """``--graphs``: known names, each once, as written (``NN`` is refused with what it
+    may mean, as a choice of ``--strategy`` is), no item empty (``nn,,rng``, ``,nn``)."""
+    names = [t.strip() for t in text.split(",")]
+    choose = f"choose from {', '.join(GRAPHS)}"
+    if not all(names):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} has an empty item: name graphs separated by single commas; {choose}"
+        )
+    if any(t.lower() == "mst" for t in names):
         raise argparse.ArgumentTypeError(
             "mst: the minimum spanning tree cannot be decided by comparisons with a common "
             "endpoint (two sets with the same readings have different trees: docs/graphs.md)"
         )
     bad = [t for t in names if t not in GRAPHS]
-    if bad or not names:
+    if bad:
         raise argparse.ArgumentTypeError(
-            f"unknown graph {', '.join(bad) or repr(text)}; choose from {', '.join(GRAPHS)}"
+            f"unknown graph {bad[0]!r}{_did_you_mean(bad[0], GRAPHS)}; {choose}"
         )
     return list(dict.fromkeys(names))
 
