@@ -719,6 +719,13 @@ MISTAKES = [
     (["learn", "{L}", "--graphs", "gabrel"], "unknown graph 'gabrel' (did you mean gabriel?)"),
     (["learn", "{L}", "--graphs", "MST"], "mst: the minimum spanning tree cannot be decided"),
     (["learn", "{L}", "--engine", "warp"], "invalid choice"),
+    # a number echoed as it was written (it was -2.0, 1e+06, 0.7)
+    (["learn", "{L}", "--engine", "polling", "--delta", "-2"], "finite, got -2\n"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "1e6"], "--delta 1e6 is more than"),
+    (["learn", "{L}", "--plot", "{DIR}/p.png", "--dpi", "5"], "1200, got 5\n"),
+    (["learn", "{L}", "--sensor", "flip", "--p", "0.70"], "in [0, 0.5], got 0.70\n"),
+    (["learn", "{L}", "--sensor", "rssi", "--shadowing", "-1,5"], "at least 0, got -1\n"),
+    (["learn", "{L}", "--delta", "abc"], "argument --delta: invalid number 'abc'"),
     (["random", "ten"], "invalid int"),
     (["learn", "{L}", "--delta", "-1"], "--delta"),
     (["frobnicate"], "invalid choice"),

@@ -290,7 +290,7 @@ def _check_delta(world: World, args: argparse.Namespace) -> None:
     if getattr(args, "engine", "exact") != "polling":
         return
     delta = args.delta if args.delta is not None else world.default_delta
-    given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
+    given = f"--delta {delta}" if args.delta is not None else f"the default --delta {delta:.3g}"
     problem = step_problem(world, delta, _start_point(args, world), given, "--delta")
     if problem is not None:
         raise UsageError(problem)
@@ -1198,7 +1198,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         sp.add_argument(
             "--delta",
-            type=float,
+            type=_real,
             default=None,
             help="the polling engine's travel between readings; refused without --engine "
             f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent, "
@@ -1259,22 +1259,22 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--sigma",
-            type=float,
+            type=_real,
             default=None,
             help="rssi noise sigma, dB, at every poll (default: 0)",
         )
         g.add_argument(
-            "--gamma", type=float, default=None, help="rssi path-loss exponent gamma (default: 2.5)"
+            "--gamma", type=_real, default=None, help="rssi path-loss exponent gamma (default: 2.5)"
         )
         g.add_argument(
             "--offset-sigma",
-            type=float,
+            type=_real,
             default=None,
             help="rssi static transmit offsets sigma_P, dB (default: 0)",
         )
         g.add_argument(
             "--p",
-            type=float,
+            type=_real,
             default=None,
             help="flip sensor: probability of each adjacent swap (default: 0.05)",
         )
@@ -1295,13 +1295,13 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--tie-db",
-            type=float,
+            type=_real,
             default=None,
             help="readings closer than this are a tie: dB (rssi) or mean ranks (flip) (default: 0)",
         )
         g.add_argument(
             "--hysteresis",
-            type=float,
+            type=_real,
             default=None,
             help="the margin past which a stop's labels count as switched, in the same units "
             "(default: rssi, one standard deviation of the filtered noise; flip, 0)",
@@ -1329,7 +1329,7 @@ def build_parser() -> argparse.ArgumentParser:
     def dpi_opt(sp: argparse.ArgumentParser) -> None:
         sp.add_argument(
             "--dpi",
-            type=float,
+            type=_real,
             default=None,
             help="pixels per inch of the pictures written, 10 to 1200 "
             "(default: at least 800 px on the long side)",
@@ -1600,7 +1600,7 @@ def _check_args(args: argparse.Namespace) -> None:
     for option in getattr(args, "folders", ()):
         _check_output_folder(getattr(args, option.lstrip("-")), option)
     if dpi is not None and not (10 <= dpi <= 1200):
-        raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
+        raise UsageError(f"--dpi must be between 10 and 1200, got {dpi}")
 
 
 SENSOR_OPTIONS = (
@@ -1635,6 +1635,42 @@ def _models_taking(parameter: str) -> tuple[str, ...]:
     )
 
 
+class _Written(float):
+    """A number given on the command line, which a message echoes as it was written
+    (``--delta -2`` is ``-2``, not ``-2.0``; ``1e-5`` is not ``1e-05``): its ``str`` and
+    ``repr`` are the text, its value the float.
+
+    Examples
+    --------
+    >>> d = _real("-2")
+    >>> f"got {d}", f"got {d!r}", d * 2, d == -2.0
+    ('got -2', 'got -2', -4.0, True)
+    """
+
+    text: str
+
+    def __new__(cls, text: str) -> _Written:
+        self = super().__new__(cls, text)
+        self.text = str(text).strip()
+        return self
+
+    def __reduce__(self) -> tuple[type[_Written], tuple[str]]:  # (copied and pickled whole)
+        return type(self), (self.text,)
+
+    def __str__(self) -> str:
+        return self.text
+
+    __repr__ = __str__
+
+
+def _real(text: str) -> float:
+    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages."""
+    try:
+        return _Written(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid number {text!r}") from None
+
+
 def _seed(text: str) -> int:
     """A seed: a non-negative integer (numpy's generators take no other)."""
     try:
@@ -1652,7 +1688,7 @@ def _shadowing(text: str) -> tuple[float, float]:
     try:
         if len(parts) != 2:
             raise ValueError
-        return float(parts[0]), float(parts[1])
+        return _Written(parts[0]), _Written(parts[1])
     except ValueError:
         raise argparse.ArgumentTypeError(
             f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
