@@ -290,6 +290,35 @@ def test_near_misses_are_read_with_their_labels(name, tmp_path, capsys):
     assert "3 landmarks in general position" in capsys.readouterr().out
 
 
+def test_columns_not_read_are_named_in_one_line_on_stderr(tmp_path, capsys):
+    """Extra columns (JSON keys) were dropped without a word: a notice, not an error, names
+    them (the second label column too), not with --quiet, nor from the API's load."""
+    p = tmp_path / "l.csv"
+    p.write_text(
+        GOOD.replace("label,x,y", "label,x,Note,y,name")
+        .replace(",0\n", ",-,0,A\n")
+        .replace(",3\n", ",t,3,C\n")
+    )
+    assert main(["validate", str(p)]) == 0
+    out, err = capsys.readouterr()
+    assert out == f"{p}: 3 landmarks in general position\n"
+    assert (
+        err == f"distorder: {p}: columns 'Note', 'name' not read (distorder reads x, y and "
+        "the first of label, name, id)\n"
+    )
+    assert load(p).labels == ("a", "b", "c")
+    assert main(["learn", str(p), "--quiet"]) == 0
+    assert capsys.readouterr().err == ""
+    j = tmp_path / "l.json"
+    rows = [{"x": 0, "y": 0, "note": 1}, {"x": 4, "y": 0, "id": "b"}, {"x": 1, "y": 3, "name": 2}]
+    j.write_text(json.dumps({"landmarks": rows, "generated": {"seed": 1}}))
+    assert main(["validate", str(j)]) == 0
+    assert f"distorder: {j}: key 'note' not read (" in capsys.readouterr().err
+    p.write_text(GOOD)
+    assert main(["validate", str(p)]) == 0
+    assert capsys.readouterr().err == ""
+
+
 def test_a_json_file_with_a_byte_order_mark(tmp_path):
     p = tmp_path / "l.json"
     L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)], ["a", "b", "c"])

@@ -1207,8 +1207,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument(
             "--quiet",
             action="store_true",
-            help="no progress bar and no notice before a long run (the bar shows only on a "
-            "terminal anyway)",
+            help="no progress bar and no notice (of a long run before it starts, of columns "
+            "of the landmark file not read) (the bar shows only on a terminal anyway)",
         )
         sp.add_argument(
             "--strategy",

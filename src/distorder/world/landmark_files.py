@@ -195,8 +195,13 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     return _read_csv(text, source)[0]
 
 
-def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]:
-    """:func:`parse_csv`, and the coordinates as written (for :func:`as_written`)."""
+Read = tuple[Landmarks, list[tuple[str, str]], list[str]]
+"""What a file holds: the landmarks, their coordinates as written (for :func:`as_written`)
+and the columns (JSON keys) it has that are not read, for :func:`load`'s notice."""
+
+
+def _read_csv(text: str, source: str) -> Read:
+    """:func:`parse_csv`, the coordinates as written and the columns not read."""
     text = text.removeprefix("\ufeff")
     lines = text.splitlines()
     for k, line in enumerate(lines, start=1):
@@ -229,6 +234,7 @@ def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]
     _no_third_axis(head, source)
     ix, iy = header.index("x"), header.index("y")
     il = next((header.index(h) for h in LABEL_COLUMNS if h in header), None)
+    ignored = [head[i].strip() for i, h in enumerate(header) if h and i not in (ix, iy, il)]
     pts: list[tuple[float, float]] = []
     written: list[tuple[str, str]] = []
     labs: list[str] = []
@@ -244,7 +250,7 @@ def _read_csv(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]
         written.append((row[ix].strip(), row[iy].strip()))
         if il is not None:
             labs.append(_label(row[il], where))
-    return Landmarks.from_points(pts, labs if il is not None else None), written
+    return Landmarks.from_points(pts, labs if il is not None else None), written, ignored
 
 
 class _Number(str):
@@ -316,8 +322,8 @@ def parse_json(text: str, source: str = "<json>") -> Landmarks:
     return _read_json(text, source)[0]
 
 
-def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]]:
-    """:func:`parse_json`, and the coordinates as written (for :func:`as_written`)."""
+def _read_json(text: str, source: str) -> Read:
+    """:func:`parse_json`, the coordinates as written and the keys not read."""
     text = text.removeprefix("\ufeff")
     if not text.strip():
         raise LandmarkError(f"{source}: empty file")
@@ -341,6 +347,7 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
     pts: list[tuple[float, float]] = []
     written: list[tuple[str, str]] = []
     labs: list[str] = []
+    ignored: dict[str, None] = {}
     for k, item in enumerate(items):
         where = f"{source}: landmarks[{k}]"
         if not isinstance(item, dict) or "x" not in item or "y" not in item:
@@ -351,9 +358,10 @@ def _read_json(text: str, source: str) -> tuple[Landmarks, list[tuple[str, str]]
                 raise LandmarkError(f"{where}: {key} is {_as_json(item[key])}, not a number")
         pts.append((_number(item["x"], where), _number(item["y"], where)))
         written.append((str(item["x"]).strip(), str(item["y"]).strip()))
-        lab = next((item[k] for k in LABEL_COLUMNS if item.get(k) is not None), None)
-        labs.append(f"l{k + 1}" if lab is None else _label(lab, where))
-    return Landmarks.from_points(pts, labs), written
+        named = next((c for c in LABEL_COLUMNS if item.get(c) is not None), None)
+        labs.append(f"l{k + 1}" if named is None else _label(item[named], where))
+        ignored.update(dict.fromkeys(str(x) for x in item if x not in ("x", "y", named)))
+    return Landmarks.from_points(pts, labs), written, list(ignored)
 
 
 def read_text(path: str | Path) -> str:
@@ -451,7 +459,8 @@ def read_stdin() -> str:
 
 def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmarks:
     """Load landmarks from a CSV or JSON file and (by default) validate them (unless
-    ``quiet``, a large set shows the check's progress bar on a terminal).
+    ``quiet``, a large set shows the check's progress bar on a terminal, and a line on
+    standard error names the columns, or JSON keys, that are not read).
 
     ``sample:NAME`` loads the shipped set :func:`sample` ``(NAME)`` instead, and ``-``
     reads standard input (:func:`read_stdin`; a file named ``-`` is ``./-``). A file is
@@ -476,13 +485,28 @@ def load(path: str | Path, *, check: bool = True, quiet: bool = True) -> Landmar
     else:
         p = Path(path)
         text = read_text(p)
-    if p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{"):
-        L, written = _read_json(text, str(p))
-    else:
-        L, written = _read_csv(text, str(p))
+    json_file = p.suffix.lower() == ".json" or text.removeprefix("\ufeff").lstrip().startswith("{")
+    L, written, ignored = (_read_json if json_file else _read_csv)(text, str(p))
     if check:
         _validate_as_written(validate(L, source=str(p), quiet=quiet), written, str(p))
+    if ignored and not quiet:
+        print(f"distorder: {_not_read(str(p), ignored, json_file)}", file=sys.stderr)
     return L
+
+
+def _not_read(source: str, ignored: Sequence[str], json_file: bool) -> str:
+    """The notice of what a file has that is not read (a notice, not an error: a file may
+    carry notes beside the coordinates).
+
+    Examples
+    --------
+    >>> _not_read("l.csv", ["note", "name"], False)
+    "l.csv: columns 'note', 'name' not read (distorder reads x, y and the first of label, name, id)"
+    """
+    kind = ("key" if json_file else "column") + ("s" if len(ignored) > 1 else "")
+    names = ", ".join(repr(x) for x in ignored)
+    first = ", ".join(LABEL_COLUMNS)
+    return f"{source}: {kind} {names} not read (distorder reads x, y and the first of {first})"
 
 
 def as_written(L: Landmarks, written: Sequence[tuple[str, str]]) -> Landmarks | None:
@@ -565,6 +589,6 @@ def sample(name: str) -> Landmarks:
     if name not in SAMPLES:
         raise LandmarkError(f"unknown sample {name!r}; choose one of {', '.join(SAMPLES)}")
     text = resources.files("distorder.world").joinpath("data", f"{name}.csv").read_text()
-    L, written = _read_csv(text, f"sample:{name}")
+    L, written, _ = _read_csv(text, f"sample:{name}")
     _validate_as_written(validate(L, source=f"sample:{name}"), written, f"sample:{name}")
     return L
