@@ -1586,7 +1586,7 @@ def _check_args(args: argparse.Namespace) -> None:
                 f"every change of reading, up to {MAX_FRAMES:,} (drop --frames)"
             )
     if getattr(args, "laps", 0) > MAX_LAPS:
-        raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps:,}")
+        raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps}")
     outputs = getattr(args, "outputs", {})
     dpi = getattr(args, "dpi", None)
     drawn = [o for o in outputs if o != "--json"]

@@ -44,7 +44,7 @@ def check_count(n: int) -> None:
         raise LandmarkError(f"need at least 3 landmarks, got {n}")
     if n > MAX_GENERATED:
         raise LandmarkError(
-            f"at most {MAX_GENERATED:,} landmarks are generated, got {n:,} (general position "
+            f"at most {MAX_GENERATED:,} landmarks are generated, got {n} (general position "
             "is checked exactly, in time growing as n^2 log n: about 10 minutes at 200,000)"
         )
 
