@@ -160,7 +160,7 @@ def test_the_summary_gives_each_lower_bound_it_can_and_says_why_not(
     assert f"the paper's own lower bound from its start {cli._length(own)}, ratio" in text
     monkeypatch.setattr(bounds, "PAPER_TRIPLES_MAX", 20_000)
     text = cli._bound(big, result, ver, (0.0, 0.0))
-    assert "the paper's own lower bound: not computed (22,100 triples: too many" in text
+    assert "the paper's own lower bound: not computed (22,100 triples, more than the 20,000" in text
     assert f"circumcenter MST {cli._length(path_lower_bound(big, truth))}" in text
 
 

@@ -71,7 +71,7 @@ from .robot.strategies.smallest import smallest_patrol
 from .study.cli import Terminated, add_study_commands
 from .study.spec import StudyError
 from .world import World
-from .world.bounds import BOUNDS
+from .world.bounds import BOUNDS, BoundTooLarge
 from .world.drive import check_laps
 from .world.engine.base import Budget
 from .world.graphs import (
@@ -275,8 +275,8 @@ def _check_folder(folder: Path, path: str, option: str) -> None:
 
 def _check_output_folder(path: str | None, option: str) -> None:
     """Refuse an output folder (``report --png``) that cannot be written as asked: a file,
-    or a folder that does not exist in a folder that does not exist either (the command
-    makes the folder named, as ``mkdir`` does, and no more), or one not writable."""
+    a folder whose own folder does not exist (the command makes the folder named, as
+    ``mkdir`` does, and no more), or one not writable."""
     if path is None:
         return
     p = Path(path)
@@ -659,7 +659,7 @@ def _float_bound(bound: typing.Callable[[], float]) -> float | str:
             value = bound()
     except FloatingPointError:
         return "beyond what floats hold at this scale"
-    except ValueError as e:  # paper_lower_bound above PAPER_TRIPLES_MAX triples
+    except BoundTooLarge as e:  # (paper_lower_bound above PAPER_TRIPLES_MAX triples)
         return f"not computed ({e})"
     return value if math.isfinite(value) else "beyond what floats hold at this scale"
 

@@ -40,6 +40,7 @@ from .world import World
 
 __all__ = [
     "BOUNDS",
+    "BoundTooLarge",
     "PAPER_TRIPLES_MAX",
     "flat_vertex_excursion",
     "paper_lower_bound",
@@ -52,6 +53,10 @@ Start = Sequence[float | Fraction] | None
 
 PAPER_TRIPLES_MAX = 3_000_000
 """Above this many triples :func:`paper_lower_bound` refuses (its point set is C(n, 3))."""
+
+
+class BoundTooLarge(ValueError):
+    """A bound refuses a set too large for it (its message says how large, and the limit)."""
 
 
 def _start(landmarks: Landmarks, start: Start) -> NDArray[np.float64]:
@@ -266,7 +271,7 @@ def paper_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
     which reaches its circumcenter (Algorithm 5, Theorem 1), and Algorithm 5 as written
     (:func:`~distorder.robot.strategies.paper.circumcenter`) begins with TOWARD(B), which
     ends on ``B``: every label that is the middle one of some triple is visited. A path
-    through points is a spanning tree of them. Refused (ValueError) above
+    through points is a spanning tree of them. Refused (:class:`BoundTooLarge`) above
     :data:`PAPER_TRIPLES_MAX` triples.
 
     Examples
@@ -277,7 +282,9 @@ def paper_lower_bound(landmarks: Landmarks, start: Start = None) -> float:
     """
     n = len(landmarks.labels)
     if comb(n, 3) > PAPER_TRIPLES_MAX:
-        raise ValueError(f"{comb(n, 3):,} triples: too many for paper_lower_bound")
+        raise BoundTooLarge(
+            f"{comb(n, 3):,} triples, more than the {PAPER_TRIPLES_MAX:,} it is computed over"
+        )
     labels = sorted(landmarks.labels)
     xy = np.asarray(landmarks.points(), dtype=np.float64)
     visited = [xy[landmarks.index(lab)] for lab in labels[1:-1]]
