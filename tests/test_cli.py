@@ -700,8 +700,11 @@ MISTAKES = [
     (["learn", "{L}", "--start", "1.7e308,1.7e308"], "at most 1e+300"),  # a path of inf
     (["route", "{L}", "--from", "l1", "--to", " l1"], "--from 'l1' --to 'l1': the same"),
     (["patrol", "{L}", "--protect", "{HULL}"], "convex hull"),
-    (["patrol", "{L}", "--protect", "zz"], "unknown landmarks zz"),
-    (["patrol", "{L}", "--protect", ","], "at least one"),
+    (["patrol", "{L}", "--protect", "zz"], "unknown landmark zz\n"),
+    (["patrol", "{L}", "--protect", "zz,l1,yy"], "unknown landmarks zz yy\n"),
+    (["patrol", "{L}", "--protect", " "], "at least one"),
+    (["patrol", "{L}", "--protect", ","], "--protect ',' has an empty item"),
+    (["patrol", "{L}", "--protect", "{INNER},,{INNER}"], "' has an empty item: name landmarks"),
     (["patrol", "{L}", "--protect", "{INNER}", "--strategy", "lazy"], "cannot patrol"),
     (["random", "2"], "at least 3"),
     (["preimages", "{L26}", "--plot", "{DIR}/p.png"], "at most 25"),
@@ -1129,7 +1132,7 @@ def test_a_label_with_a_comma_is_read_whole_first(tmp_path, capsys):
     assert main(["patrol", str(p), "--protect", '"d,e",g', "--quiet"]) == 0
     assert 'protect: "d,e", g\n' in capsys.readouterr().out
     assert main(["patrol", str(p), "--protect", "d,g", "--quiet"]) == 2  # a list still
-    assert "unknown landmarks d" in capsys.readouterr().err
+    assert "unknown landmark d\n" in capsys.readouterr().err
     from distorder import cli
 
     world = World(load(p))

@@ -206,11 +206,11 @@ def _label_list(text: str) -> list[str]:
 
     Examples
     --------
-    >>> _label_list('l4, l9'), _label_list('"d,e",a')
-    (['l4', 'l9'], ['d,e', 'a'])
+    >>> _label_list('l4, l9'), _label_list('"d,e",a'), _label_list('l4,,l9')
+    (['l4', 'l9'], ['d,e', 'a'], ['l4', '', 'l9'])
     """
     (row,) = list(csv.reader([text], skipinitialspace=True)) or [[]]
-    return [label_key(p) for p in row if p.strip()]
+    return [label_key(p) for p in row]
 
 
 def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[str]]) -> None:
@@ -760,12 +760,17 @@ def _protect(text: str, L: Landmarks) -> list[str]:
     """The labels of ``--protect``: known, and none on the convex hull of all landmarks; a
     whole label first (it may hold a comma), else a comma-separated list."""
     whole = label_key(text)
+    if not whole:
+        raise UsageError("--protect: name at least one landmark")
     protect = [whole] if whole in L.labels else list(dict.fromkeys(_label_list(text)))
+    if not all(protect):  # as --graphs: an item left out is a typo, not nothing
+        raise UsageError(
+            f"--protect {text!r} has an empty item: name landmarks separated by single commas"
+        )
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
-        raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
-    if not protect:
-        raise UsageError("--protect: name at least one landmark")
+        kind = "landmark" if len(unknown) == 1 else "landmarks"
+        raise UsageError(f"--protect: unknown {kind} {_names(unknown)}")
     on_hull = sorted(set(protect).intersection(true_hull(L)))
     if on_hull:
         are = "is" if len(on_hull) == 1 else "are"
