@@ -18,6 +18,7 @@ from .. import Robot
 from ..sensor import Reading
 
 __all__ = [
+    "CLOSED",
     "LearnResult",
     "Memory",
     "Progress",
@@ -136,6 +137,11 @@ def edges_of(triangles: Iterable[Triangle]) -> list[tuple[str, str]]:
     return sorted(out)
 
 
+CLOSED = "no boundary edges: every edge is in two triangles, which close on themselves"
+"""Why triangles without a boundary have no hull: :func:`hull_from_triangles` reads none
+from them (the four faces of a tetrahedron, as a misled polling robot learned)."""
+
+
 def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     """Algorithm 8: chain the edges that belong to exactly one triangle into a cycle.
 
@@ -146,9 +152,7 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     Raises
     ------
     ValueError
-        If the boundary edges do not form a single cycle (not a triangulation of a disk),
-        or there are none: every edge in two triangles, which close on themselves (the
-        four faces of a tetrahedron's surface, as a misled polling robot has learned).
+        If the boundary edges do not form a single cycle (not a triangulation of a disk).
 
     Examples
     --------
@@ -158,10 +162,6 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
     Traceback (most recent call last):
     ...
     ValueError: boundary edges do not form a simple cycle
-    >>> hull_from_triangles([("a", "b", "c"), ("a", "b", "d"), ("a", "c", "d"), ("b", "c", "d")])
-    Traceback (most recent call last):
-    ...
-    ValueError: no boundary edges: every edge is in two triangles, which close on themselves
     """
     count: dict[tuple[str, str], int] = {}
     for t in triangles:
@@ -173,10 +173,6 @@ def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
         if m == 1:
             nbrs.setdefault(u, []).append(v)
             nbrs.setdefault(v, []).append(u)
-    if count and not nbrs:
-        raise ValueError(
-            "no boundary edges: every edge is in two triangles, which close on themselves"
-        )
     return chain_cycle(nbrs)
 
 
@@ -614,10 +610,12 @@ class LearnResult:
     ) -> LearnResult:
         """The result of ``strategy``: the triangles sorted, their edges, the hull by
         Algorithm 8 (empty, with ``extra["hull_error"]``, when the triangles do not tile a
-        disk) and the robot's counts."""
+        disk, or close on themselves: :data:`CLOSED`) and the robot's counts."""
         tris = sorted({_tri(t) for t in triangles})
         try:
             hull = hull_from_triangles(tris)
+            if tris and not hull:  # every edge in two triangles (a tetrahedron's four faces)
+                raise ValueError(CLOSED)
         except ValueError as e:  # not a triangulation of a disk (the polling engine's
             hull = []  # readings, up to delta off, can mislead a strategy): verification says
             extra = {**extra, "hull_error": str(e)}  # what differs
