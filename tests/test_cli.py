@@ -2,16 +2,20 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from distorder.cli import main
+from distorder.robot.strategies.result import edges_of
+from distorder.world import World
 from distorder.world.landmark_files import parse_csv
-from distorder.world.landmarks import Landmarks, generate, sample
+from distorder.world.landmarks import Landmarks, generate, load, sample
 from distorder.world.verify import same_cycle, true_hull, true_triangles
 
 
@@ -127,6 +131,74 @@ def test_hull_and_patrol(landmarks_file, tmp_path, capsys):
     )
 
 
+def test_the_summary_gives_each_lower_bound_it_can_and_says_why_not(
+    landmarks_file, monkeypatch, capsys
+):
+    """``--start 1e300,1e300``: the walk's own bound overflowed squaring the start and the
+    circumcenter MST, which counts no start, was dropped with it; the paper's own bound
+    was left out without a word above 20,000 navigations (n = 60, C(60, 3) = 34,220).
+    Each bound is computed on its own, and where one is not given the summary says why."""
+    import distorder.cli as cli
+    from distorder.robot.strategies import LearnResult
+    from distorder.world import bounds
+    from distorder.world.verify import Verification, path_lower_bound
+
+    L, p = landmarks_file
+    assert main(["learn", str(p), "--start", "1e300,1e300", "--quiet"]) == 0
+    row = next(x for x in capsys.readouterr().out.splitlines() if "path length:" in x)
+    mst = path_lower_bound(L, true_triangles(L))
+    assert f"circumcenter MST {cli._length(mst)}, ratio " in row
+    far = cli._length(float(np.hypot(1e300, 1e300)))  # the start to the landmarks near 0
+    assert f"the walk's own lower bound from its start {far}, ratio 1.0" in row
+
+    big = generate(52, seed=1)  # C(52, 3) = 22,100 navigations
+    truth = true_triangles(big)
+    ver = Verification(True, [], [], True, 0, "exact")
+    result = LearnResult("paper", list(big.labels), truth, [], [], {}, path_length=1e9)
+    own = bounds.paper_lower_bound(big, (0.0, 0.0))
+    text = cli._bound(big, result, ver, (0.0, 0.0))
+    assert f"the paper's own lower bound from its start {cli._length(own)}, ratio" in text
+    monkeypatch.setattr(bounds, "PAPER_TRIPLES_MAX", 20_000)
+    text = cli._bound(big, result, ver, (0.0, 0.0))
+    assert "the paper's own lower bound: not computed (22,100 triples, more than the 20,000" in text
+    assert f"circumcenter MST {cli._length(path_lower_bound(big, truth))}" in text
+
+
+def test_a_hull_that_cannot_be_read_says_why(landmarks_file, tmp_path, monkeypatch, capsys):
+    """Triangles that close on themselves (the four faces of a tetrahedron, as a misled
+    polling robot learned on ``random 8 --seed 1`` at ``--delta`` a tenth of the extent)
+    have no boundary: ``hull`` printed an empty line and ``0 hull landmarks``. It says
+    why, in its output and its JSON, and the summary's hull row too."""
+    import distorder.cli as cli
+    from distorder.learning import attach
+    from distorder.robot.strategies import LearnResult
+
+    L, p = landmarks_file
+    four = sorted(L.labels)[:4]
+    closed = list(itertools.combinations(four, 3))
+    real = cli._learn_with_robot
+
+    def misled(world, args, strategy):
+        _, robot, _ = real(world, args, strategy)
+        own = LearnResult.build("walk", L.labels, closed, robot)
+        return attach(world, robot, own), robot, own
+
+    monkeypatch.setattr(cli, "_learn_with_robot", misled)
+    out = tmp_path / "h.json"
+    assert main(["hull", str(p), "--json", str(out), "--quiet"]) == 1
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first == (
+        "no hull: the 4 triangles learned do not tile a disk (no boundary edges: every edge "
+        "is in two triangles, which close on themselves)"
+    )
+    doc = json.loads(out.read_text())
+    assert doc["hull"] == [] and doc["hull_error"] == first.removeprefix("no hull: ")
+    assert main(["learn", str(p), "--quiet"]) == 1
+    assert "hull: (the 4 triangles learned do not tile a disk (no boundary" in (
+        capsys.readouterr().out
+    )
+
+
 def test_hull_plot_draws_the_true_hull(landmarks_file, tmp_path, monkeypatch):
     """``hull --plot``: the picture's title names the hull's size, its thick cycle runs
     through the true hull's landmarks (the truth: a float-free hull of the file's points)."""
@@ -155,6 +227,54 @@ def test_random_and_validate(tmp_path, capsys):
     assert "15 landmarks in general position" in capsys.readouterr().out
     assert main(["random", "5", "--seed", "1"]) == 0
     assert capsys.readouterr().out.startswith("label,x,y\n")
+
+
+def test_random_without_a_seed_says_the_seed_it_drew(tmp_path, capsys):
+    """Without ``--seed`` the set could not be made again: the seed drawn is said (on
+    standard error when the set goes to standard output) and kept in a JSON file; that
+    seed makes the same set."""
+    import re
+
+    out = tmp_path / "g.json"
+    assert main(["random", "7", "--layout", "circle", "--out", str(out)]) == 0
+    line = capsys.readouterr().out
+    seed = int(
+        re.fullmatch(
+            r"wrote 7 landmarks \(circle, drawn seed (\d+)\) to .*; --seed \1 "
+            r"makes it again\n",
+            line,
+        ).group(1)
+    )
+    doc = json.loads(out.read_text())
+    assert doc["generated"] == {"layout": "circle", "seed": seed}
+    assert load(out) == generate(7, seed=seed, layout="circle")
+    assert main(["random", "6"]) == 0
+    printed, err = capsys.readouterr()
+    seed = int(
+        re.fullmatch(r"distorder: the seed drawn was (\d+); --seed \1 makes it again\n", err).group(
+            1
+        )
+    )
+    assert main(["random", "6", "--seed", str(seed)]) == 0
+    assert capsys.readouterr() == (printed, "")  # the same set, and nothing more said
+
+
+def test_counts_are_written_with_thousands_separators(tmp_path, capsys):
+    """The summary's triangles and edges, 'wrote 1001 landmarks', '1001 landmarks in
+    general position' had none (the navigations had them)."""
+    L = generate(600, seed=1)
+    p = tmp_path / "l.csv"
+    L.save(p)
+    assert main(["learn", str(p), "--quiet"]) == 0
+    rows = dict(x.strip().split(": ", 1) for x in capsys.readouterr().out.splitlines())
+    truth = true_triangles(L)
+    assert rows["triangles"] == f"{len(truth):,}" and "," in rows["triangles"]
+    assert rows["edges"] == f"{len(edges_of(truth)):,}"
+    big = tmp_path / "big.csv"
+    assert main(["random", "1001", "--seed", "1", "--out", str(big)]) == 0
+    assert capsys.readouterr().out.startswith("wrote 1,001 landmarks (uniform, seed 1)")
+    assert main(["validate", str(big)]) == 0
+    assert capsys.readouterr().out == f"{big}: 1,001 landmarks in general position\n"
 
 
 def test_landmarks_from_standard_input(capsys, monkeypatch):
@@ -569,18 +689,22 @@ MISTAKES = [
     (["learn", "{L}", "--frames", "50"], "add --animate"),
     (["learn", ""], "the landmark file's name is empty"),
     (["learn", "{L}", "--dpi", "50", "--json", "{DIR}/x.json"], "add --plot or --animate"),
-    (["patrol", "{L}", "--protect", "{INNER}", "--laps", "100000"], "--laps must be at most"),
+    (["patrol", "{L}", "--protect", "{INNER}", "--laps", "100000"], "1,000, got 100000\n"),
     (["learn", "{L}", "--sensor", "rssi", "--polls", "1000000"], "from 1 to 1,000"),
-    (["random", "1000000000"], "at most 200,000 landmarks"),
+    (["random", "1000000000"], "at most 200,000 landmarks are generated, got 1000000000 ("),
     (["random", "300000"], "n^2 log n"),
     (["learn", "{L}", "--start", "1,nan"], "finite"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),
     (["learn", "{L}", "--start", "nowhere"], "no such landmark"),
     (["learn", "{L}", "--start", "1,2,3"], "expected X,Y or a landmark label"),
     (["learn", "{L}", "--start", "1.7e308,1.7e308"], "at most 1e+300"),  # a path of inf
+    (["route", "{L}", "--from", "l1", "--to", " l1"], "--from 'l1' --to 'l1': the same"),
     (["patrol", "{L}", "--protect", "{HULL}"], "convex hull"),
-    (["patrol", "{L}", "--protect", "zz"], "unknown landmarks zz"),
-    (["patrol", "{L}", "--protect", ","], "at least one"),
+    (["patrol", "{L}", "--protect", "zz"], "unknown landmark zz\n"),
+    (["patrol", "{L}", "--protect", "zz,l1,yy"], "unknown landmarks zz yy\n"),
+    (["patrol", "{L}", "--protect", " "], "at least one"),
+    (["patrol", "{L}", "--protect", ","], "--protect ',' has an empty item"),
+    (["patrol", "{L}", "--protect", "{INNER},,{INNER}"], "' has an empty item: name landmarks"),
     (["patrol", "{L}", "--protect", "{INNER}", "--strategy", "lazy"], "cannot patrol"),
     (["random", "2"], "at least 3"),
     (["preimages", "{L26}", "--plot", "{DIR}/p.png"], "at most 25"),
@@ -589,7 +713,22 @@ MISTAKES = [
     # what argparse refuses
     (["learn"], "required"),
     (["learn", "{L}", "--strategy", "nope"], "invalid choice"),
+    (["learn", "{L}", "--strategy", "Walk"], "invalid choice: 'Walk' (did you mean walk?)"),
+    (["Learn", "{L}"], "invalid choice: 'Learn' (did you mean learn?)"),
+    (["learn", "{L}", "--graphs", "nn,,nn"], "'nn,,nn' has an empty item"),
+    (["learn", "{L}", "--graphs", ",nn"], "',nn' has an empty item"),
+    (["learn", "{L}", "--graphs", "nn,"], "'nn,' has an empty item"),
+    (["learn", "{L}", "--graphs", "nn,NN"], "unknown graph 'NN' (did you mean nn?); choose"),
+    (["learn", "{L}", "--graphs", "gabrel"], "unknown graph 'gabrel' (did you mean gabriel?)"),
+    (["learn", "{L}", "--graphs", "MST"], "mst: the minimum spanning tree cannot be decided"),
     (["learn", "{L}", "--engine", "warp"], "invalid choice"),
+    # a number echoed as it was written (it was -2.0, 1e+06, 0.7)
+    (["learn", "{L}", "--engine", "polling", "--delta", "-2"], "finite, got -2\n"),
+    (["learn", "{L}", "--engine", "polling", "--delta", "1e6"], "--delta 1e6 is more than"),
+    (["learn", "{L}", "--plot", "{DIR}/p.png", "--dpi", "5"], "1200, got 5\n"),
+    (["learn", "{L}", "--sensor", "flip", "--p", "0.70"], "in [0, 0.5], got 0.70\n"),
+    (["learn", "{L}", "--sensor", "rssi", "--shadowing", "-1,5"], "at least 0, got -1\n"),
+    (["learn", "{L}", "--delta", "abc"], "argument --delta: invalid number 'abc'"),
     (["random", "ten"], "invalid int"),
     (["learn", "{L}", "--delta", "-1"], "--delta"),
     (["frobnicate"], "invalid choice"),
@@ -878,23 +1017,43 @@ def test_a_patrol_misled_by_polling_is_a_run_failure_not_a_traceback(tmp_path, c
     assert "do not tile a disk" in err and "\n" not in err.strip()
 
 
-def test_no_float_bound_at_extreme_magnitudes_and_no_warnings(tmp_path, capsys):
-    """At coordinates near 1e300 (or 1e-300) the float yardsticks cannot be computed: the
-    summary says so, with no numpy warning and no garbage number."""
+def test_the_float_bounds_hold_at_extreme_magnitudes_with_no_warnings(tmp_path, capsys):
+    """At coordinates near 1e300 (or 1e-300) the summary gave no bound ('floats cannot
+    square coordinates this large'): the walk's bound squared them. Both are computed now,
+    with no numpy warning and no garbage number: a set scaled by ``2**k`` (exactly) has
+    ``2**k`` times the bounds of the set itself, and the same ratios."""
     import random
+    import re
     import warnings
 
+    from distorder.world.bounds import walk_lower_bound
+    from distorder.world.verify import path_lower_bound
+
     rng = random.Random(1)
-    for scale in (1e299, 1e-299):
+    base = Landmarks.from_points([(rng.uniform(0, 9), rng.uniform(0, 9)) for _ in range(12)])
+    rows = {}
+    for k in (0, 990, -990):
+        L = Landmarks(base.labels, base.xy * 2.0**k)
         p = tmp_path / "l.csv"
-        rows = [f"{rng.uniform(0, 9) * scale!r},{rng.uniform(0, 9) * scale!r}" for _ in range(12)]
-        p.write_text("x,y\n" + "\n".join(rows) + "\n")
+        L.save(p)
         with warnings.catch_warnings():
             warnings.simplefilter("error")
             assert main(["learn", str(p), "--quiet"]) == 0
         out = capsys.readouterr()
-        assert "no lower bound: floats cannot square coordinates" in out.out
         assert out.err == ""
+        rows[k] = next(x for x in out.out.splitlines() if "path length:" in x)
+        mst = path_lower_bound(base, true_triangles(base)) * 2.0**k
+        own = walk_lower_bound(base) * 2.0**k
+        assert f"(circumcenter MST {cli_length(mst)}, ratio " in rows[k], rows[k]
+        assert f"the walk's own lower bound from its start {cli_length(own)}, ratio" in rows[k]
+    ratios = {k: re.findall(r"ratio ([0-9.,]+)", row) for k, row in rows.items()}
+    assert len(ratios[0]) == 2 and ratios[0] == ratios[990] == ratios[-990]
+
+
+def cli_length(x: float) -> str:
+    from distorder.cli import _length
+
+    return _length(x)
 
 
 @pytest.mark.parametrize(
@@ -959,6 +1118,28 @@ def test_a_label_with_a_comma_can_be_protected_and_is_printed_quoted(tmp_path, c
     line = next(x for x in out.splitlines() if x.startswith("W ("))
     listed = next(csv_module.reader([line.split(": ", 1)[1]], skipinitialspace=True))
     assert "d,e" in listed and set(listed) <= {"a", "b", "c", "f", "d,e", "g"}
+
+
+def test_a_label_with_a_comma_is_read_whole_first(tmp_path, capsys):
+    """``--protect d,e`` and ``--start d,e`` split on the comma, so the landmark ``d,e``
+    could be named only in quotes, and at the start not at all; a whole label is read
+    first, before splitting (a label that spells a point too: ``--start 4,5``)."""
+    p = tmp_path / "c.csv"
+    p.write_text('label,x,y\na,0,0\nb,10,1\nc,11,12\nf,1,9\n"d,e",4,5\ng,6,3\n"4,5",8,6\n')
+    capsys.readouterr()
+    assert main(["patrol", str(p), "--protect", "d,e", "--quiet"]) == 0
+    assert 'protect: "d,e"\n' in capsys.readouterr().out
+    assert main(["patrol", str(p), "--protect", '"d,e",g', "--quiet"]) == 0
+    assert 'protect: "d,e", g\n' in capsys.readouterr().out
+    assert main(["patrol", str(p), "--protect", "d,g", "--quiet"]) == 2  # a list still
+    assert "unknown landmark d\n" in capsys.readouterr().err
+    from distorder import cli
+
+    world = World(load(p))
+    for label in ("d,e", "4,5", " d,e"):  # the label, stripped as labels are
+        assert cli._start(label, world) == label.strip()
+        assert main(["learn", str(p), "--start", label, "--quiet"]) == 0
+    assert cli._start("5,4", world) == (5.0, 4.0)  # no such label: a point
 
 
 @pytest.mark.parametrize(

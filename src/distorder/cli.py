@@ -27,11 +27,13 @@ import argparse
 import contextlib
 import csv
 import dataclasses
+import difflib
 import functools
 import json
 import math
 import os
 import re
+import secrets
 import sys
 import tempfile
 import typing
@@ -69,7 +71,7 @@ from .robot.strategies.smallest import smallest_patrol
 from .study.cli import Terminated, add_study_commands
 from .study.spec import StudyError
 from .world import World
-from .world.bounds import BOUNDS
+from .world.bounds import BOUNDS, BoundTooLarge
 from .world.drive import check_laps
 from .world.engine.base import Budget
 from .world.graphs import (
@@ -141,6 +143,32 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         raise UsageError(f"{message} (see '{self.prog} --help')")
 
+    def _check_value(self, action: argparse.Action, value: Any) -> None:
+        """A choice not among the choices, with the one it may have meant (``--strategy
+        Walk``: walk; choices are matched as written, as ``--graphs`` matches its names)."""
+        choices = action.choices
+        if choices is not None and isinstance(value, str) and value not in choices:
+            hint = _did_you_mean(value, [str(c) for c in choices])
+            if hint:
+                raise argparse.ArgumentError(action, f"invalid choice: {value!r}{hint}")
+        super()._check_value(action, value)
+
+
+def _did_you_mean(text: str, choices: Sequence[str]) -> str:
+    """``' (did you mean walk?)'`` for a near miss of one of ``choices`` (the same letters
+    in another case first, then the closest spelling), else ``''``.
+
+    Examples
+    --------
+    >>> _did_you_mean("NN", ["nn", "gabriel"]), _did_you_mean("gabrel", ["nn", "gabriel"])
+    (' (did you mean nn?)', ' (did you mean gabriel?)')
+    >>> _did_you_mean("zz", ["nn", "gabriel"])
+    ''
+    """
+    near = [c for c in choices if c.lower() == text.lower()]
+    near = near or difflib.get_close_matches(text, choices, n=1)
+    return f" (did you mean {near[0]}?)" if near else ""
+
 
 def _kinds(suffixes: Sequence[str]) -> str:
     """``'.png, .svg or .pdf'``."""
@@ -178,11 +206,11 @@ def _label_list(text: str) -> list[str]:
 
     Examples
     --------
-    >>> _label_list('l4, l9'), _label_list('"d,e",a')
-    (['l4', 'l9'], ['d,e', 'a'])
+    >>> _label_list('l4, l9'), _label_list('"d,e",a'), _label_list('l4,,l9')
+    (['l4', 'l9'], ['d,e', 'a'], ['l4', '', 'l9'])
     """
     (row,) = list(csv.reader([text], skipinitialspace=True)) or [[]]
-    return [label_key(p) for p in row if p.strip()]
+    return [label_key(p) for p in row]
 
 
 def _check_overwrite(args: argparse.Namespace, outputs: Mapping[str, Sequence[str]]) -> None:
@@ -211,23 +239,9 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
     if p.suffix.lower() not in allowed:
         got = f"a {p.suffix} file" if p.suffix else "a file without a suffix"
         raise UsageError(f"{option} {path}: cannot write {got}; name a {_kinds(allowed)} file")
-    folder = p.parent
-    if not folder.is_dir():
-        why = (
-            "is a file, not a folder; write"
-            if folder.exists()
-            else "does not exist: create it, or write"
-        )
-        raise UsageError(f"{option} {path}: {folder} {why} elsewhere")
-    if not os.access(folder, os.W_OK | os.X_OK) or (p.exists() and not os.access(p, os.W_OK)):
+    _check_folder(p.parent, path, option)
+    if p.exists() and not os.access(p, os.W_OK):
         raise UsageError(f"{option} {path}: permission denied; write elsewhere")
-    try:  # os.access trusts permission bits; a file system may still refuse (read-only, /proc)
-        with tempfile.TemporaryFile(dir=folder):
-            pass
-    except OSError as e:
-        raise UsageError(
-            f"{option} {path}: {folder} does not take new files ({e.strerror}); write elsewhere"
-        ) from None
     if p.suffix.lower() == ".mp4":
         from .viz.animate import FFMPEG_HINT, ffmpeg_executable
 
@@ -237,12 +251,46 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
             )
 
 
+def _check_folder(folder: Path, path: str, option: str) -> None:
+    """Refuse (:class:`UsageError`) writing into ``folder`` for ``option path``: it does not
+    exist (nothing creates it: a typo would leave a tree of folders), is a file, or does not
+    take new files."""
+    if not folder.is_dir():
+        why = (
+            "is a file, not a folder; write"
+            if folder.exists()
+            else "does not exist: create it, or write"
+        )
+        raise UsageError(f"{option} {path}: {folder} {why} elsewhere")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise UsageError(f"{option} {path}: permission denied; write elsewhere")
+    try:  # os.access trusts permission bits; a file system may still refuse (read-only, /proc)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as e:
+        raise UsageError(
+            f"{option} {path}: {folder} does not take new files ({e.strerror}); write elsewhere"
+        ) from None
+
+
+def _check_output_folder(path: str | None, option: str) -> None:
+    """Refuse an output folder (``report --png``) that cannot be written as asked: a file,
+    a folder whose own folder does not exist (the command makes the folder named, as
+    ``mkdir`` does, and no more), or one not writable."""
+    if path is None:
+        return
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise UsageError(f"{option} {path}: is a file; name a folder")
+    _check_folder(p if p.is_dir() else p.parent, path, option)
+
+
 def _check_delta(world: World, args: argparse.Namespace) -> None:
     """Refuse a polling step the run could not finish with, or that says nothing."""
     if getattr(args, "engine", "exact") != "polling":
         return
     delta = args.delta if args.delta is not None else world.default_delta
-    given = f"--delta {delta:g}" if args.delta is not None else f"the default --delta {delta:.3g}"
+    given = f"--delta {delta}" if args.delta is not None else f"the default --delta {delta:.3g}"
     problem = step_problem(world, delta, _start_point(args, world), given, "--delta")
     if problem is not None:
         raise UsageError(problem)
@@ -279,11 +327,11 @@ def _check_size(strategy: StrategyInfo, n: int, args: argparse.Namespace) -> Non
     will take before it starts."""
     if strategy.navigations is None:
         return
-    navs = strategy.navigations(n)
-    cost = f"{strategy.cost.format(n=n)} = {navs:,}" if strategy.cost else f"{navs:,}"
+    navs = many(strategy.navigations(n), "navigation")
+    cost = f"{strategy.cost.format(n=n)} = {navs}" if strategy.cost else navs
     seconds = strategy.expected_seconds(n)
     took = f", {_duration(seconds)}" if seconds is not None else ""
-    makes = f"--strategy {strategy.name} on {n:,} landmarks makes {cost} navigations{took}"
+    makes = f"--strategy {strategy.name} on {many(n, 'landmark')} makes {cost}{took}"
     other = info(DEFAULT)
     if strategy.force_above is not None and n > strategy.force_above and not args.force:
         instead = f"use --strategy {other.name}, or " if other is not strategy else ""
@@ -330,8 +378,13 @@ def _start_point(args: argparse.Namespace, world: World) -> tuple[float, float]:
 
 
 def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
+    """``--start``: a landmark's whole label first (it may hold a comma, or spell a point),
+    else ``X,Y``."""
     if text is None:
         return None
+    label = label_key(text)
+    if label in world.landmarks.labels:
+        return label
     parts = text.split(",")
     if len(parts) == 2:
         try:
@@ -343,11 +396,8 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
-    label = label_key(text)
-    if label not in world.landmarks.labels:
-        what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
-        raise UsageError(f"--start {text!r}: {what}")
-    return label
+    what = "expected X,Y or a landmark label" if "," in text else "no such landmark"
+    raise UsageError(f"--start {text!r}: {what}")
 
 
 # -- running ------------------------------------------------------------------------------------
@@ -424,13 +474,16 @@ def _triangle_count(k: int, n: int) -> str:
 
     Examples
     --------
-    >>> _triangle_count(48, 30), _triangle_count(100, 30)
-    ('48', '100  (more than the 55 any triangulation of 30 landmarks has: they overlap)')
+    >>> _triangle_count(48, 30), _triangle_count(4000, 1500)
+    ('48', '4,000  (more than the 2,995 any triangulation of 1,500 landmarks has: they overlap)')
     """
     most = 2 * n - 5
     if k <= most:
-        return str(k)
-    return f"{k}  (more than the {most} any triangulation of {n} landmarks has: they overlap)"
+        return f"{k:,}"
+    return (
+        f"{k:,}  (more than the {most:,} any triangulation of {many(n, 'landmark')} has: "
+        "they overlap)"
+    )
 
 
 def _differences(ver: Verification | GraphCheck, shown: int = 3) -> str:
@@ -494,15 +547,15 @@ def _summary(
         return name, f"{c[key]:,}" + (f"  ({notes[name]})" if name in notes else "")
 
     rows = [
-        ("landmarks", str(len(landmarks))),
+        ("landmarks", f"{len(landmarks):,}"),
         ("strategy", result.strategy)
         if "objective" not in result.extra
         else ("strategy", f"{result.strategy} (objective: {result.extra['objective']})"),
         ("triangles", _triangle_count(len(result.triangles), len(landmarks))),
-        ("edges", str(len(result.edges))),
+        ("edges", f"{len(result.edges):,}"),
         (
             "hull",
-            (_names(result.hull) or "(the triangles do not tile a disk)")
+            (_names(result.hull) or f"({_no_hull(result)})")
             + ("" if ver.hull_matches else "  (DIFFERS from the true hull)"),
         ),
         count("navigations", "navigations"),
@@ -547,40 +600,68 @@ def _summary(
         print(f"{k:>14}: {v}", file=out)
 
 
+def _no_hull(result: LearnResult) -> str:
+    """Why ``result`` has no hull (Algorithm 8 reads it from triangles that tile a disk).
+
+    Examples
+    --------
+    >>> from distorder.robot.strategies.result import LearnResult
+    >>> closed = [("a", "b", "c"), ("a", "b", "d"), ("a", "c", "d"), ("b", "c", "d")]
+    >>> _no_hull(LearnResult("walk", list("abcd"), closed, [], [], {}, extra={"hull_error": "x"}))
+    'the 4 triangles learned do not tile a disk (x)'
+    """
+    if not result.triangles:
+        return "no triangles learned"
+    why = result.extra.get("hull_error")
+    tile = f"the {many(len(result.triangles), 'triangle')} learned do not tile a disk"
+    return tile + (f" ({why})" if why else "")
+
+
 def _bound(
     landmarks: Landmarks,
     result: LearnResult,
     ver: Verification,
     start: tuple[float, float] | None = None,
 ) -> str:
-    """' (lower bound B, ratio R; the walk's own bound B2, ratio R2)': the MST over the true
-    Delaunay circumcenters (the learned triangles when verification found them equal to
-    the truth), the common yardstick, and the bound proved for the strategy
-    (:mod:`distorder.world.bounds`) where it has one and it is cheap (over as many points
-    as the navigations, when they are known in advance: up to 20,000 of them)."""
+    """' (circumcenter MST B, ratio R; the walk's own lower bound from its start B2, ratio
+    R2)': the MST over the true Delaunay circumcenters (the learned triangles when
+    verification found them equal to the truth), the common yardstick, and the bound proved
+    for the strategy (:mod:`distorder.world.bounds`) where it has one, each computed on its
+    own (one that floats cannot give leaves the other) and, where it is not given, the
+    reason said. The paper's bound costs about a tenth of its run (C(n, 3) circumcenters
+    for C(n, 3) navigations) and is computed up to
+    :data:`~distorder.world.bounds.PAPER_TRIPLES_MAX` triples."""
 
     truth = result.triangles if ver.matches_qhull else true_triangles(landmarks)
     path = float(result.path_length or 0.0)
+    parts = []
+    lb = _float_bound(lambda: path_lower_bound(landmarks, truth))
+    if isinstance(lb, str):
+        parts.append(f"no circumcenter MST: {lb}")
+    elif lb > 0:  # the yardstick every strategy is compared by, which counts no start
+        parts.append(f"circumcenter MST {_length(lb)}, ratio {_times(path / lb)}")
     own = BOUNDS.get(result.strategy)
-    info = STRATEGIES.get(result.strategy)
-    known = None if info is None or info.navigations is None else info.navigations(len(landmarks))
-    try:  # float yardsticks: where squares of coordinates overflow, there is none to give
+    if own is not None:  # the bound proved for this strategy, from where it started
+        b = _float_bound(lambda: own(landmarks, start))
+        name = f"the {result.strategy}'s own lower bound"
+        if isinstance(b, str):
+            parts.append(f"{name}: {b}")
+        elif b > 0:
+            parts.append(f"{name} from its start {_length(b)}, ratio {_times(path / b)}")
+    return f"  ({'; '.join(parts)})" if parts else ""
+
+
+def _float_bound(bound: typing.Callable[[], float]) -> float | str:
+    """A float yardstick, or why there is none: where floats overflow (a circumcenter of a
+    sliver beyond 1e308), or the bound refuses its size."""
+    try:
         with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
-            lb = path_lower_bound(landmarks, truth)
-            b = own(landmarks, start) if own is not None and (known or 0) <= 20_000 else None
+            value = bound()
     except FloatingPointError:
-        return "  (no lower bound: floats cannot square coordinates this large or small)"
-    if lb <= 0:
-        return ""
-    # the yardstick every strategy is compared by, which counts no start; then the bound
-    # proved for this strategy from where it started
-    out = f"  (circumcenter MST {_length(lb)}, ratio {_times(path / lb)}"
-    if b is not None:  # its points grow as the navigations do: up to 20,000 of them
-        out += (
-            f"; the {result.strategy}'s own lower bound from its start {_length(b)}, "
-            f"ratio {_times(path / b)}"
-        )
-    return out + ")"
+        return "beyond what floats hold at this scale"
+    except BoundTooLarge as e:  # (paper_lower_bound above PAPER_TRIPLES_MAX triples)
+        return f"not computed ({e})"
+    return value if math.isfinite(value) else "beyond what floats hold at this scale"
 
 
 def _length(x: float) -> str:
@@ -639,7 +720,8 @@ def _plot_result(
     plot_result(L, result, ax, **options)
     ver, scores = result.verification, result.extra.get("scores")
     if ver is not None and not ver.matches_qhull and scores is not None:  # a noisy run's guess
-        learned = f"{len(result.triangles)} triangles learned (edge F1 {scores['edges']['f1']:.3f})"
+        f1 = scores["edges"]["f1"]
+        learned = f"{many(len(result.triangles), 'triangle')} learned (edge F1 {f1:.3f})"
     else:
         learned = many(len(result.triangles), "Delaunay triangle")
     if hull:
@@ -675,13 +757,20 @@ def _patrol(
 
 
 def _protect(text: str, L: Landmarks) -> list[str]:
-    """The labels of ``--protect``: known, and none on the convex hull of all landmarks."""
-    protect = list(dict.fromkeys(_label_list(text)))
+    """The labels of ``--protect``: known, and none on the convex hull of all landmarks; a
+    whole label first (it may hold a comma), else a comma-separated list."""
+    whole = label_key(text)
+    if not whole:
+        raise UsageError("--protect: name at least one landmark")
+    protect = [whole] if whole in L.labels else list(dict.fromkeys(_label_list(text)))
+    if not all(protect):  # as --graphs: an item left out is a typo, not nothing
+        raise UsageError(
+            f"--protect {text!r} has an empty item: name landmarks separated by single commas"
+        )
     unknown = [p for p in protect if p not in L.labels]
     if unknown:
-        raise UsageError(f"--protect: unknown landmarks {', '.join(unknown)}")
-    if not protect:
-        raise UsageError("--protect: name at least one landmark")
+        kind = "landmark" if len(unknown) == 1 else "landmarks"
+        raise UsageError(f"--protect: unknown {kind} {_names(unknown)}")
     on_hull = sorted(set(protect).intersection(true_hull(L)))
     if on_hull:
         are = "is" if len(on_hull) == 1 else "are"
@@ -754,7 +843,7 @@ def _pictures(
             dpi=int(args.dpi or 100),
             patrol=patrol,
         )
-        print(f"{'animation':>14}: {args.animate} ({frames} frames)")
+        print(f"{'animation':>14}: {args.animate} ({many(frames, 'frame')})")
 
 
 GRAPHS = ("nn", "gabriel", "rng")
@@ -832,6 +921,11 @@ def cmd_route(args: argparse.Namespace) -> int:
     for option, lab in (("--from", args.source), ("--to", args.target)):
         if lab not in L.labels:
             raise UsageError(f"{option} {lab!r}: no such landmark")
+    if args.source == args.target:
+        raise UsageError(
+            f"--from {args.source!r} --to {args.target!r}: the same landmark; a route joins "
+            "two landmarks"
+        )
     world = World(L, check=False)
     strategy = _strategy(world, args)
     result, robot, _ = _learn_with_robot(world, args, strategy)
@@ -850,8 +944,6 @@ def cmd_route(args: argparse.Namespace) -> int:
         f"length {_length(m['length'])}: {m['length'] / m['straight']:.3f} times the straight "
         f"line ({_length(m['straight'])}), {m['length'] / m['shortest_in_graph']:.3f} times "
         f"the shortest route in the Delaunay graph ({_length(m['shortest_in_graph'])})"
-        if m["straight"] > 0
-        else "length 0: the route starts at its end"
     )
     print(f"navigations: {before:,} to learn, {robot.counters.navigations - before:,} to route")
     if args.plot:
@@ -882,7 +974,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
     L = _load(args)
     if len(L) > 25:
         raise UsageError(
-            f"{len(L)} landmarks have {len(L) * (len(L) - 1) // 2} bisectors; "
+            f"{many(len(L), 'landmark')} have {many(len(L) * (len(L) - 1) // 2, 'bisector')}; "
             "the preimage map is drawn for at most 25"
         )
     from .viz import new_axes, plot_preimages, preimage_faces
@@ -897,7 +989,7 @@ def cmd_preimages(args: argparse.Namespace) -> int:
     title = f"preimages of the distance-ordering sensor ({len(L)} landmarks)"
     ax.set_title(title if note is None else f"{title}\n{note}", fontsize=10)
     _save(ax, args.plot, args.dpi)
-    print(f"{len(preimage_faces(L))} preimage faces in view; wrote {args.plot}")
+    print(f"{many(len(preimage_faces(L)), 'preimage face')} in view; wrote {args.plot}")
     return 0
 
 
@@ -908,10 +1000,10 @@ def cmd_hull(args: argparse.Namespace) -> int:
     ver = result.verification
     if args.plot:  # the hull over the triangles it was read from
         _plot_result(args.plot, L, result, args.dpi, hull=True)
-    print(_names(result.hull))
+    print(_names(result.hull) or f"no hull: {_no_hull(result)}")
     spent = many(result.counters["navigations"], "navigation")
     print(
-        f"{len(result.hull)} hull landmarks, {spent}; "
+        f"{many(len(result.hull), 'hull landmark')}, {spent}; "
         + ("matches the true hull" if ver.hull_matches else "DIFFERS from the true hull"),
         file=sys.stdout,
     )
@@ -920,6 +1012,7 @@ def cmd_hull(args: argparse.Namespace) -> int:
             args.json,
             {
                 "hull": result.hull,
+                **({} if result.hull else {"hull_error": _no_hull(result)}),
                 "matches_qhull": ver.hull_matches,
                 "stats": result.to_dict()["stats"],
             },
@@ -997,25 +1090,39 @@ def cmd_patrol(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+SEED_BITS = 32
+"""``random`` without ``--seed`` draws a seed of this many bits (ten digits at most, to
+type back), says it, and so the set can be made again."""
+
+
 def cmd_random(args: argparse.Namespace) -> int:
     check_count(args.n)  # before any work
-    L = generate(args.n, seed=args.seed, layout=args.layout, quiet=False)
+    drawn = args.seed is None
+    seed = secrets.randbits(SEED_BITS) if drawn else args.seed
+    L = generate(args.n, seed=seed, layout=args.layout, quiet=False)
+    again = f"; --seed {seed} makes it again" if drawn else ""
     if args.out and args.out != "-":
+        made = {"layout": args.layout, "seed": seed}  # (the JSON file keeps how it was made)
         try:
-            L.save(args.out)
+            L.save(args.out, generated=made)
         except OSError as e:
             raise UsageError(f"cannot write {args.out}: {e.strerror}") from None
-        seed = "no seed" if args.seed is None else f"seed {args.seed}"
-        print(f"wrote {len(L)} landmarks ({args.layout}, {seed}) to {args.out}")
+        which = "drawn seed" if drawn else "seed"
+        print(
+            f"wrote {many(len(L), 'landmark')} ({args.layout}, {which} {seed}) to {args.out}"
+            + again
+        )
     else:
         sys.stdout.write(L.to_csv())
+        if drawn:  # standard output is the set: the seed on standard error
+            print(f"distorder: the seed drawn was {seed}{again}", file=sys.stderr)
     return 0
 
 
 def cmd_validate(args: argparse.Namespace) -> int:
     L = _load(args)
     name = "<stdin>" if args.landmarks == "-" else args.landmarks
-    print(f"{name}: {len(L)} landmarks in general position")
+    print(f"{name}: {many(len(L), 'landmark')} in general position")
     return 0
 
 
@@ -1025,7 +1132,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     strategy = _strategy(world, args, patrols=True)
     out = sys.stdout
     print(
-        f"distorder demo: {len(L)} landmarks {' '.join(L.labels)} "
+        f"distorder demo: {many(len(L), 'landmark')} {' '.join(L.labels)} "
         "(positions hidden from the robot)",
         file=out,
     )
@@ -1040,7 +1147,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
         before = robot.counters.sensor_events
         act()
         print(
-            f"{name:<26} {robot.sense()}   ({robot.counters.sensor_events - before} sensor events)",
+            f"{name:<26} {robot.sense()}   "
+            f"({many(robot.counters.sensor_events - before, 'sensor event')})",
             file=out,
         )
     print("", file=out)
@@ -1095,7 +1203,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         sp.add_argument(
             "--delta",
-            type=float,
+            type=_real,
             default=None,
             help="the polling engine's travel between readings; refused without --engine "
             f"polling, and outside {DELTA_MIN:g} to {DELTA_MAX:g} of the landmarks' extent, "
@@ -1104,8 +1212,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument(
             "--quiet",
             action="store_true",
-            help="no progress bar and no notice before a long run (the bar shows only on a "
-            "terminal anyway)",
+            help="no progress bar and no notice (of a long run before it starts, of columns "
+            "of the landmark file not read) (the bar shows only on a terminal anyway)",
         )
         sp.add_argument(
             "--strategy",
@@ -1133,7 +1241,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("landmarks", help=LANDMARKS_HELP)
         sp.add_argument(
             "--start",
-            help="where the robot starts: X,Y or a landmark's label "
+            help="where the robot starts: X,Y or a landmark's label; a whole label is read "
+            "first, so a label with a comma (or one that spells X,Y) names its landmark "
             "(default: below and left of the landmarks)",
         )
         sp.add_argument(
@@ -1155,22 +1264,22 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--sigma",
-            type=float,
+            type=_real,
             default=None,
             help="rssi noise sigma, dB, at every poll (default: 0)",
         )
         g.add_argument(
-            "--gamma", type=float, default=None, help="rssi path-loss exponent gamma (default: 2.5)"
+            "--gamma", type=_real, default=None, help="rssi path-loss exponent gamma (default: 2.5)"
         )
         g.add_argument(
             "--offset-sigma",
-            type=float,
+            type=_real,
             default=None,
             help="rssi static transmit offsets sigma_P, dB (default: 0)",
         )
         g.add_argument(
             "--p",
-            type=float,
+            type=_real,
             default=None,
             help="flip sensor: probability of each adjacent swap (default: 0.05)",
         )
@@ -1191,13 +1300,13 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--tie-db",
-            type=float,
+            type=_real,
             default=None,
             help="readings closer than this are a tie: dB (rssi) or mean ranks (flip) (default: 0)",
         )
         g.add_argument(
             "--hysteresis",
-            type=float,
+            type=_real,
             default=None,
             help="the margin past which a stop's labels count as switched, in the same units "
             "(default: rssi, one standard deviation of the filtered noise; flip, 0)",
@@ -1225,7 +1334,7 @@ def build_parser() -> argparse.ArgumentParser:
     def dpi_opt(sp: argparse.ArgumentParser) -> None:
         sp.add_argument(
             "--dpi",
-            type=float,
+            type=_real,
             default=None,
             help="pixels per inch of the pictures written, 10 to 1200 "
             "(default: at least 800 px on the long side)",
@@ -1284,7 +1393,9 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument(
         "--protect",
         required=True,
-        help="comma-separated labels of landmarks inside the convex hull to patrol around",
+        help="comma-separated labels of landmarks inside the convex hull to patrol around; "
+        "a whole label is read first, so one label with a comma names its landmark, and in "
+        "a list such a label is written in double quotes ('\"d,e\",a')",
     )
     sp.add_argument(
         "--smallest",
@@ -1329,7 +1440,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--from", dest="source", type=label_key, required=True, help="the landmark to start at"
     )
     sp.add_argument(
-        "--to", dest="target", type=label_key, required=True, help="the landmark to reach"
+        "--to",
+        dest="target",
+        type=label_key,
+        required=True,
+        help="the landmark to reach, another than --from (a route to itself is refused)",
     )
     sp.add_argument(
         "--rule",
@@ -1349,8 +1464,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--seed",
         type=_seed,
         default=None,
-        help="seed of the random generator: the same seed, the same set "
-        "(default: a new set each time)",
+        help="seed of the random generator: the same seed, the same set (default: a new "
+        "seed each time, said on output and kept in a .json --out, to make the set again)",
     )
     sp.add_argument(
         "--layout",
@@ -1429,17 +1544,23 @@ EXAMPLES = {
 
 
 def _graph_list(text: str) -> list[str]:
-    """``--graphs``: known names, each once."""
-    names = [t.strip().lower() for t in text.split(",") if t.strip()]
-    if "mst" in names:
+    """``--graphs``: known names, each once, as written (``NN`` is refused with what it
+    may mean, as a choice of ``--strategy`` is), no item empty (``nn,,rng``, ``,nn``)."""
+    names = [t.strip() for t in text.split(",")]
+    choose = f"choose from {', '.join(GRAPHS)}"
+    if not all(names):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} has an empty item: name graphs separated by single commas; {choose}"
+        )
+    if any(t.lower() == "mst" for t in names):
         raise argparse.ArgumentTypeError(
             "mst: the minimum spanning tree cannot be decided by comparisons with a common "
             "endpoint (two sets with the same readings have different trees: docs/graphs.md)"
         )
     bad = [t for t in names if t not in GRAPHS]
-    if bad or not names:
+    if bad:
         raise argparse.ArgumentTypeError(
-            f"unknown graph {', '.join(bad) or repr(text)}; choose from {', '.join(GRAPHS)}"
+            f"unknown graph {bad[0]!r}{_did_you_mean(bad[0], GRAPHS)}; {choose}"
         )
     return list(dict.fromkeys(names))
 
@@ -1470,7 +1591,7 @@ def _check_args(args: argparse.Namespace) -> None:
                 f"every change of reading, up to {MAX_FRAMES:,} (drop --frames)"
             )
     if getattr(args, "laps", 0) > MAX_LAPS:
-        raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps:,}")
+        raise UsageError(f"--laps must be at most {MAX_LAPS:,}, got {args.laps}")
     outputs = getattr(args, "outputs", {})
     dpi = getattr(args, "dpi", None)
     drawn = [o for o in outputs if o != "--json"]
@@ -1481,8 +1602,10 @@ def _check_args(args: argparse.Namespace) -> None:
         if not (path == "-" and set(allowed) <= {*JSON_FILES, *LANDMARK_FILES}):
             _check_output(path, allowed, option)  # (-: text to standard output)
     _check_overwrite(args, outputs)
+    for option in getattr(args, "folders", ()):
+        _check_output_folder(getattr(args, option.lstrip("-")), option)
     if dpi is not None and not (10 <= dpi <= 1200):
-        raise UsageError(f"--dpi must be between 10 and 1200, got {dpi:g}")
+        raise UsageError(f"--dpi must be between 10 and 1200, got {dpi}")
 
 
 SENSOR_OPTIONS = (
@@ -1517,6 +1640,42 @@ def _models_taking(parameter: str) -> tuple[str, ...]:
     )
 
 
+class _Written(float):
+    """A number given on the command line, which a message echoes as it was written
+    (``--delta -2`` is ``-2``, not ``-2.0``; ``1e-5`` is not ``1e-05``): its ``str`` and
+    ``repr`` are the text, its value the float.
+
+    Examples
+    --------
+    >>> d = _real("-2")
+    >>> f"got {d}", f"got {d!r}", d * 2, d == -2.0
+    ('got -2', 'got -2', -4.0, True)
+    """
+
+    text: str
+
+    def __new__(cls, text: str) -> _Written:
+        self = super().__new__(cls, text)
+        self.text = str(text).strip()
+        return self
+
+    def __reduce__(self) -> tuple[type[_Written], tuple[str]]:  # (copied and pickled whole)
+        return type(self), (self.text,)
+
+    def __str__(self) -> str:
+        return self.text
+
+    __repr__ = __str__
+
+
+def _real(text: str) -> float:
+    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages."""
+    try:
+        return _Written(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid number {text!r}") from None
+
+
 def _seed(text: str) -> int:
     """A seed: a non-negative integer (numpy's generators take no other)."""
     try:
@@ -1534,7 +1693,7 @@ def _shadowing(text: str) -> tuple[float, float]:
     try:
         if len(parts) != 2:
             raise ValueError
-        return float(parts[0]), float(parts[1])
+        return _Written(parts[0]), _Written(parts[1])
     except ValueError:
         raise argparse.ArgumentTypeError(
             f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"

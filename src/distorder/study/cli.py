@@ -12,7 +12,7 @@ options without ``--cluster slurm``, ``--memory`` without a unit or below
 :data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
 that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
 exit 2 too: the address names nothing, as a missing file would), a report that is no
-``.html`` or ``.htm`` file.
+``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing.
 
 Examples
 --------
@@ -131,10 +131,14 @@ def add_study_commands(sub: Any) -> None:
     rp.add_argument("directory", metavar="DIR", help="a folder written by distorder study")
     rp.add_argument("--out", required=True, metavar="REPORT.html", help="the HTML report to write")
     rp.add_argument(
-        "--png", metavar="FOLDER", help="also write each plot as a PNG there (default: none)"
+        "--png",
+        metavar="FOLDER",
+        help="also write each plot as a PNG there; the folder is made if missing, in a folder "
+        "that exists (default: none)",
     )
-    # the command line checks --out as it checks every output (suffix, folder, writable)
-    rp.set_defaults(func=cmd_report, outputs={"--out": REPORTS})
+    # the command line checks --out as it checks every output (suffix, folder, writable),
+    # and --png as an output folder (it, or the folder it is made in, exists and is writable)
+    rp.set_defaults(func=cmd_report, outputs={"--out": REPORTS}, folders=("--png",))
 
 
 def _memory(text: str) -> int:
@@ -247,7 +251,7 @@ def cmd_study(args: argparse.Namespace) -> int:
         done = committed_ids(folder, schema(spec.columns))
         todo = sum(r.run_id not in done for r in spec.runs)
         where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"
-        print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {where}")
+        print(f"{spec.name}: {many(len(spec.runs), 'run')}, {todo:,} to do in {where}")
         if args.cluster == "slurm":
             print(_job_script(args), end="")
         return _exit(args.out, spec) if folder.exists() else 0
@@ -257,7 +261,7 @@ def cmd_study(args: argparse.Namespace) -> int:
     ):
         have = store.ids()
         todo = sum(r.run_id not in have for r in spec.runs)
-        print(f"{spec.name}: {len(spec.runs)} runs, {todo} to do in {args.out}")
+        print(f"{spec.name}: {many(len(spec.runs), 'run')}, {todo:,} to do in {args.out}")
         cluster = _slurm(args) if args.cluster == "slurm" else None
         try:
             if not todo:
@@ -323,19 +327,17 @@ def _exit(directory: str, spec: Any) -> int:
     ids = {r.run_id for r in spec.runs}
     bad = df[df["run_id"].isin(ids) & df["error"].notna()]
     if len(bad):
-        print(f"{len(bad)} runs failed, first: {bad['error'].iloc[0]}", file=sys.stderr)
+        print(f"{many(len(bad), 'run')} failed, first: {bad['error'].iloc[0]}", file=sys.stderr)
     return 1 if len(bad) else 0
 
 
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the HTML report of ``DIR`` (and the PNGs); say why a plot is absent."""
-    if args.png is not None and Path(args.png).exists() and not Path(args.png).is_dir():
-        raise StudyError(f"--png {args.png}: is a file; name a folder for the plots")
     _require()
     from .report import write_report
 
     written = write_report(args.directory, args.out, png=args.png)
     for note in written.notes:
         print(f"distorder: {note}", file=sys.stderr)
-    print(f"{written.runs} runs from {args.directory}: wrote {args.out}")
+    print(f"{many(written.runs, 'run')} from {args.directory}: wrote {args.out}")
     return 0

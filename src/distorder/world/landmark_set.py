@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["FORMATS", "LandmarkError", "Landmarks", "default_labels"]
+__all__ = ["FORMATS", "LandmarkError", "Landmarks", "as_landmarks", "default_labels"]
 
 FORMATS = (".csv", ".json")
 """The file types landmarks are written to and read from, by suffix."""
@@ -171,8 +171,9 @@ class Landmarks:
         """
         return [{"label": lab, "x": x, "y": y} for lab, x, y in self]
 
-    def to_json(self) -> str:
-        """The JSON document ``{"landmarks": [...]}``.
+    def to_json(self, generated: dict[str, Any] | None = None) -> str:
+        """The JSON document ``{"landmarks": [...]}``, with ``"generated": {...}`` when
+        given (how a random set was made: its layout and seed; readers ignore it).
 
         Examples
         --------
@@ -180,7 +181,10 @@ class Landmarks:
         >>> json.loads(Landmarks.from_points([(0, 0), (1, 0), (0, 1)]).to_json())["landmarks"][2]
         {'label': 'l3', 'x': 0.0, 'y': 1.0}
         """
-        return json.dumps({"landmarks": self.to_records()}, indent=1)
+        doc: dict[str, Any] = {"landmarks": self.to_records()}
+        if generated is not None:
+            doc["generated"] = generated
+        return json.dumps(doc, indent=1)
 
     def to_csv(self) -> str:
         """CSV with header ``label,x,y``; coordinates written with ``repr`` so they round-trip.
@@ -200,8 +204,9 @@ class Landmarks:
             w.writerow([lab, repr(x), repr(y)])
         return buf.getvalue()
 
-    def save(self, path: str | Path) -> None:
-        """Write to ``path``: JSON for a ``.json`` suffix, CSV for ``.csv``.
+    def save(self, path: str | Path, generated: dict[str, Any] | None = None) -> None:
+        """Write to ``path``: JSON for a ``.json`` suffix (with ``generated``, how the set
+        was made, :meth:`to_json`), CSV for ``.csv``.
 
         Raises
         ------
@@ -222,4 +227,40 @@ class Landmarks:
             raise LandmarkError(
                 f"{p}: cannot write landmarks to {kind}; use {' or '.join(FORMATS)}"
             )
-        p.write_text(self.to_json() if suffix == ".json" else self.to_csv())
+        p.write_text(self.to_json(generated) if suffix == ".json" else self.to_csv())
+
+
+def as_landmarks(landmarks: Landmarks | Iterable[Sequence[float]]) -> Landmarks:
+    """``landmarks``, or the points given, labelled as :meth:`Landmarks.from_points` labels
+    them (what :class:`~distorder.world.World` and :func:`~distorder.learn` take); anything
+    else a ``TypeError`` saying what is expected (a list of points raised
+    ``AttributeError: 'list' object has no attribute 'labels'``).
+
+    Examples
+    --------
+    >>> as_landmarks([(0, 0), (1, 0), (0, 1)]).labels
+    ('l1', 'l2', 'l3')
+    >>> as_landmarks([(0, 0), (1, 0, 2), (0, 1)])
+    Traceback (most recent call last):
+    ...
+    TypeError: landmarks[1]: (1, 0, 2) is not an (x, y) point
+    >>> as_landmarks(5)
+    Traceback (most recent call last):
+    ...
+    TypeError: landmarks: give a Landmarks or a sequence of (x, y) points, not int
+    """
+    if isinstance(landmarks, Landmarks):
+        return landmarks
+    if isinstance(landmarks, str | bytes | dict) or not isinstance(landmarks, Iterable):
+        raise TypeError(
+            "landmarks: give a Landmarks or a sequence of (x, y) points, not "
+            f"{type(landmarks).__name__}"
+        )
+    points: list[tuple[float, float]] = []
+    for k, p in enumerate(landmarks):
+        try:
+            x, y = p
+            points.append((float(x), float(y)))
+        except (TypeError, ValueError):
+            raise TypeError(f"landmarks[{k}]: {p!r} is not an (x, y) point") from None
+    return Landmarks.from_points(points)

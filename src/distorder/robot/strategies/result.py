@@ -18,6 +18,7 @@ from .. import Robot
 from ..sensor import Reading
 
 __all__ = [
+    "CLOSED",
     "LearnResult",
     "Memory",
     "Progress",
@@ -134,6 +135,11 @@ def edges_of(triangles: Iterable[Triangle]) -> list[tuple[str, str]]:
         a, b, c = sorted(t)
         out.update({(a, b), (a, c), (b, c)})
     return sorted(out)
+
+
+CLOSED = "no boundary edges: every edge is in two triangles, which close on themselves"
+"""Why triangles without a boundary have no hull: :func:`hull_from_triangles` reads none
+from them (the four faces of a tetrahedron, as a misled polling robot learned)."""
 
 
 def hull_from_triangles(triangles: Iterable[Triangle]) -> list[str]:
@@ -604,10 +610,12 @@ class LearnResult:
     ) -> LearnResult:
         """The result of ``strategy``: the triangles sorted, their edges, the hull by
         Algorithm 8 (empty, with ``extra["hull_error"]``, when the triangles do not tile a
-        disk) and the robot's counts."""
+        disk, or close on themselves: :data:`CLOSED`) and the robot's counts."""
         tris = sorted({_tri(t) for t in triangles})
         try:
             hull = hull_from_triangles(tris)
+            if tris and not hull:  # every edge in two triangles (a tetrahedron's four faces)
+                raise ValueError(CLOSED)
         except ValueError as e:  # not a triangulation of a disk (the polling engine's
             hull = []  # readings, up to delta off, can mislead a strategy): verification says
             extra = {**extra, "hull_error": str(e)}  # what differs
