@@ -471,3 +471,53 @@ def test_the_red_of_tied_readings_has_a_key(browser, tmp_path):
     assert word.value_of_css_property("color") == red and "red" in word.text
     _scrub(browser, untied)
     assert not key.is_displayed()
+
+
+def _inner_size(browser, w, h):
+    """Resize the window so that its viewport (not the outer window) is ``w`` x ``h``."""
+    browser.set_window_size(w, h)
+    iw, ih = browser.execute_script("return [window.innerWidth, window.innerHeight]")
+    browser.set_window_size(2 * w - iw, 2 * h - ih)
+
+
+def _rect(browser, element_id):
+    return browser.execute_script(
+        "const b = document.getElementById(arguments[0]).getBoundingClientRect();"
+        "return [b.left, b.top, b.right, b.bottom];",
+        element_id,
+    )
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("size", [(800, 600), (1280, 800), (420, 700)])
+def test_the_controls_and_the_canvas_fit_the_window_narrow_or_wide(browser, europe_page, size):
+    page, _ = europe_page
+    w, h = size
+    try:
+        _inner_size(browser, w, h)
+        browser.get(page.as_uri())
+        assert browser.execute_script("return window.distorderViewer.ready") is True
+        assert browser.execute_script("return [innerWidth, innerHeight]") == [w, h]
+        stage = _rect(browser, "stage")
+        # every control is on screen without scrolling, and none lies over the canvas
+        for c in ("prev", "play", "next", "speed", "fit", "scrub"):
+            x0, y0, x1, y1 = _rect(browser, c)
+            assert 0 <= x0 < x1 <= w and 0 <= y0 < y1 <= h, (c, (x0, y0, x1, y1))
+            apart = x1 <= stage[0] or x0 >= stage[2] or y1 <= stage[1] or y0 >= stage[3]
+            assert apart, (c, stage)
+        # the whole canvas and its legend are in view; no sideways scrolling
+        assert stage[0] >= 0 and stage[2] <= w and stage[3] <= h, stage
+        assert _rect(browser, "legend")[3] <= h
+        assert browser.execute_script("return document.documentElement.scrollWidth") <= w
+        canvas_w = browser.execute_script("return document.getElementById('stage').width")
+        if w >= 1000:  # room for the panel beside a canvas wider than the window's half
+            assert _rect(browser, "controls")[0] >= stage[2] and canvas_w > w / 2
+        else:  # stacked: the controls above the canvas, which takes the window's width
+            assert _rect(browser, "scrub")[3] <= stage[1] and canvas_w >= w - 60
+        # scrolled down to the reading, the controls stay in view
+        browser.execute_script("document.getElementById('nearest').scrollIntoView()")
+        _, y0, _, y1 = _rect(browser, "play")
+        assert 0 <= y0 < y1 <= h
+        assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    finally:
+        browser.set_window_size(1000, 700)

@@ -8,7 +8,10 @@ circumcenters reached and the Delaunay edges as they are found, with a legend be
 view fits the whole path or the landmarks, and a button toggles between them; it starts on
 the whole path unless that would shrink the landmarks' box to less than a third of the
 canvas. Either way the robot is on the canvas: beyond the landmarks' view it is drawn at
-the edge, as a diamond. The canvas takes the room the window leaves beside the panel.
+the edge, as a diamond. The canvas takes the room the window leaves beside the panel; a
+window too narrow for both (under about 830 pixels) stacks them: the controls on top (kept
+in view while the page scrolls), the canvas under them no taller than the window leaves
+room for with its legend, then the rest of the panel.
 
 As in the GIF (:mod:`~distorder.viz.animate`), the path of the navigation under way is
 bold, the last few navigations before it (``recent``) faded in their colours, and the
@@ -283,9 +286,22 @@ _PAGE = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8">
 <title>distorder: a robot learning the Delaunay triangulation</title>
 <style>
- body { font: 14px system-ui, sans-serif; margin: 0; display: flex; flex-wrap: wrap;
-        align-items: flex-start; gap: 14px; padding: 12px; }
- #left { flex: none; }
+ /* beside: the canvas on the left, the panel (#top, #info) on the right; a window too
+    narrow for both (body.narrow, set by fit()) stacks them: the controls on top, kept in
+    view while the page scrolls, the canvas under them sized to the window, the legend, then
+    the rest of the panel */
+ body { font: 14px system-ui, sans-serif; margin: 0; padding: 12px; display: grid;
+        grid-template-columns: auto 330px; grid-template-rows: auto 1fr;
+        grid-template-areas: "left top" "left info"; justify-content: start;
+        align-items: start; gap: 0 14px; }
+ #left { grid-area: left; }
+ #top { grid-area: top; }
+ #info { grid-area: info; }
+ #info > p:first-child { margin-top: 0; }
+ body.narrow { grid-template-columns: minmax(0, 1fr); grid-template-rows: auto;
+               grid-template-areas: "top" "left" "info"; }
+ body.narrow #top { position: sticky; top: 0; z-index: 1; background: #fff; padding-bottom: 4px; }
+ body.narrow #top p { margin: 4px 0; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
  #stage { border: 1px solid #ccc; background: #fff; display: block; }
  #legend { font-size: 12px; margin-top: 6px; display: flex; flex-wrap: wrap; gap: 4px 14px;
            width: 720px; }
@@ -293,7 +309,6 @@ _PAGE = """<!doctype html>
  #label-note { font-size: 11px; font-style: italic; color: #555; text-align: right; width: 720px;
                min-height: 1.2em; }
  #legend svg { vertical-align: middle; margin-right: 4px; }
- #panel { width: 330px; flex: none; }
  #controls button, #controls select { font-size: 14px; margin-right: 4px; }
  #play { min-width: 4.5em; } /* "play" and "pause" alike: the controls after it stay put */
  #scrub { width: 100%; }
@@ -321,7 +336,7 @@ _PAGE = """<!doctype html>
 <div id="label-note"></div>
 <div id="legend"></div>
 </div>
-<div id="panel">
+<div id="top">
  <div id="controls">
   <button id="prev" title="step back">&#9664;</button>
   <button id="play">play</button>
@@ -334,6 +349,8 @@ _PAGE = """<!doctype html>
  <input id="scrub" type="range" min="0" value="0">
  <p id="caption"></p>
  <p><span id="frame-label"></span> <span class="muted" id="nav-label"></span></p>
+</div>
+<div id="info">
  <p>the robot moves: <b id="motion"></b></p>
  <p id="sensor-line" class="muted"></p>
  <p>reading: <code id="reading-text"></code></p>
@@ -361,7 +378,8 @@ _PAGE = """<!doctype html>
     : "";
   scrub.max = String(n - 1);
   const M = 14;  // margin in canvas pixels
-  const MIN_SIZE = [480, 400], MAX_SIZE = [1400, 1000];  // the canvas fits the window
+  const MIN_SIZE = [440, 400], MAX_SIZE = [1400, 1000];  // the canvas fits the window
+  const NARROW_MIN = [260, 220];  // stacked under the controls in a narrow window
   let view = data.view, x0, y0, s, ox, oy;
   function transform(v) {  // the view's box, fitted to the canvas and centred
     const [a, b, c, d] = v === "path" ? data.path_bounds : data.bounds;
@@ -837,24 +855,37 @@ _PAGE = """<!doctype html>
     toCanvas(x, y) { return [X(x), Y(y)]; },
   };
   function fit() {  // the canvas as large as the window leaves room for, the legend in view
-    const w = document.documentElement.clientWidth - document.getElementById("panel").offsetWidth - 60;
-    const width = Math.max(MIN_SIZE[0], Math.min(MAX_SIZE[0], Math.floor(w)));
+    // beside the panel while that leaves the canvas MIN_SIZE[0] wide, else stacked under
+    // the controls (the panel's width, the gap, the body's padding and a scroll bar)
+    const room = document.documentElement.clientWidth, aside = 330 + 14 + 24 + 2 + 20;
+    const narrow = room - aside < MIN_SIZE[0];
+    document.body.classList.toggle("narrow", narrow);
+    const w = narrow ? room - 24 - 2 : room - aside;
+    const width = Math.max(NARROW_MIN[0], Math.min(MAX_SIZE[0], Math.floor(w)));
     ["legend", "label-note"].forEach(id => { document.getElementById(id).style.width = width + "px"; });
     const below = document.getElementById("label-note").offsetHeight
       + document.getElementById("legend").offsetHeight + 16;
     const top = canvas.getBoundingClientRect().top + window.scrollY;
     const h = window.innerHeight - top - below - 2;
-    const height = Math.max(MIN_SIZE[1], Math.min(MAX_SIZE[1], Math.floor(h)));
+    const height = Math.max(narrow ? NARROW_MIN[1] : MIN_SIZE[1], Math.min(MAX_SIZE[1], Math.floor(h)));
     if (width !== canvas.width || height !== canvas.height) { canvas.width = width; canvas.height = height; }
+  }
+  function refit(v) {  // fitted and drawn; again while the note drawn changes the room left
+    fit(); setView(v);
+    for (let k = 0; k < 2; k++) {
+      const size = canvas.width + "x" + canvas.height;
+      fit();
+      if (canvas.width + "x" + canvas.height === size) break;
+      setView(v);
+    }
   }
   let resizing = null;
   window.addEventListener("resize", () => {
     clearTimeout(resizing);
-    resizing = setTimeout(() => { fit(); setView(view); }, 150);
+    resizing = setTimeout(() => refit(view), 150);
   });
   legend();
-  fit();
-  setView(data.view);
+  refit(data.view);
 })();
 </script>
 </body></html>
