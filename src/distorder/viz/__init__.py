@@ -25,7 +25,7 @@ from typing import Any
 from ..world import World
 from ..world.landmarks import Landmarks
 from ..world.record import RunRecord
-from ._figure import MIN_PIXELS, fit_figure, new_axes, new_figure, save
+from ._figure import MIN_PIXELS, fit_figure, glyph_notice, new_axes, new_figure, save
 from .animate import animate
 from .html import read_viewer_data, viewer_data, write_viewer
 from .preimages import (
@@ -99,7 +99,8 @@ class ResultView:
 
 def _png(fig: Any) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight", dpi=80)
+    with glyph_notice(fig):
+        fig.savefig(buf, format="png", bbox_inches="tight", dpi=80)
     return buf.getvalue()
 
 

@@ -19,13 +19,16 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import secrets
 import signal
 import stat
+import warnings
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from decimal import Decimal
 from fractions import Fraction
+from functools import cache
 from pathlib import Path
 from typing import Any, NamedTuple
 
@@ -35,24 +38,30 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure, FigureBase
 from matplotlib.legend import Legend
+from matplotlib.text import Text
 from numpy.typing import NDArray
 
 from .._signals import sigterm_raises
 from ..world.landmarks import Landmarks
 
 __all__ = [
+    "FALLBACK_FONTS",
     "MIN_PIXELS",
     "STEPS",
+    "MissingGlyphs",
     "Shift",
     "atomic_path",
+    "fallback_fonts",
     "figure_of",
     "fit_figure",
     "legend_outside",
     "new_axes",
     "new_figure",
     "drawn_landmarks",
+    "glyph_notice",
     "save",
     "shift_for",
+    "with_fallbacks",
 ]
 
 MIN_PIXELS = 800
@@ -165,6 +174,122 @@ def legend_outside(ax: Axes, handles: list[Any], **kw: Any) -> Legend:
     return ax.legend(handles=handles, **(style | kw))
 
 
+FALLBACK_FONTS = (
+    "Noto Sans CJK JP",
+    "Noto Sans CJK SC",
+    "Noto Sans CJK KR",
+    "Source Han Sans",
+    "WenQuanYi Zen Hei",
+    "WenQuanYi Micro Hei",
+    "Droid Sans Fallback",
+    "Noto Sans",
+    "Arial Unicode MS",
+    "Microsoft YaHei",
+    "Hiragino Sans",
+    "Malgun Gothic",
+)
+"""Fonts a picture falls back to, glyph by glyph, for characters its own font lacks (the
+default DejaVu Sans has no Chinese, Japanese or Korean): those installed, in this order."""
+
+
+@cache
+def fallback_fonts() -> tuple[str, ...]:
+    """The installed :data:`FALLBACK_FONTS` (each file once), found once per process."""
+    from matplotlib import font_manager
+
+    found: list[str] = []
+    files: set[str] = set()
+    for name in FALLBACK_FONTS:
+        try:
+            file = font_manager.findfont(name, fallback_to_default=False)
+        except ValueError:
+            continue
+        if file not in files:
+            files.add(file)
+            found.append(name)
+    return tuple(found)
+
+
+def with_fallbacks(family: str | list[str] | None = None) -> list[str]:
+    """A font family list (by default the rcParams') followed by :func:`fallback_fonts`:
+    matplotlib draws each glyph in the first font that has it, so characters the first
+    font has look as they did.
+
+    Examples
+    --------
+    >>> with_fallbacks(["serif"])[0]
+    'serif'
+    """
+    family = rcParams["font.family"] if family is None else family
+    names = [family] if isinstance(family, str) else list(family)
+    return names + [f for f in fallback_fonts() if f not in names]
+
+
+def _fallbacks_in(fig: FigureBase) -> None:
+    """Every text of the figure falls back to :func:`fallback_fonts` (if any)."""
+    if not fallback_fonts():
+        return
+    for t in fig.findobj(Text):
+        assert isinstance(t, Text)
+        t.set_fontfamily(with_fallbacks(t.get_fontfamily()))
+
+
+class MissingGlyphs(UserWarning):
+    """Some characters of a picture's text are in no installed font (drawn as boxes)."""
+
+
+_GLYPH = re.compile(r"Glyph (\d+) \(.*\) missing from font")
+_REPORTED: set[str] = set()  # the characters a notice has named, in this process
+
+
+@contextmanager
+def glyph_notice(fig: FigureBase | None = None) -> Iterator[None]:
+    """Draw inside this block: matplotlib's warning for each glyph no font has (one line
+    per character, a flood for a file of Chinese labels) becomes one :class:`MissingGlyphs`
+    notice naming the characters, once per process for each; other warnings pass on. With
+    ``fig``, its texts first fall back to :func:`fallback_fonts`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as seen:
+    ...     warnings.simplefilter("always")
+    ...     with glyph_notice():
+    ...         for c in "\ue000\ue001\ue000":
+    ...             warnings.warn(f"Glyph {ord(c)} (x) missing from font(s) DejaVu Sans.")
+    >>> [str(w.message)[:40] for w in seen]
+    ['no installed font has these characters: ']
+    """
+    if fig is not None:
+        _fallbacks_in(fig)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            yield
+        finally:
+            missing: list[str] = []
+            others = []
+            for w in caught:
+                m = _GLYPH.match(str(w.message))
+                if m is None:
+                    others.append(w)
+                elif chr(int(m.group(1))) not in missing:
+                    missing.append(chr(int(m.group(1))))
+    for w in others:  # as if not caught (the filters outside apply)
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, source=w.source)
+    new = [c for c in missing if c not in _REPORTED]
+    if new:
+        _REPORTED.update(new)
+        shown = " ".join(new[:12]) + (f" and {len(new) - 12} more" if len(new) > 12 else "")
+        warnings.warn(
+            MissingGlyphs(
+                f"no installed font has these characters: {shown}; the pictures draw "
+                "them as boxes (a font such as Noto Sans CJK, installed, draws them)"
+            ),
+            stacklevel=3,
+        )
+
+
 def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     """Write ``fig`` to ``path``, the format following the suffix (PNG, SVG, PDF, JPEG).
 
@@ -192,14 +317,16 @@ def save(fig: FigureBase, path: str | Path, dpi: float | None = None) -> Path:
     root = fig.figure if isinstance(fig.figure, Figure) else fig
     assert isinstance(root, Figure)
     canvas: Any = root.canvas  # Agg (new_figure)
-    canvas.draw()  # lay out (labels are placed at draw time)
-    bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
-    if dpi is None:
-        dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
-    # the temporary file's name says nothing of the format: the path's suffix, or the default
-    fmt = p.suffix[1:].lower() or rcParams["savefig.format"]
-    with atomic_path(p) as tmp:
-        root.savefig(tmp, dpi=dpi, bbox_inches=bb, format=fmt)
+    with glyph_notice(root):
+        canvas.draw()  # lay out (labels are placed at draw time)
+        bb = root.get_tightbbox(canvas.get_renderer()).padded(0.1)  # in inches
+        if dpi is None:
+            dpi = max(float(root.dpi), math.ceil(MIN_PIXELS / max(bb.width, bb.height)))
+        # the temporary file's name says nothing of the format: the path's suffix, or the
+        # default
+        fmt = p.suffix[1:].lower() or rcParams["savefig.format"]
+        with atomic_path(p) as tmp:
+            root.savefig(tmp, dpi=dpi, bbox_inches=bb, format=fmt)
     return p
 
 

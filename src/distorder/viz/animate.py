@@ -43,7 +43,7 @@ from PIL import Image
 from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import atomic_path, drawn_landmarks, new_figure
+from ._figure import atomic_path, drawn_landmarks, glyph_notice, new_figure
 from .html import write_viewer
 from .labels import SIZES
 from .preimages import label_axes, plot_landmarks
@@ -624,6 +624,12 @@ def animate(
         return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent, result=result)
+    with glyph_notice(r.fig):  # one notice of characters no font has, not one per glyph
+        return _write(p, r, frames, fps, quiet)
+
+
+def _write(p: Path, r: _Renderer, frames: list[int], fps: float, quiet: bool) -> int:
+    """Render the frames into the GIF or MP4 at ``p``; the number written."""
     last = r.frame(frames[-1], (len(frames), len(frames)))
     if p.suffix.lower() not in (".gif", ".mp4"):
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")

@@ -41,7 +41,7 @@ from ..world import World
 from ..world.record import RunRecord
 from ..world.sensors import sensor_words
 from ._figure import atomic_path, drawn_landmarks
-from .labels import NAMED
+from .labels import LONGEST, NAMED
 from .preimages import view_box
 from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, PROTECTED_WORDS, edges_found
 from .tasks import GREEDY
@@ -223,6 +223,7 @@ def viewer_data(
         "centers": [{"x": float(pts[e, 0]), "y": float(pts[e, 1]), "vertex": e} for e in ends],
         "colours": MOTION_COLOURS | {"navigation": NAVIGATION_COLOUR, "edge": EDGE},
         "named": list(NAMED),
+        "longest": LONGEST,
         "words": MOTION_NAMES
         | {"earlier": EARLIER_WORDS, "protected": PROTECTED_WORDS}
         | {f"edge_{k}": w for k, w in EDGE_WORDS.items()},
@@ -630,10 +631,11 @@ _PAGE = """<!doctype html>
     note.dataset.leaders = String(placed.filter(p => p.leader).length);
     let words = "";
     if (omitted.length) {
-      const [all, some] = data.named;  // labels.NAMED: the PNGs' rule
+      const [all, some] = data.named, most = data.longest || 24;  // labels.NAMED, LONGEST
+      const cut = t => t.length <= most ? t : t.slice(0, most - 1) + "\u2026";  // labels.short
       words = omitted.length + (omitted.length === 1 ? " label" : " labels") + " not shown (no room): "
-        + (omitted.length <= all ? omitted.join(", ")
-           : omitted.slice(0, some).join(", ") + " and " + (omitted.length - some) + " more");
+        + (omitted.length <= all ? omitted.map(cut).join(", ")
+           : omitted.slice(0, some).map(cut).join(", ") + " and " + (omitted.length - some) + " more");
       if (view === "path" && placeLabels("landmarks").omitted.length < omitted.length)
         words += "; the view of the landmarks shows more";
       else if (canvas.width < MAX_SIZE[0] && canvas.height < MAX_SIZE[1])

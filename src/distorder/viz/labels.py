@@ -57,6 +57,7 @@ from numpy.typing import NDArray
 from shapely.geometry import Polygon, box
 
 from .._words import many
+from ._figure import fallback_fonts, with_fallbacks
 
 __all__ = [
     "AROUND",
@@ -67,10 +68,12 @@ __all__ = [
     "NAMED",
     "NEAR",
     "SIZES",
+    "LONGEST",
     "Labels",
     "Placed",
     "add_labels",
     "omitted_words",
+    "short",
 ]
 
 Spot = tuple[float, float, str, str]  # offset in points, horizontal and vertical alignment
@@ -213,10 +216,13 @@ class Labels(Artist):
         # (any Text property a caller passes; matplotlib checks them, not this class);
         # not snapped: a text with a halo is drawn as paths, and Agg snaps the straight
         # strokes of "F" or "E" to whole pixels, where the thin bars of a small one vanish
+        # characters its font lacks fall back to another installed font (CJK labels)
+        fonts = {"fontfamily": with_fallbacks()} if fallback_fonts() else {}
         self.text_props: dict[str, Any] = {
             "color": "black",
             "path_effects": halo,
             "snap": False,
+            **fonts,
         } | text
         self.set_zorder(zorder)
         self.set_clip_on(False)  # the note sits under the axes (and counts in a tight bbox)
@@ -346,6 +352,7 @@ class Labels(Artist):
                 0,
                 omitted_words(self.omitted),
                 fontsize=8,
+                fontfamily=self.text_props.get("fontfamily"),
                 color="0.3",
                 style="italic",
                 ha="right",
@@ -468,6 +475,21 @@ class Labels(Artist):
 NAMED = (5, 3)
 """The labels a note names: all of them up to the first number left out, else the second
 number of them and how many more (the HTML viewer's note follows the same rule)."""
+LONGEST = 24
+"""The most characters of a label a note or a legend writes: a longer one is cut, with an
+ellipsis (a 300-character label in full stretched a picture to 2459 pixels)."""
+
+
+def short(label: str, longest: int = LONGEST) -> str:
+    """A label as a note or a legend writes it: at most ``longest`` characters, a longer
+    one cut with an ellipsis (the HTML viewer's note cuts alike).
+
+    Examples
+    --------
+    >>> short("Vaduz"), short("x" * 30)
+    ('Vaduz', 'xxxxxxxxxxxxxxxxxxxxxxx…')
+    """
+    return label if len(label) <= longest else label[: longest - 1] + "…"
 
 
 def omitted_words(omitted: Sequence[str]) -> str:
@@ -479,12 +501,14 @@ def omitted_words(omitted: Sequence[str]) -> str:
     '2 labels not shown (no room): Vaduz, San Marino'
     >>> omitted_words([f"l{k}" for k in range(40)])
     '40 labels not shown (no room): l0, l1, l2 and 37 more'
+    >>> omitted_words(["a" * 300])
+    '1 label not shown (no room): aaaaaaaaaaaaaaaaaaaaaaa…'
     """
     n = len(omitted)
     words = f"{many(n, 'label')} not shown (no room): "
     if n <= NAMED[0]:
-        return words + ", ".join(omitted)
-    return words + ", ".join(omitted[: NAMED[1]]) + f" and {n - NAMED[1]} more"
+        return words + ", ".join(map(short, omitted))
+    return words + ", ".join(map(short, omitted[: NAMED[1]])) + f" and {n - NAMED[1]} more"
 
 
 def _px(renderer: RendererBase) -> float:

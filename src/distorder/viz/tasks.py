@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 
 from ..world.landmarks import Landmarks
 from ._figure import Shift, drawn_landmarks, fit_figure, legend_outside, new_axes
-from .labels import SIZES
+from .labels import SIZES, short
 from .preimages import label_axes, landmark_handle, plot_landmarks
 from .result import plot_protected
 
@@ -108,10 +108,12 @@ def plot_route(
             label=f"route{f' ({rule})' if rule else ''}: {len(route) - 1} hops",
         ),
         Line2D([], [], color="0.2", lw=1, ls=":", label="straight line"),
-        Line2D([], [], marker="o", color="#43a047", ls="", ms=9, label=f"from {route[0]}"),
-        Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {route[-1]}"),
+        Line2D([], [], marker="o", color="#43a047", ls="", ms=9, label=f"from {short(route[0])}"),
+        Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {short(route[-1])}"),
     ]
-    ax.set_title(f"routing from {route[0]} to {route[-1]} on the learned map", fontsize=10)
+    ax.set_title(
+        f"routing from {short(route[0])} to {short(route[-1])} on the learned map", fontsize=10
+    )
     return _finish(landmarks, ax, handles, artists, given, shift)
 
 
@@ -176,7 +178,7 @@ def plot_patrol(
     ring, handle = plot_protected(landmarks, protect, ax)
     artists.append(ring)
     handles.append(handle)
-    ax.set_title(f"patrolling {', '.join(protect)}", fontsize=10)
+    ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10)
     return _finish(landmarks, ax, handles, artists, given, shift)
 
 

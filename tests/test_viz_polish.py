@@ -1,0 +1,59 @@
+"""The pictures' polish: notes and legends of bounded size, one notice of missing glyphs,
+labels clear of the hull and the circle, colours told apart, sizes that read."""
+
+from __future__ import annotations
+
+import warnings
+
+from PIL import Image
+
+from distorder import learn
+from distorder.viz import _figure, plot_result, save
+from distorder.viz._figure import MissingGlyphs
+from distorder.world.landmarks import Landmarks, generate
+
+
+def _relabelled(L: Landmarks, names: dict[int, str]) -> Landmarks:
+    labels = [names.get(i, lab) for i, lab in enumerate(L.labels)]
+    return Landmarks(labels, L.xy)
+
+
+def _saved_width(L: Landmarks, tmp_path, name: str) -> tuple[int, str]:
+    artists = plot_result(L, learn(L, "walk"))
+    fig = artists[0].figure
+    out = save(fig, tmp_path / name)
+    labels = next(a for a in artists if hasattr(a, "omitted"))
+    note = labels.note.get_text() if labels.note is not None else ""
+    return Image.open(out).size[0], note
+
+
+def test_a_long_label_left_out_is_cut_in_the_note_and_the_picture_keeps_its_size(tmp_path):
+    L = generate(30, seed=3)
+    long = "L" * 300  # no room for it at any spot: left out, and named in the note
+    w_long, note = _saved_width(_relabelled(L, {0: long}), tmp_path, "long.png")
+    w_short, _ = _saved_width(_relabelled(L, {0: "l1"}), tmp_path, "short.png")
+    assert long not in note and "L" * 23 + "…" in note, note
+    assert len(note) < 80
+    assert w_long <= w_short + 10, (w_long, w_short)  # was 2459 px against about 1000
+
+
+def test_labels_no_font_has_give_one_notice_not_one_warning_a_glyph(tmp_path, monkeypatch):
+    monkeypatch.setattr(_figure, "_REPORTED", set())
+    # Hangul and Han characters: DejaVu Sans (matplotlib's default) has none of them
+    names = {0: "서울", 1: "東京都", 2: "北京市", 3: "부산", 4: "大阪"}
+    L = _relabelled(generate(12, seed=2), names)
+    chars = {c for n in names.values() for c in n}
+    for k in range(2):  # a second picture with the same characters says nothing more
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            artists = plot_result(L, learn(L, "walk"))
+            save(artists[0].figure, tmp_path / f"cjk{k}.png")
+        glyphs = [w for w in seen if "missing from font" in str(w.message)]
+        assert not glyphs, [str(w.message) for w in glyphs[:3]]
+        notices = [w for w in seen if issubclass(w.category, MissingGlyphs)]
+        if _figure.fallback_fonts() or k:  # an installed font may have them all
+            assert len(notices) <= int(k == 0)
+        else:
+            (notice,) = notices
+            named = set(str(notice.message).split(":")[1].split(";")[0].split())
+            assert named == chars
