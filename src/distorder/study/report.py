@@ -28,6 +28,7 @@ from __future__ import annotations
 import base64
 import html
 import io
+import textwrap
 from collections.abc import Container
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -36,6 +37,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, NullLocator
+from matplotlib.transforms import offset_copy
 
 from .spec import StudyError, parameter_columns
 from .store import RESULT_COLUMNS, read_results, studies
@@ -201,12 +203,27 @@ def aggregate(df: pd.DataFrame) -> pd.DataFrame:
     return out[order + [c for c in out.columns if c not in order]]
 
 
+FIGSIZE = (8.0, 5.0)
+"""A plot's size in inches before its legend (which adds a row for every line of it)."""
+DPI = 120
+"""The pixels per inch of the report's PNGs: 960 pixels wide, and a legend entry's 9
+points are 15 pixels (at 6.4 inches, 100 dpi and 7 points they were 640 and 10)."""
+FONTS = {"title": 11.0, "label": 10.0, "ticks": 9.0, "legend": 9.0}
+"""The font sizes of a plot, in points."""
+ASIDE = "(where curves meet, each is drawn a little aside)"
+"""The title's last line where curves are drawn aside (:func:`_nudge`)."""
+TITLE_WIDTH = 90
+"""The most characters of a line of a plot's title (about the width of the plot)."""
+
+
 def _fig(title: str, xlabel: str, ylabel: str) -> tuple[Figure, Any]:
-    fig = Figure(figsize=(6.4, 4.2), layout="constrained")
+    fig = Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
     ax = fig.add_subplot()
-    ax.set_title(title, fontsize=10)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=FONTS["title"])
+    ax.set_xlabel(xlabel, fontsize=FONTS["label"])
+    ax.set_ylabel(ylabel, fontsize=FONTS["label"])
+    ax.tick_params(labelsize=FONTS["ticks"])
+    ax.tick_params(which="minor", labelsize=FONTS["ticks"])
     ax.grid(True, alpha=0.3)
     return fig, ax
 
@@ -219,11 +236,13 @@ UNITS = {
     "delta": "delta: the polling engine's travel between polls",
 }
 MARKERS = "osD^vP*X"  # one per curve, so curves that coincide all stay visible
+GAP = 4.0
+"""The points between neighbouring curves drawn aside where curves meet (:func:`_nudge`)."""
 
 
-def _log(ax: Any, *axes: str) -> None:
+def _log(ax: Any, *axes: str, ticks: Any = ()) -> None:
     """Log scales on ``axes`` ("x", "y") labelled in plain numbers (1, 2, 5, 10, 20, ...),
-    not powers of ten."""
+    not powers of ten; on x, a tick at each of a few values measured (``ticks``)."""
     plain = FuncFormatter(lambda v, _: f"{v:g}")
     some = FuncFormatter(lambda v, _: f"{v:g}" if f"{v:.0e}"[0] in "25" else "")
     for name in axes:
@@ -232,7 +251,7 @@ def _log(ax: Any, *axes: str) -> None:
         axis.set_major_formatter(plain)
         axis.set_minor_formatter(some)
     if "x" in axes:  # a few sizes measured: a tick at each (8 and 12 had none, only 10)
-        xs = sorted({float(v) for line in ax.get_lines() for v in line.get_xdata()})
+        xs = sorted({float(v) for v in ticks})
         if 2 <= len(xs) <= 12:
             ax.set_xticks(xs)
             ax.xaxis.set_minor_locator(NullLocator())
@@ -242,28 +261,152 @@ def _band(
     ax: Any, df: pd.DataFrame, y: pd.Series, keys: list[str], x: str = "n", failed: Any = None
 ) -> None:
     """Per curve: the mean of ``y`` over seeds against ``x``, shaded from min to max; a
-    curve with failed runs (``failed``: their rows) says how many in its label."""
+    curve with failed runs (``failed``: their rows) says how many in its label. Entries
+    and title as :func:`_entries` writes them; where curves meet at a point, each is
+    drawn a little aside (:func:`_nudge`), and the title says so."""
     data = df.assign(_y=y).dropna(subset=["_y"])
     lost = {} if failed is None else failed.groupby(keys, dropna=False).size().to_dict()
     groups = data.groupby(keys, dropna=False, sort=True)
-    values = [v if isinstance(v, tuple) else (v,) for v, _ in groups]
-    shown = _telling(keys, values)
-    same = [  # what no curve's entry says, the same wherever it is set: said once, above
-        (k, next(v[i] for v in values if not pd.isna(v[i])))
-        for i, k in enumerate(keys)
-        if k not in shown and any(not pd.isna(v[i]) for v in values)
-    ]
-    if same:
-        ax.set_title(f"{ax.get_title()}\n{_label([k for k, _ in same], tuple(v for _, v in same))}")
-    for i, (values, g) in enumerate(groups):
-        s = g.groupby(x)["_y"].agg(["mean", "min", "max"]).sort_index()
-        label = _label(keys, values, shown)
-        k = lost.get(values if len(keys) > 1 else values[0], 0) if lost else 0
+    labels = _entries(ax, keys, [v for v, _ in groups])
+    means = [g.groupby(x)["_y"].agg(["mean", "min", "max"]).sort_index() for _, g in groups]
+    nudge = _nudge([s["mean"] for s in means])
+    if nudge:
+        ax.set_title(f"{ax.get_title()}\n{ASIDE}")
+    for i, ((vals, _), s) in enumerate(zip(groups, means, strict=True)):
+        label = labels[i]
+        one = vals[0] if isinstance(vals, tuple) and len(keys) == 1 else vals
+        k = lost.get(one, 0) if lost else 0
         if k:
             label += f" ({k} failed)"
-        style = {"marker": MARKERS[i % len(MARKERS)], "ms": max(7 - i, 3), "mfc": "none"}
+        style = {"marker": MARKERS[i % len(MARKERS)], "ms": 6, "mfc": "none"}
+        if nudge:
+            style["transform"] = _aside(ax, nudge[i])
         (line,) = ax.plot(s.index, s["mean"], label=label, **style)
-        ax.fill_between(s.index, s["min"], s["max"], color=line.get_color(), alpha=0.2)
+        band = {"transform": style["transform"]} if nudge else {}
+        ax.fill_between(s.index, s["min"], s["max"], color=line.get_color(), alpha=0.2, **band)
+        for col in ("min", "max"):  # drawn aside, the data do not set the limits by themselves
+            _limits(ax, s.index, s[col])
+
+
+def _entries(ax: Any, keys: list[str], groups: list[Any]) -> list[str]:
+    """The curves' legend entries: what tells them apart (:func:`_telling`), plus the
+    settings of a curve that :func:`_shared` could not say in the title; and the title
+    gets what the entries leave out (:func:`_shared`), a line each."""
+    values = [v if isinstance(v, tuple) else (v,) for v in groups]
+    shown = _telling(keys, values)
+    words, aside = _shared(keys, values, shown)
+    if words:  # a line each, none wider than the plot
+        lines = [w for said in words for w in textwrap.wrap(said, TITLE_WIDTH)]
+        ax.set_title("\n".join([ax.get_title(), *lines]))
+    labels = []
+    for v, extra in zip(values, aside, strict=True):
+        label = _label(keys, v, shown)
+        if extra:  # settings of this curve alone that no curve differs in
+            label += ", " + _label(extra, tuple(v[keys.index(k)] for k in extra))
+        labels.append(label)
+    return labels
+
+
+def _nudge(curves: list[pd.Series]) -> list[float]:
+    """How far aside (in points, along x) each curve is drawn so that none hides another
+    where they meet (the same mean at the same x, to 1% of the plot's height): the curves
+    spread evenly about their true place, :data:`GAP` points between neighbours (24 in
+    all at most); none (``[]``) where no two curves meet. The data stay as measured
+    (:func:`_aside` moves the drawing only).
+
+    Examples
+    --------
+    >>> a = pd.Series([1.0, 2.0], index=[10.0, 20.0])
+    >>> _nudge([a, a.copy(), a + 1])
+    [-4.0, 0.0, 4.0]
+    >>> _nudge([a, a + 1])
+    []
+    """
+    if len(curves) < 2:
+        return []
+    ys = pd.concat(curves)
+    tol = 0.01 * (float(ys.max() - ys.min()) or 1.0)
+    meet = any(
+        abs(float(a[i]) - float(b[i])) <= tol
+        for j, a in enumerate(curves)
+        for b in curves[j + 1 :]
+        for i in a.index.intersection(b.index)
+    )
+    if not meet:
+        return []
+    gap = min(GAP, 24.0 / (len(curves) - 1))
+    mid = (len(curves) - 1) / 2
+    return [gap * (i - mid) for i in range(len(curves))]
+
+
+def _aside(ax: Any, points: float) -> Any:
+    """The axes' data transform, moved ``points`` to the right on the page."""
+    fig = ax.get_figure(root=True)
+    return offset_copy(ax.transData, fig=fig, x=points, y=0.0, units="points")
+
+
+def _limits(ax: Any, x: Any, y: Any) -> None:
+    """The axes' limits take in these data points (lines drawn aside, :func:`_aside`, are
+    not counted by matplotlib)."""
+    ax.update_datalim(np.column_stack([np.asarray(x, float), np.asarray(y, float)]))
+    ax.autoscale_view()
+
+
+def _shared(
+    keys: list[str], values: list[tuple[Any, ...]], shown: list[str]
+) -> tuple[list[str], list[list[str]]]:
+    """What the curves' entries leave out (the keys not ``shown``, each with one value
+    wherever it is set), for the title: those every curve has, then by the curves that
+    have them (the most curves first), named by the values of a shown key that only they have
+    (``sensor rssi: gamma 2.5``). Settings whose curves no such value names go into those
+    curves' own entries (the second list, a list of keys for each curve).
+
+    Examples
+    --------
+    >>> nan = float("nan")
+    >>> keys = ["sensor", "gamma", "votes"]
+    >>> _shared(keys, [("exact", nan, nan), ("flip", nan, 5.0), ("rssi", 2.5, 5.0)], ["sensor"])
+    (['sensor flip, rssi: votes 5', 'sensor rssi: gamma 2.5'], [[], [], []])
+    """
+    aside: list[list[str]] = [[] for _ in values]
+    by_curves: dict[tuple[int, ...], list[tuple[str, Any]]] = {}
+    for i, k in enumerate(keys):
+        if k in shown:
+            continue
+        where = tuple(j for j, v in enumerate(values) if not pd.isna(v[i]))
+        if where:
+            by_curves.setdefault(where, []).append((k, values[where[0]][i]))
+    words = []
+    for where, said in sorted(by_curves.items(), key=lambda w: -len(w[0])):
+        text = _label([k for k, _ in said], tuple(v for _, v in said))
+        if len(where) == len(values):
+            words.append(text)
+            continue
+        name = _naming(keys, values, shown, set(where))
+        if name is None:
+            for j in where:
+                aside[j] += [k for k, _ in said]
+        else:
+            words.append(f"{name}: {text}")
+    return words, aside
+
+
+def _naming(
+    keys: list[str], values: list[tuple[Any, ...]], shown: list[str], where: set[int]
+) -> str | None:
+    """The values of one shown key that exactly the curves ``where`` have, in words
+    (``sensor rssi``, ``sensor flip, rssi``), or None."""
+    for k in shown:
+        i = keys.index(k)
+        inside = {values[j][i] for j in where}
+        outside = {values[j][i] for j in range(len(values)) if j not in where}
+        if any(pd.isna(v) for v in inside) or inside & outside:
+            continue
+        vals = sorted(map(_value, inside))
+        if k in ("strategy", "layout", "landmarks", "engine"):
+            return ", ".join(vals)
+        return f"{k} {', '.join(vals)}"
+    return None
 
 
 def figures(df: pd.DataFrame) -> dict[str, Figure]:
@@ -302,19 +445,26 @@ def figures(df: pd.DataFrame) -> dict[str, Figure]:
                 cols = 2 if len(labels) > 3 and max(map(len, labels)) < 40 else 1
                 rows = -(-len(labels) // cols)
                 width, height = fig.get_size_inches()
-                fig.set_size_inches(width, height + 0.17 * rows + 0.2)
-                fig.legend(handles, labels, loc="outside lower center", ncols=cols, fontsize=7)
+                fig.set_size_inches(width, height + 0.21 * rows + 0.25)
+                fig.legend(
+                    handles,
+                    labels,
+                    loc="outside lower center",
+                    ncols=cols,
+                    fontsize=FONTS["legend"],
+                )
     return out
 
 
 def _against_n(ok: pd.DataFrame, keys: list[str], out: dict[str, Figure]) -> None:
     """The plots against ``n`` (log axes): navigations per triangle, path over its bound,
     wall time with fitted slopes, and the share of correct results."""
+    sizes = ok["n"].unique()
     fig, ax = _fig(
         "navigations per Delaunay triangle (band: spread over seeds)", "n", "navigations / triangle"
     )
     _band(ax, ok, ok["navigations"] / ok["triangles"], keys)
-    _log(ax, "x", "y")
+    _log(ax, "x", "y", ticks=sizes)
     out["per_triangle"] = fig
     fig, ax = _fig(
         "path length over the circumcenter MST (band: spread over seeds)",
@@ -322,35 +472,50 @@ def _against_n(ok: pd.DataFrame, keys: list[str], out: dict[str, Figure]) -> Non
         "path / circumcenter MST",
     )
     _band(ax, ok, ok["path_length"] / ok["path_bound"].where(ok["path_bound"] > 0), keys)
-    _log(ax, "x", "y")
+    _log(ax, "x", "y", ticks=sizes)
     out["path_ratio"] = fig
     fig, ax = _fig(
         "wall time of the strategy (dots: runs; dashed: fit of the means, log-log)",
         "n",
         "wall time (s)",
     )
-    for values, g in ok[ok["wall_time"] > 0].groupby(keys, dropna=False, sort=True):
-        s = g.groupby("n")["wall_time"].mean().sort_index()
-        label = _label(keys, values)
+    groups = ok[ok["wall_time"] > 0].groupby(keys, dropna=False, sort=True)
+    labels = _entries(ax, keys, [v for v, _ in groups])
+    means = [g.groupby("n")["wall_time"].mean().sort_index() for _, g in groups]
+    nudge = _nudge(means)
+    if nudge:
+        ax.set_title(f"{ax.get_title()}\n{ASIDE}")
+    for i, ((_, g), s) in enumerate(zip(groups, means, strict=True)):
+        label = labels[i]
         x = s.index.to_numpy(float)
         fit = np.polyfit(np.log(x), np.log(s.to_numpy(float)), 1) if len(s) >= 2 else None
         if fit is not None:
             label += f": slope {fit[0]:.2f}"
-        (dots,) = ax.plot(g["n"], g["wall_time"], "o", ms=3, label=label)
+        aside = {"transform": _aside(ax, nudge[i])} if nudge else {}
+        (dots,) = ax.plot(
+            g["n"],
+            g["wall_time"],
+            MARKERS[i % len(MARKERS)],
+            ms=4,
+            mfc="none",
+            label=label,
+            **aside,
+        )
+        _limits(ax, g["n"], g["wall_time"])
         if fit is not None:
             ax.plot(x, np.exp(np.polyval(fit, np.log(x))), "--", lw=1, color=dots.get_color())
-    _log(ax, "x", "y")
+    _log(ax, "x", "y", ticks=sizes)
     out["wall_time"] = fig
     fig, ax = _fig("share of correct results against n", "n", "correct")
     _band(ax, ok, ok["correct"].astype(float), keys)
-    _log(ax, "x")
+    _log(ax, "x", ticks=sizes)
     ax.set_ylim(-0.05, 1.05)
     out["correct_n"] = fig
 
 
 def _png(fig: Figure) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100)
+    fig.savefig(buf, format="png", dpi=DPI)
     return buf.getvalue()
 
 
@@ -403,7 +568,8 @@ def render(
 <html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>
 <style>
 body {{ font-family: sans-serif; margin: 2em; }}
-figure {{ display: inline-block; margin: 0.5em; }}
+figure {{ display: inline-block; margin: 0.5em; max-width: 100%; }}
+figure img {{ max-width: 100%; height: auto; }}
 table {{ border-collapse: collapse; font-size: 0.85em; }}
 td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}
 </style></head><body>
