@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import warnings
 
+import numpy as np
 from PIL import Image
 
 from distorder import learn
@@ -57,3 +58,36 @@ def test_labels_no_font_has_give_one_notice_not_one_warning_a_glyph(tmp_path, mo
             (notice,) = notices
             named = set(str(notice.message).split(":")[1].split(";")[0].split())
             assert named == chars
+
+
+def _label_boxes(artists):
+    fig = artists[0].figure
+    fig.canvas.draw()
+    return next(a for a in artists if hasattr(a, "omitted")), fig.axes[0]
+
+
+def test_hull_labels_sit_outside_the_hull_and_no_label_crosses_its_line():
+    from matplotlib.path import Path as MplPath
+
+    from distorder.viz.labels import _hits
+
+    crossing = outside = on_hull = 0
+    for seed in range(1, 5):
+        L = generate(30, seed=seed)
+        res = learn(L, "walk")
+        labels, ax = _label_boxes(plot_result(L, res))
+        ring = np.array([L[x] for x in res.hull])
+        edges = np.concatenate([ring, np.roll(ring, -1, axis=0)], axis=1).reshape(-1, 2)
+        segs = ax.transData.transform(edges).reshape(-1, 4)
+        crossing += int(_hits(segs, np.array(labels.boxes)).any(axis=0).sum())
+        hull = MplPath(ax.transData.transform(ring))
+        for p in labels.placed:
+            if labels.texts[p.i] in res.hull:
+                on_hull += 1
+                outside += not hull.contains_point(
+                    ((p.box[0] + p.box[2]) / 2, (p.box[1] + p.box[3]) / 2)
+                )
+    # before: 15 labels crossed the hull's line in these four pictures, and 11 of the 33
+    # hull landmarks' labels sat inside it
+    assert crossing == 0
+    assert on_hull >= 30 and outside == on_hull

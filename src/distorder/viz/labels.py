@@ -167,6 +167,14 @@ class Labels(Artist):
         A label with a region gets no leader.
     leaders
         Whether a label with no room next to its point may sit farther out with a leader.
+    outward
+        For each label, a direction ``(dx, dy)`` (data coordinates) its spots next to the
+        point are tried in, nearest first (the way out of a hull at its vertex), or
+        ``(0, 0)`` for the usual order; by default none.
+    lines
+        Segments ``(m, 2, 2)`` (data coordinates) no label may cross, such as the hull's
+        edges, nor a leader; a label that finds no spot clear of them then takes one next
+        to its point that crosses them rather than be left out.
     note
         Whether the figure says, under the axes, how many labels it left out.
     text
@@ -196,6 +204,8 @@ class Labels(Artist):
         within: Sequence[Polygon | None] | None = None,
         leaders: bool = True,
         note: bool = True,
+        outward: NDArray[np.float64] | None = None,
+        lines: NDArray[np.float64] | None = None,
         zorder: float = 6,
         **text: Any,
     ) -> None:
@@ -207,6 +217,15 @@ class Labels(Artist):
         self.region_sizes = sorted({float(z) for z in sizes}, reverse=True)
         self.sizes = sorted({max(z, MIN_SIZE) for z in self.region_sizes}, reverse=True)
         self.spots = list(spots)
+        # each label's spots: those toward its outward direction first
+        self.spot_order = [self.spots] * len(self.texts)
+        if outward is not None:
+            for i, (ux, uy) in enumerate(np.asarray(outward, dtype=np.float64).reshape(-1, 2)):
+                if ux or uy:
+                    cos = [-_cosine(sp[0], sp[1], float(ux), float(uy)) for sp in self.spots]
+                    self.spot_order[i] = [self.spots[k] for k in np.argsort(cos, kind="stable")]
+        segs = np.empty((0, 2, 2)) if lines is None else np.asarray(lines, np.float64)
+        self.lines = segs.reshape(-1, 2, 2)
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
         self.radius = radius
         self.within = list(within) if within is not None else [None] * len(self.texts)
@@ -281,6 +300,8 @@ class Labels(Artist):
         points = obst if self.obstacles is self.xy else np.concatenate([obst, anchors])
         frame = ax.bbox.bounds
         to_data = ax.transData.inverted()
+        m = self.lines.reshape(-1, 2)
+        lines = ax.transData.transform(m).reshape(-1, 4) if len(m) else _NO_LINES
         # crowded anchors choose first: count the others within 40 points
         if len(anchors) > 1:
             d = np.hypot(*(anchors[:, None, :] - anchors[None, :, :]).transpose(2, 0, 1))
@@ -292,7 +313,7 @@ class Labels(Artist):
         order = sorted(range(len(self.texts)), key=lambda i: (-int(crowd[i]), i))
 
         def attempt(order: list[int]) -> dict[int, _Spot]:
-            room = _Room(frame, obst, points, self.radius * px, NEAR * px)
+            room = _Room(frame, obst, points, self.radius * px, NEAR * px, lines)
             found: dict[int, _Spot] = {}
             failed = 0
             for i in order:  # next to the point, else farther out with a leader
@@ -301,6 +322,10 @@ class Labels(Artist):
                     away = anchors[i] - anchors[near[i]].mean(axis=0)
                     spot = self._far(i, anchors[i], away, room, px, renderer)
                     failed += spot is None
+                if spot is None and len(lines):  # across a line rather than left out
+                    room.lines = _NO_LINES
+                    spot = self._next_to(i, anchors[i], room, px, renderer, to_data)
+                    room.lines = lines
                 if spot is not None:
                     found[i] = spot
                     room.take(spot)
@@ -377,7 +402,7 @@ class Labels(Artist):
         for size in self.sizes if region is None else self.region_sizes:
             w, h = self._measure(self.texts[i], size, renderer)
             cands: list[_Spot] = []
-            for dx, dy, ha, va in self.spots:
+            for dx, dy, ha, va in self.spot_order[i]:
                 x, y = float(anchor[0]) + dx * px, float(anchor[1]) + dy * px
                 x0, y0 = x - _X0[ha] * w, y - _Y0[va] * h
                 cands.append(
@@ -511,6 +536,15 @@ def omitted_words(omitted: Sequence[str]) -> str:
     return words + ", ".join(map(short, omitted[: NAMED[1]])) + f" and {n - NAMED[1]} more"
 
 
+_NO_LINES = np.empty((0, 4))
+
+
+def _cosine(ax_: float, ay: float, bx: float, by: float) -> float:
+    """The cosine of the angle between two directions (0 if either is none)."""
+    n = math.hypot(ax_, ay) * math.hypot(bx, by)
+    return (ax_ * bx + ay * by) / n if n else 0.0
+
+
 def _px(renderer: RendererBase) -> float:
     """Pixels per point."""
     return float(renderer.points_to_pixels(1.0))  # type: ignore[arg-type]
@@ -538,9 +572,11 @@ class _Room:
         points: NDArray[np.float64],
         r: float,
         near: float,
+        lines: NDArray[np.float64] = _NO_LINES,
     ) -> None:
         self.frame, self.obstacles, self.points = frame, obstacles, points
         self.r, self.near = r, near
+        self.lines = lines  # segments no label or leader may cross (display space)
         self.boxes = np.empty((0, 4))
         self.leaders = np.empty((0, 4))
 
@@ -609,6 +645,8 @@ class _Room:
             return ok
         if len(self.leaders) and not keep(~_hits(near(self.leaders, 0.0), boxes[idx]).any(0)):
             return ok
+        if len(self.lines) and not keep(~_hits(near(self.lines, 0.0), boxes[idx]).any(0)):
+            return ok
         if leaders is not None:  # the leader crosses no label, passes by no point and
             # crosses no other leader
             if not keep(~_hits(leaders[idx], near(self.boxes, 0.0, True)).any(axis=1)):
@@ -619,6 +657,10 @@ class _Room:
                 return ok
             if len(self.leaders) and not keep(
                 ~_cross(leaders[idx], near(self.leaders, 0.0, True)).any(axis=1)
+            ):
+                return ok
+            if len(self.lines) and not keep(
+                ~_cross(leaders[idx], near(self.lines, 0.0, True)).any(axis=1)
             ):
                 return ok
         ok[idx] = True

@@ -30,6 +30,7 @@ from matplotlib.axes import Axes
 from matplotlib.collections import PolyCollection
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
+from numpy.typing import NDArray
 from shapely.geometry import LineString, Point, Polygon, box
 from shapely.ops import polygonize
 
@@ -50,6 +51,7 @@ __all__ = [
     "face_colour",
     "label_axes",
     "landmark_handle",
+    "hull_outward",
     "plot_landmarks",
     "plot_preimages",
     "preimage_faces",
@@ -491,12 +493,15 @@ def plot_landmarks(
     *,
     labels: bool = True,
     sizes: Sequence[float] = (MIN_SIZE,),
+    hull: Sequence[str] = (),
     **kw: Any,
 ) -> list[Any]:
     """Landmarks as black dots with their labels, placed where they do not pile up
     (:class:`~distorder.viz.labels.Labels`: far out with a leader if need be, else counted),
     at ``sizes`` (no label at a point is smaller than :data:`~distorder.viz.labels.MIN_SIZE`;
-    the pictures of a run try :data:`~distorder.viz.labels.SIZES`).
+    the pictures of a run try :data:`~distorder.viz.labels.SIZES`). With a ``hull`` (a
+    cycle of labels, as drawn), no label crosses its edges where it has room not to, and
+    the labels of its vertices are tried outside it first (:func:`hull_outward`).
 
     Examples
     --------
@@ -508,6 +513,36 @@ def plot_landmarks(
     style: dict[str, Any] = {"s": 28, "c": "black", "zorder": 5} | kw
     out: list[Any] = [ax.scatter(landmarks.xy[:, 0], landmarks.xy[:, 1], **style)]
     if labels:
-        names: Labels = add_labels(ax, list(landmarks.labels), landmarks.xy, sizes=sizes)
+        around: dict[str, Any] = {}
+        if len(hull) >= 3:
+            ring = np.array([landmarks[x] for x in hull], dtype=np.float64)
+            around = {
+                "outward": hull_outward(landmarks, hull),
+                "lines": np.stack([ring, np.roll(ring, -1, axis=0)], axis=1),
+            }
+        names: Labels = add_labels(ax, list(landmarks.labels), landmarks.xy, sizes=sizes, **around)
         out.append(names)
+    return out
+
+
+def hull_outward(landmarks: Landmarks, hull: Sequence[str]) -> NDArray[np.float64]:
+    """For each landmark, the direction out of the hull cycle ``hull`` at it: at a vertex
+    the sum of the unit vectors from its two neighbours on the cycle (the bisector of the
+    angle outside), ``(0, 0)`` for a landmark not on it.
+
+    Examples
+    --------
+    >>> L = Landmarks.from_points([(0, 0), (4, 0), (0, 4), (1, 1)])
+    >>> hull_outward(L, ["l1", "l2", "l3"]).round(3).tolist()
+    [[-1.0, -1.0], [1.707, -0.707], [-0.707, 1.707], [0.0, 0.0]]
+    """
+    out = np.zeros((len(landmarks), 2))
+    index = {lab: k for k, lab in enumerate(landmarks.labels)}
+    for j, x in enumerate(hull):
+        p = np.asarray(landmarks[x], dtype=np.float64)
+        for q in (landmarks[hull[j - 1]], landmarks[hull[(j + 1) % len(hull)]]):
+            d = p - np.asarray(q, dtype=np.float64)
+            n = float(np.hypot(*d))
+            if n > 0:
+                out[index[x]] += d / n
     return out

@@ -358,7 +358,7 @@ def plot_result(
         drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(given, patrol), ax)
         artists.extend(drawn)
         handles.append(entry)
-    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES, hull=cyc))
     if protect:
         ring, handle = plot_protected(landmarks, protect, ax)
         artists.append(ring)
