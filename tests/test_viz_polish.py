@@ -91,3 +91,30 @@ def test_hull_labels_sit_outside_the_hull_and_no_label_crosses_its_line():
     # hull landmarks' labels sat inside it
     assert crossing == 0
     assert on_hull >= 30 and outside == on_hull
+
+
+def test_labels_of_a_set_on_a_circle_sit_outside_it():
+    """On a circle every landmark is on the hull: each label outside the disk, its leader
+    (if any) pointing out of it, none across the hull's line."""
+    from matplotlib.path import Path as MplPath
+
+    inside = shown = 0
+    for n, seed in ((40, 1), (24, 2)):
+        L = generate(n, seed=seed, layout="circle")
+        res = learn(L, "walk")
+        assert len(res.hull) == n
+        labels, ax = _label_boxes(plot_result(L, res))
+        ring = ax.transData.transform(np.array([L[x] for x in res.hull]))
+        disk = MplPath(ring)
+        centre = ring.mean(axis=0)
+        for p in labels.placed:
+            shown += 1
+            box = np.array(p.box).reshape(2, 2)
+            inside += disk.contains_point(box.mean(axis=0))
+            if p.leader is not None:  # from the dot outward: its end farther from the centre
+                a, b = np.array(p.leader).reshape(2, 2)
+                assert np.hypot(*(b - centre)) > np.hypot(*(a - centre)), labels.texts[p.i]
+        assert not labels.omitted
+    # before: 16 of the 40 labels of the first circle sat inside it, 11 of the 24 of the
+    # second, and 2 of the first one's 4 leaders pointed inward
+    assert shown == 64 and inside == 0

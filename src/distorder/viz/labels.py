@@ -217,13 +217,20 @@ class Labels(Artist):
         self.region_sizes = sorted({float(z) for z in sizes}, reverse=True)
         self.sizes = sorted({max(z, MIN_SIZE) for z in self.region_sizes}, reverse=True)
         self.spots = list(spots)
-        # each label's spots: those toward its outward direction first
-        self.spot_order = [self.spots] * len(self.texts)
+        # each label's spots: with an outward direction, those on its side only (nearest
+        # to it first), unless no spot there is free (see _layout)
+        self.outward = np.zeros((len(self.texts), 2))
         if outward is not None:
-            for i, (ux, uy) in enumerate(np.asarray(outward, dtype=np.float64).reshape(-1, 2)):
-                if ux or uy:
-                    cos = [-_cosine(sp[0], sp[1], float(ux), float(uy)) for sp in self.spots]
-                    self.spot_order[i] = [self.spots[k] for k in np.argsort(cos, kind="stable")]
+            self.outward = np.asarray(outward, dtype=np.float64).reshape(-1, 2)
+        self.spot_order = [self.spots] * len(self.texts)
+        self.out_spots = [self.spots] * len(self.texts)
+        for i, (ux, uy) in enumerate(self.outward):
+            if ux or uy:
+                cos = [_cosine(sp[0], sp[1], float(ux), float(uy)) for sp in self.spots]
+                order = [self.spots[k] for k in np.argsort([-c for c in cos], kind="stable")]
+                self.spot_order[i] = order
+                self.out_spots[i] = [sp for sp in order if _cosine(sp[0], sp[1], ux, uy) > 0]
+        self._strict = True
         segs = np.empty((0, 2, 2)) if lines is None else np.asarray(lines, np.float64)
         self.lines = segs.reshape(-1, 2, 2)
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
@@ -322,10 +329,11 @@ class Labels(Artist):
                     away = anchors[i] - anchors[near[i]].mean(axis=0)
                     spot = self._far(i, anchors[i], away, room, px, renderer)
                     failed += spot is None
-                if spot is None and len(lines):  # across a line rather than left out
-                    room.lines = _NO_LINES
+                if spot is None and (len(lines) or np.any(self.outward[i])):
+                    # across a line, or on the inner side, rather than left out
+                    room.lines, self._strict = _NO_LINES, False
                     spot = self._next_to(i, anchors[i], room, px, renderer, to_data)
-                    room.lines = lines
+                    room.lines, self._strict = lines, True
                 if spot is not None:
                     found[i] = spot
                     room.take(spot)
@@ -402,7 +410,7 @@ class Labels(Artist):
         for size in self.sizes if region is None else self.region_sizes:
             w, h = self._measure(self.texts[i], size, renderer)
             cands: list[_Spot] = []
-            for dx, dy, ha, va in self.spot_order[i]:
+            for dx, dy, ha, va in (self.out_spots if self._strict else self.spot_order)[i]:
                 x, y = float(anchor[0]) + dx * px, float(anchor[1]) + dy * px
                 x0, y0 = x - _X0[ha] * w, y - _Y0[va] * h
                 cands.append(
@@ -435,18 +443,24 @@ class Labels(Artist):
         ax_, ay_ = float(anchor[0]), float(anchor[1])
         if not (left <= ax_ <= left + fw and bottom <= ay_ <= bottom + fh):
             return None  # a point out of view gets no leader into the view
+        out = self.outward[i]
+        if np.any(out):  # straight out (of a hull), and only on that side
+            away = out
         phi = math.atan2(float(away[1]), float(away[0])) if np.any(away) else math.pi / 4
         turn = 2 * np.pi * np.arange(DIRECTIONS) / DIRECTIONS
-        turn = turn[
-            np.argsort(np.abs(np.remainder(turn - phi + np.pi, 2 * np.pi) - np.pi), kind="stable")
-        ]
+        off = np.abs(np.remainder(turn - phi + np.pi, 2 * np.pi) - np.pi)  # from phi
+        by = np.argsort(off, kind="stable")
+        turn, off = turn[by], off[by]
+        if np.any(out):
+            turn = turn[off < np.pi / 2]
+        n = len(turn)
         c, s = np.cos(turn), np.sin(turn)
         # the side of the box the spot is on: its left, middle or right; bottom, middle, top
         fx = np.where(c > 0.5, 0.0, np.where(c < -0.5, 1.0, 0.5))
         fy = np.where(s > 0.5, 0.0, np.where(s < -0.5, 1.0, 0.5))
         wh = np.array([self._measure(self.texts[i], size, renderer) for size in self.sizes])
-        w = np.repeat(wh[:, 0], DIRECTIONS)
-        h = np.repeat(wh[:, 1], DIRECTIONS)
+        w = np.repeat(wh[:, 0], n)
+        h = np.repeat(wh[:, 1], n)
         fx, fy = np.tile(fx, len(self.sizes)), np.tile(fy, len(self.sizes))
         c, s = np.tile(c, len(self.sizes)), np.tile(s, len(self.sizes))
         for dist in LEADS:  # a ring at a time: most labels find a spot on the first
@@ -457,7 +471,7 @@ class Labels(Artist):
             hit = np.flatnonzero(room.free(boxes, anchor, leaders))
             if len(hit):
                 k = int(hit[0])
-                size = self.sizes[k // DIRECTIONS]
+                size = self.sizes[k // n]
                 ha = "left" if fx[k] == 0 else "right" if fx[k] == 1 else "center"
                 va = "bottom" if fy[k] == 0 else "top" if fy[k] == 1 else "center"
                 b = tuple(float(v) for v in boxes[k])

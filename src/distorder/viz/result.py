@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, NamedTuple
 
+import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
@@ -38,11 +39,13 @@ __all__ = [
     "EDGE_WORDS",
     "GRAPH_BANDS",
     "ERROR",
+    "HULL_ROOM",
     "PROTECTED",
     "PROTECTED_WORDS",
     "UNSETTLED",
     "Found",
     "edges_found",
+    "hull_margins",
     "noisy_words",
     "plot_protected",
     "plot_result",
@@ -56,6 +59,28 @@ PROTECTED = "#c62828"
 PROTECTED_WORDS = "protected landmarks"
 """Their legend entry, in every picture of a patrol and in the HTML viewer (a user knows
 them as the landmarks given to ``--protect``, not as the paper's ``M``)."""
+
+HULL_ROOM = 34.0
+"""The room (points) a picture with a hull leaves between the data and the frame at
+least, for the labels outside the hull (matplotlib's 5% margin left a wide map 10 points
+above and below)."""
+
+
+def hull_margins(landmarks: Landmarks, long_side: float = 8.0) -> tuple[float, float]:
+    """The x and y margins (shares of the extent, 5% at least) that leave :data:`HULL_ROOM`
+    points around the landmarks on a fitted figure (whose long side is ``long_side``
+    inches: :func:`~distorder.viz._figure.fit_figure`).
+
+    Examples
+    --------
+    >>> wide = Landmarks.from_points([(0, 0), (70, 0), (35, 30)])
+    >>> [round(m, 3) for m in hull_margins(wide)]
+    [0.059, 0.138]
+    """
+    w, h = (float(v) or 1.0 for v in np.ptp(landmarks.xy, axis=0))
+    per_point = max(w, h) / (72 * long_side)  # data units a point
+    return max(0.05, HULL_ROOM * per_point / w), max(0.05, HULL_ROOM * per_point / h)
+
 
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
@@ -366,6 +391,8 @@ def plot_result(
     if verification is None:
         handles.append(Line2D([], [], ls="", label="(not verified: no errors marked)"))
     ax.set_aspect("equal")
+    if cyc:  # room between the hull and the frame for the labels outside it
+        ax.margins(*hull_margins(landmarks))
     ax.autoscale_view()
     label_axes(ax, given, xlabel, ylabel)
     if shift is not None:
