@@ -118,3 +118,36 @@ def test_labels_of_a_set_on_a_circle_sit_outside_it():
     # before: 16 of the 40 labels of the first circle sat inside it, 11 of the 24 of the
     # second, and 2 of the first one's 4 leaders pointed inward
     assert shown == 64 and inside == 0
+
+
+def _lab(colour):
+    """CIE L*a*b* (D65) of a colour, from its sRGB (computed here, not by the pictures)."""
+    from matplotlib.colors import to_rgb
+
+    rgb = np.array(to_rgb(colour))
+    lin = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    m = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]])
+    xyz = m @ lin / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
+    return np.array([116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])])
+
+
+def _apart(a, b):
+    return float(np.hypot.reduce(_lab(a) - _lab(b)))
+
+
+def test_colours_drawn_together_are_told_apart():
+    from distorder.viz.animate import FRAME
+    from distorder.viz.result import GRAPH_BANDS, HULL
+    from distorder.viz.trajectory import MOTION_COLOURS
+
+    # the bands of the proximity graphs lie under the hull's line on hull edges, and
+    # each under the next; the inset's frame lies among the paths: CIE76 distance 50 or
+    # more (the RNG's light blue was 43 from the hull's blue, the frame 5 from TOWARD's)
+    bands = [colour for _, colour, _ in GRAPH_BANDS.values()]
+    for c in bands:
+        assert _apart(c, HULL) >= 50, c
+    for a, b in zip(bands, bands[1:], strict=False):
+        assert _apart(a, b) >= 50, (a, b)
+    for kind, c in MOTION_COLOURS.items():
+        assert _apart(FRAME, c) >= 50, kind

@@ -377,7 +377,9 @@ class _Renderer:
             inset.add_collection(LineCollection(list(self.segs), colors="0.85", linewidths=0.6))
             inset.scatter(L.xy[:, 0], L.xy[:, 1], s=3, c="black", zorder=3)
             inset.add_patch(
-                Rectangle((view[0], view[1]), w, h, fill=False, ec=FRAME, lw=1.0, zorder=4)
+                Rectangle(
+                    (view[0], view[1]), w, h, fill=False, ec=FRAME, ls=FRAME_STYLE, lw=1.0, zorder=4
+                )
             )
             self.inset_lines = LineCollection([], linewidths=0.8, zorder=3)
             inset.add_collection(self.inset_lines)
@@ -482,7 +484,9 @@ class _Renderer:
 
 
 ROBOT = "#ffeb3b"
-FRAME = "#1565c0"
+FRAME = "#000000"
+FRAME_STYLE = (0, (3.0, 2.0))
+"""The inset's frame of the map: black, dashed (in the blue of TOWARD it read as a path)."""
 FAINT = "#9e9e9e"
 
 
@@ -516,7 +520,11 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     handles += [faded] if recent else []
     handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label=EARLIER_WORDS))
     if inset:
-        handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
+        handles.append(
+            Line2D(
+                [], [], color=FRAME, lw=1, ls=FRAME_STYLE, label="the map's frame (in the inset)"
+            )
+        )
     return handles
 
 

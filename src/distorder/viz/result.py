@@ -39,6 +39,7 @@ __all__ = [
     "EDGE_WORDS",
     "GRAPH_BANDS",
     "ERROR",
+    "HULL",
     "HULL_ROOM",
     "PROTECTED",
     "PROTECTED_WORDS",
@@ -82,18 +83,22 @@ def hull_margins(landmarks: Landmarks, long_side: float = 8.0) -> tuple[float, f
     return max(0.05, HULL_ROOM * per_point / w), max(0.05, HULL_ROOM * per_point / h)
 
 
+HULL = "#1565c0"
+"""The colour of the hull cycle (in :data:`ERROR` where it differs from the true hull)."""
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
 EDGE = "#555555"
 """The colour of a learned edge in an animation (GIF, MP4 and the HTML viewer alike)."""
 GRAPH_BANDS = {
     "gabriel": ("Gabriel graph", "#74c476", 8.0),
-    "rng": ("relative neighbourhood graph", "#6baed6", 5.0),
-    "nn": ("nearest-neighbour graph", "#9e4fb0", 2.5),
+    "rng": ("relative neighbourhood graph", "#f0e442", 5.0),
+    "nn": ("nearest-neighbour graph", "#cc79a7", 2.5),
 }
 """The proximity graphs ``learn --graphs`` learns, as bands beneath the Delaunay edges:
 name, colour and width, the widest first. Each lies in the next (NN in RNG in Gabriel in
-Delaunay), so an edge shows the band of every graph it is in."""
+Delaunay), so an edge shows the band of every graph it is in: pink in yellow in green
+(Okabe and Ito's yellow and reddish purple, told apart by colour-blind eyes too; the
+RNG's light blue was taken for the hull's blue on hull edges)."""
 EDGE_WORDS = {
     "learned": "Delaunay edge learned",
     "wrong": "learned, not Delaunay",
@@ -363,7 +368,7 @@ def plot_result(
         )
     if cyc:
         ok = verification is None or verification.hull_matches
-        colour = "#1565c0" if ok else ERROR
+        colour = HULL if ok else ERROR
         ring = [landmarks[x] for x in cyc] + [landmarks[cyc[0]]]
         artists.append(
             ax.plot(*zip(*ring, strict=True), color=colour, lw=2.4, zorder=3, alpha=0.8)[0]
