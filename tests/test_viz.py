@@ -906,31 +906,61 @@ def test_landmarks_from_points_plot_small_sets():
     assert len(preimage_faces(L)) == arrangement_face_count(L) == 6
 
 
-@pytest.mark.parametrize("scale, shift", [(1e-200, 5e-199), (1e250, 0.0), (1.0, 1e12)])
+@pytest.mark.parametrize(
+    "scale, shift", [(1e-200, 5e-199), (1e250, 0.0), (1.0, 1e12), (1.0, -5e15), (1e-9, 0.0)]
+)
 def test_a_preimage_map_far_from_unit_coordinates_is_drawn_from_a_similar_copy(scale, shift):
     """The distance ordering is invariant under translation and scaling: the map of a set
-    at 1e-200 (where the float geometry breaks down), at 1e250 or 1e12 from the origin is
-    that of the same set near the origin, and the picture says it is scaled."""
+    at 1e-200 (where the float geometry breaks down), at 1e250, 1e12 or -5e15 from the
+    origin is that of the same set near the origin, and the picture says how it is drawn,
+    by the rule of every picture (shift_for): a set 1e-9 across is drawn as it is, as
+    ``learn --plot`` draws it."""
+    from fractions import Fraction
+
+    from distorder.viz._figure import shift_for
+
     L = generate(6, seed=3)
     far = Landmarks(L.labels, L.xy * scale + shift)
     copy, note = drawable(far)
-    assert note is not None and note.startswith("coordinates scaled")
     assert len(preimage_faces(copy)) == len(preimage_faces(L))
     assert drawable(L) == (L, None)
-    # the note says how the copy was made: each drawn point is (x - cx) * k, (y - cy) * k
-    # (its centre was rounded to three digits: at 1e15 + 2.5 it said 1e+15)
-    m = re.fullmatch(r"coordinates scaled: \(x - (\S+)\) \* (\S+), \(y - (\S+)\) \* (\S+)", note)
-    assert m is not None, note
-    cx, kx, cy, ky = map(float, m.groups())
-    assert np.allclose(copy.xy, (far.xy - (cx, cy)) * (kx, ky), rtol=2e-3, atol=0)
-
-
-def test_the_scaled_preimage_maps_note_names_its_centre_exactly():
-    pts = [(1e15, 1e15), (1e15 + 1, 1e15), (1e15, 1e15 + 3), (1e15 + 5, 1e15 + 7)]
-    _, note = drawable(Landmarks.from_points(pts))
-    assert note == (
-        "coordinates scaled: (x - 1000000000000002.5) * 14.3, (y - 1000000000000003.5) * 14.3"
+    rule = shift_for(far)
+    if scale == 1e-9:
+        assert rule is None and note is None and copy == far
+        return
+    # the note names the axes as Shift names them: "x - 1e12", "x + 5e15", "x / 1e-199"
+    assert note == f"coordinates drawn as {rule.label('x')}, {rule.label('y')}"
+    assert " - -" not in note and "e+" not in note
+    m = re.fullmatch(
+        r"coordinates drawn as \(?x(?: ([-+]) (\S+?))?\)?(?: / (\S+))?, "
+        r"\(?y(?: ([-+]) (\S+?))?\)?(?: / (\S+))?",
+        note,
     )
+    assert m is not None, note
+    sx, ox, kx, sy, oy, ky = m.groups()
+    origin = [(-1 if s == "+" else 1) * float(o) if o else 0.0 for s, o in ((sx, ox), (sy, oy))]
+    k = [float(v) if v else 1.0 for v in (kx, ky)]
+    # each drawn point is the exact (x - ox) / k, rounded: read back from the note
+    for (x, y), (u, v) in zip(far.xy, copy.xy, strict=True):
+        for c, o, kk, d in ((x, origin[0], k[0], u), (y, origin[1], k[1], v)):
+            want = float((Fraction(float(c)) - Fraction(o)) / Fraction(kk))
+            assert d == pytest.approx(want, rel=1e-12, abs=1e-12)
+
+
+def test_the_preimage_map_and_the_result_picture_draw_a_set_alike():
+    """One rule: the preimage map names its axes as learn --plot names them."""
+    far = Landmarks.from_points([(-5e15, 3.0), (-5e15 + 4, 3.5), (-5e15 + 1, 6.0), (-5e15 + 3, 5)])
+    pre = plot_preimages(far, quiet=True)[0].axes
+    res = plot_result(far, distorder_learn(far, "walk"))[0].axes
+    assert pre.get_xlabel() == res.get_xlabel() == "x + 5e15"
+    assert pre.get_ylabel() == res.get_ylabel()
+
+
+def test_the_scaled_preimage_maps_note_names_its_origin_exactly():
+    pts = [(1e15, 1e15), (1e15 + 1, 1e15), (1e15, 1e15 + 3), (1e15 + 5, 1e15 + 7)]
+    copy, note = drawable(Landmarks.from_points(pts))
+    assert note == "coordinates drawn as x - 1e15, y - 1e15"
+    assert copy.xy.tolist() == [[0, 0], [1, 0], [0, 3], [5, 7]]
 
 
 def test_a_preimage_map_of_distances_spanning_too_much_is_refused(tmp_path, capsys):

@@ -151,3 +151,27 @@ def test_colours_drawn_together_are_told_apart():
         assert _apart(a, b) >= 50, (a, b)
     for kind, c in MOTION_COLOURS.items():
         assert _apart(FRAME, c) >= 50, kind
+
+
+def test_the_readings_of_a_small_preimage_map_are_large_and_clear_of_the_landmarks_labels(
+    tmp_path,
+):
+    from distorder.viz import plot_preimages
+
+    L = Landmarks.from_points([(0, 0), (4, 0.5), (1, 3)])
+    artists = plot_preimages(L, quiet=True)
+    fig = artists[0].figure
+    out = save(fig, tmp_path / "pre3.png")  # at the resolution save() picks
+    dpi = Image.open(out).size[0] / fig.get_size_inches()[0]
+    fig.set_dpi(dpi)
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    faces, names = artists[1], artists[3]  # the readings; the landmarks' labels
+    assert faces.shown == len(faces.texts) == 6  # every face read
+    # as drawn: each reading's text at least 14 pixels tall (at 8.5 points it was 10.4)
+    heights = [t.get_window_extent(r).height for t, _ in faces._placed]
+    assert min(heights) >= 14, heights
+    # no reading covers a landmark's label
+    from distorder.viz.labels import _overlap
+
+    assert not _overlap(np.array(faces.boxes), np.array(names.boxes)).any()

@@ -391,11 +391,14 @@ def _decimal(q: Fraction) -> str:
     return plain if len(plain) <= 12 else format(d, "e").replace("e+", "e")
 
 
-SQUARES = 1e150
+SQUARES = 1e50
 """Pictures draw landmarks whose extent lies outside ``[1 / SQUARES, SQUARES]`` in units of
-a power of ten (:class:`Shift`'s ``scale``): a square of a length beyond it leaves the float
-range (a picture's label placement measures distances), and matplotlib takes limits below
-about 1e-287 for a single point (a set at 1e-300 was drawn as one dot)."""
+a power of ten (:class:`Shift`'s ``scale``): a square of a length beyond 1e150 leaves the
+float range (a picture's label placement measures distances), matplotlib takes limits
+below about 1e-287 for a single point (a set at 1e-300 was drawn as one dot), and the
+preimage map's faces (shapely's ``polygonize``) go wrong from an extent of about 1e105 or
+1e-105 (a map of 82 faces had 52). The preimage map and every other picture draw by this
+one rule (the map used to rescale at an extent of 1e-9 where ``learn --plot`` did not)."""
 
 
 class Shift(NamedTuple):

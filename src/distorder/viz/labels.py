@@ -175,6 +175,9 @@ class Labels(Artist):
         Segments ``(m, 2, 2)`` (data coordinates) no label may cross, such as the hull's
         edges, nor a leader; a label that finds no spot clear of them then takes one next
         to its point that crosses them rather than be left out.
+    after
+        Labels of the same axes laid out first, whose boxes these keep clear of (a
+        preimage map's readings clear of its landmarks' labels).
     note
         Whether the figure says, under the axes, how many labels it left out.
     text
@@ -206,6 +209,7 @@ class Labels(Artist):
         note: bool = True,
         outward: NDArray[np.float64] | None = None,
         lines: NDArray[np.float64] | None = None,
+        after: Labels | None = None,
         zorder: float = 6,
         **text: Any,
     ) -> None:
@@ -231,6 +235,7 @@ class Labels(Artist):
                 self.spot_order[i] = order
                 self.out_spots[i] = [sp for sp in order if _cosine(sp[0], sp[1], ux, uy) > 0]
         self._strict = True
+        self.after = after
         segs = np.empty((0, 2, 2)) if lines is None else np.asarray(lines, np.float64)
         self.lines = segs.reshape(-1, 2, 2)
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
@@ -321,6 +326,9 @@ class Labels(Artist):
 
         def attempt(order: list[int]) -> dict[int, _Spot]:
             room = _Room(frame, obst, points, self.radius * px, NEAR * px, lines)
+            if self.after is not None:  # the boxes of the labels laid out first
+                room.boxes = np.array([p.box for _, p in self.after._layout(renderer)])
+                room.boxes = room.boxes.reshape(-1, 4)
             found: dict[int, _Spot] = {}
             failed = 0
             for i in order:  # next to the point, else farther out with a leader

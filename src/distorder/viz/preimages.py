@@ -32,13 +32,13 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from numpy.typing import NDArray
 from shapely.geometry import LineString, Point, Polygon, box
-from shapely.ops import polygonize
+from shapely.ops import polygonize, polylabel
 
 from ..progress import Bar, progress
 from ..robot.sensor import Reading
 from ..world import World
 from ..world.landmarks import Landmarks, sample
-from ._figure import fit_figure, legend_outside, new_axes
+from ._figure import drawn_landmarks, fit_figure, legend_outside, new_axes
 from .labels import CENTRE, MIN_SIZE, Labels, add_labels
 
 __all__ = [
@@ -62,10 +62,14 @@ Box = tuple[float, float, float, float]
 ExactLine = tuple[Fraction, Fraction, Fraction]  # a x + b y = c
 ExactPoint = tuple[Fraction, Fraction]
 
-FACE_SIZES = (8.5, 7.5, 6.5, 5.5)
-"""The font sizes of a face's reading, tried largest first: a large face is read at 8.5
-points, and only a face too small for 6.5 gets the smallest (a map of 5 landmarks has about
-25 faces, many of them slivers; at the 9 points of a landmark's label half would show none)."""
+FACE_SIZES = (12.0, 10.5, 9.0, 7.5, 6.5, 5.5)
+"""The font sizes of a face's reading, tried largest first: a large face is read at 12
+points (the faces of 3 landmarks are large: at 8.5 points their readings were small beside
+the map), and only a face too small for 6.5 gets the smallest (a map of 5 landmarks has
+about 25 faces, many of them slivers; at the 9 points of a landmark's label half would show
+none)."""
+KEY_SIZE = 9.0
+"""The font size of the colour key (its title and entries), in points."""
 SAMPLE_AXES = {"european-capitals": ("longitude (degrees east)", "latitude (degrees north)")}
 """What the axes of each shipped sample (:data:`distorder.world.landmarks.SAMPLES`) measure."""
 
@@ -95,10 +99,12 @@ map is drawn for: beyond it, no picture shows the faces near both."""
 
 
 def drawable(landmarks: Landmarks) -> tuple[Landmarks, str | None]:
-    """The landmarks as the preimage map is drawn: themselves where floats draw them well,
-    else a similar copy (centred, scaled to an extent of 100), with a note saying so. The
-    preimages of a similar copy are the images of the originals (the distance ordering is
-    invariant under translation and scaling), so the picture is the same map.
+    """The landmarks as the preimage map is drawn, and a note saying how, as every picture
+    draws them (:func:`~distorder.viz._figure.shift_for`): themselves where floats draw
+    them well (None), else relative to an origin near them and in units of a power of ten
+    where their extent needs it. The preimages of such a copy are the images of the
+    originals (the distance ordering is invariant under translation and scaling), so the
+    picture is the same map.
 
     Raises
     ------
@@ -110,14 +116,16 @@ def drawable(landmarks: Landmarks) -> tuple[Landmarks, str | None]:
     --------
     >>> tiny = Landmarks.from_points([(0, 0), (4e-200, 0), (1e-200, 3e-200)])
     >>> copy, note = drawable(tiny)
-    >>> round(float(copy.xy.max() - copy.xy.min()), 9), note
-    (100.0, 'coordinates scaled: (x - 2e-200) * 2.5e+201, (y - 1.5e-200) * 2.5e+201')
+    >>> copy.xy.round(9).tolist(), note
+    ([[0.0, 0.0], [4.0, 0.0], [1.0, 3.0]], 'coordinates drawn as x / 1e-200, y / 1e-200')
+    >>> west = Landmarks.from_points([(-1e15, 0), (-1e15 + 4, 0), (-1e15, 3)])
+    >>> drawable(west)[1]
+    'coordinates drawn as x + 1e15, y'
     >>> drawable(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))[1] is None
     True
     """
     xy = landmarks.xy
     lo, hi = xy.min(axis=0), xy.max(axis=0)
-    centre = (lo + hi) / 2
     with np.errstate(over="ignore"):
         span = float(np.max(hi - lo))
         d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
@@ -127,14 +135,10 @@ def drawable(landmarks: Landmarks) -> tuple[Landmarks, str | None]:
             f"the landmarks' distances span from {nearest:.3g} to {span:.3g}: no picture "
             f"shows the preimages of both (it is drawn for a ratio of at most {SPREAD:.0e})"
         )
-    if 1e-3 <= span <= 1e9 and float(np.max(np.abs(centre))) <= 1e6 * span:
+    drawn, shift = drawn_landmarks(landmarks)
+    if shift is None:
         return landmarks, None
-    scale = 100.0 / span
-    # the centre in the shortest digits that give it back (at 1e15 + 2.5, ``.3g`` said
-    # 1e+15 and every landmark looked drawn 35.7 off); the scale is only a ratio
-    cx, cy = (repr(float(c)).removesuffix(".0") for c in centre)
-    note = f"coordinates scaled: (x - {cx}) * {scale:.3g}, (y - {cy}) * {scale:.3g}"
-    return Landmarks(landmarks.labels, (xy - centre) * scale), note
+    return drawn, f"coordinates drawn as {shift.label('x')}, {shift.label('y')}"
 
 
 @lru_cache(maxsize=len(SAMPLE_AXES))
@@ -219,7 +223,7 @@ def _inside(p: ExactPoint, bx: tuple[Fraction, Fraction, Fraction, Fraction]) ->
 
 def _clip(line: ExactLine, bx: Box) -> tuple[tuple[float, float], tuple[float, float]] | None:
     a, b, c = (float(v) for v in line)
-    big = 4 * max(abs(v) for v in bx) + 1.0
+    big = 4 * max(abs(v) for v in bx) or 1.0  # relative: the line ends beyond the box
     if abs(b) > abs(a):
         p, q = (-big, (c + a * big) / b), (big, (c - a * big) / b)
     else:
@@ -329,6 +333,12 @@ def _faces(landmarks: Landmarks, bx: Box, quiet: bool) -> tuple[tuple[Polygon, R
     return tuple(faces)
 
 
+def _extent(poly: Polygon) -> float:
+    """The larger side of a polygon's bounding box."""
+    x0, y0, x1, y1 = poly.bounds
+    return float(max(x1 - x0, y1 - y0))
+
+
 def face_colour(reading: Reading, labels: Sequence[str]) -> tuple[float, float, float]:
     """A colour per preimage: hue from the nearest landmark (its Voronoi cell), lightness
     and saturation from the next two, so that neighbouring faces differ.
@@ -395,7 +405,9 @@ def plot_preimages(
     ax
         Where to draw; a new fitted figure by default.
     bx
-        The box drawn; :func:`view_box` by default.
+        The box drawn (in the landmarks' coordinates); :func:`view_box` by default. Far
+        from the origin, or at extents beyond 1e50 or below 1e-50, the map is drawn as
+        :func:`drawable` says, and the axes say how.
     label_faces
         Write each face's reading inside it where it fits (default: for at most 5
         landmarks).
@@ -419,6 +431,13 @@ def plot_preimages(
     ['PolyCollection', 'Labels', 'PathCollection']
     """
     ax = ax or new_axes()
+    given = landmarks  # drawn as shift_for says, as every picture (see drawable)
+    landmarks, shift = drawn_landmarks(given)
+    if bx is not None and shift is not None:
+        corners = shift.points(
+            [(Fraction(bx[0]), Fraction(bx[1])), (Fraction(bx[2]), Fraction(bx[3]))]
+        )
+        bx = (*corners[0].tolist(), *corners[1].tolist())
     bx = bx or view_box(landmarks)
     labels = list(landmarks.labels)
     label_faces = len(labels) <= 5 if label_faces is None else label_faces
@@ -433,10 +452,12 @@ def plot_preimages(
     )
     ax.add_collection(coll)
     artists: list[Any] = [coll]
+    # the landmarks' labels as in the other pictures, laid out first: the readings keep clear
+    marks = plot_landmarks(landmarks, ax, sizes=(10.0, 9.0))
     if label_faces:
         polys = [poly for poly, _ in faces]
         sep = "" if all(len(x) == 1 for x in labels) else " "
-        anchors = [poly.representative_point() for poly in polys]
+        anchors = [polylabel(poly, tolerance=_extent(poly) / 200) for poly in polys]
         artists.append(
             add_labels(
                 ax,
@@ -447,15 +468,18 @@ def plot_preimages(
                 obstacles=landmarks.xy,
                 within=polys,
                 note=False,
+                after=marks[1],
                 zorder=4,
                 color="0.15",
             )
         )
-    artists.extend(plot_landmarks(landmarks, ax))
+    artists.extend(marks)
     ax.set_xlim(bx[0], bx[2])
     ax.set_ylim(bx[1], bx[3])
     ax.set_aspect("equal")
-    label_axes(ax, landmarks)
+    label_axes(ax, given)
+    if shift is not None:
+        shift.name_axes(ax)
     if key:
         handles: list[Any] = [landmark_handle()]
         handles += [
@@ -467,8 +491,8 @@ def plot_preimages(
                 ax,
                 handles,
                 title="colour: the nearest landmark\nshade: the 2nd and 3rd nearest",
-                title_fontsize=7.5,
-                fontsize=7.5,
+                title_fontsize=KEY_SIZE,
+                fontsize=KEY_SIZE,
                 ncols=1 if len(labels) <= 14 else 2,
             )
         )
