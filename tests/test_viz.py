@@ -593,7 +593,8 @@ def test_a_gif_legend_shows_the_faded_paths_in_their_colours(walk_run):
 
     world, robot, _ = walk_run
     r = _Renderer(world, world.record(robot), 6.4, 100)
-    legend = r.fig.legends[0]
+    r.frame(len(world.record(robot).trajectory) - 1)  # the last frame: every entry
+    (legend,) = r.fig.legends
     texts = [t.get_text() for t in legend.get_texts()]
     assert "path of the last 3 navigations, faded" in texts
     assert EARLIER_WORDS in texts  # the viewer's words (test_viewer_browser)
@@ -684,6 +685,11 @@ def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path
     assert known > 0
     r.frame(max(known - 1, 0))
     assert r.patrol and not any(a.get_visible() for a in r.patrol)  # not yet known
+    before = [t.get_text() for t in r.fig.legends[0].get_texts()]  # nor named in the legend
+    assert not any(t.startswith("patrol set W") for t in before) and PROTECTED_WORDS in before
+    r.frame(known)
+    assert all(a.get_visible() for a in r.patrol)
+    assert any(t.get_text().startswith("patrol set W") for t in r.fig.legends[0].get_texts())
     last = np.asarray(r.frame(len(rec.trajectory) - 1)).astype(int)
     assert all(a.get_visible() and a in r.ax.patches for a in r.patrol)
     ring = np.array([world.landmarks[x] for x in patrol.cycle])
@@ -1168,10 +1174,11 @@ def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_r
     for result in (res, guess):
         data = viewer_data(world, record, result)
         r = _Renderer(world, record, 6.4, 100, result=result)
+        last = len(record.trajectory) - 1
+        r.frame(last)
         legend = [t.get_text() for t in r.fig.legends[0].get_texts()]
         assert EDGE_WORDS["learned"] in legend
         assert (EDGE_WORDS["wrong"] in legend) == (result is guess) == bool(data["missing"])
-        last = len(record.trajectory) - 1
         for idx in (0, *navigation_ends(record), last):
             img = np.asarray(r.frame(idx)).astype(int)
             shown = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx}
@@ -1180,6 +1187,12 @@ def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_r
             assert _drawn_edges(world, r.wrong) == wrong
             missing = {(e["a"], e["b"]) for e in data["missing"]} if idx == last else set()
             assert _drawn_edges(world, r.missing) == missing
+            # the legend names only what this frame draws
+            (box,) = r.fig.legends
+            words = [t.get_text() for t in box.get_texts()]
+            assert (EDGE_WORDS["learned"] in words) == bool(shown - wrong)
+            assert (EDGE_WORDS["wrong"] in words) == bool(wrong)
+            assert (EDGE_WORDS["missing"] in words) == bool(missing)
             bb, h = r.ax.get_window_extent(), img.shape[0]  # the map, not the legend's swatch
             on_map = img[round(h - bb.y1) : round(h - bb.y0), round(bb.x0) : round(bb.x1)]
             grey = np.abs(on_map - np.array(Image.new("RGB", (1, 1), EDGE).getpixel((0, 0))))

@@ -175,3 +175,33 @@ def test_the_readings_of_a_small_preimage_map_are_large_and_clear_of_the_landmar
     from distorder.viz.labels import _overlap
 
     assert not _overlap(np.array(faces.boxes), np.array(names.boxes)).any()
+
+
+def test_a_gif_legend_names_a_mark_from_the_first_frame_that_draws_it():
+    from distorder.robot.strategies import learn as robot_learn
+    from distorder.viz.animate import BEYOND, _Renderer
+    from distorder.viz.result import EDGE_WORDS
+    from distorder.viz.trajectory import EARLIER_WORDS
+    from distorder.world import World
+
+    L = generate(12, seed=5)
+    world = World(L)
+    robot = world.robot((-400.0, -400.0))  # far below the map: drawn at its edge at first
+    res = robot_learn(robot, "walk")
+    rec = world.record(robot)
+    r = _Renderer(world, rec, 6.4, 100, result=res)
+    first = rec.navigations[0][2]
+
+    def words(idx):
+        r.frame(idx)
+        (legend,) = r.fig.legends
+        return [t.get_text() for t in legend.get_texts()]
+
+    start = words(0)
+    assert BEYOND in start and "robot" not in start and "landmark" in start
+    for later in ("circumcenter reached", EDGE_WORDS["learned"], EARLIER_WORDS):
+        assert later not in start
+    assert "circumcenter reached" in words(first)
+    end = words(len(rec.trajectory) - 1)
+    assert "robot" in end and EDGE_WORDS["learned"] in end and EARLIER_WORDS in end
+    assert words(0) == start  # drawn again from the start, as animate() does

@@ -52,6 +52,7 @@ from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
     EARLIER_WORDS,
     MOTION_COLOURS,
+    MOTION_NAMES,
     NAVIGATION_COLOUR,
     drawn_points,
     frame_indices,
@@ -280,6 +281,7 @@ class _Renderer:
         self.pts = drawn_points(world, record, shift)
         self.record = record
         self.segs, kinds, self.starts = segments(world, record, self.pts)
+        self.kinds = kinds
         self.colours = [MOTION_COLOURS[k] for k in kinds]
         self.ends = navigation_ends(record)
         self.recent = recent
@@ -317,6 +319,12 @@ class _Renderer:
             fw = left + aw + 0.3 + 3.4
             fh = top + max(ah, (ih + 0.35 if ih else 0.0) + legend_h) + bottom
         self.fig = fig = new_figure(fw, fh, dpi)
+        self.legend_at = (
+            (left / fw, (legend_h + 0.1) / fh)
+            if wide
+            else ((left + aw + 0.3) / fw, (fh - top - (ih + 0.35 if ih else 0.0)) / fh)
+        )
+        self.legend_cols = 3 if wide else 1
         ax = fig.add_axes((left / fw, (fh - top - ah) / fh, aw / fw, ah / fh))
         ax.set_xlim(view[0], view[2])
         ax.set_ylim(view[1], view[3])
@@ -387,21 +395,13 @@ class _Renderer:
                 [], [], marker="o", ms=6, mfc=ROBOT, mec="black", ls="", zorder=6
             )
             self.inset = inset
-        fig.legend(
-            handles=handles,
-            labels=[(h[0] if isinstance(h, tuple) else h).get_label() for h in handles],
-            handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
-            loc="upper left",
-            bbox_to_anchor=(
-                (left / fw, (legend_h + 0.1) / fh)
-                if wide
-                else (x_side, (fh - top - (ih + 0.35 if ih else 0.0)) / fh)
-            ),
-            ncols=3 if wide else 1,
-            fontsize=8,
-            frameon=False,
-            borderaxespad=0.0,
-        )
+        # each entry of the legend from the frame that first draws what it names (the
+        # patrol's W from the navigation after which the robot knows it, the edges not
+        # learned at the end); the room is kept for all of them
+        self.handles = handles
+        self.since = [self._since(h) for h in handles]
+        self.legend: Any = None
+        self.shown_entries: tuple[int, ...] | None = None
         self.ax = ax
         mid = (left + aw / 2) / fw
         self.title = fig.text(mid, 1 - 0.1 / fh, "", ha="center", va="top", fontsize=10.5)
@@ -421,9 +421,65 @@ class _Renderer:
             a.set_animated(True)
         self.background: Any = None
 
+    def _since(self, handle: Any) -> int:
+        """The first trajectory vertex whose frame draws what a legend entry names (past
+        the last vertex: none does)."""
+        label = (handle[0] if isinstance(handle, tuple) else handle).get_label()
+        never = len(self.record.trajectory)
+        ends = self.ends
+        if label in MOTION_NAMES.values():  # a segment is drawn once the robot passes it
+            kind = next(k for k, w in MOTION_NAMES.items() if w == label)
+            drawn = [s + 1 for s, k in zip(self.starts, self.kinds, strict=True) if k == kind]
+            return min(drawn, default=never)
+        if label == "circumcenter reached":
+            return ends[0] if ends else never
+        if isinstance(handle, tuple):  # the faded path of the last navigations done
+            return ends[0] if ends else never
+        if label == EARLIER_WORDS:  # the path before them
+            return ends[self.recent] if len(ends) > self.recent else never
+        if label in (BEYOND, "robot"):  # the diamond beyond the map, the dot on it
+            v = self.view
+            x, y = self.pts[:, 0], self.pts[:, 1]
+            out = (x < v[0]) | (x > v[2]) | (y < v[1]) | (y > v[3])
+            at = np.flatnonzero(out if label == BEYOND else ~out)
+            return int(at[0]) if len(at) else never
+        if label == EDGE_WORDS["learned"]:
+            return min((e.vertex for e in self.found if not e.wrong), default=never)
+        if label == EDGE_WORDS["wrong"]:
+            return min((e.vertex for e in self.found if e.wrong), default=never)
+        if label == EDGE_WORDS["missing"]:
+            return never - 1
+        if label.startswith("patrol set W"):
+            return self.known
+        return 0  # the robot, the landmarks, the protected rings, the inset's frame
+
+    def _show_legend(self, idx: int) -> None:
+        """The legend of the entries whose marks frame ``idx`` draws (redrawn, with the
+        still background, when that set changes)."""
+        entries = tuple(i for i, f in enumerate(self.since) if f <= idx)
+        if entries == self.shown_entries:
+            return
+        if self.legend is not None:
+            self.legend.remove()
+        handles = [self.handles[i] for i in entries]
+        self.legend = self.fig.legend(
+            handles=handles,
+            labels=[(h[0] if isinstance(h, tuple) else h).get_label() for h in handles],
+            handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
+            loc="upper left",
+            bbox_to_anchor=self.legend_at,
+            ncols=self.legend_cols,
+            fontsize=8,
+            frameon=False,
+            borderaxespad=0.0,
+        )
+        self.shown_entries = entries
+        self.background = None  # the legend is part of the still background
+
     def frame(self, idx: int, shown: tuple[int, int] | None = None) -> Image.Image:
         """The picture at trajectory vertex ``idx``; ``shown`` is ``(k, n)`` when it is the
         ``k``-th of ``n`` frames (counted from 1, as the HTML viewer counts)."""
+        self._show_legend(idx)
         k = int(np.searchsorted(self.starts, idx))
         ends = [e for e in self.ends if e <= idx]
         # the path since the last circumcenter reached is bold, the last few navigations
@@ -483,6 +539,8 @@ class _Renderer:
         return Image.fromarray(rgba[..., :3].copy())
 
 
+BEYOND = "robot beyond the map's edge"
+"""The legend's words for the robot drawn at the map's edge (a diamond), beyond it."""
 ROBOT = "#ffeb3b"
 FRAME = "#000000"
 FRAME_STYLE = (0, (3.0, 2.0))
@@ -504,7 +562,7 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
                 mfc=ROBOT,
                 mec="black",
                 ls="",
-                label="robot beyond the map's edge",
+                label=BEYOND,
             )
         )
     marks = legend_handles(kinds, navigations=navigations)
