@@ -521,3 +521,25 @@ def test_the_controls_and_the_canvas_fit_the_window_narrow_or_wide(browser, euro
         assert not [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     finally:
         browser.set_window_size(1000, 700)
+
+
+@pytest.mark.slow
+def test_a_long_label_left_out_is_cut_in_the_note_and_the_page_keeps_its_width(browser, tmp_path):
+    from distorder.viz import write_viewer
+    from distorder.world.landmarks import Landmarks, generate
+
+    L = generate(60, seed=2)
+    long = "L" * 300  # wider than any canvas: left out, and named in the note
+    L = Landmarks([long, *L.labels[1:]], L.xy)
+    world = World(L)
+    robot = world.robot()
+    robot.toward(L.labels[1], track=(L.labels[1], L.labels[2]))
+    page = tmp_path / "long.html"
+    write_viewer(page, world, world.record(robot))
+    browser.get(page.as_uri())
+    assert browser.execute_script("return window.distorderViewer.ready") is True
+    assert long in _labels(browser)["omitted"]
+    text, _ = _note(browser)
+    assert long not in text and "L" * 23 + "\u2026" in text, text
+    width = browser.execute_script("return document.documentElement.clientWidth")
+    assert browser.execute_script("return document.documentElement.scrollWidth") <= width

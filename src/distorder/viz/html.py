@@ -299,6 +299,9 @@ _PAGE = """<!doctype html>
  #top { grid-area: top; }
  #info { grid-area: info; }
  #info > p:first-child { margin-top: 0; }
+ /* a long label wraps anywhere rather than widen the page (a 300-character one made it
+    2829 px wide) */
+ #top p, #info p, #reading li > span, #nearest li > span { overflow-wrap: anywhere; min-width: 0; }
  body.narrow { grid-template-columns: minmax(0, 1fr); grid-template-rows: auto;
                grid-template-areas: "top" "left" "info"; }
  body.narrow #top { position: sticky; top: 0; z-index: 1; background: #fff; padding-bottom: 4px; }
