@@ -205,3 +205,19 @@ def test_a_gif_legend_names_a_mark_from_the_first_frame_that_draws_it():
     end = words(len(rec.trajectory) - 1)
     assert "robot" in end and EDGE_WORDS["learned"] in end and EARLIER_WORDS in end
     assert words(0) == start  # drawn again from the start, as animate() does
+
+
+def test_a_gif_subtitle_cuts_a_long_label_in_its_reading():
+    from distorder.viz.animate import _Renderer
+    from distorder.world import World
+
+    L = generate(8, seed=1)
+    long = "L" * 300
+    L = Landmarks([long, *L.labels[1:]], L.xy)
+    world = World(L)
+    robot = world.robot()
+    robot.toward(long, track=(long, L.labels[1]))
+    r = _Renderer(world, world.record(robot), 6.4, 100)
+    r.frame(0)
+    text = r.subtitle.get_text()
+    assert long not in text and "L" * 23 + "…" in text and len(text) < 160, text

@@ -45,7 +45,7 @@ from ..world import World
 from ..world.record import RunRecord
 from ._figure import atomic_path, drawn_landmarks, glyph_notice, new_figure
 from .html import write_viewer
-from .labels import SIZES
+from .labels import SIZES, short
 from .preimages import label_axes, plot_landmarks
 from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, edges_found, plot_protected
 from .tasks import GREEDY, plot_patrol_set
@@ -516,7 +516,7 @@ class _Renderer:
         vertex = self.record.trajectory[idx]
         self.title.set_text(navigation_at(self.record, idx))
         groups = vertex.at.groups()
-        reading = " < ".join(" = ".join(g) for g in groups[:3]) + (
+        reading = " < ".join(" = ".join(map(short, g)) for g in groups[:3]) + (
             " < ..." if len(groups) > 3 else ""
         )
         # the reading of the landmarks the robot tracks, not the nearest of all (the
