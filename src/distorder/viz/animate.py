@@ -523,7 +523,7 @@ class _Renderer:
         # viewer lists those apart); steps and frames counted from 1, the last = the total
         step = f"step {idx + 1} of {len(self.record.trajectory)}"
         self.subtitle.set_text(
-            f"{motion_words(vertex.motion)}   ·   reading (tracked): {reading}   ·   "
+            f"{motion_words(vertex.motion, short)}   ·   reading (tracked): {reading}   ·   "
             + (f"frame {shown[0]} of {shown[1]} ({step})" if shown else step)
         )
         # blitting: the still parts (axes, labels, legend) are drawn once, then each frame

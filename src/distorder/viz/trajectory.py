@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_left
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -214,8 +214,9 @@ def navigation_at(record: RunRecord, idx: int) -> str:
     return f"navigation {k + 1} of {n}: {what}"
 
 
-def motion_words(motion: Any) -> str:
-    """A recorded motion in words.
+def motion_words(motion: Any, name: Callable[[str], str] = str) -> str:
+    """A recorded motion in words, its labels written by ``name`` (as they are, or cut:
+    :func:`~distorder.viz.labels.short`).
 
     Examples
     --------
@@ -227,8 +228,9 @@ def motion_words(motion: Any) -> str:
     if kind is None:
         return "stopped"
     if kind == "slide":
-        return f"along the bisector of {motion.a} and {motion.b}"
-    return f"TOWARD {motion.label}" if kind == "toward" else f"AWAY from {motion.label}"
+        return f"along the bisector of {name(motion.a)} and {name(motion.b)}"
+    label = name(motion.label)
+    return f"TOWARD {label}" if kind == "toward" else f"AWAY from {label}"
 
 
 def legend_handles(kinds: Iterable[str], *, navigations: bool = True) -> list[Line2D]:
