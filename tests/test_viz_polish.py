@@ -221,3 +221,11 @@ def test_a_gif_subtitle_cuts_a_long_label_in_its_reading():
     r.frame(0)
     text = r.subtitle.get_text()
     assert long not in text and "L" * 23 + "…" in text and len(text) < 160, text
+    # a navigation's words cut it too, where a picture asks
+    from distorder.viz.labels import short
+    from distorder.viz.trajectory import navigation_at
+    from distorder.world.record import RunRecord
+
+    rec = RunRecord(navigations=[(f"{long},b,c", 0, 4)])
+    assert navigation_at(rec, 2) == f"navigation 1 of 1: circumcenter of {long}, b, c"
+    assert navigation_at(rec, 2, short) == f"navigation 1 of 1: circumcenter of {short(long)}, b, c"

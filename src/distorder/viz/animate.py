@@ -514,7 +514,7 @@ class _Renderer:
             self.inset_lines.set_colors(self.colours[:k])
             self.inset_robot.set_data([x], [y])
         vertex = self.record.trajectory[idx]
-        self.title.set_text(navigation_at(self.record, idx))
+        self.title.set_text(navigation_at(self.record, idx, short))
         groups = vertex.at.groups()
         reading = " < ".join(" = ".join(map(short, g)) for g in groups[:3]) + (
             " < ..." if len(groups) > 3 else ""

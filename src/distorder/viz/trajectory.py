@@ -180,9 +180,10 @@ def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list
     return sorted(chosen)[:budget] if len(chosen) > budget else sorted(chosen)
 
 
-def navigation_at(record: RunRecord, idx: int) -> str:
+def navigation_at(record: RunRecord, idx: int, name: Callable[[str], str] = str) -> str:
     """In words, which navigation vertex ``idx`` belongs to: "navigation 12 of 46:
-    circumcenter of a, b, c", or where it is between them.
+    circumcenter of a, b, c", or where it is between them; labels written by ``name``
+    (as :func:`motion_words`).
 
     Examples
     --------
@@ -202,15 +203,15 @@ def navigation_at(record: RunRecord, idx: int) -> str:
     k = bisect_left([end for _, _, end in navs], idx)
     if k == n:
         return f"after the last of {n} navigations"
-    name, start, _ = navs[k]
+    triple, start, _ = navs[k]
     if idx < start:
         return (
             f"before the first of {n} navigations"
             if k == 0
             else f"on the way to navigation {k + 1} of {n}"
         )
-    parts = name.split(",")
-    what = "circumcenter of " + ", ".join(parts) if len(parts) == 3 else name
+    parts = triple.split(",")
+    what = "circumcenter of " + ", ".join(map(name, parts)) if len(parts) == 3 else triple
     return f"navigation {k + 1} of {n}: {what}"
 
 
