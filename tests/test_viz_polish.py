@@ -229,3 +229,32 @@ def test_a_gif_subtitle_cuts_a_long_label_in_its_reading():
     rec = RunRecord(navigations=[(f"{long},b,c", 0, 4)])
     assert navigation_at(rec, 2) == f"navigation 1 of 1: circumcenter of {long}, b, c"
     assert navigation_at(rec, 2, short) == f"navigation 1 of 1: circumcenter of {short(long)}, b, c"
+
+
+def test_a_label_drawn_by_a_fallback_font_needs_no_notice(tmp_path, monkeypatch):
+    """Characters the default font lacks are drawn by an installed fallback font: here
+    STIXGeneral (shipped with matplotlib) stands in for a CJK font, for letters DejaVu Sans
+    has not (U+1D81, U+1D84)."""
+    from matplotlib import font_manager
+    from matplotlib.ft2font import FT2Font
+
+    letters = "\u1d81\u1d84"
+    dejavu = FT2Font(font_manager.findfont("DejaVu Sans", fallback_to_default=False))
+    assert not set(map(ord, letters)) & set(dejavu.get_charmap())  # DejaVu Sans lacks them
+    monkeypatch.setattr(_figure, "_REPORTED", set())
+    L = _relabelled(generate(6, seed=1), {0: letters})
+    try:
+        for fonts, notices in (((), 1), (("STIXGeneral",), 0)):
+            monkeypatch.setattr(_figure, "FALLBACK_FONTS", fonts)
+            _figure.fallback_fonts.cache_clear()
+            _figure._REPORTED.clear()
+            with warnings.catch_warnings(record=True) as seen:
+                warnings.simplefilter("always")
+                artists = plot_result(L, learn(L, "walk"))
+                save(artists[0].figure, tmp_path / f"f{len(fonts)}.png")
+            got = [w for w in seen if issubclass(w.category, MissingGlyphs)]
+            assert len(got) == notices, [str(w.message) for w in got]
+            assert not [w for w in seen if "missing from font" in str(w.message)]
+    finally:
+        monkeypatch.undo()
+        _figure.fallback_fonts.cache_clear()  # found again from the real list
