@@ -168,9 +168,11 @@ class Labels(Artist):
     leaders
         Whether a label with no room next to its point may sit farther out with a leader.
     outward
-        For each label, a direction ``(dx, dy)`` (data coordinates) its spots next to the
-        point are tried in, nearest first (the way out of a hull at its vertex), or
-        ``(0, 0)`` for the usual order; by default none.
+        For each label, a direction ``(dx, dy)`` (data coordinates: the way out of a hull
+        at its vertex), or ``(0, 0)`` for none (the default for all): a label with one
+        takes spots on that side of its point only, nearest to it first, next to the
+        point or farther out with a leader straight out; with none free there, any spot
+        next to the point rather than be left out.
     lines
         Segments ``(m, 2, 2)`` (data coordinates) no label may cross, such as the hull's
         edges, nor a leader; a label that finds no spot clear of them then takes one next
