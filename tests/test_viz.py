@@ -593,7 +593,8 @@ def test_a_gif_legend_shows_the_faded_paths_in_their_colours(walk_run):
 
     world, robot, _ = walk_run
     r = _Renderer(world, world.record(robot), 6.4, 100)
-    legend = r.fig.legends[0]
+    r.frame(len(world.record(robot).trajectory) - 1)  # the last frame: every entry
+    (legend,) = r.fig.legends
     texts = [t.get_text() for t in legend.get_texts()]
     assert "path of the last 3 navigations, faded" in texts
     assert EARLIER_WORDS in texts  # the viewer's words (test_viewer_browser)
@@ -684,6 +685,11 @@ def test_a_patrol_animation_draws_W_once_the_robot_knows_it(patrol_run, tmp_path
     assert known > 0
     r.frame(max(known - 1, 0))
     assert r.patrol and not any(a.get_visible() for a in r.patrol)  # not yet known
+    before = [t.get_text() for t in r.fig.legends[0].get_texts()]  # nor named in the legend
+    assert not any(t.startswith("patrol set W") for t in before) and PROTECTED_WORDS in before
+    r.frame(known)
+    assert all(a.get_visible() for a in r.patrol)
+    assert any(t.get_text().startswith("patrol set W") for t in r.fig.legends[0].get_texts())
     last = np.asarray(r.frame(len(rec.trajectory) - 1)).astype(int)
     assert all(a.get_visible() and a in r.ax.patches for a in r.patrol)
     ring = np.array([world.landmarks[x] for x in patrol.cycle])
@@ -906,31 +912,61 @@ def test_landmarks_from_points_plot_small_sets():
     assert len(preimage_faces(L)) == arrangement_face_count(L) == 6
 
 
-@pytest.mark.parametrize("scale, shift", [(1e-200, 5e-199), (1e250, 0.0), (1.0, 1e12)])
+@pytest.mark.parametrize(
+    "scale, shift", [(1e-200, 5e-199), (1e250, 0.0), (1.0, 1e12), (1.0, -5e15), (1e-9, 0.0)]
+)
 def test_a_preimage_map_far_from_unit_coordinates_is_drawn_from_a_similar_copy(scale, shift):
     """The distance ordering is invariant under translation and scaling: the map of a set
-    at 1e-200 (where the float geometry breaks down), at 1e250 or 1e12 from the origin is
-    that of the same set near the origin, and the picture says it is scaled."""
+    at 1e-200 (where the float geometry breaks down), at 1e250, 1e12 or -5e15 from the
+    origin is that of the same set near the origin, and the picture says how it is drawn,
+    by the rule of every picture (shift_for): a set 1e-9 across is drawn as it is, as
+    ``learn --plot`` draws it."""
+    from fractions import Fraction
+
+    from distorder.viz._figure import shift_for
+
     L = generate(6, seed=3)
     far = Landmarks(L.labels, L.xy * scale + shift)
     copy, note = drawable(far)
-    assert note is not None and note.startswith("coordinates scaled")
     assert len(preimage_faces(copy)) == len(preimage_faces(L))
     assert drawable(L) == (L, None)
-    # the note says how the copy was made: each drawn point is (x - cx) * k, (y - cy) * k
-    # (its centre was rounded to three digits: at 1e15 + 2.5 it said 1e+15)
-    m = re.fullmatch(r"coordinates scaled: \(x - (\S+)\) \* (\S+), \(y - (\S+)\) \* (\S+)", note)
-    assert m is not None, note
-    cx, kx, cy, ky = map(float, m.groups())
-    assert np.allclose(copy.xy, (far.xy - (cx, cy)) * (kx, ky), rtol=2e-3, atol=0)
-
-
-def test_the_scaled_preimage_maps_note_names_its_centre_exactly():
-    pts = [(1e15, 1e15), (1e15 + 1, 1e15), (1e15, 1e15 + 3), (1e15 + 5, 1e15 + 7)]
-    _, note = drawable(Landmarks.from_points(pts))
-    assert note == (
-        "coordinates scaled: (x - 1000000000000002.5) * 14.3, (y - 1000000000000003.5) * 14.3"
+    rule = shift_for(far)
+    if scale == 1e-9:
+        assert rule is None and note is None and copy == far
+        return
+    # the note names the axes as Shift names them: "x - 1e12", "x + 5e15", "x / 1e-199"
+    assert note == f"coordinates drawn as {rule.label('x')}, {rule.label('y')}"
+    assert " - -" not in note and "e+" not in note
+    m = re.fullmatch(
+        r"coordinates drawn as \(?x(?: ([-+]) (\S+?))?\)?(?: / (\S+))?, "
+        r"\(?y(?: ([-+]) (\S+?))?\)?(?: / (\S+))?",
+        note,
     )
+    assert m is not None, note
+    sx, ox, kx, sy, oy, ky = m.groups()
+    origin = [(-1 if s == "+" else 1) * float(o) if o else 0.0 for s, o in ((sx, ox), (sy, oy))]
+    k = [float(v) if v else 1.0 for v in (kx, ky)]
+    # each drawn point is the exact (x - ox) / k, rounded: read back from the note
+    for (x, y), (u, v) in zip(far.xy, copy.xy, strict=True):
+        for c, o, kk, d in ((x, origin[0], k[0], u), (y, origin[1], k[1], v)):
+            want = float((Fraction(float(c)) - Fraction(o)) / Fraction(kk))
+            assert d == pytest.approx(want, rel=1e-12, abs=1e-12)
+
+
+def test_the_preimage_map_and_the_result_picture_draw_a_set_alike():
+    """One rule: the preimage map names its axes as learn --plot names them."""
+    far = Landmarks.from_points([(-5e15, 3.0), (-5e15 + 4, 3.5), (-5e15 + 1, 6.0), (-5e15 + 3, 5)])
+    pre = plot_preimages(far, quiet=True)[0].axes
+    res = plot_result(far, distorder_learn(far, "walk"))[0].axes
+    assert pre.get_xlabel() == res.get_xlabel() == "x + 5e15"
+    assert pre.get_ylabel() == res.get_ylabel()
+
+
+def test_the_scaled_preimage_maps_note_names_its_origin_exactly():
+    pts = [(1e15, 1e15), (1e15 + 1, 1e15), (1e15, 1e15 + 3), (1e15 + 5, 1e15 + 7)]
+    copy, note = drawable(Landmarks.from_points(pts))
+    assert note == "coordinates drawn as x - 1e15, y - 1e15"
+    assert copy.xy.tolist() == [[0, 0], [1, 0], [0, 3], [5, 7]]
 
 
 def test_a_preimage_map_of_distances_spanning_too_much_is_refused(tmp_path, capsys):
@@ -1138,10 +1174,11 @@ def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_r
     for result in (res, guess):
         data = viewer_data(world, record, result)
         r = _Renderer(world, record, 6.4, 100, result=result)
+        last = len(record.trajectory) - 1
+        r.frame(last)
         legend = [t.get_text() for t in r.fig.legends[0].get_texts()]
         assert EDGE_WORDS["learned"] in legend
         assert (EDGE_WORDS["wrong"] in legend) == (result is guess) == bool(data["missing"])
-        last = len(record.trajectory) - 1
         for idx in (0, *navigation_ends(record), last):
             img = np.asarray(r.frame(idx)).astype(int)
             shown = {(e["a"], e["b"]) for e in data["edges"] if e["vertex"] <= idx}
@@ -1150,6 +1187,12 @@ def test_a_gif_draws_each_learned_edge_from_the_frame_the_viewer_draws_it(walk_r
             assert _drawn_edges(world, r.wrong) == wrong
             missing = {(e["a"], e["b"]) for e in data["missing"]} if idx == last else set()
             assert _drawn_edges(world, r.missing) == missing
+            # the legend names only what this frame draws
+            (box,) = r.fig.legends
+            words = [t.get_text() for t in box.get_texts()]
+            assert (EDGE_WORDS["learned"] in words) == bool(shown - wrong)
+            assert (EDGE_WORDS["wrong"] in words) == bool(wrong)
+            assert (EDGE_WORDS["missing"] in words) == bool(missing)
             bb, h = r.ax.get_window_extent(), img.shape[0]  # the map, not the legend's swatch
             on_map = img[round(h - bb.y1) : round(h - bb.y0), round(bb.x0) : round(bb.x1)]
             grey = np.abs(on_map - np.array(Image.new("RGB", (1, 1), EDGE).getpixel((0, 0))))

@@ -43,15 +43,16 @@ from PIL import Image
 from ..progress import progress
 from ..world import World
 from ..world.record import RunRecord
-from ._figure import atomic_path, drawn_landmarks, new_figure
+from ._figure import atomic_path, drawn_landmarks, glyph_notice, new_figure
 from .html import write_viewer
-from .labels import SIZES
+from .labels import SIZES, short
 from .preimages import label_axes, plot_landmarks
 from .result import EDGE, EDGE_WORDS, ERROR, PROTECTED, edges_found, plot_protected
 from .tasks import GREEDY, plot_patrol_set
 from .trajectory import (
     EARLIER_WORDS,
     MOTION_COLOURS,
+    MOTION_NAMES,
     NAVIGATION_COLOUR,
     drawn_points,
     frame_indices,
@@ -280,6 +281,7 @@ class _Renderer:
         self.pts = drawn_points(world, record, shift)
         self.record = record
         self.segs, kinds, self.starts = segments(world, record, self.pts)
+        self.kinds = kinds
         self.colours = [MOTION_COLOURS[k] for k in kinds]
         self.ends = navigation_ends(record)
         self.recent = recent
@@ -317,6 +319,12 @@ class _Renderer:
             fw = left + aw + 0.3 + 3.4
             fh = top + max(ah, (ih + 0.35 if ih else 0.0) + legend_h) + bottom
         self.fig = fig = new_figure(fw, fh, dpi)
+        self.legend_at = (
+            (left / fw, (legend_h + 0.1) / fh)
+            if wide
+            else ((left + aw + 0.3) / fw, (fh - top - (ih + 0.35 if ih else 0.0)) / fh)
+        )
+        self.legend_cols = 3 if wide else 1
         ax = fig.add_axes((left / fw, (fh - top - ah) / fh, aw / fw, ah / fh))
         ax.set_xlim(view[0], view[2])
         ax.set_ylim(view[1], view[3])
@@ -377,7 +385,9 @@ class _Renderer:
             inset.add_collection(LineCollection(list(self.segs), colors="0.85", linewidths=0.6))
             inset.scatter(L.xy[:, 0], L.xy[:, 1], s=3, c="black", zorder=3)
             inset.add_patch(
-                Rectangle((view[0], view[1]), w, h, fill=False, ec=FRAME, lw=1.0, zorder=4)
+                Rectangle(
+                    (view[0], view[1]), w, h, fill=False, ec=FRAME, ls=FRAME_STYLE, lw=1.0, zorder=4
+                )
             )
             self.inset_lines = LineCollection([], linewidths=0.8, zorder=3)
             inset.add_collection(self.inset_lines)
@@ -385,21 +395,13 @@ class _Renderer:
                 [], [], marker="o", ms=6, mfc=ROBOT, mec="black", ls="", zorder=6
             )
             self.inset = inset
-        fig.legend(
-            handles=handles,
-            labels=[(h[0] if isinstance(h, tuple) else h).get_label() for h in handles],
-            handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
-            loc="upper left",
-            bbox_to_anchor=(
-                (left / fw, (legend_h + 0.1) / fh)
-                if wide
-                else (x_side, (fh - top - (ih + 0.35 if ih else 0.0)) / fh)
-            ),
-            ncols=3 if wide else 1,
-            fontsize=8,
-            frameon=False,
-            borderaxespad=0.0,
-        )
+        # each entry of the legend from the frame that first draws what it names (the
+        # patrol's W from the navigation after which the robot knows it, the edges not
+        # learned at the end); the room is kept for all of them
+        self.handles = handles
+        self.since = [self._since(h) for h in handles]
+        self.legend: Any = None
+        self.shown_entries: tuple[int, ...] | None = None
         self.ax = ax
         mid = (left + aw / 2) / fw
         self.title = fig.text(mid, 1 - 0.1 / fh, "", ha="center", va="top", fontsize=10.5)
@@ -419,9 +421,65 @@ class _Renderer:
             a.set_animated(True)
         self.background: Any = None
 
+    def _since(self, handle: Any) -> int:
+        """The first trajectory vertex whose frame draws what a legend entry names (past
+        the last vertex: none does)."""
+        label = (handle[0] if isinstance(handle, tuple) else handle).get_label()
+        never = len(self.record.trajectory)
+        ends = self.ends
+        if label in MOTION_NAMES.values():  # a segment is drawn once the robot passes it
+            kind = next(k for k, w in MOTION_NAMES.items() if w == label)
+            drawn = [s + 1 for s, k in zip(self.starts, self.kinds, strict=True) if k == kind]
+            return min(drawn, default=never)
+        if label == "circumcenter reached":
+            return ends[0] if ends else never
+        if isinstance(handle, tuple):  # the faded path of the last navigations done
+            return ends[0] if ends else never
+        if label == EARLIER_WORDS:  # the path before them
+            return ends[self.recent] if len(ends) > self.recent else never
+        if label in (BEYOND, "robot"):  # the diamond beyond the map, the dot on it
+            v = self.view
+            x, y = self.pts[:, 0], self.pts[:, 1]
+            out = (x < v[0]) | (x > v[2]) | (y < v[1]) | (y > v[3])
+            at = np.flatnonzero(out if label == BEYOND else ~out)
+            return int(at[0]) if len(at) else never
+        if label == EDGE_WORDS["learned"]:
+            return min((e.vertex for e in self.found if not e.wrong), default=never)
+        if label == EDGE_WORDS["wrong"]:
+            return min((e.vertex for e in self.found if e.wrong), default=never)
+        if label == EDGE_WORDS["missing"]:
+            return never - 1
+        if label.startswith("patrol set W"):
+            return self.known
+        return 0  # the robot, the landmarks, the protected rings, the inset's frame
+
+    def _show_legend(self, idx: int) -> None:
+        """The legend of the entries whose marks frame ``idx`` draws (redrawn, with the
+        still background, when that set changes)."""
+        entries = tuple(i for i, f in enumerate(self.since) if f <= idx)
+        if entries == self.shown_entries:
+            return
+        if self.legend is not None:
+            self.legend.remove()
+        handles = [self.handles[i] for i in entries]
+        self.legend = self.fig.legend(
+            handles=handles,
+            labels=[(h[0] if isinstance(h, tuple) else h).get_label() for h in handles],
+            handler_map={tuple: HandlerTuple(ndivide=None, pad=0.0)},
+            loc="upper left",
+            bbox_to_anchor=self.legend_at,
+            ncols=self.legend_cols,
+            fontsize=8,
+            frameon=False,
+            borderaxespad=0.0,
+        )
+        self.shown_entries = entries
+        self.background = None  # the legend is part of the still background
+
     def frame(self, idx: int, shown: tuple[int, int] | None = None) -> Image.Image:
         """The picture at trajectory vertex ``idx``; ``shown`` is ``(k, n)`` when it is the
         ``k``-th of ``n`` frames (counted from 1, as the HTML viewer counts)."""
+        self._show_legend(idx)
         k = int(np.searchsorted(self.starts, idx))
         ends = [e for e in self.ends if e <= idx]
         # the path since the last circumcenter reached is bold, the last few navigations
@@ -456,16 +514,16 @@ class _Renderer:
             self.inset_lines.set_colors(self.colours[:k])
             self.inset_robot.set_data([x], [y])
         vertex = self.record.trajectory[idx]
-        self.title.set_text(navigation_at(self.record, idx))
+        self.title.set_text(navigation_at(self.record, idx, short))
         groups = vertex.at.groups()
-        reading = " < ".join(" = ".join(g) for g in groups[:3]) + (
+        reading = " < ".join(" = ".join(map(short, g)) for g in groups[:3]) + (
             " < ..." if len(groups) > 3 else ""
         )
         # the reading of the landmarks the robot tracks, not the nearest of all (the
         # viewer lists those apart); steps and frames counted from 1, the last = the total
         step = f"step {idx + 1} of {len(self.record.trajectory)}"
         self.subtitle.set_text(
-            f"{motion_words(vertex.motion)}   ·   reading (tracked): {reading}   ·   "
+            f"{motion_words(vertex.motion, short)}   ·   reading (tracked): {reading}   ·   "
             + (f"frame {shown[0]} of {shown[1]} ({step})" if shown else step)
         )
         # blitting: the still parts (axes, labels, legend) are drawn once, then each frame
@@ -481,8 +539,12 @@ class _Renderer:
         return Image.fromarray(rgba[..., :3].copy())
 
 
+BEYOND = "robot beyond the map's edge"
+"""The legend's words for the robot drawn at the map's edge (a diamond), beyond it."""
 ROBOT = "#ffeb3b"
-FRAME = "#1565c0"
+FRAME = "#000000"
+FRAME_STYLE = (0, (3.0, 2.0))
+"""The inset's frame of the map: black, dashed (in the blue of TOWARD it read as a path)."""
 FAINT = "#9e9e9e"
 
 
@@ -500,7 +562,7 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
                 mfc=ROBOT,
                 mec="black",
                 ls="",
-                label="robot beyond the map's edge",
+                label=BEYOND,
             )
         )
     marks = legend_handles(kinds, navigations=navigations)
@@ -516,7 +578,11 @@ def _legend(kinds: list[str], navigations: bool, inset: bool, recent: int) -> li
     handles += [faded] if recent else []
     handles.append(Line2D([], [], color=FAINT, lw=0.6, alpha=0.5, label=EARLIER_WORDS))
     if inset:
-        handles.append(Line2D([], [], color=FRAME, lw=1, label="the map's frame (in the inset)"))
+        handles.append(
+            Line2D(
+                [], [], color=FRAME, lw=1, ls=FRAME_STYLE, label="the map's frame (in the inset)"
+            )
+        )
     return handles
 
 
@@ -624,6 +690,12 @@ def animate(
         return write_viewer(p, world, record, result=result, patrol=patrol, recent=recent)
     frames = frame_indices(len(record.trajectory), navigation_ends(record), budget)
     r = _Renderer(world, record, size, dpi, patrol=patrol, recent=recent, result=result)
+    with glyph_notice(r.fig):  # one notice of characters no font has, not one per glyph
+        return _write(p, r, frames, fps, quiet)
+
+
+def _write(p: Path, r: _Renderer, frames: list[int], fps: float, quiet: bool) -> int:
+    """Render the frames into the GIF or MP4 at ``p``; the number written."""
     last = r.frame(frames[-1], (len(frames), len(frames)))
     if p.suffix.lower() not in (".gif", ".mp4"):
         raise ValueError(f"{p}: animations are .gif, .mp4 or .html")

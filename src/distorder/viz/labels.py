@@ -57,6 +57,7 @@ from numpy.typing import NDArray
 from shapely.geometry import Polygon, box
 
 from .._words import many
+from ._figure import fallback_fonts, with_fallbacks
 
 __all__ = [
     "AROUND",
@@ -67,10 +68,12 @@ __all__ = [
     "NAMED",
     "NEAR",
     "SIZES",
+    "LONGEST",
     "Labels",
     "Placed",
     "add_labels",
     "omitted_words",
+    "short",
 ]
 
 Spot = tuple[float, float, str, str]  # offset in points, horizontal and vertical alignment
@@ -164,6 +167,19 @@ class Labels(Artist):
         A label with a region gets no leader.
     leaders
         Whether a label with no room next to its point may sit farther out with a leader.
+    outward
+        For each label, a direction ``(dx, dy)`` (data coordinates: the way out of a hull
+        at its vertex), or ``(0, 0)`` for none (the default for all): a label with one
+        takes spots on that side of its point only, nearest to it first, next to the
+        point or farther out with a leader straight out; with none free there, any spot
+        next to the point rather than be left out.
+    lines
+        Segments ``(m, 2, 2)`` (data coordinates) no label may cross, such as the hull's
+        edges, nor a leader; a label that finds no spot clear of them then takes one next
+        to its point that crosses them rather than be left out.
+    after
+        Labels of the same axes laid out first, whose boxes these keep clear of (a
+        preimage map's readings clear of its landmarks' labels).
     note
         Whether the figure says, under the axes, how many labels it left out.
     text
@@ -193,6 +209,9 @@ class Labels(Artist):
         within: Sequence[Polygon | None] | None = None,
         leaders: bool = True,
         note: bool = True,
+        outward: NDArray[np.float64] | None = None,
+        lines: NDArray[np.float64] | None = None,
+        after: Labels | None = None,
         zorder: float = 6,
         **text: Any,
     ) -> None:
@@ -204,6 +223,23 @@ class Labels(Artist):
         self.region_sizes = sorted({float(z) for z in sizes}, reverse=True)
         self.sizes = sorted({max(z, MIN_SIZE) for z in self.region_sizes}, reverse=True)
         self.spots = list(spots)
+        # each label's spots: with an outward direction, those on its side only (nearest
+        # to it first), unless no spot there is free (see _layout)
+        self.outward = np.zeros((len(self.texts), 2))
+        if outward is not None:
+            self.outward = np.asarray(outward, dtype=np.float64).reshape(-1, 2)
+        self.spot_order = [self.spots] * len(self.texts)
+        self.out_spots = [self.spots] * len(self.texts)
+        for i, (ux, uy) in enumerate(self.outward):
+            if ux or uy:
+                cos = [_cosine(sp[0], sp[1], float(ux), float(uy)) for sp in self.spots]
+                order = [self.spots[k] for k in np.argsort([-c for c in cos], kind="stable")]
+                self.spot_order[i] = order
+                self.out_spots[i] = [sp for sp in order if _cosine(sp[0], sp[1], ux, uy) > 0]
+        self._strict = True
+        self.after = after
+        segs = np.empty((0, 2, 2)) if lines is None else np.asarray(lines, np.float64)
+        self.lines = segs.reshape(-1, 2, 2)
         self.obstacles = self.xy if obstacles is None else np.asarray(obstacles).reshape(-1, 2)
         self.radius = radius
         self.within = list(within) if within is not None else [None] * len(self.texts)
@@ -213,10 +249,13 @@ class Labels(Artist):
         # (any Text property a caller passes; matplotlib checks them, not this class);
         # not snapped: a text with a halo is drawn as paths, and Agg snaps the straight
         # strokes of "F" or "E" to whole pixels, where the thin bars of a small one vanish
+        # characters its font lacks fall back to another installed font (CJK labels)
+        fonts = {"fontfamily": with_fallbacks()} if fallback_fonts() else {}
         self.text_props: dict[str, Any] = {
             "color": "black",
             "path_effects": halo,
             "snap": False,
+            **fonts,
         } | text
         self.set_zorder(zorder)
         self.set_clip_on(False)  # the note sits under the axes (and counts in a tight bbox)
@@ -275,6 +314,8 @@ class Labels(Artist):
         points = obst if self.obstacles is self.xy else np.concatenate([obst, anchors])
         frame = ax.bbox.bounds
         to_data = ax.transData.inverted()
+        m = self.lines.reshape(-1, 2)
+        lines = ax.transData.transform(m).reshape(-1, 4) if len(m) else _NO_LINES
         # crowded anchors choose first: count the others within 40 points
         if len(anchors) > 1:
             d = np.hypot(*(anchors[:, None, :] - anchors[None, :, :]).transpose(2, 0, 1))
@@ -286,7 +327,10 @@ class Labels(Artist):
         order = sorted(range(len(self.texts)), key=lambda i: (-int(crowd[i]), i))
 
         def attempt(order: list[int]) -> dict[int, _Spot]:
-            room = _Room(frame, obst, points, self.radius * px, NEAR * px)
+            room = _Room(frame, obst, points, self.radius * px, NEAR * px, lines)
+            if self.after is not None:  # the boxes of the labels laid out first
+                room.boxes = np.array([p.box for _, p in self.after._layout(renderer)])
+                room.boxes = room.boxes.reshape(-1, 4)
             found: dict[int, _Spot] = {}
             failed = 0
             for i in order:  # next to the point, else farther out with a leader
@@ -295,6 +339,11 @@ class Labels(Artist):
                     away = anchors[i] - anchors[near[i]].mean(axis=0)
                     spot = self._far(i, anchors[i], away, room, px, renderer)
                     failed += spot is None
+                if spot is None and (len(lines) or np.any(self.outward[i])):
+                    # across a line, or on the inner side, rather than left out
+                    room.lines, self._strict = _NO_LINES, False
+                    spot = self._next_to(i, anchors[i], room, px, renderer, to_data)
+                    room.lines, self._strict = lines, True
                 if spot is not None:
                     found[i] = spot
                     room.take(spot)
@@ -346,6 +395,7 @@ class Labels(Artist):
                 0,
                 omitted_words(self.omitted),
                 fontsize=8,
+                fontfamily=self.text_props.get("fontfamily"),
                 color="0.3",
                 style="italic",
                 ha="right",
@@ -370,7 +420,7 @@ class Labels(Artist):
         for size in self.sizes if region is None else self.region_sizes:
             w, h = self._measure(self.texts[i], size, renderer)
             cands: list[_Spot] = []
-            for dx, dy, ha, va in self.spots:
+            for dx, dy, ha, va in (self.out_spots if self._strict else self.spot_order)[i]:
                 x, y = float(anchor[0]) + dx * px, float(anchor[1]) + dy * px
                 x0, y0 = x - _X0[ha] * w, y - _Y0[va] * h
                 cands.append(
@@ -403,18 +453,24 @@ class Labels(Artist):
         ax_, ay_ = float(anchor[0]), float(anchor[1])
         if not (left <= ax_ <= left + fw and bottom <= ay_ <= bottom + fh):
             return None  # a point out of view gets no leader into the view
+        out = self.outward[i]
+        if np.any(out):  # straight out (of a hull), and only on that side
+            away = out
         phi = math.atan2(float(away[1]), float(away[0])) if np.any(away) else math.pi / 4
         turn = 2 * np.pi * np.arange(DIRECTIONS) / DIRECTIONS
-        turn = turn[
-            np.argsort(np.abs(np.remainder(turn - phi + np.pi, 2 * np.pi) - np.pi), kind="stable")
-        ]
+        off = np.abs(np.remainder(turn - phi + np.pi, 2 * np.pi) - np.pi)  # from phi
+        by = np.argsort(off, kind="stable")
+        turn, off = turn[by], off[by]
+        if np.any(out):
+            turn = turn[off < np.pi / 2]
+        n = len(turn)
         c, s = np.cos(turn), np.sin(turn)
         # the side of the box the spot is on: its left, middle or right; bottom, middle, top
         fx = np.where(c > 0.5, 0.0, np.where(c < -0.5, 1.0, 0.5))
         fy = np.where(s > 0.5, 0.0, np.where(s < -0.5, 1.0, 0.5))
         wh = np.array([self._measure(self.texts[i], size, renderer) for size in self.sizes])
-        w = np.repeat(wh[:, 0], DIRECTIONS)
-        h = np.repeat(wh[:, 1], DIRECTIONS)
+        w = np.repeat(wh[:, 0], n)
+        h = np.repeat(wh[:, 1], n)
         fx, fy = np.tile(fx, len(self.sizes)), np.tile(fy, len(self.sizes))
         c, s = np.tile(c, len(self.sizes)), np.tile(s, len(self.sizes))
         for dist in LEADS:  # a ring at a time: most labels find a spot on the first
@@ -425,7 +481,7 @@ class Labels(Artist):
             hit = np.flatnonzero(room.free(boxes, anchor, leaders))
             if len(hit):
                 k = int(hit[0])
-                size = self.sizes[k // DIRECTIONS]
+                size = self.sizes[k // n]
                 ha = "left" if fx[k] == 0 else "right" if fx[k] == 1 else "center"
                 va = "bottom" if fy[k] == 0 else "top" if fy[k] == 1 else "center"
                 b = tuple(float(v) for v in boxes[k])
@@ -468,6 +524,21 @@ class Labels(Artist):
 NAMED = (5, 3)
 """The labels a note names: all of them up to the first number left out, else the second
 number of them and how many more (the HTML viewer's note follows the same rule)."""
+LONGEST = 24
+"""The most characters of a label a note or a legend writes: a longer one is cut, with an
+ellipsis (a 300-character label in full stretched a picture to 2459 pixels)."""
+
+
+def short(label: str, longest: int = LONGEST) -> str:
+    """A label as a note or a legend writes it: at most ``longest`` characters, a longer
+    one cut with an ellipsis (the HTML viewer's note cuts alike).
+
+    Examples
+    --------
+    >>> short("Vaduz"), short("x" * 30)
+    ('Vaduz', 'xxxxxxxxxxxxxxxxxxxxxxx…')
+    """
+    return label if len(label) <= longest else label[: longest - 1] + "…"
 
 
 def omitted_words(omitted: Sequence[str]) -> str:
@@ -479,12 +550,23 @@ def omitted_words(omitted: Sequence[str]) -> str:
     '2 labels not shown (no room): Vaduz, San Marino'
     >>> omitted_words([f"l{k}" for k in range(40)])
     '40 labels not shown (no room): l0, l1, l2 and 37 more'
+    >>> omitted_words(["a" * 300])
+    '1 label not shown (no room): aaaaaaaaaaaaaaaaaaaaaaa…'
     """
     n = len(omitted)
     words = f"{many(n, 'label')} not shown (no room): "
     if n <= NAMED[0]:
-        return words + ", ".join(omitted)
-    return words + ", ".join(omitted[: NAMED[1]]) + f" and {n - NAMED[1]} more"
+        return words + ", ".join(map(short, omitted))
+    return words + ", ".join(map(short, omitted[: NAMED[1]])) + f" and {n - NAMED[1]} more"
+
+
+_NO_LINES = np.empty((0, 4))
+
+
+def _cosine(ax_: float, ay: float, bx: float, by: float) -> float:
+    """The cosine of the angle between two directions (0 if either is none)."""
+    n = math.hypot(ax_, ay) * math.hypot(bx, by)
+    return (ax_ * bx + ay * by) / n if n else 0.0
 
 
 def _px(renderer: RendererBase) -> float:
@@ -514,9 +596,11 @@ class _Room:
         points: NDArray[np.float64],
         r: float,
         near: float,
+        lines: NDArray[np.float64] = _NO_LINES,
     ) -> None:
         self.frame, self.obstacles, self.points = frame, obstacles, points
         self.r, self.near = r, near
+        self.lines = lines  # segments no label or leader may cross (display space)
         self.boxes = np.empty((0, 4))
         self.leaders = np.empty((0, 4))
 
@@ -585,6 +669,8 @@ class _Room:
             return ok
         if len(self.leaders) and not keep(~_hits(near(self.leaders, 0.0), boxes[idx]).any(0)):
             return ok
+        if len(self.lines) and not keep(~_hits(near(self.lines, 0.0), boxes[idx]).any(0)):
+            return ok
         if leaders is not None:  # the leader crosses no label, passes by no point and
             # crosses no other leader
             if not keep(~_hits(leaders[idx], near(self.boxes, 0.0, True)).any(axis=1)):
@@ -595,6 +681,10 @@ class _Room:
                 return ok
             if len(self.leaders) and not keep(
                 ~_cross(leaders[idx], near(self.leaders, 0.0, True)).any(axis=1)
+            ):
+                return ok
+            if len(self.lines) and not keep(
+                ~_cross(leaders[idx], near(self.lines, 0.0, True)).any(axis=1)
             ):
                 return ok
         ok[idx] = True

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, NamedTuple
 
+import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
@@ -38,11 +39,14 @@ __all__ = [
     "EDGE_WORDS",
     "GRAPH_BANDS",
     "ERROR",
+    "HULL",
+    "HULL_ROOM",
     "PROTECTED",
     "PROTECTED_WORDS",
     "UNSETTLED",
     "Found",
     "edges_found",
+    "hull_margins",
     "noisy_words",
     "plot_protected",
     "plot_result",
@@ -57,18 +61,44 @@ PROTECTED_WORDS = "protected landmarks"
 """Their legend entry, in every picture of a patrol and in the HTML viewer (a user knows
 them as the landmarks given to ``--protect``, not as the paper's ``M``)."""
 
+HULL_ROOM = 34.0
+"""The room (points) a picture with a hull leaves between the data and the frame at
+least, for the labels outside the hull (matplotlib's 5% margin left a wide map 10 points
+above and below)."""
+
+
+def hull_margins(landmarks: Landmarks, long_side: float = 8.0) -> tuple[float, float]:
+    """The x and y margins (shares of the extent, 5% at least) that leave :data:`HULL_ROOM`
+    points around the landmarks on a fitted figure (whose long side is ``long_side``
+    inches: :func:`~distorder.viz._figure.fit_figure`).
+
+    Examples
+    --------
+    >>> wide = Landmarks.from_points([(0, 0), (70, 0), (35, 30)])
+    >>> [round(m, 3) for m in hull_margins(wide)]
+    [0.059, 0.138]
+    """
+    w, h = (float(v) or 1.0 for v in np.ptp(landmarks.xy, axis=0))
+    per_point = max(w, h) / (72 * long_side)  # data units a point
+    return max(0.05, HULL_ROOM * per_point / w), max(0.05, HULL_ROOM * per_point / h)
+
+
+HULL = "#1565c0"
+"""The colour of the hull cycle (in :data:`ERROR` where it differs from the true hull)."""
 UNSETTLED = "#ff8f00"
 """The colour of the edges a noisy run could not settle."""
 EDGE = "#555555"
 """The colour of a learned edge in an animation (GIF, MP4 and the HTML viewer alike)."""
 GRAPH_BANDS = {
     "gabriel": ("Gabriel graph", "#74c476", 8.0),
-    "rng": ("relative neighbourhood graph", "#6baed6", 5.0),
-    "nn": ("nearest-neighbour graph", "#9e4fb0", 2.5),
+    "rng": ("relative neighbourhood graph", "#f0e442", 5.0),
+    "nn": ("nearest-neighbour graph", "#cc79a7", 2.5),
 }
 """The proximity graphs ``learn --graphs`` learns, as bands beneath the Delaunay edges:
 name, colour and width, the widest first. Each lies in the next (NN in RNG in Gabriel in
-Delaunay), so an edge shows the band of every graph it is in."""
+Delaunay), so an edge shows the band of every graph it is in: pink in yellow in green
+(Okabe and Ito's yellow and reddish purple, told apart by colour-blind eyes too; the
+RNG's light blue was taken for the hull's blue on hull edges)."""
 EDGE_WORDS = {
     "learned": "Delaunay edge learned",
     "wrong": "learned, not Delaunay",
@@ -338,7 +368,7 @@ def plot_result(
         )
     if cyc:
         ok = verification is None or verification.hull_matches
-        colour = "#1565c0" if ok else ERROR
+        colour = HULL if ok else ERROR
         ring = [landmarks[x] for x in cyc] + [landmarks[cyc[0]]]
         artists.append(
             ax.plot(*zip(*ring, strict=True), color=colour, lw=2.4, zorder=3, alpha=0.8)[0]
@@ -358,7 +388,7 @@ def plot_result(
         drawn, entry = plot_patrol_set(landmarks, patrol, true_hull(given, patrol), ax)
         artists.extend(drawn)
         handles.append(entry)
-    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES, hull=cyc))
     if protect:
         ring, handle = plot_protected(landmarks, protect, ax)
         artists.append(ring)
@@ -366,6 +396,8 @@ def plot_result(
     if verification is None:
         handles.append(Line2D([], [], ls="", label="(not verified: no errors marked)"))
     ax.set_aspect("equal")
+    if cyc:  # room between the hull and the frame for the labels outside it
+        ax.margins(*hull_margins(landmarks))
     ax.autoscale_view()
     label_axes(ax, given, xlabel, ylabel)
     if shift is not None:

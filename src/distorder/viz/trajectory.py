@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 from bisect import bisect_left
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -180,9 +180,10 @@ def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list
     return sorted(chosen)[:budget] if len(chosen) > budget else sorted(chosen)
 
 
-def navigation_at(record: RunRecord, idx: int) -> str:
+def navigation_at(record: RunRecord, idx: int, name: Callable[[str], str] = str) -> str:
     """In words, which navigation vertex ``idx`` belongs to: "navigation 12 of 46:
-    circumcenter of a, b, c", or where it is between them.
+    circumcenter of a, b, c", or where it is between them; labels written by ``name``
+    (as :func:`motion_words`).
 
     Examples
     --------
@@ -202,20 +203,21 @@ def navigation_at(record: RunRecord, idx: int) -> str:
     k = bisect_left([end for _, _, end in navs], idx)
     if k == n:
         return f"after the last of {n} navigations"
-    name, start, _ = navs[k]
+    triple, start, _ = navs[k]
     if idx < start:
         return (
             f"before the first of {n} navigations"
             if k == 0
             else f"on the way to navigation {k + 1} of {n}"
         )
-    parts = name.split(",")
-    what = "circumcenter of " + ", ".join(parts) if len(parts) == 3 else name
+    parts = triple.split(",")
+    what = "circumcenter of " + ", ".join(map(name, parts)) if len(parts) == 3 else triple
     return f"navigation {k + 1} of {n}: {what}"
 
 
-def motion_words(motion: Any) -> str:
-    """A recorded motion in words.
+def motion_words(motion: Any, name: Callable[[str], str] = str) -> str:
+    """A recorded motion in words, its labels written by ``name`` (as they are, or cut:
+    :func:`~distorder.viz.labels.short`).
 
     Examples
     --------
@@ -227,8 +229,9 @@ def motion_words(motion: Any) -> str:
     if kind is None:
         return "stopped"
     if kind == "slide":
-        return f"along the bisector of {motion.a} and {motion.b}"
-    return f"TOWARD {motion.label}" if kind == "toward" else f"AWAY from {motion.label}"
+        return f"along the bisector of {name(motion.a)} and {name(motion.b)}"
+    label = name(motion.label)
+    return f"TOWARD {label}" if kind == "toward" else f"AWAY from {label}"
 
 
 def legend_handles(kinds: Iterable[str], *, navigations: bool = True) -> list[Line2D]:
