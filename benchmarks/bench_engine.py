@@ -11,7 +11,14 @@ triangulation of every seed, or halves from 1 until it does (a seed that fails e
 step's trial); the ratio is the polling engine's time over the exact engine's on all seeds
 at the largest such ``delta``.
 
+Accuracy of the polling engine (``--accuracy``, off by default: about 150 s of CPU for
+walk:20:40): a strategy learns ``generate(n, seed=s)`` for seeds 1 to ``k`` on the polling
+engine at its default step with the ideal sensor; it prints how many sets it got wrong (or
+could not finish) and the sensor events it took. The stops' refinement
+(:class:`~distorder.world.engine.polling.PollingEngine`) is what it measures.
+
     python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100] [--polling walk:20,paper:10]
+        [--accuracy walk:20:40,paper:8:20]
 """
 
 from __future__ import annotations
@@ -137,6 +144,23 @@ def polling_against_exact(
     return PollingTrial(None, exact, 0.0, wrong)
 
 
+def polling_accuracy(strategy: str, n: int, k: int) -> tuple[int, int, int, float]:
+    """``strategy`` on the polling engine at its default step, ideal sensor, on
+    ``generate(n, seed=s)`` for s = 1..k: the sets learned wrong, the runs that stopped
+    with an error, the sensor events of all runs and their CPU seconds."""
+    wrong = failed = events = 0
+    t0 = clock()
+    for seed in range(1, k + 1):
+        world = World(generate(n, seed=seed), check=False)
+        robot = world.robot(keep_trajectory=False, engine="polling")
+        try:
+            wrong += learn(robot, strategy).triangles != true_triangles(world.landmarks)
+        except MotionError:
+            failed += 1
+        events += robot.counters.sensor_events
+    return wrong, failed, events, clock() - t0
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=3.0)
@@ -145,6 +169,11 @@ def main() -> None:
         "--polling",
         default="walk:20,paper:10",
         help="strategy:n pairs for exact against polling ('' for none)",
+    )
+    ap.add_argument(
+        "--accuracy",
+        default="",
+        help="strategy:n:k triples: polling at its default step on seeds 1..k (e.g. walk:20:40)",
     )
     args = ap.parse_args()
     print(f"load average {_load()}")
@@ -184,6 +213,15 @@ def main() -> None:
             f"{head} largest correct delta = {delta:g} of those tried ({coarser}); exact "
             f"{exact:.3f} s, polling {polling:.2f} s: {ratio:,.0f} times "
             f"faster   (target: at least 100 times: {'met' if ratio >= 100 else 'NOT met'})"
+        )
+
+    for work in (w for w in args.accuracy.split(",") if w):
+        strategy, n_text, k_text = work.split(":")
+        wrong, failed, events, secs = polling_accuracy(strategy, int(n_text), int(k_text))
+        print(
+            f"polling at its default step, ideal sensor, {strategy} n = {n_text}, seeds "
+            f"1-{k_text}: wrong on {wrong}, stopped by an error on {failed}; {events:,} sensor "
+            f"events, {secs:.0f} s"
         )
 
     print(f"load average {_load()}")

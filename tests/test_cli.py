@@ -451,15 +451,15 @@ def test_learn_walk_on_the_shipped_real_world_sample(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_a_coarse_polling_rate_is_reported_not_hidden(tmp_path, capsys):
-    # at delta = 0.3 the readings near one circumcenter of this set mislead the robot: the
-    # learned triangles then do not tile a disk; verification says so (exit 1) with a hint
-    p = tmp_path / "u15.csv"
-    generate(15, seed=2).save(p)
-    args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "0.3"]
+    # at delta = 8 (4% of the extent) the readings near a circumcenter of this set mislead
+    # the robot: verification says so (exit 1) with a hint
+    p = tmp_path / "u20.csv"
+    generate(20, seed=2).save(p)
+    args = ["learn", str(p), "--strategy", "walk", "--engine", "polling", "--delta", "8"]
     assert main([*args, "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "DIFFERS from the exact Delaunay triangulation" in out
-    assert "stops within about --delta of a point" in out
+    assert "moves in straight legs of --delta" in out
     # the differences counted, a few named, all in --json (the line had every triangle)
     assert main([*args, "--quiet", "--json", str(tmp_path / "r.json")]) == 1
     line = next(x for x in capsys.readouterr().out.splitlines() if "verification" in x)
@@ -494,11 +494,11 @@ def test_a_polling_run_is_told_before_it_starts_that_a_circumcenter_is_out_of_it
 
 
 def test_a_polling_walk_whose_readings_contradict_each_other_fails_in_one_line(tmp_path, capsys):
-    # at delta = 12.9 (the largest allowed is 13.0 for this set) the walk would probe the same
-    # landmark across the same edge again, forever and without moving: now a run failure
+    # at delta = 19.21 (the largest allowed is 19.4 for this set) the walk would ask the same
+    # side test again, forever and without moving: now a run failure
     p = tmp_path / "u30.csv"
-    generate(30, seed=1).save(p)
-    args = ["learn", str(p), "--engine", "polling", "--delta", "12.9", "--quiet"]
+    generate(30, seed=13).save(p)
+    args = ["learn", str(p), "--engine", "polling", "--delta", "19.21", "--quiet"]
     assert main(args) == 3
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "contradict each other" in err[0] and "smaller --delta" in err[0]
@@ -904,12 +904,12 @@ def test_demo_draws_a_jpeg_too(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_a_patrol_is_not_computed_from_a_wrong_triangulation(tmp_path, capsys):
-    # as in test_a_coarse_polling_rate_is_reported_not_hidden: delta = 0.3 misleads the robot
+    # delta = 9.52 (5% of the extent) misleads the robot on this set
     p = tmp_path / "u15.csv"
-    L = generate(15, seed=2)
+    L = generate(15, seed=9)
     L.save(p)
     inner = next(lab for lab in L.labels if lab not in true_hull(L))
-    args = ["patrol", str(p), "--engine", "polling", "--delta", "0.3", "--protect", inner]
+    args = ["patrol", str(p), "--engine", "polling", "--delta", "9.52", "--protect", inner]
     assert main([*args, "--quiet"]) == 1
     assert "no patrol set computed" in capsys.readouterr().out
 
@@ -1009,9 +1009,10 @@ def test_a_patrol_misled_by_polling_is_a_run_failure_not_a_traceback(tmp_path, c
     from distorder.world.landmarks import generate
 
     p = tmp_path / "l.csv"
-    L = generate(15, seed=2)
+    L = generate(12, seed=9)
     p.write_text("x,y\n" + "\n".join(f"{x!r},{y!r}" for x, y in L.points()) + "\n")
-    code = main(["patrol", str(p), "--protect", "l7", "--engine", "polling", "--quiet"])
+    args = ["patrol", str(p), "--protect", "l2", "--engine", "polling", "--delta", "9.52"]
+    code = main([*args, "--quiet"])
     err = capsys.readouterr().err
     assert code == 3  # this set misleads it (a traceback before)
     assert "do not tile a disk" in err and "\n" not in err.strip()

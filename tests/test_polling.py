@@ -204,19 +204,22 @@ def test_a_correct_slide_at_a_fine_delta_is_within_the_default_budget(monkeypatc
         robot.run(farther, Rest(), track=("a", "b"))
 
 
-@pytest.mark.parametrize("delta", [11.0, 12.9, 14.0])
-def test_the_walk_misled_by_a_coarse_delta_stops_with_a_reason(delta):
+@pytest.mark.parametrize(("seed", "delta"), [(1, 20.0), (14, 18.78)])
+def test_the_walk_misled_by_a_coarse_delta_stops_with_a_reason(seed, delta):
     """A walk on the polling engine whose stops are so far from the points it means that its
     readings contradict each other stops, with a ContradictionError naming the test it would
-    repeat, instead of repeating it forever without moving (seen at these deltas on this
-    set: the probe of a missing landmark across a deferred edge came back to the same pair,
-    whose reading is remembered). With exact readings a probe never repeats (Facts 3-5)."""
+    repeat, instead of repeating it forever without moving (seen at these deltas, about a
+    tenth of the extent (width plus height), on these sets: the side test of a landmark across an
+    edge came back to the same reading, which is remembered; the stops' refinement places
+    stops within delta / 512, but a slide's straight legs are still delta long). With exact
+    readings a test never repeats (Facts 3-5)."""
     import signal
 
     from distorder.robot import ContradictionError
     from distorder.robot.strategies import learn
 
-    robot = World(generate(30, seed=1)).robot(keep_trajectory=False, engine="polling", delta=delta)
+    world = World(generate(30, seed=seed))
+    robot = world.robot(keep_trajectory=False, engine="polling", delta=delta)
 
     def hung(*_):  # pragma: no cover - only if the walk loops again
         raise AssertionError(f"the walk at delta={delta} ran for 60 s")

@@ -15,6 +15,7 @@ from distorder import generate, learn
 from distorder.robot import Equidistant
 from distorder.robot.strategies.noisy import navigation_budget
 from distorder.world import Landmarks, World
+from distorder.world.engine.polling import PollingEngine
 from distorder.world.landmarks import default_landmarks, load
 from distorder.world.scores import (
     boundary_vertices,
@@ -99,8 +100,8 @@ def test_flip_with_p_zero_is_the_exact_order():
 
 def test_the_flip_sensor_without_flips_does_not_lag():
     """With nothing to filter (p = 0) there is no moving window: "until l1 and l2 switch"
-    stops where the exact reading on the polling engine does, at the first poll past the
-    bisector, not ``polls // 2`` polls later (as it would with ``p > 0``)."""
+    stops at the first poll past the bisector (x = 5), not ``polls // 2`` polls later (as it
+    would with ``p > 0``). The ideal sensor's stop, refined, is nearer still."""
     L = Landmarks.from_points([(0, 0), (10, 0), (3, 20)])
     stops = []
     for sensor in (None, FlipSensor(p=0.0, polls=9), FlipSensor(p=0.0, polls=9, window=9)):
@@ -108,7 +109,9 @@ def test_the_flip_sensor_without_flips_does_not_lag():
         robot = world.robot("l1", engine="polling", delta=0.01)
         robot.toward("l2", until=Equidistant("l1", "l2"))
         stops.append(world.position(robot)[0])
-    assert stops[0] == stops[1] < stops[2]  # the window of 9 lags
+    delta = 0.01
+    assert 5 < stops[0] < stops[1] <= 5 + delta < stops[2]  # the window of 9 lags
+    assert stops[0] - 5 <= delta / PollingEngine.REFINE**PollingEngine.PAIR_LEVELS
     assert FlipSensor(p=0.1, polls=9).width == 9
 
 

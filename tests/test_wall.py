@@ -23,7 +23,10 @@ from distorder.robot.strategies import learn
 from distorder.world import Landmarks, RunRecord, Vertex, World, default_landmarks, generate
 from distorder.world.engine import ExactEngine, PollingEngine
 
-ALLOWED_DISTORDER = {"distorder.robot"}  # the robot side: motion, sensor, robot, strategies
+ALLOWED_DISTORDER = {
+    "distorder.robot",  # the robot side: motion, sensor, robot, strategies
+    "distorder._words",  # counts in words ("1 navigation"), which knows nothing of a world
+}
 ALLOWED_STDLIB = {
     "__future__",
     "array",
@@ -268,7 +271,8 @@ def test_a_policy_that_raises_leaves_the_robot_where_it_was_asked_and_charges_th
     calls in turn) was put back where the run began at no cost (exact engine) or left
     uncharged (polling): a free look along the way. Now it stands where it was when the
     error came, and Algorithm 3 resumed from there (it reads only where it is) ends where
-    and as far as one unbroken run does."""
+    and as far as one unbroken run does (on the polling engine, within its steps: the
+    vertex stop is refined from wherever the resumed run first chatters)."""
     L = generate(12, seed=3)
     ws = World(L)
     whole = ws.robot("l4", engine=engine, keep_trajectory=keep)
@@ -292,7 +296,11 @@ def test_a_policy_that_raises_leaves_the_robot_where_it_was_asked_and_charges_th
         total, one = w.path_length(robot), ws.path_length(whole)
         if engine == "exact":
             assert w.position(robot) == ws.position(whole)
-        assert total == pytest.approx(one, rel=1e-9 if engine == "exact" else 0.02)
+            assert total == pytest.approx(one, rel=1e-9)
+        else:  # no shorter; a vertex stop refined from elsewhere may add at most 73 delta
+            # of path (PollingEngine.DETOUR; this set has a resumed run slide off past an
+            # obtuse triangle's vertex)
+            assert 0.98 * one <= total <= 1.02 * one + 73 * w.default_delta
 
 
 @pytest.mark.parametrize("engine", ["exact", "polling"])

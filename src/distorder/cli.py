@@ -591,9 +591,9 @@ def _summary(
         rows.append(
             (
                 "hint",
-                "the polling robot stops within about --delta of a point, and a nearly "
-                "cocircular quadruple needs it nearer: a --delta well below that "
-                "quadruple's gap, or the exact engine",
+                "the polling robot moves in straight legs of --delta (its stops refined "
+                "to about --delta/512), and a nearly cocircular quadruple can mislead "
+                "it: a smaller --delta, or the exact engine",
             )
         )
     for k, v in rows:
@@ -1759,7 +1759,7 @@ def _run_failed(e: MotionError, engine: str | None) -> str:
     if isinstance(e, DegenerateError):
         msg += " (--strategy paper reads such hulls from its memory)"
     if isinstance(e, ContradictionError) and engine == "polling":
-        msg += " (the polling robot stops only within about --delta of a point: a smaller --delta)"
+        msg += " (the polling robot moves in straight legs of --delta: a smaller --delta)"
     if isinstance(e, BudgetError) and engine == "polling":
         msg += (
             " (the polling engine takes a sensor event every --delta of travel, and far"

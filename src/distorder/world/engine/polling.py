@@ -15,6 +15,18 @@ moving window, below) are three or more, or two that are not
 one adjacent swap apart: both happen only within ``O(delta)`` of the point where all of
 them are equidistant (their circumcenter), where the robot cycles or chatters.
 
+With the ideal sensor, a stop is then placed finely, at little cost: where it first holds,
+the robot goes on at an eighth of its step until it holds again, three times for a vertex
+of three or more labels or for rest (:attr:`PollingEngine.LEVELS`), and for two labels under
+one primitive it crosses the midpoint back and forth at ever finer steps, four times (an
+even number of passes ends past the midpoint, as the stop asks). So a stop lies within
+about ``delta / 512`` of its point, not ``delta``: a near-cocircular quadruple a step
+``delta`` could not resolve misleads the walk less often (on the 40 sets ``random 20 --seed
+1..40`` at the default step the walk was wrong on 20 before, on 4 with it; see the README).
+A vertex stop whose finer steps slide away gives up refining (:attr:`PollingEngine.ESCAPE`).
+The straight legs of a slide are still ``delta`` long. A noisy sensor's stops are not
+refined: its own tolerances decide where it stops (below).
+
 With a noisy sensor (:mod:`distorder.world.sensors`) the reading is the sensor's, and
 every decision is taken exactly on filtered values: while the robot moves, each reading
 is the median, per landmark, of the sensor's last ``window`` readings in this run
@@ -69,6 +81,7 @@ from fractions import Fraction
 
 from ...robot.motion import (
     BudgetError,
+    Constant,
     Equidistant,
     EscapeError,
     Joins,
@@ -105,6 +118,24 @@ class PollingEngine:
     """Fixed-step simulation of a sensor with bounded polling rate (see module docstring)."""
 
     WINDOW = 3
+    #: with the ideal sensor, a stop is placed finely: where an Equidistant or Rest stop
+    #: first holds, the robot goes on at ``1 / REFINE`` of its step until it holds again,
+    #: ``LEVELS`` times (see :meth:`run`); a two-label stop under a constant primitive
+    #: crosses the midpoint back and forth, ``PAIR_LEVELS`` times (even: it ends past the
+    #: midpoint, as the stop asks)
+    REFINE = 8
+    LEVELS = 3
+    PAIR_LEVELS = 4
+    #: a vertex stop's refinement gives up, and stops where the robot is, once the robot is
+    #: ``ESCAPE`` steps of the coarser level from where it chattered or has gone ``DETOUR``
+    #: of them since: finer steps can slide off along a bisector the vertex does not draw
+    #: back (Algorithm 3 resumed past an obtuse triangle's vertex slid to the midpoint of
+    #: its long edge and zig-zagged there until its budget ran out). So refinement adds at
+    #: most ``DETOUR * (1 + 1/8 + 1/64)`` < 73 ``delta`` of path to a stop. Walk n = 20,
+    #: seeds 1-40 (``bench_engine.py --accuracy walk:20:40``): wrong on 0 unguarded, 7 with
+    #: ESCAPE 2, 3 with 8, 1 with 16, 4 with 16 and DETOUR 64 (the guard bounds the run)
+    ESCAPE = 16
+    DETOUR = 64
     REJECTED = 8  # after so many unconfirmed stops, the robot stops and goes near the stop
     #: a stop that accepts rest (:class:`~distorder.robot.motion.Rest`) holds once the net
     #: displacement over the last ``REST`` polls is at most two steps: the robot zig-zags
@@ -278,6 +309,14 @@ class PollingEngine:
         prev = (0.0, 0.0)  # the heading of the last step
         trail: deque[tuple[float, float]] | None = deque(maxlen=self.REST) if stop.rest else None
         side: dict[str, bool] | None = None  # a Joins stop: watched farther than its a?
+        # the stop's refinement (ideal sensor): levels done, and whether the constant
+        # primitive is reversed (a pass back across the midpoint of a two-label stop)
+        levels = self.LEVELS if self._sensor is None else 0
+        pair_levels = self.PAIR_LEVELS if self._sensor is None else 0
+        level, reverse = 0, False
+        anchor: tuple[float, float, float] | None = None  # where (and at what path) a
+        # vertex stop last chattered
+        constant = isinstance(policy, Constant)
         try:
             while True:
                 changed = reading != last
@@ -311,11 +350,33 @@ class PollingEngine:
                 else:
                     history.append(tuple(lab for lab in reading.order if lab in eq_labels))
                     done = _near_vertex(set(history))
+                fine = delta / self.REFINE**level  # the step at this level of refinement
                 if trail is not None and not done:  # at rest: it has not moved on for REST polls
                     trail.append((self._x, self._y))
                     x0, y0 = trail[0]
                     moved = math.hypot(self._x - x0, self._y - y0)
-                    done = len(trail) == self.REST and moved <= 2 * delta
+                    done = len(trail) == self.REST and moved <= 2 * fine
+                    if done and level < levels:  # at rest within a step: finer steps on
+                        level, done = level + 1, False
+                        trail.clear()
+                elif done and eq_labels is not None and not reading.equidistant(*eq_labels):
+                    if len(eq_labels) > 2 and level < levels:
+                        level, done = level + 1, False  # it chatters near the vertex: finer
+                        history.clear()
+                        anchor = (self._x, self._y, path)
+                    elif len(eq_labels) == 2 and constant and level < pair_levels:
+                        # within a step past the midpoint: back across it at a finer step,
+                        # and again (an even number of passes ends past it, as one asked)
+                        level, done, reverse = level + 1, False, not reverse
+                        initial_pair = reading.closer(*eq_labels)
+                elif anchor is not None and not done:
+                    # finer steps may slide off along a bisector the vertex does not draw
+                    # back (Algorithm 3 past an obtuse triangle's vertex), or zig-zag
+                    # between nearly opposite headings: ESCAPE coarser steps from where it
+                    # chattered, or DETOUR of path since, it stops there
+                    coarse = delta / self.REFINE ** (level - 1)
+                    away = math.hypot(self._x - anchor[0], self._y - anchor[1])
+                    done = away > self.ESCAPE * coarse or path - anchor[2] > self.DETOUR * coarse
                 if done:
                     self._end_run(reading, path, run_id)
                     return reading
@@ -323,6 +384,8 @@ class PollingEngine:
                     reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
                 )
                 prim = policy(strict)
+                if reverse:  # back along the same line (a constant policy, above)
+                    prim = Primitive("away" if prim.kind == "toward" else "toward", prim.label)
                 g = target_index(self._index, prim)
                 if g not in tracked:
                     raise untracked_target(prim)
@@ -339,12 +402,16 @@ class PollingEngine:
                     rec.add(Vertex(*self._frame(), reading, prim, strict, run_id))
                 turned = last_prim is not None and prim != last_prim
                 last, last_prim = reading, prim
-                step = delta  # near a noisy stop, the robot slows down: more polls, finer steps
+                # the step of this level of refinement (the level just raised, if it was);
+                # near a noisy stop, the robot slows down: more polls, finer steps
+                step = delta / self.REFINE**level
                 near = None if self._sensor is None else self._sensor.slow_within
                 slow = eq_labels is not None and near is not None and self._spread(eq_labels) < near
                 if slow:
                     step = delta / FINE
                 if prim.kind == "toward":
+                    if reverse and dist <= step:  # a pass back toward the midpoint, which
+                        step = dist / 2  # lies before the landmark: not arriving at it
                     if dist <= step:  # arrives within this step
                         path += dist
                         self._x, self._y = self._fx[g], self._fy[g]
