@@ -295,7 +295,7 @@ def test_a_failed_run_is_counted_once_and_listed(tmp_path, capsys, monkeypatch):
     assert "1 run failed, first: ZeroDivisionError: a bug in a strategy" in capsys.readouterr().err
     assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
     page = (tmp_path / "r.html").read_text()
-    assert "Errors (1 runs)" in page and "ZeroDivisionError" in page
+    assert "Errors (1 run)" in page and "ZeroDivisionError" in page
 
 
 # -- the report -----------------------------------------------------------------------------------

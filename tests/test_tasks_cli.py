@@ -49,7 +49,7 @@ def test_both_routing_rules_arrive(lfile, rule, capsys):
         (["route", "{f}", "--from", "l1", "--to", "l2", "--rule", "compass"], "--rule"),
         (["patrol", "{f}", "--protect", "{inner}", "--laps", "-2"], "--laps"),
         (["learn", "{f}", "--graphs", "mst"], "minimum spanning tree"),
-        (["learn", "{f}", "--graphs", "nn,knn"], "unknown graph knn"),
+        (["learn", "{f}", "--graphs", "nn,knn"], "unknown graph 'knn'"),
     ],
 )
 def test_task_mistakes_are_one_line_and_exit_2(lfile, argv, message, capsys):

@@ -39,6 +39,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, NullLocator
 from matplotlib.transforms import offset_copy
 
+from .._words import many
 from .spec import StudyError, parameter_columns
 from .store import RESULT_COLUMNS, read_results, studies
 
@@ -552,7 +553,7 @@ def render(
     errors = df[df["error"].notna()]
     shown = [c for c in ["run_id", *parameters(df), "error"] if errors[c].notna().any()]
     err_html = (
-        f"<h2>Errors ({len(errors)} runs)</h2>"
+        f"<h2>Errors ({many(len(errors), 'run')})</h2>"
         + errors[shown].head(50).to_html(index=False, na_rep="")
         if len(errors)
         else ""

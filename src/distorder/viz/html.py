@@ -636,9 +636,10 @@ _PAGE = """<!doctype html>
     if (omitted.length) {
       const [all, some] = data.named, most = data.longest || 24;  // labels.NAMED, LONGEST
       const cut = t => t.length <= most ? t : t.slice(0, most - 1) + "\u2026";  // labels.short
-      words = omitted.length + (omitted.length === 1 ? " label" : " labels") + " not shown (no room): "
+      const count = k => k.toLocaleString("en-US");  // thousands separators, as _words.many
+      words = count(omitted.length) + (omitted.length === 1 ? " label" : " labels") + " not shown (no room): "
         + (omitted.length <= all ? omitted.map(cut).join(", ")
-           : omitted.slice(0, some).map(cut).join(", ") + " and " + (omitted.length - some) + " more");
+           : omitted.slice(0, some).map(cut).join(", ") + " and " + count(omitted.length - some) + " more");
       if (view === "path" && placeLabels("landmarks").omitted.length < omitted.length)
         words += "; the view of the landmarks shows more";
       else if (canvas.width < MAX_SIZE[0] && canvas.height < MAX_SIZE[1])

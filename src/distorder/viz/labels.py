@@ -550,6 +550,8 @@ def omitted_words(omitted: Sequence[str]) -> str:
     '2 labels not shown (no room): Vaduz, San Marino'
     >>> omitted_words([f"l{k}" for k in range(40)])
     '40 labels not shown (no room): l0, l1, l2 and 37 more'
+    >>> omitted_words([f"l{k}" for k in range(2000)])[-17:]
+    'l2 and 1,997 more'
     >>> omitted_words(["a" * 300])
     '1 label not shown (no room): aaaaaaaaaaaaaaaaaaaaaaa…'
     """
@@ -557,7 +559,7 @@ def omitted_words(omitted: Sequence[str]) -> str:
     words = f"{many(n, 'label')} not shown (no room): "
     if n <= NAMED[0]:
         return words + ", ".join(map(short, omitted))
-    return words + ", ".join(map(short, omitted[: NAMED[1]])) + f" and {n - NAMED[1]} more"
+    return words + ", ".join(map(short, omitted[: NAMED[1]])) + f" and {n - NAMED[1]:,} more"
 
 
 _NO_LINES = np.empty((0, 4))
