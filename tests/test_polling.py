@@ -275,3 +275,29 @@ def test_noisy_away_into_empty_space_ends_and_the_policy_never_sees_the_truth(se
     steps = round(world.path_length(robot) / 0.05)
     assert steps >= 64
     assert len(seen) == steps + 1  # asked once a poll (the truth made one more every 64)
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_a_two_label_stop_is_refined_to_just_past_the_midpoint(seed):
+    """PollingEngine.PAIR_LEVELS: "TOWARD(b) until a and b are equidistant", from a, on the
+    ideal sensor, ends on b's side of their bisector (the switch the stop asks for), within
+    ``delta / REFINE**PAIR_LEVELS`` of it along the line, not within ``delta`` as an
+    unrefined poll does. Checked in exact rationals from the world's position."""
+    from distorder.world.engine.polling import PollingEngine
+
+    rng = random.Random(seed)
+    pts = [(rng.uniform(0, 100), rng.uniform(0, 100)) for _ in range(3)]
+    L = Landmarks.from_points(pts)
+    a, b = L.labels[0], L.labels[1]
+    w = World(L, check=False)
+    delta = rng.choice([0.05, 0.3, 1.0])
+    robot = w.robot(a, engine="polling", delta=delta, keep_trajectory=False)
+    robot.toward(b, until=Equidistant(a, b), track=(a, b))
+    x, y = w.position(robot)
+    (ax, ay), (bx, by) = (tuple(map(F, p)) for p in pts[:2])
+    gap = ((x - ax) ** 2 + (y - ay) ** 2) - ((x - bx) ** 2 + (y - by) ** 2)
+    assert gap >= 0  # past (or on) the bisector: b no farther than a
+    # along the line from a to b, the bisector is crossed at t = 1/2 of |ab|
+    ab = math.dist(pts[0], pts[1])
+    past = float(gap) / (2 * ab)  # signed distance from the bisector, exactly scaled
+    assert past <= 1.01 * delta / PollingEngine.REFINE**PollingEngine.PAIR_LEVELS
