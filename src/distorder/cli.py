@@ -568,20 +568,17 @@ def _summary(
     ]
     scores = result.extra.get("scores")
     if scores is not None and result.extra.get("sensor", {}).get("model", "exact") != "exact":
-        e = scores["edges"]
         votes = result.extra.get("votes")
         tail = "" if votes is None else f"; {many(votes, 'vote')} at each point"
         rows.append(("sensor", sensor_words(result.extra["sensor"]) + tail))
-        rows.append(
-            ("edge F1", f"{e['f1']:.3f} (precision {e['precision']:.3f}, recall {e['recall']:.3f})")
-        )
-        t = scores["triangles"]
-        rows.append(
-            (
-                "triangle F1",
-                f"{t['f1']:.3f} (precision {t['precision']:.3f}, recall {t['recall']:.3f})",
+        for name, key in (("edge F1", "edges"), ("triangle F1", "triangles")):
+            sc = scores[key]
+            rows.append(
+                (
+                    name,
+                    f"{sc['f1']:.3f} (precision {sc['precision']:.3f}, recall {sc['recall']:.3f})",
+                )
             )
-        )
         rows.append(("hull F1", f"{scores['hull']['f1']:.3f}"))
         unsettled = result.extra.get("unsettled", [])
         rows.append(("unsettled", " ".join(f"{a}-{b}" for a, b, _ in unsettled) or "none"))
@@ -797,17 +794,15 @@ def cmd_learn(args: argparse.Namespace) -> int:
         doc["votes"] = result.extra["votes"]
     doc["engine"] = world.engine(robot)
     if doc["verification"] is not None:
-        doc["verification"]["edges"] = {
-            **{k: result.extra["scores"]["edges"][k] for k in ("precision", "recall", "f1")},
-            "confidence": result.extra.get("edge_confidence"),
-            "unsettled": result.extra.get("unsettled", []),
-        }
-        doc["verification"]["triangles"] = {
-            k: result.extra["scores"]["triangles"][k] for k in ("precision", "recall", "f1")
-        }
-        doc["verification"]["hull_vertices"] = {
-            k: result.extra["scores"]["hull"][k] for k in ("precision", "recall", "f1")
-        }
+        scores = result.extra["scores"]
+        for name, key in (
+            ("edges", "edges"),
+            ("triangles", "triangles"),
+            ("hull_vertices", "hull"),
+        ):
+            doc["verification"][name] = {k: scores[key][k] for k in ("precision", "recall", "f1")}
+        doc["verification"]["edges"]["confidence"] = result.extra.get("edge_confidence")
+        doc["verification"]["edges"]["unsettled"] = result.extra.get("unsettled", [])
     graphs_ok, graphs = True, dict[str, list[tuple[str, str]]]()
     if args.graphs:
         graphs_ok, graphs = _graphs(L, result, robot, args.graphs, doc)
