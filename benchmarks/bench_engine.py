@@ -9,7 +9,11 @@ Exact against polling: a strategy learns small uniform sets (seeds 1-3) on both 
 The polling step ``delta`` doubles from 1 while polling still learns the exact
 triangulation of every seed, or halves from 1 until it does (a seed that fails ends that
 step's trial); the ratio is the polling engine's time over the exact engine's on all seeds
-at the largest such ``delta``.
+at the largest such ``delta``. The default work is the walk on 20 and on 50 landmarks and
+Algorithm 7 on 10: the ratio depends on how fine a step the sets need (on the three sets
+of 20 a coarse one does; on those of 50 polling needs a step 32 times finer, and each
+poll sorts more landmarks), so one size alone would say little (about 6 minutes of CPU
+for walk n = 50).
 
 Accuracy of the polling engine (``--accuracy``, off by default: about 150 s of CPU for
 walk:20:40): a strategy learns ``generate(n, seed=s)`` for seeds 1 to ``k`` on the polling
@@ -17,8 +21,8 @@ engine at its default step with the ideal sensor; it prints how many sets it got
 could not finish) and the sensor events it took. The stops' refinement
 (:class:`~distorder.world.engine.polling.PollingEngine`) is what it measures.
 
-    python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100] [--polling walk:20,paper:10]
-        [--accuracy walk:20:40,paper:8:20]
+    python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100]
+        [--polling walk:20,walk:50,paper:10] [--accuracy walk:20:40,paper:8:20]
 """
 
 from __future__ import annotations
@@ -78,16 +82,26 @@ def paper(n: int) -> tuple[float, dict[str, int]]:
     return clock() - t0, res.counters
 
 
-def _learned(world: World, strategy: str, truth: object, **engine: object) -> tuple[float, bool]:
-    """CPU seconds of ``strategy`` on a fresh robot of ``world`` and whether it learned
-    ``truth`` (a run the polling engine cannot finish has not)."""
+class Learned(NamedTuple):
+    """One run of :func:`_learned`: its CPU seconds, whether it learned the truth, whether
+    it stopped with an error (the polling engine could not finish it), its sensor events."""
+
+    seconds: float
+    ok: bool
+    failed: bool
+    events: int
+
+
+def _learned(world: World, strategy: str, truth: object, **engine: object) -> Learned:
+    """``strategy`` on a fresh robot of ``world``, checked against ``truth`` (a run the
+    polling engine cannot finish has not learned it)."""
     robot = world.robot(keep_trajectory=False, **engine)  # type: ignore[arg-type]
     t0 = clock()
     try:
-        ok = learn(robot, strategy).triangles == truth
+        ok, failed = learn(robot, strategy).triangles == truth, False
     except MotionError:
-        ok = False
-    return clock() - t0, ok
+        ok, failed = False, True
+    return Learned(clock() - t0, ok, failed, robot.counters.sensor_events)
 
 
 class PollingTrial(NamedTuple):
@@ -113,17 +127,17 @@ def polling_against_exact(
     truths = [true_triangles(w.landmarks) for w in worlds]
     exact = 0.0
     for w, truth in zip(worlds, truths, strict=True):
-        times = [_learned(w, strategy, truth) for _ in range(3)]
-        assert all(ok for _, ok in times), f"the exact engine got {strategy} n={n} wrong"
-        exact += min(t for t, _ in times)
+        runs = [_learned(w, strategy, truth) for _ in range(3)]
+        assert all(r.ok for r in runs), f"the exact engine got {strategy} n={n} wrong"
+        exact += min(r.seconds for r in runs)
 
     def polling(delta: float) -> tuple[float, tuple[int, ...]]:
         """CPU seconds of polling on every seed at ``delta``, and the seeds it got wrong."""
         total, wrong = 0.0, []
         for seed, w, truth in zip(seeds, worlds, truths, strict=True):
-            secs, ok = _learned(w, strategy, truth, engine="polling", delta=delta)
-            total += secs
-            wrong += [] if ok else [seed]
+            run = _learned(w, strategy, truth, engine="polling", delta=delta)
+            total += run.seconds
+            wrong += [] if run.ok else [seed]
         return total, tuple(wrong)
 
     delta = start
@@ -152,12 +166,10 @@ def polling_accuracy(strategy: str, n: int, k: int) -> tuple[int, int, int, floa
     t0 = clock()
     for seed in range(1, k + 1):
         world = World(generate(n, seed=seed), check=False)
-        robot = world.robot(keep_trajectory=False, engine="polling")
-        try:
-            wrong += learn(robot, strategy).triangles != true_triangles(world.landmarks)
-        except MotionError:
-            failed += 1
-        events += robot.counters.sensor_events
+        run = _learned(world, strategy, true_triangles(world.landmarks), engine="polling")
+        wrong += not run.ok and not run.failed
+        failed += run.failed
+        events += run.events
     return wrong, failed, events, clock() - t0
 
 
@@ -167,7 +179,7 @@ def main() -> None:
     ap.add_argument("--paper", default="20,50,100", help="sizes for Algorithm 7 ('' for none)")
     ap.add_argument(
         "--polling",
-        default="walk:20,paper:10",
+        default="walk:20,walk:50,paper:10",
         help="strategy:n pairs for exact against polling ('' for none)",
     )
     ap.add_argument(
