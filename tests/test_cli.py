@@ -1164,3 +1164,22 @@ def test_an_option_before_its_command_is_named_with_where_it_goes(argv, words, c
         with pytest.raises(SystemExit) as e:
             main(program)
         assert e.value.code == 0
+
+
+def test_a_pictures_missing_glyphs_are_one_notice_line_not_a_python_warning(
+    tmp_path, capsys, monkeypatch
+):
+    from distorder.viz import _figure
+
+    monkeypatch.setattr(_figure, "_REPORTED", set())
+    monkeypatch.setattr(_figure, "fallback_fonts", lambda: ())  # DejaVu Sans alone: no Hangul
+    f = tmp_path / "seoul.csv"
+    f.write_text("label,x,y\n서울,0,0\n부산,10,1\n대구,4,9\n인천,-3,12\nl5,12,-7\n")
+    assert main(["learn", str(f), "--plot", str(tmp_path / "k.png")]) == 0
+    err = capsys.readouterr().err
+    notices = [x for x in err.splitlines() if "no installed font has" in x]
+    assert notices == [x for x in notices if x.startswith("distorder: notice: ")], err
+    (notice,) = notices  # one line, naming the characters
+    named = set(notice.split("characters: ")[1].split(";")[0].split())
+    assert named == set("서울부산대구인천"), notice
+    assert "_figure.py" not in err and "warn" not in err, err  # no file, no source line

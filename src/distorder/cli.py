@@ -37,6 +37,7 @@ import secrets
 import sys
 import tempfile
 import typing
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
@@ -1818,7 +1819,35 @@ def _options_before_the_command(argv: Sequence[str], parser: argparse.ArgumentPa
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``distorder`` console script; returns the exit code (see the
-    module docstring)."""
+    module docstring). Our own warnings (a picture's missing glyphs) are one line on
+    standard error, as the command says everything else (:func:`_notice`)."""
+    with warnings.catch_warnings():
+        warnings.showwarning = _notice
+        return _main(argv)
+
+
+_SHOWWARNING = warnings.showwarning
+
+
+def _notice(
+    message: Warning | str,
+    category: type[Warning],
+    filename: str,
+    lineno: int,
+    file: TextIO | None = None,
+    line: str | None = None,
+) -> None:
+    """A warning of this package as ``distorder: notice: ...``, without the file and source
+    line Python shows (which say nothing to the command's user); others as Python shows
+    them."""
+    if category.__module__.split(".")[0] == "distorder":
+        print(f"distorder: notice: {message}", file=sys.stderr)
+    else:
+        _SHOWWARNING(message, category, filename, lineno, file, line)
+
+
+def _main(argv: Sequence[str] | None) -> int:
+    """:func:`main`'s work."""
     args: argparse.Namespace | None = None
     parser = build_parser()
     try:
