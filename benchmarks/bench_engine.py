@@ -10,10 +10,10 @@ The polling step ``delta`` doubles from 1 while polling still learns the exact
 triangulation of every seed, or halves from 1 until it does (a seed that fails ends that
 step's trial); the ratio is the polling engine's time over the exact engine's on all seeds
 at the largest such ``delta``. The default work is the walk on 20 and on 50 landmarks and
-Algorithm 7 on 10: the ratio depends on how fine a step the sets need (on the three sets
-of 20 a coarse one does; on those of 50 polling needs a step 32 times finer, and each
-poll sorts more landmarks), so one size alone would say little (about 6 minutes of CPU
-for walk n = 50).
+Algorithm 7 on 10 and 20: the ratio depends on how fine a step the sets need (on the
+walk's three sets of 20 a coarse one does; on those of 50 polling needs a step 32 times
+finer, and each poll sorts more landmarks), so one size alone would say little (about 6
+minutes of CPU for walk n = 50, 4 for paper n = 20).
 
 Accuracy of the polling engine (``--accuracy``, off by default: about 150 s of CPU for
 walk:20:40): a strategy learns ``generate(n, seed=s)`` for seeds 1 to ``k`` on the polling
@@ -22,7 +22,7 @@ could not finish) and the sensor events it took. The stops' refinement
 (:class:`~distorder.world.engine.polling.PollingEngine`) is what it measures.
 
     python benchmarks/bench_engine.py [--seconds 3] [--paper 20,50,100]
-        [--polling walk:20,walk:50,paper:10] [--accuracy walk:20:40,paper:8:20]
+        [--polling walk:20,walk:50,paper:10,paper:20] [--accuracy walk:20:40,paper:8:20]
 """
 
 from __future__ import annotations
@@ -179,7 +179,7 @@ def main() -> None:
     ap.add_argument("--paper", default="20,50,100", help="sizes for Algorithm 7 ('' for none)")
     ap.add_argument(
         "--polling",
-        default="walk:20,walk:50,paper:10",
+        default="walk:20,walk:50,paper:10,paper:20",
         help="strategy:n pairs for exact against polling ('' for none)",
     )
     ap.add_argument(
