@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from distorder import learn
 from distorder.robot.strategies.navigate import Inside, Navigator
 from distorder.robot.strategies.result import Triangle
-from distorder.robot.strategies.walk import WalkState, first_triangle, walk
+from distorder.robot.strategies.walk import WalkState, descend, first_triangle, walk
 from distorder.world import World
 from distorder.world.bounds import walk_lower_bound
 from distorder.world.landmarks import Landmarks, generate
@@ -352,3 +352,26 @@ def test_fact14_a_right_angle_across_where_the_slide_rests_ends_at_the_midpoint(
     near = nav.circumcenter("l1", "l2", "l3")
     assert nav.from_center("l1", "l2", "l3", near, ["l4"]) == ("l1", "l2", "l4")
     assert world.position(nav.robot) == M
+
+
+def test_the_descent_from_a_circle_centred_at_a_midpoint_is_not_a_slide():
+    # D = l3 (16, 8) sees A = l1 (0, 0) and B = l2 (20, 0) at a right angle: the center of
+    # circle(ABD) is their midpoint M (exact rationals), where AWAY from the nearer of A, B
+    # (and TOWARD the farther) cancel; Y = l4 (12, 5) is inside, on D's side. The descent
+    # (Fact 5) goes on by a navigation, not a slide that would come to rest at once
+    L = Landmarks.from_points([(0, 0), (20, 0), (16, 8), (12, 5), (7, -30)])
+    P = _points(L)
+    M = _mid(P["l1"], P["l2"])
+    assert _center(P["l1"], P["l2"], P["l3"]) == M
+    assert _dist2(P["l4"], M) < _dist2(P["l1"], M)
+    world = World(L)
+    nav = Navigator(world.robot("l5", keep_trajectory=False), farthest_start=True)
+    nav.midpoint("l1", "l2")  # the angle at D known: right
+    nav.circumcenter("l1", "l2", "l3")
+    assert world.position(nav.robot) == M
+    moves = nav.robot.counters.primitives + nav.robot.counters.slides
+    assert nav.slide_out("l1", "l2", "l3") is None
+    assert nav.robot.counters.primitives + nav.robot.counters.slides == moves  # not moved
+    end = descend(nav, "l1", "l2", "l3")
+    assert end == ("l1", "l2", "l4") and end in set(true_triangles(L))
+    assert world.position(nav.robot) == _center(P["l1"], P["l2"], P["l4"])

@@ -528,12 +528,19 @@ class Navigator:
 
         The slide's direction keeps to one side of the midpoint of ``AB``, where the two
         directions would cancel, so the motion's end is certain: AWAY when the angle at
-        ``D`` is obtuse or right (the center is on the far side of ``AB`` from ``D`` and
+        ``D`` is obtuse (the center is strictly on the far side of ``AB`` from ``D`` and
         moves away from the midpoint), TOWARD when it is acute and the remembered reading
         at the midpoint puts every landmark of ``I`` strictly outside the circle on
         diameter ``AB`` (all their centers lie on ``D``'s side). Otherwise, or when the robot
         is not at the center of circle(ABD), or some circle(ABX), X in ``I``, is already
-        remembered, returns None and does nothing.
+        remembered, returns None and does nothing: the descent goes on by a navigation.
+
+        A right angle at ``D`` is such a case: the center of circle(ABD) is the midpoint
+        ``M`` itself, where ``AWAY(A)`` and ``AWAY(B)`` (as ``TOWARD(A)`` and
+        ``TOWARD(B)``) are opposite and cancel (Proposition 1, case 1): a slide started there
+        comes to rest at once, it leaves ``M`` in neither direction (integer sets have right
+        angles: ``l4, l9, l10`` of the first set of ``tests/test_walk.py``'s
+        ``STUCK_SETS``, where the descent of Fact 10's corner test started one).
         """
         here = self.robot.sense(track=(A, B, D))
         if not here.equidistant(A, B, D):
@@ -543,7 +550,9 @@ class Navigator:
         if not inside or any(x in inside for x in self.circles_through(A, B)):
             return None
         kind = self.angle_type(A, D, B)
-        if kind in (OBTUSE, RIGHT):
+        if kind == RIGHT:
+            return None  # the robot stands at M, where the slide would rest at once
+        if kind == OBTUSE:
             away = True
         else:
             m = self.midpoints.get(frozenset((A, B)))

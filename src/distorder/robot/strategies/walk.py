@@ -43,7 +43,8 @@ terminates by Theorem 1, part of one, or a slide along the bisector of two landm
 ``A, B`` from one remembered circle through them toward the center of the descent's end
 (:meth:`~distorder.robot.strategies.navigate.Navigator.slide_out`), which ends where the last
 tracked landmark known to be inside leaves the circle: never a slide along a Voronoi edge
-beyond a hull edge, which would not end. The slide does the steps of a descent (Fact 5) in
+beyond a hull edge, which would not end, nor one from the midpoint of ``AB`` (a right angle
+at ``D``), where its two directions cancel. The slide does the steps of a descent (Fact 5) in
 one motion and one navigation.
 
 Fact 8 (memory). Circumcenter readings and midpoint readings (angle types) already measured
