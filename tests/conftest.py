@@ -51,6 +51,38 @@ def landmark_sets(
     return L
 
 
+_small = st.integers(min_value=-30, max_value=30)
+_MIRRORS = (
+    lambda p: (-p[0], p[1]),  # across x = 0
+    lambda p: (p[0], -p[1]),  # across y = 0
+    lambda p: (p[1], p[0]),  # across y = x
+)
+
+
+@st.composite
+def mirrored_sets(draw: st.DrawFn, max_pairs: int = 5, max_right: int = 2) -> Landmarks:
+    """Small-integer sets in general position (exact validation) with the ties that random
+    sets almost never have: pairs of landmarks mirrored across one line (with any two such
+    pairs ``A, B, x, y`` an isosceles trapezoid, cocircular, allowed when the circle holds a
+    landmark: the bisectors of ``AB`` and ``xy`` coincide, so ``x`` and ``y`` are tied all
+    along that of ``AB``), and right angles (``D``, ``D + (p, q)``, ``D + k(-q, p)``: the
+    center of their circle is a midpoint), beside a few landmarks anywhere."""
+    mirror = draw(st.sampled_from(_MIRRORS))
+    half = draw(st.lists(st.tuples(_small, _small), min_size=1, max_size=max_pairs))
+    pts = [q for p in half for q in (p, mirror(p))]
+    for _ in range(draw(st.integers(0, max_right))):
+        (dx, dy), (p, q) = draw(st.tuples(_small, _small)), draw(st.tuples(_small, _small))
+        k = draw(st.sampled_from((1, 2, -1, -2)))
+        pts += [(dx, dy), (dx + p, dy + q), (dx - k * q, dy + k * p)]
+    pts += draw(st.lists(st.tuples(_small, _small), max_size=3))
+    pts = list(dict.fromkeys(pts))
+    assume(len(pts) >= 3)
+    L = general_position([(float(x), float(y)) for x, y in pts])
+    assume(L is not None)
+    assert L is not None
+    return L
+
+
 _start = st.floats(-150, 150, allow_nan=False, allow_subnormal=False).filter(
     lambda v: v == 0.0 or abs(v) >= 1e-6
 )

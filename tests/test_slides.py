@@ -10,7 +10,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from distorder import learn
@@ -22,7 +22,7 @@ from distorder.world.bounds import walk_lower_bound
 from distorder.world.landmarks import Landmarks, generate
 from distorder.world.verify import true_triangles
 
-from .conftest import grid, landmark_sets
+from .conftest import grid, landmark_sets, mirrored_sets
 
 Point = tuple[Fraction, Fraction]
 
@@ -375,3 +375,16 @@ def test_the_descent_from_a_circle_centred_at_a_midpoint_is_not_a_slide():
     end = descend(nav, "l1", "l2", "l3")
     assert end == ("l1", "l2", "l4") and end in set(true_triangles(L))
     assert world.position(nav.robot) == _center(P["l1"], P["l2"], P["l4"])
+
+
+@settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow],
+)
+@given(mirrored_sets())
+def test_side_tests_by_a_slide_with_mirrored_pairs_and_right_angles(L):
+    # landmarks tied all along an edge's bisector are tracked once (step (5) of
+    # Navigator._cross), every verdict against the exact orientations
+    triangles, _ = _checked_walk(L)
+    assert triangles == set(true_triangles(L))

@@ -9,7 +9,7 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 from shapely.geometry import Polygon
@@ -34,7 +34,7 @@ from distorder.world.landmarks import Landmarks, generate, validate
 from distorder.world.predicates import incircle, orient
 from distorder.world.verify import same_cycle, true_hull, true_triangles, verify_patrol
 
-from .conftest import exact_circumcenter, grid, landmark_sets
+from .conftest import exact_circumcenter, grid, landmark_sets, mirrored_sets
 
 
 def side(L, a, b, p) -> int:
@@ -464,6 +464,48 @@ def test_walk_is_exact_on_arbitrary_sets_in_general_position(L):
     # full-precision coordinates and near-degenerate small-integer grids (general position
     # by exact validation), from any start
     res = learn(World(L).robot(start=L.labels[-1], keep_trajectory=False), "walk")
+    assert res.triangles == true_triangles(L)
+    assert same_cycle(res.hull, true_hull(L))
+
+
+STUCK_SETS = [
+    # l10 (-8, 16) sees l4 (-5, 24) and l9 (-40, 28) at a right angle: the descent of Fact
+    # 10's corner test reached the center of circle(l4 l9 l10), their midpoint, and slid
+    # AWAY from the nearer of l4, l9 from there, where the two directions cancel
+    [(1, 1), (1, -22), (3, 0), (-5, 24), (-10, -12), (-28, 10), (0, 0), (0, 29), (-40, 28),
+     (-8, 16)],
+    # l6 (-7, 15) and l7 (-13, 9) are mirror images across the bisector x + y = 2 of l2 (1, 0)
+    # and l4 (2, 1): the slide of a corner test tracking pairs (step (5) of Navigator._cross)
+    # tracked both, tied all along it, and no slide was defined
+    [(0, 6), (1, 0), (0, -15), (2, 1), (-1, 1), (-7, 15), (-13, 9)],
+    # the same, found by a fuzz: pairs mirrored across y = x and across x = 0, where both
+    # objectives came to a stop (the "navigations" one certifies the hull the same way)
+    [(1, 18), (18, 1), (-11, -13), (-13, -11), (-20, -2), (-2, -20), (-5, 16), (3, -10)],
+    [(-3, 17), (3, 17), (-10, -2), (10, -2), (15, 3), (-15, 3), (11, 16), (-11, 16), (8, 12),
+     (6, 18), (7, -15)],
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("objective", walk_module.OBJECTIVES)
+@pytest.mark.parametrize("points", STUCK_SETS)
+def test_walk_is_exact_where_its_motions_once_had_no_certain_end(points, objective):
+    L = Landmarks.from_points(points)
+    validate(L)  # in general position
+    res = learn(World(L).robot(keep_trajectory=False), "walk", objective=objective)
+    assert res.triangles == true_triangles(L)
+    assert same_cycle(res.hull, true_hull(L))
+
+
+@settings(
+    max_examples=60, suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow]
+)
+@given(mirrored_sets(), st.sampled_from(walk_module.OBJECTIVES), st.booleans())
+def test_walk_is_exact_on_sets_with_mirrored_pairs_and_right_angles(L, objective, last):
+    # ties that random sets almost never have: landmarks tied all along a bisector, circles
+    # centred at a midpoint (of 6,000 small integer sets fuzzed, 15 with mirrored pairs were
+    # stuck before)
+    start = L.labels[-1] if last else None
+    res = learn(World(L).robot(start=start, keep_trajectory=False), "walk", objective=objective)
     assert res.triangles == true_triangles(L)
     assert same_cycle(res.hull, true_hull(L))
 

@@ -837,7 +837,7 @@ class Navigator:
             pairs = [] if at_o is None else _swaps(m, at_o, (A, B), SWAPS, SWAP_LABELS)
             if any(not full.closer(y, z) for y, z in pairs):
                 return False, None  # a pair's order here is not the one at M: t_e >= t_q > 0
-            X, full = self._outward(A, B, [C, *watch], full, keep=2, pairs=pairs)
+            X, full = self._outward(A, B, [C, *watch], full, keep=2, pairs=pairs, at_m=m)
             if X is None:  # a pair tied (5): at t_q, between M and the center of ABC
                 return False, None
             return (False, None) if X == C else (True, self._arrive(triple(A, B, X), full))
@@ -926,13 +926,32 @@ class Navigator:
         full: Reading,
         keep: int = 1,
         pairs: list[tuple[str, str]] | None = None,
+        at_m: Reading | None = None,
     ) -> tuple[str | None, Reading]:
         """From a point of the bisector of ``A`` and ``B`` (``full``: the reading there),
         AWAY from the nearer of the two (a slide away from their midpoint, Proposition 1)
         until one of ``watch`` is tied with them (the caller has proved one will be); that
         one, and the full reading where the robot stops. With ``pairs`` (step (5) of
-        :meth:`_cross`), the slide also stops where the two of a pair are tied, and None
-        stands for the landmark."""
+        :meth:`_cross`; ``at_m``: the reading at the midpoint ``M`` of ``AB``), the slide
+        also stops where the two of a pair are tied, and None stands for the landmark.
+
+        With pairs every watched landmark is tracked (its ties are events of the motion),
+        and of two *mirrored* ones, tied at ``M`` and here, only the first is: for
+        landmarks ``x``, ``y``, ``|px|^2 - |py|^2`` is affine in ``p``, so along the
+        bisector it vanishes at most once unless it vanishes all along it; tied at two of
+        its points (``M``, and this one off ``M``), ``x`` and ``y`` are tied at every point
+        of the slide (mirror images across the bisector: ``A, B, x, y`` an isosceles
+        trapezoid, cocircular, which general position allows when the circle holds a
+        landmark). Tracked, such a pair makes a tie that no motion along the bisector
+        breaks, and no slide is defined where it holds beside ``A = B`` (Proposition 1
+        orders each tied group along the motion): the motion's end would not be certain
+        (Fact 7). Untracked it loses nothing: ``y`` joins where ``x`` does, at the same
+        point, and ``(x, y)`` is no pair (a pair is strictly ordered at ``M``); a pair with
+        ``y`` is dropped, and the verdicts of step (5) hold for any subset of the pairs and
+        of the landmarks watched beside ``C`` and ``D`` (proof (4)). ``C`` (first) is always
+        kept; ``D`` (second) is dropped only as ``C``'s mirror image, on ``C``'s side, where
+        ``C`` joining gives that verdict (``tests/test_walk.py``'s ``STUCK_SETS``: the
+        second set's ``l2, l4, l6, l7``)."""
         # beside the first ``keep`` (C and D), only those strictly outside the circle here,
         # which can only join it (one inside could leave, and be tied with A and B there as
         # one that joins is: proof (4) of _cross); watched, not tracked (Joins), two
@@ -945,15 +964,23 @@ class Navigator:
                 return AWAY(A) if r.closer(A, B) else AWAY(B)
 
             if pairs:  # the pairs' ties are events among tracked landmarks: all tracked
+                paired = [x for pair in pairs for x in pair]
+                watch = watch[: keep + SWAP_WATCH]
+                assert at_m is not None  # (step (5) of _cross passes it)
+                kept: list[str] = []  # of mirrored landmarks, the first (see above)
+                for x in dict.fromkeys((*watch, *paired)):
+                    if not any(at_m.equidistant(x, y) and full.equidistant(x, y) for y in kept):
+                        kept.append(x)
+                # (``on`` below reads all of ``watch``: a mirror image joins with its twin)
+                watching = [x for x in watch if x in kept]
+                pairs = [(y, z) for y, z in pairs if y in kept and z in kept]
 
                 def stop(r: Reading) -> bool:
-                    return any(r.equidistant(x, A) for x in watch) or any(
+                    return any(r.equidistant(x, A) for x in watching) or any(
                         r.equidistant(y, z) for y, z in pairs
                     )
 
-                paired = [x for pair in pairs for x in pair]
-                watch = watch[: keep + SWAP_WATCH]
-                track = tuple(dict.fromkeys((A, B, *watch, *paired)))
+                track = tuple(dict.fromkeys((A, B, *kept)))
                 self.robot.run(policy, When(stop, "joins or a pair tied"), track=track)
             else:  # the slide keeps A and B tied: the watched are compared with A only (Joins)
                 self.robot.run(policy, Joins(A, *watch), track=(A, B))
