@@ -3,7 +3,10 @@
 For random sets (uniform, clustered, circle layouts) and near-degenerate ones (points on
 a circle with one moved by 1e-9..1e-15, integer lattice circles, near-collinear sets,
 jittered grids, offsets 1e9..1e15, spreads 1e-9..1e-200, mixed magnitudes, near-equidistant
-triples), every set is decided three ways:
+triples, and the exact ties general position allows that random sets never have: small
+integer sets with landmarks mirrored across a line, whose pairs make isosceles trapezoids,
+cocircular where the circle holds a landmark, and with right angles, a circle's center at
+a midpoint), every set is decided three ways:
 
 * the validator's verdict against a brute force over Python Fractions (general position:
   no three collinear, no landmark equidistant from two others, no four cocircular on an
@@ -83,8 +86,10 @@ def brute(points: list[tuple[float, float]]) -> tuple[bool, set[tuple[int, int, 
 
 def degenerate_family(rng: np.random.Generator, k: int) -> list[tuple[float, float]]:
     """One near-degenerate set of the ``k``-th family (cycled)."""
-    kind = k % 8
+    kind = k % 10
     n = int(rng.integers(4, 9))
+    if kind >= 8:  # small integers: mirrored pairs (8) or right angles (9), and a few more
+        return _integer_ties(rng, right=kind == 9)
     if kind == 0:  # on a circle, one point moved by 1e-9..1e-15
         t = np.sort(rng.uniform(0, 2 * np.pi, n))
         pts = np.column_stack([np.cos(t), np.sin(t)]) * 1000.0
@@ -115,6 +120,34 @@ def degenerate_family(rng: np.random.Generator, k: int) -> list[tuple[float, flo
         on += 10.0 ** -rng.uniform(9, 14)
         pts = np.vstack([a, b, on, rng.uniform(0, 10, (n - 3, 2))])
     return [(float(x), float(y)) for x, y in pts]
+
+
+def _integer_ties(rng: np.random.Generator, right: bool) -> list[tuple[float, float]]:
+    """Small-integer landmarks (in [-30, 30]) with exact ties that general position allows:
+    two to five pairs mirrored across ``x = 0``, ``y = 0`` or ``y = x`` (the bisectors of
+    two such pairs coincide: a landmark of one pair is tied with its twin all along the
+    other's bisector), or (``right``) one or two right angles ``D, D + (p, q),
+    D + k(-q, p)``; beside up to three landmarks anywhere. Most are refused (general
+    position fails), which the validator must decide too."""
+
+    def small(size: int) -> list[tuple[int, int]]:
+        return [(int(x), int(y)) for x, y in rng.integers(-30, 31, (size, 2))]
+
+    if right:
+        pts: list[tuple[int, int]] = []
+        for _ in range(int(rng.integers(1, 3))):
+            (dx, dy), (p, q) = small(2)
+            k = int(rng.choice([1, 2, -1, -2]))
+            pts += [(dx, dy), (dx + p, dy + q), (dx - k * q, dy + k * p)]
+    else:
+        line = int(rng.integers(3))  # across x = 0, y = 0 or y = x
+
+        def mirror(x: int, y: int) -> tuple[int, int]:
+            return ((-x, y), (x, -y), (y, x))[line]
+
+        pts = [q for x, y in small(int(rng.integers(2, 6))) for q in ((x, y), mirror(x, y))]
+    pts += small(int(rng.integers(0, 4)))
+    return [(float(x), float(y)) for x, y in dict.fromkeys(pts)]
 
 
 def check(points: list[tuple[float, float]], counts: Counter[str]) -> None:
