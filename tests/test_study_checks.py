@@ -83,6 +83,17 @@ GRID = "[grid]\nstrategy = 'walk'\nn = 8\nseeds = 1\n"
             ["100,000,000,000 runs", f"{spec.MAX_RUNS:,}"],
         ),
         ("[grid]\nstrategy = 'walk'\nn = 8\nseeds = {from = -3, to = 2}", ["-3 is negative"]),
+        (GRID.replace("seeds = 1", "seeds = [1, -2]"), ["seeds: -2 is negative"]),
+        # the sensor's seed as the command line's --seed: numpy takes no negative seed (the
+        # runs were rows of "ValueError: expected non-negative integer")
+        (GRID + "sensor = 'flip'\nsensor_seed = -3", ["sensor_seed: -3 is negative"]),
+        # a seed no int64 column holds (the study ended in a traceback writing its row)
+        (GRID.replace("seeds = 1", f"seeds = {2**63}"), [f"seeds = {2**63}", "2^63 - 1"]),
+        (
+            GRID.replace("seeds = 1", f"seeds = {{from = 1, to = {2**64}}}"),
+            [f"seeds: {2**64}", "2^63 - 1"],
+        ),
+        (GRID + f"sensor = 'rssi'\nsensor_seed = {2**63}", [f"sensor_seed = {2**63}"]),
         ("[study]\nname = 3\n" + GRID, ["[study] name = 3", "expected a string"]),
     ],
 )

@@ -138,6 +138,12 @@ MAX_RUNS = 1_000_000
 #: The most landmarks a generated set may have: those :func:`generate` draws (one limit
 #: for studies and ``distorder random``).
 MAX_LANDMARKS = MAX_GENERATED
+#: The largest integer a Parquet ``int64`` column holds (a larger seed could be drawn from,
+#: but its row could not be written).
+INT64_MAX = 2**63 - 1
+#: The axes that seed a generator: numpy's take no negative seed (the command line's
+#: ``--seed`` refuses one too).
+SEED_AXES = ("seeds", "sensor_seed")
 _NOT_AXES = frozenset({"verify", "budget"})  # keyword parameters of learn that are no axis
 _TINY = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])  # a trial run checks learn's options
 
@@ -374,6 +380,8 @@ def _values(where: str, axis: str, raw: Any, kind: str) -> Sequence[Any]:
             raise StudyError(f"{where} seeds: empty range from {lo} to {hi}")
         if lo < 0:
             raise StudyError(f"{where} seeds: {lo} is negative")
+        if hi > INT64_MAX:
+            raise StudyError(f"{where} seeds: {hi} is more than a row holds (2^63 - 1)")
         return range(lo, hi + 1)
     values = raw if isinstance(raw, list) else [raw]
     if not values:
@@ -388,6 +396,10 @@ def _values(where: str, axis: str, raw: Any, kind: str) -> Sequence[Any]:
         if not ok:
             need = {"string": "a string", "int64": "an integer", "float64": "a finite number"}
             raise StudyError(f"{where} {axis} = {v!r}: expected {need.get(kind, 'true or false')}")
+        if kind == "int64" and not -INT64_MAX - 1 <= v <= INT64_MAX:
+            raise StudyError(f"{where} {axis} = {v}: more than a row holds (2^63 - 1)")
+        if axis in SEED_AXES and v < 0:  # numpy's generators take no negative seed
+            raise StudyError(f"{where} {axis}: {v} is negative")
     return [float(v) if kind == "float64" else v for v in values]
 
 
@@ -420,10 +432,6 @@ def _sources(
             check_count(n)
         except LandmarkError as e:
             raise StudyError(f"{where} n = {n:,}: {e}") from None
-    if not isinstance(grid["seeds"], range):  # a range's first seed is checked
-        for seed in grid["seeds"]:
-            if seed < 0:
-                raise StudyError(f"{where} seeds: {seed} is negative")
     for layout, n, seed in itertools.product(
         grid.get("layout", ["uniform"]), grid["n"], grid["seeds"]
     ):
