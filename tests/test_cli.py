@@ -401,6 +401,24 @@ def test_console_script_runs_without_traceback(tmp_path):
     )
 
 
+def test_python_m_distorder_is_the_command(tmp_path):
+    """``python -m distorder`` runs the command line (it was "No module named
+    distorder.__main__"), its exit codes and its one line included."""
+    p = tmp_path / "bad.csv"
+    p.write_text("x,y\n0,0\n")
+    r = subprocess.run([sys.executable, "-m", "distorder", "validate", str(p)], **TEXT)
+    assert (
+        r.returncode == 2
+        and r.stderr == f"distorder: error: {p}: need at least 3 landmarks, got 1\n"
+    )
+    p.write_text("x,y\n0,0\n4,0\n1,3\n")
+    r = subprocess.run([sys.executable, "-m", "distorder", "validate", str(p)], **TEXT)
+    assert (r.returncode, r.stdout) == (0, f"{p}: 3 landmarks in general position\n")
+
+
+TEXT = {"capture_output": True, "text": True}
+
+
 def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     L, p = landmarks_file
     out = tmp_path / "w.json"
