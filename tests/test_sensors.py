@@ -145,6 +145,10 @@ def test_noisy_sensors_refuse_the_exact_engine():
         lambda: FlipSensor(p=0.6),
         lambda: FlipSensor(p=-0.1),
         lambda: make_sensor("exact", sigma=1),
+        # numpy takes no negative seed: refused when made, not at the first reading
+        lambda: RSSISensor(seed=-1),
+        lambda: FlipSensor(seed=-1),
+        lambda: FlipSensor(seed=1.5),  # type: ignore[arg-type]
     ],
 )
 def test_bad_parameters_are_refused(bad):

@@ -49,6 +49,7 @@ False
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -104,6 +105,13 @@ def _check_polls(polls: int, name: str = "polls") -> None:
         raise ValueError(f"{name} must be an integer from 1 to {MAX_POLLS:,}, got {polls!r}")
 
 
+def _check_seed(seed: int) -> None:
+    """A seed numpy's generators take: an integer, at least 0 (a negative one failed at the
+    first reading, ``expected non-negative integer``, deep inside a run)."""
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+        raise ValueError(f"seed must be an integer, at least 0, got {seed!r}")
+
+
 def _check_nonneg(name: str, v: float) -> None:
     if not (math.isfinite(v) and v >= 0):
         raise ValueError(f"{name} must be finite and at least 0, got {v!r}")
@@ -148,6 +156,7 @@ class RSSISensor:
         _check_nonneg("offset_sigma", self.offset_sigma)
         _check_nonneg("tie_db", self.tie_db)
         _check_polls(self.polls)
+        _check_seed(self.seed)
         if self.hysteresis is not None:
             _check_nonneg("hysteresis", self.hysteresis)
         if self.shadowing is not None:
@@ -238,6 +247,7 @@ class FlipSensor:
         if not (0 <= self.p <= 0.5):
             raise ValueError(f"p must be in [0, 0.5], got {self.p!r}")
         _check_polls(self.polls)
+        _check_seed(self.seed)
         _check_nonneg("tie_db", self.tie_db)
         if self.hysteresis is not None:
             _check_nonneg("hysteresis", self.hysteresis)
