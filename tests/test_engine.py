@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from fractions import Fraction as F
 
+import numpy as np
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -732,3 +733,22 @@ def test_a_path_budget_met_at_a_join_charges_the_way_once():
         robot.toward("l2", Joins("l1", "l3"), track=("l1", "l2"))
     x, y = world.position(robot)
     assert world.path_length(robot) == pytest.approx(math.hypot(float(x), float(y)), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "start",
+    [(float("nan"), 0.0), (0.0, float("inf")), (1.0, 2.0, 3.0), (1.0,), 5.0, ("1", "2")],
+)
+def test_a_start_that_is_no_point_of_the_plane_is_refused_naming_it(start):
+    """NaN and infinity failed in Fraction ('cannot convert NaN to integer ratio', an
+    OverflowError for infinity), a third coordinate was dropped without a word."""
+    world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    with pytest.raises(ValueError, match=r"start must be .* finite coordinates, got "):
+        world.robot(start=start)
+
+
+def test_a_start_of_rationals_integers_or_numpy_floats_is_taken_exactly():
+    world = World(Landmarks.from_points([(0, 0), (4, 0), (1, 3)]))
+    for start in [(F(1, 3), 10**400), np.array([0.25, 0.5]), (np.float64(1), 2)]:
+        robot = world.robot(start=start)
+        assert world.position(robot) == (F(start[0]), F(start[1]))

@@ -10,6 +10,7 @@ pictures ask the world for them; strategies never import this package.
 from __future__ import annotations
 
 import math
+import numbers
 import weakref
 from collections.abc import Sequence
 from fractions import Fraction
@@ -38,6 +39,34 @@ digits, so a step finer than this keeps fewer than 7 of them, and the polling ro
 steps drift with rounding (at 1e-16 a step is lost entirely and the robot stands still)."""
 
 DEFAULT_STEP = 0.002  # the polling step, as a fraction of the landmarks' extent
+
+
+def _point(start: Sequence[float | Fraction]) -> Sequence[float | Fraction]:
+    """``start`` if it is a point of the plane: two finite coordinates (a third was ignored,
+    NaN and infinity failed in ``Fraction`` with words about integer ratios).
+
+    Examples
+    --------
+    >>> _point((1.5, 2))
+    (1.5, 2)
+    >>> _point((1.0, float("nan")))
+    Traceback (most recent call last):
+    ...
+    ValueError: start must be a landmark's label or a point (x, y) with finite ...
+    """
+    try:
+        ok = len(start) == 2 and all(
+            isinstance(v, numbers.Rational) or (isinstance(v, numbers.Real) and math.isfinite(v))
+            for v in start
+        )
+    except TypeError:  # no length
+        ok = False
+    if not ok:
+        raise ValueError(
+            "start must be a landmark's label or a point (x, y) with finite coordinates, "
+            f"got {start!r}"
+        )
+    return start
 
 
 class World:
@@ -147,7 +176,7 @@ class World:
             i = self.landmarks.index(start)
             pos: Homogeneous = (self.ix[i], self.iy[i], 1)
         else:
-            pos = self.to_frame(self.default_start if start is None else start)
+            pos = self.to_frame(self.default_start if start is None else _point(start))
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
             if budget is None:
