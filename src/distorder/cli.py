@@ -83,6 +83,7 @@ from .world.graphs import (
     true_nearest_neighbour_graph,
     true_rng,
 )
+from .world.landmark_files import _number as coordinate
 from .world.landmarks import (
     LAYOUTS,
     MAX_COORDINATE,
@@ -388,12 +389,11 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         return label
     parts = text.split(",")
     if len(parts) == 2:
-        try:
-            x, y = float(parts[0]), float(parts[1])
-        except ValueError:
-            raise UsageError(f"--start {text!r}: expected X,Y or a landmark label") from None
-        if not (math.isfinite(x) and math.isfinite(y)):
-            raise UsageError(f"--start {text!r}: coordinates must be finite")
+        try:  # decimals as a landmark file's (1_0 and 1e-400 were read as 10 and 0)
+            x, y = (coordinate(part, f"--start {text!r}") for part in parts)
+        except LandmarkError as e:
+            hint = "; expected X,Y or a landmark label" if str(e).endswith("number") else ""
+            raise UsageError(f"{e}{hint}") from None
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
