@@ -11,11 +11,13 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from distorder.cli import main
 from distorder.robot.strategies import learn
 from distorder.robot.strategies.navigate import Navigator
 from distorder.robot.strategies.patrol import patrol_walk
 from distorder.robot.strategies.smallest import Sides, shortest_cycle, smallest_patrol
 from distorder.world import World, generate
+from distorder.world.landmarks import Landmarks
 
 from .test_paper import cocircular_sets
 
@@ -182,3 +184,27 @@ def test_every_patrol_cycle_is_given_in_the_hulls_one_direction(seed, n):
             others = [w for w in cycle if w not in (p, q)]
             assert len({_orient(L, p, q, w) for w in others}) == 1, cycle
     assert cycles[1] == cycles[3]  # the same smallest W, the same cycle, both ways
+
+
+POLLED = [(42, 26), (14, 24), (41, 40), (-7, -15), (31, -2), (30, 46), (1, 46), (-9, 45)]
+POLLED += [(41, -13), (1, 45), (38, 43)]
+
+
+def test_side_tests_that_contradict_each_other_are_a_contradiction_not_a_cycle_of_two(
+    tmp_path, capsys
+):
+    """On the polling engine at a coarse step (found by a fuzz of the command line), the side
+    tests put l10 strictly left of both l2-l8 and l8-l2, which exact readings never do (the
+    lines are one); the smallest W was l2, l8, l10, 'CHECK FAILED', and --laps then ended in
+    a traceback (ValueError: a patrol cycle needs three or more distinct landmarks). Now the
+    readings contradict each other: one line, exit 3."""
+    L = Landmarks.from_points(POLLED)
+    assert _strictly_inside_hull(L, L.labels, "l10")  # a valid --protect
+    p = tmp_path / "l.csv"
+    L.save(p)
+    argv = ["patrol", str(p), "--protect", "l10", "--smallest", "--laps", "1"]
+    assert main([*argv, "--engine", "polling", "--delta", "11.088", "--quiet"]) == 3
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "l10 strictly left of both" in err and "contradict" in err
+    assert main([*argv, "--quiet"]) == 0  # exact readings: a smallest W, its lap driven
+    assert "valid and smallest" in capsys.readouterr().out

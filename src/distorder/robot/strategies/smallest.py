@@ -52,7 +52,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Mapping, Sequence
 
-from .. import Robot
+from .. import ContradictionError, Robot
 from .navigate import Navigator
 from .result import Memory, oriented, pencil_same_side
 
@@ -216,6 +216,9 @@ def smallest_patrol(
     ValueError
         If ``M`` is empty, names unknown labels, or no ``W`` exists (``M`` touches the hull
         of all landmarks).
+    ContradictionError
+        If the side tests contradict each other (a cycle of two landmarks, which exact
+        readings never give: the polling engine's inexact stops can).
     """
     M = sorted(set(protect))
     labels = sorted(robot.labels)
@@ -241,6 +244,12 @@ def smallest_patrol(
     cycle = shortest_cycle(rest, succ, None if edges is None else hops(edges, M))
     if cycle is None:
         raise ValueError(f"no patrol set exists: {', '.join(M)} touch the hull of all landmarks")
+    if len(cycle) < 3:  # no point is strictly left of both pq and qp: inexact stops misled it
+        p, q = cycle
+        raise ContradictionError(
+            f"the side tests put {', '.join(M)} strictly left of both {p}-{q} and {q}-{p}: "
+            "the readings contradict each other"
+        )
     return sorted(set(M) | set(cycle)), oriented(cycle)
 
 
