@@ -712,7 +712,9 @@ MISTAKES = [
     (["random", "1000000000"], "at most 200,000 landmarks are generated, got 1000000000 ("),
     (["random", "300000"], "n^2 log n"),
     (["learn", "{L}", "--start", "1,nan"], "finite"),
-    # decimals as in a landmark file: these were read as 10 and 0
+    # decimals as in a landmark file: these were read as 25, 10 and 0
+    (["learn", "{L}", "--sensor", "rssi", "--gamma", "2_5"], "--gamma: invalid number '2_5'"),
+    (["learn", "{L}", "--sensor", "rssi", "--shadowing", "4,1_0"], "invalid shadowing '4,1_0'"),
     (["learn", "{L}", "--start", "1_0,5"], "--start '1_0,5': '1_0' is not a number; expected X,Y"),
     (["learn", "{L}", "--start", "5,1e-400"], "'1e-400' is too small for a float"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),

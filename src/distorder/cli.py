@@ -83,6 +83,7 @@ from .world.graphs import (
     true_nearest_neighbour_graph,
     true_rng,
 )
+from .world.landmark_files import _DECIMAL as DECIMAL
 from .world.landmark_files import _number as coordinate
 from .world.landmarks import (
     LAYOUTS,
@@ -1665,11 +1666,13 @@ class _Written(float):
 
 
 def _real(text: str) -> float:
-    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages."""
-    try:
-        return _Written(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"invalid number {text!r}") from None
+    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages: a
+    decimal as in a landmark file (``2_5`` was read as 25), or NaN or infinity, which each
+    option's own check refuses naming the option."""
+    word = text.strip().lower().lstrip("+-")
+    if not (DECIMAL.fullmatch(text.strip()) or word in ("nan", "inf", "infinity")):
+        raise argparse.ArgumentTypeError(f"invalid number {text!r}")
+    return _Written(text)
 
 
 def _seed(text: str) -> int:
@@ -1687,13 +1690,13 @@ def _shadowing(text: str) -> tuple[float, float]:
     """``SIGMA,DC``: the shadowing field's sigma (dB) and correlation distance."""
     parts = text.split(",")
     try:
-        if len(parts) != 2:
-            raise ValueError
-        return _Written(parts[0]), _Written(parts[1])
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
-        ) from None
+        if len(parts) == 2:
+            return _real(parts[0]), _real(parts[1])
+    except argparse.ArgumentTypeError:
+        pass
+    raise argparse.ArgumentTypeError(
+        f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
+    )
 
 
 def _option_words(message: str) -> str:
