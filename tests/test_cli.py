@@ -715,6 +715,9 @@ MISTAKES = [
     # decimals as in a landmark file: these were read as 25, 10 and 0
     (["learn", "{L}", "--sensor", "rssi", "--gamma", "2_5"], "--gamma: invalid number '2_5'"),
     (["learn", "{L}", "--sensor", "rssi", "--shadowing", "4,1_0"], "invalid shadowing '4,1_0'"),
+    (["random", "1_0"], "argument n: invalid int value: '1_0'"),  # (ten landmarks, before)
+    (["learn", "{L}", "--sensor", "flip", "--polls", "1_0"], "--polls: invalid int value"),
+    (["learn", "{L}", "--sensor", "flip", "--seed", "1_0"], "invalid seed '1_0'"),
     (["learn", "{L}", "--start", "1_0,5"], "--start '1_0,5': '1_0' is not a number; expected X,Y"),
     (["learn", "{L}", "--start", "5,1e-400"], "'1e-400' is too small for a float"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),

@@ -69,7 +69,7 @@ from .robot.strategies.graphs import (
 from .robot.strategies.noisy import check_votes, learn_noisy
 from .robot.strategies.result import edges_of
 from .robot.strategies.smallest import smallest_patrol
-from .study.cli import Terminated, add_study_commands
+from .study.cli import Terminated, add_study_commands, integer
 from .study.spec import StudyError
 from .world import World
 from .world.bounds import BOUNDS, BoundTooLarge
@@ -1282,7 +1282,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--polls",
-            type=int,
+            type=integer,
             default=None,
             help="polls per reading, ordered by their median (rssi) or mean rank (flip); while "
             "moving, the same over the last POLLS readings (default: 1, unfiltered)",
@@ -1310,7 +1310,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--window",
-            type=int,
+            type=integer,
             default=None,
             help="readings in the moving window while moving (default: --polls when there "
             "is noise to filter, else 1)",
@@ -1320,7 +1320,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--votes",
-            type=int,
+            type=integer,
             default=None,
             help="noisy sensors: fresh readings that vote at each circumcenter and midpoint "
             "(default: 5)",
@@ -1352,7 +1352,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--frames",
-        type=int,
+        type=integer,
         default=None,
         help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES}; the "
         ".html viewer keeps up to 5,000)",
@@ -1402,7 +1402,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--laps",
-        type=int,
+        type=integer,
         default=0,
         help="then drive this many laps of hull(W) with TOWARD, checked on the world side "
         "(default: 0, none)",
@@ -1420,7 +1420,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--frames",
-        type=int,
+        type=integer,
         default=None,
         help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES})",
     )
@@ -1456,7 +1456,7 @@ def build_parser() -> argparse.ArgumentParser:
     dpi_opt(sp)
     sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
-    sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
+    sp.add_argument("n", type=integer, help="how many landmarks (at least 3)")
     sp.add_argument(
         "--seed",
         type=_seed,
@@ -1678,8 +1678,8 @@ def _real(text: str) -> float:
 def _seed(text: str) -> int:
     """A seed: a non-negative integer (numpy's generators take no other)."""
     try:
-        v = int(text)
-    except ValueError:
+        v = integer(text)
+    except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(f"invalid seed {text!r}: give an integer") from None
     if v < 0:
         raise argparse.ArgumentTypeError(f"invalid seed {v}: seeds are at least 0")

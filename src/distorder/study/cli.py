@@ -55,6 +55,7 @@ __all__ = [
     "add_study_commands",
     "cmd_report",
     "cmd_study",
+    "integer",
 ]
 
 #: The options that configure SLURM jobs (``--cluster slurm`` only), with their defaults.
@@ -77,6 +78,24 @@ REPORTS = (".html", ".htm")
 _UNITS = {"k": 10**3, "m": 10**6, "g": 10**9, "t": 10**12}
 
 
+def integer(text: str) -> int:
+    """An integer option (``--polls``, ``--workers``, ``random N``, ...): decimal digits,
+    as a landmark file's numbers (Python's ``int`` takes ``1_0`` for 10).
+
+    Examples
+    --------
+    >>> integer(" 12"), integer("-3")
+    (12, -3)
+    >>> integer("1_0")
+    Traceback (most recent call last):
+    ...
+    argparse.ArgumentTypeError: invalid int value: '1_0'
+    """
+    if not re.fullmatch(r"[+-]?[0-9]+", text.strip()):
+        raise argparse.ArgumentTypeError(f"invalid int value: {text!r}")
+    return int(text)
+
+
 def add_study_commands(sub: Any) -> None:
     """Add ``study`` and ``report`` to the subcommands ``sub`` of the ``distorder`` parser."""
     sp = sub.add_parser("study", help="every run of a TOML grid, on Dask: one Parquet row each")
@@ -84,7 +103,7 @@ def add_study_commands(sub: Any) -> None:
     sp.add_argument("--out", required=True, metavar="DIR", help="the Parquet dataset to fill")
     sp.add_argument(
         "--workers",
-        type=int,
+        type=integer,
         default=None,
         help="local worker processes (default: one per core); 0: a plain loop in this process",
     )
@@ -112,7 +131,7 @@ def add_study_commands(sub: Any) -> None:
         default = SLURM_DEFAULTS[name]
         shown = {"queue": "the site's", "account": "yours"}.get(name, default)
         sp.add_argument(f"--{name}", type=kind, help=f"slurm: {words} (default: {shown})")
-    sp.add_argument("--batch-size", type=int, help="runs per task (default: by their cost)")
+    sp.add_argument("--batch-size", type=integer, help="runs per task (default: by their cost)")
     limits = [f"{s.name} above {s.force_above:,}" for s in STRATEGIES.values() if s.force_above]
     sp.add_argument(
         "--force",
