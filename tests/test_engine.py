@@ -752,3 +752,15 @@ def test_a_start_of_rationals_integers_or_numpy_floats_is_taken_exactly():
     for start in [(F(1, 3), 10**400), np.array([0.25, 0.5]), (np.float64(1), 2)]:
         robot = world.robot(start=start)
         assert world.position(robot) == (F(start[0]), F(start[1]))
+
+
+def test_a_polling_step_for_the_exact_engine_is_refused_as_on_the_command_line():
+    """``learn(L, delta=0.1)`` ran on the exact engine, the step ignored (the command line
+    refuses ``--delta`` without ``--engine polling``)."""
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3)])
+    with pytest.raises(ValueError, match=r"delta = 0.1 is the polling engine's step"):
+        World(L).robot(delta=0.1)
+    with pytest.raises(ValueError, match="engine='polling'"):
+        World(L).robot(engine="exact", delta=0.1)
+    w = World(L)
+    assert w.engine(w.robot(engine="polling", delta=0.1)) == {"name": "polling", "delta": 0.1}

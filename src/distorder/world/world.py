@@ -179,6 +179,11 @@ class World:
             pos = self.to_frame(self.default_start if start is None else _point(start))
         record = RunRecord(keep_trajectory=keep_trajectory)
         if engine == "exact":
+            if delta is not None:  # (it was ignored: a comparison of steps ran exact each time)
+                raise ValueError(
+                    f"delta = {delta!r} is the polling engine's step; the exact engine moves "
+                    "from event to event and takes none (engine='polling')"
+                )
             if budget is None:
                 budget = Budget()
             eng: ExactEngine | PollingEngine = ExactEngine(self.frame, pos, budget, record)
