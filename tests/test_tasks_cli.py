@@ -8,6 +8,7 @@ import pytest
 
 from distorder.cli import main
 from distorder.world import generate
+from distorder.world.landmarks import Landmarks
 from distorder.world.verify import true_hull
 
 
@@ -170,3 +171,20 @@ def test_dpi_sets_the_picture_size(lfile, tmp_path):
     w40, w = Image.open(small).size[0], Image.open(large).size[0]
     assert max(Image.open(large).size) >= 800 and w40 < w / 2
     assert main(["learn", str(lfile), "--plot", str(small), "--dpi", "5000"]) == 2
+
+
+def test_a_patrol_from_a_memory_misled_by_polling_is_one_line_exit_3(tmp_path, capsys):
+    """Algorithm 7 on the polling engine at a coarse step learned this set's triangulation
+    exactly, but its memory's triangles of all six landmarks do not tile a disk (found by a
+    fuzz): 'patrol --strategy paper' ended in a traceback ('ValueError: boundary edges do
+    not form a simple cycle'). Exact readings, the same set: a valid minimal W."""
+    p = tmp_path / "l.csv"
+    Landmarks.from_points([(33, 23), (-40, -15), (-39, 46), (-11, -25), (7, -39), (-19, -4)]).save(
+        p
+    )
+    argv = ["patrol", str(p), "--protect", "l6,l4", "--strategy", "paper", "--quiet"]
+    assert main([*argv, "--engine", "polling", "--delta", "7.9"]) == 3
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "do not tile a disk (inexact readings" in err, err
+    assert main(argv) == 0
+    assert "valid and minimal" in capsys.readouterr().out

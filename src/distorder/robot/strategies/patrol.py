@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from typing import TypeVar
 
-from .. import DegenerateError, MotionError, Robot
+from .. import ContradictionError, DegenerateError, MotionError, Robot
 from .navigate import Navigator
 from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
 from .walk import WalkState, first_triangle, walk
@@ -51,6 +51,8 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
     ------
     ValueError
         If ``M`` is empty, names unknown labels, or touches the hull of all landmarks.
+    ContradictionError
+        If the remembered triangles of a subset do not tile a disk (inexact readings).
 
     Examples
     --------
@@ -67,15 +69,29 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
             "this memory is partial"
         )
     W = frozenset(memory.labels)
-    M = protected(protect, memory.labels, memory.hull(W))
+    M = protected(protect, memory.labels, _hull(memory, W))
 
     def shrink(W: frozenset[str], lab: str) -> tuple[frozenset[str], list[str]] | None:
         rest = W - {lab}
-        return None if len(rest) < 3 else (rest, memory.hull(rest))
+        return None if len(rest) < 3 else (rest, _hull(memory, rest))
 
     # landmarks neither protected nor on the final hull do not shape the patrol route;
     # dropping them makes W minimal under inclusion, not only under hull-vertex removal
-    return sorted(M.union(remove_greedily(M, W, memory.hull(W), shrink)))
+    return sorted(M.union(remove_greedily(M, W, _hull(memory, W), shrink)))
+
+
+def _hull(memory: Memory, subset: frozenset[str]) -> list[str]:
+    """The hull of ``subset`` read from ``memory``; a :class:`ContradictionError` where the
+    remembered triangles do not tile a disk, which only inexact readings (the polling
+    engine's) make happen (it was a ``ValueError`` from deep inside, a traceback on the
+    command line), as :func:`patrol_walk` says of the triangles it walks."""
+    try:
+        return memory.hull(subset)
+    except ValueError:
+        raise ContradictionError(
+            f"the triangles remembered for {len(subset)} of the landmarks do not tile a disk "
+            "(inexact readings, as the polling engine's, misled the robot)"
+        ) from None
 
 
 def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]) -> set[str]:
