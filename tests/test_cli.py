@@ -401,6 +401,24 @@ def test_console_script_runs_without_traceback(tmp_path):
     )
 
 
+def test_python_m_distorder_is_the_command(tmp_path):
+    """``python -m distorder`` runs the command line (it was "No module named
+    distorder.__main__"), its exit codes and its one line included."""
+    p = tmp_path / "bad.csv"
+    p.write_text("x,y\n0,0\n")
+    r = subprocess.run([sys.executable, "-m", "distorder", "validate", str(p)], **TEXT)
+    assert (
+        r.returncode == 2
+        and r.stderr == f"distorder: error: {p}: need at least 3 landmarks, got 1\n"
+    )
+    p.write_text("x,y\n0,0\n4,0\n1,3\n")
+    r = subprocess.run([sys.executable, "-m", "distorder", "validate", str(p)], **TEXT)
+    assert (r.returncode, r.stdout) == (0, f"{p}: 3 landmarks in general position\n")
+
+
+TEXT = {"capture_output": True, "text": True}
+
+
 def test_learn_with_the_walk_strategy(landmarks_file, tmp_path, capsys):
     L, p = landmarks_file
     out = tmp_path / "w.json"
@@ -694,6 +712,14 @@ MISTAKES = [
     (["random", "1000000000"], "at most 200,000 landmarks are generated, got 1000000000 ("),
     (["random", "300000"], "n^2 log n"),
     (["learn", "{L}", "--start", "1,nan"], "finite"),
+    # decimals as in a landmark file: these were read as 25, 10 and 0
+    (["learn", "{L}", "--sensor", "rssi", "--gamma", "2_5"], "--gamma: invalid number '2_5'"),
+    (["learn", "{L}", "--sensor", "rssi", "--shadowing", "4,1_0"], "invalid shadowing '4,1_0'"),
+    (["random", "1_0"], "argument n: invalid int value: '1_0'"),  # (ten landmarks, before)
+    (["learn", "{L}", "--sensor", "flip", "--polls", "1_0"], "--polls: invalid int value"),
+    (["learn", "{L}", "--sensor", "flip", "--seed", "1_0"], "invalid seed '1_0'"),
+    (["learn", "{L}", "--start", "1_0,5"], "--start '1_0,5': '1_0' is not a number; expected X,Y"),
+    (["learn", "{L}", "--start", "5,1e-400"], "'1e-400' is too small for a float"),
     (["learn", "{L}", "--start", "1,x"], "expected X,Y"),
     (["learn", "{L}", "--start", "nowhere"], "no such landmark"),
     (["learn", "{L}", "--start", "1,2,3"], "expected X,Y or a landmark label"),

@@ -69,7 +69,7 @@ from .robot.strategies.graphs import (
 from .robot.strategies.noisy import check_votes, learn_noisy
 from .robot.strategies.result import edges_of
 from .robot.strategies.smallest import smallest_patrol
-from .study.cli import Terminated, add_study_commands
+from .study.cli import Terminated, add_study_commands, integer
 from .study.spec import StudyError
 from .world import World
 from .world.bounds import BOUNDS, BoundTooLarge
@@ -83,6 +83,8 @@ from .world.graphs import (
     true_nearest_neighbour_graph,
     true_rng,
 )
+from .world.landmark_files import _DECIMAL as DECIMAL
+from .world.landmark_files import _number as coordinate
 from .world.landmarks import (
     LAYOUTS,
     MAX_COORDINATE,
@@ -388,12 +390,11 @@ def _start(text: str | None, world: World) -> tuple[float, float] | str | None:
         return label
     parts = text.split(",")
     if len(parts) == 2:
-        try:
-            x, y = float(parts[0]), float(parts[1])
-        except ValueError:
-            raise UsageError(f"--start {text!r}: expected X,Y or a landmark label") from None
-        if not (math.isfinite(x) and math.isfinite(y)):
-            raise UsageError(f"--start {text!r}: coordinates must be finite")
+        try:  # decimals as a landmark file's (1_0 and 1e-400 were read as 10 and 0)
+            x, y = (coordinate(part, f"--start {text!r}") for part in parts)
+        except LandmarkError as e:
+            hint = "; expected X,Y or a landmark label" if str(e).endswith("number") else ""
+            raise UsageError(f"{e}{hint}") from None
         if max(abs(x), abs(y)) > MAX_COORDINATE:  # as the landmarks' (a path overflows)
             raise UsageError(f"--start {text!r}: coordinates are at most {MAX_COORDINATE:g}")
         return x, y
@@ -1281,7 +1282,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--polls",
-            type=int,
+            type=integer,
             default=None,
             help="polls per reading, ordered by their median (rssi) or mean rank (flip); while "
             "moving, the same over the last POLLS readings (default: 1, unfiltered)",
@@ -1309,7 +1310,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--window",
-            type=int,
+            type=integer,
             default=None,
             help="readings in the moving window while moving (default: --polls when there "
             "is noise to filter, else 1)",
@@ -1319,7 +1320,7 @@ def build_parser() -> argparse.ArgumentParser:
         )
         g.add_argument(
             "--votes",
-            type=int,
+            type=integer,
             default=None,
             help="noisy sensors: fresh readings that vote at each circumcenter and midpoint "
             "(default: 5)",
@@ -1351,7 +1352,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--frames",
-        type=int,
+        type=integer,
         default=None,
         help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES}; the "
         ".html viewer keeps up to 5,000)",
@@ -1401,7 +1402,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--laps",
-        type=int,
+        type=integer,
         default=0,
         help="then drive this many laps of hull(W) with TOWARD, checked on the world side "
         "(default: 0, none)",
@@ -1419,7 +1420,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sp.add_argument(
         "--frames",
-        type=int,
+        type=integer,
         default=None,
         help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES})",
     )
@@ -1455,7 +1456,7 @@ def build_parser() -> argparse.ArgumentParser:
     dpi_opt(sp)
     sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
-    sp.add_argument("n", type=int, help="how many landmarks (at least 3)")
+    sp.add_argument("n", type=integer, help="how many landmarks (at least 3)")
     sp.add_argument(
         "--seed",
         type=_seed,
@@ -1665,18 +1666,20 @@ class _Written(float):
 
 
 def _real(text: str) -> float:
-    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages."""
-    try:
-        return _Written(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"invalid number {text!r}") from None
+    """A number option (``--delta``, ``--sigma``, ...), kept as written for messages: a
+    decimal as in a landmark file (``2_5`` was read as 25), or NaN or infinity, which each
+    option's own check refuses naming the option."""
+    word = text.strip().lower().lstrip("+-")
+    if not (DECIMAL.fullmatch(text.strip()) or word in ("nan", "inf", "infinity")):
+        raise argparse.ArgumentTypeError(f"invalid number {text!r}")
+    return _Written(text)
 
 
 def _seed(text: str) -> int:
     """A seed: a non-negative integer (numpy's generators take no other)."""
     try:
-        v = int(text)
-    except ValueError:
+        v = integer(text)
+    except argparse.ArgumentTypeError:
         raise argparse.ArgumentTypeError(f"invalid seed {text!r}: give an integer") from None
     if v < 0:
         raise argparse.ArgumentTypeError(f"invalid seed {v}: seeds are at least 0")
@@ -1687,13 +1690,13 @@ def _shadowing(text: str) -> tuple[float, float]:
     """``SIGMA,DC``: the shadowing field's sigma (dB) and correlation distance."""
     parts = text.split(",")
     try:
-        if len(parts) != 2:
-            raise ValueError
-        return _Written(parts[0]), _Written(parts[1])
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
-        ) from None
+        if len(parts) == 2:
+            return _real(parts[0]), _real(parts[1])
+    except argparse.ArgumentTypeError:
+        pass
+    raise argparse.ArgumentTypeError(
+        f"invalid shadowing {text!r}: give SIGMA,DC (dB, world units), e.g. 4,10"
+    )
 
 
 def _option_words(message: str) -> str:
