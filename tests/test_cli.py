@@ -1209,3 +1209,48 @@ def test_a_pictures_missing_glyphs_are_one_notice_line_not_a_python_warning(
     named = set(notice.split("characters: ")[1].split(";")[0].split())
     assert named == set("서울부산대구인천"), notice
     assert "_figure.py" not in err and "warn" not in err, err  # no file, no source line
+
+
+# Two sets a fuzz of inexact runs found (stop 28), each pinned to its run: the slide's stop
+# held, and the reading after it had no landmark tied where the proof, for exact readings,
+# puts one; the navigator said nothing sensible (StopIteration, AssertionError) and the
+# command ended in a traceback. Now a ContradictionError: the noisy run reports what it
+# learned and why it stopped, the polling run one line and exit 3.
+_NOISY_SLIDE = [(-46, -13), (-44, 40), (27, -7), (22, -1), (23, 9), (47, 35), (44, -43)]
+_NOISY_SLIDE += [(-1, 38), (18, -14), (29, -40), (29, -21), (-44, -43)]
+_POLLING_SLIDE = [(42, -45), (25, -26), (-12, -48), (-14, 36), (50, -13), (-45, 11), (2, 16)]
+_POLLING_SLIDE += [(40, 6), (13, -23), (50, -49), (-41, -33), (-1, 28), (44, 24), (-2, 5)]
+
+
+@pytest.mark.parametrize(
+    ("points", "options", "code"),
+    [
+        (
+            _NOISY_SLIDE,
+            [
+                "--sensor",
+                "rssi",
+                "--sigma",
+                "1",
+                "--tie-db",
+                "0.1",
+                "--polls",
+                "9",
+                "--seed",
+                "1463331109",
+            ],
+            0,
+        ),
+        (_POLLING_SLIDE, ["--engine", "polling", "--delta", "1.8"], 3),
+    ],
+    ids=["noisy", "polling"],
+)
+def test_an_inexact_slide_that_contradicts_its_stop_ends_the_run_in_words(
+    tmp_path, capsys, points, options, code
+):
+    f = tmp_path / "set.csv"
+    f.write_text("x,y\n" + "".join(f"{x},{y}\n" for x, y in points))
+    assert main(["learn", str(f), "--quiet", *options]) == code
+    out, err = capsys.readouterr()
+    said = out + err
+    assert "a slide along the bisector of" in said and "contradict each other" in said, said

@@ -30,7 +30,7 @@ from collections import OrderedDict
 from collections.abc import Container, Iterable, Iterator
 from itertools import islice
 
-from .. import AWAY, TOWARD, Equidistant, Joins, Primitive, Rest, Robot, When
+from .. import AWAY, TOWARD, ContradictionError, Equidistant, Joins, Primitive, Rest, Robot, When
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -574,7 +574,10 @@ class Navigator:
         """Slide along the bisector of ``A`` and ``B`` (AWAY from the nearer if ``away``,
         else TOWARD the farther) until the last of (at most ``track`` of) ``inside`` that
         is tracked leaves the circle about the robot through ``A`` and ``B``; record the
-        reading there (one navigation). The caller has proved that the slide ends."""
+        reading there (one navigation). The caller has proved that the slide ends, and with
+        exact readings one of them is tied with ``A`` and ``B`` where it does; a reading that
+        says otherwise (a noisy sensor's fresh reading there) is a
+        :class:`~distorder.robot.ContradictionError`."""
         # the slide costs an event at every swap among the tracked landmarks: track only the
         # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
         # if another is still inside where they have left, the descent goes on from there
@@ -600,7 +603,13 @@ class Navigator:
         with self.robot.navigation(lambda: ",".join(end[0])):
             self.robot.run(policy, When(emptied), track=(A, B, *tracked))
             r = self.robot.sense()
-            N = next(x for x in tracked if r.equidistant(x, A, B))
+            N = next((x for x in tracked if r.equidistant(x, A, B)), None)
+            if N is None:  # the stop held, the reading there says otherwise: never exact
+                raise ContradictionError(
+                    f"a slide along the bisector of {A} and {B} stopped where the last "
+                    "landmark it tracked inside their circle left it, and the reading there "
+                    f"has {A} and {B} tied with none of them: the readings contradict each other"
+                )
             end.append(triple(A, B, N))
         self._record(end[0], r)
         return end[0]
@@ -934,6 +943,9 @@ class Navigator:
         one, and the full reading where the robot stops. With ``pairs`` (step (5) of
         :meth:`_cross`; ``at_m``: the reading at the midpoint ``M`` of ``AB``), the slide
         also stops where the two of a pair are tied, and None stands for the landmark.
+        Where the reading after the stop has none of ``watch`` tied with ``A`` and no pair
+        ended it (never with exact stops: the polling engine stops past the tie), it raises
+        :class:`~distorder.robot.ContradictionError`.
 
         With pairs every watched landmark is tracked (its ties are events of the motion),
         and of two *mirrored* ones, tied at ``M`` and here, only the first is: for
@@ -987,8 +999,14 @@ class Navigator:
             full = self.robot.sense()
             self._note(self._seen(full))
             on = [x for x in watch if full.equidistant(x, A)]
-            if not on:
+            if not on and pairs:
                 return None, full  # a pair tied (only pairs end the slide otherwise)
+            if not on:  # the stop held, the reading there says otherwise: never exact
+                raise ContradictionError(
+                    f"a slide along the bisector of {A} and {B} stopped where a landmark it "
+                    f"watched joined their circle, and the reading there has {A} and {B} "
+                    "tied with none of them: the readings contradict each other"
+                )
         return on[0], full  # (two at once only on a circle that holds others: either does)
 
     def _arrive(self, t: Triangle, full: Reading) -> Triangle:
