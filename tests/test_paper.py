@@ -183,6 +183,14 @@ def test_patrol_sets_satisfy_the_definition_and_are_minimal(learned):
         patrol(res.memory, [true_hull(L)[0]])
     with pytest.raises(ValueError, match="unknown"):
         patrol(res.memory, ["nope"])
+    one, two = true_hull(L)[:2]
+    with pytest.raises(ValueError, match=f"^landmark {one} lies on .*; it cannot"):
+        patrol(res.memory, [one])
+    with pytest.raises(ValueError, match=f"^landmarks {min(one, two)}, .* lie on .*; they"):
+        patrol(res.memory, [one, two])
+    # a string is no collection of labels: set("l12") would protect "l", "1" and "2"
+    with pytest.raises(TypeError, match=f"not the string '{interior[0]}'"):
+        patrol(res.memory, interior[0])
 
 
 def test_result_as_a_networkx_graph(learned):

@@ -101,6 +101,8 @@ def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]
     ------
     ValueError
         Naming what is wrong.
+    TypeError
+        If ``protect`` is a string (its characters would be the labels).
 
     Examples
     --------
@@ -109,8 +111,13 @@ def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]
     >>> protected(["A"], "ABCK", ["A", "B", "C"])
     Traceback (most recent call last):
     ...
-    ValueError: landmarks A lie on the convex hull of all landmarks; they cannot be patrolled around
+    ValueError: landmark A lies on the convex hull of all landmarks; it cannot be patrolled around
     """
+    if isinstance(protect, str):  # set("l12") would protect "l", "1" and "2"
+        raise TypeError(
+            f"protect is a collection of labels, not the string {protect!r}; "
+            f"one landmark: [{protect!r}]"
+        )
     M = set(protect)
     if not M:
         raise ValueError("patrol needs at least one landmark to protect")
@@ -119,9 +126,11 @@ def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]
         raise ValueError(f"unknown landmarks to protect: {', '.join(sorted(unknown))}")
     touching = M.intersection(hull)
     if touching:
+        one = len(touching) == 1
         raise ValueError(
-            f"landmarks {', '.join(sorted(touching))} lie on the convex hull of all landmarks; "
-            "they cannot be patrolled around"
+            f"landmark{'' if one else 's'} {', '.join(sorted(touching))} "
+            f"{'lies' if one else 'lie'} on the convex hull of all landmarks; "
+            f"{'it' if one else 'they'} cannot be patrolled around"
         )
     return M
 
