@@ -335,3 +335,11 @@ def test_votes_with_the_ideal_sensor_are_refused_and_a_noisy_one_takes_them():
 
     noisy = World(L, sensor=FlipSensor(p=0.0, seed=1))
     assert [learn(noisy, "walk", **v).extra["votes"] for v in ({"votes": 3}, {})] == [3, 5]
+
+
+@pytest.mark.parametrize("polls", [True, False, 0, 2.0, "3"])
+def test_polls_that_are_no_count_are_refused_when_the_sensor_is_made(polls):
+    """``polls=True`` was taken as one poll (a bool is an int to Python)."""
+    for make in (RSSISensor, FlipSensor):
+        with pytest.raises(ValueError, match=f"polls must be an integer from 1 to .*got {polls!r}"):
+            make(polls=polls)

@@ -101,7 +101,7 @@ past a thousand the filtered noise is below 4% of one poll's (the median's sprea
 
 
 def _check_polls(polls: int, name: str = "polls") -> None:
-    if not (isinstance(polls, int) and 1 <= polls <= MAX_POLLS):
+    if isinstance(polls, bool) or not (isinstance(polls, int) and 1 <= polls <= MAX_POLLS):
         raise ValueError(f"{name} must be an integer from 1 to {MAX_POLLS:,}, got {polls!r}")
 
 
