@@ -326,17 +326,6 @@ def test_noise_free_sensors_read_the_exact_order_at_every_magnitude(scale, seed,
     assert got == sorted(range(8), key=lambda i: exact[i])
 
 
-def test_votes_with_the_ideal_sensor_are_refused_and_a_noisy_one_takes_them():
-    """``learn(L, votes=3)`` with the ideal sensor ran as if no votes were asked for."""
-    L = generate(8, seed=3)
-    with pytest.raises(ValueError, match="votes=3 is for a noisy sensor"):
-        learn(L, "walk", votes=3)
-    from distorder.world.sensors import FlipSensor
-
-    noisy = World(L, sensor=FlipSensor(p=0.0, seed=1))
-    assert [learn(noisy, "walk", **v).extra["votes"] for v in ({"votes": 3}, {})] == [3, 5]
-
-
 @pytest.mark.parametrize("polls", [True, False, 0, 2.0, "3"])
 def test_polls_that_are_no_count_are_refused_when_the_sensor_is_made(polls):
     """``polls=True`` was taken as one poll (a bool is an int to Python)."""

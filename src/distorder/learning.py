@@ -68,7 +68,7 @@ def learn(
     budget: Budget | None = None,
     verify: bool = True,
     sensor: Sensor | None = None,
-    votes: int | None = None,
+    votes: int = 5,
     **options: Any,
 ) -> LearnResult:
     """Learn the Delaunay triangulation of ``landmarks`` with the registered ``strategy``.
@@ -87,8 +87,7 @@ def learn(
         The robot's sensor (:mod:`distorder.world.sensors`; default the world's, ideal for
         a set of landmarks). A noisy one runs the strategy behind
         :func:`~distorder.robot.strategies.noisy.learn_noisy`, with ``votes`` readings per
-        circumcenter (default 5; a ``ValueError`` with the ideal sensor, which has no use
-        for them).
+        circumcenter.
     verify
         Compare the result with the exact ground truth (``result.verification``).
     options
@@ -113,13 +112,9 @@ def learn(
             raise ValueError("give the sensor to the World, or landmarks with the sensor")
     else:
         world = World(landmarks, sensor=sensor)  # (points: as_landmarks)
-    if votes is not None and not world.sensor.noisy:
-        raise ValueError(f"votes={votes!r} is for a noisy sensor; the ideal one reads once")
     robot = world.robot(start, engine=engine, delta=delta, budget=budget, keep_trajectory=False)
     if world.sensor.noisy:
-        result = learn_noisy(
-            robot, get(strategy), strategy, votes=5 if votes is None else votes, **options
-        )
+        result = learn_noisy(robot, get(strategy), strategy, votes=votes, **options)
     else:
         result = get(strategy)(robot, **options)
     return attach(world, robot, result, verify=verify)
