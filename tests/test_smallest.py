@@ -17,7 +17,7 @@ from distorder.robot.strategies.navigate import Navigator
 from distorder.robot.strategies.patrol import patrol_walk
 from distorder.robot.strategies.smallest import Sides, shortest_cycle, smallest_patrol
 from distorder.world import World, generate
-from distorder.world.landmarks import Landmarks
+from distorder.world.landmarks import Landmarks, default_landmarks
 
 from .test_paper import cocircular_sets
 
@@ -208,3 +208,14 @@ def test_side_tests_that_contradict_each_other_are_a_contradiction_not_a_cycle_o
     assert err.count("\n") == 1 and "l10 strictly left of both" in err and "contradict" in err
     assert main([*argv, "--quiet"]) == 0  # exact readings: a smallest W, its lap driven
     assert "valid and smallest" in capsys.readouterr().out
+
+
+def test_protect_is_checked_as_algorithm_9_checks_it():
+    """The same checks as :func:`patrol` (a string protected its characters)."""
+    robot = World(default_landmarks()).robot()
+    with pytest.raises(TypeError, match="not the string 'K'"):
+        smallest_patrol(robot, "K")
+    with pytest.raises(ValueError, match="unknown landmarks to protect: zz"):
+        smallest_patrol(robot, ["zz", "K"])
+    with pytest.raises(ValueError, match="at least one landmark"):
+        smallest_patrol(robot, [])

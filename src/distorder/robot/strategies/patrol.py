@@ -69,7 +69,8 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
             "this memory is partial"
         )
     W = frozenset(memory.labels)
-    M = protected(protect, memory.labels, _hull(memory, W))
+    hull = _hull(memory, W)
+    M = protected(protect, memory.labels, hull)
 
     def shrink(W: frozenset[str], lab: str) -> tuple[frozenset[str], list[str]] | None:
         rest = W - {lab}
@@ -77,7 +78,7 @@ def patrol(memory: Memory, protect: Iterable[str]) -> list[str]:
 
     # landmarks neither protected nor on the final hull do not shape the patrol route;
     # dropping them makes W minimal under inclusion, not only under hull-vertex removal
-    return sorted(M.union(remove_greedily(M, W, _hull(memory, W), shrink)))
+    return sorted(M.union(remove_greedily(M, W, hull, shrink)))
 
 
 def _hull(memory: Memory, subset: frozenset[str]) -> list[str]:

@@ -54,6 +54,7 @@ from collections.abc import Iterable, Mapping, Sequence
 
 from .. import ContradictionError, Robot
 from .navigate import Navigator
+from .patrol import protected
 from .result import Memory, oriented, pencil_same_side
 
 __all__ = ["Sides", "hops", "shortest_cycle", "smallest_patrol"]
@@ -216,15 +217,15 @@ def smallest_patrol(
     ValueError
         If ``M`` is empty, names unknown labels, or no ``W`` exists (``M`` touches the hull
         of all landmarks).
+    TypeError
+        If ``protect`` is a string (:func:`~distorder.robot.strategies.patrol.protected`).
     ContradictionError
         If the side tests contradict each other (a cycle of two landmarks, which exact
         readings never give: the polling engine's inexact stops can).
     """
-    M = sorted(set(protect))
     labels = sorted(robot.labels)
-    unknown = [m for m in M if m not in labels]
-    if not M or unknown:
-        raise ValueError(f"unknown landmarks {unknown}" if unknown else "protect at least one")
+    # Algorithm 9's checks (one on the hull is found below: then no W exists)
+    M = sorted(protected(protect, labels, ()))
     nav = Navigator(robot, memory=memory)
     rest = [lab for lab in labels if lab not in M]
     if len(rest) < 3:
