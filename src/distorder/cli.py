@@ -83,8 +83,8 @@ from .world.graphs import (
     true_nearest_neighbour_graph,
     true_rng,
 )
-from .world.landmark_files import _DECIMAL as DECIMAL
-from .world.landmark_files import _number as coordinate
+from .world.landmark_files import DECIMAL, NONFINITE
+from .world.landmark_files import number as coordinate
 from .world.landmarks import (
     LAYOUTS,
     MAX_COORDINATE,
@@ -1670,7 +1670,7 @@ def _real(text: str) -> float:
     decimal as in a landmark file (``2_5`` was read as 25), or NaN or infinity, which each
     option's own check refuses naming the option."""
     word = text.strip().lower().lstrip("+-")
-    if not (DECIMAL.fullmatch(text.strip()) or word in ("nan", "inf", "infinity")):
+    if not (DECIMAL.fullmatch(text.strip()) or word in NONFINITE):
         raise argparse.ArgumentTypeError(f"invalid number {text!r}")
     return _Written(text)
 

@@ -97,21 +97,35 @@ SAMPLES = {
 }
 """The landmark sets shipped with distorder, by name, with what they are."""
 
-_DECIMAL = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
-_NONFINITE = {"nan", "inf", "infinity"}
+DECIMAL = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+"""A number as a landmark file writes it: digits, a point, an exponent (no ``_``, no ``,``)."""
+NONFINITE = {"nan", "inf", "infinity"}
+"""The words (without sign, lower case) that Python reads as a float that is not finite."""
 _CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")  # what could break a line
 
 
-def _number(value: Any, where: str) -> float:
-    """A coordinate from a decimal string (or a JSON number's text), strictly."""
+def number(value: Any, where: str) -> float:
+    """A coordinate from a decimal string (or a JSON number's text), strictly: a
+    :class:`~distorder.world.LandmarkError` naming ``where`` for anything else (``1_0``,
+    ``2,5``, NaN, infinity, a number beyond the floats or too small for one).
+
+    Examples
+    --------
+    >>> number(" -2.5e1 ", "row 2")
+    -25.0
+    >>> number("1_0", "row 3")
+    Traceback (most recent call last):
+    ...
+    distorder.world.landmark_set.LandmarkError: row 3: '1_0' is not a number
+    """
     if isinstance(value, bool) or not isinstance(value, str):  # as JSON spells it
         raise LandmarkError(f"{where}: {_as_json(value)} is not a number")
     text = value.strip()
     if len(text) > MAX_FIELD:
         raise LandmarkError(f"{where}: a number of {len(text)} characters is too long")
-    if text.lower().lstrip("+-") in _NONFINITE:
+    if text.lower().lstrip("+-") in NONFINITE:
         raise LandmarkError(f"{where}: coordinate {text!r} is not finite")
-    if not _DECIMAL.fullmatch(text):
+    if not DECIMAL.fullmatch(text):
         hint = " (use a decimal point)" if re.fullmatch(r"[+-]?\d+,\d+", text) else ""
         raise LandmarkError(f"{where}: {text!r} is not a number{hint}")
     v = float(text)
@@ -246,7 +260,7 @@ def _read_csv(text: str, source: str) -> Read:
             whole = sum(bool(re.fullmatch(r"[+-]?\d+", c.strip())) for c in row)
             hint = " (a decimal comma? use a decimal point)" if delim == "," and whole > 2 else ""
             raise LandmarkError(f"{where}: expected {width} fields, got {len(row)}{hint}")
-        pts.append((_number(row[ix], where), _number(row[iy], where)))
+        pts.append((number(row[ix], where), number(row[iy], where)))
         written.append((row[ix].strip(), row[iy].strip()))
         if il is not None:
             labs.append(_label(row[il], where))
@@ -356,7 +370,7 @@ def _read_json(text: str, source: str) -> Read:
         for key in ("x", "y"):
             if not isinstance(item[key], _Number):  # a string, though it spells a number
                 raise LandmarkError(f"{where}: {key} is {_as_json(item[key])}, not a number")
-        pts.append((_number(item["x"], where), _number(item["y"], where)))
+        pts.append((number(item["x"], where), number(item["y"], where)))
         written.append((str(item["x"]).strip(), str(item["y"]).strip()))
         named = next((c for c in LABEL_COLUMNS if item.get(c) is not None), None)
         labs.append(f"l{k + 1}" if named is None else _label(item[named], where))
