@@ -1,5 +1,5 @@
-"""What both motion engines share: the budget of a run, the tally of what a robot did and
-the target of a primitive."""
+"""What both motion engines share: the budget of a run, the tally of what a robot did, the
+engine's bookkeeping of both (:class:`Engine`) and the target of a primitive."""
 
 from __future__ import annotations
 
@@ -8,8 +8,10 @@ from typing import ClassVar
 
 from ...robot.motion import MotionError, Primitive
 from ...robot.robot import Counters
+from ..frame import Frame
+from ..record import RunRecord
 
-__all__ = ["EVENT_BUDGET", "PATH_BUDGET", "Budget", "Tally", "target_index"]
+__all__ = ["EVENT_BUDGET", "PATH_BUDGET", "Budget", "Engine", "Tally", "target_index"]
 
 PATH_BUDGET = "run exceeded its path budget"
 """What a run that travels past :attr:`Budget.max_path` raises (a :class:`BudgetError`): no
@@ -87,6 +89,34 @@ class Budget:
         if self.max_events is not None:
             return self.max_events
         return int(self.BASE * max(1.0, self.scale)) + k * (k - 1)
+
+
+class Engine:
+    """What the exact and the polling engine keep alike: the landmarks' labels and their
+    index, the run budget, the record of the trajectory and the tally of what the robot
+    did, with the three calls by which a robot reads and marks them (the world's side of
+    :class:`~distorder.robot.Robot`'s counters and navigations)."""
+
+    def __init__(self, frame: Frame, budget: Budget, record: RunRecord) -> None:
+        self.labels: tuple[str, ...] = frame.labels
+        self._index = {lab: i for i, lab in enumerate(self.labels)}
+        self._ix, self._iy = frame.ix, frame.iy
+        self.budget = budget
+        self.record = record
+        self.counters = Tally()
+
+    def counts(self) -> Counters:
+        """What the robot did so far (a snapshot of the tally)."""
+        return self.counters.snapshot()
+
+    def begin_navigation(self) -> None:
+        """A strategy begins a navigation: counted, and the record marks where."""
+        self.counters.navigations += 1
+        self.record.begin_navigation()
+
+    def end_navigation(self, name: str) -> None:
+        """The navigation begun last ends here."""
+        self.record.end_navigation(name)
 
 
 def target_index(index: dict[str, int], prim: Primitive) -> int:

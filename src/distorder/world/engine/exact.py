@@ -80,12 +80,11 @@ from ...robot.motion import (
     StuckError,
     untracked_target,
 )
-from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous, normalise, rank
 from ..nearest import reading_at
 from ..record import RunRecord, Vertex
-from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Tally, target_index
+from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Engine, Tally, target_index
 
 __all__ = ["ExactEngine"]
 _EMPTY: frozenset[int] = frozenset()
@@ -685,7 +684,7 @@ class _Proposition1:
 
 
 # -- the engine -------------------------------------------------------------------------------
-class ExactEngine:
+class ExactEngine(Engine):
     """Event-to-event simulation with exact rational positions (see the module docstring).
 
     Examples
@@ -701,15 +700,10 @@ class ExactEngine:
     SMALL = 4
 
     def __init__(self, frame: Frame, pos: Homogeneous, budget: Budget, record: RunRecord) -> None:
-        self.labels: tuple[str, ...] = frame.labels
+        super().__init__(frame, budget, record)
         self._frame = frame
-        self._index = {lab: i for i, lab in enumerate(self.labels)}
-        self._ix, self._iy = frame.ix, frame.iy
         self._scale = frame.scale
         self.pos: Homogeneous = normalise(*pos)
-        self.budget = budget
-        self.record = record
-        self.counters = Tally()
         # tracked subsets seen so far (a strategy tracks the same few triples again and again)
         self._tracked: dict[tuple[int, ...] | None, _Tracked] = {}
 
@@ -732,19 +726,6 @@ class ExactEngine:
         return tr
 
     # -- sensing -------------------------------------------------------------------------------
-    def counts(self) -> Counters:
-        """What the robot did so far (a snapshot of the tally)."""
-        return self.counters.snapshot()
-
-    def begin_navigation(self) -> None:
-        """A strategy begins a navigation: counted, and the record marks where."""
-        self.counters.navigations += 1
-        self.record.begin_navigation()
-
-    def end_navigation(self, name: str) -> None:
-        """The navigation begun last ends here."""
-        self.record.end_navigation(name)
-
     def sense(self, track: Sequence[int] | None = None) -> Reading:
         """The exact reading at the robot's position (restricted to ``track``)."""
         if track is None:  # all landmarks: computed as far as it is read

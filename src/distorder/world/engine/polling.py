@@ -91,12 +91,11 @@ from ...robot.motion import (
     Stop,
     untracked_target,
 )
-from ...robot.robot import Counters
 from ...robot.sensor import Reading
 from ..frame import Frame, Homogeneous
 from ..record import RunRecord, Vertex
 from ..sensors import CONFIRM, FINE, BoundSensor, MovingMedian
-from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Tally, target_index
+from .base import EVENT_BUDGET, PATH_BUDGET, Budget, Engine, target_index
 
 __all__ = ["PollingEngine"]
 
@@ -114,7 +113,7 @@ def _near_vertex(orders: set[tuple[str, ...]]) -> bool:
     return False
 
 
-class PollingEngine:
+class PollingEngine(Engine):
     """Fixed-step simulation of a sensor with bounded polling rate (see module docstring)."""
 
     WINDOW = 3
@@ -151,10 +150,8 @@ class PollingEngine:
         delta: float,
         sensor: BoundSensor | None = None,
     ) -> None:
-        self.labels: tuple[str, ...] = frame.labels
-        self._index = {lab: i for i, lab in enumerate(self.labels)}
+        super().__init__(frame, budget, record)
         self._f = frame
-        self._ix, self._iy = frame.ix, frame.iy
         self._fx = [x / frame.scale for x in frame.ix]  # the landmarks' own floats
         self._fy = [y / frame.scale for y in frame.iy]
         # one power of two brings every landmark coordinate within [-1, 1] (exactly)
@@ -163,9 +160,6 @@ class PollingEngine:
         self._ux = [x * self._unit for x in self._fx]
         self._uy = [y * self._unit for y in self._fy]
         self.delta = float(delta)
-        self.budget = budget
-        self.record = record
-        self.counters = Tally()
         self._x, self._y = (float(c) for c in frame.from_frame(*pos))
         self.pos = frame.to_frame(self._x, self._y)
         self._sensor = sensor  # a noisy sensor (distorder.world.sensors), or None: exact
@@ -174,19 +168,6 @@ class PollingEngine:
 
     def _frame(self) -> Homogeneous:
         return self._f.to_frame(self._x, self._y)
-
-    def counts(self) -> Counters:
-        """What the robot did so far (a snapshot of the tally)."""
-        return self.counters.snapshot()
-
-    def begin_navigation(self) -> None:
-        """A strategy begins a navigation: counted, and the record marks where."""
-        self.counters.navigations += 1
-        self.record.begin_navigation()
-
-    def end_navigation(self, name: str) -> None:
-        """The navigation begun last ends here."""
-        self.record.end_navigation(name)
 
     def _end_run(self, reading: Reading, path: float, run_id: int) -> None:
         """A run ends where the robot stands (done, arrived, or stopped by an error):
