@@ -476,3 +476,53 @@ def test_a_fine_polling_step_is_checked_without_a_trial_run_at_it(tmp_path, caps
 def test_a_folder_given_as_the_spec_is_one_line_saying_so(tmp_path, capsys):
     assert main(["study", str(tmp_path), "--out", str(tmp_path / "runs"), "--dry-run"]) == 2
     one_line_error(capsys, str(tmp_path), "is a directory, not a spec file")
+
+
+def test_a_spec_saved_with_a_byte_order_mark_and_crlf_is_read(tmp_path, capsys):
+    """Windows editors save UTF-8 with a byte-order mark and CRLF; tomllib took the mark for
+    a statement ("Invalid statement (at line 1, column 1)"). Landmark files drop it too."""
+    bom = "\ufeff" + TINY.replace("\n", "\r\n")
+    code, out = study(tmp_path, bom, "--dry-run")
+    assert code == 0, capsys.readouterr().err
+    assert "tiny: 2 runs, 2 to do" in capsys.readouterr().out
+
+
+def test_a_spec_that_is_not_utf8_is_one_line_saying_so(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_bytes(TINY.encode("utf-16"))
+    assert main(["study", str(path), "--out", str(tmp_path / "runs"), "--dry-run"]) == 2
+    one_line_error(capsys, str(path), "not UTF-8")
+
+
+def test_results_in_a_folder_that_does_not_exist_are_refused_before_any_work(tmp_path, capsys):
+    """``--out`` made every missing folder above it (``mkdir -p``): a typo left a tree of
+    folders, where every other output of the command line is refused in one line."""
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    out = tmp_path / "typo" / "runs"
+    assert main(["study", str(path), "--out", str(out), "--workers", "0", "--quiet"]) == 2
+    one_line_error(capsys, f"--out {out}", f"{out.parent} does not exist")
+    assert not out.parent.exists()
+    # the folder named itself is made, as mkdir makes it
+    assert study(tmp_path, TINY)[0] == 0
+
+
+def test_results_into_a_file_are_refused_naming_the_option(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    argv = ["study", str(path), "--out", str(path), "--workers", "0", "--quiet"]
+    assert main(argv) == 2
+    one_line_error(capsys, f"--out {path}", "is a file", "folder")
+
+
+def test_results_inside_another_studys_folder_are_refused(tmp_path, capsys):
+    """A study written into a folder inside another's results added its rows to that
+    dataset (pandas read both, twice the rows) and left the report refusing the folder."""
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    before = sorted(p.name for p in out.iterdir())
+    inner = out / "more"
+    argv = ["study", str(tmp_path / "s.toml"), "--out", str(inner), "--workers", "0", "--quiet"]
+    assert main(argv) == 2
+    one_line_error(capsys, f"--out {inner}", f"inside the study results in {out}")
+    assert sorted(p.name for p in out.iterdir()) == before

@@ -12,7 +12,8 @@ options without ``--cluster slurm``, ``--memory`` without a unit or below
 :data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
 that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
 exit 2 too: the address names nothing, as a missing file would), a report that is no
-``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing.
+``.html`` or ``.htm`` file, a ``--png`` folder or a study's ``--out`` that is a file or
+whose own folder is missing, an ``--out`` inside another study's results.
 
 Examples
 --------
@@ -237,6 +238,26 @@ def _check(args: argparse.Namespace) -> None:
         )
     if args.scheduler:
         _scheduler(args.scheduler)
+    _check_out(args.out)
+
+
+def _check_out(out: str) -> None:
+    """Refuse a results folder ``--out`` that is a file, whose own folder does not exist
+    (the study makes the folder named, as ``mkdir`` does, and no more: a typo would leave a
+    tree of folders), or that lies inside another study's results (pandas would read its
+    rows as that study's)."""
+    folder = Path(out)
+    if folder.exists() and not folder.is_dir():
+        raise StudyError(f"--out {out}: is a file; name a folder for the results")
+    if not folder.exists() and not folder.parent.is_dir():
+        raise StudyError(
+            f"--out {out}: {folder.parent} does not exist: create it, or write elsewhere"
+        )
+    for above in folder.resolve().parents:
+        if any(above.glob("part-*.parquet")):
+            raise StudyError(
+                f"--out {out}: is inside the study results in {above}; name a folder beside it"
+            )
 
 
 class Terminated(KeyboardInterrupt):
@@ -265,8 +286,6 @@ def cmd_study(args: argparse.Namespace) -> int:
         from .store import committed_ids, schema
 
         folder = Path(args.out)
-        if folder.exists() and not folder.is_dir():
-            raise StudyError(f"--out {args.out}: is a file; name a folder for the results")
         done = committed_ids(folder, schema(spec.columns))
         todo = sum(r.run_id not in done for r in spec.runs)
         where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"

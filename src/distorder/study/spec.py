@@ -306,13 +306,15 @@ def load_spec(path: str | Path, *, force: bool = False) -> Spec:
     """Read and parse the spec file ``path`` (landmark files relative to its folder;
     ``force``: as :func:`parse_spec`'s)."""
     p = Path(path)
-    try:
-        text = p.read_text()
+    try:  # utf-8-sig: a byte-order mark (Windows editors write one) is dropped
+        text = p.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise StudyError(f"{p}: no such file") from None
     except IsADirectoryError:
         raise StudyError(f"{p}: is a directory, not a spec file") from None
-    except (OSError, UnicodeDecodeError) as e:
+    except UnicodeDecodeError:
+        raise StudyError(f"{p}: not UTF-8 text (TOML is UTF-8): save it as UTF-8") from None
+    except OSError as e:
         raise StudyError(f"{p}: cannot read ({e.__class__.__name__})") from None
     return parse_spec(text, source=str(p), base=p.parent, default_name=p.stem, force=force)
 
