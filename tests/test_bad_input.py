@@ -157,6 +157,10 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         ":5: 'zz' is not a number",  # the line it is on, not the record's number
     ),
     "UTF-32": (_text("x,y\n0,0\n".encode("utf-32")), "UTF-32"),
+    "a quote never closed, its line named": (  # it said ':3: expected 3 fields, got 1'
+        _text('label,x,y\na,0,0\n"b,4,0\nc,1,3\n'),
+        ':3: a quote (") opened on this line is never closed',
+    ),
     "longitude and latitude": (
         _text("name,lon,lat\nOslo,10.75,59.91\nRiga,24.1,56.95\nBern,7.45,46.95\n"),
         "name those columns x and y",

@@ -238,6 +238,10 @@ def _read_csv(text: str, source: str) -> Read:
             start = reader.line_num + 1
     except csv.Error as e:
         raise LandmarkError(f"{source}: not a CSV file ({e})") from None
+    if rows and _unclosed_quote(text, delim):  # the last record ran on to the end of the file
+        raise LandmarkError(
+            f'{source}:{rows[-1][0]}: a quote (") opened on this line is never closed'
+        )
     (_, head), body = rows[0], rows[1:]
     header = [h.strip().lower() for h in head]
     if "x" not in header or "y" not in header:  # a header spread over lines by quotes
@@ -265,6 +269,21 @@ def _read_csv(text: str, source: str) -> Read:
         if il is not None:
             labs.append(_label(row[il], where))
     return Landmarks.from_points(pts, labs if il is not None else None), written, ignored
+
+
+def _unclosed_quote(text: str, delimiter: str) -> bool:
+    """Whether ``text`` ends inside a quoted field: the lenient reader took the rest of the
+    file into that field (and the row was then one field short, a puzzling message); the
+    strict one says so at the end of the data. Quotes come in pairs but for a stray one
+    inside a field (``x"y``, read as written), so only an odd count is read again."""
+    if text.count('"') % 2 == 0:
+        return False
+    try:
+        for _ in csv.reader(io.StringIO(text, newline=None), delimiter=delimiter, strict=True):
+            pass
+    except csv.Error as e:
+        return "end of data" in str(e)
+    return False
 
 
 class _Number(str):
