@@ -188,3 +188,13 @@ def test_a_patrol_from_a_memory_misled_by_polling_is_one_line_exit_3(tmp_path, c
     assert err.count("\n") == 1 and "do not tile a disk (inexact readings" in err, err
     assert main(argv) == 0
     assert "valid and minimal" in capsys.readouterr().out
+
+
+def test_a_patrols_summary_names_its_picture_and_animation_alike(lfile, tmp_path, capsys):
+    """patrol's lines are ``name: value``; its animation's line was indented as learn's
+    right-aligned summary (``     animation: p.gif``) under ``plot: p.png``."""
+    png, gif = tmp_path / "p.png", tmp_path / "p.gif"
+    argv = ["patrol", str(lfile), "--protect", _inner()[0], "--quiet"]
+    assert main([*argv, "--plot", str(png), "--animate", str(gif), "--frames", "5"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert f"plot: {png}" in lines and f"animation: {gif} (5 frames)" in lines, lines

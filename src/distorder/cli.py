@@ -820,13 +820,15 @@ def _pictures(
     robot: Robot,
     result: LearnResult,
     patrol: Patrol | None = None,
+    width: int = 14,
     **options: Any,
 ) -> None:
     """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``
-    (with ``patrol``, a :class:`~distorder.viz.animate.Patrol`, drawn over it)."""
+    (with ``patrol``, a :class:`~distorder.viz.animate.Patrol`, drawn over it), each said
+    in a line whose name is right-aligned in ``width`` (learn's summary; 0: patrol's)."""
     if args.plot:
         _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
-        print(f"{'plot':>14}: {args.plot}")
+        print(f"{'plot':>{width}}: {args.plot}")
     if args.animate:
         from .viz import animate
 
@@ -840,7 +842,7 @@ def _pictures(
             dpi=int(args.dpi or 100),
             patrol=patrol,
         )
-        print(f"{'animation':>14}: {args.animate} ({many(frames, 'frame')})")
+        print(f"{'animation':>{width}}: {args.animate} ({many(frames, 'frame')})")
 
 
 GRAPHS = ("nn", "gabriel", "rng")
@@ -1080,7 +1082,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         from .viz.animate import Patrol
 
         patrol = Patrol(W, cycle, protect, patrolled)
-    _pictures(args, world, robot, result, patrol=patrol)
+    _pictures(args, world, robot, result, patrol=patrol, width=0)
     if args.json:
         doc.update(W=W, cycle=cycle, check=check, stats=stats)
         _write_json(args.json, doc)
