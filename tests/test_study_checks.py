@@ -526,3 +526,25 @@ def test_results_inside_another_studys_folder_are_refused(tmp_path, capsys):
     assert main(argv) == 2
     one_line_error(capsys, f"--out {inner}", f"inside the study results in {out}")
     assert sorted(p.name for p in out.iterdir()) == before
+
+
+def test_a_report_and_a_plain_loop_need_no_dask(tmp_path, capsys, monkeypatch):
+    """``report`` reads Parquet and draws: it refused to run without ``distributed``, as did
+    ``--workers 0`` and ``--dry-run``, which run no Dask either. A study on Dask still says
+    what to install, as the README installs it (from the checkout)."""
+    import sys
+
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    capsys.readouterr()
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed: ImportError
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
+    assert "wrote" in capsys.readouterr().out
+    more = TINY.replace("n = [6, 7]", "n = [6, 7, 8]")
+    assert study(tmp_path, more, "--dry-run")[0] == 0
+    assert "1 to do" in capsys.readouterr().out
+    assert study(tmp_path, more)[0] == 0
+    capsys.readouterr()
+    path = tmp_path / "s.toml"
+    assert main(["study", str(path), "--out", str(tmp_path / "dask"), "--workers", "1"]) == 2
+    one_line_error(capsys, "distributed is not installed", "pip install '.[study]'", "folder")

@@ -4,7 +4,8 @@
 yet (on an embedded LocalCluster, an existing Dask cluster with ``--scheduler``, SLURM
 with ``--cluster slurm``, or in this process with ``--workers 0``) and prints how long it
 took. ``distorder report DIR --out report.html`` draws what ``DIR`` holds. Dask, pyarrow
-and pandas (``pip install 'distorder[study]'``) are imported only when a command runs.
+and pandas (``pip install '.[study]'`` in the checkout) are imported only when a command runs;
+a report, a dry run and a plain loop need no Dask.
 
 Every option is checked before any work, one line naming the culprit, exit 2: the SLURM
 options without ``--cluster slurm``, ``--memory`` without a unit or below
@@ -265,20 +266,30 @@ class Terminated(KeyboardInterrupt):
     stops as at Ctrl-C, its cluster closed; the runs committed stay (exit 143)."""
 
 
-def _require() -> None:
+#: How to get the study's packages, as the README's set-up installs them.
+STUDY_HINT = (
+    "pip install '.[study]' in distorder's folder (or 'distorder[study]' from a package index)"
+)
+
+
+def _require(dask: bool = True) -> None:
+    """Refuse in one line a command whose packages are missing: pandas and pyarrow always,
+    Dask's ``distributed`` only for ``dask`` (not for a report, a dry run or a plain loop)."""
     try:
-        import distributed  # noqa: F401
         import pandas  # noqa: F401
         import pyarrow  # noqa: F401
+
+        if dask:
+            import distributed  # noqa: F401
     except ImportError as e:
-        raise StudyError(f"{e.name} is not installed: pip install 'distorder[study]'") from None
+        raise StudyError(f"{e.name} is not installed: {STUDY_HINT}") from None
 
 
 def cmd_study(args: argparse.Namespace) -> int:
     """Run the spec's missing runs into ``--out``; exit code 1 if any run has an error."""
     _check(args)
     spec = load_spec(args.spec, force=args.force)
-    _require()
+    _require(dask=not args.dry_run and args.workers != 0)
     from .runner import connect, execute
     from .store import Store
 
@@ -371,7 +382,7 @@ def _exit(directory: str, spec: Any) -> int:
 
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the HTML report of ``DIR`` (and the PNGs); say why a plot is absent."""
-    _require()
+    _require(dask=False)
     from .report import write_report
 
     written = write_report(args.directory, args.out, png=args.png)
