@@ -472,6 +472,18 @@ def test_frame_budget_keeps_navigation_ends():
     assert frame_indices(50, [10], 300) == list(range(50))
 
 
+@pytest.mark.parametrize("budget", [2, 3, 4, 5])
+def test_a_small_frame_budget_with_more_navigations_than_room(budget):
+    """``--frames 3`` on a run of 57 navigations divided by zero (budget - 3): the first
+    and last vertex and, between them, ends of navigations spread over the run."""
+    ends = list(range(10, 1_000, 17))
+    idx = frame_indices(1_000, ends, budget)
+    assert len(idx) == budget and idx == sorted(set(idx)) and idx[0] == 0 and idx[-1] == 999
+    assert set(idx[1:-1]) <= set(ends)
+    if budget == 3:  # the one end there is room for is the middle one, not the first
+        assert idx[1] == ends[len(ends) // 2]
+
+
 @pytest.fixture(scope="module")
 def walk_run():
     L = default_landmarks()

@@ -164,10 +164,13 @@ def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list
         return list(range(n_vertices))
     chosen = {n_vertices - 1, 0}
     ends = sorted(set(nav_ends))
-    if len(ends) <= budget - 2:
+    room = budget - 2  # beside the first and the last vertex
+    if len(ends) <= room:
         chosen.update(ends)
+    elif room == 1:  # one end: the middle one (spacing over room - 1 gaps divided by zero)
+        chosen.add(ends[len(ends) // 2])
     else:
-        chosen.update(ends[round(k * (len(ends) - 1) / (budget - 3))] for k in range(budget - 2))
+        chosen.update(ends[round(k * (len(ends) - 1) / (room - 1))] for k in range(room))
     grid = np.linspace(0, n_vertices - 1, num=budget).round().astype(int).tolist()
     for g in grid:
         if len(chosen) >= budget:
