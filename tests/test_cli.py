@@ -673,6 +673,11 @@ MISTAKES = [
     # output paths, checked before the landmarks are even read
     (["learn", "{L}", "--json", "/nonexistent/dir/out.json"], "/nonexistent/dir does not exist"),
     (["learn", "{L}", "--json", "{DIR}"], "is a folder"),
+    # an empty name is no file (Path("") is ".", the current folder: "is a folder", it said)
+    (["learn", "{L}", "--json", ""], "--json '': the name is empty; name a .json file"),
+    (["learn", "{L}", "--plot", ""], "--plot '': the name is empty; name a .png"),
+    (["learn", "{L}", "--animate", ""], "--animate '': the name is empty"),
+    (["random", "5", "--out", ""], "--out '': the name is empty; name a .csv or .json file"),
     (["learn", "{J}", "--json", "{J}"], "is the landmark file read"),
     (["hull", "{J}", "--json", "{DIR}/../l.json"], "is the landmark file read"),
     # a folder its permission bits call writable but whose file system refuses (Linux's

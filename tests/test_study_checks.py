@@ -548,3 +548,21 @@ def test_a_report_and_a_plain_loop_need_no_dask(tmp_path, capsys, monkeypatch):
     path = tmp_path / "s.toml"
     assert main(["study", str(path), "--out", str(tmp_path / "dask"), "--workers", "1"]) == 2
     one_line_error(capsys, "distributed is not installed", "pip install '.[study]'", "folder")
+
+
+@pytest.mark.parametrize("argv", [["study", "{S}", "--out", ""], ["report", "{R}", "--out", ""]])
+def test_an_empty_output_name_is_refused(tmp_path, capsys, argv):
+    """``--out ''`` is Path("."): a study wrote its rows into the current folder."""
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    capsys.readouterr()
+    args = [a.format(S=tmp_path / "s.toml", R=out) for a in argv]
+    assert main([*args, "--png", ""] if argv[0] == "report" else args) == 2
+    one_line_error(capsys, "''", "the name is empty")
+
+
+def test_an_empty_plots_folder_is_refused(tmp_path, capsys):
+    code, out = study(tmp_path, TINY)
+    capsys.readouterr()
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html"), "--png", ""]) == 2
+    one_line_error(capsys, "--png ''", "the name is empty; name a folder")

@@ -234,6 +234,8 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
     ``.mp4`` without ffmpeg. Nothing is written."""
     if path is None:
         return
+    if not path.strip():  # Path("") is ".", the current folder
+        raise UsageError(f"{option} {path!r}: the name is empty; name a {_kinds(allowed)} file")
     p = Path(path)
     if p.is_dir():
         raise UsageError(
@@ -282,6 +284,8 @@ def _check_output_folder(path: str | None, option: str) -> None:
     ``mkdir`` does, and no more), or one not writable."""
     if path is None:
         return
+    if not path.strip():  # Path("") is ".": the current folder, unasked
+        raise UsageError(f"{option} {path!r}: the name is empty; name a folder")
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise UsageError(f"{option} {path}: is a file; name a folder")

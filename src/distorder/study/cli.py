@@ -247,6 +247,8 @@ def _check_out(out: str) -> None:
     (the study makes the folder named, as ``mkdir`` does, and no more: a typo would leave a
     tree of folders), or that lies inside another study's results (pandas would read its
     rows as that study's)."""
+    if not out.strip():  # Path("") is ".": the results would go to the current folder
+        raise StudyError(f"--out {out!r}: the name is empty; name a folder for the results")
     folder = Path(out)
     if folder.exists() and not folder.is_dir():
         raise StudyError(f"--out {out}: is a file; name a folder for the results")
