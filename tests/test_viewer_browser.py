@@ -543,3 +543,26 @@ def test_a_long_label_left_out_is_cut_in_the_note_and_the_page_keeps_its_width(b
     assert long not in text and "L" * 23 + "\u2026" in text, text
     width = browser.execute_script("return document.documentElement.clientWidth")
     assert browser.execute_script("return document.documentElement.scrollWidth") <= width
+
+
+def test_one_navigation_done_is_said_in_the_singular(browser, tmp_path):
+    """The panel said '1 navigations done' (and 'before the first of 1 navigations')."""
+    from distorder.world.landmarks import Landmarks
+
+    world = World(Landmarks.from_points([(0, 0), (4, 0.5), (1, 3)], ["a", "b", "c"]))
+    robot = world.robot()
+    res = learn(robot, "walk")
+    page = tmp_path / "one.html"
+    animate(world, world.record(robot), page, result=res)
+    browser.get(page.as_uri())
+    assert browser.find_element("id", "caption").text == "before the one navigation"
+    assert browser.find_element("id", "nav-label").text == "0 navigations done"
+    last = len(read_viewer_data(page)["frames"]) - 1
+    scrub = browser.find_element("id", "scrub")
+    browser.execute_script(
+        "arguments[0].value = arguments[1]; arguments[0].dispatchEvent(new Event('input'));",
+        scrub,
+        last,
+    )
+    assert browser.find_element("id", "nav-label").text == "1 navigation done"
+    assert browser.find_element("id", "caption").text == "after the one navigation"

@@ -1323,3 +1323,14 @@ def test_landmarks_near_the_origin_are_drawn_in_their_own_coordinates(L):
     ax = new_axes()
     plot_result(L, None, ax)
     assert "-" not in ax.get_xlabel() + ax.get_ylabel()
+
+
+def test_one_navigation_is_said_in_the_singular():
+    """A run of one navigation (three landmarks) was 'before the first of 1 navigations'."""
+    from distorder.viz.trajectory import navigation_at
+    from distorder.world.record import RunRecord
+
+    rec = RunRecord(navigations=[("a,b,c", 2, 4)])
+    assert navigation_at(rec, 0) == "before the one navigation"
+    assert navigation_at(rec, 3) == "navigation 1 of 1: circumcenter of a, b, c"
+    assert navigation_at(rec, 9) == "after the one navigation"

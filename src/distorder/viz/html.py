@@ -731,7 +731,8 @@ _PAGE = """<!doctype html>
     document.getElementById("caption").textContent = f.caption;
     document.getElementById("frame-label").textContent =
       "frame " + (current + 1) + " of " + n + " (step " + (f.vertex + 1) + " of " + data.vertices + ")";
-    document.getElementById("nav-label").textContent = f.navigations + " navigations done";
+    document.getElementById("nav-label").textContent =
+      f.navigations + (f.navigations === 1 ? " navigation done" : " navigations done");
     document.getElementById("motion").textContent = f.doing;
     document.getElementById("reading-text").textContent = f.reading;
     document.getElementById("true-text").textContent = noisy ? f.true : "";

@@ -205,14 +205,12 @@ def navigation_at(record: RunRecord, idx: int, name: Callable[[str], str] = str)
         return "no navigations"
     k = bisect_left([end for _, _, end in navs], idx)
     if k == n:
-        return f"after the last of {n} navigations"
+        return "after the one navigation" if n == 1 else f"after the last of {n} navigations"
     triple, start, _ = navs[k]
     if idx < start:
-        return (
-            f"before the first of {n} navigations"
-            if k == 0
-            else f"on the way to navigation {k + 1} of {n}"
-        )
+        if k:
+            return f"on the way to navigation {k + 1} of {n}"
+        return "before the one navigation" if n == 1 else f"before the first of {n} navigations"
     parts = triple.split(",")
     what = "circumcenter of " + ", ".join(map(name, parts)) if len(parts) == 3 else triple
     return f"navigation {k + 1} of {n}: {what}"
