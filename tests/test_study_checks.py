@@ -494,17 +494,13 @@ def test_a_spec_that_is_not_utf8_is_one_line_saying_so(tmp_path, capsys):
     one_line_error(capsys, str(path), "not UTF-8")
 
 
-def test_results_in_a_folder_that_does_not_exist_are_refused_before_any_work(tmp_path, capsys):
-    """``--out`` made every missing folder above it (``mkdir -p``): a typo left a tree of
-    folders, where every other output of the command line is refused in one line."""
+def test_results_go_to_a_folder_made_with_the_folders_above_it(tmp_path, capsys):
+    """The README's ``--out runs/readme`` in a fresh checkout: ``runs`` is made too."""
     path = tmp_path / "s.toml"
     path.write_text(TINY)
-    out = tmp_path / "typo" / "runs"
-    assert main(["study", str(path), "--out", str(out), "--workers", "0", "--quiet"]) == 2
-    one_line_error(capsys, f"--out {out}", f"{out.parent} does not exist")
-    assert not out.parent.exists()
-    # the folder named itself is made, as mkdir makes it
-    assert study(tmp_path, TINY)[0] == 0
+    out = tmp_path / "runs" / "readme"
+    assert main(["study", str(path), "--out", str(out), "--workers", "0", "--quiet"]) == 0
+    assert any(out.glob("part-*.parquet"))
 
 
 def test_results_into_a_file_are_refused_naming_the_option(tmp_path, capsys):

@@ -13,8 +13,8 @@ options without ``--cluster slurm``, ``--memory`` without a unit or below
 :data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
 that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
 exit 2 too: the address names nothing, as a missing file would), a report that is no
-``.html`` or ``.htm`` file, a ``--png`` folder or a study's ``--out`` that is a file or
-whose own folder is missing, an ``--out`` inside another study's results.
+``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing,
+a study's ``--out`` that is a file or inside another study's results.
 
 Examples
 --------
@@ -243,19 +243,14 @@ def _check(args: argparse.Namespace) -> None:
 
 
 def _check_out(out: str) -> None:
-    """Refuse a results folder ``--out`` that is a file, whose own folder does not exist
-    (the study makes the folder named, as ``mkdir`` does, and no more: a typo would leave a
-    tree of folders), or that lies inside another study's results (pandas would read its
-    rows as that study's)."""
+    """Refuse a results folder ``--out`` that is empty, a file, or inside another study's
+    results (pandas would read its rows as that study's). The folders it needs are made
+    (the README's ``--out runs/readme`` in a fresh checkout, where ``runs`` is not yet)."""
     if not out.strip():  # Path("") is ".": the results would go to the current folder
         raise StudyError(f"--out {out!r}: the name is empty; name a folder for the results")
     folder = Path(out)
     if folder.exists() and not folder.is_dir():
         raise StudyError(f"--out {out}: is a file; name a folder for the results")
-    if not folder.exists() and not folder.parent.is_dir():
-        raise StudyError(
-            f"--out {out}: {folder.parent} does not exist: create it, or write elsewhere"
-        )
     for above in folder.resolve().parents:
         if any(above.glob("part-*.parquet")):
             raise StudyError(
