@@ -198,3 +198,25 @@ def test_a_patrols_summary_names_its_picture_and_animation_alike(lfile, tmp_path
     assert main([*argv, "--plot", str(png), "--animate", str(gif), "--frames", "5"]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert f"plot: {png}" in lines and f"animation: {gif} (5 frames)" in lines, lines
+
+
+@pytest.mark.parametrize(
+    ("argv", "line"),
+    [
+        (["learn"], "{:>14}: {}"),
+        (["hull"], "{}: {}"),
+        (["route", "--from", "l1", "--to", "l20"], "{}: {}"),
+        (["patrol", "--protect", "INNER"], "{}: {}"),
+    ],
+)
+def test_the_json_written_is_said_as_the_pictures_are(lfile, tmp_path, capsys, argv, line):
+    """``--plot`` and ``--animate`` say what they wrote; ``--json`` wrote its file without a
+    word (and not at all to standard output, ``--json -``, where the JSON is the output)."""
+    out = tmp_path / "r.json"
+    command, *rest = [_inner()[0] if a == "INNER" else a for a in argv]
+    assert main([command, str(lfile), *rest, "--json", str(out), "--quiet"]) == 0
+    assert line.format("json", out) in capsys.readouterr().out.splitlines()
+    assert json.loads(out.read_text())
+    assert main([command, str(lfile), *rest, "--json", "-", "--quiet"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out) and "json:" not in captured.err

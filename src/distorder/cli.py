@@ -457,9 +457,10 @@ def _finite(doc: Any) -> Any:
     return doc
 
 
-def _write_json(path: str, doc: dict[str, Any]) -> None:
-    """``doc`` as JSON to ``path``, or to standard output for ``-`` (where :func:`main`
-    keeps it for the JSON alone: the summary goes to standard error then)."""
+def _write_json(path: str, doc: dict[str, Any], width: int = 0) -> None:
+    """``doc`` as JSON to ``path``, said in a line as the pictures are (``json: PATH``, the
+    name right-aligned in ``width``: learn's summary), or to standard output for ``-``
+    (where :func:`main` keeps it for the JSON alone: the summary goes to standard error)."""
     text = json.dumps(_finite(doc), indent=1, allow_nan=False) + "\n"
     if path == "-":
         (_STDOUT or sys.stdout).write(text)
@@ -468,6 +469,7 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
         Path(path).write_text(text)
     except OSError as e:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
+    print(f"{'json':>{width}}: {path}")
 
 
 _STDOUT: Any = None
@@ -813,7 +815,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
     if args.graphs:
         graphs_ok, graphs = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
-        _write_json(args.json, doc)
+        _write_json(args.json, doc, width=14)
     _pictures(args, world, robot, result, graphs=graphs or None)
     return 0 if (ver.matches_qhull or world.sensor.noisy) and graphs_ok else 1
 
