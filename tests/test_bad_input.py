@@ -157,6 +157,10 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
         ":5: 'zz' is not a number",  # the line it is on, not the record's number
     ),
     "UTF-32": (_text("x,y\n0,0\n".encode("utf-32")), "UTF-32"),
+    "a bad number after Excel's sep= line, its line named": (
+        _text("sep=;\nx;y\n0;0\n1;zz\n0;1\n"),
+        ":4: 'zz' is not a number",
+    ),
     "a quote never closed, its line named": (  # it said ':3: expected 3 fields, got 1'
         _text('label,x,y\na,0,0\n"b,4,0\nc,1,3\n'),
         ':3: a quote (") opened on this line is never closed',
@@ -278,6 +282,9 @@ ACCEPTED = {
     "id column": GOOD.replace("label", "id"),
     "a zero with a long exponent": GOOD.replace("a,0,0", "a,0e-30000000,0"),  # it hung
     "quoted header": GOOD.replace("label,x,y", '"label","x","y"'),
+    # Excel's first line naming the separator (it wrote: header must name columns 'x' and 'y')
+    "Excel's sep=; line": "sep=;\r\n" + GOOD.replace(",", ";").replace("\n", "\r\n"),
+    "Excel's sep=, line after a byte-order mark": "\ufeffsep=,\n" + GOOD,
     "a column that is not a coordinate": GOOD.replace("label,x,y", "label,x,y,note")
     .replace(",0\n", ",0,-\n")
     .replace(",3\n", ",3,tower\n"),

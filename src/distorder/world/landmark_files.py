@@ -192,7 +192,7 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     ``id`` (:data:`LABEL_COLUMNS`, the first present).
 
     The separator (comma, semicolon or tab) is the one that splits the header into
-    ``x`` and ``y``; a leading byte-order mark is dropped.
+    ``x`` and ``y``; a leading byte-order mark and Excel's ``sep=;`` line are dropped.
 
     Raises
     ------
@@ -216,7 +216,7 @@ and the columns (JSON keys) it has that are not read, for :func:`load`'s notice.
 
 def _read_csv(text: str, source: str) -> Read:
     """:func:`parse_csv`, the coordinates as written and the columns not read."""
-    text = text.removeprefix("\ufeff")
+    text = _drop_separator_line(text.removeprefix("\ufeff"))
     lines = text.splitlines()
     for k, line in enumerate(lines, start=1):
         if len(line) > MAX_LINE:
@@ -269,6 +269,19 @@ def _read_csv(text: str, source: str) -> Read:
         if il is not None:
             labs.append(_label(row[il], where))
     return Landmarks.from_points(pts, labs if il is not None else None), written, ignored
+
+
+_SEPARATOR_LINE = re.compile(r"(?:[ \t]*(?:\r\n|\r|\n))*[ \t]*sep=[,;\t][ \t]*(?:\r\n|\r|\n)", re.I)
+"""Excel's first line ``sep=;`` (or ``sep=,``, a tab): the separator named, not a header."""
+
+
+def _drop_separator_line(text: str) -> str:
+    """``text`` without Excel's ``sep=`` line, blank in its place so that every line keeps
+    its number (the header's own separator is the one read)."""
+    m = _SEPARATOR_LINE.match(text)
+    if m is None:
+        return text
+    return "\n" * len(re.findall(r"\r\n|\r|\n", m.group())) + text[m.end() :]
 
 
 def _unclosed_quote(text: str, delimiter: str) -> bool:
