@@ -1259,3 +1259,14 @@ def test_an_inexact_slide_that_contradicts_its_stop_ends_the_run_in_words(
     out, err = capsys.readouterr()
     said = out + err
     assert "a slide along the bisector of" in said and "contradict each other" in said, said
+
+
+def test_random_s_help_names_the_most_landmarks_it_draws(capsys):
+    """``random N`` refused 300,000 ('at most 200,000 landmarks are generated') that its
+    help, 'how many landmarks (at least 3)', allowed."""
+    from distorder.world.landmarks import MAX_GENERATED
+
+    with pytest.raises(SystemExit):
+        main(["random", "--help"])
+    assert f"3 to {MAX_GENERATED:,}" in " ".join(capsys.readouterr().out.split())
+    assert main(["random", str(MAX_GENERATED + 1)]) == 2

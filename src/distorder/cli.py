@@ -88,6 +88,7 @@ from .world.landmark_files import number as coordinate
 from .world.landmarks import (
     LAYOUTS,
     MAX_COORDINATE,
+    MAX_GENERATED,
     SAMPLES,
     LandmarkError,
     Landmarks,
@@ -1464,7 +1465,7 @@ def build_parser() -> argparse.ArgumentParser:
     dpi_opt(sp)
     sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
-    sp.add_argument("n", type=integer, help="how many landmarks (at least 3)")
+    sp.add_argument("n", type=integer, help=f"how many landmarks, 3 to {MAX_GENERATED:,}")
     sp.add_argument(
         "--seed",
         type=_seed,
