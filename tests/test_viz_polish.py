@@ -258,3 +258,53 @@ def test_a_label_drawn_by_a_fallback_font_needs_no_notice(tmp_path, monkeypatch)
     finally:
         monkeypatch.undo()
         _figure.fallback_fonts.cache_clear()  # found again from the real list
+
+
+# labels are text as written: matplotlib reads a text with two dollar signs as mathtext
+DOLLARS = ["$5", "US$", r"\alpha", "a$b$c", "50%"]
+DOLLAR_SET = Landmarks(DOLLARS, np.array([[0, 0], [4, 0.5], [1, 3], [3, 4], [2, 1.2]]))
+
+
+def test_a_label_with_dollar_signs_is_drawn_as_written(tmp_path):
+    """'a$b$c' was drawn as 'abc' with an italic b (mathtext): as wide as '50%', where its
+    five characters as written are wider by about half again."""
+    artists = plot_result(DOLLAR_SET, learn(DOLLAR_SET, "walk"))
+    save(artists[0].figure, tmp_path / "d.png")
+    labels = next(a for a in artists if hasattr(a, "omitted"))
+    assert labels.shown == len(DOLLARS)
+    width = {DOLLARS[p.i]: p.box[2] - p.box[0] for p in labels.placed}
+    assert width["a$b$c"] > 1.3 * width["50%"], width
+    assert width["a$b$c"] > width["US$"] > width["$5"], width
+
+
+def test_preimages_route_patrol_and_gif_of_dollar_labels(tmp_path, capsys):
+    """preimages raised matplotlib's ParseException (a face's reading joined 'US$ $5 a$b$c');
+    the route's and the patrol's titles and legends and the GIF's title read labels too."""
+    from matplotlib.text import Text
+
+    from distorder.cli import main
+    from distorder.viz.tasks import plot_patrol, plot_route
+
+    p = tmp_path / "d.csv"
+    DOLLAR_SET.save(p)
+    assert main(["preimages", str(p), "--plot", str(tmp_path / "pre.png")]) == 0
+    from distorder.viz import new_axes
+
+    res = learn(DOLLAR_SET, "walk")
+    inner = _relabelled(DOLLAR_SET, {4: "m$id$"})  # 50%, the one landmark inside the hull
+    edges = [tuple("m$id$" if x == "50%" else x for x in e) for e in res.edges]
+    for draw in (
+        lambda ax: plot_route(DOLLAR_SET, res.edges, ["$5", "50%", "a$b$c"], ax),
+        lambda ax: plot_patrol(
+            inner, edges, ["m$id$"], ["$5", "US$", "a$b$c", "m$id$"], ["$5", "US$", "a$b$c"], ax
+        ),
+    ):
+        ax = new_axes()
+        draw(ax)
+        save(ax.figure, tmp_path / "t.png")
+        texts = [t for t in ax.figure.findobj(Text) if "$" in t.get_text()]
+        assert texts and not any(t.get_parse_math() for t in texts), [
+            (t.get_text(), t.get_parse_math()) for t in texts
+        ]
+    gif = tmp_path / "d.gif"
+    assert main(["learn", str(p), "--animate", str(gif), "--frames", "4", "--quiet"]) == 0

@@ -171,7 +171,10 @@ def legend_outside(ax: Axes, handles: list[Any], **kw: Any) -> Legend:
         "fontsize": 8,
         "frameon": False,
     }
-    return ax.legend(handles=handles, **(style | kw))
+    legend = ax.legend(handles=handles, **(style | kw))
+    for t in legend.get_texts():  # entries name landmarks: text as written, no mathtext
+        t.set_parse_math(False)
+    return legend
 
 
 FALLBACK_FONTS = (

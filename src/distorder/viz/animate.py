@@ -404,9 +404,19 @@ class _Renderer:
         self.shown_entries: tuple[int, ...] | None = None
         self.ax = ax
         mid = (left + aw / 2) / fw
-        self.title = fig.text(mid, 1 - 0.1 / fh, "", ha="center", va="top", fontsize=10.5)
+        # the title and the subtitle name landmarks (and their readings): text as written
+        self.title = fig.text(
+            mid, 1 - 0.1 / fh, "", ha="center", va="top", fontsize=10.5, parse_math=False
+        )
         self.subtitle = fig.text(
-            mid, 1 - 0.4 / fh, "", ha="center", va="top", fontsize=8.5, color="0.25"
+            mid,
+            1 - 0.4 / fh,
+            "",
+            ha="center",
+            va="top",
+            fontsize=8.5,
+            color="0.25",
+            parse_math=False,
         )
         # drawn in this order: W's fill under the path, its outline over all but the
         # navigation under way (a faded lap along it would tint it)

@@ -255,6 +255,7 @@ class Labels(Artist):
             "color": "black",
             "path_effects": halo,
             "snap": False,
+            "parse_math": False,  # a label is text as written: 'a$b$c' is no formula
             **fonts,
         } | text
         self.set_zorder(zorder)
@@ -394,6 +395,7 @@ class Labels(Artist):
                 0,
                 0,
                 omitted_words(self.omitted),
+                parse_math=False,
                 fontsize=8,
                 fontfamily=self.text_props.get("fontfamily"),
                 color="0.3",

@@ -112,7 +112,9 @@ def plot_route(
         Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {short(route[-1])}"),
     ]
     ax.set_title(
-        f"routing from {short(route[0])} to {short(route[-1])} on the learned map", fontsize=10
+        f"routing from {short(route[0])} to {short(route[-1])} on the learned map",
+        fontsize=10,
+        parse_math=False,
     )
     return _finish(landmarks, ax, handles, artists, given, shift)
 
@@ -178,7 +180,7 @@ def plot_patrol(
     ring, handle = plot_protected(landmarks, protect, ax)
     artists.append(ring)
     handles.append(handle)
-    ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10)
+    ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10, parse_math=False)
     return _finish(landmarks, ax, handles, artists, given, shift)
 
 
