@@ -757,6 +757,9 @@ MISTAKES = [
     (["learn", "{L}", "--engine", "polling", "--delta", "-2"], "finite, got -2\n"),
     (["learn", "{L}", "--engine", "polling", "--delta", "1e6"], "--delta 1e6 is more than"),
     (["learn", "{L}", "--plot", "{DIR}/p.png", "--dpi", "5"], "1200, got 5\n"),
+    # every frame of a GIF or MP4 at 1200 dpi: 12,769 x 9,300 pixels, 15 s a frame
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "1200"], "--dpi 1200: --animate"),
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "301"], "at most --dpi 300"),
     (["learn", "{L}", "--sensor", "flip", "--p", "0.70"], "in [0, 0.5], got 0.70\n"),
     (["learn", "{L}", "--sensor", "rssi", "--shadowing", "-1,5"], "at least 0, got -1\n"),
     (["learn", "{L}", "--delta", "abc"], "argument --delta: invalid number 'abc'"),

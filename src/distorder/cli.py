@@ -119,6 +119,9 @@ EXIT_RUN_FAILED = 3
 
 PICTURES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
 """What ``--plot`` and ``demo --out`` write: the format follows the suffix."""
+MAX_ANIMATION_DPI = 300
+"""The finest ``--dpi`` of a GIF or MP4: each of its frames is drawn at it (at 1200 a frame
+is 12,769 x 9,300 pixels and takes 15 s; 200 of them, most of an hour)."""
 VIEWERS = (".html", ".htm")
 ANIMATIONS = (".gif", ".mp4", *VIEWERS)
 LANDMARK_FILES = (".csv", ".json")
@@ -1338,11 +1341,13 @@ def build_parser() -> argparse.ArgumentParser:
     pictures = _kinds(PICTURES[:4])
 
     def dpi_opt(sp: argparse.ArgumentParser) -> None:
+        animated = any("--animate" in a.option_strings for a in sp._actions)
+        frames = f", a .gif or .mp4 --animate at most {MAX_ANIMATION_DPI}" if animated else ""
         sp.add_argument(
             "--dpi",
             type=_real,
             default=None,
-            help="pixels per inch of the pictures written, 10 to 1200 "
+            help=f"pixels per inch of the pictures written, 10 to 1200{frames} "
             "(default: at least 800 px on the long side)",
         )
 
@@ -1612,6 +1617,14 @@ def _check_args(args: argparse.Namespace) -> None:
         _check_output_folder(getattr(args, option.lstrip("-")), option)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi}")
+    moving = getattr(args, "animate", None)
+    frames = moving is not None and Path(moving).suffix.lower() not in VIEWERS
+    if dpi is not None and frames and dpi > MAX_ANIMATION_DPI:
+        raise UsageError(
+            f"--dpi {dpi}: --animate {moving} draws every frame at it; a .gif or .mp4 takes "
+            f"at most --dpi {MAX_ANIMATION_DPI} (frames about 3,200 pixels wide): draw a "
+            "finer --plot in a run of its own"
+        )
 
 
 SENSOR_OPTIONS = (
