@@ -709,6 +709,8 @@ MISTAKES = [
     (["learn", "{L}", "--engine", "polling", "--delta", "inf"], "positive and finite"),
     # the rest of what a run is asked
     (["learn", "{L}", "--frames", "1"], "--frames"),
+    # a GIF frame takes about 0.1 s: a million frames of a long run, days (the viewer's cap)
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--frames", "5001"], "from 2 to 5,000, got 5001"),
     (["learn", "{L}", "--frames", "50"], "add --animate"),
     (["learn", ""], "the landmark file's name is empty"),
     (["learn", "{L}", "--dpi", "50", "--json", "{DIR}/x.json"], "add --plot or --animate"),
@@ -1094,7 +1096,7 @@ def cli_length(x: float) -> str:
 @pytest.mark.parametrize(
     ("extra", "words"),
     [
-        (["--frames", "1", "--animate", "a.gif"], "at least 2"),
+        (["--frames", "1", "--animate", "a.gif"], "from 2 to 5,000, got 1"),
         (["--frames", "100"], "add --animate OUT"),
         (["--frames", "100", "--animate", "a.html"], "a .gif or .mp4: the .html viewer keeps"),
     ],

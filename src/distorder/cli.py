@@ -1368,8 +1368,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames",
         type=integer,
         default=None,
-        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES}; the "
-        ".html viewer keeps up to 5,000)",
+        help="at most this many frames of a .gif or .mp4 --animate, 2 to 5,000 (default: "
+        f"{FRAMES}; the .html viewer keeps up to 5,000)",
     )
     sp.add_argument(
         "--graphs",
@@ -1436,7 +1436,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames",
         type=integer,
         default=None,
-        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES})",
+        help="at most this many frames of a .gif or .mp4 --animate, 2 to 5,000 (default: "
+        f"{FRAMES})",
     )
     dpi_opt(sp)
     sp.set_defaults(
@@ -1590,13 +1591,13 @@ def _check_args(args: argparse.Namespace) -> None:
                 "moves from event to event and takes no step)"
             )
     if getattr(args, "frames", None) is not None:
-        if args.frames < 2:
-            raise UsageError(f"--frames must be at least 2, got {args.frames}")
+        from .viz.html import MAX_FRAMES
+
+        if not 2 <= args.frames <= MAX_FRAMES:  # the viewer's cap (a GIF frame takes 0.1 s)
+            raise UsageError(f"--frames must be from 2 to {MAX_FRAMES:,}, got {args.frames}")
         if not args.animate:
             raise UsageError("--frames is the number of frames of --animate: add --animate OUT")
         if Path(args.animate).suffix.lower() in VIEWERS:
-            from .viz.html import MAX_FRAMES
-
             raise UsageError(
                 "--frames is the number of frames of a .gif or .mp4: the .html viewer keeps "
                 f"every change of reading, up to {MAX_FRAMES:,} (drop --frames)"
