@@ -308,3 +308,32 @@ def test_preimages_route_patrol_and_gif_of_dollar_labels(tmp_path, capsys):
         ]
     gif = tmp_path / "d.gif"
     assert main(["learn", str(p), "--animate", str(gif), "--frames", "4", "--quiet"]) == 0
+
+
+def _beside(artists, names):
+    """Of ``names``: those shown, and those beside their dots (no leader)."""
+    labels = next(a for a in artists if hasattr(a, "omitted"))
+    placed = {labels.texts[p.i]: p for p in labels.placed}
+    shown = [n for n in names if n in placed]
+    return shown, [n for n in shown if placed[n].leader is None]
+
+
+def test_a_patrols_and_a_routes_own_landmarks_are_labelled_first(tmp_path):
+    """Patrolling Vienna and Prague among Europe's capitals put both on dotted leaders far
+    out, and W's Vaduz too (2 of W's 5 beside their dots; crowded labels chose first). The
+    landmarks the picture is about choose first now: all of W shown, 3 beside, Prague
+    among them; all six stops of a route beside theirs."""
+    from distorder.viz.tasks import plot_patrol, plot_route
+    from distorder.world.landmarks import sample
+
+    L = sample("european-capitals")
+    res = learn(L, "walk")
+    W = ["Bratislava", "Prague", "Riga", "Vaduz", "Vienna"]
+    artists = plot_patrol(L, res.edges, ["Vienna", "Prague"], W, ["Bratislava", "Riga", "Vaduz"])
+    save(artists[0].figure, tmp_path / "p.png")
+    shown, beside = _beside(artists, W)
+    assert shown == W and len(beside) >= 3 and "Prague" in beside, beside
+    stops = ["Lisbon", "Valletta", "Nicosia", "Ankara", "Kyiv", "Moscow"]
+    artists = plot_route(L, res.edges, stops)
+    save(artists[0].figure, tmp_path / "r.png")
+    assert _beside(artists, stops) == (stops, stops)

@@ -180,6 +180,9 @@ class Labels(Artist):
     after
         Labels of the same axes laid out first, whose boxes these keep clear of (a
         preimage map's readings clear of its landmarks' labels).
+    first
+        Indices of the labels that matter most (a patrol's ``W``, a route's stops), laid out
+        first, in this order; the others by how crowded their points are.
     note
         Whether the figure says, under the axes, how many labels it left out.
     text
@@ -212,11 +215,13 @@ class Labels(Artist):
         outward: NDArray[np.float64] | None = None,
         lines: NDArray[np.float64] | None = None,
         after: Labels | None = None,
+        first: Sequence[int] = (),
         zorder: float = 6,
         **text: Any,
     ) -> None:
         super().__init__()
         self.texts = list(texts)
+        self.first = list(dict.fromkeys(first))  # the labels that matter most choose first
         self.xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
         # a label inside a region (a preimage's face) is sized to fit it; one at a point
         # is never smaller than MIN_SIZE
@@ -325,7 +330,10 @@ class Labels(Artist):
         else:
             near = np.ones((len(anchors), len(anchors)), dtype=bool)
             crowd = np.zeros(len(anchors), dtype=int)
-        order = sorted(range(len(self.texts)), key=lambda i: (-int(crowd[i]), i))
+        rank = {i: k for k, i in enumerate(self.first)}
+        order = sorted(
+            range(len(self.texts)), key=lambda i: (rank.get(i, len(rank)), -int(crowd[i]), i)
+        )
 
         def attempt(order: list[int]) -> dict[int, _Spot]:
             room = _Room(frame, obst, points, self.radius * px, NEAR * px, lines)
@@ -351,6 +359,11 @@ class Labels(Artist):
             return found
 
         # a few labels left out: again, those first (see ROUNDS)
+        def score(got: dict[int, _Spot]) -> tuple[int, int, int]:
+            """The labels of ``self.first`` shown, those beside their points, all shown."""
+            mine = [got[i] for i in self.first if i in got]
+            return len(mine), sum(s.leader is None for s in mine), len(got)
+
         found = last = attempt(order)
         first: list[int] = []
         for _ in range(ROUNDS - 1):
@@ -358,9 +371,10 @@ class Labels(Artist):
             if not missing or len(missing) > RETRY:
                 break
             first = list(dict.fromkeys(missing + first))
-            order = first + [i for i in order if i not in first]
+            ahead = [i for i in self.first if i in first] + [i for i in first if i not in rank]
+            order = ahead + [i for i in order if i not in ahead]
             last = attempt(order)
-            if len(last) > len(found):
+            if score(last) > score(found):
                 found = last
         self.omitted = [t for i, t in enumerate(self.texts) if i not in found]
         fig = self.get_figure(root=True)

@@ -518,6 +518,7 @@ def plot_landmarks(
     labels: bool = True,
     sizes: Sequence[float] = (MIN_SIZE,),
     hull: Sequence[str] = (),
+    first: Sequence[str] = (),
     **kw: Any,
 ) -> list[Any]:
     """Landmarks as black dots with their labels, placed where they do not pile up
@@ -525,7 +526,8 @@ def plot_landmarks(
     at ``sizes`` (no label at a point is smaller than :data:`~distorder.viz.labels.MIN_SIZE`;
     the pictures of a run try :data:`~distorder.viz.labels.SIZES`). With a ``hull`` (a
     cycle of labels, as drawn), no label crosses its edges where it has room not to, and
-    the labels of its vertices are tried outside it first (:func:`hull_outward`).
+    the labels of its vertices are tried outside it first (:func:`hull_outward`). The labels
+    of ``first`` (what the picture is about) are laid out before the others.
 
     Examples
     --------
@@ -544,6 +546,8 @@ def plot_landmarks(
                 "outward": hull_outward(landmarks, hull),
                 "lines": np.stack([ring, np.roll(ring, -1, axis=0)], axis=1),
             }
+        index = {x: i for i, x in enumerate(landmarks.labels)}
+        around["first"] = [index[x] for x in first if x in index]
         names: Labels = add_labels(ax, list(landmarks.labels), landmarks.xy, sizes=sizes, **around)
         out.append(names)
     return out

@@ -53,9 +53,11 @@ def _finish(
     artists: list[Any],
     given: Landmarks,
     shift: Shift | None,
+    first: Sequence[str] = (),
 ) -> list[Any]:
-    """The landmarks (as drawn), the axes named (after the ``given`` set), the legend."""
-    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
+    """The landmarks (as drawn), those of ``first`` labelled first (what the picture is
+    about), the axes named (after the ``given`` set), the legend."""
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES, first=first))
     label_axes(ax, given)
     if shift is not None:
         shift.name_axes(ax)
@@ -116,7 +118,8 @@ def plot_route(
         fontsize=10,
         parse_math=False,
     )
-    return _finish(landmarks, ax, handles, artists, given, shift)
+    stops = [route[0], route[-1], *route[1:-1]]  # its ends first, then the stops between
+    return _finish(landmarks, ax, handles, artists, given, shift, first=stops)
 
 
 def plot_patrol(
@@ -181,7 +184,8 @@ def plot_patrol(
     artists.append(ring)
     handles.append(handle)
     ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10, parse_math=False)
-    return _finish(landmarks, ax, handles, artists, given, shift)
+    others = [x for x in W if x not in protect]
+    return _finish(landmarks, ax, handles, artists, given, shift, first=[*protect, *others])
 
 
 def plot_patrol_set(
