@@ -699,6 +699,11 @@ MISTAKES = [
     (["demo", "--out", "{DIR}/x.bmp"], "name a .png"),
     (["demo", "--out", "/nonexistent/demo.png"], "does not exist"),
     (["preimages", "{L}", "--plot", "{DIR}/x.txt"], "name a .png"),
+    # an option given twice kept its last value without a word: l4 was not protected
+    (["patrol", "{L}", "--protect", "{INNER}", "--protect", "zz"], "--protect given twice ("),
+    (["learn", "{L}", "--plot", "{DIR}/a.png", "--plot", "{DIR}/b.png"], "given twice"),
+    (["random", "5", "--seed", "1", "--seed=2"], "--seed given twice ('1', then '2')"),
+    (["study", "{DIR}/s.toml", "--out", "a", "--out", "b"], "--out given twice"),
     # the engine and its step
     (["learn", "{L}", "--delta", "0.05"], "add --engine polling"),
     (["demo", "--delta", "0.05"], "add --engine polling"),
@@ -1275,3 +1280,9 @@ def test_random_s_help_names_the_most_landmarks_it_draws(capsys):
         main(["random", "--help"])
     assert f"3 to {MAX_GENERATED:,}" in " ".join(capsys.readouterr().out.split())
     assert main(["random", str(MAX_GENERATED + 1)]) == 2
+
+
+def test_an_option_given_twice_with_one_value_is_accepted(capsys):
+    """Only two different values conflict: ``--seed 1 --seed 1`` is one seed."""
+    assert main(["random", "5", "--seed", "1", "--seed", "1"]) == 0
+    assert capsys.readouterr().out.count("\n") == 6

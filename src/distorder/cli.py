@@ -146,9 +146,48 @@ class UsageError(Exception):
     """A problem with what the user asked for (exit code 2)."""
 
 
+class _Once(argparse._StoreAction):
+    """An option's value, refused when the option is given again with another value
+    (argparse kept the last: ``--protect l4 --protect l9`` protected l9 alone)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
+        given: dict[str, tuple[str, Any]] = namespace.__dict__.setdefault(GIVEN, {})
+        if self.dest in given and given[self.dest][1] != values:
+            first = given[self.dest][0]
+            raise argparse.ArgumentError(
+                None,
+                f"{self.option_strings[-1]} given twice ({first!r}, then {_written(values)!r}): "
+                "give it once",
+            )
+        given[self.dest] = (_written(values), values)
+        super().__call__(parser, namespace, values, option_string)
+
+
+GIVEN = "_options_given"
+"""Where :class:`_Once` keeps the options given so far (dropped from the parsed namespace)."""
+
+
+def _written(value: Any) -> str:
+    """An option's value as the command line wrote it (a list of --graphs joined again)."""
+    return ",".join(map(str, value)) if isinstance(value, list) else str(value)
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
+        """An option that takes a value is given once (:class:`_Once`)."""
+        optional = bool(args) and str(args[0]).startswith("-")
+        if optional and kwargs.get("action", "store") == "store" and kwargs.get("nargs") is None:
+            kwargs["action"] = _Once
+        return super().add_argument(*args, **kwargs)
 
     def _check_value(self, action: argparse.Action, value: Any) -> None:
         """A choice not among the choices, with the one it may have meant (``--strategy
@@ -1880,6 +1919,7 @@ def _main(argv: Sequence[str] | None) -> int:
         argv = list(sys.argv[1:] if argv is None else argv)
         _options_before_the_command(argv, parser)
         args, extra = parser.parse_known_args(_negative_points(argv))
+        vars(args).pop(GIVEN, None)
         if extra:  # named with the command whose options they are not
             where = f"distorder {args.command}" if args.command else "distorder"
             raise UsageError(f"unrecognized arguments: {' '.join(extra)} (see '{where} --help')")
