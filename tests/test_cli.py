@@ -673,6 +673,11 @@ MISTAKES = [
     # output paths, checked before the landmarks are even read
     (["learn", "{L}", "--json", "/nonexistent/dir/out.json"], "/nonexistent/dir does not exist"),
     (["learn", "{L}", "--json", "{DIR}"], "is a folder"),
+    # an empty name is no file (Path("") is ".", the current folder: "is a folder", it said)
+    (["learn", "{L}", "--json", ""], "--json '': the name is empty; name a .json file"),
+    (["learn", "{L}", "--plot", ""], "--plot '': the name is empty; name a .png"),
+    (["learn", "{L}", "--animate", ""], "--animate '': the name is empty"),
+    (["random", "5", "--out", ""], "--out '': the name is empty; name a .csv or .json file"),
     (["learn", "{J}", "--json", "{J}"], "is the landmark file read"),
     (["hull", "{J}", "--json", "{DIR}/../l.json"], "is the landmark file read"),
     # a folder its permission bits call writable but whose file system refuses (Linux's
@@ -694,6 +699,11 @@ MISTAKES = [
     (["demo", "--out", "{DIR}/x.bmp"], "name a .png"),
     (["demo", "--out", "/nonexistent/demo.png"], "does not exist"),
     (["preimages", "{L}", "--plot", "{DIR}/x.txt"], "name a .png"),
+    # an option given twice kept its last value without a word: l4 was not protected
+    (["patrol", "{L}", "--protect", "{INNER}", "--protect", "zz"], "--protect given twice ("),
+    (["learn", "{L}", "--plot", "{DIR}/a.png", "--plot", "{DIR}/b.png"], "given twice"),
+    (["random", "5", "--seed", "1", "--seed=2"], "--seed given twice ('1', then '2')"),
+    (["study", "{DIR}/s.toml", "--out", "a", "--out", "b"], "--out given twice"),
     # the engine and its step
     (["learn", "{L}", "--delta", "0.05"], "add --engine polling"),
     (["demo", "--delta", "0.05"], "add --engine polling"),
@@ -704,6 +714,8 @@ MISTAKES = [
     (["learn", "{L}", "--engine", "polling", "--delta", "inf"], "positive and finite"),
     # the rest of what a run is asked
     (["learn", "{L}", "--frames", "1"], "--frames"),
+    # a GIF frame takes about 0.1 s: a million frames of a long run, days (the viewer's cap)
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--frames", "5001"], "from 2 to 5,000, got 5001"),
     (["learn", "{L}", "--frames", "50"], "add --animate"),
     (["learn", ""], "the landmark file's name is empty"),
     (["learn", "{L}", "--dpi", "50", "--json", "{DIR}/x.json"], "add --plot or --animate"),
@@ -752,6 +764,9 @@ MISTAKES = [
     (["learn", "{L}", "--engine", "polling", "--delta", "-2"], "finite, got -2\n"),
     (["learn", "{L}", "--engine", "polling", "--delta", "1e6"], "--delta 1e6 is more than"),
     (["learn", "{L}", "--plot", "{DIR}/p.png", "--dpi", "5"], "1200, got 5\n"),
+    # every frame of a GIF or MP4 at 1200 dpi: 12,769 x 9,300 pixels, 15 s a frame
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "1200"], "--dpi 1200: --animate"),
+    (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "301"], "at most --dpi 300"),
     (["learn", "{L}", "--sensor", "flip", "--p", "0.70"], "in [0, 0.5], got 0.70\n"),
     (["learn", "{L}", "--sensor", "rssi", "--shadowing", "-1,5"], "at least 0, got -1\n"),
     (["learn", "{L}", "--delta", "abc"], "argument --delta: invalid number 'abc'"),
@@ -1086,7 +1101,7 @@ def cli_length(x: float) -> str:
 @pytest.mark.parametrize(
     ("extra", "words"),
     [
-        (["--frames", "1", "--animate", "a.gif"], "at least 2"),
+        (["--frames", "1", "--animate", "a.gif"], "from 2 to 5,000, got 1"),
         (["--frames", "100"], "add --animate OUT"),
         (["--frames", "100", "--animate", "a.html"], "a .gif or .mp4: the .html viewer keeps"),
     ],
@@ -1254,3 +1269,20 @@ def test_an_inexact_slide_that_contradicts_its_stop_ends_the_run_in_words(
     out, err = capsys.readouterr()
     said = out + err
     assert "a slide along the bisector of" in said and "contradict each other" in said, said
+
+
+def test_random_s_help_names_the_most_landmarks_it_draws(capsys):
+    """``random N`` refused 300,000 ('at most 200,000 landmarks are generated') that its
+    help, 'how many landmarks (at least 3)', allowed."""
+    from distorder.world.landmarks import MAX_GENERATED
+
+    with pytest.raises(SystemExit):
+        main(["random", "--help"])
+    assert f"3 to {MAX_GENERATED:,}" in " ".join(capsys.readouterr().out.split())
+    assert main(["random", str(MAX_GENERATED + 1)]) == 2
+
+
+def test_an_option_given_twice_with_one_value_is_accepted(capsys):
+    """Only two different values conflict: ``--seed 1 --seed 1`` is one seed."""
+    assert main(["random", "5", "--seed", "1", "--seed", "1"]) == 0
+    assert capsys.readouterr().out.count("\n") == 6

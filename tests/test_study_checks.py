@@ -476,3 +476,89 @@ def test_a_fine_polling_step_is_checked_without_a_trial_run_at_it(tmp_path, caps
 def test_a_folder_given_as_the_spec_is_one_line_saying_so(tmp_path, capsys):
     assert main(["study", str(tmp_path), "--out", str(tmp_path / "runs"), "--dry-run"]) == 2
     one_line_error(capsys, str(tmp_path), "is a directory, not a spec file")
+
+
+def test_a_spec_saved_with_a_byte_order_mark_and_crlf_is_read(tmp_path, capsys):
+    """Windows editors save UTF-8 with a byte-order mark and CRLF; tomllib took the mark for
+    a statement ("Invalid statement (at line 1, column 1)"). Landmark files drop it too."""
+    bom = "\ufeff" + TINY.replace("\n", "\r\n")
+    code, out = study(tmp_path, bom, "--dry-run")
+    assert code == 0, capsys.readouterr().err
+    assert "tiny: 2 runs, 2 to do" in capsys.readouterr().out
+
+
+def test_a_spec_that_is_not_utf8_is_one_line_saying_so(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_bytes(TINY.encode("utf-16"))
+    assert main(["study", str(path), "--out", str(tmp_path / "runs"), "--dry-run"]) == 2
+    one_line_error(capsys, str(path), "not UTF-8")
+
+
+def test_results_go_to_a_folder_made_with_the_folders_above_it(tmp_path, capsys):
+    """The README's ``--out runs/readme`` in a fresh checkout: ``runs`` is made too."""
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    out = tmp_path / "runs" / "readme"
+    assert main(["study", str(path), "--out", str(out), "--workers", "0", "--quiet"]) == 0
+    assert any(out.glob("part-*.parquet"))
+
+
+def test_results_into_a_file_are_refused_naming_the_option(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(TINY)
+    argv = ["study", str(path), "--out", str(path), "--workers", "0", "--quiet"]
+    assert main(argv) == 2
+    one_line_error(capsys, f"--out {path}", "is a file", "folder")
+
+
+def test_results_inside_another_studys_folder_are_refused(tmp_path, capsys):
+    """A study written into a folder inside another's results added its rows to that
+    dataset (pandas read both, twice the rows) and left the report refusing the folder."""
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    before = sorted(p.name for p in out.iterdir())
+    inner = out / "more"
+    argv = ["study", str(tmp_path / "s.toml"), "--out", str(inner), "--workers", "0", "--quiet"]
+    assert main(argv) == 2
+    one_line_error(capsys, f"--out {inner}", f"inside the study results in {out}")
+    assert sorted(p.name for p in out.iterdir()) == before
+
+
+def test_a_report_and_a_plain_loop_need_no_dask(tmp_path, capsys, monkeypatch):
+    """``report`` reads Parquet and draws: it refused to run without ``distributed``, as did
+    ``--workers 0`` and ``--dry-run``, which run no Dask either. A study on Dask still says
+    what to install, as the README installs it (from the checkout)."""
+    import sys
+
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    capsys.readouterr()
+    monkeypatch.setitem(sys.modules, "distributed", None)  # import distributed: ImportError
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html")]) == 0
+    assert "wrote" in capsys.readouterr().out
+    more = TINY.replace("n = [6, 7]", "n = [6, 7, 8]")
+    assert study(tmp_path, more, "--dry-run")[0] == 0
+    assert "1 to do" in capsys.readouterr().out
+    assert study(tmp_path, more)[0] == 0
+    capsys.readouterr()
+    path = tmp_path / "s.toml"
+    assert main(["study", str(path), "--out", str(tmp_path / "dask"), "--workers", "1"]) == 2
+    one_line_error(capsys, "distributed is not installed", "pip install '.[study]'", "folder")
+
+
+@pytest.mark.parametrize("argv", [["study", "{S}", "--out", ""], ["report", "{R}", "--out", ""]])
+def test_an_empty_output_name_is_refused(tmp_path, capsys, argv):
+    """``--out ''`` is Path("."): a study wrote its rows into the current folder."""
+    code, out = study(tmp_path, TINY)
+    assert code == 0
+    capsys.readouterr()
+    args = [a.format(S=tmp_path / "s.toml", R=out) for a in argv]
+    assert main([*args, "--png", ""] if argv[0] == "report" else args) == 2
+    one_line_error(capsys, "''", "the name is empty")
+
+
+def test_an_empty_plots_folder_is_refused(tmp_path, capsys):
+    code, out = study(tmp_path, TINY)
+    capsys.readouterr()
+    assert main(["report", str(out), "--out", str(tmp_path / "r.html"), "--png", ""]) == 2
+    one_line_error(capsys, "--png ''", "the name is empty; name a folder")

@@ -472,6 +472,18 @@ def test_frame_budget_keeps_navigation_ends():
     assert frame_indices(50, [10], 300) == list(range(50))
 
 
+@pytest.mark.parametrize("budget", [2, 3, 4, 5])
+def test_a_small_frame_budget_with_more_navigations_than_room(budget):
+    """``--frames 3`` on a run of 57 navigations divided by zero (budget - 3): the first
+    and last vertex and, between them, ends of navigations spread over the run."""
+    ends = list(range(10, 1_000, 17))
+    idx = frame_indices(1_000, ends, budget)
+    assert len(idx) == budget and idx == sorted(set(idx)) and idx[0] == 0 and idx[-1] == 999
+    assert set(idx[1:-1]) <= set(ends)
+    if budget == 3:  # the one end there is room for is the middle one, not the first
+        assert idx[1] == ends[len(ends) // 2]
+
+
 @pytest.fixture(scope="module")
 def walk_run():
     L = default_landmarks()
@@ -1311,3 +1323,14 @@ def test_landmarks_near_the_origin_are_drawn_in_their_own_coordinates(L):
     ax = new_axes()
     plot_result(L, None, ax)
     assert "-" not in ax.get_xlabel() + ax.get_ylabel()
+
+
+def test_one_navigation_is_said_in_the_singular():
+    """A run of one navigation (three landmarks) was 'before the first of 1 navigations'."""
+    from distorder.viz.trajectory import navigation_at
+    from distorder.world.record import RunRecord
+
+    rec = RunRecord(navigations=[("a,b,c", 2, 4)])
+    assert navigation_at(rec, 0) == "before the one navigation"
+    assert navigation_at(rec, 3) == "navigation 1 of 1: circumcenter of a, b, c"
+    assert navigation_at(rec, 9) == "after the one navigation"

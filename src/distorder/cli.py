@@ -88,6 +88,7 @@ from .world.landmark_files import number as coordinate
 from .world.landmarks import (
     LAYOUTS,
     MAX_COORDINATE,
+    MAX_GENERATED,
     SAMPLES,
     LandmarkError,
     Landmarks,
@@ -118,6 +119,9 @@ EXIT_RUN_FAILED = 3
 
 PICTURES = (".png", ".svg", ".pdf", ".jpg", ".jpeg")
 """What ``--plot`` and ``demo --out`` write: the format follows the suffix."""
+MAX_ANIMATION_DPI = 300
+"""The finest ``--dpi`` of a GIF or MP4: each of its frames is drawn at it (at 1200 a frame
+is 12,769 x 9,300 pixels and takes 15 s; 200 of them, most of an hour)."""
 VIEWERS = (".html", ".htm")
 ANIMATIONS = (".gif", ".mp4", *VIEWERS)
 LANDMARK_FILES = (".csv", ".json")
@@ -142,9 +146,48 @@ class UsageError(Exception):
     """A problem with what the user asked for (exit code 2)."""
 
 
+class _Once(argparse._StoreAction):
+    """An option's value, refused when the option is given again with another value
+    (argparse kept the last: ``--protect l4 --protect l9`` protected l9 alone)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: Any,
+        option_string: str | None = None,
+    ) -> None:
+        given: dict[str, tuple[str, Any]] = namespace.__dict__.setdefault(GIVEN, {})
+        if self.dest in given and given[self.dest][1] != values:
+            first = given[self.dest][0]
+            raise argparse.ArgumentError(
+                None,
+                f"{self.option_strings[-1]} given twice ({first!r}, then {_written(values)!r}): "
+                "give it once",
+            )
+        given[self.dest] = (_written(values), values)
+        super().__call__(parser, namespace, values, option_string)
+
+
+GIVEN = "_options_given"
+"""Where :class:`_Once` keeps the options given so far (dropped from the parsed namespace)."""
+
+
+def _written(value: Any) -> str:
+    """An option's value as the command line wrote it (a list of --graphs joined again)."""
+    return ",".join(map(str, value)) if isinstance(value, list) else str(value)
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         raise UsageError(f"{message} (see '{self.prog} --help')")
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:
+        """An option that takes a value is given once (:class:`_Once`)."""
+        optional = bool(args) and str(args[0]).startswith("-")
+        if optional and kwargs.get("action", "store") == "store" and kwargs.get("nargs") is None:
+            kwargs["action"] = _Once
+        return super().add_argument(*args, **kwargs)
 
     def _check_value(self, action: argparse.Action, value: Any) -> None:
         """A choice not among the choices, with the one it may have meant (``--strategy
@@ -234,6 +277,8 @@ def _check_output(path: str | None, allowed: Sequence[str], option: str) -> None
     ``.mp4`` without ffmpeg. Nothing is written."""
     if path is None:
         return
+    if not path.strip():  # Path("") is ".", the current folder
+        raise UsageError(f"{option} {path!r}: the name is empty; name a {_kinds(allowed)} file")
     p = Path(path)
     if p.is_dir():
         raise UsageError(
@@ -282,6 +327,8 @@ def _check_output_folder(path: str | None, option: str) -> None:
     ``mkdir`` does, and no more), or one not writable."""
     if path is None:
         return
+    if not path.strip():  # Path("") is ".": the current folder, unasked
+        raise UsageError(f"{option} {path!r}: the name is empty; name a folder")
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise UsageError(f"{option} {path}: is a file; name a folder")
@@ -453,9 +500,10 @@ def _finite(doc: Any) -> Any:
     return doc
 
 
-def _write_json(path: str, doc: dict[str, Any]) -> None:
-    """``doc`` as JSON to ``path``, or to standard output for ``-`` (where :func:`main`
-    keeps it for the JSON alone: the summary goes to standard error then)."""
+def _write_json(path: str, doc: dict[str, Any], width: int = 0) -> None:
+    """``doc`` as JSON to ``path``, said in a line as the pictures are (``json: PATH``, the
+    name right-aligned in ``width``: learn's summary), or to standard output for ``-``
+    (where :func:`main` keeps it for the JSON alone: the summary goes to standard error)."""
     text = json.dumps(_finite(doc), indent=1, allow_nan=False) + "\n"
     if path == "-":
         (_STDOUT or sys.stdout).write(text)
@@ -464,6 +512,7 @@ def _write_json(path: str, doc: dict[str, Any]) -> None:
         Path(path).write_text(text)
     except OSError as e:
         raise UsageError(f"cannot write {path}: {e.strerror}") from None
+    print(f"{'json':>{width}}: {path}")
 
 
 _STDOUT: Any = None
@@ -809,7 +858,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
     if args.graphs:
         graphs_ok, graphs = _graphs(L, result, robot, args.graphs, doc)
     if args.json:
-        _write_json(args.json, doc)
+        _write_json(args.json, doc, width=14)
     _pictures(args, world, robot, result, graphs=graphs or None)
     return 0 if (ver.matches_qhull or world.sensor.noisy) and graphs_ok else 1
 
@@ -820,13 +869,15 @@ def _pictures(
     robot: Robot,
     result: LearnResult,
     patrol: Patrol | None = None,
+    width: int = 14,
     **options: Any,
 ) -> None:
     """``--plot`` (the result, with ``options`` such as a patrol set) and ``--animate``
-    (with ``patrol``, a :class:`~distorder.viz.animate.Patrol`, drawn over it)."""
+    (with ``patrol``, a :class:`~distorder.viz.animate.Patrol`, drawn over it), each said
+    in a line whose name is right-aligned in ``width`` (learn's summary; 0: patrol's)."""
     if args.plot:
         _plot_result(args.plot, world.landmarks, result, args.dpi, **options)
-        print(f"{'plot':>14}: {args.plot}")
+        print(f"{'plot':>{width}}: {args.plot}")
     if args.animate:
         from .viz import animate
 
@@ -840,7 +891,7 @@ def _pictures(
             dpi=int(args.dpi or 100),
             patrol=patrol,
         )
-        print(f"{'animation':>14}: {args.animate} ({many(frames, 'frame')})")
+        print(f"{'animation':>{width}}: {args.animate} ({many(frames, 'frame')})")
 
 
 GRAPHS = ("nn", "gabriel", "rng")
@@ -1080,7 +1131,7 @@ def cmd_patrol(args: argparse.Namespace) -> int:
         from .viz.animate import Patrol
 
         patrol = Patrol(W, cycle, protect, patrolled)
-    _pictures(args, world, robot, result, patrol=patrol)
+    _pictures(args, world, robot, result, patrol=patrol, width=0)
     if args.json:
         doc.update(W=W, cycle=cycle, check=check, stats=stats)
         _write_json(args.json, doc)
@@ -1329,11 +1380,13 @@ def build_parser() -> argparse.ArgumentParser:
     pictures = _kinds(PICTURES[:4])
 
     def dpi_opt(sp: argparse.ArgumentParser) -> None:
+        animated = any("--animate" in a.option_strings for a in sp._actions)
+        frames = f", a .gif or .mp4 --animate at most {MAX_ANIMATION_DPI}" if animated else ""
         sp.add_argument(
             "--dpi",
             type=_real,
             default=None,
-            help="pixels per inch of the pictures written, 10 to 1200 "
+            help=f"pixels per inch of the pictures written, 10 to 1200{frames} "
             "(default: at least 800 px on the long side)",
         )
 
@@ -1354,8 +1407,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames",
         type=integer,
         default=None,
-        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES}; the "
-        ".html viewer keeps up to 5,000)",
+        help="at most this many frames of a .gif or .mp4 --animate, 2 to 5,000 (default: "
+        f"{FRAMES}; the .html viewer keeps up to 5,000)",
     )
     sp.add_argument(
         "--graphs",
@@ -1422,7 +1475,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames",
         type=integer,
         default=None,
-        help=f"at most this many frames of a .gif or .mp4 --animate (default: {FRAMES})",
+        help="at most this many frames of a .gif or .mp4 --animate, 2 to 5,000 (default: "
+        f"{FRAMES})",
     )
     dpi_opt(sp)
     sp.set_defaults(
@@ -1456,7 +1510,7 @@ def build_parser() -> argparse.ArgumentParser:
     dpi_opt(sp)
     sp.set_defaults(func=cmd_route, outputs={"--json": JSON_FILES, "--plot": PICTURES})
     sp = sub.add_parser("random", help="generate random landmarks in general position")
-    sp.add_argument("n", type=integer, help="how many landmarks (at least 3)")
+    sp.add_argument("n", type=integer, help=f"how many landmarks, 3 to {MAX_GENERATED:,}")
     sp.add_argument(
         "--seed",
         type=_seed,
@@ -1576,13 +1630,13 @@ def _check_args(args: argparse.Namespace) -> None:
                 "moves from event to event and takes no step)"
             )
     if getattr(args, "frames", None) is not None:
-        if args.frames < 2:
-            raise UsageError(f"--frames must be at least 2, got {args.frames}")
+        from .viz.html import MAX_FRAMES
+
+        if not 2 <= args.frames <= MAX_FRAMES:  # the viewer's cap (a GIF frame takes 0.1 s)
+            raise UsageError(f"--frames must be from 2 to {MAX_FRAMES:,}, got {args.frames}")
         if not args.animate:
             raise UsageError("--frames is the number of frames of --animate: add --animate OUT")
         if Path(args.animate).suffix.lower() in VIEWERS:
-            from .viz.html import MAX_FRAMES
-
             raise UsageError(
                 "--frames is the number of frames of a .gif or .mp4: the .html viewer keeps "
                 f"every change of reading, up to {MAX_FRAMES:,} (drop --frames)"
@@ -1603,6 +1657,14 @@ def _check_args(args: argparse.Namespace) -> None:
         _check_output_folder(getattr(args, option.lstrip("-")), option)
     if dpi is not None and not (10 <= dpi <= 1200):
         raise UsageError(f"--dpi must be between 10 and 1200, got {dpi}")
+    moving = getattr(args, "animate", None)
+    frames = moving is not None and Path(moving).suffix.lower() not in VIEWERS
+    if dpi is not None and frames and dpi > MAX_ANIMATION_DPI:
+        raise UsageError(
+            f"--dpi {dpi}: --animate {moving} draws every frame at it; a .gif or .mp4 takes "
+            f"at most --dpi {MAX_ANIMATION_DPI} (frames about 3,200 pixels wide): draw a "
+            "finer --plot in a run of its own"
+        )
 
 
 SENSOR_OPTIONS = (
@@ -1857,6 +1919,7 @@ def _main(argv: Sequence[str] | None) -> int:
         argv = list(sys.argv[1:] if argv is None else argv)
         _options_before_the_command(argv, parser)
         args, extra = parser.parse_known_args(_negative_points(argv))
+        vars(args).pop(GIVEN, None)
         if extra:  # named with the command whose options they are not
             where = f"distorder {args.command}" if args.command else "distorder"
             raise UsageError(f"unrecognized arguments: {' '.join(extra)} (see '{where} --help')")

@@ -4,7 +4,8 @@
 yet (on an embedded LocalCluster, an existing Dask cluster with ``--scheduler``, SLURM
 with ``--cluster slurm``, or in this process with ``--workers 0``) and prints how long it
 took. ``distorder report DIR --out report.html`` draws what ``DIR`` holds. Dask, pyarrow
-and pandas (``pip install 'distorder[study]'``) are imported only when a command runs.
+and pandas (``pip install '.[study]'`` in the checkout) are imported only when a command runs;
+a report, a dry run and a plain loop need no Dask.
 
 Every option is checked before any work, one line naming the culprit, exit 2: the SLURM
 options without ``--cluster slurm``, ``--memory`` without a unit or below
@@ -12,7 +13,8 @@ options without ``--cluster slurm``, ``--memory`` without a unit or below
 :data:`WORKERS_PER_CORE` a core, a ``--scheduler`` that is no ``tcp://HOST:PORT`` (one
 that does not answer within :data:`~distorder.study.runner.SCHEDULER_TIMEOUT` seconds is
 exit 2 too: the address names nothing, as a missing file would), a report that is no
-``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing.
+``.html`` or ``.htm`` file, a ``--png`` folder that is a file or whose own folder is missing,
+a study's ``--out`` that is a file or inside another study's results.
 
 Examples
 --------
@@ -237,6 +239,23 @@ def _check(args: argparse.Namespace) -> None:
         )
     if args.scheduler:
         _scheduler(args.scheduler)
+    _check_out(args.out)
+
+
+def _check_out(out: str) -> None:
+    """Refuse a results folder ``--out`` that is empty, a file, or inside another study's
+    results (pandas would read its rows as that study's). The folders it needs are made
+    (the README's ``--out runs/readme`` in a fresh checkout, where ``runs`` is not yet)."""
+    if not out.strip():  # Path("") is ".": the results would go to the current folder
+        raise StudyError(f"--out {out!r}: the name is empty; name a folder for the results")
+    folder = Path(out)
+    if folder.exists() and not folder.is_dir():
+        raise StudyError(f"--out {out}: is a file; name a folder for the results")
+    for above in folder.resolve().parents:
+        if any(above.glob("part-*.parquet")):
+            raise StudyError(
+                f"--out {out}: is inside the study results in {above}; name a folder beside it"
+            )
 
 
 class Terminated(KeyboardInterrupt):
@@ -244,20 +263,30 @@ class Terminated(KeyboardInterrupt):
     stops as at Ctrl-C, its cluster closed; the runs committed stay (exit 143)."""
 
 
-def _require() -> None:
+#: How to get the study's packages, as the README's set-up installs them.
+STUDY_HINT = (
+    "pip install '.[study]' in distorder's folder (or 'distorder[study]' from a package index)"
+)
+
+
+def _require(dask: bool = True) -> None:
+    """Refuse in one line a command whose packages are missing: pandas and pyarrow always,
+    Dask's ``distributed`` only for ``dask`` (not for a report, a dry run or a plain loop)."""
     try:
-        import distributed  # noqa: F401
         import pandas  # noqa: F401
         import pyarrow  # noqa: F401
+
+        if dask:
+            import distributed  # noqa: F401
     except ImportError as e:
-        raise StudyError(f"{e.name} is not installed: pip install 'distorder[study]'") from None
+        raise StudyError(f"{e.name} is not installed: {STUDY_HINT}") from None
 
 
 def cmd_study(args: argparse.Namespace) -> int:
     """Run the spec's missing runs into ``--out``; exit code 1 if any run has an error."""
     _check(args)
     spec = load_spec(args.spec, force=args.force)
-    _require()
+    _require(dask=not args.dry_run and args.workers != 0)
     from .runner import connect, execute
     from .store import Store
 
@@ -265,8 +294,6 @@ def cmd_study(args: argparse.Namespace) -> int:
         from .store import committed_ids, schema
 
         folder = Path(args.out)
-        if folder.exists() and not folder.is_dir():
-            raise StudyError(f"--out {args.out}: is a file; name a folder for the results")
         done = committed_ids(folder, schema(spec.columns))
         todo = sum(r.run_id not in done for r in spec.runs)
         where = args.out if folder.exists() else f"{args.out} (not created: --dry-run)"
@@ -352,7 +379,7 @@ def _exit(directory: str, spec: Any) -> int:
 
 def cmd_report(args: argparse.Namespace) -> int:
     """Write the HTML report of ``DIR`` (and the PNGs); say why a plot is absent."""
-    _require()
+    _require(dask=False)
     from .report import write_report
 
     written = write_report(args.directory, args.out, png=args.png)

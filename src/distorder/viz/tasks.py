@@ -53,9 +53,11 @@ def _finish(
     artists: list[Any],
     given: Landmarks,
     shift: Shift | None,
+    first: Sequence[str] = (),
 ) -> list[Any]:
-    """The landmarks (as drawn), the axes named (after the ``given`` set), the legend."""
-    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES))
+    """The landmarks (as drawn), those of ``first`` labelled first (what the picture is
+    about), the axes named (after the ``given`` set), the legend."""
+    artists.extend(plot_landmarks(landmarks, ax, sizes=SIZES, first=first))
     label_axes(ax, given)
     if shift is not None:
         shift.name_axes(ax)
@@ -112,9 +114,12 @@ def plot_route(
         Line2D([], [], marker="o", color="#e53935", ls="", ms=9, label=f"to {short(route[-1])}"),
     ]
     ax.set_title(
-        f"routing from {short(route[0])} to {short(route[-1])} on the learned map", fontsize=10
+        f"routing from {short(route[0])} to {short(route[-1])} on the learned map",
+        fontsize=10,
+        parse_math=False,
     )
-    return _finish(landmarks, ax, handles, artists, given, shift)
+    stops = [route[0], route[-1], *route[1:-1]]  # its ends first, then the stops between
+    return _finish(landmarks, ax, handles, artists, given, shift, first=stops)
 
 
 def plot_patrol(
@@ -178,8 +183,9 @@ def plot_patrol(
     ring, handle = plot_protected(landmarks, protect, ax)
     artists.append(ring)
     handles.append(handle)
-    ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10)
-    return _finish(landmarks, ax, handles, artists, given, shift)
+    ax.set_title(f"patrolling {', '.join(map(short, protect))}", fontsize=10, parse_math=False)
+    others = [x for x in W if x not in protect]
+    return _finish(landmarks, ax, handles, artists, given, shift, first=[*protect, *others])
 
 
 def plot_patrol_set(

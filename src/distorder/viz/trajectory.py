@@ -164,10 +164,13 @@ def frame_indices(n_vertices: int, nav_ends: Sequence[int], budget: int) -> list
         return list(range(n_vertices))
     chosen = {n_vertices - 1, 0}
     ends = sorted(set(nav_ends))
-    if len(ends) <= budget - 2:
+    room = budget - 2  # beside the first and the last vertex
+    if len(ends) <= room:
         chosen.update(ends)
+    elif room == 1:  # one end: the middle one (spacing over room - 1 gaps divided by zero)
+        chosen.add(ends[len(ends) // 2])
     else:
-        chosen.update(ends[round(k * (len(ends) - 1) / (budget - 3))] for k in range(budget - 2))
+        chosen.update(ends[round(k * (len(ends) - 1) / (room - 1))] for k in range(room))
     grid = np.linspace(0, n_vertices - 1, num=budget).round().astype(int).tolist()
     for g in grid:
         if len(chosen) >= budget:
@@ -202,14 +205,12 @@ def navigation_at(record: RunRecord, idx: int, name: Callable[[str], str] = str)
         return "no navigations"
     k = bisect_left([end for _, _, end in navs], idx)
     if k == n:
-        return f"after the last of {n} navigations"
+        return "after the one navigation" if n == 1 else f"after the last of {n} navigations"
     triple, start, _ = navs[k]
     if idx < start:
-        return (
-            f"before the first of {n} navigations"
-            if k == 0
-            else f"on the way to navigation {k + 1} of {n}"
-        )
+        if k:
+            return f"on the way to navigation {k + 1} of {n}"
+        return "before the one navigation" if n == 1 else f"before the first of {n} navigations"
     parts = triple.split(",")
     what = "circumcenter of " + ", ".join(map(name, parts)) if len(parts) == 3 else triple
     return f"navigation {k + 1} of {n}: {what}"

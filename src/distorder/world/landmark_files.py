@@ -192,7 +192,7 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     ``id`` (:data:`LABEL_COLUMNS`, the first present).
 
     The separator (comma, semicolon or tab) is the one that splits the header into
-    ``x`` and ``y``; a leading byte-order mark is dropped.
+    ``x`` and ``y``; a leading byte-order mark and Excel's ``sep=;`` line are dropped.
 
     Raises
     ------
@@ -216,7 +216,7 @@ and the columns (JSON keys) it has that are not read, for :func:`load`'s notice.
 
 def _read_csv(text: str, source: str) -> Read:
     """:func:`parse_csv`, the coordinates as written and the columns not read."""
-    text = text.removeprefix("\ufeff")
+    text = _drop_separator_line(text.removeprefix("\ufeff"))
     lines = text.splitlines()
     for k, line in enumerate(lines, start=1):
         if len(line) > MAX_LINE:
@@ -238,6 +238,10 @@ def _read_csv(text: str, source: str) -> Read:
             start = reader.line_num + 1
     except csv.Error as e:
         raise LandmarkError(f"{source}: not a CSV file ({e})") from None
+    if rows and _unclosed_quote(text, delim):  # the last record ran on to the end of the file
+        raise LandmarkError(
+            f'{source}:{rows[-1][0]}: a quote (") opened on this line is never closed'
+        )
     (_, head), body = rows[0], rows[1:]
     header = [h.strip().lower() for h in head]
     if "x" not in header or "y" not in header:  # a header spread over lines by quotes
@@ -265,6 +269,34 @@ def _read_csv(text: str, source: str) -> Read:
         if il is not None:
             labs.append(_label(row[il], where))
     return Landmarks.from_points(pts, labs if il is not None else None), written, ignored
+
+
+_SEPARATOR_LINE = re.compile(r"(?:[ \t]*(?:\r\n|\r|\n))*[ \t]*sep=[,;\t][ \t]*(?:\r\n|\r|\n)", re.I)
+"""Excel's first line ``sep=;`` (or ``sep=,``, a tab): the separator named, not a header."""
+
+
+def _drop_separator_line(text: str) -> str:
+    """``text`` without Excel's ``sep=`` line, blank in its place so that every line keeps
+    its number (the header's own separator is the one read)."""
+    m = _SEPARATOR_LINE.match(text)
+    if m is None:
+        return text
+    return "\n" * len(re.findall(r"\r\n|\r|\n", m.group())) + text[m.end() :]
+
+
+def _unclosed_quote(text: str, delimiter: str) -> bool:
+    """Whether ``text`` ends inside a quoted field: the lenient reader took the rest of the
+    file into that field (and the row was then one field short, a puzzling message); the
+    strict one says so at the end of the data. Quotes come in pairs but for a stray one
+    inside a field (``x"y``, read as written), so only an odd count is read again."""
+    if text.count('"') % 2 == 0:
+        return False
+    try:
+        for _ in csv.reader(io.StringIO(text, newline=None), delimiter=delimiter, strict=True):
+            pass
+    except csv.Error as e:
+        return "end of data" in str(e)
+    return False
 
 
 class _Number(str):
