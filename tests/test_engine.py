@@ -241,6 +241,13 @@ def test_unknown_labels_are_errors():
         robot.toward("a", until=Equidistant("a", "c"), track=["a", "b"])
 
 
+def test_equidistant_needs_two_distinct_labels():
+    # Equidistant("a", "a") held everywhere: a run with it stopped where it began
+    with pytest.raises(ValueError, match="two distinct labels"):
+        Equidistant("a", "a")
+    assert Equidistant("a", "b", "a").labels == ("a", "b")
+
+
 # -- ignoring landmarks costs only the tracked ones -------------------------------------
 def test_tracked_runs_see_only_tracked_events():
     L = generate(200, seed=9)

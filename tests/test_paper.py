@@ -115,6 +115,24 @@ def test_algorithm6_is_the_empty_circle_test(L, data):
     assert is_delaunay(robot, a, b, c) == empty
 
 
+@pytest.mark.parametrize(
+    ("algorithm", "labels"),
+    [
+        (angle_type, ("l1", "l1", "l2")),  # it said "right"
+        (angle_type, ("l1", "l2", "l1")),  # it said "acute"
+        (circumcenter, ("l1", "l1", "l2")),  # it stopped at the midpoint of l1 l2
+        (is_delaunay, ("l1", "l2", "l2")),  # it said True
+        (circumcenter_right, ("l2", "l1", "l2")),
+    ],
+)
+def test_algorithms_1_to_6_refuse_a_triangle_with_a_repeated_vertex(algorithm, labels):
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3), (7, 5)])
+    robot = World(L).robot()
+    with pytest.raises(ValueError, match="three distinct landmarks"):
+        algorithm(robot, *labels)
+    assert robot.counters.primitives == 0  # refused before any motion
+
+
 def _sets(count: int):
     layouts = ("uniform", "clustered", "circle")
     for i in range(count):

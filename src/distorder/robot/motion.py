@@ -184,9 +184,10 @@ class Equidistant(Stop):
     within O(δ))."""
 
     def __init__(self, *labels: str, rest: bool = False) -> None:
-        if len(labels) < 2:
-            raise ValueError("Equidistant needs at least two labels")
-        self.labels: tuple[str, ...] = tuple(labels)
+        distinct = tuple(dict.fromkeys(labels))  # a label repeated adds no condition
+        if len(distinct) < 2:  # Equidistant("a", "a") held everywhere: no stop at all
+            raise ValueError(f"Equidistant needs at least two distinct labels, got {labels!r}")
+        self.labels: tuple[str, ...] = distinct
         self.rest = rest
 
     def __call__(self, reading: Reading) -> bool:

@@ -2,7 +2,8 @@
 
 Each function drives a :class:`~distorder.robot.Robot` with labels, readings and the
 primitives TOWARD/AWAY only. Navigations (reaching one circumcenter, Algorithm 5) are
-counted on the robot; the trajectory and the path length stay on the world side.
+counted on the robot; the trajectory and the path length stay on the world side. A
+triangle with a repeated vertex is a ``ValueError`` before any motion.
 Algorithm 9 (patrolling) is in :mod:`distorder.robot.strategies.patrol`.
 
 Examples
@@ -45,6 +46,23 @@ __all__ = [
 ACUTE, RIGHT, OBTUSE = "acute", "right", "obtuse"
 
 
+def _distinct(A: str, B: str, C: str) -> tuple[str, str, str]:
+    """``(A, B, C)``, or a ValueError if a vertex repeats: such a "triangle" has no angle
+    and no circumcenter, and the motions below would answer anyway (a midpoint read as a
+    right angle, a pair's midpoint as its circumcenter, a Delaunay triangle).
+
+    Examples
+    --------
+    >>> _distinct("a", "b", "a")
+    Traceback (most recent call last):
+    ...
+    ValueError: a triangle needs three distinct landmarks, got a, b, a
+    """
+    if len({A, B, C}) < 3:
+        raise ValueError(f"a triangle needs three distinct landmarks, got {A}, {B}, {C}")
+    return A, B, C
+
+
 def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
     """Algorithm 1: the type of the angle ∠ABC, by visiting the midpoint of AC.
 
@@ -73,7 +91,7 @@ def angle_type(robot: Robot, A: str, B: str, C: str) -> str:
     >>> angle_type(robot, "l1", "l3", "l2"), angle_type(robot, "l3", "l1", "l2")
     ('obtuse', 'acute')
     """
-    track = (A, B, C)
+    track = _distinct(A, B, C)
     robot.toward(A, track=track)
     r = robot.toward(C, until=Equidistant(A, C), track=track)
     return type_at_midpoint(r, A, B, C)
@@ -125,7 +143,7 @@ def circumcenter_right(robot: Robot, A: str, B: str, C: str) -> Reading:
     >>> world.position(robot)
     (Fraction(2, 1), Fraction(3, 2))
     """
-    track = (A, B, C)
+    track = _distinct(A, B, C)
     robot.toward(A, track=track)
     return robot.toward(C, until=Equidistant(A, C), track=track)
 
@@ -147,7 +165,7 @@ def circumcenter_acute(robot: Robot, A: str, B: str, C: str) -> Reading:
     >>> world.position(robot)
     (Fraction(2, 1), Fraction(1, 1))
     """
-    abc = (A, B, C)
+    abc = _distinct(A, B, C)
 
     def policy(r: Reading) -> Primitive:
         return TOWARD(r.last_of(abc))
@@ -173,7 +191,7 @@ def circumcenter_obtuse(robot: Robot, A: str, B: str, C: str) -> Reading:
     >>> world.position(robot)
     (Fraction(3, 1), Fraction(-7, 2))
     """
-    abc = (A, B, C)
+    abc = _distinct(A, B, C)
     robot.toward(A, track=abc)
     robot.toward(C, until=Equidistant(A, C), track=abc)
     return obtuse_from_midpoint(robot, A, B, C)
@@ -191,7 +209,7 @@ def obtuse_from_midpoint(robot: Robot, A: str, B: str, C: str) -> Reading:
     >>> print(obtuse_from_midpoint(robot, "l1", "l3", "l2"))
     l1 = l2 = l3
     """
-    abc = (A, B, C)
+    abc = _distinct(A, B, C)
 
     def policy(r: Reading) -> Primitive:
         if r.closer(B, A) and r.closer(B, C):
@@ -226,8 +244,8 @@ def circumcenter(robot: Robot, A: str, B: str, C: str) -> Reading:
     >>> world.position(robot), robot.counters.navigations
     ((Fraction(3, 1), Fraction(-7, 2)), 1)
     """
+    abc = _distinct(A, B, C)
     with robot.navigation(f"{A},{B},{C}"):
-        abc = (A, B, C)
         for X, Y, Z in ((B, A, C), (A, B, C), (A, C, B)):
             robot.toward(X, track=abc)
             r = robot.toward(Z, until=Equidistant(X, Z), track=abc)
