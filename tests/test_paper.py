@@ -353,6 +353,28 @@ def test_patrol_by_walking_stops_where_a_subset_has_four_on_an_empty_circle(caps
     assert main(["patrol", str(path), "--protect", "l2,l3", "--strategy", "paper", "--quiet"]) == 0
 
 
+def test_patrol_by_walking_sees_a_landmark_its_new_triangles_leave_out():
+    """Found by a fuzz run: without l1, l2, l3 and l10 (inside their circle), l4, l6, l7 and
+    l8 lie on an empty circle. Walking into the hole l10 left, the robot found the triangle
+    l4 l6 l8 on it, which closed the hole without l7 (of degree two on the hull, its only
+    triangle was at l10); the tie check read only the new triangles' own vertices, so
+    patrol_walk went on without l7 and returned another W (l4, l5, l6, l9) than Algorithm 9
+    from memory (l4, l5, l7, l9), silently."""
+    pts = [
+        *[(52, 39), (65, 0), (39, 52), (-65, 0), (-126, -32)],
+        *[(-25, -60), (33, -56), (-39, 52), (-78, 104), (0.125, -2.75)],
+    ]
+    L = Landmarks.from_points(pts)
+    robot = World(L).robot(keep_trajectory=False)
+    with pytest.raises(DegenerateError, match="lie on one circle") as e:
+        patrol_walk(robot, learn(robot, "walk"), ["l4"])
+    named = re.search(r"landmarks (.*) lie on one circle", str(e.value))
+    assert named is not None and "l7" in named.group(1)
+    _exactly_cocircular(L, named.group(1).split(", "))
+    memory = learn(World(L).robot(keep_trajectory=False), "paper").memory
+    assert verify_patrol(L, ["l4"], patrol(memory, ["l4"])) == {"valid": True, "minimal": True}
+
+
 def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():
     """Found by a fuzz run: with the landmark inside the circle through four removed, the
     subset's triangles on that circle overlapped; Algorithm 8 raised (the boundary was no

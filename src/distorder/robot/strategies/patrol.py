@@ -235,8 +235,8 @@ def patrol_walk(
         If a subset it walks has four landmarks or more on one circle with none inside
         (the robot reads the tie at the circle's center; :meth:`Memory.tied`).
     MotionError
-        If the triangles learned around a hole do not tile a disk, which only inexact
-        readings (the polling engine's) can make happen.
+        If the triangles learned around a hole do not tile a disk or leave a landmark out,
+        which only inexact readings (the polling engine's) can make happen.
     """
     M = protected(protect, result.labels, result.hull)
     nav = Navigator(robot, memory=result.memory)
@@ -246,12 +246,22 @@ def patrol_walk(
         triangles, hull = state
         if len({v for t in triangles for v in t}) <= 3:  # two would remain
             return None
+        left = {v for t in triangles for v in t} - {lab}
         rest = without(nav, triangles, hull, lab)
-        tied = nav.memory.tied(rest - triangles)
+        # a landmark of ``left`` on a new triangle's circle, not only a vertex of the new
+        # triangles: one on the circle can be left out of all of them (of degree two on the
+        # hull, its only triangle at ``lab``), the hole closed by a triangle on that circle
+        tied = nav.memory.tied(rest - triangles, left)
         if tied:
             raise DegenerateError(
                 f"without {lab}, landmarks {', '.join(tied)} lie on one circle with none "
                 "inside: walking cannot settle the hull of that subset"
+            )
+        lost = left.difference(*rest)
+        if lost:  # exact readings place every landmark where no four are on an empty circle
+            raise MotionError(
+                f"the triangles learned without {lab} leave out {', '.join(sorted(lost))} "
+                "(inexact readings, as the polling engine's, misled the robot)"
             )
         try:
             h = hull_from_triangles(rest)
