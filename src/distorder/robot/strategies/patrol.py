@@ -244,9 +244,9 @@ def patrol_walk(
 
     def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
         triangles, hull = state
-        if len({v for t in triangles for v in t}) <= 3:  # two would remain
-            return None
         left = {v for t in triangles for v in t} - {lab}
+        if len(left) < 3:  # two would remain
+            return None
         rest = without(nav, triangles, hull, lab)
         # a landmark of ``left`` on a new triangle's circle, not only a vertex of the new
         # triangles: one on the circle can be left out of all of them (of degree two on the
