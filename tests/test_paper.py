@@ -364,15 +364,36 @@ def test_patrol_by_walking_sees_a_landmark_its_new_triangles_leave_out():
         *[(52, 39), (65, 0), (39, 52), (-65, 0), (-126, -32)],
         *[(-25, -60), (33, -56), (-39, 52), (-78, 104), (0.125, -2.75)],
     ]
+    assert "l7" in _walk_names_four_on_a_circle_memory_patrols(pts, ["l4"])
+
+
+def test_patrol_by_walking_names_four_on_an_empty_circle_where_its_walk_contradicts_itself():
+    """Found by a fuzz run: l1, l2 and l4, l5 are mirrored across x = 0 (an isosceles
+    trapezoid, cocircular), l10 inside their circle; without l10 the walk into the hole
+    met that circle and stopped with ContradictionError ('the hull certificate found
+    l1,l2,l5 again: the readings contradict each other'), which exact readings never
+    give, instead of naming the four on one circle as patrol_walk documents."""
+    pts = [
+        *[(-12, -7), (12, -7), (-11, -15), (25, 6), (-25, 6), (20, -14)],
+        *[(1, -29), (13, -26), (-4, -18), (9, 7), (7, -20)],
+    ]
+    _walk_names_four_on_a_circle_memory_patrols(pts, ["l1"])
+
+
+def _walk_names_four_on_a_circle_memory_patrols(pts: list, M: list[str]) -> list[str]:
+    """patrol_walk stops with DegenerateError naming landmarks exactly on one circle, and
+    Algorithm 9 from memory gives a valid, minimal W; the named landmarks."""
     L = Landmarks.from_points(pts)
     robot = World(L).robot(keep_trajectory=False)
     with pytest.raises(DegenerateError, match="lie on one circle") as e:
-        patrol_walk(robot, learn(robot, "walk"), ["l4"])
+        patrol_walk(robot, learn(robot, "walk"), M)
     named = re.search(r"landmarks (.*) lie on one circle", str(e.value))
-    assert named is not None and "l7" in named.group(1)
-    _exactly_cocircular(L, named.group(1).split(", "))
+    assert named is not None
+    labels = named.group(1).split(", ")
+    _exactly_cocircular(L, labels)
     memory = learn(World(L).robot(keep_trajectory=False), "paper").memory
-    assert verify_patrol(L, ["l4"], patrol(memory, ["l4"])) == {"valid": True, "minimal": True}
+    assert verify_patrol(L, M, patrol(memory, M)) == {"valid": True, "minimal": True}
+    return labels
 
 
 def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():

@@ -242,21 +242,30 @@ def patrol_walk(
     nav = Navigator(robot, memory=result.memory)
     State = tuple[set[Triangle], list[str]]
 
-    def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
-        triangles, hull = state
-        left = {v for t in triangles for v in t} - {lab}
-        if len(left) < 3:  # two would remain
-            return None
-        rest = without(nav, triangles, hull, lab)
-        # a landmark of ``left`` on a new triangle's circle, not only a vertex of the new
-        # triangles: one on the circle can be left out of all of them (of degree two on the
-        # hull, its only triangle at ``lab``), the hole closed by a triangle on that circle
-        tied = nav.memory.tied(rest - triangles, left)
+    def degenerate(lab: str, found: Iterable[Triangle], left: set[str]) -> None:
+        """A DegenerateError if a landmark of ``left`` lies on the circle of a triangle
+        ``found`` (remembered) that is Delaunay for ``left``: four on an empty circle."""
+        tied = nav.memory.tied(found, left)
         if tied:
             raise DegenerateError(
                 f"without {lab}, landmarks {', '.join(tied)} lie on one circle with none "
                 "inside: walking cannot settle the hull of that subset"
             )
+
+    def shrink(state: State, lab: str) -> tuple[State, list[str]] | None:
+        triangles, hull = state
+        left = {v for t in triangles for v in t} - {lab}
+        if len(left) < 3:  # two would remain
+            return None
+        try:
+            rest = without(nav, triangles, hull, lab)
+        except ContradictionError:  # a walk on four on an empty circle can contradict itself
+            degenerate(lab, nav.memory.triangulation(left), left)
+            raise  # (none there: the readings did)
+        # a landmark of ``left`` on a new triangle's circle, not only a vertex of the new
+        # triangles: one on the circle can be left out of all of them (of degree two on the
+        # hull, its only triangle at ``lab``), the hole closed by a triangle on that circle
+        degenerate(lab, rest - triangles, left)
         lost = left.difference(*rest)
         if lost:  # exact readings place every landmark where no four are on an empty circle
             raise MotionError(
