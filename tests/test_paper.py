@@ -115,6 +115,24 @@ def test_algorithm6_is_the_empty_circle_test(L, data):
     assert is_delaunay(robot, a, b, c) == empty
 
 
+@pytest.mark.parametrize(
+    ("algorithm", "labels"),
+    [
+        (angle_type, ("l1", "l1", "l2")),  # it said "right"
+        (angle_type, ("l1", "l2", "l1")),  # it said "acute"
+        (circumcenter, ("l1", "l1", "l2")),  # it stopped at the midpoint of l1 l2
+        (is_delaunay, ("l1", "l2", "l2")),  # it said True
+        (circumcenter_right, ("l2", "l1", "l2")),
+    ],
+)
+def test_algorithms_1_to_6_refuse_a_triangle_with_a_repeated_vertex(algorithm, labels):
+    L = Landmarks.from_points([(0, 0), (4, 0), (1, 3), (7, 5)])
+    robot = World(L).robot()
+    with pytest.raises(ValueError, match="three distinct landmarks"):
+        algorithm(robot, *labels)
+    assert robot.counters.primitives == 0  # refused before any motion
+
+
 def _sets(count: int):
     layouts = ("uniform", "clustered", "circle")
     for i in range(count):
@@ -333,6 +351,49 @@ def test_patrol_by_walking_stops_where_a_subset_has_four_on_an_empty_circle(caps
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--strategy paper" in err[0]
     assert main(["patrol", str(path), "--protect", "l2,l3", "--strategy", "paper", "--quiet"]) == 0
+
+
+def test_patrol_by_walking_sees_a_landmark_its_new_triangles_leave_out():
+    """Found by a fuzz run: without l1, l2, l3 and l10 (inside their circle), l4, l6, l7 and
+    l8 lie on an empty circle. Walking into the hole l10 left, the robot found the triangle
+    l4 l6 l8 on it, which closed the hole without l7 (of degree two on the hull, its only
+    triangle was at l10); the tie check read only the new triangles' own vertices, so
+    patrol_walk went on without l7 and returned another W (l4, l5, l6, l9) than Algorithm 9
+    from memory (l4, l5, l7, l9), silently."""
+    pts = [
+        *[(52, 39), (65, 0), (39, 52), (-65, 0), (-126, -32)],
+        *[(-25, -60), (33, -56), (-39, 52), (-78, 104), (0.125, -2.75)],
+    ]
+    assert "l7" in _walk_names_four_on_a_circle_memory_patrols(pts, ["l4"])
+
+
+def test_patrol_by_walking_names_four_on_an_empty_circle_where_its_walk_contradicts_itself():
+    """Found by a fuzz run: l1, l2 and l4, l5 are mirrored across x = 0 (an isosceles
+    trapezoid, cocircular), l10 inside their circle; without l10 the walk into the hole
+    met that circle and stopped with ContradictionError ('the hull certificate found
+    l1,l2,l5 again: the readings contradict each other'), which exact readings never
+    give, instead of naming the four on one circle as patrol_walk documents."""
+    pts = [
+        *[(-12, -7), (12, -7), (-11, -15), (25, 6), (-25, 6), (20, -14)],
+        *[(1, -29), (13, -26), (-4, -18), (9, 7), (7, -20)],
+    ]
+    _walk_names_four_on_a_circle_memory_patrols(pts, ["l1"])
+
+
+def _walk_names_four_on_a_circle_memory_patrols(pts: list, M: list[str]) -> list[str]:
+    """patrol_walk stops with DegenerateError naming landmarks exactly on one circle, and
+    Algorithm 9 from memory gives a valid, minimal W; the named landmarks."""
+    L = Landmarks.from_points(pts)
+    robot = World(L).robot(keep_trajectory=False)
+    with pytest.raises(DegenerateError, match="lie on one circle") as e:
+        patrol_walk(robot, learn(robot, "walk"), M)
+    named = re.search(r"landmarks (.*) lie on one circle", str(e.value))
+    assert named is not None
+    labels = named.group(1).split(", ")
+    _exactly_cocircular(L, labels)
+    memory = learn(World(L).robot(keep_trajectory=False), "paper").memory
+    assert verify_patrol(L, M, patrol(memory, M)) == {"valid": True, "minimal": True}
+    return labels
 
 
 def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():
