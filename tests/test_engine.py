@@ -771,3 +771,26 @@ def test_a_polling_step_for_the_exact_engine_is_refused_as_on_the_command_line()
         World(L).robot(engine="exact", delta=0.1)
     w = World(L)
     assert w.engine(w.robot(engine="polling", delta=0.1)) == {"name": "polling", "delta": 0.1}
+
+
+def test_a_stop_is_asked_of_the_reading_on_the_motion_proposition_1_chose():
+    """At an event where the policy turns, the reading just after the event is the one on
+    the motion Proposition 1 decides, not on the old motion's continuation. TOWARD(LAST)
+    slides along the bisector of l1 and l3 to their circumcenter with l2, where the policy
+    turns to TOWARD(l3), and l3 is first from the first point of that segment on: the stop
+    "l3 first" holds there, so the run ends at the circumcenter (it drove on to l3). Found
+    by a fuzz of user-written policies against an exact brute force."""
+    from distorder.robot import When
+
+    L = Landmarks.from_points([(7, 0), (0, 7), (-11, -7)])
+    world = World(L)
+    S = ["l1", "l2", "l3"]
+
+    def policy(r):
+        return TOWARD("l3") if r.first == "l3" else TOWARD(r.last_of(S))
+
+    for keep in (True, False):
+        robot = world.robot((F(7, 2), F(7, 2)), keep_trajectory=keep)
+        r = robot.run(policy, When(lambda r: r.first == "l3"), track=S)
+        assert world.position(robot) == exact_circumcenter(L, *S)
+        assert r.equidistant(*S)

@@ -1213,7 +1213,11 @@ class ExactEngine(Engine):
 
         Decide the motion at the start point (:meth:`_decide`), follow its segment in a
         kinetic sorted order event to event, and at every event check ``stop`` on the
-        readings at and after the event point. Where the policy changes its choice (or a
+        readings at and after the event point (after it: on the motion that follows, the
+        one Proposition 1 chose where the policy turns). Where the run starts, ``stop`` is
+        asked of the reading there only: a run that starts on a tie goes on while the stop
+        holds just after the start (the walk's side tests start so at a midpoint, to leave
+        it). Where the policy changes its choice (or a
         slide meets a bisector) the segment ends, and Proposition 1 decides the next motion
         at the event point. Readings nothing reads are not built: in a lean run (a
         constant policy, no trajectory kept, no stop or an Equidistant one) only the
@@ -1413,6 +1417,16 @@ class ExactEngine(Engine):
                     move = self._decide(X, Y, W, tr, policy, choices, at_order, at_ties, rest)
                     if move is None:  # a TOWARD done where the policy changed (or at rest)
                         at = _reading(labs, at_order, at_ties)
+                    elif after is not None:
+                        # the reading after the event is the one on the motion Proposition 1
+                        # chose, not on the old one's continuation: the stop is asked of it
+                        G1 = _rates(tr, X, Y, W, move[1], move[2])
+                        turned = _reading(labs, *_start_order(G0, G1, at_order, at_ties))
+                        if turned != after and stop(turned):
+                            rec.add(Vertex(X, Y, W, at, None, None, run_id))
+                            self.pos = (X, Y, W)
+                            rec.path_length += path
+                            return at
                     break
             # a TOWARD(l) arrived at l (or started there): the primitive terminated; or at rest
             if keep:
