@@ -187,6 +187,18 @@ def test_memory_gives_subset_triangulations(learned):
     assert len(res.memory) == math.comb(len(L), 3)
 
 
+def test_memory_refuses_a_string_and_unknown_labels_as_a_subset(learned):
+    """``memory.hull("l1")`` read the string's characters and raised ``KeyError: 'l'``; a
+    label the memory does not know was a KeyError of its index too. Found by a fuzz."""
+    _, res = learned
+    for ask in (res.memory.hull, res.memory.triangulation):
+        with pytest.raises(TypeError, match="not the string 'l1'"):
+            ask("l1")
+        with pytest.raises(ValueError, match="unknown landmark labels: 'zz'"):
+            ask(["l1", "l2", "zz"])
+    assert res.memory.hull(res.labels) == res.hull  # what a subset of all of them gives
+
+
 def test_patrol_sets_satisfy_the_definition_and_are_minimal(learned):
     L, res = learned
     interior = [lab for lab in L.labels if lab not in true_hull(L)]

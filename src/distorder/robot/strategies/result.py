@@ -354,6 +354,21 @@ class Memory:
             m |= 1 << self._idx[lab]
         return m
 
+    def _subset(self, subset: Iterable[str]) -> list[str]:
+        """The labels of ``subset``, each one this memory knows: a string is a TypeError
+        (``"l12"`` would be the labels "l", "1" and "2"), an unknown label a ValueError
+        naming it (it was a KeyError of the index)."""
+        if isinstance(subset, str):
+            raise TypeError(
+                f"subset is a collection of labels, not the string {subset!r}; "
+                f"one landmark: [{subset!r}]"
+            )
+        labels = list(subset)
+        unknown = sorted(set(labels).difference(self._idx))
+        if unknown:
+            raise ValueError(f"unknown landmark labels: {', '.join(map(repr, unknown))}")
+        return labels
+
     def triangulation(self, subset: Iterable[str] | None = None) -> list[Triangle]:
         """Delaunay triangles of ``subset`` (default: all landmarks) from memory alone.
 
@@ -363,7 +378,7 @@ class Memory:
         """
         if subset is None:
             return sorted(t for t, empty in self._empty.items() if empty)
-        labels = set(subset)
+        labels = set(self._subset(subset))
         idx = self._idx
         S = {idx[lab] for lab in labels}
         return sorted(
@@ -483,7 +498,7 @@ class Memory:
         >>> m.hull(["l1", "l2", "l3", "l4", "l6"])  # l1 is below the line from l2 to l6
         ['l2', 'l3', 'l4', 'l6']
         """
-        S = list(self.labels if subset is None else dict.fromkeys(subset))
+        S = list(self.labels if subset is None else dict.fromkeys(self._subset(subset)))
         triangles = self.triangulation(S)
         if not self.tied(triangles, S):
             return hull_from_triangles(triangles)
