@@ -446,3 +446,12 @@ def test_patrol_from_memory_where_a_subset_has_four_on_an_empty_circle():
         W = patrol(memory, M)
         assert verify_patrol(L, M, W) == {"valid": True, "minimal": True}, pts
         assert same_cycle(memory.hull(W), true_hull(L, W)) and not set(M) & set(memory.hull(W))
+
+
+def test_both_strategies_refuse_fewer_than_three_landmarks():
+    """On two landmarks (a world built without checks) the paper's strategy returned an
+    empty triangulation where the walk raised: both say there is no triangle to learn."""
+    L = Landmarks.from_points([(0, 0), (3, 1)])
+    for strategy in ("paper", "walk"):
+        with pytest.raises(ValueError, match="need at least 3 landmarks"):
+            learn(World(L, check=False).robot(), strategy)

@@ -315,6 +315,8 @@ def learn_paper(robot: Robot, *, progress: Progress | None = None) -> LearnResul
     >>> res.memory.triangulation(["A", "B", "C", "D"])  # any subset, without moving
     [('A', 'B', 'D'), ('B', 'C', 'D')]
     """
+    if len(robot.labels) < 3:  # (as the walk: no triple to test, no triangulation)
+        raise ValueError("need at least 3 landmarks")
     labels = sorted(robot.labels)
     memory = Memory(labels)
     triangles: list[Triangle] = []
