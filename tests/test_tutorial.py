@@ -58,3 +58,20 @@ def test_the_world_takes_points_as_learn_does():
         World([(0, 0), (1, 0, 2), (0, 1)])
     with pytest.raises(TypeError, match="a sequence of \\(x, y\\) points, not str"):
         World("l1,l2,l3")
+
+
+def test_votes_with_the_ideal_sensor_are_refused_not_ignored():
+    """``learn(points, "walk", votes=3)`` with the ideal sensor ignored the votes without a
+    word (the command line refuses ``--votes`` there); the default and a noisy sensor's
+    votes are taken."""
+    import pytest
+
+    from distorder import learn
+    from distorder.world.sensors import FlipSensor
+
+    points = [(0, 0), (10, 1), (3, 9), (6, 5)]
+    with pytest.raises(ValueError, match="votes=3 is for a noisy sensor"):
+        learn(points, "walk", votes=3)
+    assert learn(points, "walk").verification.matches_qhull
+    res = learn(points, "walk", votes=3, sensor=FlipSensor(0.0, seed=1))
+    assert res.extra["votes"] == 3

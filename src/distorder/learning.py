@@ -27,7 +27,7 @@ from typing import Any
 
 from .robot import Robot
 from .robot.strategies import DEFAULT, LearnResult, get
-from .robot.strategies.noisy import learn_noisy
+from .robot.strategies.noisy import VOTES, learn_noisy
 from .world import Budget, Landmarks, World
 from .world.scores import score_learned
 from .world.sensors import Sensor
@@ -68,7 +68,7 @@ def learn(
     budget: Budget | None = None,
     verify: bool = True,
     sensor: Sensor | None = None,
-    votes: int = 5,
+    votes: int = VOTES,
     **options: Any,
 ) -> LearnResult:
     """Learn the Delaunay triangulation of ``landmarks`` with the registered ``strategy``.
@@ -87,7 +87,8 @@ def learn(
         The robot's sensor (:mod:`distorder.world.sensors`; default the world's, ideal for
         a set of landmarks). A noisy one runs the strategy behind
         :func:`~distorder.robot.strategies.noisy.learn_noisy`, with ``votes`` readings per
-        circumcenter.
+        circumcenter (another number than the default with the ideal sensor is a
+        ValueError: it reads exactly once).
     verify
         Compare the result with the exact ground truth (``result.verification``).
     options
@@ -112,6 +113,11 @@ def learn(
             raise ValueError("give the sensor to the World, or landmarks with the sensor")
     else:
         world = World(landmarks, sensor=sensor)  # (points: as_landmarks)
+    if not world.sensor.noisy and votes != VOTES:  # (as the command line refuses --votes)
+        raise ValueError(
+            f"votes={votes!r} is for a noisy sensor, whose readings are voted on at each "
+            "point; the ideal sensor reads exactly once"
+        )
     robot = world.robot(start, engine=engine, delta=delta, budget=budget, keep_trajectory=False)
     if world.sensor.noisy:
         result = learn_noisy(robot, get(strategy), strategy, votes=votes, **options)

@@ -70,6 +70,7 @@ from .result import LearnResult, Progress, Triangle, edge, triple
 from .walk import WalkState
 
 __all__ = [
+    "VOTES",
     "GlobalBudgetError",
     "Guard",
     "check_votes",
@@ -223,6 +224,8 @@ def filtered_midpoint(robot: Robot, x: str, z: str, votes: int) -> Reading:
     return Reading([*rest[:j], x, z, *rest[j:]], {j + 1})
 
 
+VOTES = 5
+"""Readings voted on at each point by default (the median of five)."""
 MAX_VOTES = 1000
 """The most fresh readings that vote at one point before re-voting (which reads up to five
 times as many while they disagree)."""
@@ -259,7 +262,7 @@ class Guard:
     distorder.robot.strategies.noisy.GlobalBudgetError: the noisy run met its budget of 1 ...
     """
 
-    def __init__(self, robot: Robot, *, max_navigations: int, votes: int = 5) -> None:
+    def __init__(self, robot: Robot, *, max_navigations: int, votes: int = VOTES) -> None:
         check_votes(votes)
         self.robot = robot
         self.labels: tuple[str, ...] = robot.labels
@@ -506,7 +509,7 @@ def learn_noisy(
     strategy: Callable[..., LearnResult],
     name: str,
     *,
-    votes: int = 5,
+    votes: int = VOTES,
     max_navigations: int | None = None,
     progress: Progress | None = None,
     repairs: int = 3,
