@@ -362,7 +362,9 @@ def test_sigterm_stops_a_study_as_ctrl_c_does(tmp_path):
     its cluster, keeps the runs committed and exits 143 with one line (it ended at once,
     and Python's resource tracker warned of the workers' leaked semaphores)."""
     spec = tmp_path / "term.toml"
-    spec.write_text("[grid]\nstrategy = 'walk'\nn = 30\nseeds = {from = 1, to = 40}\n")
+    # many more runs than can end between the second commit and the signal (with 40, a
+    # fast machine finished them all first, once in a while)
+    spec.write_text("[grid]\nstrategy = 'walk'\nn = 30\nseeds = {from = 1, to = 400}\n")
     out = tmp_path / "runs"
     command, env = _study_command(spec, out)
     proc = subprocess.Popen(
@@ -381,7 +383,7 @@ def test_sigterm_stops_a_study_as_ctrl_c_does(tmp_path):
     assert proc.returncode == 143, text
     assert text.strip().splitlines() == ["distorder: terminated (SIGTERM); the runs done are kept"]
     committed = pd.read_parquet(out)
-    assert committed["run_id"].is_unique and 2 <= len(committed) < 40
+    assert committed["run_id"].is_unique and 2 <= len(committed) < 400
 
 
 # -- the report -------------------------------------------------------------------------------
