@@ -29,7 +29,15 @@ from typing import TypeVar
 
 from .. import ContradictionError, DegenerateError, MotionError, Robot
 from .navigate import Navigator
-from .result import LearnResult, Memory, Triangle, edge, hull_from_triangles, triple
+from .result import (
+    LearnResult,
+    Memory,
+    Triangle,
+    edge,
+    hull_from_triangles,
+    not_a_string,
+    triple,
+)
 from .walk import WalkState, first_triangle, walk
 
 __all__ = ["patrol", "patrol_walk", "protected", "remove_greedily", "without"]
@@ -114,11 +122,7 @@ def protected(protect: Iterable[str], labels: Iterable[str], hull: Iterable[str]
     ...
     ValueError: landmark A lies on the convex hull of all landmarks; it cannot be patrolled around
     """
-    if isinstance(protect, str):  # set("l12") would protect "l", "1" and "2"
-        raise TypeError(
-            f"protect is a collection of labels, not the string {protect!r}; "
-            f"one landmark: [{protect!r}]"
-        )
+    not_a_string(protect, "protect")  # set("l12") would protect "l", "1" and "2"
     M = set(protect)
     if not M:
         raise ValueError("patrol needs at least one landmark to protect")

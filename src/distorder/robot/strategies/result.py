@@ -28,6 +28,7 @@ __all__ = [
     "edges_of",
     "empty_circle",
     "hull_from_triangles",
+    "not_a_string",
     "oriented",
     "pencil_same_side",
     "timed",
@@ -114,6 +115,24 @@ def edge(a: str, b: str) -> tuple[str, str]:
     ('a', 'b')
     """
     return (a, b) if a < b else (b, a)
+
+
+def not_a_string(labels: Iterable[str], what: str) -> None:
+    """A TypeError if ``labels``, a collection of labels named ``what`` in the message, is
+    a string: its characters would be taken for the labels (``"l12"``: "l", "1", "2").
+
+    Examples
+    --------
+    >>> not_a_string("l1", "subset")
+    Traceback (most recent call last):
+    ...
+    TypeError: subset is a collection of labels, not the string 'l1'; one landmark: ['l1']
+    """
+    if isinstance(labels, str):
+        raise TypeError(
+            f"{what} is a collection of labels, not the string {labels!r}; "
+            f"one landmark: [{labels!r}]"
+        )
 
 
 def _tri(t: Iterable[str]) -> Triangle:
@@ -358,11 +377,7 @@ class Memory:
         """The labels of ``subset``, each one this memory knows: a string is a TypeError
         (``"l12"`` would be the labels "l", "1" and "2"), an unknown label a ValueError
         naming it (it was a KeyError of the index)."""
-        if isinstance(subset, str):
-            raise TypeError(
-                f"subset is a collection of labels, not the string {subset!r}; "
-                f"one landmark: [{subset!r}]"
-            )
+        not_a_string(subset, "subset")
         labels = list(subset)
         unknown = sorted(set(labels).difference(self._idx))
         if unknown:
