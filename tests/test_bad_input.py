@@ -190,7 +190,19 @@ BAD: dict[str, tuple[Callable[[Path], Path], str]] = {
     "inf": (_points(("0", "-inf"), ("1", "0"), ("0", "1")), "not finite"),
     "beyond floats": (_points(("1e400", "0"), ("1", "0"), ("0", "1")), "range of floats"),
     "below floats": (_points(("1e-400", "0"), ("1", "0"), ("0", "1")), "too small"),
-    "decimal comma": (_text("x;y\n1,5;0\n1;0\n0;1\n"), "decimal point"),
+    # a decimal comma is read in a semicolon file, a thousands point with it is not
+    "a thousands point and a decimal comma": (
+        _text("x;y\n1.234,5;0\n1;0\n0;1\n"),
+        "'1.234,5' is not a number",
+    ),
+    "a quoted comma in a comma CSV (a thousands separator?)": (
+        _text('x,y\n"1,234",0\n1,0\n0,1\n'),
+        "'1,234' is not a number (use a decimal point)",
+    ),
+    "collinear as written in decimal commas": (  # read exactly as with points
+        _text("x;y\n0;0\n0,1;0,3\n1;3\n5;1\n"),
+        "as written, landmarks l1, l2, l3 are collinear",
+    ),
     "a 2000-digit number": (_points(("1" * 2000, "0"), ("1", "0"), ("0", "1")), "too long"),
     "text": (_points(("foo", "0"), ("1", "0"), ("0", "1")), "'foo' is not a number"),
     "empty label": (_text("label,x,y\n,0,0\nb,1,0\nc,0,1\n"), "empty label"),
@@ -275,6 +287,9 @@ ACCEPTED = {
     "byte-order mark": "\ufeff" + GOOD,
     "byte-order mark, semicolons": "\ufeff" + GOOD.replace(",", ";"),
     "tabs": GOOD.replace(",", "\t"),
+    # where the comma is the decimal mark, spreadsheets separate by semicolons (or tabs)
+    "semicolons and decimal commas": "label;x;y\na;0,0;-0,0\nb;4,00;0\nc;1;3,0\n",
+    "tabs and decimal commas": "label\tx\ty\na\t,0\t0\nb\t4,0e0\t0\nc\t1,0\t3\n",
     "spaces around fields": GOOD.replace(",", " , "),
     "CRLF line ends": GOOD.replace("\n", "\r\n"),
     "CR line ends (old Mac)": GOOD.replace("\n", "\r"),

@@ -6,7 +6,8 @@ memory: only regular files are opened (a FIFO or a device such as ``/dev/zero`` 
 refused without reading), at most :data:`MAX_FILE_BYTES` are read, lines and fields are
 bounded (:data:`MAX_LINE`, :data:`MAX_FIELD`), JSON nesting is bounded, and numbers are
 parsed strictly (decimal notation only: no ``1_0``, ``nan``, ``inf`` or hexadecimal).
-A UTF-8 byte-order mark is dropped; CSV may be separated by commas, semicolons or tabs.
+A UTF-8 byte-order mark is dropped; CSV may be separated by commas, semicolons or tabs
+(in a file separated by semicolons or tabs, a decimal comma is read as a point).
 
 Examples
 --------
@@ -192,7 +193,9 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     ``id`` (:data:`LABEL_COLUMNS`, the first present).
 
     The separator (comma, semicolon or tab) is the one that splits the header into
-    ``x`` and ``y``; a leading byte-order mark and Excel's ``sep=;`` line are dropped.
+    ``x`` and ``y``; a leading byte-order mark and Excel's ``sep=;`` line are dropped. In a
+    file separated by semicolons or tabs a decimal comma is read as a point (``1,5`` is
+    1.5), as a spreadsheet writes numbers where the comma is the decimal mark.
 
     Raises
     ------
@@ -205,6 +208,8 @@ def parse_csv(text: str, source: str = "<csv>") -> Landmarks:
     --------
     >>> parse_csv("y,x\\n1,2\\n3,1\\n0,0\\n")["l1"]
     (2.0, 1.0)
+    >>> parse_csv("x;y\\n1,5;0\\n4;0\\n0;2,25\\n")["l3"]
+    (0.0, 2.25)
     """
     return _read_csv(text, source)[0]
 
@@ -264,11 +269,33 @@ def _read_csv(text: str, source: str) -> Read:
             whole = sum(bool(re.fullmatch(r"[+-]?\d+", c.strip())) for c in row)
             hint = " (a decimal comma? use a decimal point)" if delim == "," and whole > 2 else ""
             raise LandmarkError(f"{where}: expected {width} fields, got {len(row)}{hint}")
-        pts.append((number(row[ix], where), number(row[iy], where)))
-        written.append((row[ix].strip(), row[iy].strip()))
+        x, y = _decimal_point(row[ix], delim), _decimal_point(row[iy], delim)
+        pts.append((number(x, where), number(y, where)))
+        written.append((x.strip(), y.strip()))
         if il is not None:
             labs.append(_label(row[il], where))
     return Landmarks.from_points(pts, labs if il is not None else None), written, ignored
+
+
+_DECIMAL_COMMA = re.compile(r"\s*[+-]?\d*,\d+(?:[eE][+-]?\d+)?\s*")
+"""A number with a decimal comma and no point: ``1,5``, ``-0,25``, ``,5``, ``2,5e3``."""
+
+
+def _decimal_point(field: str, delimiter: str) -> str:
+    """A coordinate's text with its decimal comma made a point, in a file separated by
+    semicolons or tabs: where the comma is the decimal mark, spreadsheets separate fields
+    so, and a comma in such a field can mean nothing else; the same number, read as
+    exactly as one written with a point. In a comma-separated file a comma in a quoted
+    field may be a thousands separator (``"1,234"``), so it is left, and refused.
+
+    Examples
+    --------
+    >>> _decimal_point("-1,25", ";"), _decimal_point("1,25", ","), _decimal_point("1.234,5", ";")
+    ('-1.25', '1,25', '1.234,5')
+    """
+    if delimiter != "," and _DECIMAL_COMMA.fullmatch(field):
+        return field.replace(",", ".")
+    return field
 
 
 _SEPARATOR_LINE = re.compile(r"(?:[ \t]*(?:\r\n|\r|\n))*[ \t]*sep=[,;\t][ \t]*(?:\r\n|\r|\n)", re.I)
