@@ -1,9 +1,10 @@
 """The walk's motions that save path: the side test by a slide along an edge's bisector
 (Navigator.cross), the circumcenter from where the robot stands (Lemma 3',
-Navigator._from_here), the midpoint by a slide that comes to rest (Lemma 1') and the
-crossing from the center (Fact 14, Navigator.from_center), each checked against exact
-rational geometry (orientations, circumcenters and midpoints in fractions), not the code
-under test."""
+Navigator._from_here), the midpoint by a slide that comes to rest (Lemma 1'), the
+crossing from the center (Fact 14, Navigator.from_center) and the short motion that tells
+which end of two edges is nearer (Navigator.nearer_to, for walk.longer_first), each
+checked against exact rational geometry (orientations, circumcenters and midpoints in
+fractions), not the code under test."""
 
 from __future__ import annotations
 
@@ -16,7 +17,13 @@ from hypothesis import strategies as st
 from distorder import learn
 from distorder.robot.strategies.navigate import Inside, Navigator
 from distorder.robot.strategies.result import Triangle
-from distorder.robot.strategies.walk import WalkState, descend, first_triangle, walk
+from distorder.robot.strategies.walk import (
+    WalkState,
+    descend,
+    first_triangle,
+    longer_first,
+    walk,
+)
 from distorder.world import World
 from distorder.world.bounds import walk_lower_bound
 from distorder.world.landmarks import Landmarks, generate
@@ -388,3 +395,112 @@ def test_side_tests_by_a_slide_with_mirrored_pairs_and_right_angles(L):
     # Navigator._cross), every verdict against the exact orientations
     triangles, _ = _checked_walk(L)
     assert triangles == set(true_triangles(L))
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    st.one_of(landmark_sets(min_n=3, max_n=14), landmark_sets(min_n=3, max_n=14, values=grid)),
+    st.data(),
+)
+def test_nearer_to_tells_the_nearer_end_and_comes_back_to_the_center(L, data):
+    # from the center of any triangle VPQ (Delaunay or not), tracking any others: the end
+    # of VP and VQ nearer to V, as exact distances say, and the robot back at the center
+    P = _points(L)
+    V, Pq, Q = data.draw(st.permutations(data.draw(st.sampled_from(sorted(_triples(L))))))
+    others = [x for x in L.labels if x not in (V, Pq, Q)]
+    watch = data.draw(st.lists(st.sampled_from(others), max_size=12, unique=True)) if others else []
+    world = World(L)
+    center = _center(P[V], P[Pq], P[Q])
+    robot = world.robot(start=center, keep_trajectory=False)
+    nav = Navigator(robot, farthest_start=True)
+    got = nav.nearer_to(V, Pq, Q, watch)
+    assert got == (Pq if _dist2(P[V], P[Pq]) < _dist2(P[V], P[Q]) else Q)
+    assert world.position(robot) == center
+    assert robot.counters.navigations == 0  # a motion, not a navigation
+
+
+def _triples(L: Landmarks) -> list[tuple[str, str, str]]:
+    labels = L.labels
+    return [
+        (a, b, c)
+        for i, a in enumerate(labels)
+        for j, b in enumerate(labels[i + 1 :], i + 1)
+        for c in labels[j + 1 :]
+    ][:60]
+
+
+def test_nearer_to_needs_the_center_and_exact_readings():
+    L = Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)])
+    world = World(L)
+    nav = Navigator(world.robot(start=(1, 1)), farthest_start=True)
+    assert nav.nearer_to("l1", "l2", "l3", ["l4"]) is None
+    assert nav.robot.counters.primitives + nav.robot.counters.slides == 0  # it did not move
+    nav = Navigator(world.robot(start=(3, Fraction(11, 8))))  # at the center, no resting
+    assert nav.nearer_to("l1", "l2", "l3", ["l4"]) is None
+
+
+class _Ordered(_Checked):
+    """A navigator that checks every answer of :meth:`Navigator.nearer_to` (and every
+    verdict of :meth:`Navigator.cross`) as it is given."""
+
+    asked = 0
+
+    def nearer_to(self, V, P, Q, watch):  # type: ignore[no-untyped-def]
+        at = self.world.position(self.robot)
+        got = super().nearer_to(V, P, Q, watch)
+        if got is not None:
+            self.asked += 1
+            assert got == (P if _dist2(self.P[V], self.P[P]) < _dist2(self.P[V], self.P[Q]) else Q)
+            assert self.world.position(self.robot) == at  # back where it asked
+        return got
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_walk_in_convex_position_crosses_the_longer_sibling_first(seed):
+    # in convex mode the walk asks which of two edges found together is longer, crosses it
+    # first, and is exact; on a uniform set it never asks (no convex mode for good)
+    L = generate(80, seed=seed, layout="convex")
+    nav = _Ordered(World(L))
+    plan = WalkState(slides=True)
+    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+    assert nav.asked > 10 and plan.convex
+    L = generate(80, seed=seed)
+    nav = _Ordered(World(L))
+    plan = WalkState(slides=True)
+    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+    assert nav.asked == 0 and not plan.convex
+
+
+@settings(max_examples=40, deadline=None)
+@given(landmark_sets(min_n=4, max_n=14), st.data())
+def test_longer_first_takes_the_longer_of_two_edges_of_one_triangle(L, data):
+    P = _points(L)
+    truth = sorted(true_triangles(L))
+    A, B, C = data.draw(st.permutations(data.draw(st.sampled_from(truth))))
+    world = World(L)
+    nav = Navigator(world.robot(start=_center(P[A], P[B], P[C])), farthest_start=True)
+    nav.circumcenter(A, B, C)  # remembered where the robot stands: no motion
+    plan = WalkState(slides=True)
+    e, sibling = (A, B, C), (A, C, B)  # edges AB and AC, at A
+    pending = [sibling]
+    assert longer_first(nav, plan, e, pending) == e and pending == [sibling]  # not convex
+    plan.convex = True
+    plan.hull, plan.interior = 4, 6  # convex mode: 4 of 10 settled edges on the hull
+    got = longer_first(nav, plan, e, pending)
+    longer = e if _dist2(P[A], P[B]) > _dist2(P[A], P[C]) else sibling
+    assert got == longer and pending == [e if longer == sibling else sibling]
+
+
+def test_convex_mode_holds_for_good_once_hull_edges_were_common():
+    plan = WalkState(slides=True)
+    plan.hull, plan.interior = 6, 14  # 0.3 of 20: not more than CONVEX_SURE
+    assert plan.convex_mode() and not plan.convex
+    plan.hull, plan.interior = 7, 13  # 0.35 of 20
+    assert plan.convex_mode() and plan.convex
+    plan.interior = 100  # hull edges rare since: still convex mode
+    assert plan.convex_mode()
+    plan = WalkState(slides=True)
+    plan.hull, plan.interior = 4, 6  # 0.4 of 10: convex mode, not for good (too few)
+    assert plan.convex_mode() and not plan.convex
+    plan.interior = 100
+    assert not plan.convex_mode()

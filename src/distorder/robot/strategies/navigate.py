@@ -700,6 +700,48 @@ class Navigator:
             self._midpoint(A, B, (A, B))
         return None
 
+    def nearer_to(self, V: str, P: str, Q: str, watch: Iterable[str]) -> str | None:
+        """Which of ``P`` and ``Q`` is nearer to ``V``, read near the center ``O`` of the
+        Delaunay triangle ``VPQ``, where the robot stands (ours; a planning aid, which
+        decides nothing: :func:`~distorder.robot.strategies.walk.walk` orders two pending
+        edges by it). The robot leaves ``O`` TOWARD(``V``), tracking ``V, P, Q`` and
+        ``watch``, stops at the first event (at ``V`` at the latest), reads the order of
+        ``P`` and ``Q`` there and goes back to ``O``, AWAY(``V``) until ``P`` and ``Q`` are
+        tied (the line through ``V`` and ``O`` meets their bisector at ``O`` only), or, if
+        no event came before ``V`` (the run counted none), by Lemma 3' from ``V``. The
+        landmarks ``watch`` are there to make that event near: those just outside
+        circle(VPQ) have bisectors with ``V``, ``P`` and ``Q`` that pass near ``O``. None at
+        once, without moving, if the robot is not at ``O`` or cannot rest (inexact
+        readings).
+
+        *Proof.* With ``O`` as the origin, ``|P| = |Q|``, so at the point ``tV`` of the
+        segment (``0 < t <= 1``) ``|tV - P|^2 - |tV - Q|^2 = 2t V·(Q - P)``, whose sign is
+        that of ``|V - P|^2 - |V - Q|^2 = 2 V·(Q - P)``: all along the segment ``P`` and
+        ``Q`` are in the order they have at ``V`` (never tied: no landmark is equidistant
+        from two others), so the reading at the first event tells it.
+
+        Examples
+        --------
+        >>> from distorder.world import Landmarks, World
+        >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)]))
+        >>> nav = Navigator(world.robot(), farthest_start=True)
+        >>> _ = nav.circumcenter("l1", "l2", "l3")  # |l1 l3| < |l1 l2|
+        >>> nav.nearer_to("l1", "l2", "l3", ["l4"]), world.position(nav.robot)
+        ('l3', (Fraction(3, 1), Fraction(11, 8)))
+        """
+        vpq = (V, P, Q)
+        if not self.farthest_start or not self.robot.sense(track=vpq).equidistant(V, P, Q):
+            return None
+        track = tuple(dict.fromkeys((*vpq, *watch)))
+        events = self.robot.counters.sensor_events
+        r = self.robot.toward(V, until=lambda r: not r.equidistant(P, Q), track=track)
+        nearer = P if r.closer(P, Q) else Q
+        if self.robot.counters.sensor_events > events:  # stopped at the first event
+            self.robot.away(V, until=Equidistant(P, Q), track=vpq)  # back along the segment
+        else:  # at V (an event there would need V equidistant from two landmarks)
+            self._from_here(vpq)
+        return nearer
+
     def same_side(self, A: str, B: str, C: str) -> set[str]:
         """The landmarks a slide proved on ``C``'s side of line ``AB`` (see :meth:`cross`)."""
         return self.sides.get((frozenset((A, B)), C), set())

@@ -130,7 +130,9 @@ then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first, and n
 angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
 
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
-which keeps the robot near where it just was. What memory says is used first; then, from
+which keeps the robot near where it just was; in convex position, of two edges found
+together the longer first (:func:`longer_first`: the shorter is most often a hull edge,
+which then waits for Fact 10 untried). What memory says is used first; then, from
 the center of ``ABC``, the crossing of Fact 14; if it ends at the midpoint of ``AB`` (or the
 robot was elsewhere, and goes there by Lemma 1'; Fact 8 keeps the reading), Fact 11 decides the
 side of every landmark inside the diametral circle, and the candidates are ranked by their
@@ -221,6 +223,7 @@ __all__ = [
     "first_triangle",
     "known_sides",
     "learn_walk",
+    "longer_first",
     "nearest_candidate",
     "probe",
     "walk",
@@ -238,6 +241,12 @@ CONVEX_SETTLED = 10
 """Edges settled (or deferred) before :meth:`WalkState.convex_mode` may say that hull edges
 are common (with fewer, the two edges of the first triangle deferred on a uniform set were
 enough to switch to the convex planning for good)."""
+
+CONVEX_SURE = 0.3
+"""The share of hull edges among at least ``2 CONVEX_SETTLED`` settled that keeps
+:meth:`WalkState.convex_mode` on for good. Measured (the walk before :func:`longer_first`,
+n = 100, seeds 1-10, the largest share over each run with at least 20 settled): 0.34 to 0.43
+in convex position, at most 0.25 on uniform and 0.26 on clustered sets."""
 
 SLIDE_TRIES = 6
 """For the ``"navigations"`` objective, candidates found on ``C``'s side across an edge by a
@@ -266,6 +275,10 @@ CENTER_WATCH = 12
 :meth:`~distorder.robot.strategies.navigate.Navigator.from_center`): the first outside
 circle(ABC) at its center, not known on ``C``'s side and allowed by Fact 9 (the neighbour
 across ``AB`` lies just outside circle(ABC))."""
+
+NEARER_WATCH = 12
+"""Landmarks just outside a triangle's circle tracked by :func:`longer_first`'s short
+motion from its center, so that it ends at a near event."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -376,6 +389,7 @@ class WalkState:
         self.interior = 0
         self.unseen = 0  # of the hull count: edges deferred by behind(), untried
         self.closing = False  # every landmark is in a known triangle (set by walk, exact)
+        self.convex = False  # in convex mode for good (convex_mode)
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -483,9 +497,14 @@ class WalkState:
 
     def convex_mode(self) -> bool:
         """Hull edges are common: more than a quarter of at least :data:`CONVEX_SETTLED`
-        settled edges."""
+        settled edges, or, for good, more than :data:`CONVEX_SURE` of at least twice as many
+        once (:func:`longer_first` leaves hull edges untried, which then are no evidence)."""
+        if self.convex:
+            return True
         hull = self.hull - (self.unseen if self.slides else 0)
         settled = hull + self.interior
+        if settled >= 2 * CONVEX_SETTLED and hull > CONVEX_SURE * settled:
+            self.convex = True
         return settled >= CONVEX_SETTLED and hull > 0.25 * settled
 
     def watch(
@@ -1128,6 +1147,44 @@ def first_triangle(nav: Navigator) -> Triangle:
     return descend(nav, A, B, D)
 
 
+def longer_first(
+    nav: Navigator, plan: WalkState, e: tuple[str, str, str], pending: list[tuple[str, str, str]]
+) -> tuple[str, str, str]:
+    """In convex mode, of the edge ``e`` just taken from ``pending`` and the next, two edges
+    of one known triangle at a vertex ``V`` (found together), the longer: the other is
+    put back to wait (a planning rule, which decides nothing). In convex position the
+    walk goes along a strip of triangles, each with a short hull edge and a long chord to
+    the next; crossed first, the chord finds the next triangle, and the hull edge, behind
+    the frontier then (:meth:`WalkState.behind`), waits for Fact 10 untried, where tried
+    first it was a trip from the medial axis out to the hull and back (convex n = 100,
+    seed 1: 48 hull edges so tried cost 2,392 of a path of 3,676). Which is longer is read
+    by :meth:`~distorder.robot.strategies.navigate.Navigator.nearer_to`, a short motion
+    from the triangle's center and back; with the robot elsewhere, ``e`` is taken.
+
+    Examples
+    --------
+    >>> from distorder.world.landmarks import default_landmarks
+    >>> from distorder.world import World
+    >>> nav = Navigator(World(default_landmarks()).robot(), farthest_start=True)
+    >>> plan = WalkState()  # not in convex mode: the edge taken is the one crossed
+    >>> longer_first(nav, plan, ("A", "B", "D"), [("A", "D", "B")])
+    ('A', 'B', 'D')
+    """
+    if not pending or not (plan.convex_mode() and plan.convex):
+        return e
+    A, B, C = e
+    X, Y, Z = pending[-1]
+    if {X, Y, Z} != {A, B, C} or plan.crossed(X, Y):
+        return e
+    (V,) = {A, B} & {X, Y}
+    P, Q = ({A, B} - {V}).pop(), ({X, Y} - {V}).pop()
+    at_c = nav.circumcenter(A, B, C)  # remembered: no motion
+    if nav.nearer_to(V, P, Q, outside(at_c, C, (A, B), (), NEARER_WATCH)) != P:
+        return e  # VP is the longer (or the robot is not at the center: as it was)
+    pending[-1] = e
+    return X, Y, Z
+
+
 def walk(
     nav: Navigator,
     plan: WalkState,
@@ -1169,7 +1226,7 @@ def walk(
 
     while True:
         if pending:
-            A, B, C = pending.pop()
+            A, B, C = longer_first(nav, plan, pending.pop(), pending)
             if plan.crossed(A, B):
                 continue
             t = across(nav, A, B, C, plan, defer=True)
