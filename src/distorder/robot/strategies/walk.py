@@ -174,8 +174,10 @@ slides along the Voronoi edges between circumcenters and the legs of the side te
 ``C``'s side, whose verdict needs the slide back to the center of ``ABC`` (on the inner
 side no landmark joins a circle through the edge before its third vertex does, since that
 triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
-position the crossings of hull edges, trips from the medial axis out to the hull and back,
-are most of the path (``hull_slides`` in ``benchmarks/bench_paths.py``). An edge whose
+position the tries at hull edges, trips from the medial axis out to the hull and back, were
+most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,330 now, of which
+Fact 10's tour 721 and the chords crossed from a center beyond them 1,844; see
+``hull_slides`` in ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An edge whose
 known triangle has its center beyond the edge (the angle opposite obtuse) is crossed by a
 trip from that center to the edge's midpoint and back out past it, since Fact 13 needs a
 point on the candidate's side, near the line, and the crossing from the center (Fact 14)
