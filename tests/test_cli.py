@@ -767,6 +767,12 @@ MISTAKES = [
     # every frame of a GIF or MP4 at 1200 dpi: 12,769 x 9,300 pixels, 15 s a frame
     (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "1200"], "--dpi 1200: --animate"),
     (["learn", "{L}", "--animate", "{DIR}/a.gif", "--dpi", "301"], "at most --dpi 300"),
+    # the viewer is drawn by the browser: --dpi was accepted and ignored
+    (["learn", "{L}", "--animate", "{DIR}/a.html", "--dpi", "200"], "drawn by the browser"),
+    (
+        ["patrol", "{L}", "--protect", "{INNER}", "--animate", "{DIR}/a.htm", "--dpi", "72"],
+        "add --plot OUT, or drop",
+    ),
     (["learn", "{L}", "--sensor", "flip", "--p", "0.70"], "in [0, 0.5], got 0.70\n"),
     (["learn", "{L}", "--sensor", "rssi", "--shadowing", "-1,5"], "at least 0, got -1\n"),
     (["learn", "{L}", "--delta", "abc"], "argument --delta: invalid number 'abc'"),

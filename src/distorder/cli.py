@@ -1648,6 +1648,13 @@ def _check_args(args: argparse.Namespace) -> None:
     drawn = [o for o in outputs if o != "--json"]
     if dpi is not None and not any(getattr(args, o.lstrip("-")) for o in drawn):
         raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
+    pictures = [getattr(args, o.lstrip("-")) for o in drawn if getattr(args, o.lstrip("-"))]
+    if dpi is not None and all(Path(p).suffix.lower() in VIEWERS for p in pictures):
+        # (the viewer draws in the browser, at the screen's resolution: --dpi was ignored)
+        raise UsageError(
+            f"--dpi is the resolution of a picture: the .html viewer {pictures[0]} is drawn "
+            "by the browser at the screen's; add --plot OUT, or drop --dpi"
+        )
     for option, allowed in outputs.items():
         path = getattr(args, option.lstrip("-"))
         if not (path == "-" and set(allowed) <= {*JSON_FILES, *LANDMARK_FILES}):
