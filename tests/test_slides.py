@@ -493,14 +493,43 @@ def test_longer_first_takes_the_longer_of_two_edges_of_one_triangle(L, data):
 
 def test_convex_mode_holds_for_good_once_hull_edges_were_common():
     plan = WalkState(slides=True)
-    plan.hull, plan.interior = 6, 14  # 0.3 of 20: not more than CONVEX_SURE
+    plan.hull, plan.interior = 9, 21  # 0.3 of 30: not more than CONVEX_SURE
     assert plan.convex_mode() and not plan.convex
-    plan.hull, plan.interior = 7, 13  # 0.35 of 20
-    assert plan.convex_mode() and plan.convex
+    plan.hull, plan.interior = 9, 11  # 0.45 of 20, but fewer than 10 hull edges
+    assert plan.convex_mode() and not plan.convex
+    plan.hull, plan.interior = 10, 20  # 0.33 of 30
+    assert plan.for_good() and plan.convex
     plan.interior = 100  # hull edges rare since: still convex mode
     assert plan.convex_mode()
     plan = WalkState(slides=True)
     plan.hull, plan.interior = 4, 6  # 0.4 of 10: convex mode, not for good (too few)
-    assert plan.convex_mode() and not plan.convex
+    assert plan.convex_mode() and not plan.for_good()
     plan.interior = 100
     assert not plan.convex_mode()
+
+
+def test_a_closed_fan_ends_convex_mode_for_good():
+    # a landmark whose known triangles close around it is inside the hull: not convex
+    plan = WalkState(slides=True)
+    plan.hull, plan.interior = 10, 20
+    assert plan.for_good()
+    ring = ["a", "b", "c", "d", "e"]
+    for i, x in enumerate(ring):
+        plan.add(tuple(sorted(("o", x, ring[(i + 1) % 5]))))  # type: ignore[arg-type]
+        assert plan.inner == (i == 4)
+    assert not plan.convex and not plan.for_good()
+    plan.interior = 10  # 0.5 of 20: the first rule still holds, the second never again
+    assert plan.convex_mode() and not plan.for_good()
+    plan.hull, plan.interior = 30, 30
+    assert not plan.for_good()
+
+
+@pytest.mark.parametrize(("layout", "n", "seed"), [("uniform", 20, 15), ("clustered", 30, 37)])
+def test_small_sets_not_in_convex_position_do_not_ask_which_edge_is_longer(layout, n, seed):
+    # found by a review: uniform n = 20, seed 15 went into convex mode for good and its path
+    # grew fourfold (a deferred interior edge, crossed at last by an ascent far out)
+    L = generate(n, seed=seed, layout=layout)
+    nav = _Ordered(World(L))
+    plan = WalkState(slides=True)
+    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+    assert nav.asked == 0

@@ -126,8 +126,10 @@ has stopped, as the paper's Algorithm 3 stops when the robot "fails to move"; it
 distance): the midpoint of an edge is reached by a slide along its bisector from anywhere
 (Lemma 1'), and a circumcenter by Algorithm 3 from wherever the robot stands, run until the
 three are tied or the robot rests at the midpoint of the side opposite an obtuse angle,
-then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first, and needs no
-angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
+then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first (and, rarely,
+the vertex :func:`longer_first`'s short motion heads to, where it meets no event before
+it: 10 of 7,928 of them on the convex and circle layouts, n = 50 to 300, seeds 1-10), and
+needs no angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
 
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
 which keeps the robot near where it just was; in convex position, of two edges found
@@ -245,10 +247,14 @@ are common (with fewer, the two edges of the first triangle deferred on a unifor
 enough to switch to the convex planning for good)."""
 
 CONVEX_SURE = 0.3
-"""The share of hull edges among at least ``2 CONVEX_SETTLED`` settled that keeps
-:meth:`WalkState.convex_mode` on for good. Measured (the walk before :func:`longer_first`,
-n = 100, seeds 1-10, the largest share over each run with at least 20 settled): 0.34 to 0.43
-in convex position, at most 0.25 on uniform and 0.26 on clustered sets."""
+"""The share of hull edges among at least ``2 CONVEX_SETTLED`` settled (and at least
+``CONVEX_SETTLED`` hull edges) that keeps :meth:`WalkState.convex_mode` on for good.
+Measured (the walk before :func:`longer_first`, n = 100, seeds 1-10, the largest share over
+each run with at least 20 settled): 0.34 to 0.43 in convex position, at most 0.25 on uniform
+and 0.26 on clustered sets. The count of hull edges, and a closed fan ending it, keep it off
+small sets that are not in convex position: uniform and clustered, n = 20 to 80, seeds
+31-110, 632 of 640 runs had the path they had before :func:`longer_first` (one 21% longer,
+three shorter); without them, uniform n = 20 seed 15 went from 1,556 to 6,327."""
 
 SLIDE_TRIES = 6
 """For the ``"navigations"`` objective, candidates found on ``C``'s side across an edge by a
@@ -392,6 +398,7 @@ class WalkState:
         self.unseen = 0  # of the hull count: edges deferred by behind(), untried
         self.closing = False  # every landmark is in a known triangle (set by walk, exact)
         self.convex = False  # in convex mode for good (convex_mode)
+        self.inner = False  # a landmark's fan of known triangles has closed
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -426,6 +433,8 @@ class WalkState:
                     self.rim[u].discard(v)
                     if not self.rim[u]:
                         del self.rim[u]
+                        self.inner = True  # u's fan is closed: u is inside the hull
+                        self.convex = False  # not in convex position (convex_mode)
         return new
 
     def boundary_cycle(self, labels: tuple[str, ...]) -> list[str] | None:
@@ -500,14 +509,30 @@ class WalkState:
     def convex_mode(self) -> bool:
         """Hull edges are common: more than a quarter of at least :data:`CONVEX_SETTLED`
         settled edges, or, for good, more than :data:`CONVEX_SURE` of at least twice as many
-        once (:func:`longer_first` leaves hull edges untried, which then are no evidence)."""
+        once, and at least :data:`CONVEX_SETTLED` hull edges (:func:`longer_first` leaves
+        hull edges untried, which then are no evidence), until a landmark's fan of known
+        triangles closes (:attr:`inner`).
+
+        A closed fan proves the set is not in convex position: every edge at that landmark
+        lies in two Delaunay triangles, and an edge of the hull lies in one, so the
+        landmark is not a vertex of the hull. From then on only the first rule holds."""
         if self.convex:
             return True
         hull = self.hull - (self.unseen if self.slides else 0)
         settled = hull + self.interior
-        if settled >= 2 * CONVEX_SETTLED and hull > CONVEX_SURE * settled:
+        if (
+            not self.inner
+            and settled >= 2 * CONVEX_SETTLED
+            and hull >= CONVEX_SETTLED
+            and hull > CONVEX_SURE * settled
+        ):
             self.convex = True
         return settled >= CONVEX_SETTLED and hull > 0.25 * settled
+
+    def for_good(self) -> bool:
+        """Whether :meth:`convex_mode` holds for good (its second rule, which it latches in
+        :attr:`convex` when asked)."""
+        return self.convex_mode() and self.convex
 
     def watch(
         self, nav: Navigator, rank: Reading, A: str, B: str, D: str, eliminated: Eliminated
@@ -1152,9 +1177,10 @@ def first_triangle(nav: Navigator) -> Triangle:
 def longer_first(
     nav: Navigator, plan: WalkState, e: tuple[str, str, str], pending: list[tuple[str, str, str]]
 ) -> tuple[str, str, str]:
-    """In convex mode, of the edge ``e`` just taken from ``pending`` and the next, two edges
-    of one known triangle at a vertex ``V`` (found together), the longer: the other is
-    put back to wait (a planning rule, which decides nothing). In convex position the
+    """In convex mode for good (:attr:`WalkState.convex`), of the edge ``e`` just taken from
+    ``pending`` and the next, two edges of one known triangle at a vertex ``V`` (found
+    together), the longer: the other is put back to wait (a planning rule, which decides
+    nothing). In convex position the
     walk goes along a strip of triangles, each with a short hull edge and a long chord to
     the next; crossed first, the chord finds the next triangle, and the hull edge, behind
     the frontier then (:meth:`WalkState.behind`), waits for Fact 10 untried, where tried
@@ -1172,7 +1198,7 @@ def longer_first(
     >>> longer_first(nav, plan, ("A", "B", "D"), [("A", "D", "B")])
     ('A', 'B', 'D')
     """
-    if not pending or not (plan.convex_mode() and plan.convex):
+    if not pending or not plan.for_good():
         return e
     A, B, C = e
     X, Y, Z = pending[-1]
