@@ -177,8 +177,8 @@ slides along the Voronoi edges between circumcenters and the legs of the side te
 side no landmark joins a circle through the edge before its third vertex does, since that
 triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
 position the tries at hull edges, trips from the medial axis out to the hull and back, were
-most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,330 now, of which
-Fact 10's tour 721 and the 127 chords crossed from a center beyond them 1,843; see
+most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,441 now, of which
+Fact 10's tour 716 and the 127 chords crossed from a center beyond them 1,843; see
 ``hull_slides`` in ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An edge whose
 known triangle has its center beyond the edge (the angle opposite obtuse) is crossed by a
 trip from that center to the edge's midpoint and back out past it, since Fact 13 needs a
