@@ -1646,9 +1646,9 @@ def _check_args(args: argparse.Namespace) -> None:
     outputs = getattr(args, "outputs", {})
     dpi = getattr(args, "dpi", None)
     drawn = [o for o in outputs if o != "--json"]
-    if dpi is not None and not any(getattr(args, o.lstrip("-")) for o in drawn):
+    pictures = [p for p in (getattr(args, o.lstrip("-")) for o in drawn) if p]
+    if dpi is not None and not pictures:
         raise UsageError(f"--dpi is the resolution of a picture: add {' or '.join(drawn)} OUT")
-    pictures = [getattr(args, o.lstrip("-")) for o in drawn if getattr(args, o.lstrip("-"))]
     if dpi is not None and all(Path(p).suffix.lower() in VIEWERS for p in pictures):
         # (the viewer draws in the browser, at the screen's resolution: --dpi was ignored)
         raise UsageError(

@@ -673,7 +673,7 @@ class Navigator:
         the last tracked one leaves, and the inside strictly shrinks. The motion ends: at
         ``M`` at the latest, where the two directions cancel (Lemma 1').
         """
-        if not self.farthest_start or not self.robot.sense(track=(A, B, C)).equidistant(A, B, C):
+        if not self._at_center(A, B, C):
             return None
         watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
 
@@ -699,6 +699,11 @@ class Navigator:
         else:  # C inside: on C's side, short of M: on to it (Lemma 1')
             self._midpoint(A, B, (A, B))
         return None
+
+    def _at_center(self, A: str, B: str, C: str) -> bool:
+        """Whether the robot can rest (exact readings) and stands exactly at the center of
+        circle(ABC), where :meth:`from_center` and :meth:`nearer_to` start."""
+        return self.farthest_start and self.robot.sense(track=(A, B, C)).equidistant(A, B, C)
 
     def nearer_to(self, V: str, P: str, Q: str, watch: Iterable[str]) -> str | None:
         """Which of ``P`` and ``Q`` is nearer to ``V``, read near the center ``O`` of the
@@ -730,7 +735,7 @@ class Navigator:
         ('l3', (Fraction(3, 1), Fraction(11, 8)))
         """
         vpq = (V, P, Q)
-        if not self.farthest_start or not self.robot.sense(track=vpq).equidistant(V, P, Q):
+        if not self._at_center(V, P, Q):
             return None
         track = tuple(dict.fromkeys((*vpq, *watch)))
         events = self.robot.counters.sensor_events

@@ -128,7 +128,7 @@ distance): the midpoint of an edge is reached by a slide along its bisector from
 three are tied or the robot rests at the midpoint of the side opposite an obtuse angle,
 then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first (and, rarely,
 the vertex :func:`longer_first`'s short motion heads to, where it meets no event before
-it: 10 of 7,928 of them on the convex and circle layouts, n = 50 to 300, seeds 1-10), and
+it: 10 of 7,638 of them on the convex and circle layouts, n = 50 to 300, seeds 1-10), and
 needs no angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
 
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
@@ -179,16 +179,15 @@ triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie).
 position the tries at hull edges, trips from the medial axis out to the hull and back, were
 most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,441 now, of which
 Fact 10's tour 716 and the 127 chords crossed from a center beyond them 1,843; see
-``hull_slides`` in ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An edge whose
-known triangle has its center beyond the edge (the angle opposite obtuse) is crossed by a
-trip from that center to the edge's midpoint and back out past it, since Fact 13 needs a
-point on the candidate's side, near the line, and the crossing from the center (Fact 14)
-cannot meet the neighbour's center, which lies farther out: in convex position the costly
-interior crossings (about 20 units for a Voronoi edge of 0.1 to 0.6, n = 300, seed 1), on
-uniform sets the chains of slivers whose centers lie far outside the hull, each link a
-trip out from the hull and back (uniform n = 1,000, seed 5: one chain, out to 7,685
-units, cost about 35,000 of the 75,300 units of path, where out to its far end and back
-is 15,400).
+``hull_slides`` in ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An
+edge whose known triangle has its center beyond the edge (the angle opposite obtuse) is
+crossed by a trip from that center to the edge's midpoint and back out past it, since Fact
+13 needs a point on the candidate's side, near the line, and the crossing from the center
+(Fact 14) cannot meet the neighbour's center, which lies farther out: in convex position the
+costly interior crossings (about 20 units for a Voronoi edge of 0.1 to 0.6, n = 300, seed
+1), on uniform sets the chains of slivers whose centers lie far outside the hull, each link
+a trip out from the hull and back (uniform n = 1,000, seed 5: one chain, out to 7,685 units,
+cost about 35,000 of the 75,300 units of path, where out to its far end and back is 15,400).
 """
 
 from __future__ import annotations
@@ -1180,14 +1179,14 @@ def longer_first(
     """In convex mode for good (:attr:`WalkState.convex`), of the edge ``e`` just taken from
     ``pending`` and the next, two edges of one known triangle at a vertex ``V`` (found
     together), the longer: the other is put back to wait (a planning rule, which decides
-    nothing). In convex position the
-    walk goes along a strip of triangles, each with a short hull edge and a long chord to
-    the next; crossed first, the chord finds the next triangle, and the hull edge, behind
-    the frontier then (:meth:`WalkState.behind`), waits for Fact 10 untried, where tried
-    first it was a trip from the medial axis out to the hull and back (convex n = 100,
-    seed 1: 48 hull edges so tried cost 2,392 of a path of 3,676). Which is longer is read
-    by :meth:`~distorder.robot.strategies.navigate.Navigator.nearer_to`, a short motion
-    from the triangle's center and back; with the robot elsewhere, ``e`` is taken.
+    nothing). In convex position the walk goes along a strip of triangles, each with a
+    short hull edge and a long chord to the next; crossed first, the chord finds the next
+    triangle, and the hull edge, behind the frontier then (:meth:`WalkState.behind`), waits
+    for Fact 10 untried, where tried first it was a trip from the medial axis out to the
+    hull and back (convex n = 100, seed 1: 48 hull edges so tried cost 2,392 of a path of
+    3,676). Which is longer is read by
+    :meth:`~distorder.robot.strategies.navigate.Navigator.nearer_to`, a short motion from
+    the triangle's center and back; with the robot elsewhere, ``e`` is taken.
 
     Examples
     --------
@@ -1254,9 +1253,10 @@ def walk(
 
     while True:
         if pending:
-            A, B, C = longer_first(nav, plan, pending.pop(), pending)
+            A, B, C = pending.pop()
             if plan.crossed(A, B):
                 continue
+            A, B, C = longer_first(nav, plan, (A, B, C), pending)  # (its choice is uncrossed)
             t = across(nav, A, B, C, plan, defer=True)
             if t is DEFERRED:
                 plan.defer(A, B, C)
