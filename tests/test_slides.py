@@ -397,11 +397,14 @@ def test_side_tests_by_a_slide_with_mirrored_pairs_and_right_angles(L):
     assert triangles == set(true_triangles(L))
 
 
-@settings(max_examples=80, deadline=None)
-@given(
-    st.one_of(landmark_sets(min_n=3, max_n=14), landmark_sets(min_n=3, max_n=14, values=grid)),
-    st.data(),
+SMALL_SETS = st.one_of(
+    landmark_sets(min_n=3, max_n=14), landmark_sets(min_n=3, max_n=14, values=grid)
 )
+"""Random and small-integer sets of 3 to 14 landmarks (for motions from a triangle's center)."""
+
+
+@settings(max_examples=80, deadline=None)
+@given(SMALL_SETS, st.data())
 def test_nearer_to_tells_the_nearer_end_and_comes_back_to_the_center(L, data):
     # from the center of any triangle VPQ (Delaunay or not), tracking any others: the end
     # of VP and VQ nearer to V, as exact distances say, and the robot back at the center
@@ -455,20 +458,22 @@ class _Ordered(_Checked):
         return got
 
 
+def walked(checked: type[_Checked], L: Landmarks) -> tuple[_Checked, WalkState]:
+    """The walk on ``L`` with a checking navigator (exact triangulation asserted)."""
+    nav = checked(World(L))
+    plan = WalkState(slides=True)
+    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+    return nav, plan
+
+
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_the_walk_in_convex_position_crosses_the_longer_sibling_first(seed):
     # in convex mode the walk asks which of two edges found together is longer, crosses it
     # first, and is exact; on a uniform set it never asks (no convex mode for good)
-    L = generate(80, seed=seed, layout="convex")
-    nav = _Ordered(World(L))
-    plan = WalkState(slides=True)
-    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
-    assert nav.asked > 10 and plan.convex
-    L = generate(80, seed=seed)
-    nav = _Ordered(World(L))
-    plan = WalkState(slides=True)
-    assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
-    assert nav.asked == 0 and not plan.convex
+    nav, plan = walked(_Ordered, generate(80, seed=seed, layout="convex"))
+    assert isinstance(nav, _Ordered) and nav.asked > 10 and plan.convex
+    nav, plan = walked(_Ordered, generate(80, seed=seed))
+    assert isinstance(nav, _Ordered) and nav.asked == 0 and not plan.convex
 
 
 @settings(max_examples=40, deadline=None)

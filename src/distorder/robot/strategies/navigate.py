@@ -27,8 +27,9 @@ along the edge's bisector from its midpoint (Fact 13 of
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Container, Iterable, Iterator
+from collections.abc import Callable, Container, Iterable, Iterator
 from itertools import islice
+from typing import Literal
 
 from .. import AWAY, TOWARD, ContradictionError, Equidistant, Joins, Primitive, Rest, Robot, When
 from ..sensor import Reading
@@ -215,6 +216,16 @@ def _swaps(
         got.append((y, z))
         seen.update((y, z))
     return got
+
+
+def _away_nearer(A: str, B: str) -> Callable[[Reading], Primitive]:
+    """AWAY from the nearer of ``A`` and ``B``: on their bisector, a slide away from their
+    midpoint (Proposition 1)."""
+
+    def policy(r: Reading) -> Primitive:
+        return AWAY(A) if r.closer(A, B) else AWAY(B)
+
+    return policy
 
 
 def outside(
@@ -639,7 +650,7 @@ class Navigator:
         return got
 
     def from_center(
-        self, A: str, B: str, C: str, near: Reading, watch: Iterable[str]
+        self, A: str, B: str, C: str, near: Reading, watch: Iterable[str], resume: bool = False
     ) -> Triangle | None:
         """Fact 14 (the crossing from the center; ours): from the center ``O`` of the
         Delaunay triangle ``ABC``, slide along the bisector of ``A`` and ``B`` toward their
@@ -656,7 +667,10 @@ class Navigator:
         the center of ``ABC``. Otherwise the robot goes on to ``M`` (Lemma 1'), whose
         reading is kept, and returns None: the crossing goes on from ``M`` as before. None
         at once, without moving, if the robot is not at ``O`` or cannot rest (inexact
-        readings).
+        readings). ``resume``: the robot stands on the bisector between ``O`` and ``M``
+        where :meth:`past_center`'s first motion stopped, with ``C`` outside (its caller
+        says so): ``t`` decreased from ``t_C`` all the way there, and the slide goes on
+        from there as from ``O`` (the proof below holds unchanged).
 
         *Proof.* With ``t`` the signed position of the center on the bisector (positive on
         ``C``'s side, 0 at ``M``; proof of :meth:`_cross`), a landmark ``Y`` on ``C``'s side
@@ -673,7 +687,7 @@ class Navigator:
         the last tracked one leaves, and the inside strictly shrinks. The motion ends: at
         ``M`` at the latest, where the two directions cancel (Lemma 1').
         """
-        if not self._at_center(A, B, C):
+        if not resume and not self._at_center(A, B, C):
             return None
         watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
 
@@ -705,25 +719,66 @@ class Navigator:
         circle(ABC), where :meth:`from_center` and :meth:`nearer_to` start."""
         return self.farthest_start and self.robot.sense(track=(A, B, C)).equidistant(A, B, C)
 
+    def goto_center(self, A: str, B: str, C: str) -> None:
+        """Go to the center of circle(ABC) from where the robot stands, by Lemma 3'
+        (:meth:`_from_here`: no landmark visited), unless it stands there; nothing where
+        the robot cannot rest (inexact readings). No navigation is counted: the reading
+        there is remembered (the walk goes back to a triangle it knows, to cross an edge
+        of it from its center)."""
+        if self.farthest_start and not self._at_center(A, B, C):
+            self._from_here((A, B, C))
+
+    def seen_from(self, X: str, abc: tuple[str, str, str], watch: Iterable[str]) -> Reading | None:
+        """The order of the three landmarks ``abc`` as seen from landmark ``X``, read near
+        the center ``O`` of their circle, where the robot stands (ours). The robot leaves
+        ``O`` TOWARD(``X``), tracking ``abc``, ``X`` and ``watch``, stops at the first event
+        (at ``X`` at the latest), and goes back to ``O``: AWAY(``X``) until the three are
+        tied, or, if no event came before ``X`` (the run counted none), by Lemma 3' from
+        ``X``. Returns the reading (of the tracked landmarks) where it stopped: the three
+        are in it as seen from ``X``. The landmarks ``watch`` are there to make that event
+        near: those just outside the circle have bisectors with the three that pass near
+        ``O``. None at once, without moving, if the robot is not at ``O`` or cannot rest
+        (inexact readings).
+
+        *Proof.* With ``O`` as the origin, ``R`` the radius and ``u`` the unit vector toward
+        ``X``, at the point ``su`` (``s > 0``) ``|su - V|^2 = R^2 + s^2 - 2s u·V`` for each
+        ``V`` of the three: their order is that of ``-u·V``, the same all along the open ray,
+        and at ``s = |X|`` it is the order seen from ``X``. Back: the three are tied at one
+        point only, their circumcenter, which the line through ``X`` and ``O`` meets at
+        ``O``.
+
+        Examples
+        --------
+        >>> from distorder.world import Landmarks, World
+        >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)]))
+        >>> nav = Navigator(world.robot(), farthest_start=True)
+        >>> _ = nav.circumcenter("l1", "l2", "l3")
+        >>> r = nav.seen_from("l4", ("l1", "l2", "l3"), [])  # from (9, 9): 89 < 90 < 162
+        >>> r.in_order(["l1", "l2", "l3"]), world.position(nav.robot)  # back at the center
+        (['l3', 'l2', 'l1'], (Fraction(3, 1), Fraction(11, 8)))
+        """
+        if not self._at_center(*abc):
+            return None
+        track = tuple(dict.fromkeys((*abc, X, *watch)))
+        events = self.robot.counters.sensor_events
+        a, b, c = abc  # (tied only at O: the first event off it ends the run)
+        r = self.robot.toward(X, until=lambda r: not r.equidistant(a, b, c), track=track)
+        if self.robot.counters.sensor_events > events:  # stopped at the first event
+            back = tuple(dict.fromkeys((*abc, X)))
+            self.robot.away(X, until=Equidistant(*abc), track=back)  # back along the ray
+        else:  # at X (an event there would need X equidistant from two landmarks)
+            self._from_here(abc)
+        return r
+
     def nearer_to(self, V: str, P: str, Q: str, watch: Iterable[str]) -> str | None:
         """Which of ``P`` and ``Q`` is nearer to ``V``, read near the center ``O`` of the
         Delaunay triangle ``VPQ``, where the robot stands (ours; a planning aid, which
         decides nothing: :func:`~distorder.robot.strategies.walk.walk` orders two pending
-        edges by it). The robot leaves ``O`` TOWARD(``V``), tracking ``V, P, Q`` and
-        ``watch``, stops at the first event (at ``V`` at the latest), reads the order of
-        ``P`` and ``Q`` there and goes back to ``O``, AWAY(``V``) until ``P`` and ``Q`` are
-        tied (the line through ``V`` and ``O`` meets their bisector at ``O`` only), or, if
-        no event came before ``V`` (the run counted none), by Lemma 3' from ``V``. The
-        landmarks ``watch`` are there to make that event near: those just outside
-        circle(VPQ) have bisectors with ``V``, ``P`` and ``Q`` that pass near ``O``. None at
-        once, without moving, if the robot is not at ``O`` or cannot rest (inexact
-        readings).
+        edges by it): :meth:`seen_from` ``V``. None at once, without moving, if the robot
+        is not at ``O`` or cannot rest (inexact readings).
 
-        *Proof.* With ``O`` as the origin, ``|P| = |Q|``, so at the point ``tV`` of the
-        segment (``0 < t <= 1``) ``|tV - P|^2 - |tV - Q|^2 = 2t V·(Q - P)``, whose sign is
-        that of ``|V - P|^2 - |V - Q|^2 = 2 V·(Q - P)``: all along the segment ``P`` and
-        ``Q`` are in the order they have at ``V`` (never tied: no landmark is equidistant
-        from two others), so the reading at the first event tells it.
+        *Proof.* :meth:`seen_from`'s reading gives ``P`` and ``Q`` in the order they have
+        as seen from ``V`` (never tied: no landmark is equidistant from two others).
 
         Examples
         --------
@@ -734,18 +789,96 @@ class Navigator:
         >>> nav.nearer_to("l1", "l2", "l3", ["l4"]), world.position(nav.robot)
         ('l3', (Fraction(3, 1), Fraction(11, 8)))
         """
-        vpq = (V, P, Q)
-        if not self._at_center(V, P, Q):
+        r = self.seen_from(V, (V, P, Q), watch)
+        if r is None:
             return None
-        track = tuple(dict.fromkeys((*vpq, *watch)))
+        return P if r.closer(P, Q) else Q
+
+    def past_center(
+        self,
+        A: str,
+        B: str,
+        C: str,
+        watch: list[str],
+        beyond: list[str],
+        candidates: Iterable[str],
+        tries: int,
+    ) -> Triangle | Literal[False] | None:
+        """Cross edge ``AB`` of the Delaunay triangle ``ABC`` outward from its center ``O``,
+        where the robot stands, if the angle at ``C`` is obtuse (``O`` beyond ``AB``) and a
+        landmark is seen to lie across ``AB`` (ours, Fact 15 of
+        :mod:`~distorder.robot.strategies.walk`): no visit to the midpoint ``M`` of ``AB``,
+        from which the crossing would go back out past ``O``.
+
+        (1) Slide from ``O`` toward ``M`` (TOWARD the farther of ``A`` and ``B``), tracking ``C``
+        and ``watch`` (of those tied at ``O``, one), to the first event: ``C`` is inside the circle
+        through ``A`` and ``B`` there iff the angle at ``C`` is obtuse. Acute: the robot stays
+        there, on the bisector between ``O`` and ``M`` (at ``M`` if the event comes there), and
+        False is returned (:meth:`from_center` goes on from there, ``resume``); at rest at ``M``
+        with no event before it: None (the midpoint's reading is kept). (2) Obtuse: back to ``O``
+        (AWAY from the nearer of ``A`` and ``B`` until ``C`` is tied with them), then
+        :meth:`seen_from` each of ``candidates`` in turn, at most ``tries``, tracking ``watch``: a
+        landmark ``X`` seen with ``C`` strictly farther than ``A`` and ``B`` lies strictly across
+        ``AB``. (3) For the first such ``X``: slide from ``O`` along the bisector away from ``M``
+        until ``X`` or one of ``beyond`` joins the circle through ``A`` and ``B``; the triangle
+        there is returned (reached, remembered), its circle holding only landmarks across ``AB``
+        (Fact 5's premise: the descent from it ends at the neighbour across ``AB``). None, back at
+        ``O``, if no candidate is so seen; None at once, without moving, if the robot is not at
+        ``O`` or cannot rest (inexact readings).
+
+        *Proof.* (1) With ``t`` the signed position of the center on the bisector
+        (positive on ``C``'s side, 0 at ``M``), ``C`` is inside iff ``t > t_C``, and the
+        slide starts at ``t_C``: it moves toward ``M``, so ``t`` increases iff ``t_C < 0``,
+        iff ``O`` is on the far side of ``AB``, iff the angle at ``C`` is obtuse. Back: on
+        the bisector ``C`` is tied with ``A`` and ``B`` only at ``O``. (2) With ``O`` as the
+        origin ``|A| = |B| = |C|``, so ``|X - A|^2 - |X - C|^2 = 2 X·(C - A)``: ``C``
+        farther than ``A`` and ``B`` from ``X`` means ``X·(C - A) < 0`` and
+        ``X·(C - B) < 0``. The angle at ``C`` obtuse, those at ``A`` and ``B`` are acute, so
+        the unit normal ``n`` of ``AB`` toward ``C`` lies between the directions of
+        ``C - A`` and ``C - B``: ``n = λ(C - A) + μ(C - B)`` with ``λ, μ >= 0`` not both 0,
+        and ``n·X < 0 = n·O < n·A`` (``O`` is on the far side): ``X`` is strictly on the far
+        side. (3) Away from ``M`` the circle gains on the far side and loses on ``C``'s: a
+        landmark ``Y`` of ``C``'s side is inside iff ``t > t_Y > t_C``, never on this
+        slide; one of the far side iff ``t < t_Y``, and ``t_Y < t_C`` (circle(ABC) is
+        empty). So only landmarks of the far side join, ``X`` at ``t_X`` at the latest,
+        and the circle where the slide stops holds only landmarks of the far side.
+        """
+        if not self._at_center(A, B, C):
+            return None
+        abc = (A, B, C)
+
+        def farther(r: Reading) -> Primitive:
+            return TOWARD(B) if r.closer(A, B) else TOWARD(A)
+
+        # of landmarks tied at O, one: a pair mirrored across the bisector is tied all
+        # along it, a tie no slide along it breaks (see _outward)
+        at = self.robot.sense(track=tuple(dict.fromkeys((A, B, C, *watch))))
+        kept: list[str] = []
+        for x in dict.fromkeys(watch):
+            if x not in abc and not any(at.equidistant(x, y) for y in kept):
+                kept.append(x)
         events = self.robot.counters.sensor_events
-        r = self.robot.toward(V, until=lambda r: not r.equidistant(P, Q), track=track)
-        nearer = P if r.closer(P, Q) else Q
-        if self.robot.counters.sensor_events > events:  # stopped at the first event
-            self.robot.away(V, until=Equidistant(P, Q), track=vpq)  # back along the segment
-        else:  # at V (an event there would need V equidistant from two landmarks)
-            self._from_here(vpq)
-        return nearer
+        track = (A, B, C, *kept)
+        off = When(lambda r: not r.equidistant(A, C), rest=True)  # (tied on it at O only)
+        q = self.robot.run(farther, off, track=track)
+        if self.robot.counters.sensor_events == events:  # at rest at M, no event before
+            self._rested(A, B, (A, B))
+            return None
+        if not q.equidistant(A, B):
+            return None  # (inexact readings)
+        if not q.closer(C, A):
+            return False  # acute: on the way from O to M
+        self.robot.run(_away_nearer(A, B), Equidistant(A, B, C), track=abc)  # back to O
+        for X in islice((x for x in candidates if x not in abc), tries):
+            r = self.seen_from(X, abc, watch)
+            if r is None:
+                return None
+            if r.closer(A, C) and r.closer(B, C):  # X on the far side of AB
+                full = self.robot.sense()
+                W, full = self._outward(A, B, [X, *beyond], full)
+                assert W is not None  # (no pairs)
+                return self._arrive(triple(A, B, W), full)
+        return None
 
     def same_side(self, A: str, B: str, C: str) -> set[str]:
         """The landmarks a slide proved on ``C``'s side of line ``AB`` (see :meth:`cross`)."""
@@ -1018,10 +1151,7 @@ class Navigator:
         watch = [x for i, x in enumerate(watch) if i < keep or full.closer(A, x)]
         on = [x for x in watch if full.equidistant(x, A)]
         if not on:
-
-            def policy(r: Reading) -> Primitive:
-                return AWAY(A) if r.closer(A, B) else AWAY(B)
-
+            policy = _away_nearer(A, B)
             if pairs:  # the pairs' ties are events among tracked landmarks: all tracked
                 paired = [x for pair in pairs for x in pair]
                 watch = watch[: keep + SWAP_WATCH]

@@ -121,6 +121,23 @@ midpoint and the side tests from it whenever the neighbour's circumcenter lies b
 center of ``ABC`` and the midpoint (the angle at the neighbour obtuse); otherwise the robot
 is at the midpoint, on its way.
 
+Fact 15 (across an obtuse angle, seen from the center; ours). Let ``ABC`` be a Delaunay
+triangle whose angle at ``C`` is obtuse, so that its center ``O`` lies beyond ``AB``. A
+landmark farther from ``C`` than from ``A`` and from ``B`` lies across ``AB`` (the wedge at
+``O`` where ``C`` is the farthest of the three lies wholly beyond the line), and which of the
+three a landmark ``X`` sees farthest is read near ``O``, by a short motion toward ``X`` and
+back: all along the ray from ``O`` toward ``X`` they are in the order ``X`` sees them
+(:meth:`~distorder.robot.strategies.navigate.Navigator.seen_from`). With such an ``X``, the
+slide from ``O`` along the bisector of ``AB``, away from its midpoint, ends (``X`` joins the
+circle through ``A`` and ``B`` at the latest) and only landmarks across ``AB`` join it: one
+motion along the Voronoi edge to the neighbour's center, where the crossing from the
+midpoint went from ``O`` back to it and out again past ``O``. Whether the angle at ``C`` is
+obtuse is told by the first event of the slide from ``O`` toward the midpoint (``C`` inside
+the circle there, or outside: then the crossing of Fact 14 goes on from there).
+(:meth:`~distorder.robot.strategies.navigate.Navigator.past_center`, proved there; the walk
+does it in convex mode for good, sighting at most :data:`SIGHTINGS` landmarks chosen by
+:func:`sighting_candidates`.)
+
 Motions that end at rest (:class:`~distorder.robot.motion.Rest`: the robot feels that it
 has stopped, as the paper's Algorithm 3 stops when the robot "fails to move"; it learns no
 distance): the midpoint of an edge is reached by a slide along its bisector from anywhere
@@ -135,7 +152,8 @@ Order of work (planning, which decides nothing): pending edges are taken last-fo
 which keeps the robot near where it just was; in convex position, of two edges found
 together the longer first (:func:`longer_first`: the shorter is most often a hull edge,
 which then waits for Fact 10 untried). What memory says is used first; then, from
-the center of ``ABC``, the crossing of Fact 14; if it ends at the midpoint of ``AB`` (or the
+the center of ``ABC`` (in convex mode for good the robot goes back there, by Lemma 3',
+and first tries Fact 15), the crossing of Fact 14; if it ends at the midpoint of ``AB`` (or the
 robot was elsewhere, and goes there by Lemma 1'; Fact 8 keeps the reading), Fact 11 decides the
 side of every landmark inside the diametral circle, and the candidates are ranked by their
 distance from the midpoint, not from the center of ``ABC`` (the neighbour across ``AB`` lies
@@ -177,17 +195,21 @@ slides along the Voronoi edges between circumcenters and the legs of the side te
 side no landmark joins a circle through the edge before its third vertex does, since that
 triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
 position the tries at hull edges, trips from the medial axis out to the hull and back, were
-most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,441 now, of which
-Fact 10's tour 716 and the 127 chords crossed from a center beyond them 1,843; see
-``hull_slides`` in ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An
-edge whose known triangle has its center beyond the edge (the angle opposite obtuse) is
-crossed by a trip from that center to the edge's midpoint and back out past it, since Fact
-13 needs a point on the candidate's side, near the line, and the crossing from the center
-(Fact 14) cannot meet the neighbour's center, which lies farther out: in convex position the
-costly interior crossings (about 20 units for a Voronoi edge of 0.1 to 0.6, n = 300, seed
-1), on uniform sets the chains of slivers whose centers lie far outside the hull, each link
-a trip out from the hull and back (uniform n = 1,000, seed 5: one chain, out to 7,685 units,
-cost about 35,000 of the 75,300 units of path, where out to its far end and back is 15,400).
+most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,441 then, of which
+Fact 10's tour 716 and the 128 chords crossed from a center beyond them 1,860; 2,022 with
+Fact 15, of which the tour 717, the 109 chords crossed past their center 61, 3 more with no
+landmark seen across 37 and 17 before the latch 320; see ``hull_slides`` in
+``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An edge whose known
+triangle has its center beyond the edge (the angle opposite obtuse) is crossed, unless Fact
+15 sees a landmark across it, by a trip from that center to the edge's midpoint and back out
+past it, since Fact 13 needs a point on the candidate's side, near the line, and the
+crossing from the center (Fact 14) cannot meet the neighbour's center, which lies farther
+out: in convex position before Fact 15 the costly interior crossings (about 20 units for a
+Voronoi edge of 0.1 to 0.6, n = 300, seed 1), on uniform sets the chains of slivers whose
+centers lie far outside the hull, each link a trip out from the hull and back (uniform n =
+1,000, seed 5: one chain, out to 7,685 units, cost about 35,000 of the 75,300 units of path,
+where out to its far end and back is 15,400; from the center of such a sliver every
+landmark lies in a narrow cone toward the set, and none is seen past its obtuse vertex).
 """
 
 from __future__ import annotations
@@ -200,7 +222,7 @@ from typing import Literal
 
 from .. import ContradictionError, Robot
 from ..sensor import Reading
-from .navigate import Inside, Navigator, outside
+from .navigate import BEYOND, Inside, Navigator, outside
 from .result import (
     LearnResult,
     Progress,
@@ -398,6 +420,7 @@ class WalkState:
         self.closing = False  # every landmark is in a known triangle (set by walk, exact)
         self.convex = False  # in convex mode for good (convex_mode)
         self.inner = False  # a landmark's fan of known triangles has closed
+        self.came_from: dict[Triangle, Triangle] = {}  # the triangle each was crossed from
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -832,6 +855,54 @@ def nearest_candidate(
     return best, seen > 0
 
 
+SIGHTINGS = 24
+"""Landmarks sighted at most from the center of a triangle whose angle opposite the edge to
+cross is obtuse, in convex mode for good (Fact 15, :func:`sighting_candidates`): each is a
+short motion to the first event and back (diagnostic runs, convex n = 300, seeds 1-10:
+median path over the circumcenter MST 29.3 with 12, 29.1 with 24)."""
+SIGHT_SCAN = 64
+"""The fewest of the farthest landmarks from a center among which
+:func:`sighting_candidates` chooses (half of all, where that is more)."""
+
+
+def sighting_candidates(
+    at_c: Reading, prev: Reading | None, eliminated: Container[str]
+) -> Iterator[str]:
+    """The landmarks to sight from the center ``O`` of a Delaunay triangle before crossing
+    its edge outward (:meth:`~distorder.robot.strategies.navigate.Navigator.past_center`;
+    a planning rule, which decides nothing), none of them ``eliminated`` (known on the
+    triangle's side of the edge). Of the farthest half of the landmarks seen from ``O``
+    (``at_c``, the reading there; at least :data:`SIGHT_SCAN`), in turn the farthest and the
+    one that came nearest since ``prev``, the reading at the center the triangle was found
+    from (fewest places from the end there against here): a landmark seen across an edge
+    whose opposite angle is obtuse lies in the wedge at ``O`` opposite that angle's vertex
+    (Fact 15), which points away from it across the strip of triangles in convex position,
+    and the motion from ``prev`` to ``O`` ran along one side of that wedge.
+
+    Examples
+    --------
+    >>> from distorder.robot import Reading
+    >>> o, prev = Reading(tuple("abcdef")), Reading(tuple("abcfed"))
+    >>> list(sighting_candidates(o, prev, eliminated={"f"}))  # d came nearest since prev
+    ['e', 'd', 'c', 'b', 'a']
+    """
+    scan = max(SIGHT_SCAN, len(at_c) // 2)
+    tail = list(islice(reversed(at_c), scan))
+    far = [x for x in tail if x not in eliminated]
+    if prev is None:
+        yield from far
+        return
+    from_end = {x: i for i, x in enumerate(tail)}
+    before = {x: i for i, x in enumerate(islice(reversed(prev), 2 * scan))}
+    came = sorted(far, key=lambda x: before.get(x, 2 * scan) - from_end[x])
+    given: set[str] = set()
+    for pair in zip(far, came, strict=True):
+        for x in pair:
+            if x not in given:
+                given.add(x)
+                yield x
+
+
 def across(
     nav: Navigator,
     A: str,
@@ -886,7 +957,29 @@ def across(
                 return DEFERRED
         # Fact 14: from the center of ABC, on the way to the midpoint
         watch = outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
-        reached = nav.from_center(A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)])
+        resume = False
+        if plan.for_good():  # Fact 15: across an edge whose opposite angle is obtuse
+            nav.goto_center(A, B, C)
+            prev = plan.came_from.get(triple(A, B, C))
+            past = nav.past_center(
+                A,
+                B,
+                C,
+                watch,
+                outside(at_c, C, (A, B), eliminated, BEYOND, 2 * BEYOND),
+                sighting_candidates(
+                    at_c, None if prev is None else nav.circumcenter(*prev), eliminated
+                ),
+                SIGHTINGS,
+            )
+            if isinstance(past, tuple):
+                plan.interior += 1
+                (D,) = set(past) - {A, B}
+                return descend(nav, A, B, D, at_c)  # Fact 5 from circle(ABD)
+            resume = past is False
+        reached = nav.from_center(
+            A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)], resume=resume
+        )
         if reached is not None:
             plan.interior += 1
             (D,) = set(reached) - {A, B}
@@ -1261,6 +1354,8 @@ def walk(
             if t is DEFERRED:
                 plan.defer(A, B, C)
             else:
+                if t is not None and t not in plan.triangles:
+                    plan.came_from[t] = triple(A, B, C)
                 found(t)
             continue
         if not plan.deferred:
