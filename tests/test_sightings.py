@@ -7,6 +7,8 @@ the code under test."""
 
 from __future__ import annotations
 
+import math
+import random
 from fractions import Fraction
 
 import pytest
@@ -14,7 +16,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from distorder.robot.strategies.navigate import Navigator, outside
-from distorder.robot.strategies.walk import descend
+from distorder.robot.strategies.walk import SIGHT_RATE, SIGHT_TRIAL, WalkState, descend
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, generate
 from distorder.world.verify import true_triangles
@@ -170,6 +172,20 @@ def test_past_center_crosses_only_past_an_obtuse_angle_and_only_across(L, data):
         assert t in truth and set(t) >= {A, B} and C not in t
 
 
+def test_past_center_when_the_first_event_comes_at_the_midpoint():
+    # found by a review: l4 sees l1 l2 at a right angle, so on the slide from O toward the
+    # midpoint M of l1 l2 its tie with them comes at M itself, where the slide back has no
+    # direction; the robot goes back from M by Algorithm 4, to the exact center
+    L = Landmarks.from_points([(-30, 0), (30, 0), (5, 15), (18, 24)])
+    world = World(L)
+    o = (Fraction(0), Fraction(-65, 3))
+    nav = Navigator(world.robot(start=o, keep_trajectory=False), farthest_start=True)
+    nav.circumcenter("l1", "l2", "l3")
+    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], ["l4"], 1) is None
+    assert world.position(nav.robot) == o
+    assert nav.midpoint_reading("l1", "l2") is not None  # read at M, where it stood
+
+
 def test_past_center_needs_the_center_and_exact_readings():
     L = Landmarks.from_points([(0, 0), (10, 0), (4, 1), (6, -9), (21, 5), (-3, 8)])
     world = World(L)
@@ -208,3 +224,25 @@ def test_the_walk_in_convex_position_crosses_past_obtuse_centers(seed):
     assert isinstance(nav, _Sighted) and nav.crossed > 5 and plan.convex
     nav, plan = walked(_Sighted, generate(80, seed=seed))
     assert isinstance(nav, _Sighted) and nav.crossed == 0
+
+
+def test_sightings_stop_where_they_do_not_pay():
+    plan = WalkState(slides=True)
+    assert plan.sightings_pay()  # nothing tried yet
+    plan.sight_calls, plan.sight_hits = SIGHT_TRIAL - 1, 0
+    assert plan.sightings_pay()  # still on trial
+    plan.sight_calls = SIGHT_TRIAL
+    assert not plan.sightings_pay()
+    plan.sight_hits = math.ceil(SIGHT_RATE * SIGHT_TRIAL)
+    assert plan.sightings_pay()
+
+
+def test_on_an_integer_parabola_no_landmark_is_seen_past_an_obtuse_vertex():
+    # found by a review: on points (x, x^2) with integer x the walk saw none across in
+    # thousands of sightings; it stops after its trial, and is exact
+    rng = random.Random(4060)  # as the review drew them (seed 4, n = 60)
+    k = rng.choice([1, 3, 10, 50])
+    xs = rng.sample(range(-k * 60, k * 60 + 1), 60)
+    L = Landmarks.from_points([(float(x), float(x * x)) for x in xs])
+    _, plan = walked(_Sighted, L)
+    assert plan.convex and plan.sight_calls == SIGHT_TRIAL and plan.sight_hits == 0

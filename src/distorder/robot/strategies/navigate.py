@@ -31,7 +31,20 @@ from collections.abc import Callable, Container, Iterable, Iterator
 from itertools import islice
 from typing import Literal
 
-from .. import AWAY, TOWARD, ContradictionError, Equidistant, Joins, Primitive, Rest, Robot, When
+import numpy as np
+
+from .. import (
+    AWAY,
+    TOWARD,
+    ContradictionError,
+    Equidistant,
+    Joins,
+    Primitive,
+    Rest,
+    Robot,
+    StuckError,
+    When,
+)
 from ..sensor import Reading
 from .paper import (
     ACUTE,
@@ -165,19 +178,24 @@ a fifth against stopping only where the candidate is as near as an endpoint (dia
 runs of five sets: 4.91 to 3.19, 3.71 to 3.04, 4.74 to 3.32); 3 did a little less."""
 
 
-SWAPS = 64
+SWAPS = 256
 """Landmarks nearest the midpoint ``M`` of ``AB`` among which :meth:`Navigator._cross`
 looks for pairs whose order at ``M`` and at the center of ``ABC`` differ (step (5)), of
 which the slide tracks the pairs of most promise, :data:`SWAP_LABELS` landmarks in all,
 and :data:`SWAP_WATCH` of the first landmarks outside its circle beside ``C`` and ``D``:
 all tracked, where a slide without pairs watches :data:`TRACKED` at the cost of two
-(:class:`~distorder.robot.motion.Joins`). Diagnostic runs with pairs in every side test,
-convex n = 300, seed 1, path over the circumcenter MST: 199 without pairs; with all the
-pairs among the nearest 8, 16, 32, 64, all tracked, and 64 watched: 198, 173, 133, 122
-(ten times the wall time); of 64, the pairs of 8 landmarks and 16 watched: 123 (4
-watched: a slide on the far side passed the neighbour, uniform n = 100, seed 1, 2.89 to
-3.93). The walk uses them in Fact 10's tests only (``swaps``): 125."""
-SWAP_LABELS = 8
+(:class:`~distorder.robot.motion.Joins`). The walk uses them in Fact 10's tests only
+(``swaps``), where a pair's tie near ``M`` ends a corner's test near the hull, not back
+at the center. Diagnostic runs, convex n = 300, seeds 1-3, path over the circumcenter MST
+with 8 of 64 landmarks: 25.9, 30.5, 36.7; 16 of 128: 21.4, 22.0, 29.5; 16 of 256: 21.1,
+20.5, 28.8 (no better with 512, or 32 of them); n = 1,000, seed 1: 73.0, 30.6, 23.5 (21.7
+with 512, at twice the CPU time), 6.4 s of CPU with 64, 8.8 s with 256 (the pairs are
+found by array operations over the ranks); uniform and clustered n = 50 to 1,000, seeds
+1-10: the same paths to two decimals. Earlier, with pairs in every side test (convex n =
+300, seed 1: 199 without pairs, 122 with those of 64 landmarks, at ten times the wall
+time), 4 watched let a slide on the far side pass the neighbour (uniform n = 100, seed 1,
+2.89 to 3.93)."""
+SWAP_LABELS = 16
 """See :data:`SWAPS`."""
 SWAP_WATCH = 16
 """See :data:`SWAPS`."""
@@ -196,25 +214,30 @@ def _swaps(
     [('y', 'z'), ('y', 'w')]
     """
     first = [x for x in islice((x for x in m if x not in skip), k)]
-    pairs = [
-        (y, z)
-        for i, y in enumerate(first)
-        for z in first[i + 1 :]
-        if m.closer(y, z) and at_o.closer(z, y)
-    ]
+    # the pairs in order (Y before Z in ``first``), as integer arrays of their indices
+    i, j = np.triu_indices(len(first), 1)
+    rank_m = np.array([m.rank(x) for x in first], dtype=np.int64)  # (ties share a rank)
+    rank_o = np.array([at_o.rank(x) for x in first], dtype=np.int64)
+    swapped = (rank_m[i] < rank_m[j]) & (rank_o[j] < rank_o[i])
+    i, j = i[swapped], j[swapped]
     if not labels:
-        return pairs
-    at = {x: i for i, x in enumerate(first)}
-    o = {x: at_o.position(x) for x in first}
+        return [(first[a], first[b]) for a, b in zip(i.tolist(), j.tolist(), strict=True)]
+    o = np.array([at_o.position(x) for x in first], dtype=np.int64)
     # nearly tied at M, far apart at O: their tie is nearest M
-    pairs.sort(key=lambda p: (at[p[1]] - at[p[0]]) / (o[p[0]] - o[p[1]]))
+    order = np.argsort((j - i) / (o[i] - o[j]), kind="stable")
+    i, j = i[order], j[order]
     got: list[tuple[str, str]] = []
-    seen: set[str] = set()
-    for y, z in pairs:
-        if len(seen | {y, z}) > labels:
+    seen: set[int] = set()
+    for at, (a, b) in enumerate(zip(i.tolist(), j.tolist(), strict=True)):
+        if len(seen | {a, b}) > labels:
             continue
-        got.append((y, z))
-        seen.update((y, z))
+        got.append((first[a], first[b]))
+        seen.update((a, b))
+        if len(seen) == labels:  # full: the rest that fit are the pairs within it
+            inside = np.isin(i[at + 1 :], list(seen)) & np.isin(j[at + 1 :], list(seen))
+            rest = zip(i[at + 1 :][inside].tolist(), j[at + 1 :][inside].tolist(), strict=True)
+            got.extend((first[a], first[b]) for a, b in rest)
+            break
     return got
 
 
@@ -714,6 +737,11 @@ class Navigator:
             self._midpoint(A, B, (A, B))
         return None
 
+    def at_center(self, A: str, B: str, C: str) -> bool:
+        """Whether the robot can rest (exact readings) and stands exactly at the center of
+        circle(ABC) (one reading of the three)."""
+        return self._at_center(A, B, C)
+
     def _at_center(self, A: str, B: str, C: str) -> bool:
         """Whether the robot can rest (exact readings) and stands exactly at the center of
         circle(ABC), where :meth:`from_center` and :meth:`nearer_to` start."""
@@ -868,7 +896,11 @@ class Navigator:
             return None  # (inexact readings)
         if not q.closer(C, A):
             return False  # acute: on the way from O to M
-        self.robot.run(_away_nearer(A, B), Equidistant(A, B, C), track=abc)  # back to O
+        try:  # back to O
+            self.robot.run(_away_nearer(A, B), Equidistant(A, B, C), track=abc)
+        except StuckError:  # the event came at M itself, where that slide has no direction:
+            self._rested(A, B, (A, B))  # the robot felt it could not move; from M, Algorithm 4
+            obtuse_from_midpoint(self.robot, A, C, B)
         for X in islice((x for x in candidates if x not in abc), tries):
             r = self.seen_from(X, abc, watch)
             if r is None:

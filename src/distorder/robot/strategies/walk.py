@@ -422,6 +422,8 @@ class WalkState:
         self.convex = False  # in convex mode for good (convex_mode)
         self.inner = False  # a landmark's fan of known triangles has closed
         self.came_from: dict[Triangle, Triangle] = {}  # the triangle each was crossed from
+        self.sight_calls = 0  # edges across an obtuse angle where Fact 15 sighted
+        self.sight_hits = 0  # and those it crossed
         self._unplaced: set[str] | None = None
 
     @classmethod
@@ -556,6 +558,14 @@ class WalkState:
         """Whether :meth:`convex_mode` holds for good (its second rule, which it latches in
         :attr:`convex` when asked)."""
         return self.convex_mode() and self.convex
+
+    def sightings_pay(self) -> bool:
+        """Whether the crossings of Fact 15 are still tried: through the first
+        :data:`SIGHT_TRIAL` edges across an obtuse angle where it sighted, and then while it
+        crossed at least :data:`SIGHT_RATE` of them (a
+        planning rule, which decides nothing: where few landmarks are ever seen past an
+        obtuse vertex, each try is a short motion for nothing)."""
+        return self.sight_calls < SIGHT_TRIAL or self.sight_hits >= SIGHT_RATE * self.sight_calls
 
     def watch(
         self, nav: Navigator, rank: Reading, A: str, B: str, D: str, eliminated: Eliminated
@@ -861,6 +871,11 @@ SIGHTINGS = 24
 cross is obtuse, in convex mode for good (Fact 15, :func:`sighting_candidates`): each is a
 short motion to the first event and back (diagnostic runs, convex n = 300, seeds 1-10:
 median path over the circumcenter MST 29.3 with 12, 29.1 with 24)."""
+SIGHT_TRIAL = 20
+"""Crossings of Fact 15 tried before :meth:`WalkState.sightings_pay` judges them."""
+SIGHT_RATE = 0.25
+"""The least share of them that must cross for more to be tried (see
+:meth:`WalkState.sightings_pay`)."""
 SIGHT_SCAN = 64
 """The fewest of the farthest landmarks from a center among which
 :func:`sighting_candidates` chooses (half of all, where that is more)."""
@@ -959,7 +974,7 @@ def across(
         # Fact 14: from the center of ABC, on the way to the midpoint
         watch = outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
         resume = False
-        if plan.for_good():  # Fact 15: across an edge whose opposite angle is obtuse
+        if plan.for_good() and plan.sightings_pay():  # Fact 15: across an obtuse angle
             nav.goto_center(A, B, C)
             prev = plan.came_from.get(triple(A, B, C))
             past = nav.past_center(
@@ -973,7 +988,10 @@ def across(
                 ),
                 SIGHTINGS,
             )
+            if isinstance(past, tuple) or (past is None and nav.at_center(A, B, C)):
+                plan.sight_calls += 1  # the angle obtuse: a landmark seen across, or none
             if isinstance(past, tuple):
+                plan.sight_hits += 1
                 plan.interior += 1
                 (D,) = set(past) - {A, B}
                 return descend(nav, A, B, D, at_c)  # Fact 5 from circle(ABD)
