@@ -31,8 +31,6 @@ from collections.abc import Callable, Container, Iterable, Iterator
 from itertools import islice
 from typing import Literal
 
-import numpy as np
-
 from .. import (
     AWAY,
     TOWARD,
@@ -214,30 +212,28 @@ def _swaps(
     [('y', 'z'), ('y', 'w')]
     """
     first = [x for x in islice((x for x in m if x not in skip), k)]
-    # the pairs in order (Y before Z in ``first``), as integer arrays of their indices
-    i, j = np.triu_indices(len(first), 1)
-    rank_m = np.array([m.rank(x) for x in first], dtype=np.int64)  # (ties share a rank)
-    rank_o = np.array([at_o.rank(x) for x in first], dtype=np.int64)
-    swapped = (rank_m[i] < rank_m[j]) & (rank_o[j] < rank_o[i])
-    i, j = i[swapped], j[swapped]
+    rank_m = [m.rank(x) for x in first]  # (tied labels share a rank: strict order only)
+    rank_o = [at_o.rank(x) for x in first]
+    pairs = [
+        (i, j)
+        for i, (ri, oi) in enumerate(zip(rank_m, rank_o, strict=True))
+        for j in range(i + 1, len(first))
+        if ri < rank_m[j] and rank_o[j] < oi
+    ]
     if not labels:
-        return [(first[a], first[b]) for a, b in zip(i.tolist(), j.tolist(), strict=True)]
-    o = np.array([at_o.position(x) for x in first], dtype=np.int64)
+        return [(first[i], first[j]) for i, j in pairs]
+    o = [at_o.position(x) for x in first]
     # nearly tied at M, far apart at O: their tie is nearest M
-    order = np.argsort((j - i) / (o[i] - o[j]), kind="stable")
-    i, j = i[order], j[order]
+    pairs.sort(key=lambda p: (p[1] - p[0]) / (o[p[0]] - o[p[1]]))
     got: list[tuple[str, str]] = []
     seen: set[int] = set()
-    for at, (a, b) in enumerate(zip(i.tolist(), j.tolist(), strict=True)):
-        if len(seen | {a, b}) > labels:
+    for i, j in pairs:
+        if len(seen) == labels and not (i in seen and j in seen):
+            continue  # (full: only pairs within it fit)
+        if len(seen | {i, j}) > labels:
             continue
-        got.append((first[a], first[b]))
-        seen.update((a, b))
-        if len(seen) == labels:  # full: the rest that fit are the pairs within it
-            inside = np.isin(i[at + 1 :], list(seen)) & np.isin(j[at + 1 :], list(seen))
-            rest = zip(i[at + 1 :][inside].tolist(), j[at + 1 :][inside].tolist(), strict=True)
-            got.extend((first[a], first[b]) for a, b in rest)
-            break
+        got.append((first[i], first[j]))
+        seen.update((i, j))
     return got
 
 

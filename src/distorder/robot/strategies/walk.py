@@ -866,11 +866,15 @@ def nearest_candidate(
     return best, seen > 0
 
 
-SIGHTINGS = 24
+SIGHTINGS = 96
 """Landmarks sighted at most from the center of a triangle whose angle opposite the edge to
 cross is obtuse, in convex mode for good (Fact 15, :func:`sighting_candidates`): each is a
-short motion to the first event and back (diagnostic runs, convex n = 300, seeds 1-10:
-median path over the circumcenter MST 29.3 with 12, 29.1 with 24)."""
+short motion to the first event and back, and a crossing that sees none goes by the
+midpoint, a trip of about the width of the set. Diagnostic runs, path over the circumcenter
+MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6, 28.7 with 48; 20.7,
+17.7, 25.9 with 96 (and with 200); n = 1,000, seed 1: 23.5, 21.8, 17.0 (16.8). Points
+``(x, x^2)`` with integer ``x``, where none is seen across (the trial of
+:meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8."""
 SIGHT_TRIAL = 20
 """Crossings of Fact 15 tried before :meth:`WalkState.sightings_pay` judges them."""
 SIGHT_RATE = 0.25
