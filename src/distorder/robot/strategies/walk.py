@@ -197,9 +197,10 @@ side no landmark joins a circle through the edge before its third vertex does, s
 triangle's circle is empty; Fact 10's corner tests end sooner, at a pair's tie). In convex
 position the tries at hull edges, trips from the medial axis out to the hull and back, were
 most of the path until :func:`longer_first` (convex n = 300, seed 1: 3,441 then, of which
-Fact 10's tour 716 and the 128 chords crossed from a center beyond them 1,860; 2,022 with
-Fact 15, of which the tour 717, the 109 chords crossed past their center 61, 3 more with no
-landmark seen across 37 and 17 before the latch 320; see ``hull_slides`` in
+Fact 10's tour 716 and the 128 chords crossed from a center beyond them 1,860; 1,615 with
+Fact 15 and the pairs of more landmarks in Fact 10's tests
+(:data:`~distorder.robot.strategies.navigate.SWAPS`), of which the tour 343, the 112 chords
+crossed past their center 65 and 17 before the latch 320; see ``hull_slides`` in
 ``benchmarks/bench_paths.py`` for what a trip per hull edge costs). An edge whose known
 triangle has its center beyond the edge (the angle opposite obtuse) is crossed, unless Fact
 15 sees a landmark across it, by a trip from that center to the edge's midpoint and back out
