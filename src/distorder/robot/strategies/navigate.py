@@ -187,8 +187,9 @@ all tracked, where a slide without pairs watches :data:`TRACKED` at the cost of 
 at the center. Diagnostic runs, convex n = 300, seeds 1-3, path over the circumcenter MST
 with 8 of 64 landmarks: 25.9, 30.5, 36.7; 16 of 128: 21.4, 22.0, 29.5; 16 of 256: 21.1,
 20.5, 28.8 (no better with 512, or 32 of them); n = 1,000, seed 1: 73.0, 30.6, 23.5 (21.7
-with 512, at twice the CPU time), 6.4 s of CPU with 64, 8.8 s with 256 (the pairs are
-found by array operations over the ranks); uniform and clustered n = 50 to 1,000, seeds
+with 512, at twice the CPU time), 6.4 s of CPU with 64, 9.5 s with 256 (the pairs found
+over ranks read once, not by comparing readings pair by pair: 37 s so); uniform and
+clustered n = 50 to 1,000, seeds
 1-10: the same paths to two decimals. Earlier, with pairs in every side test (convex n =
 300, seed 1: 199 without pairs, 122 with those of 64 landmarks, at ten times the wall
 time), 4 watched let a slide on the far side pass the neighbour (uniform n = 100, seed 1,
