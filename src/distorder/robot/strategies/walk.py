@@ -876,8 +876,11 @@ MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6, 28.7 with 
 17.7, 25.9 with 96 (and with 200); n = 1,000, seed 1: 23.5, 21.8, 17.0 (16.8). Points
 ``(x, x^2)`` with integer ``x``, where none is seen across (the trial of
 :meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8."""
-SIGHT_TRIAL = 20
-"""Crossings of Fact 15 tried before :meth:`WalkState.sightings_pay` judges them."""
+SIGHT_TRIAL = 10
+"""Edges across an obtuse angle where Fact 15 sighted, before :meth:`WalkState.sightings_pay`
+judges them (a review's mirrored integer parabola, n = 300: path over the circumcenter MST
+4.23 without Fact 15, 4.73 with a trial of 20, 4.39 with 10; convex and circle paths the
+same with either, n = 100 and 300, diagnostic runs)."""
 SIGHT_RATE = 0.25
 """The least share of them that must cross for more to be tried (see
 :meth:`WalkState.sightings_pay`)."""
