@@ -146,7 +146,7 @@ three are tied or the robot rests at the midpoint of the side opposite an obtuse
 then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first (and, rarely,
 the vertex :func:`longer_first`'s short motion heads to, where it meets no event before
 it: 10 of 7,660 of them on the convex and circle layouts, n = 50 to 300, seeds 1-10, and
-none of Fact 15's 6,184 toward other landmarks there), and
+none of Fact 15's 7,463 toward other landmarks there), and
 needs no angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
 
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
