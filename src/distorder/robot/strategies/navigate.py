@@ -229,8 +229,6 @@ def _swaps(
     got: list[tuple[str, str]] = []
     seen: set[int] = set()
     for i, j in pairs:
-        if len(seen) == labels and not (i in seen and j in seen):
-            continue  # (full: only pairs within it fit)
         if len(seen | {i, j}) > labels:
             continue
         got.append((first[i], first[j]))
@@ -246,6 +244,27 @@ def _away_nearer(A: str, B: str) -> Callable[[Reading], Primitive]:
         return AWAY(A) if r.closer(A, B) else AWAY(B)
 
     return policy
+
+
+def _toward_farther(A: str, B: str) -> Callable[[Reading], Primitive]:
+    """TOWARD the farther of ``A`` and ``B``: on their bisector, a slide toward their
+    midpoint, where it comes to rest (Proposition 1, Lemma 1')."""
+
+    def policy(r: Reading) -> Primitive:
+        return TOWARD(B) if r.closer(A, B) else TOWARD(A)
+
+    return policy
+
+
+def _one_of_each_tie(r: Reading, labels: Iterable[str]) -> list[str]:
+    """``labels`` (once each, in order) without those tied in ``r`` with one kept before:
+    a pair mirrored across a bisector is tied all along it, a tie no slide along it breaks
+    (see :meth:`Navigator._outward`)."""
+    kept: list[str] = []
+    for x in dict.fromkeys(labels):
+        if not any(r.equidistant(x, y) for y in kept):
+            kept.append(x)
+    return kept
 
 
 def outside(
@@ -408,14 +427,10 @@ class Navigator:
         here = frozenset((X, Z))
         if self.exact and self._at == (here, self._moves()):
             return
-        if self.farthest_start:
-
-            def farther(r: Reading) -> Primitive:
-                return TOWARD(Z) if r.closer(X, Z) else TOWARD(X)
-
-            if self.robot.run(farther, Rest(), track=(X, Z)).equidistant(X, Z):
-                self._at = (here, self._moves())
-                return  # (the polling engine feels rest near the midpoint: on from there)
+        farther = _toward_farther(X, Z)
+        if self.farthest_start and self.robot.run(farther, Rest(), track=(X, Z)).equidistant(X, Z):
+            self._at = (here, self._moves())
+            return  # (the polling engine feels rest near the midpoint: on from there)
         if self.robot.sense(track=(X, Z)).closer(Z, X):
             X, Z = Z, X
         self.robot.toward(X, track=track)
@@ -613,10 +628,7 @@ class Navigator:
         # few most likely to leave last (those first in ``near``, as in Fact 5's descent);
         # if another is still inside where they have left, the descent goes on from there
         tracked = inside.nearest(near, track) if near is not None else inside.head(track)
-        here = self.robot.sense(track=tracked)
-        tracked = [
-            x for i, x in enumerate(tracked) if not any(here.equidistant(x, y) for y in tracked[:i])
-        ]
+        tracked = _one_of_each_tie(self.robot.sense(track=tracked), tracked)
         leaving = set(tracked)
 
         def policy(r: Reading) -> Primitive:
@@ -707,12 +719,10 @@ class Navigator:
         the last tracked one leaves, and the inside strictly shrinks. The motion ends: at
         ``M`` at the latest, where the two directions cancel (Lemma 1').
         """
-        if not resume and not self._at_center(A, B, C):
+        if not resume and not self.at_center(A, B, C):
             return None
         watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
-
-        def farther(r: Reading) -> Primitive:
-            return TOWARD(B) if r.closer(A, B) else TOWARD(A)
+        farther = _toward_farther(A, B)
 
         # the slide keeps A and B tied: the watched are compared with A only (Joins)
         stop = Joins(A, *watch, rest=True)
@@ -736,12 +746,8 @@ class Navigator:
 
     def at_center(self, A: str, B: str, C: str) -> bool:
         """Whether the robot can rest (exact readings) and stands exactly at the center of
-        circle(ABC) (one reading of the three)."""
-        return self._at_center(A, B, C)
-
-    def _at_center(self, A: str, B: str, C: str) -> bool:
-        """Whether the robot can rest (exact readings) and stands exactly at the center of
-        circle(ABC), where :meth:`from_center` and :meth:`nearer_to` start."""
+        circle(ABC), where :meth:`from_center`, :meth:`seen_from` and :meth:`past_center`
+        start (one reading of the three)."""
         return self.farthest_start and self.robot.sense(track=(A, B, C)).equidistant(A, B, C)
 
     def goto_center(self, A: str, B: str, C: str) -> None:
@@ -750,7 +756,7 @@ class Navigator:
         the robot cannot rest (inexact readings). No navigation is counted: the reading
         there is remembered (the walk goes back to a triangle it knows, to cross an edge
         of it from its center)."""
-        if self.farthest_start and not self._at_center(A, B, C):
+        if self.farthest_start and not self.at_center(A, B, C):
             self._from_here((A, B, C))
 
     def seen_from(self, X: str, abc: tuple[str, str, str], watch: Iterable[str]) -> Reading | None:
@@ -782,7 +788,7 @@ class Navigator:
         >>> r.in_order(["l1", "l2", "l3"]), world.position(nav.robot)  # back at the center
         (['l3', 'l2', 'l1'], (Fraction(3, 1), Fraction(11, 8)))
         """
-        if not self._at_center(*abc):
+        if not self.at_center(*abc):
             return None
         track = tuple(dict.fromkeys((*abc, X, *watch)))
         events = self.robot.counters.sensor_events
@@ -868,24 +874,14 @@ class Navigator:
         empty). So only landmarks of the far side join, ``X`` at ``t_X`` at the latest,
         and the circle where the slide stops holds only landmarks of the far side.
         """
-        if not self._at_center(A, B, C):
+        if not self.at_center(A, B, C):
             return None
         abc = (A, B, C)
-
-        def farther(r: Reading) -> Primitive:
-            return TOWARD(B) if r.closer(A, B) else TOWARD(A)
-
-        # of landmarks tied at O, one: a pair mirrored across the bisector is tied all
-        # along it, a tie no slide along it breaks (see _outward)
-        at = self.robot.sense(track=tuple(dict.fromkeys((A, B, C, *watch))))
-        kept: list[str] = []
-        for x in dict.fromkeys(watch):
-            if x not in abc and not any(at.equidistant(x, y) for y in kept):
-                kept.append(x)
+        others = [x for x in watch if x not in abc]
+        kept = _one_of_each_tie(self.robot.sense(track=(*abc, *others)), others)  # (at O)
         events = self.robot.counters.sensor_events
-        track = (A, B, C, *kept)
         off = When(lambda r: not r.equidistant(A, C), rest=True)  # (tied on it at O only)
-        q = self.robot.run(farther, off, track=track)
+        q = self.robot.run(_toward_farther(A, B), off, track=(*abc, *kept))
         if self.robot.counters.sensor_events == events:  # at rest at M, no event before
             self._rested(A, B, (A, B))
             return None
