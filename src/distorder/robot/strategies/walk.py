@@ -867,7 +867,7 @@ def nearest_candidate(
     return best, seen > 0
 
 
-SIGHTINGS = 96
+SIGHTINGS = 200
 """Landmarks sighted at most from the center of a triangle whose angle opposite the edge to
 cross is obtuse, in convex mode for good (Fact 15, :func:`sighting_candidates`): each is a
 short motion to the first event and back, and a crossing that sees none goes by the
@@ -875,7 +875,13 @@ midpoint, a trip of about the width of the set. Diagnostic runs, path over the c
 MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6, 28.7 with 48; 20.7,
 17.7, 25.9 with 96 (and with 200); n = 1,000, seed 1: 23.5, 21.8, 17.0 (16.8). Points
 ``(x, x^2)`` with integer ``x``, where none is seen across (the trial of
-:meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8."""
+:meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8.
+With 96, convex n = 300, seeds 1, 4 and 10, crossed 3 of 182 chords across an obtuse
+angle by their midpoint where a landmark across came 103 to 112 places down the list of
+candidates (the first place for half of the others; a world-side count); with 200
+the largest path of seeds 1-10 fell from 32.4 to 31.7 times the MST and seed 10's from 28.0
+to 26.7, the others the same, in the same CPU time (convex n = 1,000, seeds 2 and 4:
+18.0 s of CPU with either)."""
 SIGHT_TRIAL = 10
 """Edges across an obtuse angle where Fact 15 sighted, before :meth:`WalkState.sightings_pay`
 judges them (a review's mirrored integer parabola, n = 300: path over the circumcenter MST
