@@ -15,6 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from distorder import learn
+from distorder.robot.strategies import walk as walk_module
 from distorder.robot.strategies.navigate import Inside, Navigator
 from distorder.robot.strategies.result import Triangle
 from distorder.robot.strategies.walk import (
@@ -146,6 +147,38 @@ def test_pairs_ties_end_the_hull_tests_near_the_hull_in_convex_position():
     plan = WalkState(slides=True)
     assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
     assert nav.short > 10  # Fact 10's tests, told short of the triangle's center
+
+
+# a fuzz run's mirrored integer parabola: points of y = x^2, nearly collinear along the hull
+MIRRORED_PARABOLA = [
+    (-103, 10609), (-87, 7569), (-85, 7225), (-83, 6889), (-82, 6724), (-53, 2809),
+    (-52, 2704), (-49, 2401), (-29, 841), (-26, 676), (-20, 400), (20, 400), (29, 841),
+    (37, 1369), (49, 2401), (53, 2809), (62, 3844), (82, 6724), (85, 7225), (86, 7396),
+    (87, 7569), (101, 10201), (103, 10609),
+]  # fmt: skip
+
+
+def test_a_corner_the_slide_from_one_edge_cannot_tell_is_told_from_the_other(monkeypatch):
+    # Fact 10 at a boundary corner v between u and w: where the side test by a slide from
+    # the midpoint of uv tells nothing (its premise fails), the slide from the midpoint of
+    # vw tells the same turn; the robot went out to the center of circle(uvw) instead, far
+    # out for three nearly collinear hull vertices. Exact either way (each verdict checked),
+    # and far shorter with the second edge than with the first edge's slide alone
+    L = Landmarks.from_points(MIRRORED_PARABOLA)
+    corner_slide = walk_module._corner_slide
+    paths = []
+    for edges in (2, 1):
+        if edges == 1:  # the slide from the first edge only: as before
+            monkeypatch.setattr(
+                walk_module,
+                "_corner_slide",
+                lambda nav, a, v, c, y, at_y, near: (
+                    None if at_y is None else corner_slide(nav, a, v, c, y, at_y, near)
+                ),
+            )
+        nav, _ = walked(_Checked, L)
+        paths.append(nav.world.path_length(nav.robot))
+    assert 10 * paths[0] < paths[1]
 
 
 def test_slides_decide_sides_on_larger_sets():

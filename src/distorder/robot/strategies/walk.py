@@ -1214,28 +1214,54 @@ def certify_hull(
         u, w, X, Z = test
         i = at[v]
         at_x = nav.circumcenter(u, v, X)
-        # the midpoint of uv: remembered, or visited now (Lemma 1', from the last one:
-        # along the boundary, the next is near) where the robot can rest there
-        m = None
-        if slides:
-            m = nav.midpoint(u, v) if nav.farthest_start else nav.midpoint_reading(u, v)
-        if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
-            diametral = Inside(m, (u, v))
-            near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
-            more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
-            more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
-            got = nav.cross(u, v, X, w, at_x, more, swaps=True)
-            if got is not None:
-                far_side, what = got
-                if not far_side:
-                    continue  # w on X's side of uv: the angle at v is less than 180 degrees
-                assert isinstance(what, tuple)
-                (Y,) = set(what) - {u, v}
-                return descend(nav, u, v, Y, at_x)  # across uv: Fact 5 from circle(uvY)
+        near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
+        # the side test by a slide from the midpoint of uv, near the hull; where it tells
+        # nothing there (its premise fails), the same turn from the midpoint of vw, before
+        # the center of circle(uvw), far out where u, v and w are nearly collinear
+        verdict = None
+        for a, c, y, at_y in ((u, w, X, at_x), (w, u, Z, None)) if slides else ():
+            verdict = _corner_slide(nav, a, v, c, y, at_y, near_v)
+            if verdict is not None:
+                break
+        if verdict is True:
+            continue  # the angle at v is less than 180 degrees
+        if verdict is not None:
+            return verdict  # across uv or vw: the triangle there
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
+
+
+def _corner_slide(
+    nav: Navigator, a: str, v: str, c: str, y: str, at_y: Reading | None, near_v: list[str]
+) -> Literal[True] | Triangle | None:
+    """Fact 10's test of the corner at boundary vertex ``v`` from its edge ``av`` (``avy`` a
+    known triangle, ``c`` the other neighbour of ``v`` on the boundary), by the side test of
+    Fact 13, a slide from the midpoint of ``av`` (remembered, or visited now by Lemma 1'
+    from the last one: along the boundary, the next is near): True if ``c`` is on ``y``'s
+    side of ``av`` (the angle at ``v`` is less than 180 degrees), the Delaunay triangle
+    across ``av`` if ``c`` is not (Fact 5 from the circle where the slide ends), None if the
+    slide tells nothing (the robot cannot rest at the midpoint, or the premise of Fact 13
+    fails there). Either edge at ``v`` tells the same turn of the boundary. ``at_y``: the
+    reading at the center of ``avy`` (None: read from memory, or reached, when needed)."""
+    m = nav.midpoint(a, v) if nav.farthest_start else nav.midpoint_reading(a, v)
+    if m is None:
+        return None
+    if at_y is None:
+        at_y = nav.circumcenter(a, v, y)  # remembered in the walk: no motion
+    diametral = Inside(m, (a, v))
+    more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
+    more = [x for x in dict.fromkeys(more) if x not in (a, v, c, y)]
+    got = nav.cross(a, v, y, c, at_y, more, swaps=True)
+    if got is None:
+        return None
+    far_side, what = got
+    if not far_side:
+        return True
+    assert isinstance(what, tuple)
+    (Y,) = set(what) - {a, v}
+    return descend(nav, a, v, Y, at_y)  # across av: Fact 5 from circle(avY)
 
 
 def _acute(nav: Navigator, A: str, B: str, C: str) -> bool:
