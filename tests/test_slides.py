@@ -166,16 +166,17 @@ def test_a_corner_the_slide_from_one_edge_cannot_tell_is_told_from_the_other(mon
     # and far shorter with the second edge than with the first edge's slide alone
     L = Landmarks.from_points(MIRRORED_PARABOLA)
     corner_slide = walk_module._corner_slide
+    last: list[tuple[str, str, str]] = []
+
+    def first_edge_only(nav, a, v, c, y, near):  # type: ignore[no-untyped-def]
+        second = last[-1:] == [(c, v, a)]  # the same corner, from its other edge
+        last.append((a, v, c))
+        return None if second else corner_slide(nav, a, v, c, y, near)
+
     paths = []
     for edges in (2, 1):
         if edges == 1:  # the slide from the first edge only: as before
-            monkeypatch.setattr(
-                walk_module,
-                "_corner_slide",
-                lambda nav, a, v, c, y, at_y, near: (
-                    None if at_y is None else corner_slide(nav, a, v, c, y, at_y, near)
-                ),
-            )
+            monkeypatch.setattr(walk_module, "_corner_slide", first_edge_only)
         nav, _ = walked(_Checked, L)
         paths.append(nav.world.path_length(nav.robot))
     assert 10 * paths[0] < paths[1]

@@ -878,7 +878,7 @@ MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6, 28.7 with 
 :meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8.
 With 96, convex n = 300, seeds 1, 4 and 10, crossed 3 of 182 chords across an obtuse
 angle by their midpoint where a landmark across came 103 to 112 places down the list of
-candidates (the first place for half of the others; a world-side count); with 200
+candidates (within the first two places for half of the others; a world-side count); with 200
 the largest path of seeds 1-10 fell from 32.4 to 31.7 times the MST and seed 10's from 28.0
 to 26.7, the others the same, in the same CPU time (convex n = 1,000, seeds 2 and 4:
 18.0 s of CPU with either)."""
@@ -1219,10 +1219,10 @@ def certify_hull(
         # nothing there (its premise fails), the same turn from the midpoint of vw, before
         # the center of circle(uvw), far out where u, v and w are nearly collinear
         verdict = None
-        for a, c, y, at_y in ((u, w, X, at_x), (w, u, Z, None)) if slides else ():
-            verdict = _corner_slide(nav, a, v, c, y, at_y, near_v)
-            if verdict is not None:
-                break
+        if slides:
+            verdict = _corner_slide(nav, u, v, w, X, near_v)
+            if verdict is None:
+                verdict = _corner_slide(nav, w, v, u, Z, near_v)
         if verdict is True:
             continue  # the angle at v is less than 180 degrees
         if verdict is not None:
@@ -1234,7 +1234,7 @@ def certify_hull(
 
 
 def _corner_slide(
-    nav: Navigator, a: str, v: str, c: str, y: str, at_y: Reading | None, near_v: list[str]
+    nav: Navigator, a: str, v: str, c: str, y: str, near_v: list[str]
 ) -> Literal[True] | Triangle | None:
     """Fact 10's test of the corner at boundary vertex ``v`` from its edge ``av`` (``avy`` a
     known triangle, ``c`` the other neighbour of ``v`` on the boundary), by the side test of
@@ -1243,13 +1243,11 @@ def _corner_slide(
     side of ``av`` (the angle at ``v`` is less than 180 degrees), the Delaunay triangle
     across ``av`` if ``c`` is not (Fact 5 from the circle where the slide ends), None if the
     slide tells nothing (the robot cannot rest at the midpoint, or the premise of Fact 13
-    fails there). Either edge at ``v`` tells the same turn of the boundary. ``at_y``: the
-    reading at the center of ``avy`` (None: read from memory, or reached, when needed)."""
+    fails there). Either edge at ``v`` tells the same turn of the boundary."""
     m = nav.midpoint(a, v) if nav.farthest_start else nav.midpoint_reading(a, v)
     if m is None:
         return None
-    if at_y is None:
-        at_y = nav.circumcenter(a, v, y)  # remembered in the walk: no motion
+    at_y = nav.circumcenter(a, v, y)  # remembered in the walk: no motion
     diametral = Inside(m, (a, v))
     more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
     more = [x for x in dict.fromkeys(more) if x not in (a, v, c, y)]
