@@ -204,7 +204,7 @@ def test_a_correct_slide_at_a_fine_delta_is_within_the_default_budget(monkeypatc
         robot.run(farther, Rest(), track=("a", "b"))
 
 
-@pytest.mark.parametrize(("seed", "delta"), [(1, 20.0), (14, 18.78)])
+@pytest.mark.parametrize(("seed", "delta"), [(22, 20.0), (14, 18.78)])
 def test_the_walk_misled_by_a_coarse_delta_stops_with_a_reason(seed, delta):
     """A walk on the polling engine whose stops are so far from the points it means that its
     readings contradict each other stops, with a ContradictionError naming the test it would

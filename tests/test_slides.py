@@ -11,7 +11,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from distorder import learn
@@ -30,7 +30,7 @@ from distorder.world.bounds import walk_lower_bound
 from distorder.world.landmarks import Landmarks, generate
 from distorder.world.verify import true_triangles
 
-from .conftest import grid, landmark_sets, mirrored_sets
+from .conftest import _small, general_position, grid, landmark_sets, mirrored_sets
 
 Point = tuple[Fraction, Fraction]
 
@@ -149,7 +149,8 @@ def test_pairs_ties_end_the_hull_tests_near_the_hull_in_convex_position():
     assert nav.short > 10  # Fact 10's tests, told short of the triangle's center
 
 
-# a fuzz run's mirrored integer parabola: points of y = x^2, nearly collinear along the hull
+# a fuzz run's mirrored integer parabola: points of y = x^2, nearly collinear along the hull,
+# with right angles (on y = x^2 the angle at (c, c^2) over (1 - c, .) and (-1 - c, .) is right)
 MIRRORED_PARABOLA = [
     (-103, 10609), (-87, 7569), (-85, 7225), (-83, 6889), (-82, 6724), (-53, 2809),
     (-52, 2704), (-49, 2401), (-29, 841), (-26, 676), (-20, 400), (20, 400), (29, 841),
@@ -158,28 +159,58 @@ MIRRORED_PARABOLA = [
 ]  # fmt: skip
 
 
-def test_a_corner_the_slide_from_one_edge_cannot_tell_is_told_from_the_other(monkeypatch):
-    # Fact 10 at a boundary corner v between u and w: where the side test by a slide from
-    # the midpoint of uv tells nothing (its premise fails), the slide from the midpoint of
-    # vw tells the same turn; the robot went out to the center of circle(uvw) instead, far
-    # out for three nearly collinear hull vertices. Exact either way (each verdict checked),
-    # and far shorter with the second edge than with the first edge's slide alone
+def test_right_angles_along_the_hull_are_told_by_slides(monkeypatch):
+    # (3c) of Navigator._cross in a walk: on a mirrored integer parabola, whose hull has
+    # right angles at the vertex across a short edge, the side tests across those edges are
+    # slides from the midpoint (each verdict checked), where before they were navigations to
+    # circle(ABD), far out for three nearly collinear hull vertices
     L = Landmarks.from_points(MIRRORED_PARABOLA)
-    corner_slide = walk_module._corner_slide
-    last: list[tuple[str, str, str]] = []
+    cross = Navigator._cross
 
-    def first_edge_only(nav, a, v, c, y, near):  # type: ignore[no-untyped-def]
-        second = last[-1:] == [(c, v, a)]  # the same corner, from its other edge
-        last.append((a, v, c))
-        return None if second else corner_slide(nav, a, v, c, y, near)
+    def no_right_angle(self, abcd, near, more, known, swaps=False):  # type: ignore[no-untyped-def]
+        m = self.midpoint_reading(abcd[0], abcd[1])
+        if m is not None and m.equidistant(abcd[0], abcd[2]):
+            return None  # (the premise as it was: a right angle at C excluded)
+        return cross(self, abcd, near, more, known, swaps)
 
-    paths = []
-    for edges in (2, 1):
-        if edges == 1:  # the slide from the first edge only: as before
-            monkeypatch.setattr(walk_module, "_corner_slide", first_edge_only)
-        nav, _ = walked(_Checked, L)
-        paths.append(nav.world.path_length(nav.robot))
-    assert 10 * paths[0] < paths[1]
+    nav, _ = walked(_Checked, L)
+    path = nav.world.path_length(nav.robot)
+    monkeypatch.setattr(Navigator, "_cross", no_right_angle)
+    nav, _ = walked(_Checked, L)
+    assert 10 * path < nav.world.path_length(nav.robot)
+
+
+# another fuzz run's mirrored integer parabola, where the walk probes deferred edges with
+# landmarks no known triangle holds yet
+PROBED_PARABOLA = [
+    (16, 256), (-16, 256), (-20, 400), (30, 900), (-30, 900), (31, 961), (33, 1089),
+    (-33, 1089), (38, 1444), (40, 1600), (-40, 1600), (48, 2304), (55, 3025), (-55, 3025),
+    (75, 5625), (81, 6561), (-81, 6561), (-83, 6889), (86, 7396), (-86, 7396), (102, 10404),
+    (103, 10609), (-103, 10609),
+]  # fmt: skip
+
+
+def test_a_probe_tests_its_side_by_a_slide_near_the_edge(monkeypatch):
+    # walk.probe_side: the side test of a missing landmark M across a deferred edge AB is
+    # the slide of Fact 13 from the midpoint of AB (each verdict checked), not a navigation
+    # to circle(ABM), whose center is far out when M is nearly collinear with A and B
+    L = Landmarks.from_points(PROBED_PARABOLA)
+    probe_side = walk_module.probe_side
+    probes: list[str] = []
+
+    def by_navigation(nav, plan, A, B, C, M):  # type: ignore[no-untyped-def]
+        probes.append(M)
+        plan.slides = False  # (Fact 3 at the center of circle(ABM), as before)
+        try:
+            return probe_side(nav, plan, A, B, C, M)
+        finally:
+            plan.slides = True
+
+    nav, _ = walked(_Checked, L)
+    path = nav.world.path_length(nav.robot)
+    monkeypatch.setattr(walk_module, "probe_side", by_navigation)
+    nav, _ = walked(_Checked, L)
+    assert probes and 5 * path < nav.world.path_length(nav.robot)
 
 
 def test_slides_decide_sides_on_larger_sets():
@@ -393,6 +424,32 @@ def test_fact14_a_right_angle_across_where_the_slide_rests_ends_at_the_midpoint(
     near = nav.circumcenter("l1", "l2", "l3")
     assert nav.from_center("l1", "l2", "l3", near, ["l4"]) == ("l1", "l2", "l4")
     assert world.position(nav.robot) == M
+
+
+_legs = st.tuples(st.integers(-12, 12), st.integers(-12, 12)).filter(lambda v: v != (0, 0))
+
+
+@settings(max_examples=80, deadline=None)
+@given(_legs, st.integers(1, 3), st.lists(st.tuples(_small, _small), min_size=1, max_size=4))
+def test_fact13_decides_a_side_across_the_hypotenuse_of_a_right_angle(leg, k, others):
+    # (3c) of Navigator._cross: a right angle at C puts the center of ABC at the midpoint
+    # M of AB; the slide from M still tells every other landmark's side of AB, checked
+    # against the exact orientation (a navigation to circle(ABD) was the only test before)
+    p, q = leg
+    A, B, C = (p, q), (-k * q, k * p), (0, 0)
+    L = general_position([(float(x), float(y)) for x, y in dict.fromkeys([A, B, C, *others])])
+    assume(L is not None and len(L) >= 4)
+    assert L is not None
+    P = _points(L)
+    a, b, c = (next(x for x in L.labels if P[x] == v) for v in (A, B, C))
+    assume(tuple(sorted((a, b, c))) in set(true_triangles(L)))  # circle(ABC) empty
+    nav = _Checked(World(L))
+    at_c = nav.circumcenter(a, b, c)
+    assert nav.world.position(nav.robot) == ((p - k * q) / 2, (q + k * p) / 2)  # M
+    nav.midpoint(a, b)
+    for d in (x for x in L.labels if x not in (a, b, c)):
+        assert nav.cross(a, b, c, d, at_c) is not None  # a verdict, checked by _Checked
+    assert nav.verdicts == len(L) - 3
 
 
 def test_the_descent_from_a_circle_centred_at_a_midpoint_is_not_a_slide():

@@ -208,8 +208,7 @@ def walk_lower_bound(
     (Fact 12: ``v`` is then at least as far as every landmark from that point), or reached
     the center of circle(uvw), where the three are tied, or proved ``w`` on the inner side
     of ``uv`` by a slide (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`),
-    which starts with the robot at the midpoint of ``uv`` (or ``u`` on the inner side of
-    ``vw``, from the midpoint of ``vw``). In the second, the hull edge
+    which starts with the robot at the midpoint of ``uv``. In the second, the hull edge
     ``uv`` was settled with ``w`` eliminated (or ``vw`` with ``u``): ``w`` was tried (the
     center of circle(uvw) reached), or lay inside a circle through ``u`` and ``v`` about a
     point the robot reached (Facts 4 and 11, and the circles where a slide stops: there

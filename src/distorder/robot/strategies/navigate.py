@@ -922,16 +922,16 @@ class Navigator:
         and ``B`` from the midpoint of ``AB`` (Fact 7's shortcut): no landmark is visited
         and, on ``C``'s side, no new circumcenter is reached.
 
-        Premise: the reading at the midpoint ``M`` of ``AB`` is remembered, the angle at
-        ``C`` is not right, ``D`` is outside the circle on diameter ``AB`` (its angle is
-        acute; inside, Fact 11 tells its side already), and either the angle at ``C`` is
-        obtuse or that circle is empty; and the robot can stand exactly at ``M`` (exact
-        ties: not on the polling engine, where it returns None after the visit). Otherwise
-        it returns None. ``near``: the reading at the center of ``ABC`` (to choose what to
-        track); ``more``: other landmarks to track (those inside the circle where a slide
-        starts are not, see (4)); ``known``:
-        landmarks known to be on ``C``'s side (not tracked where they cannot join, (4));
-        ``swaps``: whether step (5) may end a slide on ``C``'s side before ``O``.
+        Premise: the reading at the midpoint ``M`` of ``AB`` is remembered, ``D`` is outside
+        the circle on diameter ``AB`` (its angle is acute; inside, Fact 11 tells its side
+        already), and either the angle at ``C`` is obtuse or that circle is empty (it is,
+        for a right angle at ``C``: it is circle(ABC), see (3c)); and the robot can stand
+        exactly at ``M`` (exact ties: not on the polling engine, where it returns None after
+        the visit). Otherwise it returns None. ``near``: the reading at the center of
+        ``ABC`` (to choose what to track); ``more``: other landmarks to track (those inside
+        the circle where a slide starts are not, see (4)); ``known``: landmarks known to be
+        on ``C``'s side (not tracked where they cannot join, (4)); ``swaps``: whether step
+        (5) may end a slide on ``C``'s side before ``O``.
 
         Returns ``(False, inside)``: ``D`` is on ``C``'s side, and so is every landmark of
         ``inside`` (an :class:`Inside`, or None); ``(True, t)``: ``D`` is on the far side and
@@ -970,6 +970,15 @@ class Navigator:
         ``D`` and ``more``, stops where one of them joins: on ``C``'s side ``C`` first, at
         ``t_C`` (the robot is back at the center of ``ABC``); on the far side ``D`` at
         ``t_D`` at the latest, and whichever joins first is on the far side.
+
+        (3c) A right angle at ``C``: ``t_C = 0``, ``M`` is the center of ``ABC`` and the
+        circle on diameter ``AB`` is circle(ABC), empty; ``e`` is off ``M``, so ``t_e`` is
+        not 0, and (3a) holds as it stands: ``C`` inside at ``e`` iff ``t_e > 0`` (``D`` on
+        ``C``'s side, with everything inside: the far cap lies in circle(ABC)); else every
+        landmark of ``C``'s side is outside (``t_e < 0 < t_Y``), those inside are on the far
+        side and leave before ``M`` (``t_X < 0``), and with none inside the slide away
+        from ``M`` meets only the far side (``C`` joins only at ``t = 0``, behind it). (5)
+        has no pair: its two points are one.
 
         (3b) The angle at ``C`` obtuse: ``t_C < 0``; every landmark inside the circle on
         diameter ``AB`` is on ``C``'s side (Fact 11), so ``t_X < t_C`` on the far side. At
@@ -1026,9 +1035,10 @@ class Navigator:
         """
         A, B, C, D = abcd
         m = self.midpoint_reading(A, B)
-        if m is None or m.equidistant(A, C):
-            return None  # a right angle at C: the centre of ABC is M itself
-        diametral = Inside(m, (A, B))
+        if m is None:
+            return None
+        right = m.equidistant(A, C)  # (3c): M is the centre of ABC, t_C = 0
+        diametral = Inside(m, (A, B, C) if right else (A, B))
         obtuse = m.closer(C, A)
         if D in diametral or (diametral and not obtuse):
             return None  # D's side is known already (Fact 11)
@@ -1046,7 +1056,7 @@ class Navigator:
             if here.closer(here.first, A):  # some landmark inside, not C: t_e < 0
                 return True, self._slide(A, B, Inside(here, (A, B)), near, away=False, track=4)
             # (5): pairs whose tie lies between M and the center of ABC (remembered)
-            known_o = swaps and triple(A, B, C) in self.memory
+            known_o = swaps and not right and triple(A, B, C) in self.memory
             at_o = self.circumcenter(A, B, C) if known_o else None
             pairs = [] if at_o is None else _swaps(m, at_o, (A, B), SWAPS, SWAP_LABELS)
             if any(not full.closer(y, z) for y, z in pairs):

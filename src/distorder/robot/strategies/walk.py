@@ -90,25 +90,26 @@ vertex ``v`` so named: ``R`` lies in the hull, so its angle at a hull vertex is 
 hull's, less than 180 degrees. Free, like Facts 4 and 11.
 
 Fact 13 (side test by a slide). Fact 3's side test needs no navigation to circle(ABD) when
-the robot can stand exactly at the midpoint ``M`` of ``AB`` and the right angle at ``C`` is
-excluded: it moves toward ``D`` until ``D`` is as near as ``A`` or ``B``, then toward the
-farther of the two until they are tied, which puts it on the bisector of ``AB`` strictly on
-``D``'s side of the line, and reads the circle about that point through ``A`` and ``B``,
-then slides along the bisector (Proposition 1) to the first circle through ``A`` and ``B``
-that a tracked landmark joins or leaves. Which of ``C`` and ``D``'s neighbours does so, or
-what lies inside on the way, says on which side ``D`` lies; on the far side the slide ends
-at a circle through ``A`` and ``B`` on that side, where the descent (Fact 5) goes on, most
-often at the neighbour itself; on ``C``'s side, with the angle at ``C`` acute, it ends
-back at the center of ``ABC``: a short trip and no new circumcenter. The proof is that of
-:meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8 keeps its verdicts
-(:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact 10's angle test
-is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the same way, from
-the midpoint of a boundary edge: near the hull, not out at the center of circle(uvw); and
-there the slide on ``X``'s side also ends where two landmarks whose order differs at the
-midpoint and at the center of ``uvX`` are tied (step (5) of
-:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), most often near the
-midpoint, not back at that center (convex n = 300, seed 1: the hull certificate's path
-6,196 -> 464, the walk's path over the circumcenter MST 199 -> 125).
+the robot can stand exactly at the midpoint ``M`` of ``AB`` (the center of ``ABC`` itself
+for a right angle at ``C``): it moves toward ``D`` until ``D`` is as near as ``A`` or ``B``,
+then toward the farther of the two until they are tied, which puts it on the bisector of
+``AB`` strictly on ``D``'s side of the line, and reads the circle about that point through
+``A`` and ``B``, then slides along the bisector (Proposition 1) to the first circle through
+``A`` and ``B`` that a tracked landmark joins or leaves. Which of ``C`` and ``D``'s
+neighbours does so, or what lies inside on the way, says on which side ``D`` lies; on the
+far side the slide ends at a circle through ``A`` and ``B`` on that side, where the descent
+(Fact 5) goes on, most often at the neighbour itself; on ``C``'s side, with the angle at
+``C`` acute, it ends back at the center of ``ABC``: a short trip and no new circumcenter.
+The proof is that of :meth:`~distorder.robot.strategies.navigate.Navigator.cross`; Fact 8
+keeps its verdicts (:meth:`~distorder.robot.strategies.navigate.Navigator.same_side`). Fact
+10's angle test is the same side test (``w`` on ``X``'s side of ``uv``), so it is done the
+same way, from the midpoint of a boundary edge: near the hull, not out at the center of
+circle(uvw); and there the slide on ``X``'s side also ends where two landmarks whose order
+differs at the midpoint and at the center of ``uvX`` are tied (step (5) of
+:meth:`~distorder.robot.strategies.navigate.Navigator.cross`), most often near the midpoint,
+not back at that center (convex n = 300, seed 1: the hull certificate's path 6,196 -> 464,
+the walk's path over the circumcenter MST 199 -> 125). So is the side test of a missing
+landmark across a deferred edge (:func:`probe_side`).
 
 Fact 14 (crossing from the center). From the center of the Delaunay triangle ``ABC``,
 sliding along the bisector of ``AB`` toward its midpoint (TOWARD the farther of the two),
@@ -177,7 +178,8 @@ or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.b
 deferred as a suspected hull edge (in convex mode before any motion); when nothing else is
 pending, Fact 10 certifies the deferred edges at once, visiting the midpoints of the
 boundary's edges, the corner nearest to the robot first, or, while landmarks are still
-missing, a deferred edge is tried with a missing landmark (:func:`probe`); when every
+missing, a deferred edge is tried with a missing landmark (:func:`probe`, by the slide of
+Fact 13 where it applies: :func:`probe_side`); when every
 landmark is placed but the boundary is several cycles, an edge of a hole is crossed among
 the hole's vertices (:func:`hole_vertices`); an ascent (Fact 6) is the last resort.
 
@@ -636,6 +638,12 @@ class WalkState:
         where every slide counts as a try."""
         return 0 if self.objective == "path" else SLIDE_TRIES
 
+    @staticmethod
+    def side_stamp(nav: Navigator, A: str, B: str) -> tuple[int, bool]:
+        """What :attr:`sides` caches :func:`known_sides` against: the number of remembered
+        circles through ``A`` and ``B`` and whether their midpoint's reading is known."""
+        return len(nav.circles_through(A, B)), nav.midpoint_reading(A, B) is not None
+
     def certified(self, A: str, B: str, far: str | None) -> None:
         """Note the hull edge ``AB`` certified by an ascent whose last circle was ``ABfar``."""
         self.hull += 1
@@ -1065,10 +1073,7 @@ def across(
             if got is not None:  # the side test by a slide from the midpoint of AB
                 far_side, what = got
                 if far_side:
-                    assert isinstance(what, tuple)
-                    plan.interior += 1
-                    (X,) = set(what) - {A, B}
-                    return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
+                    return _beyond(nav, plan, A, B, what, at_c)
                 if slid < plan.free_slides() and rank.closer(A, C) and not plan.convex_mode():
                     slid += 1  # (it does not count toward the nearest tries)
                 else:  # C obtuse: the slide went out as far as a try would; in convex
@@ -1215,18 +1220,12 @@ def certify_hull(
         i = at[v]
         at_x = nav.circumcenter(u, v, X)
         near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
-        # the side test by a slide from the midpoint of uv, near the hull; where it tells
-        # nothing there (its premise fails), the same turn from the midpoint of vw, before
-        # the center of circle(uvw), far out where u, v and w are nearly collinear
-        verdict = None
-        if slides:
-            verdict = _corner_slide(nav, u, v, w, X, near_v)
-            if verdict is None:
-                verdict = _corner_slide(nav, w, v, u, Z, near_v)
+        # the side test by a slide from the midpoint of uv, near the hull
+        verdict = _corner_slide(nav, u, v, w, X, near_v) if slides else None
         if verdict is True:
             continue  # the angle at v is less than 180 degrees
         if verdict is not None:
-            return verdict  # across uv or vw: the triangle there
+            return verdict  # across uv: the triangle there
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
@@ -1243,7 +1242,7 @@ def _corner_slide(
     side of ``av`` (the angle at ``v`` is less than 180 degrees), the Delaunay triangle
     across ``av`` if ``c`` is not (Fact 5 from the circle where the slide ends), None if the
     slide tells nothing (the robot cannot rest at the midpoint, or the premise of Fact 13
-    fails there). Either edge at ``v`` tells the same turn of the boundary."""
+    fails there)."""
     m = nav.midpoint(a, v) if nav.farthest_start else nav.midpoint_reading(a, v)
     if m is None:
         return None
@@ -1283,7 +1282,7 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
     missing = plan.unplaced(nav.labels)
     best: tuple[int, Triangle, str] | None = None
     for e, (A, B, C) in plan.deferred.items():
-        stamp = (len(nav.circles_through(A, B)), nav.midpoint_reading(A, B) is not None)
+        stamp = plan.side_stamp(nav, A, B)
         cached = plan.sides.get(e)
         if cached is None or cached[0] != stamp:  # new circles through AB since: recompute
             cached = plan.sides[e] = (stamp, known_sides(nav, A, B, C)[0])
@@ -1297,6 +1296,61 @@ def probe(nav: Navigator, plan: WalkState) -> tuple[Triangle, str] | None:
                 best = (i, (A, B, C), x)
                 break
     return None if best is None else (best[1], best[2])
+
+
+def _beyond(
+    nav: Navigator, plan: WalkState, A: str, B: str, what: object, at_c: Reading
+) -> Triangle:
+    """A slide's verdict that the candidate lies across ``AB``
+    (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`): the robot stands at the
+    center of circle(ABX) (``what``), ``X`` across, where the descent of Fact 5 goes on."""
+    assert isinstance(what, tuple)
+    plan.interior += 1
+    (X,) = set(what) - {A, B}
+    return descend(nav, A, B, X, at_c)  # Fact 5 from circle(ABX)
+
+
+def probe_side(nav: Navigator, plan: WalkState, A: str, B: str, C: str, M: str) -> Triangle | None:
+    """The side test of :func:`probe`'s landmark ``M`` across the deferred edge ``AB`` of
+    ``ABC``: the triangle across ``AB`` if ``M`` is on the far side (Fact 5), else None,
+    with ``M`` (and what the test proves with it) on ``C``'s side for the next probe.
+
+    With ``plan.slides`` and exact readings, what memory says with the midpoint of ``AB``
+    (:func:`known_sides`, Fact 11), else the slide of Fact 13 from there where its premise
+    holds (:meth:`~distorder.robot.strategies.navigate.Navigator.cross`, with its step (5):
+    on ``C``'s side it ends near the midpoint): near ``AB``, where the center of
+    circle(ABM) is far out when ``M`` is nearly collinear with ``A`` and ``B``; else at that
+    center (Fact 3)."""
+    at_c = nav.circumcenter(A, B, C)
+    if plan.slides and plan.midpoints and nav.farthest_start:  # (exact readings)
+        rank = nav.midpoint(A, B)
+        eliminated, far = known_sides(nav, A, B, C)  # with the midpoint's (Fact 11)
+        if far is not None:
+            plan.interior += 1
+            return descend(nav, A, B, far, at_c)  # Fact 5
+        e = edge(A, B)
+        if M in eliminated:  # (what probe read was older: a slide's verdict since)
+            plan.sides[e] = (plan.side_stamp(nav, A, B), eliminated)
+            return None
+        more = plan.watch(nav, rank, A, B, M, eliminated)
+        # (swaps: on C's side the slide may end at a pair's tie near M, see (5))
+        got = nav.cross(A, B, C, M, at_c, more, eliminated, swaps=True)
+        if got is not None:
+            far_side, what = got
+            if far_side:
+                return _beyond(nav, plan, A, B, what, at_c)
+            # M on C's side (Navigator.same_side), with all inside the circle where the
+            # slide ended (Fact 4)
+            eliminated = known_sides(nav, A, B, C)[0]
+            if what is not None:
+                assert isinstance(what, Inside)
+                eliminated.update(what)
+            plan.sides[e] = (plan.side_stamp(nav, A, B), eliminated)
+            return None
+    if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
+        plan.interior += 1
+        return descend(nav, A, B, M, at_c)  # Fact 5
+    return None
 
 
 def first_triangle(nav: Navigator) -> Triangle:
@@ -1432,9 +1486,7 @@ def walk(
         if target is not None:
             (A, B, C), M = target
             again((edge(A, B), M), f"the side test of {M} across edge {A},{B} is asked again")
-            if not nav.circumcenter(A, B, M).closer(C, A):  # Fact 3: M across AB
-                plan.interior += 1
-                found(descend(nav, A, B, M, nav.circumcenter(A, B, C)))  # Fact 5
+            found(probe_side(nav, plan, A, B, C, M))
             continue
         # every landmark placed, the boundary several cycles (Fact 10's premise fails):
         # the missing triangles inside a hole have their vertices on it (or on what lies
