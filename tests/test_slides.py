@@ -620,6 +620,47 @@ def test_a_closed_fan_ends_convex_mode_for_good():
     assert not plan.for_good()
 
 
+def test_a_deferred_edge_is_taken_back_at_a_pinch_of_the_known_boundary_first():
+    # WalkState.resume: two known triangles meet at v only, so the boundary passes v twice;
+    # of the deferred edges, one at v is taken back, though another was deferred last
+    plan = WalkState(slides=True)
+    for t in (("a", "b", "v"), ("c", "d", "v")):
+        plan.add(t)  # type: ignore[arg-type]
+    assert {v for v, around in plan.rim.items() if len(around) > 2} == {"v"}
+    plan.defer("a", "v", "b")
+    plan.defer("c", "d", "v")  # the last, not at v
+    assert "v" in plan.resume()[:2]
+    plan = WalkState(slides=True)
+    plan.add(("a", "b", "v"))  # type: ignore[arg-type]
+    plan.defer("a", "v", "b")
+    plan.defer("a", "b", "v")  # no pinch: the last deferred, as before
+    assert plan.resume()[:2] == ("a", "b")
+
+
+class _NoPinch(WalkState):
+    """The walk's plan as it was: deferred edges taken back without regard to a pinch."""
+
+    def resume(self, within=()):  # type: ignore[no-untyped-def]
+        rim, self.rim = self.rim, {}
+        try:
+            return super().resume(within)
+        finally:
+            self.rim = rim
+
+
+def test_a_pinched_boundary_is_closed_before_hull_edges_are_certified_one_by_one():
+    # uniform n = 40, seed 28: every landmark placed, the known boundary pinched at one
+    # vertex; taken back at the pinch, the missing triangles there are found and Fact 10
+    # certifies the hull at once, where before each hull edge was certified by an ascent
+    L = generate(40, seed=28)
+    paths = []
+    for plan in (WalkState(slides=True), _NoPinch(slides=True)):
+        nav = _Checked(World(L))
+        assert walk(nav, plan, plan.add(first_triangle(nav))) == set(true_triangles(L))
+        paths.append(nav.world.path_length(nav.robot))
+    assert paths[0] < 0.6 * paths[1]
+
+
 @pytest.mark.parametrize(("layout", "n", "seed"), [("uniform", 20, 15), ("clustered", 30, 37)])
 def test_small_sets_not_in_convex_position_do_not_ask_which_edge_is_longer(layout, n, seed):
     # found by a review: uniform n = 20, seed 15 went into convex mode for good and its path

@@ -653,12 +653,28 @@ class WalkState:
                 del self.far_at[v][4:]
 
     def resume(self, within: Container[str] = ()) -> tuple[str, str, str]:
-        """Take back a deferred edge for its ascent: the last deferred with both ends
-        ``within`` (if one is), else the last next to a hull edge certified by an ascent
-        (its far landmark is the first to try), else the last."""
+        """Take back a deferred edge for its ascent: of those with both ends ``within`` (if
+        one is, else of all), and of them those at a pinch of the known boundary (if one
+        is), the last next to a hull edge certified by an ascent (its far landmark is the
+        first to try), else the last.
+
+        A planning rule, which decides nothing. A pinch is a vertex ``v`` with four or more
+        neighbours along the edges in one known triangle: its fan of known triangles has
+        two gaps or more, each between two of those edges, and at most one gap holds the
+        outside of the hull at ``v`` (a single wedge), so at least two of them are interior
+        edges, with the missing triangles across; there Fact 10's premise fails (the
+        boundary is no simple cycle), and the certificate waits for them. Before, edges away
+        from the pinch were taken back first, hull edges certified one by one by ascents.
+        Diagnostic runs, path over the circumcenter MST, the largest: uniform n = 10 to 40,
+        seeds 1-30, 7.7 -> 6.5, n = 20 to 80, seeds 31-90, 10.0 -> 4.0; clustered 9.7 -> 6.4
+        and 13.3 -> 4.7; 41 of those 780 runs shorter (by more than 1%), 10 longer (clustered
+        n = 30, seed 4: 3.91 -> 6.24); n = 50 to 300 at seeds 1-10, the convex layout,
+        parabolas and random convex polygons the same."""
         keys = [e for e in self.deferred if e[0] in within and e[1] in within] or list(
             self.deferred
         )
+        pinch = {v for v, around in self.rim.items() if len(around) > 2}
+        keys = [e for e in keys if pinch & set(e)] or keys
         e = next((k for k in reversed(keys) if self.far_at.keys() & set(k)), keys[-1])
         return self.deferred.pop(e)
 
