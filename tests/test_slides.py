@@ -626,7 +626,7 @@ def test_a_deferred_edge_is_taken_back_at_a_pinch_of_the_known_boundary_first():
     plan = WalkState(slides=True)
     for t in (("a", "b", "v"), ("c", "d", "v")):
         plan.add(t)  # type: ignore[arg-type]
-    assert {v for v, around in plan.rim.items() if len(around) > 2} == {"v"}
+    assert plan.pinches() == {"v"}
     plan.defer("a", "v", "b")
     plan.defer("c", "d", "v")  # the last, not at v
     assert "v" in plan.resume()[:2]

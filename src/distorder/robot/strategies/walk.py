@@ -652,6 +652,11 @@ class WalkState:
                 self.far_at.setdefault(v, []).insert(0, far)
                 del self.far_at[v][4:]
 
+    def pinches(self) -> set[str]:
+        """The vertices the known boundary passes twice or more: four or more neighbours
+        along the edges in one known triangle (:attr:`rim`)."""
+        return {v for v, around in self.rim.items() if len(around) > 2}
+
     def resume(self, within: Container[str] = ()) -> tuple[str, str, str]:
         """Take back a deferred edge for its ascent: of those with both ends ``within`` (if
         one is, else of all), and of them those at a pinch of the known boundary (if one
@@ -673,7 +678,7 @@ class WalkState:
         keys = [e for e in self.deferred if e[0] in within and e[1] in within] or list(
             self.deferred
         )
-        pinch = {v for v, around in self.rim.items() if len(around) > 2}
+        pinch = self.pinches()
         keys = [e for e in keys if pinch & set(e)] or keys
         e = next((k for k in reversed(keys) if self.far_at.keys() & set(k)), keys[-1])
         return self.deferred.pop(e)
@@ -1235,46 +1240,28 @@ def certify_hull(
         u, w, X, Z = test
         i = at[v]
         at_x = nav.circumcenter(u, v, X)
-        near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
-        # the side test by a slide from the midpoint of uv, near the hull
-        verdict = _corner_slide(nav, u, v, w, X, near_v) if slides else None
-        if verdict is True:
-            continue  # the angle at v is less than 180 degrees
-        if verdict is not None:
-            return verdict  # across uv: the triangle there
+        # the midpoint of uv: remembered, or visited now (Lemma 1', from the last one:
+        # along the boundary, the next is near) where the robot can rest there
+        m = None
+        if slides:
+            m = nav.midpoint(u, v) if nav.farthest_start else nav.midpoint_reading(u, v)
+        if m is not None:  # the side test by a slide from the midpoint of uv, near the hull
+            diametral = Inside(m, (u, v))
+            near_v = [cycle[(i + j) % k] for j in (2, -2, 3, -3)]  # along R's boundary
+            more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
+            more = [x for x in dict.fromkeys(more) if x not in (u, v, w, X)]
+            got = nav.cross(u, v, X, w, at_x, more, swaps=True)
+            if got is not None:
+                far_side, what = got
+                if not far_side:
+                    continue  # w on X's side of uv: the angle at v is less than 180 degrees
+                assert isinstance(what, tuple)
+                (Y,) = set(what) - {u, v}
+                return descend(nav, u, v, Y, at_x)  # across uv: Fact 5 from circle(uvY)
         if nav.circumcenter(u, v, w).closer(X, u):
             continue  # Fact 3: w on X's side of uv, the angle at v is less than 180 degrees
         return descend(nav, u, v, w, at_x)  # w across uv: Fact 5
     return True
-
-
-def _corner_slide(
-    nav: Navigator, a: str, v: str, c: str, y: str, near_v: list[str]
-) -> Literal[True] | Triangle | None:
-    """Fact 10's test of the corner at boundary vertex ``v`` from its edge ``av`` (``avy`` a
-    known triangle, ``c`` the other neighbour of ``v`` on the boundary), by the side test of
-    Fact 13, a slide from the midpoint of ``av`` (remembered, or visited now by Lemma 1'
-    from the last one: along the boundary, the next is near): True if ``c`` is on ``y``'s
-    side of ``av`` (the angle at ``v`` is less than 180 degrees), the Delaunay triangle
-    across ``av`` if ``c`` is not (Fact 5 from the circle where the slide ends), None if the
-    slide tells nothing (the robot cannot rest at the midpoint, or the premise of Fact 13
-    fails there)."""
-    m = nav.midpoint(a, v) if nav.farthest_start else nav.midpoint_reading(a, v)
-    if m is None:
-        return None
-    at_y = nav.circumcenter(a, v, y)  # remembered in the walk: no motion
-    diametral = Inside(m, (a, v))
-    more = [x for x in islice(m, 16) if x not in diametral][:5] + near_v
-    more = [x for x in dict.fromkeys(more) if x not in (a, v, c, y)]
-    got = nav.cross(a, v, y, c, at_y, more, swaps=True)
-    if got is None:
-        return None
-    far_side, what = got
-    if not far_side:
-        return True
-    assert isinstance(what, tuple)
-    (Y,) = set(what) - {a, v}
-    return descend(nav, a, v, Y, at_y)  # across av: Fact 5 from circle(avY)
 
 
 def _acute(nav: Navigator, A: str, B: str, C: str) -> bool:
