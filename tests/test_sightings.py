@@ -1,7 +1,7 @@
 """Fact 15 (ours): a landmark seen from the center of a triangle with ``C`` farther than
 ``A`` and ``B``, the angle at ``C`` obtuse, lies across ``AB``; the robot reads what a
-landmark sees by a short motion toward it (Navigator.seen_from), and crosses such an edge
-outward from the center (Navigator.past_center, the walk in convex mode). Each checked
+landmark sees by a glance toward it (Navigator.seen_from), and crosses such an edge
+outward from the center (Navigator.past_center, the walk). Each checked
 against exact rational geometry (orientations, circumcenters, distances in fractions), not
 the code under test."""
 
@@ -15,7 +15,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from distorder.robot.strategies.navigate import Navigator, outside
+from distorder.robot.strategies.navigate import Navigator
 from distorder.robot.strategies.walk import SIGHT_RATE, SIGHT_TRIAL, WalkState, descend
 from distorder.world import World
 from distorder.world.landmarks import Landmarks, generate
@@ -80,35 +80,34 @@ def test_fact15_needs_the_obtuse_angle():
 
 @settings(max_examples=80, deadline=None)
 @given(SMALL_SETS.filter(lambda L: len(L) >= 4), st.data())
-def test_seen_from_gives_the_order_seen_from_the_landmark_and_comes_back(L, data):
-    # from the center of any triple (Delaunay or not), toward any other landmark, tracking
-    # any others: the three in the order of their exact distances from it, and the robot
-    # back at the exact center, with no navigation counted
+def test_seen_from_gives_the_order_seen_from_the_landmark_without_moving(L, data):
+    # from the center of any triple (Delaunay or not), toward any other landmark: the three
+    # in the order of their exact distances from it, by a glance: the robot stays at the
+    # exact center, with no path, no sensor event and no navigation
     P = _points(L)
     abc = data.draw(st.permutations(data.draw(st.sampled_from(_triples(L)))))
     others = [x for x in L.labels if x not in abc]
     X = data.draw(st.sampled_from(others))
-    watch = data.draw(st.lists(st.sampled_from(others), max_size=12, unique=True))
     world = World(L)
     center = _center(*(P[v] for v in abc))
     robot = world.robot(start=center, keep_trajectory=False)
-    r = Navigator(robot, farthest_start=True).seen_from(X, tuple(abc), watch)
+    r = Navigator(robot, farthest_start=True).seen_from(X, tuple(abc))
     assert r is not None
     seen = r.in_order(list(abc))
     d = [_dist2(P[X], P[v]) for v in seen]
     assert d == sorted(d) and len(set(d)) == 3  # strict: X equidistant from two is excluded
-    assert world.position(robot) == center
-    assert robot.counters.navigations == 0
+    assert world.position(robot) == center and world.path_length(robot) == 0
+    assert robot.counters.navigations == 0 and robot.counters.sensor_events == 0
 
 
 def test_seen_from_needs_the_center_and_exact_readings():
     L = Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)])
     world = World(L)
     nav = Navigator(world.robot(start=(1, 1)), farthest_start=True)
-    assert nav.seen_from("l4", ("l1", "l2", "l3"), []) is None
+    assert nav.seen_from("l4", ("l1", "l2", "l3")) is None
     assert nav.robot.counters.primitives + nav.robot.counters.slides == 0  # it did not move
     nav = Navigator(world.robot(start=(3, Fraction(11, 8))))  # at the center, no resting
-    assert nav.seen_from("l4", ("l1", "l2", "l3"), []) is None
+    assert nav.seen_from("l4", ("l1", "l2", "l3")) is None
 
 
 def _on_segment(x: Point, p: Point, q: Point) -> bool:
@@ -129,34 +128,29 @@ def _on_segment(x: Point, p: Point, q: Point) -> bool:
     st.data(),
 )
 def test_past_center_crosses_only_past_an_obtuse_angle_and_only_across(L, data):
-    # from the center O of a Delaunay triangle ABC: with the angle at C acute the robot is left
-    # between O and the midpoint of AB, or at it if an event comes there (False); at rest at the
-    # midpoint (None); obtuse, either a circle through A, B and a landmark across AB, holding only
-    # landmarks across it, whose descent is the true neighbour (robot at its exact center), or None
-    # back at O, when none of the candidates sighted sees C farther than A and B
+    # from the center O of a Delaunay triangle ABC: with the angle at C acute or right, False
+    # with the robot still at O; obtuse, either a circle through A, B and a landmark across AB,
+    # holding only landmarks across it, whose descent is the true neighbour (robot at its exact
+    # center), or None at O, when none of the candidates sighted sees C farther than A and B
     P = _points(L)
     truth = set(true_triangles(L))
     A, B, C = data.draw(st.permutations(data.draw(st.sampled_from(sorted(truth)))))
     world = World(L)
     o = _center(P[A], P[B], P[C])
-    m = ((P[A][0] + P[B][0]) / 2, (P[A][1] + P[B][1]) / 2)
     robot = world.robot(start=o, keep_trajectory=False)
     nav = Navigator(robot, farthest_start=True)
     at_c = nav.circumcenter(A, B, C)  # remembered where the robot stands: no motion
     others = [x for x in L.labels if x not in (A, B, C)]
     cands = data.draw(st.permutations(others))
     tries = data.draw(st.integers(1, len(others)))
-    watch = outside(at_c, C, (A, B), (), 12)
-    got = nav.past_center(A, B, C, watch, others, cands, tries)
+    got = nav.past_center(A, B, C, others, cands, tries)
     here = world.position(robot)
     side_c = _orient(P[A], P[B], P[C]) > 0
     kind = _obtuse_at(P, A, B, C)
     if got is False:
-        assert kind > 0 and _on_segment(here, o, m) and here != o
-    elif got is None and here == m:
-        assert nav.midpoint_reading(A, B) is not None  # at rest there: its reading is kept
+        assert kind >= 0 and here == o and world.path_length(robot) == 0
     elif got is None:
-        assert kind < 0 and here == o
+        assert kind < 0 and here == o and world.path_length(robot) == 0
         for x in cands[:tries]:  # no sighted landmark sees C farther than A and B
             assert not (_dist2(P[x], P[C]) > max(_dist2(P[x], P[A]), _dist2(P[x], P[B])))
     else:
@@ -172,29 +166,29 @@ def test_past_center_crosses_only_past_an_obtuse_angle_and_only_across(L, data):
         assert t in truth and set(t) >= {A, B} and C not in t
 
 
-def test_past_center_when_the_first_event_comes_at_the_midpoint():
-    # found by a review: l4 sees l1 l2 at a right angle, so on the slide from O toward the
-    # midpoint M of l1 l2 its tie with them comes at M itself, where the slide back has no
-    # direction; the robot goes back from M by Algorithm 4, to the exact center
+def test_past_center_tells_the_obtuse_angle_where_the_robot_stands():
+    # found by a review when the angle was told by a slide to its first event: l4 sees l1 l2
+    # at a right angle, so on the slide from O toward the midpoint M of l1 l2 its tie with
+    # them came at M itself, where the slide back had no direction. A glance tells the angle
+    # at O: l4 does not see l3 farther than l1 and l2, and the robot has not moved
     L = Landmarks.from_points([(-30, 0), (30, 0), (5, 15), (18, 24)])
     world = World(L)
     o = (Fraction(0), Fraction(-65, 3))
     nav = Navigator(world.robot(start=o, keep_trajectory=False), farthest_start=True)
     nav.circumcenter("l1", "l2", "l3")
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], ["l4"], 1) is None
-    assert world.position(nav.robot) == o
-    assert nav.midpoint_reading("l1", "l2") is not None  # read at M, where it stood
+    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
+    assert world.position(nav.robot) == o and world.path_length(nav.robot) == 0
 
 
 def test_past_center_needs_the_center_and_exact_readings():
     L = Landmarks.from_points([(0, 0), (10, 0), (4, 1), (6, -9), (21, 5), (-3, 8)])
     world = World(L)
     nav = Navigator(world.robot(start=(1, 1)), farthest_start=True)
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], ["l4"], 1) is None
+    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
     assert nav.robot.counters.primitives + nav.robot.counters.slides == 0  # it did not move
     o = _center(*(_points(L)[v] for v in ("l1", "l2", "l3")))
     nav = Navigator(world.robot(start=o))  # at the center, no resting
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], ["l4"], 1) is None
+    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
 
 
 class _Sighted(_Checked):
@@ -203,8 +197,8 @@ class _Sighted(_Checked):
 
     crossed = 0
 
-    def past_center(self, A, B, C, watch, beyond, candidates, tries):  # type: ignore[no-untyped-def]
-        got = super().past_center(A, B, C, watch, beyond, candidates, tries)
+    def past_center(self, A, B, C, beyond, candidates, tries):  # type: ignore[no-untyped-def]
+        got = super().past_center(A, B, C, beyond, candidates, tries)
         if isinstance(got, tuple):
             self.crossed += 1
             P = self.P
@@ -216,14 +210,15 @@ class _Sighted(_Checked):
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
-def test_the_walk_in_convex_position_crosses_past_obtuse_centers(seed):
-    # in convex mode for good the walk crosses chords past the center of their triangle
-    # (each crossing checked) and is exact; on a uniform set it never tries (not in convex
-    # mode for good)
+def test_the_walk_crosses_past_obtuse_centers(seed):
+    # the walk crosses edges past the center of their triangle (each crossing checked) and
+    # is exact: in convex position, and on a uniform set too, never in convex mode for good
+    # (sightings are glances, which cost no path, so they are tried wherever the robot
+    # stands at the center)
     nav, plan = walked(_Sighted, generate(80, seed=seed, layout="convex"))
     assert isinstance(nav, _Sighted) and nav.crossed > 5 and plan.convex
     nav, plan = walked(_Sighted, generate(80, seed=seed))
-    assert isinstance(nav, _Sighted) and nav.crossed == 0
+    assert isinstance(nav, _Sighted) and nav.crossed > 0 and not plan.convex
 
 
 def test_sightings_stop_where_they_do_not_pay():

@@ -496,21 +496,19 @@ SMALL_SETS = st.one_of(
 
 @settings(max_examples=80, deadline=None)
 @given(SMALL_SETS, st.data())
-def test_nearer_to_tells_the_nearer_end_and_comes_back_to_the_center(L, data):
-    # from the center of any triangle VPQ (Delaunay or not), tracking any others: the end
-    # of VP and VQ nearer to V, as exact distances say, and the robot back at the center
+def test_nearer_to_tells_the_nearer_end_without_leaving_the_center(L, data):
+    # from the center of any triangle VPQ (Delaunay or not): the end of VP and VQ nearer to
+    # V, as exact distances say, told by a glance: the robot never leaves the center
     P = _points(L)
     V, Pq, Q = data.draw(st.permutations(data.draw(st.sampled_from(sorted(_triples(L))))))
-    others = [x for x in L.labels if x not in (V, Pq, Q)]
-    watch = data.draw(st.lists(st.sampled_from(others), max_size=12, unique=True)) if others else []
     world = World(L)
     center = _center(P[V], P[Pq], P[Q])
     robot = world.robot(start=center, keep_trajectory=False)
     nav = Navigator(robot, farthest_start=True)
-    got = nav.nearer_to(V, Pq, Q, watch)
+    got = nav.nearer_to(V, Pq, Q)
     assert got == (Pq if _dist2(P[V], P[Pq]) < _dist2(P[V], P[Q]) else Q)
-    assert world.position(robot) == center
-    assert robot.counters.navigations == 0  # a motion, not a navigation
+    assert world.position(robot) == center and world.path_length(robot) == 0
+    assert robot.counters.navigations == 0 and robot.counters.sensor_events == 0
 
 
 def _triples(L: Landmarks) -> list[tuple[str, str, str]]:
@@ -527,10 +525,10 @@ def test_nearer_to_needs_the_center_and_exact_readings():
     L = Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)])
     world = World(L)
     nav = Navigator(world.robot(start=(1, 1)), farthest_start=True)
-    assert nav.nearer_to("l1", "l2", "l3", ["l4"]) is None
+    assert nav.nearer_to("l1", "l2", "l3") is None
     assert nav.robot.counters.primitives + nav.robot.counters.slides == 0  # it did not move
     nav = Navigator(world.robot(start=(3, Fraction(11, 8))))  # at the center, no resting
-    assert nav.nearer_to("l1", "l2", "l3", ["l4"]) is None
+    assert nav.nearer_to("l1", "l2", "l3") is None
 
 
 class _Ordered(_Checked):
@@ -539,13 +537,13 @@ class _Ordered(_Checked):
 
     asked = 0
 
-    def nearer_to(self, V, P, Q, watch):  # type: ignore[no-untyped-def]
+    def nearer_to(self, V, P, Q):  # type: ignore[no-untyped-def]
         at = self.world.position(self.robot)
-        got = super().nearer_to(V, P, Q, watch)
+        got = super().nearer_to(V, P, Q)
         if got is not None:
             self.asked += 1
             assert got == (P if _dist2(self.P[V], self.P[P]) < _dist2(self.P[V], self.P[Q]) else Q)
-            assert self.world.position(self.robot) == at  # back where it asked
+            assert self.world.position(self.robot) == at  # where it asked
         return got
 
 

@@ -154,7 +154,16 @@ def test_the_ast_check_catches_a_cheat():
 def test_the_robot_offers_labels_sensing_primitives_and_counts_only():
     robot = World(default_landmarks()).robot()
     public = {n for n in dir(robot) if not n.startswith("_")}
-    assert public == {"labels", "sense", "toward", "away", "run", "counters", "navigation"}
+    assert public == {
+        "labels",
+        "sense",
+        "toward",
+        "away",
+        "run",
+        "glance",
+        "counters",
+        "navigation",
+    }
     for cheat in ("record", "position", "path_length", "world", "engine", "pos"):
         assert not hasattr(robot, cheat), cheat
     assert not hasattr(robot.counters, "path_length")
@@ -213,6 +222,7 @@ def test_nothing_reachable_from_a_robot_holds_a_coordinate_or_a_distance():
             track=("l1", "l2", "l3"),
         )
     )
+    got.append(robot.glance(TOWARD("l6"), track=("l1", "l2", "l3", "l6")))  # at their center
     with robot.navigation("somewhere"):
         got.append(robot.toward("l5"))
     got.append(robot.counters.as_dict())

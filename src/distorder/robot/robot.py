@@ -38,6 +38,7 @@ from .motion import (
     MotionError,
     Never,
     Policy,
+    Primitive,
     Stop,
     When,
 )
@@ -102,6 +103,8 @@ class Body(Protocol):
     def sense(self, track: Sequence[int] | None = None) -> Reading: ...
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading: ...
+
+    def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading: ...
 
     def begin_navigation(self) -> None: ...  # counts it
 
@@ -246,6 +249,46 @@ class Robot:
         if track is None:
             return self._body.run(policy, stop, None)
         return self._body.run(policy, stop, self._tracks.get(track) or self._track(track))
+
+    def glance(self, motion: Policy | Primitive, *, track: Iterable[str] | None = None) -> Reading:
+        """The reading just after the robot begins ``motion`` (a primitive, or a policy
+        as :meth:`run` follows it) where it stands; the robot does not move.
+
+        The sensor reports the order all along a motion. Where tracked landmarks are tied,
+        the order changes the moment the robot leaves the point, and until the next event
+        it stays as it was then: the robot begins the motion, reads that order, and gives
+        the motion up before anything else changes, back where it stood (the ties it left
+        say where: this is the limit of a motion stopped at its first change of reading).
+        It tells the sign in which the motion changes the distances of tied landmarks
+        against each other (their directions, as seen from the point), never a distance,
+        a coordinate or a path length. Where no tracked landmarks are tied, the reading is
+        the one where the robot stands. A motion that does not start (TOWARD a landmark
+        the robot stands on, a slide at rest) leaves the reading as it is. Counted as a run
+        and as the motion begun (a primitive or a slide), with no sensor event; no path.
+
+        Examples
+        --------
+        At the center of the circle through three landmarks, all three are tied; a glance
+        TOWARD the fourth orders them as seen from it (the seen-from order of
+        :meth:`~distorder.robot.strategies.navigate.Navigator.seen_from`).
+
+        >>> from distorder.world import Landmarks, World
+        >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)]))
+        >>> robot = world.robot()
+        >>> abc = ("l1", "l2", "l3")
+        >>> _ = robot.run(lambda r: TOWARD(r.last_of(abc)), Equidistant(*abc), track=abc)
+        >>> print(robot.glance(TOWARD("l4"), track=(*abc, "l4")))  # from (9, 9): 89 < 90 < 162
+        l3 < l2 < l1 < l4
+        >>> world.position(robot), robot.counters.primitives  # not moved; one more primitive
+        ((Fraction(3, 1), Fraction(11, 8)), 2)
+        """
+        if isinstance(motion, Primitive):
+            policy: Policy = self._constant(motion.kind, motion.label)
+        else:
+            policy = motion
+        if track is not None and type(track) is not tuple:
+            track = tuple(track)
+        return self._body.glance(policy, None if track is None else self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None

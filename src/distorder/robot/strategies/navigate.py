@@ -40,7 +40,6 @@ from .. import (
     Primitive,
     Rest,
     Robot,
-    StuckError,
     When,
 )
 from ..sensor import Reading
@@ -682,7 +681,7 @@ class Navigator:
         return got
 
     def from_center(
-        self, A: str, B: str, C: str, near: Reading, watch: Iterable[str], resume: bool = False
+        self, A: str, B: str, C: str, near: Reading, watch: Iterable[str]
     ) -> Triangle | None:
         """Fact 14 (the crossing from the center; ours): from the center ``O`` of the
         Delaunay triangle ``ABC``, slide along the bisector of ``A`` and ``B`` toward their
@@ -699,10 +698,7 @@ class Navigator:
         the center of ``ABC``. Otherwise the robot goes on to ``M`` (Lemma 1'), whose
         reading is kept, and returns None: the crossing goes on from ``M`` as before. None
         at once, without moving, if the robot is not at ``O`` or cannot rest (inexact
-        readings). ``resume``: the robot stands on the bisector between ``O`` and ``M``
-        where :meth:`past_center`'s first motion stopped, with ``C`` outside (its caller
-        says so): ``t`` decreased from ``t_C`` all the way there, and the slide goes on
-        from there as from ``O`` (the proof below holds unchanged).
+        readings).
 
         *Proof.* With ``t`` the signed position of the center on the bisector (positive on
         ``C``'s side, 0 at ``M``; proof of :meth:`_cross`), a landmark ``Y`` on ``C``'s side
@@ -719,7 +715,7 @@ class Navigator:
         the last tracked one leaves, and the inside strictly shrinks. The motion ends: at
         ``M`` at the latest, where the two directions cancel (Lemma 1').
         """
-        if not resume and not self.at_center(A, B, C):
+        if not self.at_center(A, B, C):
             return None
         watch = [x for x in dict.fromkeys(watch) if x not in (A, B, C)]
         farther = _toward_farther(A, B)
@@ -759,24 +755,20 @@ class Navigator:
         if self.farthest_start and not self.at_center(A, B, C):
             self._from_here((A, B, C))
 
-    def seen_from(self, X: str, abc: tuple[str, str, str], watch: Iterable[str]) -> Reading | None:
-        """The order of the three landmarks ``abc`` as seen from landmark ``X``, read near
-        the center ``O`` of their circle, where the robot stands (ours). The robot leaves
-        ``O`` TOWARD(``X``), tracking ``abc``, ``X`` and ``watch``, stops at the first event
-        (at ``X`` at the latest), and goes back to ``O``: AWAY(``X``) until the three are
-        tied, or, if no event came before ``X`` (the run counted none), by Lemma 3' from
-        ``X``. Returns the reading (of the tracked landmarks) where it stopped: the three
-        are in it as seen from ``X``. The landmarks ``watch`` are there to make that event
-        near: those just outside the circle have bisectors with the three that pass near
-        ``O``. None at once, without moving, if the robot is not at ``O`` or cannot rest
-        (inexact readings).
+    def seen_from(self, X: str, abc: tuple[str, str, str]) -> Reading | None:
+        """The order of the three landmarks ``abc`` as seen from landmark ``X``, read at
+        the center ``O`` of their circle, where the robot stands (ours): a glance TOWARD
+        ``X`` (:meth:`~distorder.robot.Robot.glance`), tracking ``abc`` and ``X``; the
+        robot does not move. Returns that reading: the three are in it as seen from ``X``.
+        None at once if the robot is not at ``O`` or cannot rest (inexact readings).
 
         *Proof.* With ``O`` as the origin, ``R`` the radius and ``u`` the unit vector toward
         ``X``, at the point ``su`` (``s > 0``) ``|su - V|^2 = R^2 + s^2 - 2s u·V`` for each
-        ``V`` of the three: their order is that of ``-u·V``, the same all along the open ray,
-        and at ``s = |X|`` it is the order seen from ``X``. Back: the three are tied at one
-        point only, their circumcenter, which the line through ``X`` and ``O`` meets at
-        ``O``.
+        ``V`` of the three: their order is that of ``-u·V``, the same all along the open ray
+        (the order just after ``O``, which the glance reads), and at ``s = |X|`` it is the
+        order seen from ``X``. (Before glances, the robot went along the ray to its first
+        event and back, a trip as long as that event was far: from the far center of a
+        sliver on the hull, a trip across the set.)
 
         Examples
         --------
@@ -784,25 +776,16 @@ class Navigator:
         >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)]))
         >>> nav = Navigator(world.robot(), farthest_start=True)
         >>> _ = nav.circumcenter("l1", "l2", "l3")
-        >>> r = nav.seen_from("l4", ("l1", "l2", "l3"), [])  # from (9, 9): 89 < 90 < 162
-        >>> r.in_order(["l1", "l2", "l3"]), world.position(nav.robot)  # back at the center
+        >>> r = nav.seen_from("l4", ("l1", "l2", "l3"))  # from (9, 9): 89 < 90 < 162
+        >>> r.in_order(["l1", "l2", "l3"]), world.position(nav.robot)  # at the center
         (['l3', 'l2', 'l1'], (Fraction(3, 1), Fraction(11, 8)))
         """
         if not self.at_center(*abc):
             return None
-        track = tuple(dict.fromkeys((*abc, X, *watch)))
-        events = self.robot.counters.sensor_events
-        a, b, c = abc  # (tied only at O: the first event off it ends the run)
-        r = self.robot.toward(X, until=lambda r: not r.equidistant(a, b, c), track=track)
-        if self.robot.counters.sensor_events > events:  # stopped at the first event
-            back = tuple(dict.fromkeys((*abc, X)))
-            self.robot.away(X, until=Equidistant(*abc), track=back)  # back along the ray
-        else:  # at X (an event there would need X equidistant from two landmarks)
-            self._from_here(abc)
-        return r
+        return self.robot.glance(TOWARD(X), track=tuple(dict.fromkeys((*abc, X))))
 
-    def nearer_to(self, V: str, P: str, Q: str, watch: Iterable[str]) -> str | None:
-        """Which of ``P`` and ``Q`` is nearer to ``V``, read near the center ``O`` of the
+    def nearer_to(self, V: str, P: str, Q: str) -> str | None:
+        """Which of ``P`` and ``Q`` is nearer to ``V``, read at the center ``O`` of the
         Delaunay triangle ``VPQ``, where the robot stands (ours; a planning aid, which
         decides nothing: :func:`~distorder.robot.strategies.walk.walk` orders two pending
         edges by it): :meth:`seen_from` ``V``. None at once, without moving, if the robot
@@ -817,10 +800,10 @@ class Navigator:
         >>> world = World(Landmarks.from_points([(0, 0), (6, 0), (1, 4), (9, 9)]))
         >>> nav = Navigator(world.robot(), farthest_start=True)
         >>> _ = nav.circumcenter("l1", "l2", "l3")  # |l1 l3| < |l1 l2|
-        >>> nav.nearer_to("l1", "l2", "l3", ["l4"]), world.position(nav.robot)
+        >>> nav.nearer_to("l1", "l2", "l3"), world.position(nav.robot)
         ('l3', (Fraction(3, 1), Fraction(11, 8)))
         """
-        r = self.seen_from(V, (V, P, Q), watch)
+        r = self.seen_from(V, (V, P, Q))
         if r is None:
             return None
         return P if r.closer(P, Q) else Q
@@ -830,7 +813,6 @@ class Navigator:
         A: str,
         B: str,
         C: str,
-        watch: list[str],
         beyond: list[str],
         candidates: Iterable[str],
         tries: int,
@@ -841,29 +823,27 @@ class Navigator:
         :mod:`~distorder.robot.strategies.walk`): no visit to the midpoint ``M`` of ``AB``,
         from which the crossing would go back out past ``O``.
 
-        (1) Slide from ``O`` toward ``M`` (TOWARD the farther of ``A`` and ``B``), tracking ``C``
-        and ``watch`` (of those tied at ``O``, one), to the first event: ``C`` is inside the circle
-        through ``A`` and ``B`` there iff the angle at ``C`` is obtuse. Acute: the robot stays
-        there, on the bisector between ``O`` and ``M`` (at ``M`` if the event comes there), and
-        False is returned (:meth:`from_center` goes on from there, ``resume``); at rest at ``M``
-        with no event before it: None (the midpoint's reading is kept). (2) Obtuse: back to ``O``
-        (AWAY from the nearer of ``A`` and ``B`` until ``C`` is tied with them), then
-        :meth:`seen_from` each of ``candidates`` in turn, at most ``tries``, tracking ``watch``: a
-        landmark ``X`` seen with ``C`` strictly farther than ``A`` and ``B`` lies strictly across
-        ``AB``. (3) For the first such ``X``: slide from ``O`` along the bisector away from ``M``
-        until ``X`` or one of ``beyond`` joins the circle through ``A`` and ``B``; the triangle
-        there is returned (reached, remembered), its circle holding only landmarks across ``AB``
-        (Fact 5's premise: the descent from it ends at the neighbour across ``AB``). None, back at
-        ``O``, if no candidate is so seen; None at once, without moving, if the robot is not at
-        ``O`` or cannot rest (inexact readings).
+        (1) A glance (:meth:`~distorder.robot.Robot.glance`) along the slide from ``O``
+        toward ``M`` (TOWARD the farther of ``A`` and ``B``), tracking the three: ``C`` is
+        inside the circle through ``A`` and ``B`` just after ``O`` iff the angle at ``C`` is
+        obtuse. Acute or right (``O`` is then ``M``, where the slide rests at once):
+        False, and :meth:`from_center` goes on from ``O``. (2) Obtuse:
+        :meth:`seen_from` each of ``candidates`` in turn, at most ``tries``: a landmark
+        ``X`` seen with ``C`` strictly farther than ``A`` and ``B`` lies strictly across
+        ``AB``. (3) For the first such ``X``: slide from ``O`` along the bisector away from
+        ``M`` until ``X`` or one of ``beyond`` joins the circle through ``A`` and ``B``; the
+        triangle there is returned (reached, remembered), its circle holding only
+        landmarks across ``AB`` (Fact 5's premise: the descent from it ends at the
+        neighbour across ``AB``). None, at ``O``, if no candidate is so seen; None at once
+        if the robot is not at ``O`` or cannot rest (inexact readings). Steps (1) and (2)
+        do not move the robot.
 
         *Proof.* (1) With ``t`` the signed position of the center on the bisector
         (positive on ``C``'s side, 0 at ``M``), ``C`` is inside iff ``t > t_C``, and the
         slide starts at ``t_C``: it moves toward ``M``, so ``t`` increases iff ``t_C < 0``,
-        iff ``O`` is on the far side of ``AB``, iff the angle at ``C`` is obtuse. Back: on
-        the bisector ``C`` is tied with ``A`` and ``B`` only at ``O``. (2) With ``O`` as the
-        origin ``|A| = |B| = |C|``, so ``|X - A|^2 - |X - C|^2 = 2 X·(C - A)``: ``C``
-        farther than ``A`` and ``B`` from ``X`` means ``X·(C - A) < 0`` and
+        iff ``O`` is on the far side of ``AB``, iff the angle at ``C`` is obtuse. (2) With
+        ``O`` as the origin ``|A| = |B| = |C|``, so ``|X - A|^2 - |X - C|^2 = 2 X·(C - A)``:
+        ``C`` farther than ``A`` and ``B`` from ``X`` means ``X·(C - A) < 0`` and
         ``X·(C - B) < 0``. The angle at ``C`` obtuse, those at ``A`` and ``B`` are acute, so
         the unit normal ``n`` of ``AB`` toward ``C`` lies between the directions of
         ``C - A`` and ``C - B``: ``n = λ(C - A) + μ(C - B)`` with ``λ, μ >= 0`` not both 0,
@@ -877,25 +857,11 @@ class Navigator:
         if not self.at_center(A, B, C):
             return None
         abc = (A, B, C)
-        others = [x for x in watch if x not in abc]
-        kept = _one_of_each_tie(self.robot.sense(track=(*abc, *others)), others)  # (at O)
-        events = self.robot.counters.sensor_events
-        off = When(lambda r: not r.equidistant(A, C), rest=True)  # (tied on it at O only)
-        q = self.robot.run(_toward_farther(A, B), off, track=(*abc, *kept))
-        if self.robot.counters.sensor_events == events:  # at rest at M, no event before
-            self._rested(A, B, (A, B))
-            return None
-        if not q.equidistant(A, B):
-            return None  # (inexact readings)
+        q = self.robot.glance(_toward_farther(A, B), track=abc)
         if not q.closer(C, A):
-            return False  # acute: on the way from O to M
-        try:  # back to O
-            self.robot.run(_away_nearer(A, B), Equidistant(A, B, C), track=abc)
-        except StuckError:  # the event came at M itself, where that slide has no direction:
-            self._rested(A, B, (A, B))  # the robot felt it could not move; from M, Algorithm 4
-            obtuse_from_midpoint(self.robot, A, C, B)
+            return False  # acute, or right (O is M, where the slide rests at once)
         for X in islice((x for x in candidates if x not in abc), tries):
-            r = self.seen_from(X, abc, watch)
+            r = self.seen_from(X, abc)
             if r is None:
                 return None
             if r.closer(A, C) and r.closer(B, C):  # X on the far side of AB

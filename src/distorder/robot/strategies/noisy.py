@@ -317,6 +317,14 @@ class Guard:
             return _first(self.robot.sense(self._labels(track)), self._on)
         return self.robot.sense(self._labels(track))
 
+    def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
+        """The robot's glance (:meth:`~distorder.robot.Robot.glance`), within the budget of
+        runs: it does not move the robot, so what is held where it stands stays."""
+        self.runs += 1
+        if self.runs > self.max_runs:
+            raise GlobalBudgetError(f"the noisy run met its budget of {many(self.max_runs, 'run')}")
+        return self.robot.glance(policy, track=self._labels(track))
+
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """The robot's run, unless the navigation has failed; a failing run ends where the
         robot is, with its reason recorded."""

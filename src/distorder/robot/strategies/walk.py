@@ -125,63 +125,65 @@ is at the midpoint, on its way.
 Fact 15 (across an obtuse angle, seen from the center; ours). Let ``ABC`` be a Delaunay
 triangle whose angle at ``C`` is obtuse, so that its center ``O`` lies beyond ``AB``. A
 landmark farther from ``C`` than from ``A`` and from ``B`` lies across ``AB`` (the wedge at
-``O`` where ``C`` is the farthest of the three lies wholly beyond the line), and which of the
-three a landmark ``X`` sees farthest is read near ``O``, by a short motion toward ``X`` and
-back: all along the ray from ``O`` toward ``X`` they are in the order ``X`` sees them
-(:meth:`~distorder.robot.strategies.navigate.Navigator.seen_from`). With such an ``X``, the
-slide from ``O`` along the bisector of ``AB``, away from its midpoint, ends (``X`` joins the
-circle through ``A`` and ``B`` at the latest) and only landmarks across ``AB`` join it: one
-motion along the Voronoi edge to the neighbour's center, where the crossing from the
-midpoint went from ``O`` back to it and out again past ``O``. Whether the angle at ``C`` is
-obtuse is told by the first event of the slide from ``O`` toward the midpoint (``C`` inside
-the circle there, or outside: then the crossing of Fact 14 goes on from there).
+``O`` where ``C`` is the farthest of the three lies wholly beyond the line), and which of
+the three a landmark ``X`` sees farthest is read at ``O``, by a glance toward ``X``
+(:meth:`~distorder.robot.Robot.glance`: the order just after the robot begins TOWARD(``X``),
+read without moving): all along the ray from ``O`` toward ``X`` they are in the order ``X``
+sees them (:meth:`~distorder.robot.strategies.navigate.Navigator.seen_from`). With such an
+``X``, the slide from ``O`` along the bisector of ``AB``, away from its midpoint, ends
+(``X`` joins the circle through ``A`` and ``B`` at the latest) and only landmarks across
+``AB`` join it: one motion along the Voronoi edge to the neighbour's center, where the
+crossing from the midpoint went from ``O`` back to it and out again past ``O``. Whether the
+angle at ``C`` is obtuse is told by a glance along the slide from ``O`` toward the midpoint
+(``C`` inside the circle through ``A`` and ``B`` just after ``O``, or outside: then the
+crossing of Fact 14 goes on from ``O``).
 (:meth:`~distorder.robot.strategies.navigate.Navigator.past_center`, proved there; the walk
-does it in convex mode for good, sighting at most :data:`SIGHTINGS` landmarks chosen by
-:func:`sighting_candidates`.)
+does it wherever the robot stands at ``O``, and in convex mode for good goes back to ``O``
+for it, sighting at most :data:`SIGHTINGS` landmarks chosen by :func:`sighting_candidates`.
+Glances cost no path: when a landmark's sighting and the angle's test were motions to the
+first event and back, they were tried in convex mode for good only, since from the far
+center of a sliver on the hull each was a trip across the set.)
 
 Motions that end at rest (:class:`~distorder.robot.motion.Rest`: the robot feels that it
 has stopped, as the paper's Algorithm 3 stops when the robot "fails to move"; it learns no
 distance): the midpoint of an edge is reached by a slide along its bisector from anywhere
 (Lemma 1'), and a circumcenter by Algorithm 3 from wherever the robot stands, run until the
 three are tied or the robot rests at the midpoint of the side opposite an obtuse angle,
-then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first (and, rarely,
-the vertex :func:`longer_first`'s short motion heads to, where it meets no event before
-it: 10 of 7,660 of them on the convex and circle layouts, n = 50 to 300, seeds 1-10, and
-none of Fact 15's 7,463 toward other landmarks there), and
+then Algorithm 4 (Lemma 3'), so the walk visits no landmark but the first, and
 needs no angle type before a navigation (:mod:`~distorder.robot.strategies.navigate`).
 
 Order of work (planning, which decides nothing): pending edges are taken last-found-first,
 which keeps the robot near where it just was; in convex position, of two edges found
 together the longer first (:func:`longer_first`: the shorter is most often a hull edge,
-which then waits for Fact 10 untried). What memory says is used first; then, from
-the center of ``ABC`` (in convex mode for good the robot goes back there, by Lemma 3',
-and first tries Fact 15), the crossing of Fact 14; if it ends at the midpoint of ``AB`` (or the
-robot was elsewhere, and goes there by Lemma 1'; Fact 8 keeps the reading), Fact 11 decides the
-side of every landmark inside the diametral circle, and the candidates are ranked by their
-distance from the midpoint, not from the center of ``ABC`` (the neighbour across ``AB`` lies
-just outside circle(ABC) on the far side, near the diametral circle; landmarks near the
-center of ``ABC`` are as often across its other edges, whose circles through ``A`` and ``B``
-are large: a failed try there is a long trip out and back). What memory says is used first
-(:func:`known_sides`: Facts 3, 4, 11, 13); then candidates near the midpoint are tried
-(:func:`across`, ranked by :meth:`WalkState.tier`, and of the nearest few the one
-:meth:`WalkState.likely_far` puts on the far side), by a slide wherever Fact 13 applies (up
-to :data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute, which are cheap,
-do not count as tries for the ``"navigations"`` objective, :data:`PATH_TRIES` in all for
-``"path"``; a slide out to a nearly collinear candidate's far circle is what a
-navigation to it would cost, and most often ends far sooner, proof (4) of
+which then waits for Fact 10 untried). What memory says is used first; then, from the center
+of ``ABC`` (in convex mode for good the robot goes back there, by Lemma 3'), Fact 15 where
+the robot stands there, then the crossing of Fact 14; if it ends at the midpoint of ``AB``
+(or the robot was elsewhere, and goes there by Lemma 1'; Fact 8 keeps the reading), Fact 11
+decides the side of every landmark inside the diametral circle, and the candidates are
+ranked by their distance from the midpoint, not from the center of ``ABC`` (the neighbour
+across ``AB`` lies just outside circle(ABC) on the far side, near the diametral circle;
+landmarks near the center of ``ABC`` are as often across its other edges, whose circles
+through ``A`` and ``B`` are large: a failed try there is a long trip out and back). What
+memory says is used first (:func:`known_sides`: Facts 3, 4, 11, 13); then candidates near
+the midpoint are tried (:func:`across`, ranked by :meth:`WalkState.tier`, and of the nearest
+few the one :meth:`WalkState.likely_far` puts on the far side), by a slide wherever Fact 13
+applies (up to :data:`SLIDE_TRIES` found on ``C``'s side with the angle at ``C`` acute,
+which are cheap, do not count as tries for the ``"navigations"`` objective,
+:data:`PATH_TRIES` in all for ``"path"``; a slide out to a nearly collinear candidate's far
+circle is what a navigation to it would cost, and most often ends far sooner, proof (4) of
 :meth:`~distorder.robot.strategies.navigate.Navigator.cross`), else by a navigation to
 circle(ABD). The crossing from the center tracks the first :data:`CENTER_WATCH` landmarks
 outside circle(ABC). Once every landmark is placed, the neighbours of ``A`` and ``B`` along
 the rim are tried first and the landmarks off it last (:func:`closing_candidates`: a vertex
-of a missing triangle is on the rim). An edge whose nearest candidates fail,
-or, in convex position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is
-deferred as a suspected hull edge (in convex mode before any motion); when nothing else is
-pending, Fact 10 certifies the deferred edges at once, visiting the midpoints of the
-boundary's edges, the corner nearest to the robot first, or, while landmarks are still
-missing, a deferred edge is tried with a missing landmark (:func:`probe`, by the slide of
-Fact 13 where it applies: :func:`probe_side`); when every
-landmark is placed but the boundary is several cycles, an edge of a hole is crossed among
-the hole's vertices (:func:`hole_vertices`); an ascent (Fact 6) is the last resort.
+of a missing triangle is on the rim). An edge whose nearest candidates fail, or, in convex
+position, that lies behind the walk's frontier (:meth:`WalkState.behind`), is deferred as a
+suspected hull edge (in convex mode before any motion); when nothing else is pending, Fact
+10 certifies the deferred edges at once, visiting the midpoints of the boundary's edges, the
+corner nearest to the robot first, or, while landmarks are still missing, a deferred edge is
+tried with a missing landmark (:func:`probe`, by the slide of Fact 13 where it applies:
+:func:`probe_side`); when every landmark is placed but the boundary is several cycles, an
+edge of a hole is crossed among the hole's vertices (:func:`hole_vertices`); an ascent (Fact
+6) is the last resort.
 
 Objective (:data:`OBJECTIVES`). ``"path"`` (the default) defers every suspected hull edge to
 Fact 10, whose tests are slides near the hull (Fact 13); ``"navigations"`` defers them only
@@ -308,10 +310,6 @@ CENTER_WATCH = 12
 :meth:`~distorder.robot.strategies.navigate.Navigator.from_center`): the first outside
 circle(ABC) at its center, not known on ``C``'s side and allowed by Fact 9 (the neighbour
 across ``AB`` lies just outside circle(ABC))."""
-
-NEARER_WATCH = 12
-"""Landmarks just outside a triangle's circle tracked by :func:`longer_first`'s short
-motion from its center, so that it ends at a near event."""
 
 OBJECTIVES: tuple[Objective, ...] = ("path", "navigations")
 """What the walk's planning favours, when the two conflict (see the module docstring)."""
@@ -567,7 +565,8 @@ class WalkState:
         :data:`SIGHT_TRIAL` edges across an obtuse angle where it sighted, and then while it
         crossed at least :data:`SIGHT_RATE` of them (a
         planning rule, which decides nothing: where few landmarks are ever seen past an
-        obtuse vertex, each try is a short motion for nothing)."""
+        obtuse vertex, each try is up to :data:`SIGHTINGS` glances for nothing, which cost
+        no path but the time to compute them)."""
         return self.sight_calls < SIGHT_TRIAL or self.sight_hits >= SIGHT_RATE * self.sight_calls
 
     def watch(
@@ -898,19 +897,19 @@ def nearest_candidate(
 
 SIGHTINGS = 200
 """Landmarks sighted at most from the center of a triangle whose angle opposite the edge to
-cross is obtuse, in convex mode for good (Fact 15, :func:`sighting_candidates`): each is a
-short motion to the first event and back, and a crossing that sees none goes by the
-midpoint, a trip of about the width of the set. Diagnostic runs, path over the circumcenter
-MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6, 28.7 with 48; 20.7,
-17.7, 25.9 with 96 (and with 200); n = 1,000, seed 1: 23.5, 21.8, 17.0 (16.8). Points
-``(x, x^2)`` with integer ``x``, where none is seen across (the trial of
+cross is obtuse (Fact 15, :func:`sighting_candidates`): each is a glance, and a crossing
+that sees none goes by the midpoint, a trip of about the width of the set in convex
+position. When each was a short motion to the first event and back (diagnostic runs, path
+over the circumcenter MST, convex n = 300, seeds 1-3: 21.1, 20.5, 28.8 with 24; 20.7, 20.6,
+28.7 with 48; 20.7, 17.7, 25.9 with 96 (and with 200); n = 1,000, seed 1: 23.5, 21.8, 17.0
+(16.8). Points ``(x, x^2)`` with integer ``x``, where none is seen across (the trial of
 :meth:`WalkState.sightings_pay` ends them), n = 300: path 6.58e8 before Fact 15, 6.55e8.
-With 96, convex n = 300, seeds 1, 4 and 10, crossed 3 of 182 chords across an obtuse
-angle by their midpoint where a landmark across came 103 to 112 places down the list of
-candidates (within the first two places for half of the others; a world-side count); with 200
-the largest path of seeds 1-10 fell from 32.4 to 31.7 times the MST and seed 10's from 28.0
-to 26.7, the others the same, in the same CPU time (convex n = 1,000, seeds 2 and 4:
-18.0 s of CPU with either)."""
+With 96, convex n = 300, seeds 1, 4 and 10, crossed 3 of 182 chords across an obtuse angle
+by their midpoint where a landmark across came 103 to 112 places down the list of candidates
+(within the first two places for half of the others; a world-side count); with 200 the
+largest path of seeds 1-10 fell from 32.4 to 31.7 times the MST and seed 10's from 28.0 to
+26.7, the others the same, in the same CPU time (convex n = 1,000, seeds 2 and 4: 18.0 s of
+CPU with either))."""
 SIGHT_TRIAL = 10
 """Edges across an obtuse angle where Fact 15 sighted, before :meth:`WalkState.sightings_pay`
 judges them (a review's mirrored integer parabola, n = 300: path over the circumcenter MST
@@ -1016,15 +1015,15 @@ def across(
                 return DEFERRED
         # Fact 14: from the center of ABC, on the way to the midpoint
         watch = outside(at_c, C, (A, B), eliminated, CENTER_WATCH)
-        resume = False
-        if plan.for_good() and plan.sightings_pay():  # Fact 15: across an obtuse angle
+        # Fact 15, across an obtuse angle: in convex mode for good from the center (gone
+        # back to), else where the robot stands at it (its glances cost no path)
+        if plan.sightings_pay() and (plan.for_good() or nav.at_center(A, B, C)):
             nav.goto_center(A, B, C)
             prev = plan.came_from.get(triple(A, B, C))
             past = nav.past_center(
                 A,
                 B,
                 C,
-                watch,
                 outside(at_c, C, (A, B), eliminated, BEYOND, 2 * BEYOND),
                 sighting_candidates(
                     at_c, None if prev is None else nav.circumcenter(*prev), eliminated
@@ -1038,10 +1037,7 @@ def across(
                 plan.interior += 1
                 (D,) = set(past) - {A, B}
                 return descend(nav, A, B, D, at_c)  # Fact 5 from circle(ABD)
-            resume = past is False
-        reached = nav.from_center(
-            A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)], resume=resume
-        )
+        reached = nav.from_center(A, B, C, at_c, [x for x in watch if plan.possible(A, B, x)])
         if reached is not None:
             plan.interior += 1
             (D,) = set(reached) - {A, B}
@@ -1412,8 +1408,7 @@ def longer_first(
         return e
     (V,) = {A, B} & {X, Y}
     P, Q = ({A, B} - {V}).pop(), ({X, Y} - {V}).pop()
-    at_c = nav.circumcenter(A, B, C)  # remembered: no motion
-    if nav.nearer_to(V, P, Q, outside(at_c, C, (A, B), (), NEARER_WATCH)) != P:
+    if nav.nearer_to(V, P, Q) != P:
         return e  # VP is the longer (or the robot is not at the center: as it was)
     pending[-1] = e
     return X, Y, Z

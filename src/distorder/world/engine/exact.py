@@ -734,6 +734,35 @@ class ExactEngine(Engine):
         order, ties = rank(_squared(tr, *self.pos))
         return _reading(tr.labs, order, ties)
 
+    def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
+        """The reading of the tracked landmarks just after the robot begins ``policy``'s
+        motion where it stands; the robot does not move (see
+        :meth:`~distorder.robot.Robot.glance`). Counted as a run and as the motion it
+        begins (a primitive or a slide), with no sensor event and no path.
+
+        The motion leaving the point is decided as a run decides it (:meth:`_decide`,
+        Proposition 1 where tracked landmarks are tied; one that does not start, a TOWARD
+        at its landmark or a slide at rest, leaves the reading as it is). Along its
+        direction ``D`` the tracked squared distances are ``G0 + 2 s G1 + s^2 |D|^2``, the
+        last term alike for all: just after ``s = 0`` they are ordered by ``G0``, ties
+        broken by ``G1`` (:func:`_order_after`), and two tied in both stay tied on the
+        whole segment. That order holds on an open segment from the point, before the next
+        event, so it is a reading the sensor shows along the motion."""
+        tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
+        if track is not None and isinstance(policy, Constant):
+            _check_tracked(policy.primitive, tr.labs, self._index)
+        X, Y, W = self.pos
+        G0 = _squared(tr, X, Y, W)
+        order, ties = rank(G0)
+        self.counters.runs += 1
+        choices = _Choices(policy, tr.labs, self._index)
+        move = self._decide(X, Y, W, tr, policy, choices, order, ties, True)
+        if move is None:
+            return _reading(tr.labs, order, ties)
+        kind, DX, DY = move[0], move[1], move[2]
+        _count(self.counters, kind)
+        return _reading(tr.labs, *_order_after(G0, _rates(tr, X, Y, W, DX, DY)))
+
     # -- deciding a direction ----------------------------------------------------------------
     def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
         """The direction of ``prim`` at a point (None: TOWARD(l) at l, the primitive is done)."""

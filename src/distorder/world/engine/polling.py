@@ -258,6 +258,38 @@ class PollingEngine(Engine):
         self._win = None
         return self._reading(T)
 
+    def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
+        """The reading at the first poll of ``policy``'s motion, one step from where the
+        robot stands, which goes back there (a path of two steps): the polling robot's
+        :meth:`~distorder.robot.Robot.glance`. Counted as a run and a primitive; a TOWARD
+        that arrives within the step reads at its landmark."""
+        T = list(range(len(self.labels))) if track is None else sorted(set(track))
+        self.counters.runs += 1
+        self._win = None  # (a fresh poll, as sense takes)
+        reading = self._reading(T)
+        strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
+        prim = policy(strict)
+        g = target_index(self._index, prim)
+        if track is not None and g not in T:
+            raise untracked_target(prim)
+        dx, dy = self._fx[g] - self._x, self._fy[g] - self._y
+        dist = math.hypot(dx, dy)
+        if prim.kind == "toward" and dist == 0.0:
+            return reading
+        if prim.kind == "away" and dist == 0.0:
+            raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
+        self.counters.primitives += 1
+        step = min(self.delta, dist) if prim.kind == "toward" else self.delta
+        sign = 1.0 if prim.kind == "toward" else -1.0
+        x0, y0 = self._x, self._y
+        self._x, self._y = x0 + sign * step * dx / dist, y0 + sign * step * dy / dist
+        try:
+            reading = self._reading(T)
+        finally:
+            self._x, self._y = x0, y0
+        self.record.path_length += 2 * step
+        return reading
+
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
         tracked = set(T)  # what the policy may move by (the watched ones are not tracked)
