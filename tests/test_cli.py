@@ -73,6 +73,7 @@ def test_learn_prints_summary_and_writes_the_documented_json(landmarks_file, tmp
         "sensor_events",
         "slides",
         "runs",
+        "glances",
         "path_length",
     }
     assert doc["stats"]["navigations"] == 84 and isinstance(doc["stats"]["path_length"], float)

@@ -56,8 +56,8 @@ def _groups(r: Reading) -> list[list[str]]:
 def test_a_glance_reads_the_order_just_after_the_motion_begins_and_does_not_move(L, data):
     # from a point where landmarks are tied (a circumcenter, a midpoint) or any landmark,
     # TOWARD or AWAY any landmark, tracking any of them with it: the exact order at a point
-    # of the motion before its first event; the robot where it was, no path, no event, one
-    # run and one primitive more
+    # of the motion before its first event; the robot where it was, no path, no event, no
+    # run, primitive or slide, one glance more
     P = _points(L)
     labels = list(L.labels)
     where = data.draw(st.sampled_from(["center", "midpoint", "landmark"]))
@@ -89,14 +89,19 @@ def test_a_glance_reads_the_order_just_after_the_motion_begins_and_does_not_move
     assert _groups(r) == _order_at(P, track, _just_after(P, track, p, d))
     assert world.position(robot) == p and world.path_length(robot) == 0
     after = robot.counters
-    assert after.sensor_events == before.sensor_events
-    assert (after.runs, after.primitives) == (before.runs + 1, before.primitives + 1)
+    assert (after.sensor_events, after.runs, after.primitives, after.slides) == (
+        before.sensor_events,
+        before.runs,
+        before.primitives,
+        before.slides,
+    )
+    assert after.glances == before.glances + 1
 
 
 def test_a_glance_along_a_slide_keeps_the_tie_it_slides_on():
     # at the center O of l1 l2 l3, obtuse at l3: a glance along the slide toward the
     # midpoint of l1 l2 (TOWARD the farther of the two, Proposition 1) keeps l1 and l2 tied
-    # and has l3 inside the circle through them just after O; counted as a slide
+    # and has l3 inside the circle through them just after O; counted as a glance
     L = Landmarks.from_points([(0, 0), (10, 0), (4, 1), (3, 9)])
     P = _points(L)
     o = _center(P["l1"], P["l2"], P["l3"])
@@ -108,7 +113,8 @@ def test_a_glance_along_a_slide_keeps_the_tie_it_slides_on():
 
     r = robot.glance(farther, track=("l1", "l2", "l3"))  # type: ignore[arg-type]
     assert r.equidistant("l1", "l2") and r.closer("l3", "l1")
-    assert world.position(robot) == o and robot.counters.slides == 1
+    assert world.position(robot) == o and robot.counters.glances == 1
+    assert robot.counters.slides == robot.counters.primitives == 0
 
 
 def test_a_glance_needs_its_target_tracked():
@@ -126,7 +132,7 @@ def test_a_polling_glance_reads_one_step_along_and_goes_back():
     at = world.position(robot)
     r = robot.glance(TOWARD("l4"))
     assert world.position(robot) == at
-    assert world.path_length(robot) == pytest.approx(1.0)
+    assert world.path_length(robot) == pytest.approx(1.0) and robot.counters.glances == 1
     u = 20**0.5  # the step of 0.5 toward l4 = (3, 9) from (5, 5), along (-2, 4)
     there = world.robot(start=(5 - 1 / u, 5 + 2 / u))  # exact, at the polled point
     assert r.order == there.sense().order

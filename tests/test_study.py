@@ -200,7 +200,7 @@ def test_a_row_holds_what_the_run_measured():
     res = distorder.learn(L, "walk")
     assert row["error"] is None and row["correct"] == (res.triangles == truth) is True
     assert row["triangles"] == len(truth)
-    for k in ("navigations", "primitives", "sensor_events", "slides"):
+    for k in ("navigations", "primitives", "sensor_events", "slides", "glances"):
         assert row[k] == res.counters[k]
     assert row["per_triangle"] == res.counters["navigations"] / len(truth)
     assert row["path_length"] == pytest.approx(res.path_length)

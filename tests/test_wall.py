@@ -375,7 +375,7 @@ def test_a_strategy_cannot_make_its_counts_look_cheaper():
     robot = World(generate(12, seed=5)).robot()
     robot.toward("l2")
     c = robot.counters
-    for name in ("navigations", "primitives", "sensor_events", "slides", "runs"):
+    for name in ("navigations", "primitives", "sensor_events", "slides", "runs", "glances"):
         with pytest.raises(dataclasses.FrozenInstanceError):
             setattr(c, name, 0)
     assert robot.counters == c and c.primitives == 1 and c.sensor_events > 0

@@ -568,6 +568,7 @@ COUNTS = {
         "primitives": "straight TOWARD/AWAY motions",
         "sensor events": "tracked bisectors crossed",
         "slides": "motions along a bisector, Proposition 1",
+        "glances": "orders read as a motion begins, without moving",
     },
     "polling": {
         "primitives": "changes of primitive between polls, mostly zig-zags across bisectors",
@@ -613,6 +614,7 @@ def _summary(
         count("primitives", "primitives"),
         count("sensor events", "sensor_events"),
         count("slides", "slides"),
+        count("glances", "glances"),
         ("path length", _length(result.path_length) + _bound(landmarks, result, ver, start)),
         ("wall time", f"{result.wall_time:.2f} s"),
         ("verification", verdict),

@@ -15,7 +15,7 @@ Examples
 >>> res.verification.matches_qhull, res.path_length > 0
 (True, True)
 >>> sorted(res.to_dict()["stats"])
-['navigations', 'path_length', 'primitives', 'runs', 'sensor_events', 'slides']
+['glances', 'navigations', 'path_length', 'primitives', 'runs', 'sensor_events', 'slides']
 """
 
 from __future__ import annotations

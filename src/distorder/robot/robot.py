@@ -77,6 +77,7 @@ class Counters:
     sensor_events: int = 0
     slides: int = 0
     runs: int = 0
+    glances: int = 0
 
     def as_dict(self) -> dict[str, int]:
         """The counts by name."""
@@ -86,6 +87,7 @@ class Counters:
             "sensor_events": self.sensor_events,
             "slides": self.slides,
             "runs": self.runs,
+            "glances": self.glances,
         }
 
 
@@ -185,7 +187,8 @@ class Robot:
 
     @property
     def counters(self) -> Counters:
-        """Navigations, primitives, sensor events, slides and runs so far (a snapshot)."""
+        """Navigations, primitives, sensor events, slides, runs and glances so far (a
+        snapshot)."""
         return self._body.counts()
 
     def _track(self, track: Iterable[str] | None) -> tuple[int, ...] | None:
@@ -263,8 +266,9 @@ class Robot:
         against each other (their directions, as seen from the point), never a distance,
         a coordinate or a path length. Where no tracked landmarks are tied, the reading is
         the one where the robot stands. A motion that does not start (TOWARD a landmark
-        the robot stands on, a slide at rest) leaves the reading as it is. Counted as a run
-        and as the motion begun (a primitive or a slide), with no sensor event; no path.
+        the robot stands on, a slide at rest) leaves the reading as it is. Counted as a
+        glance (not as a run, a primitive or a slide: nothing moved), with no sensor event;
+        no path.
 
         Examples
         --------
@@ -279,8 +283,8 @@ class Robot:
         >>> _ = robot.run(lambda r: TOWARD(r.last_of(abc)), Equidistant(*abc), track=abc)
         >>> print(robot.glance(TOWARD("l4"), track=(*abc, "l4")))  # from (9, 9): 89 < 90 < 162
         l3 < l2 < l1 < l4
-        >>> world.position(robot), robot.counters.primitives  # not moved; one more primitive
-        ((Fraction(3, 1), Fraction(11, 8)), 2)
+        >>> world.position(robot), robot.counters.glances  # not moved
+        ((Fraction(3, 1), Fraction(11, 8)), 1)
         """
         if isinstance(motion, Primitive):
             policy: Policy = self._constant(motion.kind, motion.label)

@@ -190,6 +190,7 @@ def run_one(run: Run) -> dict[str, Any]:
         primitives=c["primitives"],
         sensor_events=c["sensor_events"],
         slides=c["slides"],
+        glances=c.get("glances", 0),
         path_length=res.path_length,
         path_bound=bound,
         correct=correct,

@@ -116,6 +116,7 @@ RESULT_COLUMNS: dict[str, str] = {
     "primitives": "int64",
     "sensor_events": "int64",
     "slides": "int64",
+    "glances": "int64",
     "path_length": "float64",
     "path_bound": "float64",
     "correct": "bool",

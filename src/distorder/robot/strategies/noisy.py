@@ -319,7 +319,8 @@ class Guard:
 
     def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
         """The robot's glance (:meth:`~distorder.robot.Robot.glance`), within the budget of
-        runs: it does not move the robot, so what is held where it stands stays."""
+        runs (a glance counts as one here): it does not move the robot, so what is held
+        where it stands stays."""
         self.runs += 1
         if self.runs > self.max_runs:
             raise GlobalBudgetError(f"the noisy run met its budget of {many(self.max_runs, 'run')}")

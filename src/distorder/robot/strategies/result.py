@@ -583,7 +583,7 @@ class LearnResult:
     >>> res.hull, res.edges[:3], res.path_length is None
     (['A', 'B', 'C', 'F', 'L', 'J', 'G'], [('A', 'B'), ('A', 'D'), ('A', 'G')], True)
     >>> sorted(res.to_dict()["stats"])
-    ['navigations', 'path_length', 'primitives', 'runs', 'sensor_events', 'slides']
+    ['glances', 'navigations', 'path_length', 'primitives', 'runs', 'sensor_events', 'slides']
     """
 
     strategy: str
@@ -616,6 +616,7 @@ class LearnResult:
                 "sensor_events": int(c["sensor_events"]),
                 "slides": int(c.get("slides", 0)),
                 "runs": int(c.get("runs", 0)),
+                "glances": int(c.get("glances", 0)),
                 "path_length": None if self.path_length is None else float(self.path_length),
             },
             "verification": None

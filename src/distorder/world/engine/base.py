@@ -32,7 +32,7 @@ class Tally:
     >>> t = Tally()
     >>> t.primitives += 2
     >>> t.snapshot()
-    Counters(navigations=0, primitives=2, sensor_events=0, slides=0, runs=0)
+    Counters(navigations=0, primitives=2, sensor_events=0, slides=0, runs=0, glances=0)
     """
 
     navigations: int = 0
@@ -40,6 +40,7 @@ class Tally:
     sensor_events: int = 0
     slides: int = 0
     runs: int = 0
+    glances: int = 0
 
     def snapshot(self) -> Counters:
         """The counts as they are now."""
@@ -49,6 +50,7 @@ class Tally:
             sensor_events=self.sensor_events,
             slides=self.slides,
             runs=self.runs,
+            glances=self.glances,
         )
 
 

@@ -737,8 +737,8 @@ class ExactEngine(Engine):
     def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
         """The reading of the tracked landmarks just after the robot begins ``policy``'s
         motion where it stands; the robot does not move (see
-        :meth:`~distorder.robot.Robot.glance`). Counted as a run and as the motion it
-        begins (a primitive or a slide), with no sensor event and no path.
+        :meth:`~distorder.robot.Robot.glance`). Counted as a glance, with no sensor event
+        and no path.
 
         The motion leaving the point is decided as a run decides it (:meth:`_decide`,
         Proposition 1 where tracked landmarks are tied; one that does not start, a TOWARD
@@ -754,13 +754,12 @@ class ExactEngine(Engine):
         X, Y, W = self.pos
         G0 = _squared(tr, X, Y, W)
         order, ties = rank(G0)
-        self.counters.runs += 1
+        self.counters.glances += 1
         choices = _Choices(policy, tr.labs, self._index)
         move = self._decide(X, Y, W, tr, policy, choices, order, ties, True)
         if move is None:
             return _reading(tr.labs, order, ties)
-        kind, DX, DY = move[0], move[1], move[2]
-        _count(self.counters, kind)
+        DX, DY = move[1], move[2]
         return _reading(tr.labs, *_order_after(G0, _rates(tr, X, Y, W, DX, DY)))
 
     # -- deciding a direction ----------------------------------------------------------------

@@ -261,10 +261,10 @@ class PollingEngine(Engine):
     def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
         """The reading at the first poll of ``policy``'s motion, one step from where the
         robot stands, which goes back there (a path of two steps): the polling robot's
-        :meth:`~distorder.robot.Robot.glance`. Counted as a run and a primitive; a TOWARD
-        that arrives within the step reads at its landmark."""
+        :meth:`~distorder.robot.Robot.glance`. Counted as a glance; a TOWARD that arrives
+        within the step reads at its landmark."""
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
-        self.counters.runs += 1
+        self.counters.glances += 1
         self._win = None  # (a fresh poll, as sense takes)
         reading = self._reading(T)
         strict = reading if reading.is_strict else Reading._trusted(reading.order, frozenset())
@@ -278,7 +278,6 @@ class PollingEngine(Engine):
             return reading
         if prim.kind == "away" and dist == 0.0:
             raise MotionError(f"AWAY({prim.label}) is undefined at {prim.label}")
-        self.counters.primitives += 1
         step = min(self.delta, dist) if prim.kind == "toward" else self.delta
         sign = 1.0 if prim.kind == "toward" else -1.0
         x0, y0 = self._x, self._y
