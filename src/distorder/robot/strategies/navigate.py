@@ -782,7 +782,11 @@ class Navigator:
         """
         if not self.at_center(*abc):
             return None
-        return self.robot.glance(TOWARD(X), track=tuple(dict.fromkeys((*abc, X))))
+        return self._sighted(X, abc)
+
+    def _sighted(self, X: str, abc: tuple[str, str, str]) -> Reading:
+        """:meth:`seen_from` where the robot is known to stand at the center of ``abc``."""
+        return self.robot.glance(TOWARD(X), track=(*abc, X) if X not in abc else abc)
 
     def nearer_to(self, V: str, P: str, Q: str) -> str | None:
         """Which of ``P`` and ``Q`` is nearer to ``V``, read at the center ``O`` of the
@@ -861,9 +865,7 @@ class Navigator:
         if not q.closer(C, A):
             return False  # acute, or right (O is M, where the slide rests at once)
         for X in islice((x for x in candidates if x not in abc), tries):
-            r = self.seen_from(X, abc)
-            if r is None:
-                return None
+            r = self._sighted(X, abc)  # (at O: the glances do not move the robot)
             if r.closer(A, C) and r.closer(B, C):  # X on the far side of AB
                 full = self.robot.sense()
                 W, full = self._outward(A, B, [X, *beyond], full)

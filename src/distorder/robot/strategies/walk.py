@@ -921,21 +921,27 @@ SIGHT_RATE = 0.25
 SIGHT_SCAN = 64
 """The fewest of the farthest landmarks from a center among which
 :func:`sighting_candidates` chooses (half of all, where that is more)."""
+SIGHT_NARROW = 256
+"""The most of them outside convex mode for good, where the walk sights at every obtuse
+center it stands at, so that a crossing reads a bounded part of the reading (convex n =
+300, seed 4, before the latch: 18.8 times the circumcenter MST with half of all, 150; 40.4
+with 64; diagnostic runs)."""
 
 
 def sighting_candidates(
-    at_c: Reading, prev: Reading | None, eliminated: Container[str]
+    at_c: Reading, prev: Reading | None, eliminated: Container[str], wide: bool = True
 ) -> Iterator[str]:
-    """The landmarks to sight from the center ``O`` of a Delaunay triangle before crossing
-    its edge outward (:meth:`~distorder.robot.strategies.navigate.Navigator.past_center`;
-    a planning rule, which decides nothing), none of them ``eliminated`` (known on the
+    """The landmarks to sight from the center ``O`` of a Delaunay triangle before crossing its
+    edge outward (:meth:`~distorder.robot.strategies.navigate.Navigator.past_center`; a
+    planning rule, which decides nothing), none of them ``eliminated`` (known on the
     triangle's side of the edge). Of the farthest half of the landmarks seen from ``O``
-    (``at_c``, the reading there; at least :data:`SIGHT_SCAN`), in turn the farthest and the
-    one that came nearest since ``prev``, the reading at the center the triangle was found
-    from (fewest places from the end there against here): a landmark seen across an edge
-    whose opposite angle is obtuse lies in the wedge at ``O`` opposite that angle's vertex
-    (Fact 15), which points away from it across the strip of triangles in convex position,
-    and the motion from ``prev`` to ``O`` ran along one side of that wedge.
+    (``at_c``, the reading there; at least :data:`SIGHT_SCAN`; ``wide`` false: at most
+    :data:`SIGHT_NARROW`), in turn the farthest and the one that came nearest since ``prev``, the
+    reading at the center the triangle was found from (fewest places from the end there
+    against here): a landmark seen across an edge whose opposite angle is obtuse lies in
+    the wedge at ``O`` opposite that angle's vertex (Fact 15), which points away from it
+    across the strip of triangles in convex position, and the motion from ``prev`` to
+    ``O`` ran along one side of that wedge.
 
     Examples
     --------
@@ -944,7 +950,7 @@ def sighting_candidates(
     >>> list(sighting_candidates(o, prev, eliminated={"f"}))  # d came nearest since prev
     ['e', 'd', 'c', 'b', 'a']
     """
-    scan = max(SIGHT_SCAN, len(at_c) // 2)
+    scan = max(SIGHT_SCAN, len(at_c) // 2 if wide else min(len(at_c) // 2, SIGHT_NARROW))
     tail = list(islice(reversed(at_c), scan))
     far = [x for x in tail if x not in eliminated]
     if prev is None:
@@ -1026,7 +1032,10 @@ def across(
                 C,
                 outside(at_c, C, (A, B), eliminated, BEYOND, 2 * BEYOND),
                 sighting_candidates(
-                    at_c, None if prev is None else nav.circumcenter(*prev), eliminated
+                    at_c,
+                    None if prev is None else nav.circumcenter(*prev),
+                    eliminated,
+                    wide=plan.for_good(),
                 ),
                 SIGHTINGS,
             )

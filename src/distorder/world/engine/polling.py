@@ -260,9 +260,12 @@ class PollingEngine(Engine):
 
     def glance(self, policy: Policy, track: Sequence[int] | None) -> Reading:
         """The reading at the first poll of ``policy``'s motion, one step from where the
-        robot stands, which goes back there (a path of two steps): the polling robot's
-        :meth:`~distorder.robot.Robot.glance`. Counted as a glance; a TOWARD that arrives
-        within the step reads at its landmark."""
+        robot stands, which goes back there (a path of two steps, no trajectory point): the
+        polling robot's :meth:`~distorder.robot.Robot.glance`. The policy is asked at the
+        reading where the robot stands, ties broken by label as at the first poll of a run,
+        and its primitive is stepped along, with no slide (Proposition 1 is the exact
+        engine's); with a noisy sensor the reading is a fresh poll there. Counted as a
+        glance; a TOWARD that arrives within the step reads at its landmark."""
         T = list(range(len(self.labels))) if track is None else sorted(set(track))
         self.counters.glances += 1
         self._win = None  # (a fresh poll, as sense takes)
