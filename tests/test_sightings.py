@@ -143,7 +143,7 @@ def test_past_center_crosses_only_past_an_obtuse_angle_and_only_across(L, data):
     others = [x for x in L.labels if x not in (A, B, C)]
     cands = data.draw(st.permutations(others))
     tries = data.draw(st.integers(1, len(others)))
-    got = nav.past_center(A, B, C, others, cands, tries)
+    got = nav.past_center(A, B, C, lambda: others, cands, tries)
     here = world.position(robot)
     side_c = _orient(P[A], P[B], P[C]) > 0
     kind = _obtuse_at(P, A, B, C)
@@ -176,7 +176,7 @@ def test_past_center_tells_the_obtuse_angle_where_the_robot_stands():
     o = (Fraction(0), Fraction(-65, 3))
     nav = Navigator(world.robot(start=o, keep_trajectory=False), farthest_start=True)
     nav.circumcenter("l1", "l2", "l3")
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
+    assert nav.past_center("l1", "l2", "l3", lambda: ["l4"], ["l4"], 1) is None
     assert world.position(nav.robot) == o and world.path_length(nav.robot) == 0
 
 
@@ -184,11 +184,11 @@ def test_past_center_needs_the_center_and_exact_readings():
     L = Landmarks.from_points([(0, 0), (10, 0), (4, 1), (6, -9), (21, 5), (-3, 8)])
     world = World(L)
     nav = Navigator(world.robot(start=(1, 1)), farthest_start=True)
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
+    assert nav.past_center("l1", "l2", "l3", lambda: ["l4"], ["l4"], 1) is None
     assert nav.robot.counters.primitives + nav.robot.counters.slides == 0  # it did not move
     o = _center(*(_points(L)[v] for v in ("l1", "l2", "l3")))
     nav = Navigator(world.robot(start=o))  # at the center, no resting
-    assert nav.past_center("l1", "l2", "l3", ["l4"], ["l4"], 1) is None
+    assert nav.past_center("l1", "l2", "l3", lambda: ["l4"], ["l4"], 1) is None
 
 
 class _Sighted(_Checked):

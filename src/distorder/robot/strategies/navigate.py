@@ -817,7 +817,7 @@ class Navigator:
         A: str,
         B: str,
         C: str,
-        beyond: list[str],
+        beyond: Callable[[], list[str]],
         candidates: Iterable[str],
         tries: int,
     ) -> Triangle | Literal[False] | None:
@@ -835,7 +835,7 @@ class Navigator:
         :meth:`seen_from` each of ``candidates`` in turn, at most ``tries``: a landmark
         ``X`` seen with ``C`` strictly farther than ``A`` and ``B`` lies strictly across
         ``AB``. (3) For the first such ``X``: slide from ``O`` along the bisector away from
-        ``M`` until ``X`` or one of ``beyond`` joins the circle through ``A`` and ``B``; the
+        ``M`` until ``X`` or one of ``beyond()`` joins the circle through ``A`` and ``B``; the
         triangle there is returned (reached, remembered), its circle holding only
         landmarks across ``AB`` (Fact 5's premise: the descent from it ends at the
         neighbour across ``AB``). None, at ``O``, if no candidate is so seen; None at once
@@ -868,7 +868,7 @@ class Navigator:
             r = self._sighted(X, abc)  # (at O: the glances do not move the robot)
             if r.closer(A, C) and r.closer(B, C):  # X on the far side of AB
                 full = self.robot.sense()
-                W, full = self._outward(A, B, [X, *beyond], full)
+                W, full = self._outward(A, B, [X, *beyond()], full)
                 assert W is not None  # (no pairs)
                 return self._arrive(triple(A, B, W), full)
         return None

@@ -1030,7 +1030,7 @@ def across(
                 A,
                 B,
                 C,
-                outside(at_c, C, (A, B), eliminated, BEYOND, 2 * BEYOND),
+                lambda: outside(at_c, C, (A, B), eliminated, BEYOND, 2 * BEYOND),
                 sighting_candidates(
                     at_c,
                     None if prev is None else nav.circumcenter(*prev),

@@ -748,6 +748,8 @@ class ExactEngine(Engine):
         broken by ``G1`` (:func:`_order_after`), and two tied in both stay tied on the
         whole segment. That order holds on an open segment from the point, before the next
         event, so it is a reading the sensor shows along the motion."""
+        if type(policy) is Constant and track is not None and len(track) <= self.SMALL:
+            return self._lean_glance(policy.primitive, track)
         tr = self._tracked.get(None if track is None else tuple(track)) or self._tracked_set(track)
         if track is not None and isinstance(policy, Constant):
             _check_tracked(policy.primitive, tr.labs, self._index)
@@ -761,6 +763,29 @@ class ExactEngine(Engine):
             return _reading(tr.labs, order, ties)
         DX, DY = move[1], move[2]
         return _reading(tr.labs, *_order_after(G0, _rates(tr, X, Y, W, DX, DY)))
+
+    def _lean_glance(self, prim: Primitive, track: Sequence[int]) -> Reading:
+        """:meth:`glance` of one primitive among ``k <= 4`` tracked landmarks (the walk's
+        sightings: three tied at a center and the one sighted), without the tracked set's
+        cache or a policy's choices: the same order, from the same integers."""
+        T = sorted(set(track))
+        labels = self.labels
+        if prim.label not in self._index or self._index[prim.label] not in T:
+            _check_tracked(prim, tuple(labels[g] for g in T), self._index)
+        X, Y, W = self.pos
+        ix, iy = self._ix, self._iy
+        U = [X - ix[g] * W for g in T]
+        V = [Y - iy[g] * W for g in T]
+        G0 = [u * u + v * v for u, v in zip(U, V, strict=True)]
+        self.counters.glances += 1
+        labs = tuple(labels[g] for g in T)
+        d = self._direction(prim, X, Y, W)
+        if d is None:  # TOWARD(l) at l: it does not start
+            return _reading(labs, *rank(G0))
+        DX, DY = d
+        return _reading(
+            labs, *_order_after(G0, [DX * u + DY * v for u, v in zip(U, V, strict=True)])
+        )
 
     # -- deciding a direction ----------------------------------------------------------------
     def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
