@@ -921,11 +921,12 @@ SIGHT_RATE = 0.25
 SIGHT_SCAN = 64
 """The fewest of the farthest landmarks from a center among which
 :func:`sighting_candidates` chooses (half of all, where that is more)."""
-SIGHT_NARROW = 256
+SIGHT_NARROW = 512
 """The most of them outside convex mode for good, where the walk sights at every obtuse
-center it stands at, so that a crossing reads a bounded part of the reading (convex n =
-300, seed 4, before the latch: 18.8 times the circumcenter MST with half of all, 150; 40.4
-with 64; diagnostic runs)."""
+center it stands at, so that a crossing reads a bounded part of the reading (diagnostic
+runs, path over the circumcenter MST, before the latch: convex n = 300, seed 4, 18.8 with
+half of all, 150, and 40.4 with 64; convex n = 1,000, seed 4, 31.1 with half, 500, and 99.0
+with 256)."""
 
 
 def sighting_candidates(
