@@ -290,9 +290,7 @@ class Robot:
             policy: Policy = self._constant(motion.kind, motion.label)
         else:
             policy = motion
-        if track is not None and type(track) is not tuple:
-            track = tuple(track)
-        return self._body.glance(policy, None if track is None else self._track(track))
+        return self._body.glance(policy, self._track(track))
 
     def toward(
         self, label: str, until: StopLike = None, *, track: Iterable[str] | None = None

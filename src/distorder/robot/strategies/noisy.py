@@ -321,17 +321,19 @@ class Guard:
         """The robot's glance (:meth:`~distorder.robot.Robot.glance`), within the budget of
         runs (a glance counts as one here): it does not move the robot, so what is held
         where it stands stays."""
+        self._spend_run()
+        return self.robot.glance(policy, track=self._labels(track))
+
+    def _spend_run(self) -> None:
+        """Count a run (or a glance) against :attr:`max_runs`."""
         self.runs += 1
         if self.runs > self.max_runs:
             raise GlobalBudgetError(f"the noisy run met its budget of {many(self.max_runs, 'run')}")
-        return self.robot.glance(policy, track=self._labels(track))
 
     def run(self, policy: Policy, stop: Stop, track: Sequence[int] | None) -> Reading:
         """The robot's run, unless the navigation has failed; a failing run ends where the
         robot is, with its reason recorded."""
-        self.runs += 1
-        if self.runs > self.max_runs:
-            raise GlobalBudgetError(f"the noisy run met its budget of {many(self.max_runs, 'run')}")
+        self._spend_run()
         if self.robot.counters.sensor_events > self.max_events:
             raise GlobalBudgetError(
                 f"the noisy run met its budget of {many(self.max_events, 'sensor event')}"

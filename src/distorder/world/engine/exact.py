@@ -769,23 +769,16 @@ class ExactEngine(Engine):
         sightings: three tied at a center and the one sighted), without the tracked set's
         cache or a policy's choices: the same order, from the same integers."""
         T = sorted(set(track))
-        labels = self.labels
-        if prim.label not in self._index or self._index[prim.label] not in T:
-            _check_tracked(prim, tuple(labels[g] for g in T), self._index)
+        labs = tuple(self.labels[g] for g in T)
+        _check_tracked(prim, labs, self._index)
         X, Y, W = self.pos
-        ix, iy = self._ix, self._iy
-        U = [X - ix[g] * W for g in T]
-        V = [Y - iy[g] * W for g in T]
-        G0 = [u * u + v * v for u, v in zip(U, V, strict=True)]
+        U, V = _offsets(tuple(self._ix[g] for g in T), tuple(self._iy[g] for g in T), X, Y, W)
+        G0 = _norms(U, V)
         self.counters.glances += 1
-        labs = tuple(labels[g] for g in T)
         d = self._direction(prim, X, Y, W)
         if d is None:  # TOWARD(l) at l: it does not start
             return _reading(labs, *rank(G0))
-        DX, DY = d
-        return _reading(
-            labs, *_order_after(G0, [DX * u + DY * v for u, v in zip(U, V, strict=True)])
-        )
+        return _reading(labs, *_order_after(G0, _dots(U, V, *d)))
 
     # -- deciding a direction ----------------------------------------------------------------
     def _direction(self, prim: Primitive, X: int, Y: int, W: int) -> tuple[int, int] | None:
